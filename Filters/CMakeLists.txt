@@ -1,0 +1,15 @@
+# Monocle::Filters — thin VTK filters over Monocle::Core. The same file is built against the
+# system VTK 9.1 and against ParaView 5.11's VTK 9.2 (the plug-in).
+set(classes
+  vtkMonocleSaliency)
+
+vtk_module_add_module(Monocle::Filters
+  CLASSES ${classes})
+
+# Core is static and private: consumers of the module never see OpenCV or Core.
+vtk_module_link(Monocle::Filters PRIVATE $<BUILD_INTERFACE:Monocle::Core>)
+set(_monocle_warnings -Wall -Wextra)
+if (MONOCLE_WARNINGS_AS_ERRORS)
+  list(APPEND _monocle_warnings -Werror)
+endif ()
+vtk_module_compile_options(Monocle::Filters PRIVATE ${_monocle_warnings})

@@ -1,0 +1,726 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// §2.1 — tensor-voting saliency. The contract is in Saliency.h.
+#include "Saliency.h"
+
+#include "WorkQueue.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <mutex>
+
+namespace monocle
+{
+namespace
+{
+using cfloat = std::complex<float>;
+
+// Sobel responses of [0,1] images are at most 4 in magnitude; scaled by this they fit Canny's
+// CV_16S gradient input with 12 bits of precision below one grey level of an 8-bit photo.
+constexpr float GradientQuantum = 4096.f;
+// Support of the edge detector and of the token's structure tensor: Sobel (1) + non-maximum
+// suppression (1) + 5×5 window (2), plus one pixel of safety.
+constexpr int DetectorSupport = 5;
+// Structure-tensor window half-size and its Gaussian (σ = 1 px) weights.
+constexpr int TensorHalf = 2;
+
+double Binomial(int n, int k)
+{
+  double r = 1.0;
+  for (int i = 1; i <= k; ++i)
+  {
+    r = r * (n - k + i) / i;
+  }
+  return r;
+}
+
+// c_m of cos^{2n} ψ = Σ_{m=-n..n} c_m e^{i 2 m ψ}.
+std::vector<double> HarmonicCoefficients(int n)
+{
+  std::vector<double> c(n + 2, 0.0); // index |m|, one extra zero for |m| = n+1
+  const double scale = std::pow(0.25, n);
+  for (int m = 0; m <= n; ++m)
+  {
+    c[m] = scale * Binomial(2 * n, n + m);
+  }
+  return c;
+}
+
+double Normalisation(double sigma)
+{
+  return 1.0 / (sigma * std::sqrt(2.0 * M_PI));
+}
+
+// Turns the accumulated tangent tensor (u0 = trace, z = (a − c) + 2ib) into the five maps.
+inline void Eigen(float u0, float zr, float zi, const SaliencyMaps& maps, std::size_t k)
+{
+  const float mag = std::sqrt(zr * zr + zi * zi);
+  const float l1 = std::max(0.5f * (u0 + mag), 0.f);
+  const float l2 = std::max(0.5f * (u0 - mag), 0.f);
+  maps.Lambda1[k] = l1;
+  maps.Lambda2[k] = l2;
+  maps.CurveSaliency[k] = l1 - l2;
+  const float sum = l1 + l2;
+  maps.JunctionSaliency[k] = sum > 0.f ? l1 * l2 / (sum * sum) : 0.f;
+  float theta = 0.f;
+  if (mag > 0.f)
+  {
+    theta = 0.5f * std::atan2(zi, zr);
+    if (theta < 0.f)
+    {
+      theta += static_cast<float>(M_PI);
+    }
+    if (theta >= static_cast<float>(M_PI))
+    {
+      theta = 0.f;
+    }
+  }
+  maps.Orientation[k] = theta;
+}
+
+// Tokens whose votes can reach `region`: inside region ⊕ R. `tokens` is sorted by (Y, X).
+std::vector<SaliencyToken> TokensNear(
+  const std::vector<SaliencyToken>& tokens, const PixelRegion& region, int radius)
+{
+  std::vector<SaliencyToken> near;
+  const int y0 = region.Y0 - radius, y1 = region.Y0 + region.Height + radius;
+  const int x0 = region.X0 - radius, x1 = region.X0 + region.Width + radius;
+  auto first = std::lower_bound(
+    tokens.begin(), tokens.end(), y0, [](const SaliencyToken& t, int y) { return t.Y < y; });
+  for (auto it = first; it != tokens.end() && it->Y < y1; ++it)
+  {
+    if (it->X >= x0 && it->X < x1)
+    {
+      near.push_back(*it);
+    }
+  }
+  return near;
+}
+
+// ------------------------------------------------------------------ direct scatter
+struct DiscOffset
+{
+  int DX, DY;
+  float Weight;           // κ G(r)
+  float Cos2Phi, Sin2Phi; // e^{2iφ}
+};
+
+std::vector<std::vector<DiscOffset>> DiscRows(double sigma, int radius)
+{
+  const double kappa = Normalisation(sigma);
+  std::vector<std::vector<DiscOffset>> rows(2 * radius + 1);
+  for (int dy = -radius; dy <= radius; ++dy)
+  {
+    for (int dx = -radius; dx <= radius; ++dx)
+    {
+      const int r2 = dx * dx + dy * dy;
+      if (r2 == 0 || r2 > radius * radius)
+      {
+        continue;
+      }
+      const double phi2 = 2.0 * std::atan2(double(dy), double(dx));
+      rows[dy + radius].push_back(
+        { dx, dy, static_cast<float>(kappa * std::exp(-r2 / (2.0 * sigma * sigma))),
+          static_cast<float>(std::cos(phi2)), static_cast<float>(std::sin(phi2)) });
+    }
+  }
+  return rows;
+}
+
+bool VoteDirect(const std::vector<SaliencyToken>& tokens, const PixelRegion& region,
+  const SaliencyParameters& p, const SaliencyMaps& maps, const ProgressFunction& progress)
+{
+  const int radius = VotingRadius(p.Scale);
+  const int n = p.AngularExponent;
+  const auto c = HarmonicCoefficients(n);
+  const float c0 = static_cast<float>(c[0]), c1 = static_cast<float>(c[1]);
+  const float kappa = static_cast<float>(Normalisation(p.Scale));
+  const auto disc = DiscRows(p.Scale, radius);
+  // Accumulate in place: Lambda1 ← u0, Lambda2 ← Re z, Orientation ← Im z.
+  float* u0 = maps.Lambda1;
+  float* zr = maps.Lambda2;
+  float* zi = maps.Orientation;
+  const std::size_t count = std::size_t(region.Width) * region.Height;
+  std::fill(u0, u0 + count, 0.f);
+  std::fill(zr, zr + count, 0.f);
+  std::fill(zi, zi + count, 0.f);
+
+  // Bands of rows: the layout depends only on the region, so any thread count sums every
+  // pixel's votes in the same (token) order.
+  constexpr int BandHeight = 16;
+  const int bands = (region.Height + BandHeight - 1) / BandHeight;
+  WorkQueue queue(p.NumberOfThreads, bands);
+  return queue.Run(
+    [&](int band)
+    {
+      const int by0 = region.Y0 + band * BandHeight;
+      const int by1 = std::min(by0 + BandHeight, region.Y0 + region.Height);
+      PixelRegion bandRegion{ region.X0, by0, region.Width, by1 - by0 };
+      const auto near = TokensNear(tokens, bandRegion, radius);
+      const int rx0 = region.X0, rx1 = region.X0 + region.Width;
+      for (const SaliencyToken& t : near)
+      {
+        if (t.Y >= by0 && t.Y < by1 && t.X >= rx0 && t.X < rx1)
+        {
+          // self vote: the token's own tensor
+          const std::size_t k = std::size_t(t.Y - region.Y0) * region.Width + (t.X - rx0);
+          u0[k] += kappa * (t.Stick + t.Ball);
+          zr[k] += kappa * t.Stick * t.Cos2Beta;
+          zi[k] += kappa * t.Stick * t.Sin2Beta;
+        }
+        const int dyMin = std::max(-radius, by0 - t.Y);
+        const int dyMax = std::min(radius, by1 - 1 - t.Y);
+        for (int dy = dyMin; dy <= dyMax; ++dy)
+        {
+          const std::size_t rowStart = std::size_t(t.Y + dy - region.Y0) * region.Width;
+          for (const DiscOffset& o : disc[dy + radius])
+          {
+            const int x = t.X + o.DX;
+            if (x < rx0 || x >= rx1)
+            {
+              continue;
+            }
+            // q = e^{2i(φ−β)}; the stick strength is cos^{2n}(φ−β) = ((1 + Re q)/2)^n.
+            const float qr = o.Cos2Phi * t.Cos2Beta + o.Sin2Phi * t.Sin2Beta;
+            const float qi = o.Sin2Phi * t.Cos2Beta - o.Cos2Phi * t.Sin2Beta;
+            const float h = 0.5f * (1.f + qr);
+            float a = h;
+            for (int e = 1; e < n; ++e)
+            {
+              a *= h;
+            }
+            const float w = t.Stick * o.Weight * a;
+            const float ball = t.Ball * o.Weight;
+            // vote tangent 2φ − β: e^{i(4φ − 2β)} = e^{2iφ} q
+            const float vr = o.Cos2Phi * qr - o.Sin2Phi * qi;
+            const float vi = o.Sin2Phi * qr + o.Cos2Phi * qi;
+            const std::size_t k = rowStart + (x - rx0);
+            u0[k] += w + ball * c0;
+            zr[k] += w * vr + ball * c1 * o.Cos2Phi;
+            zi[k] += w * vi + ball * c1 * o.Sin2Phi;
+          }
+        }
+      }
+      for (int y = by0; y < by1; ++y)
+      {
+        const std::size_t row = std::size_t(y - region.Y0) * region.Width;
+        for (int x = 0; x < region.Width; ++x)
+        {
+          const std::size_t k = row + x;
+          Eigen(u0[k], zr[k], zi[k], maps, k);
+        }
+      }
+    },
+    progress);
+}
+
+// ------------------------------------------------------------------ Fourier (steerable)
+struct TilePlan
+{
+  int CountX = 1, CountY = 1; // tiles
+  int TileW = 0, TileH = 0;   // output pixels per tile (the last ones may be smaller)
+  int FFTW = 0, FFTH = 0;     // padded FFT size
+};
+
+int HarmonicsNeeded(int n)
+{
+  return n + 3; // kernel harmonics 0, 2, ..., 2n+4 (negative ones by conjugation)
+}
+
+std::size_t FourierBytes(const TilePlan& plan, int threads, int n)
+{
+  const std::size_t cells = std::size_t(plan.FFTW) * plan.FFTH;
+  // per thread: token spectrum, U0 and Z accumulators (complex) + a real token image;
+  // shared: the kernel spectra.
+  return cells * (std::size_t(threads) * (3 * 8 + 4) + std::size_t(HarmonicsNeeded(n)) * 8);
+}
+
+TilePlan PlanTiles(const PixelRegion& region, int radius, int threads, int n)
+{
+  // Keep the Fourier working set near 16 bytes per output pixel (at least 24 MB): tiles trade a
+  // little padding overhead for a bounded memory footprint.
+  const std::size_t budget =
+    std::max<std::size_t>(std::size_t(16) * region.Width * region.Height, 24u << 20);
+  TilePlan best;
+  double bestCost = std::numeric_limits<double>::max();
+  for (int ty = 1; ty <= 16; ++ty)
+  {
+    for (int tx = 1; tx <= 16; ++tx)
+    {
+      TilePlan plan;
+      plan.CountX = tx;
+      plan.CountY = ty;
+      plan.TileW = (region.Width + tx - 1) / tx;
+      plan.TileH = (region.Height + ty - 1) / ty;
+      if ((tx > 1 && plan.TileW * (tx - 1) >= region.Width) ||
+        (ty > 1 && plan.TileH * (ty - 1) >= region.Height))
+      {
+        continue; // an empty tile
+      }
+      plan.FFTW = cv::getOptimalDFTSize(plan.TileW + 2 * radius);
+      plan.FFTH = cv::getOptimalDFTSize(plan.TileH + 2 * radius);
+      const double cells = double(plan.FFTW) * plan.FFTH;
+      double cost = tx * ty * cells * std::log2(cells);
+      if (FourierBytes(plan, std::min(threads, tx * ty), n) > budget)
+      {
+        cost *= 4; // allowed, but only if nothing fits
+      }
+      if (cost < bestCost)
+      {
+        bestCost = cost;
+        best = plan;
+      }
+    }
+  }
+  return best;
+}
+
+// Kernel spectra W_j, j = 0, 2, ..., 2n+4, for the tile FFT size: w_j(d) = κ G(|d|) e^{ijφ(d)}
+// for 0 < |d| ≤ R, stored at d mod P. w_j is even (j is even), so W_j(−ω) = W_j(ω) and
+// W_{−j} = conj(W_j). Tokens are buffered at (pos − tile origin) mod P, so the tile's own pixels
+// come out in the first rows of the inverse transform (see nonzeroRows there); P ≥ T + 2R keeps
+// the circular convolution free of wrap-around on them.
+std::vector<cv::Mat> KernelSpectra(double sigma, int radius, int n, int fw, int fh)
+{
+  const double kappa = Normalisation(sigma);
+  std::vector<cv::Mat> spectra;
+  for (int h = 0; h < HarmonicsNeeded(n); ++h)
+  {
+    const int j = 2 * h;
+    cv::Mat w(fh, fw, CV_32FC2, cv::Scalar::all(0));
+    for (int dy = -radius; dy <= radius; ++dy)
+    {
+      for (int dx = -radius; dx <= radius; ++dx)
+      {
+        const int r2 = dx * dx + dy * dy;
+        if (r2 == 0 || r2 > radius * radius)
+        {
+          continue;
+        }
+        const double g = kappa * std::exp(-r2 / (2.0 * sigma * sigma));
+        const double phi = std::atan2(double(dy), double(dx));
+        const int row = (dy + fh) % fh;
+        const int col = (dx + fw) % fw;
+        w.at<cv::Vec2f>(row, col) = cv::Vec2f(
+          static_cast<float>(g * std::cos(j * phi)), static_cast<float>(g * std::sin(j * phi)));
+      }
+    }
+    cv::dft(w, w, cv::DFT_COMPLEX_OUTPUT);
+    spectra.push_back(w);
+  }
+  return spectra;
+}
+
+struct TileBuffers
+{
+  cv::Mat Real;   // f_0, real
+  cv::Mat Tokens; // f_k, complex, then its spectrum F_k
+  cv::Mat U0, Z;  // accumulated spectra
+};
+
+bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& region,
+  const SaliencyParameters& p, const SaliencyMaps& maps, SaliencyStatistics* stats,
+  const ProgressFunction& progress)
+{
+  const int radius = VotingRadius(p.Scale);
+  const int n = p.AngularExponent;
+  const int threads = WorkQueue::ThreadCount(p.NumberOfThreads);
+  const TilePlan plan = PlanTiles(region, radius, threads, n);
+  const int fw = plan.FFTW, fh = plan.FFTH;
+  if (stats)
+  {
+    stats->Tiles = plan.CountX * plan.CountY;
+    stats->TileFFTWidth = fw;
+    stats->TileFFTHeight = fh;
+  }
+  const auto c = HarmonicCoefficients(n);
+  const float kappa = static_cast<float>(Normalisation(p.Scale));
+  const std::vector<cv::Mat> W = KernelSpectra(p.Scale, radius, n, fw, fh);
+  std::vector<TileBuffers> buffers(threads);
+  std::mutex buffersMutex;
+  std::vector<int> freeBuffers;
+  for (int i = 0; i < threads; ++i)
+  {
+    freeBuffers.push_back(i);
+  }
+
+  WorkQueue queue(threads, plan.CountX * plan.CountY);
+  return queue.Run(
+    [&](int tile)
+    {
+      int slot;
+      {
+        std::lock_guard<std::mutex> lock(buffersMutex);
+        slot = freeBuffers.back();
+        freeBuffers.pop_back();
+      }
+      TileBuffers& b = buffers[slot];
+      if (b.Real.empty())
+      {
+        b.Real.create(fh, fw, CV_32F);
+        b.Tokens.create(fh, fw, CV_32FC2);
+        b.U0.create(fh, fw, CV_32FC2);
+        b.Z.create(fh, fw, CV_32FC2);
+      }
+      const int tx = tile % plan.CountX, ty = tile / plan.CountX;
+      PixelRegion out;
+      out.X0 = region.X0 + tx * plan.TileW;
+      out.Y0 = region.Y0 + ty * plan.TileH;
+      out.Width = std::min(plan.TileW, region.X0 + region.Width - out.X0);
+      out.Height = std::min(plan.TileH, region.Y0 + region.Height - out.Y0);
+      const auto near = TokensNear(tokens, out, radius);
+      const auto row = [&](const SaliencyToken& t) { return (t.Y - out.Y0 + fh) % fh; };
+      const auto col = [&](const SaliencyToken& t) { return (t.X - out.X0 + fw) % fw; };
+
+      // k = 0: f_0 = s + b (real input, so a real-to-complex transform)
+      b.Real.setTo(0);
+      for (const SaliencyToken& t : near)
+      {
+        b.Real.at<float>(row(t), col(t)) = t.Stick + t.Ball;
+      }
+      cv::dft(b.Real, b.Tokens, cv::DFT_COMPLEX_OUTPUT);
+      {
+        const float c0 = static_cast<float>(c[0]), c1 = static_cast<float>(c[1]);
+        for (int v = 0; v < fh; ++v)
+        {
+          const cfloat* F = b.Tokens.ptr<cfloat>(v);
+          const cfloat* W0 = W[0].ptr<cfloat>(v);
+          const cfloat* W2 = W[1].ptr<cfloat>(v);
+          cfloat* U0 = b.U0.ptr<cfloat>(v);
+          cfloat* Z = b.Z.ptr<cfloat>(v);
+          for (int u = 0; u < fw; ++u)
+          {
+            U0[u] = c0 * F[u] * W0[u];
+            Z[u] = c1 * F[u] * W2[u];
+          }
+        }
+      }
+      // k = 1 .. n+1: f_k = s e^{-2ikβ}; f_{-k} = conj(f_k), so F_{-k}(ω) = conj(F_k(−ω)).
+      for (int k = 1; k <= n + 1; ++k)
+      {
+        b.Tokens.setTo(cv::Scalar::all(0));
+        for (const SaliencyToken& t : near)
+        {
+          // e^{-2ikβ} = conj(e^{2iβ})^k
+          const cfloat e = std::pow(cfloat(t.Cos2Beta, -t.Sin2Beta), k);
+          b.Tokens.at<cfloat>(row(t), col(t)) = t.Stick * e;
+        }
+        cv::dft(b.Tokens, b.Tokens, cv::DFT_COMPLEX_OUTPUT);
+        const float cU = k <= n ? static_cast<float>(c[k]) : 0.f; // U0: m = ±k
+        const float cZp = static_cast<float>(c[k - 1]);           // Z: m = k − 1, W_{2k+2}
+        const float cZm = k <= n - 1 ? static_cast<float>(c[k + 1]) : 0.f; // m = −k − 1
+        const cv::Mat* Wu = k <= n ? &W[k] : nullptr;                      // W_{2k}
+        const cv::Mat& Wzp = W[k + 1];                                     // W_{2k+2}
+        const cv::Mat* Wzm = k <= n - 1 ? &W[k - 1] : nullptr; // W_{2-2k} = conj W_{2k-2}
+        const bool zmIsConj = k >= 2;                          // W_0 is its own conj
+        for (int v = 0; v < fh; ++v)
+        {
+          const int vm = v == 0 ? 0 : fh - v;
+          const cfloat* F = b.Tokens.ptr<cfloat>(v);
+          const cfloat* Fm = b.Tokens.ptr<cfloat>(vm);
+          cfloat* U0 = b.U0.ptr<cfloat>(v);
+          cfloat* Z = b.Z.ptr<cfloat>(v);
+          const cfloat* WU = Wu ? Wu->ptr<cfloat>(v) : nullptr;
+          const cfloat* WZP = Wzp.ptr<cfloat>(v);
+          const cfloat* WZM = Wzm ? Wzm->ptr<cfloat>(v) : nullptr;
+          for (int u = 0; u < fw; ++u)
+          {
+            const int um = u == 0 ? 0 : fw - u;
+            const cfloat fk = F[u];
+            const cfloat fmk = std::conj(Fm[um]);
+            if (WU)
+            {
+              // W_{-2k}(ω) = conj(W_{2k}(ω)) because w_{2k} is even.
+              U0[u] += cU * (fk * WU[u] + fmk * std::conj(WU[u]));
+            }
+            Z[u] += cZp * fk * WZP[u];
+            if (WZM)
+            {
+              Z[u] += cZm * fmk * (zmIsConj ? std::conj(WZM[u]) : WZM[u]);
+            }
+          }
+        }
+      }
+      // Inverse transforms: only the first out.Height rows (the tile's pixels) are needed.
+      cv::dft(b.U0, b.U0, cv::DFT_INVERSE | cv::DFT_SCALE);
+      cv::dft(b.Z, b.Z, cv::DFT_INVERSE | cv::DFT_SCALE);
+      // Self votes are not in the kernels (w_j(0) = 0): add the tokens' own tensors.
+      for (const SaliencyToken& t : near)
+      {
+        if (t.X >= out.X0 && t.X < out.X0 + out.Width && t.Y >= out.Y0 && t.Y < out.Y0 + out.Height)
+        {
+          b.U0.at<cfloat>(t.Y - out.Y0, t.X - out.X0) += kappa * (t.Stick + t.Ball);
+          b.Z.at<cfloat>(t.Y - out.Y0, t.X - out.X0) +=
+            kappa * t.Stick * cfloat(t.Cos2Beta, t.Sin2Beta);
+        }
+      }
+      for (int y = 0; y < out.Height; ++y)
+      {
+        const cfloat* U0 = b.U0.ptr<cfloat>(y);
+        const cfloat* Z = b.Z.ptr<cfloat>(y);
+        const std::size_t row =
+          std::size_t(out.Y0 - region.Y0 + y) * region.Width + (out.X0 - region.X0);
+        for (int x = 0; x < out.Width; ++x)
+        {
+          Eigen(U0[x].real(), Z[x].real(), Z[x].imag(), maps, row + x);
+        }
+      }
+      std::lock_guard<std::mutex> lock(buffersMutex);
+      freeBuffers.push_back(slot);
+    },
+    progress);
+}
+
+void CheckRegion(const PixelRegion& r)
+{
+  if (r.Width <= 0 || r.Height <= 0)
+  {
+    throw SaliencyError("the output region is empty");
+  }
+}
+
+void CheckMaps(const SaliencyMaps& m)
+{
+  if (!m.Lambda1 || !m.Lambda2 || !m.Orientation || !m.CurveSaliency || !m.JunctionSaliency)
+  {
+    throw SaliencyError("an output map is missing");
+  }
+}
+} // namespace
+
+int VotingRadius(double scale)
+{
+  return static_cast<int>(std::ceil(3.0 * scale));
+}
+
+int InputMargin(const SaliencyParameters& parameters)
+{
+  return VotingRadius(parameters.Scale) + DetectorSupport;
+}
+
+bool IsLocalDetector(const SaliencyParameters& parameters)
+{
+  return parameters.LowThreshold == parameters.HighThreshold;
+}
+
+void ValidateParameters(const SaliencyParameters& p)
+{
+  if (!(p.Scale >= 0.5 && p.Scale <= 200.0))
+  {
+    throw SaliencyError(
+      "Scale (sigma) must be in [0.5, 200] pixels, got " + std::to_string(p.Scale));
+  }
+  if (!(p.LowThreshold >= 0.0) || !std::isfinite(p.HighThreshold) ||
+    p.LowThreshold > p.HighThreshold)
+  {
+    throw SaliencyError("edge thresholds must satisfy 0 <= LowThreshold <= HighThreshold, got " +
+      std::to_string(p.LowThreshold) + " and " + std::to_string(p.HighThreshold));
+  }
+  if (p.AngularExponent < 1 || p.AngularExponent > 8)
+  {
+    throw SaliencyError(
+      "AngularExponent must be in [1, 8], got " + std::to_string(p.AngularExponent));
+  }
+  if (p.NumberOfThreads < 0)
+  {
+    throw SaliencyError("NumberOfThreads must be >= 0");
+  }
+}
+
+std::size_t ReplaceNonFinite(float* grey, std::size_t count)
+{
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    if (!std::isfinite(grey[i]))
+    {
+      grey[i] = 0.f;
+      ++bad;
+    }
+  }
+  return bad;
+}
+
+std::vector<SaliencyToken> ExtractTokens(
+  const float* grey, int width, int height, const SaliencyParameters& p)
+{
+  ValidateParameters(p);
+  if (width <= 0 || height <= 0 || !grey)
+  {
+    throw SaliencyError("the image is empty");
+  }
+  const cv::Mat image(height, width, CV_32F, const_cast<float*>(grey));
+  // The gradient is kept only as Canny's CV_16S input (4 bytes per pixel for both components);
+  // the float Sobel result is a transient.
+  cv::Mat dx, dy, edges;
+  {
+    cv::Mat g;
+    cv::Sobel(image, g, CV_32F, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+    g.convertTo(dx, CV_16S, GradientQuantum);
+    cv::Sobel(image, g, CV_32F, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+    g.convertTo(dy, CV_16S, GradientQuantum);
+  }
+  cv::Canny(
+    dx, dy, edges, p.LowThreshold * GradientQuantum, p.HighThreshold * GradientQuantum, true);
+
+  float window[2 * TensorHalf + 1];
+  for (int d = -TensorHalf; d <= TensorHalf; ++d)
+  {
+    window[d + TensorHalf] = std::exp(-0.5f * d * d);
+  }
+  std::vector<SaliencyToken> tokens;
+  for (int y = 0; y < height; ++y)
+  {
+    const unsigned char* e = edges.ptr<unsigned char>(y);
+    for (int x = 0; x < width; ++x)
+    {
+      if (!e[x])
+      {
+        continue;
+      }
+      // Structure tensor in a 5×5 Gaussian window (clamped at the image border).
+      double jxx = 0, jxy = 0, jyy = 0;
+      for (int wy = -TensorHalf; wy <= TensorHalf; ++wy)
+      {
+        const int yy = std::min(std::max(y + wy, 0), height - 1);
+        const short* rx = dx.ptr<short>(yy);
+        const short* ry = dy.ptr<short>(yy);
+        for (int wx = -TensorHalf; wx <= TensorHalf; ++wx)
+        {
+          const int xx = std::min(std::max(x + wx, 0), width - 1);
+          const double w = window[wy + TensorHalf] * window[wx + TensorHalf];
+          const double gx = rx[xx], gy = ry[xx];
+          jxx += w * gx * gx;
+          jxy += w * gx * gy;
+          jyy += w * gy * gy;
+        }
+      }
+      const double half = 0.5 * (jxx - jyy);
+      const double root = std::sqrt(half * half + jxy * jxy);
+      const double mu1 = 0.5 * (jxx + jyy) + root;
+      const double mu2 = std::max(0.5 * (jxx + jyy) - root, 0.0);
+      if (!(mu1 > 0.0))
+      {
+        continue;
+      }
+      SaliencyToken t;
+      t.X = x;
+      t.Y = y;
+      t.Stick = static_cast<float>((mu1 - mu2) / mu1);
+      t.Ball = static_cast<float>(mu2 / mu1);
+      if (root > 0.0)
+      {
+        // (jxx − jyy) + 2i jxy = 2·root·e^{2iφ_normal}; the tangent is β = φ_normal + π/2.
+        t.Cos2Beta = static_cast<float>(-half / root);
+        t.Sin2Beta = static_cast<float>(-jxy / root);
+      }
+      tokens.push_back(t);
+    }
+  }
+  return tokens;
+}
+
+VotingMethod ChooseVotingMethod(std::size_t tokens, const PixelRegion& region, double scale)
+{
+  // Cost model fitted to the benchmark (Testing/Benchmarks/RESULTS.md): the direct scatter costs
+  // about 1.2 ns per token and disc pixel, the Fourier path about 1.1 ns per FFT cell and log2
+  // per transform, with 6 transforms (n = 2) plus products.
+  const int radius = VotingRadius(scale);
+  const double disc = M_PI * radius * radius;
+  const double direct = 1.2e-9 * double(tokens) * disc;
+  const TilePlan plan = PlanTiles(region, radius, 1, 2);
+  const double cells = double(plan.FFTW) * plan.FFTH;
+  const double fourier = 1.1e-9 * 8.0 * plan.CountX * plan.CountY * cells * std::log2(cells);
+  return direct <= fourier ? VotingMethod::Direct : VotingMethod::Fourier;
+}
+
+const char* VotingMethodName(VotingMethod method)
+{
+  switch (method)
+  {
+    case VotingMethod::Direct:
+      return "Direct";
+    case VotingMethod::Fourier:
+      return "Fourier";
+    default:
+      return "Automatic";
+  }
+}
+
+bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& region,
+  const SaliencyParameters& p, const SaliencyMaps& maps, SaliencyStatistics* stats,
+  const ProgressFunction& progress)
+{
+  ValidateParameters(p);
+  CheckRegion(region);
+  CheckMaps(maps);
+  const auto near = TokensNear(tokens, region, VotingRadius(p.Scale));
+  const std::size_t count = std::size_t(region.Width) * region.Height;
+  if (stats)
+  {
+    stats->Tokens = near.size();
+  }
+  if (near.empty())
+  {
+    // A blank image: exactly zero everywhere, no FFT rounding noise.
+    for (float* m :
+      { maps.Lambda1, maps.Lambda2, maps.Orientation, maps.CurveSaliency, maps.JunctionSaliency })
+    {
+      std::fill(m, m + count, 0.f);
+    }
+    if (stats)
+    {
+      stats->MethodUsed =
+        p.Method == VotingMethod::Fourier ? VotingMethod::Fourier : VotingMethod::Direct;
+    }
+    return !progress || progress(1.0);
+  }
+  VotingMethod method = p.Method;
+  if (method == VotingMethod::Automatic)
+  {
+    method = ChooseVotingMethod(near.size(), region, p.Scale);
+  }
+  if (stats)
+  {
+    stats->MethodUsed = method;
+  }
+  return method == VotingMethod::Direct ? VoteDirect(near, region, p, maps, progress)
+                                        : VoteFourier(near, region, p, maps, stats, progress);
+}
+
+bool ComputeSaliency(float* grey, int width, int height, const PixelRegion& region,
+  const SaliencyParameters& p, const SaliencyMaps& maps, SaliencyStatistics* stats,
+  const ProgressFunction& progress)
+{
+  ValidateParameters(p);
+  if (width <= 0 || height <= 0 || !grey)
+  {
+    throw SaliencyError("the image is empty");
+  }
+  CheckRegion(region);
+  if (region.X0 < 0 || region.Y0 < 0 || region.X0 + region.Width > width ||
+    region.Y0 + region.Height > height)
+  {
+    throw SaliencyError("the output region is not inside the image");
+  }
+  const std::size_t bad = ReplaceNonFinite(grey, std::size_t(width) * height);
+  const auto tokens = ExtractTokens(grey, width, height, p);
+  if (progress && !progress(0.05))
+  {
+    return false;
+  }
+  const bool done = VoteTokens(tokens, region, p, maps, stats,
+    progress ? ProgressFunction([&](double f) { return progress(0.05 + 0.95 * f); })
+             : ProgressFunction());
+  if (stats)
+  {
+    stats->NonFinitePixels = bad;
+  }
+  return done;
+}
+
+} // namespace monocle

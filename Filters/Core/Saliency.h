@@ -1,0 +1,215 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Saliency.h
+ * @brief §2.1 of the paper: dense 2-D tensor voting, computed once per photo.
+ *
+ * Numeric contract
+ * ----------------
+ * Input: a grey image of `width` × `height` float pixels, row `j` at `grey + j * width`, pixel
+ * (i, j) at x = i, y = j (the same frame as VTK's image, y up). Intensities are expected in
+ * [0, 1]; non-finite pixels are replaced by 0 before anything else and counted in
+ * `SaliencyStatistics::NonFinitePixels` (they never reach the output).
+ *
+ * Tokens (§2.1, "an edge image obtained by a classical edge detector"): `cv::Canny` on the 3×3
+ * Sobel gradient with the L2 norm. Thresholds are in units of that gradient magnitude for
+ * intensities in [0, 1] (a unit step gives 4). `LowThreshold < HighThreshold` uses Canny's
+ * hysteresis, which is a global operation: callers that split an image into pieces must then give
+ * the whole image as input (see `InputMargin`). `LowThreshold == HighThreshold` is a purely local
+ * detector (non-maximum suppression + one threshold). Each edge pixel becomes a token whose tensor
+ * is its local structure tensor (5×5 Gaussian window, σ = 1 px) normalised by its largest
+ * eigenvalue: a stick of weight s = (μ1 − μ2)/μ1 with tangent β ⟂ gradient, plus a ball of weight
+ * b = μ2/μ1. Corners, where the gradient has no single direction, therefore cast ball votes — the
+ * junction evidence of §2.1.
+ *
+ * Voting field (Franken et al., ECCV 2006; the same field in both implementations): a stick of
+ * tangent angle β at O votes at P = O + r(cos φ, sin φ), 0 < r ≤ R = ceil(3σ), with strength
+ *   w = s · κ · exp(−r² / 2σ²) · cos^{2n}(φ − β),   κ = 1 / (σ √(2π)),
+ * for a curve whose tangent at P has angle 2φ − β (the osculating circle through O and P). A ball
+ * votes the average of the stick votes over all β: strength b κ exp(−r²/2σ²) c0 with tangent φ
+ * plus an isotropic part. Every token also votes for itself (its own tensor times κ). κ makes an
+ * infinite straight line of unit tokens score CurveSaliency ≈ 1 on the line, at every σ.
+ * Votes are accumulated as tangent tensors Σ w t tᵀ; at every pixel
+ *   Lambda1 ≥ Lambda2 ≥ 0        the eigenvalues,
+ *   Orientation ∈ [0, π)         θ, the tangent of the curve through the pixel (the main axis e1
+ *                                of the paper's tensor is the curve normal, θ ⟂ e1),
+ *   CurveSaliency = λ1 − λ2      (crest lines are the curves, §2.2–2.3),
+ *   JunctionSaliency = λ1λ2/(λ1+λ2)² ∈ [0, 1/4], 0 where λ1 + λ2 = 0. It is a ratio, so it is
+ *                                meaningful where a curve is salient (Lambda1 of the order of
+ *                                one): junctions are its maxima along the crests, §2.3.
+ * A blank image has no token and gives an all-zero field (exactly).
+ *
+ * Implementations: `Direct` scatters every token's votes over its disc (cost ∝ tokens · R²);
+ * `Fourier` writes the field as 2n+1 angular harmonics and evaluates each as an FFT convolution
+ * (`cv::dft`) over tiles padded by R (cost ∝ pixels · log, independent of σ and of the number of
+ * edges). They agree to float rounding (a test checks ≤ 1e-3 of the field's maximum; observed
+ * ~1e-6). `Automatic` picks the one a cost model says is faster.
+ *
+ * Threads: work is split into tiles (Fourier) or bands (Direct) whose layout does not depend on
+ * the number of threads, and every pixel's votes are summed in the same order, so the result is
+ * bit-identical for any `NumberOfThreads`.
+ *
+ * Errors: invalid parameters or sizes throw `monocle::SaliencyError` with a message; an aborted
+ * computation (the progress callback returned false) returns `false` and leaves the maps
+ * partially written (callers must discard them).
+ */
+#ifndef monocle_Saliency_h
+#define monocle_Saliency_h
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace monocle
+{
+
+/// Error thrown for bad input to the saliency computation.
+class SaliencyError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Which implementation of the (same) voting field to use.
+enum class VotingMethod
+{
+  Automatic = 0, ///< the faster of the two for this image, σ and token count
+  Direct = 1,    ///< scatter votes over each token's disc
+  Fourier = 2    ///< steerable harmonics as FFT convolutions (cost independent of σ)
+};
+
+/// Parameters of §2.1. All lengths in pixels.
+struct SaliencyParameters
+{
+  double Scale = 5.0;         ///< σ of the voting field, pixels, in [0.5, 200]
+  double LowThreshold = 0.25; ///< Canny low threshold (Sobel L2 magnitude, intensities in [0,1])
+  double HighThreshold = 0.6; ///< Canny high threshold; == LowThreshold disables hysteresis
+  int AngularExponent = 2;    ///< n of cos^{2n}: angular selectivity of the stick field, 1..8
+  VotingMethod Method = VotingMethod::Automatic;
+  int NumberOfThreads = 0; ///< 0: std::thread::hardware_concurrency()
+};
+
+/// A rectangle of pixels, in the pixel frame of the input grey image.
+struct PixelRegion
+{
+  int X0 = 0;
+  int Y0 = 0;
+  int Width = 0;
+  int Height = 0;
+};
+
+/// Output maps: five float arrays of `Region.Width * Region.Height` values each, row-major,
+/// owned by the caller (e.g. the vtkFloatArrays of the output image).
+struct SaliencyMaps
+{
+  float* Lambda1 = nullptr;
+  float* Lambda2 = nullptr;
+  float* Orientation = nullptr;
+  float* CurveSaliency = nullptr;
+  float* JunctionSaliency = nullptr;
+};
+
+/// What a computation did (for reports, tests and benchmarks).
+struct SaliencyStatistics
+{
+  std::size_t Tokens = 0;          ///< edge tokens that voted into the region
+  std::size_t NonFinitePixels = 0; ///< NaN/Inf input pixels replaced by 0
+  VotingMethod MethodUsed = VotingMethod::Direct;
+  int Tiles = 0;        ///< Fourier tiles (0 for Direct)
+  int TileFFTWidth = 0; ///< padded FFT size of a tile
+  int TileFFTHeight = 0;
+};
+
+/// A stick/ball token (§2.1): an edge pixel with its structure tensor.
+struct SaliencyToken
+{
+  int X = 0, Y = 0;     ///< pixel in the grey image
+  float Stick = 0.f;    ///< s = (μ1 − μ2) / μ1
+  float Ball = 0.f;     ///< b = μ2 / μ1
+  float Cos2Beta = 1.f; ///< cos 2β, β the tangent angle
+  float Sin2Beta = 0.f; ///< sin 2β
+};
+
+/// Called with the fraction done in [0, 1]; return false to abort. Called from the calling thread.
+using ProgressFunction = std::function<bool(double)>;
+
+/// The voting radius R = ceil(3σ) in pixels: a pixel's field depends on tokens within R.
+int VotingRadius(double scale);
+
+/// Pixels of input needed around an output region so that its field is exact (when the
+/// detector is local, i.e. LowThreshold == HighThreshold): R plus the detector's own support.
+int InputMargin(const SaliencyParameters& parameters);
+
+/// True when the edge detector is local (no hysteresis), i.e. pieces may be computed from
+/// inputs cropped to `InputMargin` around them.
+bool IsLocalDetector(const SaliencyParameters& parameters);
+
+/// Throws SaliencyError if the parameters are out of range.
+void ValidateParameters(const SaliencyParameters& parameters);
+
+/**
+ * Grey intensities in [0, 1] from `count` pixels of `components` interleaved values: 1 = grey,
+ * 2 = grey + alpha, 3 = RGB, 4 = RGBA (Rec. 601 luma 0.299 R + 0.587 G + 0.114 B; alpha is
+ * ignored). Integer types are divided by their maximum (negative values become 0); floating
+ * types are taken as they are (expected in [0, 1]). Throws SaliencyError for other component
+ * counts. Non-finite values stay non-finite (see ReplaceNonFinite).
+ */
+template <typename T>
+void ConvertToGrey(const T* pixels, int components, std::size_t count, float* grey)
+{
+  if (components < 1 || components > 4)
+  {
+    throw SaliencyError("a photo must have 1 to 4 components (grey, grey+alpha, RGB, RGBA), got " +
+      std::to_string(components));
+  }
+  const double scale = std::numeric_limits<T>::is_integer
+    ? 1.0 / static_cast<double>(std::numeric_limits<T>::max())
+    : 1.0;
+  const auto value = [scale](T v)
+  {
+    const double d = static_cast<double>(v) * scale;
+    return std::numeric_limits<T>::is_integer && d < 0.0 ? 0.0 : d;
+  };
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const T* p = pixels + i * components;
+    grey[i] = static_cast<float>(components < 3
+        ? value(p[0])
+        : 0.299 * value(p[0]) + 0.587 * value(p[1]) + 0.114 * value(p[2]));
+  }
+}
+
+/// Replaces NaN/Inf pixels by 0 in place; returns how many there were.
+std::size_t ReplaceNonFinite(float* grey, std::size_t count);
+
+/// Edge tokens of the whole grey image (sorted by Y then X). Non-finite pixels must have been
+/// replaced already.
+std::vector<SaliencyToken> ExtractTokens(
+  const float* grey, int width, int height, const SaliencyParameters& parameters);
+
+/**
+ * Dense tensor voting of `grey` (width × height) evaluated on `region` (inside the image), into
+ * `maps`. Returns false if `progress` asked to abort. Throws SaliencyError on bad input.
+ * `grey` is modified only to replace non-finite pixels by 0.
+ */
+bool ComputeSaliency(float* grey, int width, int height, const PixelRegion& region,
+  const SaliencyParameters& parameters, const SaliencyMaps& maps,
+  SaliencyStatistics* statistics = nullptr, const ProgressFunction& progress = {});
+
+/// Voting of given tokens only (no edge detection): used by ComputeSaliency and by tests.
+bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& region,
+  const SaliencyParameters& parameters, const SaliencyMaps& maps,
+  SaliencyStatistics* statistics = nullptr, const ProgressFunction& progress = {});
+
+/// The method `Automatic` would choose for this many tokens, region and σ.
+VotingMethod ChooseVotingMethod(std::size_t tokens, const PixelRegion& region, double scale);
+
+/// Name of a method ("Automatic", "Direct", "Fourier").
+const char* VotingMethodName(VotingMethod method);
+
+} // namespace monocle
+
+#endif

@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMonocleSaliency.h"
+
+#include "Saliency.h"
+
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <vector>
+
+vtkStandardNewMacro(vtkMonocleSaliency);
+
+namespace
+{
+monocle::SaliencyParameters Parameters(const vtkMonocleSaliency* self)
+{
+  auto* s = const_cast<vtkMonocleSaliency*>(self);
+  monocle::SaliencyParameters p;
+  p.Scale = s->GetScale();
+  p.LowThreshold = s->GetLowThreshold();
+  p.HighThreshold = s->GetHighThreshold();
+  p.AngularExponent = s->GetAngularExponent();
+  p.Method = static_cast<monocle::VotingMethod>(s->GetVotingMethod());
+  p.NumberOfThreads = s->GetNumberOfThreads();
+  return p;
+}
+
+vtkSmartPointer<vtkFloatArray> NewMap(const char* name, vtkIdType count)
+{
+  auto a = vtkSmartPointer<vtkFloatArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(1);
+  a->SetNumberOfTuples(count);
+  return a;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkMonocleSaliency::vtkMonocleSaliency()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleSaliency::GetInputMargin()
+{
+  return monocle::InputMargin(Parameters(this));
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleSaliency::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int whole[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole, 6);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  // Any piece can be produced (with a ghost margin of input), so streamers and ParaView's
+  // parallel pieces may split the image.
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleSaliency::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int whole[6], ext[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
+  const monocle::SaliencyParameters p = Parameters(this);
+  if (!monocle::IsLocalDetector(p) || ext[0] > ext[1] || ext[2] > ext[3])
+  {
+    // Canny's hysteresis links edges across the whole image: its tokens need all of it.
+    std::copy(whole, whole + 6, ext);
+  }
+  else
+  {
+    const int margin = monocle::InputMargin(p);
+    for (int axis = 0; axis < 2; ++axis)
+    {
+      ext[2 * axis] = std::max(whole[2 * axis], ext[2 * axis] - margin);
+      ext[2 * axis + 1] = std::min(whole[2 * axis + 1], ext[2 * axis + 1] + margin);
+    }
+    ext[4] = whole[4];
+    ext[5] = whole[5];
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext, 6);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleSaliency::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  this->NumberOfTokens = 0;
+  this->NumberOfNonFinitePixels = 0;
+  output->Initialize();
+  if (!input)
+  {
+    vtkErrorMacro("No input image.");
+    return 0;
+  }
+  int inExt[6], outExt[6];
+  input->GetExtent(inExt);
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExt);
+  const int width = inExt[1] - inExt[0] + 1;
+  const int height = inExt[3] - inExt[2] + 1;
+  if (width <= 0 || height <= 0 || inExt[4] > inExt[5])
+  {
+    vtkErrorMacro("The input image is empty.");
+    return 0;
+  }
+  if (inExt[5] != inExt[4])
+  {
+    vtkErrorMacro("The input is a 3-D volume (" << (inExt[5] - inExt[4] + 1)
+                                                << " slices): the saliency of a photo needs "
+                                                   "a single XY image.");
+    return 0;
+  }
+  const vtkIdType pixels = vtkIdType(width) * height;
+  if (pixels > this->MaximumNumberOfPixels)
+  {
+    vtkErrorMacro("The image has " << pixels << " pixels, more than MaximumNumberOfPixels ("
+                                   << this->MaximumNumberOfPixels << ").");
+    return 0;
+  }
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
+  if (!scalars || scalars->GetNumberOfTuples() != pixels)
+  {
+    vtkErrorMacro("The input image has no point scalars to compute the saliency of.");
+    return 0;
+  }
+  // The piece to produce, clipped to what the input has.
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    outExt[2 * axis] = std::max(outExt[2 * axis], inExt[2 * axis]);
+    outExt[2 * axis + 1] = std::min(outExt[2 * axis + 1], inExt[2 * axis + 1]);
+  }
+  outExt[4] = outExt[5] = inExt[4];
+  if (outExt[0] > outExt[1] || outExt[2] > outExt[3])
+  {
+    vtkErrorMacro("The requested extent is outside the input image.");
+    return 0;
+  }
+
+  std::vector<float> grey(static_cast<std::size_t>(pixels));
+  const int components = scalars->GetNumberOfComponents();
+  try
+  {
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(
+        monocle::ConvertToGrey(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), components,
+          grey.size(), grey.data()));
+      default:
+        vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
+        return 0;
+    }
+  }
+  catch (const monocle::SaliencyError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+
+  monocle::PixelRegion region;
+  region.X0 = outExt[0] - inExt[0];
+  region.Y0 = outExt[2] - inExt[2];
+  region.Width = outExt[1] - outExt[0] + 1;
+  region.Height = outExt[3] - outExt[2] + 1;
+  const vtkIdType count = vtkIdType(region.Width) * region.Height;
+  auto lambda1 = NewMap("Lambda1", count);
+  auto lambda2 = NewMap("Lambda2", count);
+  auto orientation = NewMap("Orientation", count);
+  auto curve = NewMap("CurveSaliency", count);
+  auto junction = NewMap("JunctionSaliency", count);
+  monocle::SaliencyMaps maps;
+  maps.Lambda1 = lambda1->GetPointer(0);
+  maps.Lambda2 = lambda2->GetPointer(0);
+  maps.Orientation = orientation->GetPointer(0);
+  maps.CurveSaliency = curve->GetPointer(0);
+  maps.JunctionSaliency = junction->GetPointer(0);
+
+  monocle::SaliencyStatistics stats;
+  bool finished = false;
+  try
+  {
+    finished =
+      monocle::ComputeSaliency(grey.data(), width, height, region, Parameters(this), maps, &stats,
+        [this](double fraction)
+        {
+          this->UpdateProgress(fraction);
+          return !this->GetAbortExecute();
+        });
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Saliency failed: " << e.what());
+    return 0;
+  }
+  this->NumberOfNonFinitePixels = static_cast<vtkIdType>(stats.NonFinitePixels);
+  if (stats.NonFinitePixels)
+  {
+    vtkWarningMacro(<< stats.NonFinitePixels << " NaN/Inf pixels were replaced by 0.");
+  }
+  if (!finished)
+  {
+    return 1; // aborted: leave the output empty
+  }
+  this->NumberOfTokens = static_cast<vtkIdType>(stats.Tokens);
+  this->VotingMethodUsed = static_cast<int>(stats.MethodUsed);
+
+  output->SetExtent(outExt);
+  output->SetOrigin(input->GetOrigin());
+  output->SetSpacing(input->GetSpacing());
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(lambda1);
+  pd->AddArray(lambda2);
+  pd->AddArray(orientation);
+  pd->AddArray(junction);
+  pd->SetScalars(curve);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleSaliency::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "LowThreshold: " << this->LowThreshold << "\n";
+  os << indent << "HighThreshold: " << this->HighThreshold << "\n";
+  os << indent << "AngularExponent: " << this->AngularExponent << "\n";
+  os << indent << "VotingMethod: "
+     << monocle::VotingMethodName(static_cast<monocle::VotingMethod>(this->VotingMethod)) << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "MaximumNumberOfPixels: " << this->MaximumNumberOfPixels << "\n";
+  os << indent << "NumberOfTokens: " << this->NumberOfTokens << "\n";
+  os << indent << "VotingMethodUsed: "
+     << monocle::VotingMethodName(static_cast<monocle::VotingMethod>(this->VotingMethodUsed))
+     << "\n";
+  os << indent << "NumberOfNonFinitePixels: " << this->NumberOfNonFinitePixels << "\n";
+}

@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMonocleSaliency
+ * @brief   tensor-voting saliency of a photo (§2.1 of François & Medioni), computed once.
+ *
+ * Input: a 2-D vtkImageData (XY plane, one slice) whose point scalars (or the array chosen with
+ * SetInputArrayToProcess) are grey, grey+alpha, RGB or RGBA of any scalar type — as any VTK image
+ * reader delivers a photo. Integer pixels are divided by their type's maximum, floating pixels are
+ * taken as intensities in [0, 1]; NaN and Inf pixels are replaced by 0 (a warning says how many)
+ * and never reach the output.
+ *
+ * Output: a vtkImageData with the input's origin and spacing and these float point arrays:
+ * - `Lambda1`, `Lambda2`: eigenvalues of the voted tensor, Lambda1 ≥ Lambda2 ≥ 0;
+ * - `Orientation`: θ ∈ [0, π) radians from the image x axis (counter-clockwise, y up), the
+ *   tangent of the curve through the pixel (the tensor's main axis e1 is the curve normal);
+ * - `CurveSaliency` = λ1 − λ2 (active scalars): salient curves are its crest lines;
+ * - `JunctionSaliency` = λ1λ2/(λ1+λ2)² ∈ [0, 1/4]: junctions are its local maxima.
+ * Values are normalised so that a long straight edge scores CurveSaliency ≈ 1 along itself.
+ * The numeric contract (field, tokens, units) is in Filters/Core/Saliency.h.
+ *
+ * Tokens come from cv::Canny (LowThreshold/HighThreshold on the Sobel gradient magnitude of the
+ * [0, 1] grey image; equal thresholds turn hysteresis off). Votes use Franken's steerable field
+ * exp(−r²/2σ²)·cos^{2n}(angle) with σ = Scale pixels, evaluated either directly or with FFTs
+ * (VotingMethod); both give the same field to float rounding and Automatic picks the faster.
+ *
+ * Streaming: the filter answers update-extent requests for a piece with the piece grown by the
+ * voting radius plus the detector's support (GetInputMargin()), so vtkImageDataStreamer or
+ * ParaView's parallel pieces give the same field as one whole-image pass. Canny's hysteresis is
+ * global: when LowThreshold < HighThreshold the filter asks for the whole input image (the voting,
+ * the expensive part, is still done only for the requested piece).
+ *
+ * Threads: NumberOfThreads std::threads (0 = all cores) in both VTK builds; the result is
+ * bit-identical for any thread count. Progress is reported during voting and AbortExecute is
+ * honoured (the output is then empty).
+ *
+ * Errors (vtkErrorMacro, failed request, empty output): no input scalars, an empty image, a 3-D
+ * volume, more than MaximumNumberOfPixels pixels, more than 4 components, invalid parameters.
+ */
+#ifndef vtkMonocleSaliency_h
+#define vtkMonocleSaliency_h
+
+#include "MonocleFiltersModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+class MONOCLEFILTERS_EXPORT vtkMonocleSaliency : public vtkImageAlgorithm
+{
+public:
+  static vtkMonocleSaliency* New();
+  vtkTypeMacro(vtkMonocleSaliency, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Values of VotingMethod.
+  enum VotingMethods
+  {
+    AUTOMATIC = 0,
+    DIRECT = 1,
+    FOURIER = 2
+  };
+
+  ///@{
+  /**
+   * σ of the voting field in pixels, in [0.5, 200] (default 5). Larger scales bridge larger gaps
+   * and smooth more; the field reaches R = ceil(3σ) pixels.
+   */
+  vtkSetClampMacro(Scale, double, 0.5, 200.0);
+  vtkGetMacro(Scale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Canny thresholds on the L2 Sobel gradient magnitude of the grey image in [0, 1] (a unit step
+   * gives 4). Defaults 0.25 and 0.6, i.e. about 16 and 38 grey levels of an 8-bit photo per pixel.
+   * Equal values disable hysteresis, which makes the detector local (smaller streamed pieces).
+   */
+  vtkSetClampMacro(LowThreshold, double, 0.0, 1.0e6);
+  vtkGetMacro(LowThreshold, double);
+  vtkSetClampMacro(HighThreshold, double, 0.0, 1.0e6);
+  vtkGetMacro(HighThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * n in the angular profile cos^{2n} of the stick field, 1..8 (default 2): higher is more
+   * selective in direction, and costs one more FFT per step.
+   */
+  vtkSetClampMacro(AngularExponent, int, 1, 8);
+  vtkGetMacro(AngularExponent, int);
+  ///@}
+
+  ///@{
+  /**
+   * AUTOMATIC (default) picks the faster of DIRECT (scatter, ∝ edges·σ²) and FOURIER (FFT
+   * convolutions, independent of σ); they compute the same field.
+   */
+  vtkSetClampMacro(VotingMethod, int, AUTOMATIC, FOURIER);
+  vtkGetMacro(VotingMethod, int);
+  void SetVotingMethodToAutomatic() { this->SetVotingMethod(AUTOMATIC); }
+  void SetVotingMethodToDirect() { this->SetVotingMethod(DIRECT); }
+  void SetVotingMethodToFourier() { this->SetVotingMethod(FOURIER); }
+  ///@}
+
+  ///@{
+  /// Threads used for voting; 0 (default) uses every core. The result does not depend on it.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// Largest accepted input, in pixels (default 2^26 = 67,108,864, e.g. 8192 × 8192).
+  vtkSetClampMacro(MaximumNumberOfPixels, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(MaximumNumberOfPixels, vtkIdType);
+  ///@}
+
+  /// Pixels of input the filter needs around a requested piece (voting radius + detector).
+  int GetInputMargin();
+
+  ///@{
+  /// About the last execution: tokens that voted, the method used (DIRECT or FOURIER), and how
+  /// many NaN/Inf input pixels were replaced by 0.
+  vtkGetMacro(NumberOfTokens, vtkIdType);
+  vtkGetMacro(VotingMethodUsed, int);
+  vtkGetMacro(NumberOfNonFinitePixels, vtkIdType);
+  ///@}
+
+protected:
+  vtkMonocleSaliency();
+  ~vtkMonocleSaliency() override = default;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Scale = 5.0;
+  double LowThreshold = 0.25;
+  double HighThreshold = 0.6;
+  int AngularExponent = 2;
+  int VotingMethod = AUTOMATIC;
+  int NumberOfThreads = 0;
+  vtkIdType MaximumNumberOfPixels = vtkIdType(1) << 26;
+
+  vtkIdType NumberOfTokens = 0;
+  int VotingMethodUsed = DIRECT;
+  vtkIdType NumberOfNonFinitePixels = 0;
+
+private:
+  vtkMonocleSaliency(const vtkMonocleSaliency&) = delete;
+  void operator=(const vtkMonocleSaliency&) = delete;
+};
+
+#endif

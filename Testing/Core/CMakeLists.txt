@@ -1,0 +1,10 @@
+# GoogleTest of the VTK-free Core (no X, fast).
+add_executable(MonocleCoreTests TestSaliency.cxx)
+target_link_libraries(MonocleCoreTests PRIVATE Monocle::Core GTest::gtest_main)
+target_compile_definitions(MonocleCoreTests PRIVATE
+  "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\""
+  "MONOCLE_SHARED_DATA_DIR=\"${MONOCLE_SHARED_DATA_DIR}\"")
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+target_link_libraries(MonocleCoreTests PRIVATE opencv_imgcodecs)
+monocle_set_warnings(MonocleCoreTests)
+gtest_discover_tests(MonocleCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
