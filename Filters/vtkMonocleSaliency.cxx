@@ -3,6 +3,7 @@
 
 #include "Saliency.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -48,7 +49,7 @@ vtkMonocleSaliency::vtkMonocleSaliency()
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
   this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS, vtkDataSetAttributes::SCALARS);
 }
 
 //------------------------------------------------------------------------------
@@ -121,9 +122,7 @@ int vtkMonocleSaliency::RequestData(
   int inExt[6], outExt[6];
   input->GetExtent(inExt);
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExt);
-  const int width = inExt[1] - inExt[0] + 1;
-  const int height = inExt[3] - inExt[2] + 1;
-  if (width <= 0 || height <= 0 || inExt[4] > inExt[5])
+  if (inExt[0] > inExt[1] || inExt[2] > inExt[3] || inExt[4] > inExt[5])
   {
     vtkErrorMacro("The input image is empty.");
     return 0;
@@ -135,6 +134,45 @@ int vtkMonocleSaliency::RequestData(
                                                    "a single XY image.");
     return 0;
   }
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkInformation* selection = this->GetInputArrayInformation(0);
+  const char* name =
+    selection->Has(vtkDataObject::FIELD_NAME()) ? selection->Get(vtkDataObject::FIELD_NAME()) : "";
+  if (!scalars && (!name || !*name))
+  {
+    // No array named (e.g. a ParaView script that did not set PhotoArray): the active scalars.
+    scalars = input->GetPointData()->GetScalars();
+    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    if (!scalars)
+    {
+      scalars = input->GetCellData()->GetScalars();
+      association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+    }
+  }
+  if (!scalars)
+  {
+    if (name && *name)
+    {
+      vtkErrorMacro("The input image has no array named '" << name << "'.");
+    }
+    else
+    {
+      vtkErrorMacro("The input image has no point or cell scalars to compute the saliency of.");
+    }
+    return 0;
+  }
+  // A photo is usually point data (VTK's readers); ParaView's GDAL reader gives one cell per
+  // pixel. The pixel grid is the points' or the cells' grid accordingly.
+  const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  const int shrink = cells ? 1 : 0;
+  const int width = inExt[1] - inExt[0] + 1 - shrink;
+  const int height = inExt[3] - inExt[2] + 1 - shrink;
+  if (width <= 0 || height <= 0)
+  {
+    vtkErrorMacro("The input image is empty.");
+    return 0;
+  }
   const vtkIdType pixels = vtkIdType(width) * height;
   if (pixels > this->MaximumNumberOfPixels)
   {
@@ -142,10 +180,11 @@ int vtkMonocleSaliency::RequestData(
                                    << this->MaximumNumberOfPixels << ").");
     return 0;
   }
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
-  if (!scalars || scalars->GetNumberOfTuples() != pixels)
+  if (scalars->GetNumberOfTuples() != pixels)
   {
-    vtkErrorMacro("The input image has no point scalars to compute the saliency of.");
+    vtkErrorMacro("The array " << (scalars->GetName() ? scalars->GetName() : "(unnamed)") << " has "
+                               << scalars->GetNumberOfTuples() << " values for " << pixels
+                               << " pixels.");
     return 0;
   }
   // The piece to produce, clipped to what the input has.
@@ -155,9 +194,9 @@ int vtkMonocleSaliency::RequestData(
     outExt[2 * axis + 1] = std::min(outExt[2 * axis + 1], inExt[2 * axis + 1]);
   }
   outExt[4] = outExt[5] = inExt[4];
-  if (outExt[0] > outExt[1] || outExt[2] > outExt[3])
+  if (outExt[1] - outExt[0] + 1 - shrink <= 0 || outExt[3] - outExt[2] + 1 - shrink <= 0)
   {
-    vtkErrorMacro("The requested extent is outside the input image.");
+    vtkErrorMacro("The requested extent has no pixel of the input image.");
     return 0;
   }
 
@@ -184,8 +223,8 @@ int vtkMonocleSaliency::RequestData(
   monocle::PixelRegion region;
   region.X0 = outExt[0] - inExt[0];
   region.Y0 = outExt[2] - inExt[2];
-  region.Width = outExt[1] - outExt[0] + 1;
-  region.Height = outExt[3] - outExt[2] + 1;
+  region.Width = outExt[1] - outExt[0] + 1 - shrink;
+  region.Height = outExt[3] - outExt[2] + 1 - shrink;
   const vtkIdType count = vtkIdType(region.Width) * region.Height;
   auto lambda1 = NewMap("Lambda1", count);
   auto lambda2 = NewMap("Lambda2", count);
@@ -231,7 +270,8 @@ int vtkMonocleSaliency::RequestData(
   output->SetExtent(outExt);
   output->SetOrigin(input->GetOrigin());
   output->SetSpacing(input->GetSpacing());
-  vtkPointData* pd = output->GetPointData();
+  vtkDataSetAttributes* pd =
+    cells ? static_cast<vtkDataSetAttributes*>(output->GetCellData()) : output->GetPointData();
   pd->AddArray(lambda1);
   pd->AddArray(lambda2);
   pd->AddArray(orientation);

@@ -5,11 +5,13 @@
  *
  * Input: a 2-D vtkImageData (XY plane, one slice) whose point scalars (or the array chosen with
  * SetInputArrayToProcess) are grey, grey+alpha, RGB or RGBA of any scalar type — as any VTK image
- * reader delivers a photo. Integer pixels are divided by their type's maximum, floating pixels are
- * taken as intensities in [0, 1]; NaN and Inf pixels are replaced by 0 (a warning says how many)
- * and never reach the output.
+ * reader delivers a photo. Without point scalars the cell scalars are used (ParaView's GDAL
+ * reader gives one cell per pixel); the output arrays then are cell data on the same grid. Integer
+ * pixels are divided by their type's maximum, floating pixels are taken as intensities in [0, 1];
+ * NaN and Inf pixels are replaced by 0 (a warning says how many) and never reach the output.
  *
- * Output: a vtkImageData with the input's origin and spacing and these float point arrays:
+ * Output: a vtkImageData with the input's origin and spacing and these float arrays (point data,
+ * or cell data for a cell-data photo):
  * - `Lambda1`, `Lambda2`: eigenvalues of the voted tensor, Lambda1 ≥ Lambda2 ≥ 0;
  * - `Orientation`: θ ∈ [0, π) radians from the image x axis (counter-clockwise, y up), the
  *   tangent of the curve through the pixel (the tensor's main axis e1 is the curve normal);

@@ -7,4 +7,5 @@ target_compile_definitions(MonocleCoreTests PRIVATE
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(MonocleCoreTests PRIVATE opencv_imgcodecs)
 monocle_set_warnings(MonocleCoreTests)
-gtest_discover_tests(MonocleCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
+gtest_discover_tests(MonocleCoreTests DISCOVERY_TIMEOUT 60 TEST_PREFIX "Core."
+  PROPERTIES LABELS "core")

@@ -1,0 +1,10 @@
+# Tests of the VTK filters (system VTK build; no X server needed).
+add_executable(MonocleFilterTests TestSaliencyFilter.cxx)
+target_link_libraries(MonocleFilterTests PRIVATE
+  Monocle::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::IOImage VTK::ImagingCore VTK::ImagingColor VTK::TestingRendering GTest::gtest_main)
+target_compile_definitions(MonocleFilterTests PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\"")
+vtk_module_autoinit(TARGETS MonocleFilterTests MODULES Monocle::Filters VTK::IOImage)
+monocle_set_warnings(MonocleFilterTests)
+gtest_discover_tests(MonocleFilterTests DISCOVERY_TIMEOUT 60 TEST_PREFIX "Filters."
+  PROPERTIES LABELS "filters")

@@ -1,0 +1,15 @@
+# Tests of the ParaView plug-in (ParaView build). pvbatch is a real copy inside the SDK prefix,
+# so it finds ParaView's own Python (see Utilities/paraview-sdk.sh).
+set(monocle_pvbatch "${ParaView_PREFIX_PATH}/bin/pvbatch")
+if (NOT EXISTS "${monocle_pvbatch}")
+  set(monocle_pvbatch "$<TARGET_FILE:ParaView::pvbatch>")
+endif ()
+add_test(NAME Plugin.Saliency.pvbatch
+  COMMAND "${monocle_pvbatch}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSaliency.py"
+          "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png")
+# The scripts assert; ctest uses their exit code (no PASS_REGULAR_EXPRESSION, which would
+# ignore it).
+set_tests_properties(Plugin.Saliency.pvbatch PROPERTIES
+  TIMEOUT 300 LABELS "plugin"
+  ENVIRONMENT "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
