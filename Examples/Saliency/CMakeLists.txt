@@ -5,3 +5,5 @@ target_link_libraries(monocle-saliency PRIVATE
 vtk_module_autoinit(TARGETS monocle-saliency MODULES Monocle::Filters VTK::IOImage)
 monocle_set_warnings(monocle-saliency)
 install(TARGETS monocle-saliency RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
+# Installed next to lib/: find libMonocleFilters relative to the executable.
+set_target_properties(monocle-saliency PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

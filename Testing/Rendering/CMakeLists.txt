@@ -1,0 +1,33 @@
+# Rendering tests (system VTK). They need an X server: run ctest under
+#   xvfb-run -a -s "-screen 0 1024x768x24" ctest
+# or exclude them with `ctest -LE rendering`.
+add_library(MonocleImageComparison STATIC MonocleImageComparison.cxx)
+target_include_directories(MonocleImageComparison PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(MonocleImageComparison PUBLIC
+  VTK::CommonCore VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::TestingRendering)
+monocle_set_warnings(MonocleImageComparison)
+
+set(monocle_rendering_tmp "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+file(MAKE_DIRECTORY "${monocle_rendering_tmp}")
+
+# monocle_add_rendering_test(NAME SOURCE): the test NAME against Baseline/NAME.png, and
+# NAME.ChangedSceneMustFail with --change --expect-mismatch.
+function (monocle_add_rendering_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE MonocleImageComparison Monocle::Filters
+    VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::ImagingCore VTK::ImagingColor
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  target_compile_definitions(${name} PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\"")
+  vtk_module_autoinit(TARGETS ${name}
+    MODULES Monocle::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingCore)
+  monocle_set_warnings(${name})
+  set(baseline "${MONOCLE_BASELINE_DIR}/${name}.png")
+  add_test(NAME Rendering.${name}
+    COMMAND ${name} -V "${baseline}" -T "${monocle_rendering_tmp}")
+  add_test(NAME Rendering.${name}.ChangedSceneMustFail
+    COMMAND ${name} --change --expect-mismatch -V "${baseline}" -T "${monocle_rendering_tmp}")
+  set_tests_properties(Rendering.${name} Rendering.${name}.ChangedSceneMustFail PROPERTIES
+    LABELS "rendering" TIMEOUT 120)
+endfunction ()
+
+monocle_add_rendering_test(TestSaliencyRender TestSaliencyRender.cxx)

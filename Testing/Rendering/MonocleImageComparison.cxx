@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MonocleImageComparison.h"
+
+#include "vtkImageDifference.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkRenderWindow.h"
+#include "vtkTesting.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace monocle
+{
+namespace testing
+{
+
+bool HasFlag(int argc, char* argv[], const char* flag)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], flag))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace
+{
+const char* Value(int argc, char* argv[], const char* flag)
+{
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], flag))
+    {
+      return argv[i + 1];
+    }
+  }
+  return nullptr;
+}
+} // namespace
+
+int CompareWithBaseline(vtkRenderWindow* window, int argc, char* argv[])
+{
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+
+  if (const char* out = Value(argc, argv, "--generate-baseline"))
+  {
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(out);
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->Write();
+    std::cout << "baseline written to " << out << "\n";
+    return writer->GetErrorCode() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  }
+  const bool expectMismatch = HasFlag(argc, argv, "--expect-mismatch");
+  const char* maxErrorText = Value(argc, argv, "--max-error");
+  const double maxError = maxErrorText ? std::atof(maxErrorText) : 10.0;
+
+  vtkNew<vtkTesting> testing;
+  for (int i = 0; i < argc; ++i)
+  {
+    testing->AddArgument(argv[i]);
+  }
+  const std::string baseline = testing->GetValidImageFileName();
+  if (baseline.empty() || !vtksys::SystemTools::FileExists(baseline))
+  {
+    std::cerr << "baseline missing: '" << baseline << "' (this always fails)\n";
+    return EXIT_FAILURE;
+  }
+  // Keep the rendering for a person to look at.
+  const std::string name = vtksys::SystemTools::GetFilenameWithoutLastExtension(baseline);
+  const std::string rendered = std::string(testing->GetTempDirectory()) + "/" + name +
+    (expectMismatch ? "-changed.png" : ".png");
+  {
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(rendered.c_str());
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->Write();
+  }
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baseline.c_str());
+  vtkNew<vtkImageDifference> strict;
+  strict->SetInputConnection(grab->GetOutputPort());
+  strict->SetImageConnection(reader->GetOutputPort());
+  strict->SetThreshold(0);
+  strict->AllowShiftOff();
+  strict->AveragingOff();
+  strict->Update();
+  const double strictError = strict->GetThresholdedError();
+  testing->SetRenderWindow(window);
+  const bool stockPassed = testing->RegressionTest(10.0) == vtkTesting::PASSED;
+  const bool passed = stockPassed && strictError <= maxError;
+  std::cout << "rendering " << rendered << " vs " << baseline << ": strict error " << strictError
+            << " (max " << maxError << "), vtkTesting " << (stockPassed ? "passed" : "failed")
+            << "\n";
+  if (expectMismatch)
+  {
+    std::cout << (passed ? "ERROR: the changed scene matched the baseline\n"
+                         : "OK: the changed scene was detected\n");
+    return passed ? EXIT_FAILURE : EXIT_SUCCESS;
+  }
+  return passed ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+} // namespace testing
+} // namespace monocle

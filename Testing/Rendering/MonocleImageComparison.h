@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file MonocleImageComparison.h
+ * @brief Baseline comparison for Monocle's rendering tests.
+ *
+ * VTK's stock comparison (vtkTesting::RegressionTest) is lenient: per-pixel threshold 105,
+ * 2-pixel shift, 3×3 averaging — a changed background colour passes. Every rendering test
+ * therefore also runs a strict vtkImageDifference (threshold 0, no shift, no averaging) whose
+ * error must stay below `--max-error` (default 10, for llvmpipe/Mesa rounding).
+ *
+ * Command line of a test using it:
+ *   -V BASELINE.png -T TMPDIR      compare (both checks must pass)
+ *   --expect-mismatch              succeed only if the comparison ran and FAILED (the test's
+ *                                  deliberately changed scene); a missing baseline still fails
+ *   --generate-baseline OUT.png    write the rendering and succeed (look at it before committing)
+ *   --max-error E                  strict-check tolerance
+ */
+#ifndef MonocleImageComparison_h
+#define MonocleImageComparison_h
+
+class vtkRenderWindow;
+
+namespace monocle
+{
+namespace testing
+{
+/// True if argv has `flag`.
+bool HasFlag(int argc, char* argv[], const char* flag);
+
+/// Compares `window` with the baseline named on the command line; returns the process exit code.
+int CompareWithBaseline(vtkRenderWindow* window, int argc, char* argv[]);
+} // namespace testing
+} // namespace monocle
+
+#endif
