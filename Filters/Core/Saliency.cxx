@@ -11,6 +11,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <memory>
 #include <mutex>
 
 namespace monocle
@@ -55,6 +56,38 @@ double Normalisation(double sigma)
   return 1.0 / (sigma * std::sqrt(2.0 * M_PI));
 }
 
+// atan2 to about 1e-6 rad, several times faster than std::atan2: the eigen pass runs it on every
+// pixel (a 7-term minimax polynomial of atan on [0, 1], then octant symmetry).
+inline float FastAtan2(float y, float x)
+{
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  const float mx = std::max(ax, ay), mn = std::min(ax, ay);
+  if (mx == 0.f)
+  {
+    return 0.f;
+  }
+  const float a = mn / mx;
+  const float s = a * a;
+  float r =
+    ((((((-0.0040540580f * s + 0.0218612288f) * s - 0.0559098861f) * s + 0.0964200441f) * s -
+        0.1390853351f) *
+         s +
+       0.1994653599f) *
+        s -
+      0.3332985605f) *
+      s * a +
+    a;
+  if (ay > ax)
+  {
+    r = 1.57079637f - r;
+  }
+  if (x < 0.f)
+  {
+    r = 3.14159274f - r;
+  }
+  return y < 0.f ? -r : r;
+}
+
 // Turns the accumulated tangent tensor (u0 = trace, z = (a − c) + 2ib) into the five maps.
 inline void Eigen(float u0, float zr, float zi, const SaliencyMaps& maps, std::size_t k)
 {
@@ -69,7 +102,7 @@ inline void Eigen(float u0, float zr, float zi, const SaliencyMaps& maps, std::s
   float theta = 0.f;
   if (mag > 0.f)
   {
-    theta = 0.5f * std::atan2(zi, zr);
+    theta = 0.5f * FastAtan2(zi, zr);
     if (theta < 0.f)
     {
       theta += static_cast<float>(M_PI);
@@ -80,6 +113,17 @@ inline void Eigen(float u0, float zr, float zi, const SaliencyMaps& maps, std::s
     }
   }
   maps.Orientation[k] = theta;
+}
+
+// Complex products written out: std::complex's operator* checks for infinities (a library call
+// per product without -ffast-math), and the spectra here are finite.
+inline cfloat Mul(cfloat a, cfloat b)
+{
+  return { a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real() };
+}
+inline cfloat MulConj(cfloat a, cfloat b) // a · conj(b)
+{
+  return { a.real() * b.real() + a.imag() * b.imag(), a.imag() * b.real() - a.real() * b.imag() };
 }
 
 // Tokens whose votes can reach `region`: inside region ⊕ R. `tokens` is sorted by (Y, X).
@@ -102,33 +146,74 @@ std::vector<SaliencyToken> TokensNear(
 }
 
 // ------------------------------------------------------------------ direct scatter
-struct DiscOffset
+// One row dy of the voting disc, dx ∈ [−Half, Half], stored as separate arrays so that the
+// scatter loop over dx is contiguous in memory (and vectorised).
+struct DiscRow
 {
-  int DX, DY;
-  float Weight;           // κ G(r)
-  float Cos2Phi, Sin2Phi; // e^{2iφ}
+  int Half = -1;
+  std::vector<float> Weight;           // κ G(r), 0 at the origin (the self vote is separate)
+  std::vector<float> Cos2Phi, Sin2Phi; // e^{2iφ}
 };
 
-std::vector<std::vector<DiscOffset>> DiscRows(double sigma, int radius)
+std::vector<DiscRow> Disc(double sigma, int radius)
 {
   const double kappa = Normalisation(sigma);
-  std::vector<std::vector<DiscOffset>> rows(2 * radius + 1);
+  std::vector<DiscRow> rows(2 * radius + 1);
   for (int dy = -radius; dy <= radius; ++dy)
   {
-    for (int dx = -radius; dx <= radius; ++dx)
+    DiscRow& row = rows[dy + radius];
+    row.Half = static_cast<int>(std::floor(std::sqrt(double(radius) * radius - double(dy) * dy)));
+    for (int dx = -row.Half; dx <= row.Half; ++dx)
     {
       const int r2 = dx * dx + dy * dy;
-      if (r2 == 0 || r2 > radius * radius)
-      {
-        continue;
-      }
       const double phi2 = 2.0 * std::atan2(double(dy), double(dx));
-      rows[dy + radius].push_back(
-        { dx, dy, static_cast<float>(kappa * std::exp(-r2 / (2.0 * sigma * sigma))),
-          static_cast<float>(std::cos(phi2)), static_cast<float>(std::sin(phi2)) });
+      row.Weight.push_back(
+        r2 == 0 ? 0.f : static_cast<float>(kappa * std::exp(-r2 / (2.0 * sigma * sigma))));
+      row.Cos2Phi.push_back(static_cast<float>(std::cos(phi2)));
+      row.Sin2Phi.push_back(static_cast<float>(std::sin(phi2)));
     }
   }
   return rows;
+}
+
+// Scatters one token's votes on one disc row, dx ∈ [d0, d1] (indices into the row arrays),
+// into accumulators starting at the pixel of dx = d0. N is the angular exponent.
+template <int N>
+void ScatterRow(const SaliencyToken& t, const DiscRow& row, int d0, int d1, float c0, float c1,
+  int n, float* __restrict u0, float* __restrict zr, float* __restrict zi)
+{
+  const float* __restrict g = row.Weight.data();
+  const float* __restrict c2 = row.Cos2Phi.data();
+  const float* __restrict s2 = row.Sin2Phi.data();
+  const float cb = t.Cos2Beta, sb = t.Sin2Beta, stick = t.Stick, ball = t.Ball;
+  for (int d = d0; d <= d1; ++d)
+  {
+    // q = e^{2i(φ−β)}; the stick strength is cos^{2n}(φ−β) = ((1 + Re q)/2)^n.
+    const float qr = c2[d] * cb + s2[d] * sb;
+    const float qi = s2[d] * cb - c2[d] * sb;
+    const float h = 0.5f * (1.f + qr);
+    float a = h;
+    if (N == 2)
+    {
+      a = h * h;
+    }
+    else if (N == 0) // any n
+    {
+      for (int e = 1; e < n; ++e)
+      {
+        a *= h;
+      }
+    }
+    const float w = stick * g[d] * a;
+    const float b = ball * g[d];
+    // vote tangent 2φ − β: e^{i(4φ − 2β)} = e^{2iφ} q
+    const float vr = c2[d] * qr - s2[d] * qi;
+    const float vi = s2[d] * qr + c2[d] * qi;
+    const int k = d - d0;
+    u0[k] += w + b * c0;
+    zr[k] += w * vr + b * c1 * c2[d];
+    zi[k] += w * vi + b * c1 * s2[d];
+  }
 }
 
 bool VoteDirect(const std::vector<SaliencyToken>& tokens, const PixelRegion& region,
@@ -139,7 +224,8 @@ bool VoteDirect(const std::vector<SaliencyToken>& tokens, const PixelRegion& reg
   const auto c = HarmonicCoefficients(n);
   const float c0 = static_cast<float>(c[0]), c1 = static_cast<float>(c[1]);
   const float kappa = static_cast<float>(Normalisation(p.Scale));
-  const auto disc = DiscRows(p.Scale, radius);
+  const auto disc = Disc(p.Scale, radius);
+  const auto scatter = n == 1 ? &ScatterRow<1> : n == 2 ? &ScatterRow<2> : &ScatterRow<0>;
   // Accumulate in place: Lambda1 ← u0, Lambda2 ← Re z, Orientation ← Im z.
   float* u0 = maps.Lambda1;
   float* zr = maps.Lambda2;
@@ -176,33 +262,17 @@ bool VoteDirect(const std::vector<SaliencyToken>& tokens, const PixelRegion& reg
         const int dyMax = std::min(radius, by1 - 1 - t.Y);
         for (int dy = dyMin; dy <= dyMax; ++dy)
         {
-          const std::size_t rowStart = std::size_t(t.Y + dy - region.Y0) * region.Width;
-          for (const DiscOffset& o : disc[dy + radius])
+          const DiscRow& row = disc[dy + radius];
+          // dx range clipped to the region; index d = dx + Half
+          const int dx0 = std::max(-row.Half, rx0 - t.X);
+          const int dx1 = std::min(row.Half, rx1 - 1 - t.X);
+          if (dx0 > dx1)
           {
-            const int x = t.X + o.DX;
-            if (x < rx0 || x >= rx1)
-            {
-              continue;
-            }
-            // q = e^{2i(φ−β)}; the stick strength is cos^{2n}(φ−β) = ((1 + Re q)/2)^n.
-            const float qr = o.Cos2Phi * t.Cos2Beta + o.Sin2Phi * t.Sin2Beta;
-            const float qi = o.Sin2Phi * t.Cos2Beta - o.Cos2Phi * t.Sin2Beta;
-            const float h = 0.5f * (1.f + qr);
-            float a = h;
-            for (int e = 1; e < n; ++e)
-            {
-              a *= h;
-            }
-            const float w = t.Stick * o.Weight * a;
-            const float ball = t.Ball * o.Weight;
-            // vote tangent 2φ − β: e^{i(4φ − 2β)} = e^{2iφ} q
-            const float vr = o.Cos2Phi * qr - o.Sin2Phi * qi;
-            const float vi = o.Sin2Phi * qr + o.Cos2Phi * qi;
-            const std::size_t k = rowStart + (x - rx0);
-            u0[k] += w + ball * c0;
-            zr[k] += w * vr + ball * c1 * o.Cos2Phi;
-            zi[k] += w * vi + ball * c1 * o.Sin2Phi;
+            continue;
           }
+          const std::size_t k =
+            std::size_t(t.Y + dy - region.Y0) * region.Width + (t.X + dx0 - rx0);
+          scatter(t, row, dx0 + row.Half, dx1 + row.Half, c0, c1, n, u0 + k, zr + k, zi + k);
         }
       }
       for (int y = by0; y < by1; ++y)
@@ -264,7 +334,10 @@ TilePlan PlanTiles(const PixelRegion& region, int radius, int threads, int n)
       plan.FFTW = cv::getOptimalDFTSize(plan.TileW + 2 * radius);
       plan.FFTH = cv::getOptimalDFTSize(plan.TileH + 2 * radius);
       const double cells = double(plan.FFTW) * plan.FFTH;
-      double cost = tx * ty * cells * std::log2(cells);
+      // Measured with cv::dft here: ~11 ns per cell up to 640², ~15 ns beyond (cache), plus a
+      // fixed cost per tile (token gathering, kernel access) of about 20,000 cells.
+      const double perCell = std::max(plan.FFTW, plan.FFTH) > 700 ? 1.4 : 1.0;
+      double cost = tx * ty * (cells * perCell + 20000.0);
       if (FourierBytes(plan, std::min(threads, tx * ty), n) > budget)
       {
         cost *= 4; // allowed, but only if nothing fits
@@ -284,7 +357,7 @@ TilePlan PlanTiles(const PixelRegion& region, int radius, int threads, int n)
 // W_{−j} = conj(W_j). Tokens are buffered at (pos − tile origin) mod P, so the tile's own pixels
 // come out in the first rows of the inverse transform (see nonzeroRows there); P ≥ T + 2R keeps
 // the circular convolution free of wrap-around on them.
-std::vector<cv::Mat> KernelSpectra(double sigma, int radius, int n, int fw, int fh)
+std::vector<cv::Mat> ComputeKernelSpectra(double sigma, int radius, int n, int fw, int fh)
 {
   const double kappa = Normalisation(sigma);
   std::vector<cv::Mat> spectra;
@@ -315,6 +388,46 @@ std::vector<cv::Mat> KernelSpectra(double sigma, int radius, int n, int fw, int 
   return spectra;
 }
 
+// The kernel spectra depend only on (σ, n, tile FFT size): they are kept for the last few
+// combinations, so that a photo re-run (a slider moved in ParaView, a benchmark loop) and the
+// tiles of one run share them. Read-only once built, so threads may share them.
+using KernelSet = std::shared_ptr<const std::vector<cv::Mat>>;
+KernelSet KernelSpectra(double sigma, int radius, int n, int fw, int fh)
+{
+  struct Entry
+  {
+    double Sigma;
+    int N, FW, FH;
+    KernelSet Kernels;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> cache; // most recent last
+  constexpr std::size_t Capacity = 3;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (std::size_t i = 0; i < cache.size(); ++i)
+    {
+      const Entry& e = cache[i];
+      if (e.Sigma == sigma && e.N == n && e.FW == fw && e.FH == fh)
+      {
+        Entry hit = e;
+        cache.erase(cache.begin() + i);
+        cache.push_back(hit);
+        return hit.Kernels;
+      }
+    }
+  }
+  KernelSet kernels =
+    std::make_shared<const std::vector<cv::Mat>>(ComputeKernelSpectra(sigma, radius, n, fw, fh));
+  std::lock_guard<std::mutex> lock(mutex);
+  cache.push_back({ sigma, n, fw, fh, kernels });
+  if (cache.size() > Capacity)
+  {
+    cache.erase(cache.begin());
+  }
+  return kernels;
+}
+
 struct TileBuffers
 {
   cv::Mat Real;   // f_0, real
@@ -339,7 +452,8 @@ bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& re
   }
   const auto c = HarmonicCoefficients(n);
   const float kappa = static_cast<float>(Normalisation(p.Scale));
-  const std::vector<cv::Mat> W = KernelSpectra(p.Scale, radius, n, fw, fh);
+  const KernelSet kernels = KernelSpectra(p.Scale, radius, n, fw, fh);
+  const std::vector<cv::Mat>& W = *kernels;
   std::vector<TileBuffers> buffers(threads);
   std::mutex buffersMutex;
   std::vector<int> freeBuffers;
@@ -394,8 +508,8 @@ bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& re
           cfloat* Z = b.Z.ptr<cfloat>(v);
           for (int u = 0; u < fw; ++u)
           {
-            U0[u] = c0 * F[u] * W0[u];
-            Z[u] = c1 * F[u] * W2[u];
+            U0[u] = c0 * Mul(F[u], W0[u]);
+            Z[u] = c1 * Mul(F[u], W2[u]);
           }
         }
       }
@@ -424,49 +538,81 @@ bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& re
           const cfloat* Fm = b.Tokens.ptr<cfloat>(vm);
           cfloat* U0 = b.U0.ptr<cfloat>(v);
           cfloat* Z = b.Z.ptr<cfloat>(v);
-          const cfloat* WU = Wu ? Wu->ptr<cfloat>(v) : nullptr;
           const cfloat* WZP = Wzp.ptr<cfloat>(v);
-          const cfloat* WZM = Wzm ? Wzm->ptr<cfloat>(v) : nullptr;
-          for (int u = 0; u < fw; ++u)
+          // Terms of F_k (straight loops the compiler vectorises).
+          if (Wu)
           {
-            const int um = u == 0 ? 0 : fw - u;
-            const cfloat fk = F[u];
-            const cfloat fmk = std::conj(Fm[um]);
-            if (WU)
+            const cfloat* WU = Wu->ptr<cfloat>(v);
+            for (int u = 0; u < fw; ++u)
             {
-              // W_{-2k}(ω) = conj(W_{2k}(ω)) because w_{2k} is even.
-              U0[u] += cU * (fk * WU[u] + fmk * std::conj(WU[u]));
+              U0[u] += cU * Mul(F[u], WU[u]);
+              Z[u] += cZp * Mul(F[u], WZP[u]);
             }
-            Z[u] += cZp * fk * WZP[u];
-            if (WZM)
+          }
+          else
+          {
+            for (int u = 0; u < fw; ++u)
             {
-              Z[u] += cZm * fmk * (zmIsConj ? std::conj(WZM[u]) : WZM[u]);
+              Z[u] += cZp * Mul(F[u], WZP[u]);
+            }
+          }
+          // Terms of F_{-k}(ω) = conj(F_k(−ω)); W_{-2k} = conj(W_{2k}) as w_{2k} is even, so
+          // F_{-k} W_{-2k} = conj(F_k(−ω) W_{2k}(ω)).
+          if (Wu)
+          {
+            const cfloat* WU = Wu->ptr<cfloat>(v);
+            U0[0] += cU * std::conj(Mul(Fm[0], WU[0]));
+            for (int u = 1; u < fw; ++u)
+            {
+              U0[u] += cU * std::conj(Mul(Fm[fw - u], WU[u]));
+            }
+          }
+          if (Wzm)
+          {
+            const cfloat* WZM = Wzm->ptr<cfloat>(v);
+            // k = 1: F_{-1} W_0 (W_0 is real); k ≥ 2: F_{-k} conj(W_{2k-2}) = conj(F_k(−ω) W)
+            if (zmIsConj)
+            {
+              Z[0] += cZm * std::conj(Mul(Fm[0], WZM[0]));
+              for (int u = 1; u < fw; ++u)
+              {
+                Z[u] += cZm * std::conj(Mul(Fm[fw - u], WZM[u]));
+              }
+            }
+            else
+            {
+              Z[0] += cZm * Mul(std::conj(Fm[0]), WZM[0]);
+              for (int u = 1; u < fw; ++u)
+              {
+                Z[u] += cZm * Mul(std::conj(Fm[fw - u]), WZM[u]);
+              }
             }
           }
         }
       }
       // Inverse transforms: only the first out.Height rows (the tile's pixels) are needed.
-      cv::dft(b.U0, b.U0, cv::DFT_INVERSE | cv::DFT_SCALE);
+      // u0 is real (its spectrum is Hermitian): a complex-to-real inverse, half the work.
+      cv::dft(b.U0, b.Real, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
       cv::dft(b.Z, b.Z, cv::DFT_INVERSE | cv::DFT_SCALE);
       // Self votes are not in the kernels (w_j(0) = 0): add the tokens' own tensors.
       for (const SaliencyToken& t : near)
       {
         if (t.X >= out.X0 && t.X < out.X0 + out.Width && t.Y >= out.Y0 && t.Y < out.Y0 + out.Height)
         {
-          b.U0.at<cfloat>(t.Y - out.Y0, t.X - out.X0) += kappa * (t.Stick + t.Ball);
+          b.Real.at<float>(t.Y - out.Y0, t.X - out.X0) += kappa * (t.Stick + t.Ball);
           b.Z.at<cfloat>(t.Y - out.Y0, t.X - out.X0) +=
             kappa * t.Stick * cfloat(t.Cos2Beta, t.Sin2Beta);
         }
       }
       for (int y = 0; y < out.Height; ++y)
       {
-        const cfloat* U0 = b.U0.ptr<cfloat>(y);
+        const float* U0 = b.Real.ptr<float>(y);
         const cfloat* Z = b.Z.ptr<cfloat>(y);
         const std::size_t row =
           std::size_t(out.Y0 - region.Y0 + y) * region.Width + (out.X0 - region.X0);
         for (int x = 0; x < out.Width; ++x)
         {
-          Eigen(U0[x].real(), Z[x].real(), Z[x].imag(), maps, row + x);
+          Eigen(U0[x], Z[x].real(), Z[x].imag(), maps, row + x);
         }
       }
       std::lock_guard<std::mutex> lock(buffersMutex);
@@ -624,17 +770,19 @@ std::vector<SaliencyToken> ExtractTokens(
   return tokens;
 }
 
-VotingMethod ChooseVotingMethod(std::size_t tokens, const PixelRegion& region, double scale)
+VotingMethod ChooseVotingMethod(
+  std::size_t tokens, const PixelRegion& region, double scale, int angularExponent)
 {
-  // Cost model fitted to the benchmark (Testing/Benchmarks/RESULTS.md): the direct scatter costs
-  // about 1.2 ns per token and disc pixel, the Fourier path about 1.1 ns per FFT cell and log2
-  // per transform, with 6 transforms (n = 2) plus products.
+  // Cost model fitted to Testing/Benchmarks (one thread, 2.1 GHz): the direct scatter costs
+  // ~1 ns per token and disc pixel; the Fourier path ~11 ns per FFT cell and transform
+  // (n + 3 of them) plus ~8 ns per cell and harmonic for the spectral products. Both share the
+  // eigen pass, so it is left out.
   const int radius = VotingRadius(scale);
   const double disc = M_PI * radius * radius;
-  const double direct = 1.2e-9 * double(tokens) * disc;
-  const TilePlan plan = PlanTiles(region, radius, 1, 2);
-  const double cells = double(plan.FFTW) * plan.FFTH;
-  const double fourier = 1.1e-9 * 8.0 * plan.CountX * plan.CountY * cells * std::log2(cells);
+  const double direct = 1.0e-9 * double(tokens) * disc;
+  const TilePlan plan = PlanTiles(region, radius, 1, angularExponent);
+  const double cells = double(plan.FFTW) * plan.FFTH * plan.CountX * plan.CountY;
+  const double fourier = cells * (11e-9 * (angularExponent + 3) + 8e-9 * (angularExponent + 1));
   return direct <= fourier ? VotingMethod::Direct : VotingMethod::Fourier;
 }
 
@@ -682,7 +830,7 @@ bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& reg
   VotingMethod method = p.Method;
   if (method == VotingMethod::Automatic)
   {
-    method = ChooseVotingMethod(near.size(), region, p.Scale);
+    method = ChooseVotingMethod(near.size(), region, p.Scale, p.AngularExponent);
   }
   if (stats)
   {

@@ -204,8 +204,9 @@ bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& reg
   const SaliencyParameters& parameters, const SaliencyMaps& maps,
   SaliencyStatistics* statistics = nullptr, const ProgressFunction& progress = {});
 
-/// The method `Automatic` would choose for this many tokens, region and σ.
-VotingMethod ChooseVotingMethod(std::size_t tokens, const PixelRegion& region, double scale);
+/// The method `Automatic` would choose for this many tokens, region, σ and n (a cost model).
+VotingMethod ChooseVotingMethod(
+  std::size_t tokens, const PixelRegion& region, double scale, int angularExponent = 2);
 
 /// Name of a method ("Automatic", "Direct", "Fourier").
 const char* VotingMethodName(VotingMethod method);

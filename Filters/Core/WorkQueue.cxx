@@ -32,6 +32,7 @@ bool WorkQueue::Run(
   std::atomic<int> next{ 0 };
   std::atomic<int> done{ 0 };
   std::atomic<bool> stop{ false };
+  std::atomic<bool> aborted{ false };
   std::exception_ptr failure;
   std::mutex failureMutex;
 
@@ -61,6 +62,7 @@ bool WorkQueue::Run(
       const int finished = done.fetch_add(1) + 1;
       if (reporter && progress && !progress(double(finished) / this->Items))
       {
+        aborted = true;
         stop = true;
       }
     }
@@ -80,11 +82,12 @@ bool WorkQueue::Run(
   {
     std::rethrow_exception(failure);
   }
-  if (done.load() < this->Items)
+  if (aborted.load() || done.load() < this->Items)
   {
-    return false; // aborted
+    return false;
   }
-  return !progress || progress(1.0);
+  // The calling thread may have finished its last item before the others: report the end.
+  return !progress || done.load() == 0 || progress(1.0);
 }
 
 } // namespace monocle

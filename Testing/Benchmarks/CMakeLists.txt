@@ -1,0 +1,19 @@
+# Google Benchmark executables: each stage beside the reference it is compared with, measured in
+# the same process. Figures and commands: RESULTS.md.
+find_package(benchmark REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+
+add_executable(MonocleBenchmarkSaliency BenchmarkSaliency.cxx AllocationCounter.cxx)
+target_link_libraries(MonocleBenchmarkSaliency PRIVATE
+  Monocle::Core Monocle::Filters VTK::CommonCore VTK::CommonDataModel opencv_imgcodecs
+  benchmark::benchmark)
+target_compile_definitions(MonocleBenchmarkSaliency PRIVATE
+  "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\"")
+vtk_module_autoinit(TARGETS MonocleBenchmarkSaliency MODULES Monocle::Filters)
+monocle_set_warnings(MonocleBenchmarkSaliency)
+
+# A smoke run in the test suite: the benchmarks build and run (figures are not asserted here).
+add_test(NAME Benchmarks.Saliency.Smoke
+  COMMAND MonocleBenchmarkSaliency "--benchmark_filter=BM_(ReferenceDFT/1|CoreSaliency/sigma:5/threads:2/method:0)$"
+          --benchmark_min_time=0.01)
+set_tests_properties(Benchmarks.Saliency.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300)
