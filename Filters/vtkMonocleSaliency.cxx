@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleSaliency.h"
 
+#include "LargeBuffer.h"
 #include "Saliency.h"
 
 #include "vtkCellData.h"
@@ -38,18 +39,42 @@ vtkSmartPointer<vtkFloatArray> NewMap(const char* name, vtkIdType count)
   auto a = vtkSmartPointer<vtkFloatArray>::New();
   a->SetName(name);
   a->SetNumberOfComponents(1);
-  a->SetNumberOfTuples(count);
+  if (!a->SetNumberOfValues(count))
+  {
+    return nullptr;
+  }
+  // The maps are written once, in full: huge pages spare most page faults (LargeBuffer.h).
+  monocle::AdviseHugePages(a->GetPointer(0), std::size_t(count) * sizeof(float));
   return a;
 }
 } // namespace
 
 //------------------------------------------------------------------------------
 vtkMonocleSaliency::vtkMonocleSaliency()
+  : Workspace(new monocle::SaliencyWorkspace)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS, vtkDataSetAttributes::SCALARS);
+}
+
+//------------------------------------------------------------------------------
+vtkMonocleSaliency::~vtkMonocleSaliency()
+{
+  delete this->Workspace;
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleSaliency::ReleaseWorkspace()
+{
+  this->Workspace->Release();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkMonocleSaliency::GetWorkspaceSize()
+{
+  return static_cast<vtkIdType>(this->Workspace->GetBytes());
 }
 
 //------------------------------------------------------------------------------
@@ -201,6 +226,7 @@ int vtkMonocleSaliency::RequestData(
   }
 
   std::vector<float> grey(static_cast<std::size_t>(pixels));
+  monocle::AdviseHugePages(grey.data(), grey.size() * sizeof(float));
   const int components = scalars->GetNumberOfComponents();
   try
   {
@@ -231,6 +257,11 @@ int vtkMonocleSaliency::RequestData(
   auto orientation = NewMap("Orientation", count);
   auto curve = NewMap("CurveSaliency", count);
   auto junction = NewMap("JunctionSaliency", count);
+  if (!lambda1 || !lambda2 || !orientation || !curve || !junction)
+  {
+    vtkErrorMacro("Out of memory for the output of " << count << " pixels.");
+    return 0;
+  }
   monocle::SaliencyMaps maps;
   maps.Lambda1 = lambda1->GetPointer(0);
   maps.Lambda2 = lambda2->GetPointer(0);
@@ -297,4 +328,5 @@ void vtkMonocleSaliency::PrintSelf(ostream& os, vtkIndent indent)
      << monocle::VotingMethodName(static_cast<monocle::VotingMethod>(this->VotingMethodUsed))
      << "\n";
   os << indent << "NumberOfNonFinitePixels: " << this->NumberOfNonFinitePixels << "\n";
+  os << indent << "WorkspaceSize: " << this->Workspace->GetBytes() << "\n";
 }

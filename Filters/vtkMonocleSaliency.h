@@ -44,6 +44,11 @@
 #include "MonocleFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+namespace monocle
+{
+class SaliencyWorkspace;
+}
+
 class MONOCLEFILTERS_EXPORT vtkMonocleSaliency : public vtkImageAlgorithm
 {
 public:
@@ -116,6 +121,14 @@ public:
   /// Pixels of input the filter needs around a requested piece (voting radius + detector).
   int GetInputMargin();
 
+  /**
+   * The filter keeps the FFT kernels and tile buffers of its last execution so that re-running
+   * it (a parameter changed) is faster; this frees them. GetWorkspaceSize() is their size in
+   * bytes.
+   */
+  void ReleaseWorkspace();
+  vtkIdType GetWorkspaceSize();
+
   ///@{
   /// About the last execution: tokens that voted, the method used (DIRECT or FOURIER), and how
   /// many NaN/Inf input pixels were replaced by 0.
@@ -126,7 +139,7 @@ public:
 
 protected:
   vtkMonocleSaliency();
-  ~vtkMonocleSaliency() override = default;
+  ~vtkMonocleSaliency() override;
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -145,6 +158,7 @@ protected:
   vtkIdType NumberOfNonFinitePixels = 0;
 
 private:
+  monocle::SaliencyWorkspace* Workspace;
   vtkMonocleSaliency(const vtkMonocleSaliency&) = delete;
   void operator=(const vtkMonocleSaliency&) = delete;
 };

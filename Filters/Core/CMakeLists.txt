@@ -5,9 +5,11 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(Threads REQUIRED)
 
 set(monocle_core_sources
+  LargeBuffer.cxx
   Saliency.cxx
   WorkQueue.cxx)
 set(monocle_core_headers
+  LargeBuffer.h
   Saliency.h
   WorkQueue.h)
 

@@ -2,6 +2,7 @@
 // §2.1 — tensor-voting saliency. The contract is in Saliency.h.
 #include "Saliency.h"
 
+#include "LargeBuffer.h"
 #include "WorkQueue.h"
 
 #include <opencv2/core.hpp>
@@ -304,17 +305,21 @@ int HarmonicsNeeded(int n)
 std::size_t FourierBytes(const TilePlan& plan, int threads, int n)
 {
   const std::size_t cells = std::size_t(plan.FFTW) * plan.FFTH;
-  // per thread: token spectrum, U0 and Z accumulators (complex) + a real token image;
-  // shared: the kernel spectra.
-  return cells * (std::size_t(threads) * (3 * 8 + 4) + std::size_t(HarmonicsNeeded(n)) * 8);
+  // per thread: token spectrum, U0 and Z accumulators (complex); shared: the kernel spectra
+  // (W_0 real, the others complex).
+  return cells * (std::size_t(threads) * 3 * 8 + 4 + std::size_t(HarmonicsNeeded(n) - 1) * 8);
 }
 
-TilePlan PlanTiles(const PixelRegion& region, int radius, int threads, int n)
+// The tile layout must not depend on the number of threads (bit-identical results for any), so
+// the memory budget is planned for PlanningThreads buffers; more threads hold more buffers.
+constexpr int PlanningThreads = 2;
+
+TilePlan PlanTiles(const PixelRegion& region, int radius, int n)
 {
-  // Keep the Fourier working set near 16 bytes per output pixel (at least 24 MB): tiles trade a
-  // little padding overhead for a bounded memory footprint.
+  // Keep the Fourier working set within 20 bytes per output pixel (at least 4 MB): smaller tiles
+  // trade some padding overhead for a bounded memory footprint.
   const std::size_t budget =
-    std::max<std::size_t>(std::size_t(16) * region.Width * region.Height, 24u << 20);
+    std::max<std::size_t>(std::size_t(20) * region.Width * region.Height, 4u << 20);
   TilePlan best;
   double bestCost = std::numeric_limits<double>::max();
   for (int ty = 1; ty <= 16; ++ty)
@@ -338,7 +343,7 @@ TilePlan PlanTiles(const PixelRegion& region, int radius, int threads, int n)
       // fixed cost per tile (token gathering, kernel access) of about 20,000 cells.
       const double perCell = std::max(plan.FFTW, plan.FFTH) > 700 ? 1.4 : 1.0;
       double cost = tx * ty * (cells * perCell + 20000.0);
-      if (FourierBytes(plan, std::min(threads, tx * ty), n) > budget)
+      if (FourierBytes(plan, std::min(PlanningThreads, tx * ty), n) > budget)
       {
         cost *= 4; // allowed, but only if nothing fits
       }
@@ -383,66 +388,77 @@ std::vector<cv::Mat> ComputeKernelSpectra(double sigma, int radius, int n, int f
       }
     }
     cv::dft(w, w, cv::DFT_COMPLEX_OUTPUT);
-    spectra.push_back(w);
+    if (h == 0)
+    {
+      cv::Mat real; // w_0 is real and even, so its spectrum is real
+      cv::extractChannel(w, real, 0);
+      spectra.push_back(real);
+    }
+    else
+    {
+      spectra.push_back(w);
+    }
   }
   return spectra;
 }
 
-// The kernel spectra depend only on (σ, n, tile FFT size): they are kept for the last few
-// combinations, so that a photo re-run (a slider moved in ParaView, a benchmark loop) and the
-// tiles of one run share them. Read-only once built, so threads may share them.
-using KernelSet = std::shared_ptr<const std::vector<cv::Mat>>;
-KernelSet KernelSpectra(double sigma, int radius, int n, int fw, int fh)
-{
-  struct Entry
-  {
-    double Sigma;
-    int N, FW, FH;
-    KernelSet Kernels;
-  };
-  static std::mutex mutex;
-  static std::vector<Entry> cache; // most recent last
-  constexpr std::size_t Capacity = 3;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (std::size_t i = 0; i < cache.size(); ++i)
-    {
-      const Entry& e = cache[i];
-      if (e.Sigma == sigma && e.N == n && e.FW == fw && e.FH == fh)
-      {
-        Entry hit = e;
-        cache.erase(cache.begin() + i);
-        cache.push_back(hit);
-        return hit.Kernels;
-      }
-    }
-  }
-  KernelSet kernels =
-    std::make_shared<const std::vector<cv::Mat>>(ComputeKernelSpectra(sigma, radius, n, fw, fh));
-  std::lock_guard<std::mutex> lock(mutex);
-  cache.push_back({ sigma, n, fw, fh, kernels });
-  if (cache.size() > Capacity)
-  {
-    cache.erase(cache.begin());
-  }
-  return kernels;
-}
-
 struct TileBuffers
 {
-  cv::Mat Real;   // f_0, real
-  cv::Mat Tokens; // f_k, complex, then its spectrum F_k
-  cv::Mat U0, Z;  // accumulated spectra
+  cv::Mat Tokens; // f_k, then its spectrum F_k; at the end the real u0
+  cv::Mat U0, Z;  // accumulated spectra; U0 first holds the real f_0
+};
+} // namespace
+
+// What a workspace keeps between runs: the kernel spectra, which depend only on (σ, n, tile FFT
+// size), and each thread's tile buffers, so that re-running (a slider moved in ParaView, a
+// benchmark loop) neither recomputes the kernels nor page-faults fresh buffers in.
+struct SaliencyWorkspace::Internals
+{
+  double Sigma = -1;
+  int N = 0, FW = 0, FH = 0;
+  std::vector<cv::Mat> Kernels;
+  std::vector<TileBuffers> Tiles;
 };
 
+SaliencyWorkspace::SaliencyWorkspace()
+  : Impl(new Internals)
+{
+}
+
+SaliencyWorkspace::~SaliencyWorkspace() = default;
+
+void SaliencyWorkspace::Release()
+{
+  this->Impl.reset(new Internals);
+}
+
+std::size_t SaliencyWorkspace::GetBytes() const
+{
+  std::size_t bytes = 0;
+  for (const cv::Mat& m : this->Impl->Kernels)
+  {
+    bytes += m.total() * m.elemSize();
+  }
+  for (const TileBuffers& t : this->Impl->Tiles)
+  {
+    for (const cv::Mat* m : { &t.Tokens, &t.U0, &t.Z })
+    {
+      bytes += m->total() * m->elemSize();
+    }
+  }
+  return bytes;
+}
+
+namespace
+{
 bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& region,
   const SaliencyParameters& p, const SaliencyMaps& maps, SaliencyStatistics* stats,
-  const ProgressFunction& progress)
+  const ProgressFunction& progress, SaliencyWorkspace::Internals& ws)
 {
   const int radius = VotingRadius(p.Scale);
   const int n = p.AngularExponent;
   const int threads = WorkQueue::ThreadCount(p.NumberOfThreads);
-  const TilePlan plan = PlanTiles(region, radius, threads, n);
+  const TilePlan plan = PlanTiles(region, radius, n);
   const int fw = plan.FFTW, fh = plan.FFTH;
   if (stats)
   {
@@ -452,9 +468,30 @@ bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& re
   }
   const auto c = HarmonicCoefficients(n);
   const float kappa = static_cast<float>(Normalisation(p.Scale));
-  const KernelSet kernels = KernelSpectra(p.Scale, radius, n, fw, fh);
-  const std::vector<cv::Mat>& W = *kernels;
-  std::vector<TileBuffers> buffers(threads);
+  if (ws.Sigma != p.Scale || ws.N != n || ws.FW != fw || ws.FH != fh)
+  {
+    ws.Kernels.clear(); // free the old ones first: never two sets at once
+    ws.Kernels = ComputeKernelSpectra(p.Scale, radius, n, fw, fh);
+    ws.Sigma = p.Scale;
+    ws.N = n;
+    ws.FW = fw;
+    ws.FH = fh;
+  }
+  const std::vector<cv::Mat>& W = ws.Kernels;
+  const cv::Mat& W0 = W[0]; // real: w_0 is real and even
+  if (ws.Tiles.size() > std::size_t(threads))
+  {
+    ws.Tiles.resize(threads);
+  }
+  for (TileBuffers& t : ws.Tiles)
+  {
+    if (t.Tokens.rows != fh || t.Tokens.cols != fw)
+    {
+      t = TileBuffers(); // release before allocating another size
+    }
+  }
+  ws.Tiles.resize(threads);
+  std::vector<TileBuffers>& buffers = ws.Tiles;
   std::mutex buffersMutex;
   std::vector<int> freeBuffers;
   for (int i = 0; i < threads; ++i)
@@ -473,13 +510,16 @@ bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& re
         freeBuffers.pop_back();
       }
       TileBuffers& b = buffers[slot];
-      if (b.Real.empty())
+      for (cv::Mat* m : { &b.Tokens, &b.U0, &b.Z })
       {
-        b.Real.create(fh, fw, CV_32F);
-        b.Tokens.create(fh, fw, CV_32FC2);
-        b.U0.create(fh, fw, CV_32FC2);
-        b.Z.create(fh, fw, CV_32FC2);
+        if (m->rows != fh || m->cols != fw)
+        {
+          m->create(fh, fw, CV_32FC2);
+          AdviseHugePages(m->data, m->total() * m->elemSize());
+        }
       }
+      // f_0 is real: it lives in U0's memory until its spectrum is taken (U0 is written after).
+      cv::Mat real0(fh, fw, CV_32F, b.U0.data);
       const int tx = tile % plan.CountX, ty = tile / plan.CountX;
       PixelRegion out;
       out.X0 = region.X0 + tx * plan.TileW;
@@ -491,24 +531,24 @@ bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& re
       const auto col = [&](const SaliencyToken& t) { return (t.X - out.X0 + fw) % fw; };
 
       // k = 0: f_0 = s + b (real input, so a real-to-complex transform)
-      b.Real.setTo(0);
+      real0.setTo(0);
       for (const SaliencyToken& t : near)
       {
-        b.Real.at<float>(row(t), col(t)) = t.Stick + t.Ball;
+        real0.at<float>(row(t), col(t)) = t.Stick + t.Ball;
       }
-      cv::dft(b.Real, b.Tokens, cv::DFT_COMPLEX_OUTPUT);
+      cv::dft(real0, b.Tokens, cv::DFT_COMPLEX_OUTPUT);
       {
         const float c0 = static_cast<float>(c[0]), c1 = static_cast<float>(c[1]);
         for (int v = 0; v < fh; ++v)
         {
           const cfloat* F = b.Tokens.ptr<cfloat>(v);
-          const cfloat* W0 = W[0].ptr<cfloat>(v);
+          const float* W0r = W0.ptr<float>(v);
           const cfloat* W2 = W[1].ptr<cfloat>(v);
           cfloat* U0 = b.U0.ptr<cfloat>(v);
           cfloat* Z = b.Z.ptr<cfloat>(v);
           for (int u = 0; u < fw; ++u)
           {
-            U0[u] = c0 * Mul(F[u], W0[u]);
+            U0[u] = (c0 * W0r[u]) * F[u];
             Z[u] = c1 * Mul(F[u], W2[u]);
           }
         }
@@ -530,7 +570,7 @@ bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& re
         const cv::Mat* Wu = k <= n ? &W[k] : nullptr;                      // W_{2k}
         const cv::Mat& Wzp = W[k + 1];                                     // W_{2k+2}
         const cv::Mat* Wzm = k <= n - 1 ? &W[k - 1] : nullptr; // W_{2-2k} = conj W_{2k-2}
-        const bool zmIsConj = k >= 2;                          // W_0 is its own conj
+        const bool zmIsConj = k >= 2;                          // W_0 is real
         for (int v = 0; v < fh; ++v)
         {
           const int vm = v == 0 ? 0 : fh - v;
@@ -569,7 +609,7 @@ bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& re
           }
           if (Wzm)
           {
-            const cfloat* WZM = Wzm->ptr<cfloat>(v);
+            const cfloat* WZM = zmIsConj ? Wzm->ptr<cfloat>(v) : nullptr;
             // k = 1: F_{-1} W_0 (W_0 is real); k ≥ 2: F_{-k} conj(W_{2k-2}) = conj(F_k(−ω) W)
             if (zmIsConj)
             {
@@ -581,10 +621,11 @@ bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& re
             }
             else
             {
-              Z[0] += cZm * Mul(std::conj(Fm[0]), WZM[0]);
+              const float* W0z = W0.ptr<float>(v);
+              Z[0] += (cZm * W0z[0]) * std::conj(Fm[0]);
               for (int u = 1; u < fw; ++u)
               {
-                Z[u] += cZm * Mul(std::conj(Fm[fw - u]), WZM[u]);
+                Z[u] += (cZm * W0z[u]) * std::conj(Fm[fw - u]);
               }
             }
           }
@@ -592,21 +633,22 @@ bool VoteFourier(const std::vector<SaliencyToken>& tokens, const PixelRegion& re
       }
       // Inverse transforms: only the first out.Height rows (the tile's pixels) are needed.
       // u0 is real (its spectrum is Hermitian): a complex-to-real inverse, half the work.
-      cv::dft(b.U0, b.Real, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
+      cv::Mat u0(fh, fw, CV_32F, b.Tokens.data); // F_k is no longer needed
+      cv::dft(b.U0, u0, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
       cv::dft(b.Z, b.Z, cv::DFT_INVERSE | cv::DFT_SCALE);
       // Self votes are not in the kernels (w_j(0) = 0): add the tokens' own tensors.
       for (const SaliencyToken& t : near)
       {
         if (t.X >= out.X0 && t.X < out.X0 + out.Width && t.Y >= out.Y0 && t.Y < out.Y0 + out.Height)
         {
-          b.Real.at<float>(t.Y - out.Y0, t.X - out.X0) += kappa * (t.Stick + t.Ball);
+          u0.at<float>(t.Y - out.Y0, t.X - out.X0) += kappa * (t.Stick + t.Ball);
           b.Z.at<cfloat>(t.Y - out.Y0, t.X - out.X0) +=
             kappa * t.Stick * cfloat(t.Cos2Beta, t.Sin2Beta);
         }
       }
       for (int y = 0; y < out.Height; ++y)
       {
-        const float* U0 = b.Real.ptr<float>(y);
+        const float* U0 = u0.ptr<float>(y);
         const cfloat* Z = b.Z.ptr<cfloat>(y);
         const std::size_t row =
           std::size_t(out.Y0 - region.Y0 + y) * region.Width + (out.X0 - region.X0);
@@ -702,9 +744,14 @@ std::vector<SaliencyToken> ExtractTokens(
   const cv::Mat image(height, width, CV_32F, const_cast<float*>(grey));
   // The gradient is kept only as Canny's CV_16S input (4 bytes per pixel for both components);
   // the float Sobel result is a transient.
-  cv::Mat dx, dy, edges;
+  cv::Mat dx(height, width, CV_16S), dy(height, width, CV_16S), edges(height, width, CV_8U);
+  for (cv::Mat* m : { &dx, &dy, &edges })
   {
-    cv::Mat g;
+    AdviseHugePages(m->data, m->total() * m->elemSize());
+  }
+  {
+    cv::Mat g(height, width, CV_32F);
+    AdviseHugePages(g.data, g.total() * g.elemSize());
     cv::Sobel(image, g, CV_32F, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
     g.convertTo(dx, CV_16S, GradientQuantum);
     cv::Sobel(image, g, CV_32F, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
@@ -780,7 +827,7 @@ VotingMethod ChooseVotingMethod(
   const int radius = VotingRadius(scale);
   const double disc = M_PI * radius * radius;
   const double direct = 1.0e-9 * double(tokens) * disc;
-  const TilePlan plan = PlanTiles(region, radius, 1, angularExponent);
+  const TilePlan plan = PlanTiles(region, radius, angularExponent);
   const double cells = double(plan.FFTW) * plan.FFTH * plan.CountX * plan.CountY;
   const double fourier = cells * (11e-9 * (angularExponent + 3) + 8e-9 * (angularExponent + 1));
   return direct <= fourier ? VotingMethod::Direct : VotingMethod::Fourier;
@@ -801,7 +848,7 @@ const char* VotingMethodName(VotingMethod method)
 
 bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& region,
   const SaliencyParameters& p, const SaliencyMaps& maps, SaliencyStatistics* stats,
-  const ProgressFunction& progress)
+  const ProgressFunction& progress, SaliencyWorkspace* workspace)
 {
   ValidateParameters(p);
   CheckRegion(region);
@@ -836,13 +883,17 @@ bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& reg
   {
     stats->MethodUsed = method;
   }
-  return method == VotingMethod::Direct ? VoteDirect(near, region, p, maps, progress)
-                                        : VoteFourier(near, region, p, maps, stats, progress);
+  if (method == VotingMethod::Direct)
+  {
+    return VoteDirect(near, region, p, maps, progress);
+  }
+  SaliencyWorkspace::Internals local;
+  return VoteFourier(near, region, p, maps, stats, progress, workspace ? *workspace->Impl : local);
 }
 
 bool ComputeSaliency(float* grey, int width, int height, const PixelRegion& region,
   const SaliencyParameters& p, const SaliencyMaps& maps, SaliencyStatistics* stats,
-  const ProgressFunction& progress)
+  const ProgressFunction& progress, SaliencyWorkspace* workspace)
 {
   ValidateParameters(p);
   if (width <= 0 || height <= 0 || !grey)
@@ -863,7 +914,8 @@ bool ComputeSaliency(float* grey, int width, int height, const PixelRegion& regi
   }
   const bool done = VoteTokens(tokens, region, p, maps, stats,
     progress ? ProgressFunction([&](double f) { return progress(0.05 + 0.95 * f); })
-             : ProgressFunction());
+             : ProgressFunction(),
+    workspace);
   if (stats)
   {
     stats->NonFinitePixels = bad;

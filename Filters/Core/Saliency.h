@@ -59,6 +59,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -133,6 +134,31 @@ struct SaliencyToken
   float Sin2Beta = 0.f; ///< sin 2β
 };
 
+/**
+ * Memory kept between computations: the Fourier kernel spectra (they depend only on σ, n and the
+ * tile size) and the per-thread FFT tile buffers. Passing the same workspace to repeated runs
+ * (a filter re-executing when a parameter changes) saves recomputing the kernels and faulting
+ * fresh pages in; GetBytes() says how much it holds and Release() frees it. One computation at a
+ * time may use a workspace. Without one, everything is allocated and freed within the call.
+ */
+class SaliencyWorkspace
+{
+public:
+  SaliencyWorkspace();
+  ~SaliencyWorkspace();
+  SaliencyWorkspace(const SaliencyWorkspace&) = delete;
+  SaliencyWorkspace& operator=(const SaliencyWorkspace&) = delete;
+  void Release();
+  std::size_t GetBytes() const;
+  struct Internals;
+
+private:
+  std::unique_ptr<Internals> Impl;
+  friend bool VoteTokens(const std::vector<SaliencyToken>&, const PixelRegion&,
+    const SaliencyParameters&, const SaliencyMaps&, struct SaliencyStatistics*,
+    const std::function<bool(double)>&, SaliencyWorkspace*);
+};
+
 /// Called with the fraction done in [0, 1]; return false to abort. Called from the calling thread.
 using ProgressFunction = std::function<bool(double)>;
 
@@ -197,12 +223,14 @@ std::vector<SaliencyToken> ExtractTokens(
  */
 bool ComputeSaliency(float* grey, int width, int height, const PixelRegion& region,
   const SaliencyParameters& parameters, const SaliencyMaps& maps,
-  SaliencyStatistics* statistics = nullptr, const ProgressFunction& progress = {});
+  SaliencyStatistics* statistics = nullptr, const ProgressFunction& progress = {},
+  SaliencyWorkspace* workspace = nullptr);
 
 /// Voting of given tokens only (no edge detection): used by ComputeSaliency and by tests.
 bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& region,
   const SaliencyParameters& parameters, const SaliencyMaps& maps,
-  SaliencyStatistics* statistics = nullptr, const ProgressFunction& progress = {});
+  SaliencyStatistics* statistics = nullptr, const ProgressFunction& progress = {},
+  SaliencyWorkspace* workspace = nullptr);
 
 /// The method `Automatic` would choose for this many tokens, region, σ and n (a cost model).
 VotingMethod ChooseVotingMethod(

@@ -3,7 +3,9 @@
 // σ = 3, 5, 10, 20, with one and two threads, against the reference measured in the same
 // process: one 1024² complex forward cv::dft (CV_32FC2). Counters:
 //   xDFT        time of the stage / time of the reference DFT (goal ≤ 4 for the whole filter)
-//   bytes/px    peak heap allocated by the stage per pixel, beyond its input and output
+//   bytes/px    peak heap allocated by the stage per pixel beyond its input and output, on a
+//               first (cold) run that also builds its workspace (FFT kernels, tile buffers)
+//   ws bytes/px what the workspace keeps between runs (included in bytes/px)
 //   tokens      edge tokens that voted
 // Run: build/bin/MonocleBenchmarkSaliency [--benchmark_filter=...]
 #include "AllocationCounter.h"
@@ -106,20 +108,25 @@ void BM_CoreSaliency(benchmark::State& state)
   const monocle::SaliencyMaps maps{ l1.data(), l2.data(), theta.data(), cs.data(), js.data() };
   cv::Mat grey = Photo().clone();
   monocle::SaliencyStatistics stats;
+  monocle::SaliencyWorkspace workspace;
+  // cold run: the memory figure
+  monocle::benchmarking::ResetPeak();
+  monocle::ComputeSaliency(
+    grey.ptr<float>(), Size, Size, { 0, 0, Size, Size }, p, maps, &stats, {}, &workspace);
+  const std::size_t peak = monocle::benchmarking::PeakSinceReset();
   double seconds = 0;
-  std::size_t peak = 0;
   for (auto _ : state)
   {
-    monocle::benchmarking::ResetPeak();
     const auto t0 = Clock::now();
-    monocle::ComputeSaliency(grey.ptr<float>(), Size, Size, { 0, 0, Size, Size }, p, maps, &stats);
+    monocle::ComputeSaliency(
+      grey.ptr<float>(), Size, Size, { 0, 0, Size, Size }, p, maps, &stats, {}, &workspace);
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
-    peak = std::max(peak, monocle::benchmarking::PeakSinceReset());
   }
   const double perCall = seconds / state.iterations();
   state.counters["xDFT"] = perCall / Reference(threads);
   state.counters["ms"] = perCall * 1e3;
   state.counters["bytes/px"] = double(peak) / n;
+  state.counters["ws bytes/px"] = double(workspace.GetBytes()) / n;
   state.counters["tokens"] = double(stats.Tokens);
   state.SetLabel(monocle::VotingMethodName(stats.MethodUsed));
 }
@@ -142,17 +149,18 @@ void BM_vtkMonocleSaliency(benchmark::State& state)
   filter->SetInputData(image);
   filter->SetScale(sigma);
   filter->SetNumberOfThreads(threads);
+  // cold run: the memory figure (the output's five float maps are subtracted below)
+  monocle::benchmarking::ResetPeak();
+  filter->Update();
+  const std::size_t peak = monocle::benchmarking::PeakSinceReset();
   double seconds = 0;
-  std::size_t peak = 0;
   for (auto _ : state)
   {
     filter->Modified();
-    monocle::benchmarking::ResetPeak();
+    filter->GetOutput()->ReleaseData(); // as a pipeline re-run: a new output every time
     const auto t0 = Clock::now();
     filter->Update();
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
-    peak = std::max(peak, monocle::benchmarking::PeakSinceReset());
-    filter->GetOutput()->ReleaseData(); // the next Update allocates its output again
   }
   const double perCall = seconds / state.iterations();
   const double outputBytes = 5.0 * sizeof(float); // the five output maps

@@ -50,8 +50,7 @@ int main(int argc, char* argv[])
   colors->SetInputConnection(saliency->GetOutputPort());
   colors->SetLookupTable(lut);
   colors->SetOutputFormatToRGB();
-  colors->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "CurveSaliency");
+  colors->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "CurveSaliency");
 
   vtkNew<vtkImageActor> actor;
   actor->GetMapper()->SetInputConnection(colors->GetOutputPort());
