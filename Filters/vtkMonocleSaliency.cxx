@@ -273,13 +273,25 @@ int vtkMonocleSaliency::RequestData(
   bool finished = false;
   try
   {
-    finished =
-      monocle::ComputeSaliency(grey.data(), width, height, region, Parameters(this), maps, &stats,
+    // ComputeSaliency in two steps, so that the grey copy is freed before voting, the stage
+    // that needs the most memory.
+    const monocle::SaliencyParameters parameters = Parameters(this);
+    monocle::ValidateParameters(parameters);
+    stats.NonFinitePixels = monocle::ReplaceNonFinite(grey.data(), grey.size());
+    const auto tokens = monocle::ExtractTokens(grey.data(), width, height, parameters);
+    std::vector<float>().swap(grey);
+    this->UpdateProgress(0.05);
+    if (!this->GetAbortExecute())
+    {
+      finished = monocle::VoteTokens(
+        tokens, region, parameters, maps, &stats,
         [this](double fraction)
         {
-          this->UpdateProgress(fraction);
+          this->UpdateProgress(0.05 + 0.95 * fraction);
           return !this->GetAbortExecute();
-        });
+        },
+        this->Workspace);
+    }
   }
   catch (const std::exception& e)
   {
