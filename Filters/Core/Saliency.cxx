@@ -316,10 +316,10 @@ constexpr int PlanningThreads = 2;
 
 TilePlan PlanTiles(const PixelRegion& region, int radius, int n)
 {
-  // Keep the Fourier working set within 20 bytes per output pixel (at least 4 MB): smaller tiles
+  // Keep the Fourier working set within 19 bytes per output pixel (at least 4 MB): smaller tiles
   // trade some padding overhead for a bounded memory footprint.
   const std::size_t budget =
-    std::max<std::size_t>(std::size_t(20) * region.Width * region.Height, 4u << 20);
+    std::max<std::size_t>(std::size_t(19) * region.Width * region.Height, 4u << 20);
   TilePlan best;
   double bestCost = std::numeric_limits<double>::max();
   for (int ty = 1; ty <= 16; ++ty)
