@@ -87,7 +87,7 @@ public:
 
   ///@{
   /**
-   * n in the angular profile cos^{2n} of the stick field, 1..8 (default 2): higher is more
+   * n in the angular profile cos^{2n} of the stick field, 1..8 (default 4): higher is more
    * selective in direction, and costs one more FFT per step.
    */
   vtkSetClampMacro(AngularExponent, int, 1, 8);
@@ -148,7 +148,7 @@ protected:
   double Scale = 5.0;
   double LowThreshold = 0.25;
   double HighThreshold = 0.6;
-  int AngularExponent = 2;
+  int AngularExponent = 4;
   int VotingMethod = AUTOMATIC;
   int NumberOfThreads = 0;
   vtkIdType MaximumNumberOfPixels = vtkIdType(1) << 26;

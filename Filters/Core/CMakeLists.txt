@@ -5,10 +5,12 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(Threads REQUIRED)
 
 set(monocle_core_sources
+  EdgeTracer.cxx
   LargeBuffer.cxx
   Saliency.cxx
   WorkQueue.cxx)
 set(monocle_core_headers
+  EdgeTracer.h
   LargeBuffer.h
   Saliency.h
   WorkQueue.h)

@@ -198,6 +198,11 @@ void ScatterRow(const SaliencyToken& t, const DiscRow& row, int d0, int d1, floa
     {
       a = h * h;
     }
+    else if (N == 4)
+    {
+      a = h * h;
+      a *= a;
+    }
     else if (N == 0) // any n
     {
       for (int e = 1; e < n; ++e)
@@ -226,7 +231,10 @@ bool VoteDirect(const std::vector<SaliencyToken>& tokens, const PixelRegion& reg
   const float c0 = static_cast<float>(c[0]), c1 = static_cast<float>(c[1]);
   const float kappa = static_cast<float>(Normalisation(p.Scale));
   const auto disc = Disc(p.Scale, radius);
-  const auto scatter = n == 1 ? &ScatterRow<1> : n == 2 ? &ScatterRow<2> : &ScatterRow<0>;
+  const auto scatter = n == 1 ? &ScatterRow<1>
+    : n == 2                  ? &ScatterRow<2>
+    : n == 4                  ? &ScatterRow<4>
+                              : &ScatterRow<0>;
   // Accumulate in place: Lambda1 ← u0, Lambda2 ← Re z, Orientation ← Im z.
   float* u0 = maps.Lambda1;
   float* zr = maps.Lambda2;

@@ -88,7 +88,7 @@ struct SaliencyParameters
   double Scale = 5.0;         ///< σ of the voting field, pixels, in [0.5, 200]
   double LowThreshold = 0.25; ///< Canny low threshold (Sobel L2 magnitude, intensities in [0,1])
   double HighThreshold = 0.6; ///< Canny high threshold; == LowThreshold disables hysteresis
-  int AngularExponent = 2;    ///< n of cos^{2n}: angular selectivity of the stick field, 1..8
+  int AngularExponent = 4;    ///< n of cos^{2n}: angular selectivity of the stick field, 1..8
   VotingMethod Method = VotingMethod::Automatic;
   int NumberOfThreads = 0; ///< 0: std::thread::hardware_concurrency()
 };
@@ -234,7 +234,7 @@ bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& reg
 
 /// The method `Automatic` would choose for this many tokens, region, σ and n (a cost model).
 VotingMethod ChooseVotingMethod(
-  std::size_t tokens, const PixelRegion& region, double scale, int angularExponent = 2);
+  std::size_t tokens, const PixelRegion& region, double scale, int angularExponent = 4);
 
 /// Name of a method ("Automatic", "Direct", "Fourier").
 const char* VotingMethodName(VotingMethod method);

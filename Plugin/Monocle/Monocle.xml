@@ -39,7 +39,7 @@
         <DoubleRangeDomain name="range" min="0.5" max="200.0"/>
         <Documentation>Sigma of the voting field in pixels. Larger scales bridge larger gaps and smooth more; votes reach ceil(3 sigma) pixels.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="AngularExponent" command="SetAngularExponent" number_of_elements="1" default_values="2" panel_visibility="advanced">
+      <IntVectorProperty name="AngularExponent" command="SetAngularExponent" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="8"/>
         <Documentation>n in the angular profile cos^(2n) of the stick voting field: higher is more selective in direction.</Documentation>
       </IntVectorProperty>

@@ -1,0 +1,618 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// §2.2–2.3 — edge finding and extraction. The contract is in EdgeTracer.h.
+#include "EdgeTracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+namespace monocle
+{
+namespace
+{
+// The 8 neighbours in a fixed order (ties between equally smooth candidates go to the first).
+constexpr int NeighbourX[8] = { 1, 1, 0, -1, -1, -1, 0, 1 };
+constexpr int NeighbourY[8] = { 0, 1, 1, 1, 0, -1, -1, -1 };
+// A candidate must lie ahead: its step within 70° of the oriented tangent.
+const double AheadCosine = std::cos(70.0 * M_PI / 180.0);
+// A closed curve: the chain returns next to its first pixel after at least this many pixels.
+constexpr std::size_t MinimumLoop = 8;
+
+using Pixel = std::pair<int, int>;
+
+inline std::int64_t Key(int x, int y)
+{
+  return (std::int64_t(y) << 32) | std::uint32_t(x);
+}
+
+inline bool Smaller(const Pixel& a, const Pixel& b) // (y, x) order
+{
+  return a.second != b.second ? a.second < b.second : a.first < b.first;
+}
+
+// How a growth ended.
+struct Stop
+{
+  bool AtJunction = false;
+  int X = -1, Y = -1; // the junction pixel the growth did not enter
+};
+} // namespace
+
+EdgeTracer::EdgeTracer(const SaliencyView& view, const EdgeTracerParameters& parameters)
+  : View(view)
+  , Parameters(parameters)
+{
+  if (view.Width <= 0 || view.Height <= 0)
+  {
+    throw EdgeTracerError("the saliency field is empty");
+  }
+  if (!view.CurveSaliency || !view.Lambda1 || !view.Orientation || !view.JunctionSaliency)
+  {
+    throw EdgeTracerError(
+      "the saliency field lacks CurveSaliency, Lambda1, Orientation or JunctionSaliency");
+  }
+  const EdgeTracerParameters& p = parameters;
+  if (!(p.SearchRadius >= 0.5 && p.SearchRadius <= 1000))
+  {
+    throw EdgeTracerError("SearchRadius must be in [0.5, 1000] pixels");
+  }
+  if (!(p.MinimumSaliency > 0 && std::isfinite(p.MinimumSaliency)))
+  {
+    throw EdgeTracerError("MinimumSaliency must be positive");
+  }
+  if (!(p.JunctionThreshold > 0 && p.JunctionThreshold <= 0.25))
+  {
+    throw EdgeTracerError("JunctionThreshold must be in (0, 0.25]");
+  }
+  if (!(p.JunctionRadius >= 0.5 && p.JunctionRadius <= 100))
+  {
+    throw EdgeTracerError("JunctionRadius must be in [0.5, 100] pixels");
+  }
+  if (p.MaximumLength < 2)
+  {
+    throw EdgeTracerError("MaximumLength must be at least 2");
+  }
+}
+
+float EdgeTracer::Sample(const float* map, double x, double y) const
+{
+  x = std::min(std::max(x, 0.0), double(this->View.Width - 1));
+  y = std::min(std::max(y, 0.0), double(this->View.Height - 1));
+  const int x0 = std::min(int(x), this->View.Width - 2 < 0 ? 0 : this->View.Width - 2);
+  const int y0 = std::min(int(y), this->View.Height - 2 < 0 ? 0 : this->View.Height - 2);
+  const int x1 = std::min(x0 + 1, this->View.Width - 1);
+  const int y1 = std::min(y0 + 1, this->View.Height - 1);
+  const double ax = x - x0, ay = y - y0;
+  return static_cast<float>((1 - ax) * (1 - ay) * this->At(map, x0, y0) +
+    ax * (1 - ay) * this->At(map, x1, y0) + (1 - ax) * ay * this->At(map, x0, y1) +
+    ax * ay * this->At(map, x1, y1));
+}
+
+void EdgeTracer::Normal(int x, int y, double* nx, double* ny) const
+{
+  const double theta = this->At(this->View.Orientation, x, y);
+  *nx = -std::sin(theta);
+  *ny = std::cos(theta);
+}
+
+bool EdgeTracer::IsCrest(int x, int y) const
+{
+  if (x < 0 || y < 0 || x >= this->View.Width || y >= this->View.Height)
+  {
+    return false;
+  }
+  const float cs = this->At(this->View.CurveSaliency, x, y);
+  if (!(cs >= this->Parameters.MinimumSaliency))
+  {
+    return false;
+  }
+  double nx, ny;
+  this->Normal(x, y, &nx, &ny);
+  return cs > this->Sample(this->View.CurveSaliency, x + nx, y + ny) &&
+    cs >= this->Sample(this->View.CurveSaliency, x - nx, y - ny);
+}
+
+bool EdgeTracer::IsJunction(int x, int y) const
+{
+  // λ2 = λ1 − CurveSaliency: the junction map is a ratio, also high a pixel off a curve where both
+  // eigenvalues are small; a junction also needs a second orientation of real strength.
+  const std::size_t k = std::size_t(y) * this->View.Width + x;
+  return this->View.JunctionSaliency[k] >= this->Parameters.JunctionThreshold &&
+    this->View.Lambda1[k] - this->View.CurveSaliency[k] >= this->Parameters.JunctionMinimumLambda2;
+}
+
+bool EdgeTracer::IsBlocked(int x, int y, int* junctionX, int* junctionY) const
+{
+  float best = -1;
+  for (int k = -1; k < 8; ++k)
+  {
+    const int qx = x + (k < 0 ? 0 : NeighbourX[k]), qy = y + (k < 0 ? 0 : NeighbourY[k]);
+    if (qx < 0 || qy < 0 || qx >= this->View.Width || qy >= this->View.Height ||
+      !this->IsJunction(qx, qy))
+    {
+      continue;
+    }
+    const float js = this->At(this->View.JunctionSaliency, qx, qy);
+    if (js > best)
+    {
+      best = js;
+      if (junctionX)
+      {
+        *junctionX = qx;
+        *junctionY = qy;
+      }
+    }
+  }
+  return best >= 0;
+}
+
+bool EdgeTracer::FindEdge(double x, double y, int* crestX, int* crestY, std::string* reason) const
+{
+  const auto refuse = [reason](const std::string& why)
+  {
+    if (reason)
+    {
+      *reason = why;
+    }
+    return false;
+  };
+  if (!std::isfinite(x) || !std::isfinite(y) || x < -0.5 || y < -0.5 ||
+    x >= this->View.Width - 0.5 || y >= this->View.Height - 0.5)
+  {
+    return refuse(
+      "the click (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the image");
+  }
+  // §2.2: the crest pixel nearest to the click within SearchRadius (the most salient on ties).
+  // The paper's steepest ascent on λ1 was tried first: on photos it can climb past a near edge
+  // to a stronger structure (measured: a click 5 px from an edge snapped 7.4 px away), so the
+  // nearest crest is searched for directly — the same "closest edge point", found exactly.
+  const double radius = this->Parameters.SearchRadius;
+  const int r = int(std::floor(radius));
+  const int x0 = std::max(0, int(std::floor(x - r))),
+            x1 = std::min(this->View.Width - 1, int(std::ceil(x + r)));
+  const int y0 = std::max(0, int(std::floor(y - r))),
+            y1 = std::min(this->View.Height - 1, int(std::ceil(y + r)));
+  int cx = -1, cy = -1;
+  double bestDistance = radius;
+  float bestSaliency = -1;
+  for (int qy = y0; qy <= y1; ++qy)
+  {
+    for (int qx = x0; qx <= x1; ++qx)
+    {
+      const double d = std::hypot(qx - x, qy - y);
+      if (d > bestDistance + 1e-12 || !this->IsCrest(qx, qy) || this->IsBlocked(qx, qy))
+      {
+        continue; // pixels at a junction are where edges end, not edge points
+      }
+      const float cs = this->At(this->View.CurveSaliency, qx, qy);
+      if (d < bestDistance - 1e-12 || cs > bestSaliency)
+      {
+        bestDistance = d;
+        bestSaliency = cs;
+        cx = qx;
+        cy = qy;
+      }
+    }
+  }
+  if (cx < 0)
+  {
+    return refuse("no salient edge within " + std::to_string(radius) + " px of the click (" +
+      std::to_string(x) + ", " + std::to_string(y) + ")");
+  }
+  *crestX = cx;
+  *crestY = cy;
+  if (reason)
+  {
+    reason->clear();
+  }
+  return true;
+}
+
+namespace
+{
+// One-directional growth of a chain (§2.3). Kept outside the class to share the visited set.
+struct Growth
+{
+  std::vector<Pixel> Pixels; // not including the start pixel
+  bool Closed = false;
+  Stop End;
+};
+} // namespace
+
+// Grows from (x, y) in the direction (tx, ty); pixels in `visited` are never entered (the start
+// pixel is there: returning next to it closes the curve).
+static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
+  const EdgeTracerParameters& p, int x, int y, double tx, double ty,
+  std::unordered_set<std::int64_t>& visited, int startX, int startY, std::size_t already)
+{
+  Growth g;
+  int cx = x, cy = y;
+  for (;;)
+  {
+    if (int(already + g.Pixels.size()) >= p.MaximumLength)
+    {
+      break;
+    }
+    const double theta = view.Orientation[std::size_t(cy) * view.Width + cx];
+    double ux = std::cos(theta), uy = std::sin(theta);
+    if (ux * tx + uy * ty < 0)
+    {
+      ux = -ux;
+      uy = -uy;
+    }
+    int bestK = -1;
+    double bestScore = 1e30;
+    bool closes = false;
+    for (int k = 0; k < 8; ++k)
+    {
+      const int qx = cx + NeighbourX[k], qy = cy + NeighbourY[k];
+      const double len = (k % 2) ? M_SQRT2 : 1.0;
+      const double along = (NeighbourX[k] * ux + NeighbourY[k] * uy) / len;
+      if (along < AheadCosine)
+      {
+        continue;
+      }
+      if (qx < 0 || qy < 0 || qx >= view.Width || qy >= view.Height)
+      {
+        continue;
+      }
+      if (visited.count(Key(qx, qy)))
+      {
+        if (qx == startX && qy == startY && already + g.Pixels.size() + 1 >= MinimumLoop)
+        {
+          closes = true;
+        }
+        continue;
+      }
+      if (!tracer.IsCrest(qx, qy))
+      {
+        continue;
+      }
+      const double thetaQ = view.Orientation[std::size_t(qy) * view.Width + qx];
+      const double turn = 1.0 - std::fabs(std::cos(thetaQ) * ux + std::sin(thetaQ) * uy);
+      const double score = (1.0 - along) + turn;
+      if (score < bestScore)
+      {
+        bestScore = score;
+        bestK = k;
+      }
+    }
+    if (bestK < 0)
+    {
+      g.Closed = closes;
+      if (!closes)
+      {
+        // Where curves meet, λ2 grows and CurveSaliency falls: the crest often fades just before
+        // the junction. A junction pixel within two steps ahead still stops the edge there.
+        for (int d = 1; d <= 2 && !g.End.AtJunction; ++d)
+        {
+          for (int k = 0; k < 8; ++k)
+          {
+            const double len = (k % 2) ? M_SQRT2 : 1.0;
+            if ((NeighbourX[k] * ux + NeighbourY[k] * uy) / len < AheadCosine)
+            {
+              continue;
+            }
+            const int qx = cx + d * NeighbourX[k], qy = cy + d * NeighbourY[k];
+            if (qx >= 0 && qy >= 0 && qx < view.Width && qy < view.Height &&
+              tracer.IsJunction(qx, qy))
+            {
+              g.End.AtJunction = true;
+              g.End.X = qx;
+              g.End.Y = qy;
+              break;
+            }
+          }
+        }
+      }
+      break;
+    }
+    const int nx = cx + NeighbourX[bestK], ny = cy + NeighbourY[bestK];
+    // A junction at the next pixel or beside it (the crest may cut a corner diagonally past the
+    // junction's own pixel, whose CurveSaliency is low). Direction-free, so that growing either
+    // way along a crest stops at the same pixel.
+    int jx = nx, jy = ny;
+    const bool junction = tracer.IsBlocked(nx, ny, &jx, &jy);
+    if (junction)
+    {
+      if (closes)
+      {
+        g.Closed = true;
+        break;
+      }
+      g.End.AtJunction = true;
+      g.End.X = jx;
+      g.End.Y = jy;
+      break;
+    }
+    g.Pixels.emplace_back(nx, ny);
+    visited.insert(Key(nx, ny));
+    tx = ux;
+    ty = uy;
+    cx = nx;
+    cy = ny;
+  }
+  return g;
+}
+
+void EdgeTracer::Refine(EdgePoint& q) const
+{
+  double nx, ny;
+  this->Normal(q.X, q.Y, &nx, &ny);
+  const double a = this->Sample(this->View.CurveSaliency, q.X - nx, q.Y - ny);
+  const double b = this->At(this->View.CurveSaliency, q.X, q.Y);
+  const double c = this->Sample(this->View.CurveSaliency, q.X + nx, q.Y + ny);
+  const double curvature = a - 2 * b + c;
+  double offset = curvature < 0 ? 0.5 * (a - c) / curvature : 0.0;
+  offset = std::min(0.5, std::max(-0.5, offset));
+  q.SubX = q.X + offset * nx;
+  q.SubY = q.Y + offset * ny;
+  q.Saliency = static_cast<float>(b);
+}
+
+TracedEdge EdgeTracer::FromChain(const std::vector<std::pair<int, int>>& chain, bool closed) const
+{
+  TracedEdge e;
+  e.Closed = closed;
+  e.Points.resize(chain.size());
+  double sum = 0;
+  for (std::size_t i = 0; i < chain.size(); ++i)
+  {
+    EdgePoint& q = e.Points[i];
+    q.X = chain[i].first;
+    q.Y = chain[i].second;
+    this->Refine(q);
+    sum += q.Saliency;
+  }
+  // Tangents from the Orientation map, oriented along the chain.
+  for (std::size_t i = 0; i < chain.size(); ++i)
+  {
+    EdgePoint& q = e.Points[i];
+    const double theta = this->At(this->View.Orientation, q.X, q.Y);
+    double tx = std::cos(theta), ty = std::sin(theta);
+    std::size_t prev = i > 0 ? i - 1 : (closed ? chain.size() - 1 : i);
+    std::size_t next = i + 1 < chain.size() ? i + 1 : (closed ? 0 : i);
+    const double dx = chain[next].first - chain[prev].first;
+    const double dy = chain[next].second - chain[prev].second;
+    if (tx * dx + ty * dy < 0)
+    {
+      tx = -tx;
+      ty = -ty;
+    }
+    q.TangentX = tx;
+    q.TangentY = ty;
+  }
+  e.MeanSaliency = chain.empty() ? 0.0 : sum / chain.size();
+  return e;
+}
+
+TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
+{
+  if (!this->IsCrest(x, y))
+  {
+    throw EdgeTracerError("Trace needs a crest pixel; (" + std::to_string(x) + ", " +
+      std::to_string(y) + ") is not one (use FindEdge)");
+  }
+  const EdgeTracerParameters& p = this->Parameters;
+  const auto tangentAt = [this](int px, int py, double* tx, double* ty)
+  {
+    const double theta = this->At(this->View.Orientation, px, py);
+    *tx = std::cos(theta);
+    *ty = std::sin(theta);
+  };
+
+  if (this->IsBlocked(x, y))
+  {
+    throw EdgeTracerError("(" + std::to_string(x) + ", " + std::to_string(y) +
+      ") is at a junction: an edge starts from one of its own pixels");
+  }
+  // 1. Grow both ways from the seed.
+  std::unordered_set<std::int64_t> visited{ Key(x, y) };
+  double tx, ty;
+  tangentAt(x, y, &tx, &ty);
+  Growth forward = GrowChain(*this, this->View, p, x, y, tx, ty, visited, x, y, 1);
+  std::vector<Pixel> chain;
+  bool closed = forward.Closed;
+  if (closed)
+  {
+    chain.emplace_back(x, y);
+    chain.insert(chain.end(), forward.Pixels.begin(), forward.Pixels.end());
+  }
+  else
+  {
+    Growth backward =
+      GrowChain(*this, this->View, p, x, y, -tx, -ty, visited, x, y, 1 + forward.Pixels.size());
+    chain.assign(backward.Pixels.rbegin(), backward.Pixels.rend());
+    chain.emplace_back(x, y);
+    chain.insert(chain.end(), forward.Pixels.begin(), forward.Pixels.end());
+    closed = backward.Closed;
+  }
+
+  // 2. Canonical form: re-trace from the smallest end (open) or pixel (closed) until stable.
+  Stop startStop, endStop;
+  for (int iteration = 0; iteration < 4; ++iteration)
+  {
+    Pixel start;
+    double dx, dy;
+    if (closed)
+    {
+      const auto m = std::min_element(chain.begin(), chain.end(), Smaller) - chain.begin();
+      const Pixel& a = chain[(m + 1) % chain.size()];
+      const Pixel& b = chain[(m + chain.size() - 1) % chain.size()];
+      const Pixel& towards = Smaller(a, b) ? a : b;
+      start = chain[m];
+      dx = towards.first - start.first;
+      dy = towards.second - start.second;
+    }
+    else
+    {
+      const bool front = !Smaller(chain.back(), chain.front());
+      start = front ? chain.front() : chain.back();
+      const Pixel& towards =
+        chain.size() > 1 ? (front ? chain[1] : chain[chain.size() - 2]) : start;
+      dx = towards.first - start.first;
+      dy = towards.second - start.second;
+      if (dx == 0 && dy == 0)
+      {
+        tangentAt(start.first, start.second, &dx, &dy);
+      }
+    }
+    std::unordered_set<std::int64_t> seen{ Key(start.first, start.second) };
+    Growth again = GrowChain(
+      *this, this->View, p, start.first, start.second, dx, dy, seen, start.first, start.second, 1);
+    std::vector<Pixel> retraced{ start };
+    retraced.insert(retraced.end(), again.Pixels.begin(), again.Pixels.end());
+    endStop = again.End;
+    const bool stable = retraced == chain && again.Closed == closed;
+    chain.swap(retraced);
+    closed = again.Closed;
+    if (closed)
+    {
+      if (stable)
+      {
+        break;
+      }
+      continue;
+    }
+    // The start end: what lies beyond it, away from the chain?
+    std::unordered_set<std::int64_t> behind(seen);
+    Growth beyond = GrowChain(*this, this->View, p, start.first, start.second, -dx, -dy, behind,
+      start.first, start.second, std::size_t(p.MaximumLength) - 1);
+    startStop = Stop();
+    // MaximumLength - 1 lets it take one step only: a junction there stops it at once.
+    if (beyond.End.AtJunction)
+    {
+      startStop = beyond.End;
+    }
+    if (stable || !Smaller(chain.back(), chain.front()))
+    {
+      break;
+    }
+  }
+  TracedEdge edge = this->FromChain(chain, closed);
+  if (stops)
+  {
+    stops[0] = closed || !startStop.AtJunction ? -1 : startStop.X;
+    stops[1] = closed || !startStop.AtJunction ? -1 : startStop.Y;
+    stops[2] = closed || !endStop.AtJunction ? -1 : endStop.X;
+    stops[3] = closed || !endStop.AtJunction ? -1 : endStop.Y;
+  }
+  return edge;
+}
+
+TraceResult EdgeTracer::TraceSeeds(const std::vector<double>& xy) const
+{
+  if (xy.size() % 2)
+  {
+    throw EdgeTracerError("seeds must be x y pairs (an odd number of values was given)");
+  }
+  TraceResult result;
+  std::unordered_map<std::int64_t, int> owner; // crest pixel -> edge
+  const double r = this->Parameters.JunctionRadius;
+  const auto junctionAt = [&](int sx, int sy)
+  {
+    // Refine: the JunctionSaliency maximum on salient pixels within JunctionRadius.
+    int bx = sx, by = sy;
+    float best = -1;
+    const int ri = int(std::ceil(r));
+    for (int y = sy - ri; y <= sy + ri; ++y)
+    {
+      for (int x = sx - ri; x <= sx + ri; ++x)
+      {
+        if (x < 0 || y < 0 || x >= this->View.Width || y >= this->View.Height ||
+          std::hypot(x - sx, y - sy) > r ||
+          this->At(this->View.Lambda1, x, y) < this->Parameters.MinimumSaliency)
+        {
+          continue;
+        }
+        const float v = this->At(this->View.JunctionSaliency, x, y);
+        if (v > best)
+        {
+          best = v;
+          bx = x;
+          by = y;
+        }
+      }
+    }
+    for (std::size_t j = 0; j < result.Junctions.size(); ++j)
+    {
+      if (std::hypot(result.Junctions[j].X - bx, result.Junctions[j].Y - by) <= r)
+      {
+        return int(j);
+      }
+    }
+    Junction junction;
+    junction.X = bx;
+    junction.Y = by;
+    junction.Saliency = best;
+    result.Junctions.push_back(junction);
+    return int(result.Junctions.size() - 1);
+  };
+
+  for (std::size_t s = 0; s < xy.size() / 2; ++s)
+  {
+    SeedResult seed;
+    const double x = xy[2 * s], y = xy[2 * s + 1];
+    int cx, cy;
+    if (!this->FindEdge(x, y, &cx, &cy, &seed.Reason))
+    {
+      const bool outside = !std::isfinite(x) || !std::isfinite(y) || x < -0.5 || y < -0.5 ||
+        x >= this->View.Width - 0.5 || y >= this->View.Height - 0.5;
+      seed.Status = outside ? SeedStatus::OutsideImage : SeedStatus::NoEdgeNearby;
+      result.Seeds.push_back(seed);
+      continue;
+    }
+    seed.Status = SeedStatus::Traced;
+    seed.CrestX = cx;
+    seed.CrestY = cy;
+    const auto known = owner.find(Key(cx, cy));
+    if (known != owner.end())
+    {
+      seed.Edge = known->second;
+      result.Seeds.push_back(seed);
+      continue;
+    }
+    int stops[4];
+    TracedEdge edge = this->Trace(cx, cy, stops);
+    int id = -1;
+    for (std::size_t e = 0; e < result.Edges.size() && id < 0; ++e)
+    {
+      const TracedEdge& other = result.Edges[e];
+      if (other.Points.size() == edge.Points.size() && other.Closed == edge.Closed &&
+        other.Points.front().X == edge.Points.front().X &&
+        other.Points.front().Y == edge.Points.front().Y &&
+        other.Points.back().X == edge.Points.back().X &&
+        other.Points.back().Y == edge.Points.back().Y)
+      {
+        id = int(e);
+      }
+    }
+    if (id < 0)
+    {
+      id = int(result.Edges.size());
+      if (stops[0] >= 0)
+      {
+        edge.StartJunction = junctionAt(stops[0], stops[1]);
+        result.Junctions[edge.StartJunction].Edges.push_back(id);
+      }
+      if (stops[2] >= 0)
+      {
+        edge.EndJunction = junctionAt(stops[2], stops[3]);
+        result.Junctions[edge.EndJunction].Edges.push_back(id);
+      }
+      for (const EdgePoint& q : edge.Points)
+      {
+        owner.emplace(Key(q.X, q.Y), id);
+      }
+      result.Edges.push_back(std::move(edge));
+    }
+    seed.Edge = id;
+    result.Seeds.push_back(seed);
+  }
+  return result;
+}
+
+} // namespace monocle

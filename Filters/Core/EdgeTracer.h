@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file EdgeTracer.h
+ * @brief §2.2 edge finding and §2.3 edge extraction on a saliency field (Saliency.h).
+ *
+ * Numeric contract
+ * ----------------
+ * Frame: pixel (i, j) of the maps is at x = i, y = j (row-major, row j at offset j·width), the
+ * frame of Saliency.h. Angles are those of the Orientation map: the tangent θ ∈ [0, π); the
+ * normal is n = (−sin θ, cos θ).
+ *
+ * Crest (§2.3): pixel p is a crest pixel when CurveSaliency(p) ≥ MinimumSaliency and CurveSaliency
+ * has a maximum across the curve there: CS(p) > CS(p + n) and CS(p) ≥ CS(p − n), CS sampled
+ * bilinearly one pixel away along the normal — the pixel-level zero-crossing of ∇(λ1 − λ2)·n the
+ * paper extracts (the asymmetric test keeps a crest one pixel wide on a plateau).
+ *
+ * Edge finding (§2.2): the crest pixel nearest to the click within SearchRadius pixels (the most
+ * salient one on ties) — the paper's "closest edge point". The paper reaches it by gradient
+ * ascent on λ1; that was implemented first and measured on photos to climb past a near edge to a
+ * stronger structure (a click 5 px from an edge snapped 7.4 px away, onto another one), so the
+ * nearest crest pixel is searched for directly, which is exact and as cheap (a disc of
+ * SearchRadius). The click is refused — with a reason, never a guess — when no crest pixel lies
+ * within SearchRadius (the paper's "undefined" case) or the click is outside the image.
+ *
+ * Edge extraction (§2.3): from the seed crest pixel, grow the chain on both sides: the candidates
+ * for the next pixel are the crest pixels among the 8 neighbours that lie ahead (their step makes
+ * an angle below 70° with the oriented tangent) and are not in the chain yet; the smoothest is
+ * taken (smallest turn of the step from the tangent plus smallest change of tangent, ties broken
+ * by a fixed neighbour order). Growth stops when no candidate remains, or at a junction: the next
+ * pixel or one of its 8 neighbours is a junction pixel, with JunctionSaliency ≥ JunctionThreshold
+ * and λ2 = Lambda1 − CurveSaliency ≥ JunctionMinimumLambda2, or such a pixel within two steps ahead
+ * when the crest fades (where curves meet, λ2 grows and CurveSaliency falls). λ2 matters because
+ * the junction map is a ratio: a pixel beside a curve, where both eigenvalues are small, can score
+ * as high as a junction (measured with the default field at σ = 3: λ2 ≈ 0.13 there against 0.27 at
+ * an L corner, 0.34 at a T and 0.68 at an X). A chain that comes back next to its first pixel is
+ * closed. Edge finding never snaps to a junction pixel, and Trace refuses to start on one.
+ *
+ * Reproducibility: the chain does not depend on where on the crest the seed fell. After growing,
+ * the chain is traced again from its canonical end — the end pixel that is smallest in (y, x) —
+ * until that is a fixed point; a closed chain starts at its smallest pixel and runs towards the
+ * smaller of that pixel's two chain neighbours. Same field + clicks snapping to the same crest →
+ * bit-identical chains.
+ *
+ * Points: each chain point keeps its pixel, a sub-pixel position (vertex of the parabola through
+ * CS at p − n, p, p + n, clamped to half a pixel along n) and a unit tangent oriented along the
+ * chain.
+ *
+ * Junctions: where an edge stops at a junction, the junction's position is the local maximum of
+ * JunctionSaliency (on pixels with Lambda1 ≥ MinimumSaliency) within JunctionRadius pixels of the
+ * stop. Junctions closer than JunctionRadius are one junction object, shared by all the edges that
+ * end there, so curves and junctions form a graph.
+ *
+ * Errors: EdgeTracerError for maps of inconsistent size or missing arrays and invalid
+ * parameters; refused clicks are results (SeedResult), not exceptions.
+ */
+#ifndef monocle_EdgeTracer_h
+#define monocle_EdgeTracer_h
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace monocle
+{
+
+class EdgeTracerError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Read-only view of the maps of Saliency.h the tracer needs (width × height floats each).
+struct SaliencyView
+{
+  int Width = 0;
+  int Height = 0;
+  const float* CurveSaliency = nullptr;
+  const float* Lambda1 = nullptr;
+  const float* Orientation = nullptr;
+  const float* JunctionSaliency = nullptr;
+};
+
+struct EdgeTracerParameters
+{
+  double SearchRadius = 8.0;    ///< pixels between a click and its crest, at most
+  double MinimumSaliency = 0.3; ///< CurveSaliency of an edge pixel, at least (≈1 on strong edges)
+  double JunctionThreshold = 0.2;      ///< JunctionSaliency that stops an edge, in (0, 0.25]
+  double JunctionMinimumLambda2 = 0.2; ///< λ2 a junction needs, at least (≈0.3–0.8 at junctions)
+  double JunctionRadius = 3.0;         ///< pixels: junction refinement and merging
+  int MaximumLength = 200000;          ///< points in one edge, at most
+};
+
+struct EdgePoint
+{
+  int X = 0, Y = 0;                  ///< the pixel
+  double SubX = 0, SubY = 0;         ///< sub-pixel crest position
+  double TangentX = 1, TangentY = 0; ///< unit tangent, along the chain
+  float Saliency = 0.f;              ///< CurveSaliency at the pixel
+};
+
+struct TracedEdge
+{
+  std::vector<EdgePoint> Points;
+  bool Closed = false;
+  int StartJunction = -1; ///< junction at Points.front(), or -1 (a free end)
+  int EndJunction = -1;   ///< junction at Points.back(), or -1
+  double MeanSaliency = 0;
+};
+
+struct Junction
+{
+  double X = 0, Y = 0;    ///< refined position
+  float Saliency = 0.f;   ///< JunctionSaliency there
+  std::vector<int> Edges; ///< edges ending here (an edge appears twice if both its ends do)
+};
+
+enum class SeedStatus
+{
+  Traced = 0,
+  OutsideImage = 1,
+  NoEdgeNearby = 2
+};
+
+struct SeedResult
+{
+  SeedStatus Status = SeedStatus::NoEdgeNearby;
+  int Edge = -1;                ///< index into TraceResult::Edges when traced
+  int CrestX = -1, CrestY = -1; ///< the crest pixel the click snapped to
+  std::string Reason;           ///< why it was refused (empty when traced)
+};
+
+struct TraceResult
+{
+  std::vector<TracedEdge> Edges; ///< distinct edges (seeds on the same crest share one)
+  std::vector<Junction> Junctions;
+  std::vector<SeedResult> Seeds; ///< one per seed, in order
+};
+
+class EdgeTracer
+{
+public:
+  /// Throws EdgeTracerError on a bad view or parameters. The view must outlive the tracer.
+  EdgeTracer(const SaliencyView& view, const EdgeTracerParameters& parameters = {});
+
+  /// §2.2: the crest pixel a click at (x, y) snaps to; false (and *reason) when refused.
+  bool FindEdge(double x, double y, int* crestX, int* crestY, std::string* reason = nullptr) const;
+
+  /// §2.3: the canonical edge through crest pixel (x, y), ends unresolved (junction ids −1).
+  /// Junction stops are reported through *stops (pixel where each end stopped on a junction,
+  /// or −1) when given.
+  TracedEdge Trace(int x, int y, int stops[4] = nullptr) const;
+
+  /// Snaps and traces every click, shares equal edges and junctions (§2.2–2.3 as a graph).
+  TraceResult TraceSeeds(const std::vector<double>& xy) const;
+
+  /// True if pixel (x, y) is a crest pixel (see the contract above).
+  bool IsCrest(int x, int y) const;
+
+  /// True if pixel (x, y) is a junction pixel: JunctionSaliency ≥ JunctionThreshold and
+  /// λ2 ≥ JunctionMinimumLambda2.
+  bool IsJunction(int x, int y) const;
+
+  /// True if (x, y) or one of its 8 neighbours is a junction pixel (an edge stops before it);
+  /// the most junction-salient of them in *junctionX, *junctionY.
+  bool IsBlocked(int x, int y, int* junctionX = nullptr, int* junctionY = nullptr) const;
+
+  const EdgeTracerParameters& GetParameters() const { return this->Parameters; }
+
+private:
+  float Sample(const float* map, double x, double y) const;
+  float At(const float* map, int x, int y) const { return map[std::size_t(y) * View.Width + x]; }
+  void Normal(int x, int y, double* nx, double* ny) const;
+  TracedEdge FromChain(const std::vector<std::pair<int, int>>& chain, bool closed) const;
+  void Refine(EdgePoint& p) const;
+
+  SaliencyView View;
+  EdgeTracerParameters Parameters;
+};
+
+} // namespace monocle
+
+#endif

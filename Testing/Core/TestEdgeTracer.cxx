@@ -1,0 +1,419 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// GoogleTest of §2.2–2.3 (Filters/Core/EdgeTracer.h) on synthetic images and real photos.
+#include "EdgeTracer.h"
+#include "Saliency.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace monocle;
+
+namespace
+{
+// A saliency field kept alive with its view.
+struct Field
+{
+  int W = 0, H = 0;
+  std::vector<float> L1, L2, Theta, CS, JS;
+  SaliencyView View() const
+  {
+    SaliencyView v;
+    v.Width = W;
+    v.Height = H;
+    v.CurveSaliency = CS.data();
+    v.Lambda1 = L1.data();
+    v.Orientation = Theta.data();
+    v.JunctionSaliency = JS.data();
+    return v;
+  }
+};
+
+int Exponent = 4;
+
+Field Saliency(const cv::Mat& grey, double sigma)
+{
+  cv::Mat g;
+  grey.convertTo(g, CV_32F);
+  Field f;
+  f.W = g.cols;
+  f.H = g.rows;
+  const std::size_t n = std::size_t(f.W) * f.H;
+  for (auto* m : { &f.L1, &f.L2, &f.Theta, &f.CS, &f.JS })
+    m->assign(n, 0.f);
+  SaliencyParameters p;
+  p.Scale = sigma;
+  p.AngularExponent = Exponent;
+  const SaliencyMaps maps{ f.L1.data(), f.L2.data(), f.Theta.data(), f.CS.data(), f.JS.data() };
+  EXPECT_TRUE(ComputeSaliency(g.ptr<float>(), f.W, f.H, { 0, 0, f.W, f.H }, p, maps));
+  return f;
+}
+
+cv::Mat Photo(const std::string& path)
+{
+  cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
+  if (bgr.empty())
+    return {};
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  grey.convertTo(grey, CV_32F, 1.0 / 255);
+  return grey;
+}
+
+bool SameChain(const TracedEdge& a, const TracedEdge& b)
+{
+  if (a.Points.size() != b.Points.size() || a.Closed != b.Closed)
+    return false;
+  for (std::size_t i = 0; i < a.Points.size(); ++i)
+  {
+    const EdgePoint &p = a.Points[i], &q = b.Points[i];
+    if (p.X != q.X || p.Y != q.Y || p.SubX != q.SubX || p.SubY != q.SubY ||
+      p.TangentX != q.TangentX || p.TangentY != q.TangentY)
+      return false;
+  }
+  return true;
+}
+
+TracedEdge TraceClick(const EdgeTracer& tracer, double x, double y, std::string* reason = nullptr)
+{
+  int cx, cy;
+  std::string why;
+  if (!tracer.FindEdge(x, y, &cx, &cy, &why))
+  {
+    if (reason)
+      *reason = why;
+    return {};
+  }
+  return tracer.Trace(cx, cy);
+}
+} // namespace
+
+TEST(EdgeTracer, CircleIsClosedAndOnTheCircle)
+{
+  cv::Mat img(160, 160, CV_32F, cv::Scalar(0.f));
+  const double cx = 80, cy = 80, r = 40;
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x)
+      img.at<float>(y, x) =
+        float(std::min(1.0, std::max(0.0, 0.5 + r - std::hypot(x - cx, y - cy))));
+  const Field f = Saliency(img, 3.0);
+  const EdgeTracer tracer(f.View());
+  const TracedEdge e = TraceClick(tracer, cx + r + 3.5, cy + 1.2); // a coarse click outside
+  ASSERT_FALSE(e.Points.empty());
+  EXPECT_TRUE(e.Closed);
+  std::set<int> bins;
+  double worst = 0;
+  for (const EdgePoint& p : e.Points)
+  {
+    worst = std::max(worst, std::fabs(std::hypot(p.SubX - cx, p.SubY - cy) - (r - 0.5)));
+    bins.insert(int(std::floor((std::atan2(p.SubY - cy, p.SubX - cx) + M_PI) / (2 * M_PI) * 72)));
+    // the tangent is perpendicular to the radius
+    const double radial = ((p.SubX - cx) * p.TangentX + (p.SubY - cy) * p.TangentY) / r;
+    EXPECT_LT(std::fabs(radial), 0.1);
+  }
+  EXPECT_LE(worst, 1.0);
+  EXPECT_EQ(bins.size(), 72u) << "the whole circle, in 5° bins";
+  EXPECT_EQ(e.StartJunction, -1);
+  // any other click on the circle gives the identical chain
+  for (double a : { 0.3, 1.7, 2.9, 4.4, 5.8 })
+  {
+    const TracedEdge other =
+      TraceClick(tracer, cx + (r - 3) * std::cos(a), cy + (r - 3) * std::sin(a));
+    EXPECT_TRUE(SameChain(e, other)) << "click at angle " << a;
+  }
+}
+
+// A rectangle's sides stop at its corners (L junctions) and share the corner junctions; a T and an
+// X stop the edges that meet there.
+TEST(EdgeTracer, JunctionsStopEdgesAndAreShared)
+{
+  cv::Mat g(200, 300, CV_32F, cv::Scalar(0.5f));
+  cv::rectangle(g, { 30, 40 }, { 90, 130 }, 1.f, -1); // corners near (29.5, 39.5), (90.5, 130.5)
+  cv::rectangle(g, { 120, 100 }, { 220, 160 }, 0.1f, -1); // T at (169.5, 99.5)
+  cv::rectangle(g, { 120, 40 }, { 169, 99 }, 0.8f, -1);
+  const Field f = Saliency(g, 3.0);
+  const EdgeTracer tracer(f.View());
+  // top side of the rectangle, left side, bottom side
+  const TraceResult r = tracer.TraceSeeds({ 60, 37, 26, 85, 60, 133, 195, 101, 167, 70 });
+  ASSERT_EQ(r.Seeds.size(), 5u);
+  for (const SeedResult& s : r.Seeds)
+    ASSERT_EQ(s.Status, SeedStatus::Traced) << s.Reason;
+  const TracedEdge& top = r.Edges[r.Seeds[0].Edge];
+  const TracedEdge& left = r.Edges[r.Seeds[1].Edge];
+  EXPECT_FALSE(top.Closed);
+  // the top side ends near both top corners, at junctions
+  ASSERT_GE(top.StartJunction, 0);
+  ASSERT_GE(top.EndJunction, 0);
+  const Junction& j0 = r.Junctions[top.StartJunction];
+  const Junction& j1 = r.Junctions[top.EndJunction];
+  EXPECT_LE(std::hypot(j0.X - 29.5, j0.Y - 39.5), 2.5) << j0.X << "," << j0.Y;
+  EXPECT_LE(std::hypot(j1.X - 90.5, j1.Y - 39.5), 2.5) << j1.X << "," << j1.Y;
+  // the top-left corner junction is the same object for the top and the left sides
+  const bool shared =
+    left.StartJunction == top.StartJunction || left.EndJunction == top.StartJunction;
+  EXPECT_TRUE(shared);
+  const Junction& corner = r.Junctions[top.StartJunction];
+  EXPECT_GE(corner.Edges.size(), 2u);
+  // the traced points of the top side lie on y = 39.5 and span most of it
+  for (const EdgePoint& p : top.Points)
+    EXPECT_NEAR(p.SubY, 39.5, 1.0);
+  EXPECT_GE(top.Points.size(), 45u);
+  // T: the horizontal boundary to the right of the T stops near (169.5, 99.5)
+  const TracedEdge& right = r.Edges[r.Seeds[3].Edge];
+  const bool tStop = (right.StartJunction >= 0 &&
+                       std::hypot(r.Junctions[right.StartJunction].X - 169.5,
+                         r.Junctions[right.StartJunction].Y - 99.5) <= 3.0) ||
+    (right.EndJunction >= 0 &&
+      std::hypot(
+        r.Junctions[right.EndJunction].X - 169.5, r.Junctions[right.EndJunction].Y - 99.5) <= 3.0);
+  EXPECT_TRUE(tStop);
+  // the vertical stem of the T also ends at that junction
+  const TracedEdge& stem = r.Edges[r.Seeds[4].Edge];
+  const int stemEnd = stem.EndJunction >= 0 && r.Junctions[stem.EndJunction].Y > 90
+    ? stem.EndJunction
+    : stem.StartJunction;
+  ASSERT_GE(stemEnd, 0);
+  EXPECT_LE(std::hypot(r.Junctions[stemEnd].X - 169.5, r.Junctions[stemEnd].Y - 99.5), 3.0);
+}
+
+TEST(EdgeTracer, CrossingStopsAtTheX)
+{
+  cv::Mat g(160, 160, CV_32F, cv::Scalar(0.f));
+  cv::rectangle(g, { 0, 0 }, { 79, 79 }, 1.f, -1);
+  cv::rectangle(g, { 80, 80 }, { 159, 159 }, 1.f, -1); // X at (79.5, 79.5)
+  const Field f = Saliency(g, 3.0);
+  const EdgeTracer tracer(f.View());
+  const TraceResult r = tracer.TraceSeeds({ 40, 80, 120, 79, 79, 40, 80, 120 });
+  std::set<int> junctions;
+  for (const SeedResult& s : r.Seeds)
+  {
+    ASSERT_EQ(s.Status, SeedStatus::Traced) << s.Reason;
+    const TracedEdge& e = r.Edges[s.Edge];
+    const int j = e.StartJunction >= 0 &&
+        std::hypot(r.Junctions[e.StartJunction].X - 79.5, r.Junctions[e.StartJunction].Y - 79.5) < 3
+      ? e.StartJunction
+      : e.EndJunction;
+    ASSERT_GE(j, 0);
+    EXPECT_LE(std::hypot(r.Junctions[j].X - 79.5, r.Junctions[j].Y - 79.5), 3.0);
+    junctions.insert(j);
+  }
+  EXPECT_EQ(junctions.size(), 1u) << "the four arms share one junction";
+  EXPECT_EQ(r.Junctions[*junctions.begin()].Edges.size(), 4u);
+}
+
+// Two parallel edges 6 px apart: the click goes to the nearer one.
+TEST(EdgeTracer, ParallelLinesClickGoesToTheNearer)
+{
+  cv::Mat g(120, 200, CV_32F, cv::Scalar(0.f));
+  cv::rectangle(g, { 10, 60 }, { 189, 65 }, 1.f, -1); // edges at y = 59.5 and y = 65.5
+  const Field f = Saliency(g, 2.0);
+  const EdgeTracer tracer(f.View());
+  for (double y : { 57.0, 58.5, 61.5 })
+  {
+    const TracedEdge e = TraceClick(tracer, 100, y);
+    ASSERT_FALSE(e.Points.empty()) << y;
+    for (const EdgePoint& p : e.Points)
+    {
+      if (p.X > 30 && p.X < 170)
+      {
+        ASSERT_NEAR(p.SubY, 59.5, 1.0) << "click at y=" << y;
+      }
+    }
+  }
+  for (double y : { 63.5, 67.0, 68.5 })
+  {
+    const TracedEdge e = TraceClick(tracer, 100, y);
+    ASSERT_FALSE(e.Points.empty()) << y;
+    for (const EdgePoint& p : e.Points)
+    {
+      if (p.X > 30 && p.X < 170)
+      {
+        ASSERT_NEAR(p.SubY, 65.5, 1.0) << "click at y=" << y;
+      }
+    }
+  }
+}
+
+// A dashed line of edge tokens (12 px dashes, 6 px gaps) is one edge, traced through its gaps.
+// (Tokens rather than drawn strokes: a drawn stroke has two boundaries and corners at each dash
+// end, i.e. real junctions.)
+TEST(EdgeTracer, DashedLineIsTracedThroughItsGaps)
+{
+  std::vector<SaliencyToken> tokens;
+  for (int x = 20; x < 240; ++x)
+    if ((x - 20) % 18 < 12)
+    {
+      SaliencyToken t;
+      t.X = x;
+      t.Y = 50;
+      t.Stick = 1.f;
+      tokens.push_back(t);
+    }
+  Field f;
+  f.W = 260;
+  f.H = 100;
+  for (auto* m : { &f.L1, &f.L2, &f.Theta, &f.CS, &f.JS })
+    m->assign(std::size_t(f.W) * f.H, 0.f);
+  SaliencyParameters p;
+  p.Scale = 5.0;
+  p.AngularExponent = Exponent;
+  const SaliencyMaps maps{ f.L1.data(), f.L2.data(), f.Theta.data(), f.CS.data(), f.JS.data() };
+  ASSERT_TRUE(VoteTokens(tokens, { 0, 0, f.W, f.H }, p, maps));
+  const EdgeTracer tracer(f.View());
+  const TracedEdge e = TraceClick(tracer, 100, 46); // a click 4 px off, above a gap's edge
+  ASSERT_FALSE(e.Points.empty());
+  int minX = 1000, maxX = -1;
+  for (const EdgePoint& q : e.Points)
+  {
+    EXPECT_NEAR(q.SubY, 50.0, 0.5);
+    minX = std::min(minX, q.X);
+    maxX = std::max(maxX, q.X);
+  }
+  EXPECT_LE(minX, 24) << "through the gaps to the first dash";
+  EXPECT_GE(maxX, 233) << "through the gaps to the last dash";
+  EXPECT_EQ(e.Points.size(), std::size_t(maxX - minX + 1)) << "one point per column, no detour";
+}
+
+TEST(EdgeTracer, ClicksFarFromEdgesAreRefused)
+{
+  cv::Mat g(100, 100, CV_32F, cv::Scalar(0.f));
+  cv::rectangle(g, { 70, 70 }, { 99, 99 }, 1.f, -1);
+  const Field f = Saliency(g, 3.0);
+  const EdgeTracer tracer(f.View());
+  const TraceResult r = tracer.TraceSeeds({ 20, 20, -5, 10, 150, 3, 85, 68 });
+  ASSERT_EQ(r.Seeds.size(), 4u);
+  EXPECT_EQ(r.Seeds[0].Status, SeedStatus::NoEdgeNearby);
+  EXPECT_NE(r.Seeds[0].Reason.find("no salient edge"), std::string::npos) << r.Seeds[0].Reason;
+  EXPECT_EQ(r.Seeds[1].Status, SeedStatus::OutsideImage);
+  EXPECT_NE(r.Seeds[1].Reason.find("outside the image"), std::string::npos);
+  EXPECT_EQ(r.Seeds[2].Status, SeedStatus::OutsideImage);
+  EXPECT_EQ(r.Seeds[3].Status, SeedStatus::Traced) << r.Seeds[3].Reason;
+  EXPECT_EQ(r.Edges.size(), 1u);
+
+  // a blank image: every click refused
+  cv::Mat blank(50, 50, CV_32F, cv::Scalar(0.3f));
+  const Field b = Saliency(blank, 3.0);
+  const EdgeTracer none(b.View());
+  const TraceResult nothing = none.TraceSeeds({ 25, 25, 1, 1 });
+  EXPECT_TRUE(nothing.Edges.empty());
+  for (const SeedResult& s : nothing.Seeds)
+    EXPECT_EQ(s.Status, SeedStatus::NoEdgeNearby);
+  EXPECT_THROW(none.TraceSeeds({ 1, 2, 3 }), EdgeTracerError);
+}
+
+TEST(EdgeTracer, BadParametersAndViews)
+{
+  std::vector<float> m(16, 0.f);
+  SaliencyView v{ 4, 4, m.data(), m.data(), m.data(), m.data() };
+  EXPECT_NO_THROW(EdgeTracer t(v));
+  SaliencyView empty = v;
+  empty.Width = 0;
+  EXPECT_THROW(EdgeTracer t(empty), EdgeTracerError);
+  SaliencyView missing = v;
+  missing.Orientation = nullptr;
+  EXPECT_THROW(EdgeTracer t(missing), EdgeTracerError);
+  EdgeTracerParameters p;
+  p.JunctionThreshold = 0.5;
+  EXPECT_THROW(EdgeTracer t(v, p), EdgeTracerError);
+  p = {};
+  p.SearchRadius = 0;
+  EXPECT_THROW(EdgeTracer t(v, p), EdgeTracerError);
+  const EdgeTracer t(v);
+  EXPECT_THROW(t.Trace(1, 1), EdgeTracerError); // not a crest pixel
+}
+
+// Reproducibility on real photos: 20 clicks within 5 px of an edge give the identical chain.
+TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
+{
+  std::vector<std::string> photos = { std::string(MONOCLE_DATA_DIR) + "/coffee.png" };
+  for (const char* name : { "opencv_building.jpg", "opencv_box.png", "opencv_blox.jpg",
+         "opencv_home.jpg", "skimage_rocket.jpg", "sklearn_china.jpg" })
+  {
+    const std::string path = std::string(MONOCLE_SHARED_DATA_DIR) + "/photos/" + name;
+    if (!Photo(path).empty())
+      photos.push_back(path);
+  }
+  std::mt19937 random(12345);
+  int total = 0;
+  for (const std::string& path : photos)
+  {
+    const cv::Mat photo = Photo(path);
+    ASSERT_FALSE(photo.empty());
+    const Field f = Saliency(photo, 3.0);
+    const EdgeTracer tracer(f.View());
+    // Candidate edges: strong crest pixels on a coarse grid, traced; keep long edges that are
+    // isolated (no other crest pixel within 6 px of their middle part across the curve).
+    int tested = 0;
+    std::set<std::pair<int, int>> used;
+    for (int y = 20; y < f.H - 20 && tested < 10; y += 7)
+    {
+      for (int x = 20; x < f.W - 20 && tested < 10; x += 7)
+      {
+        int cx, cy;
+        if (!tracer.FindEdge(x, y, &cx, &cy) || f.CS[std::size_t(cy) * f.W + cx] < 0.6f)
+          continue;
+        const TracedEdge reference = tracer.Trace(cx, cy);
+        if (reference.Points.size() < 40)
+          continue;
+        const auto key = std::make_pair(reference.Points.front().X, reference.Points.front().Y);
+        if (used.count(key))
+          continue;
+        // isolation: no foreign crest pixel within 10 px of the middle half (clicks land within
+        // 5 px of it): otherwise a click may rightly go to the other, nearer edge
+        bool isolated = true;
+        std::set<std::pair<int, int>> own;
+        for (const EdgePoint& p : reference.Points)
+          own.insert({ p.X, p.Y });
+        const std::size_t n = reference.Points.size();
+        for (std::size_t i = n / 4; i < 3 * n / 4 && isolated; ++i)
+        {
+          const EdgePoint& p = reference.Points[i];
+          for (int dy = -10; dy <= 10 && isolated; ++dy)
+            for (int dx = -10; dx <= 10 && isolated; ++dx)
+              if (dx * dx + dy * dy <= 100 && !own.count({ p.X + dx, p.Y + dy }) &&
+                tracer.IsCrest(p.X + dx, p.Y + dy))
+                isolated = false;
+        }
+        if (!isolated)
+          continue;
+        used.insert(key);
+        ++tested;
+        std::uniform_int_distribution<std::size_t> along(n / 4, 3 * n / 4);
+        std::uniform_real_distribution<double> angle(0, 2 * M_PI), radius(0, 5);
+        int identical = 0;
+        for (int k = 0; k < 20; ++k)
+        {
+          const EdgePoint& p = reference.Points[along(random)];
+          const double a = angle(random), r = radius(random);
+          const double x = p.SubX + r * std::cos(a), y = p.SubY + r * std::sin(a);
+          const TracedEdge again = TraceClick(tracer, x, y);
+          const bool same = SameChain(reference, again);
+          identical += same;
+          if (!same)
+          {
+            int sx = -1, sy = -1;
+            tracer.FindEdge(x, y, &sx, &sy);
+            std::cout << "  click (" << x << ", " << y << ") snapped to (" << sx << ", " << sy
+                      << ") CS " << (sx >= 0 ? f.CS[std::size_t(sy) * f.W + sx] : -1.f)
+                      << (own.count({ sx, sy }) ? " on the edge" : " off the edge") << ": "
+                      << again.Points.size() << " points\n";
+          }
+        }
+        EXPECT_EQ(identical, 20) << path << ": edge at (" << key.first << ", " << key.second
+                                 << "), " << n << " points";
+      }
+    }
+    total += tested;
+    std::cout << path << ": " << tested << " edges x 20 coarse clicks tested\n";
+  }
+  // At least 10 edges over the photos (4 from the bundled photo alone without ../shared/data).
+  EXPECT_GE(total, photos.size() > 1 ? 10 : 4);
+}
