@@ -8,7 +8,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <random>
 #include <set>
@@ -347,6 +349,7 @@ TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
   {
     const cv::Mat photo = Photo(path);
     ASSERT_FALSE(photo.empty());
+    // σ = 3: at the default σ = 2 the bundled photo has no edge isolated by 10 px (texture crests)
     const Field f = Saliency(photo, 3.0);
     const EdgeTracer tracer(f.View());
     // Candidate edges: strong crest pixels on a coarse grid, traced; keep long edges that are
@@ -416,4 +419,71 @@ TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
   }
   // At least 10 edges over the photos (4 from the bundled photo alone without ../shared/data).
   EXPECT_GE(total, photos.size() > 1 ? 10 : 4);
+}
+
+// Accuracy against human boundaries (BSDS500, research use: read from ../shared/data, skipped
+// when absent): clicks on pixels where at least half the annotators drew a boundary; the
+// fraction of traced points within 2 px of a human boundary pixel, per image.
+TEST(EdgeTracer, TracedPointsLieOnHumanBoundaries)
+{
+  // the default scale; MONOCLE_BSDS_SIGMA=s reruns it at another (figures in RESULTS.md)
+  const double Sigma = std::getenv("MONOCLE_BSDS_SIGMA")
+    ? std::atof(std::getenv("MONOCLE_BSDS_SIGMA"))
+    : SaliencyParameters().Scale;
+  const std::string dir = std::string(MONOCLE_SHARED_DATA_DIR) + "/bsds500/";
+  std::vector<cv::String> files;
+  cv::glob(dir + "*_boundaries.png", files, false);
+  std::mt19937 random(7);
+  double sum = 0;
+  int images = 0;
+  for (const cv::String& boundaries : files)
+  {
+    const std::string stem =
+      boundaries.substr(0, boundaries.size() - std::string("_boundaries.png").size());
+    const std::string id = stem.substr(dir.size());
+    const cv::Mat photo = Photo(stem + ".jpg");
+    const cv::Mat human = cv::imread(boundaries, cv::IMREAD_GRAYSCALE);
+    if (photo.empty() || human.empty())
+      continue;
+    ASSERT_EQ(photo.size(), human.size());
+    // within 2 px of a human boundary pixel
+    cv::Mat any = human > 0, near;
+    cv::dilate(any, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, { 5, 5 }));
+    std::vector<cv::Point> agreed;
+    cv::findNonZero(human >= 128, agreed);
+    ASSERT_FALSE(agreed.empty()) << id;
+    std::shuffle(agreed.begin(), agreed.end(), random);
+    const Field f = Saliency(photo, Sigma);
+    const EdgeTracer tracer(f.View());
+    std::size_t points = 0, good = 0;
+    int clicks = 0, refused = 0;
+    for (const cv::Point& c : agreed)
+    {
+      if (clicks == 30)
+        break;
+      ++clicks;
+      const TracedEdge e = TraceClick(tracer, c.x, c.y);
+      if (e.Points.empty())
+      {
+        ++refused;
+        continue;
+      }
+      for (const EdgePoint& p : e.Points)
+      {
+        ++points;
+        good += near.at<unsigned char>(int(std::lround(p.SubY)), int(std::lround(p.SubX))) > 0;
+      }
+    }
+    const double fraction = points ? double(good) / points : 0.0;
+    std::cout << "BSDS " << id << ": " << clicks << " clicks, " << refused << " refused, " << points
+              << " traced points, " << 100.0 * fraction << " % within 2 px of a human boundary\n";
+    sum += fraction;
+    ++images;
+  }
+  if (images == 0)
+    GTEST_SKIP() << "BSDS500 not found in " << dir;
+  const double mean = sum / images;
+  std::cout << "BSDS mean: " << 100.0 * mean << " %\n";
+  // Measured 96.6 % at the default σ = 2 (goal 95 %); the floor leaves room for rounding only.
+  EXPECT_GE(mean, 0.93);
 }
