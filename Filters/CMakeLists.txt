@@ -1,6 +1,7 @@
 # Monocle::Filters — thin VTK filters over Monocle::Core. The same file is built against the
 # system VTK 9.1 and against ParaView 5.11's VTK 9.2 (the plug-in).
 set(classes
+  vtkMonocleEdgeTracer
   vtkMonocleSaliency)
 
 vtk_module_add_module(Monocle::Filters

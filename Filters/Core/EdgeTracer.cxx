@@ -71,6 +71,10 @@ EdgeTracer::EdgeTracer(const SaliencyView& view, const EdgeTracerParameters& par
   {
     throw EdgeTracerError("JunctionRadius must be in [0.5, 100] pixels");
   }
+  if (!(p.MaximumTurn > 0 && p.MaximumTurn <= 90))
+  {
+    throw EdgeTracerError("MaximumTurn must be in (0, 90] degrees");
+  }
   if (p.MaximumLength < 2)
   {
     throw EdgeTracerError("MaximumLength must be at least 2");
@@ -124,29 +128,30 @@ bool EdgeTracer::IsJunction(int x, int y) const
     this->View.Lambda1[k] - this->View.CurveSaliency[k] >= this->Parameters.JunctionMinimumLambda2;
 }
 
-bool EdgeTracer::IsBlocked(int x, int y, int* junctionX, int* junctionY) const
+bool EdgeTracer::IsBlocked(int x, int y) const
 {
-  float best = -1;
-  for (int k = -1; k < 8; ++k)
+  if (this->IsJunction(x, y))
   {
-    const int qx = x + (k < 0 ? 0 : NeighbourX[k]), qy = y + (k < 0 ? 0 : NeighbourY[k]);
-    if (qx < 0 || qy < 0 || qx >= this->View.Width || qy >= this->View.Height ||
-      !this->IsJunction(qx, qy))
+    return true;
+  }
+  // Beside the crest, a junction must show a stronger second orientation: a pixel next to a
+  // curved crest reaches λ2 ≈ 0.2 with no junction there (see the header).
+  const double strong = 1.6 * this->Parameters.JunctionMinimumLambda2;
+  for (int k = 0; k < 8; ++k)
+  {
+    const int qx = x + NeighbourX[k], qy = y + NeighbourY[k];
+    if (qx < 0 || qy < 0 || qx >= this->View.Width || qy >= this->View.Height)
     {
       continue;
     }
-    const float js = this->At(this->View.JunctionSaliency, qx, qy);
-    if (js > best)
+    const std::size_t i = std::size_t(qy) * this->View.Width + qx;
+    if (this->View.JunctionSaliency[i] >= this->Parameters.JunctionThreshold &&
+      this->View.Lambda1[i] - this->View.CurveSaliency[i] >= strong)
     {
-      best = js;
-      if (junctionX)
-      {
-        *junctionX = qx;
-        *junctionY = qy;
-      }
+      return true;
     }
   }
-  return best >= 0;
+  return false;
 }
 
 bool EdgeTracer::FindEdge(double x, double y, int* crestX, int* crestY, std::string* reason) const
@@ -185,7 +190,7 @@ bool EdgeTracer::FindEdge(double x, double y, int* crestX, int* crestY, std::str
       const double d = std::hypot(qx - x, qy - y);
       if (d > bestDistance + 1e-12 || !this->IsCrest(qx, qy) || this->IsBlocked(qx, qy))
       {
-        continue; // pixels at a junction are where edges end, not edge points
+        continue; // pixels at junctions are where edges end, not edge points
       }
       const float cs = this->At(this->View.CurveSaliency, qx, qy);
       if (d < bestDistance - 1e-12 || cs > bestSaliency)
@@ -229,7 +234,9 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
   std::unordered_set<std::int64_t>& visited, int startX, int startY, std::size_t already)
 {
   Growth g;
+  const double maximumTurn = p.MaximumTurn * M_PI / 180.0;
   int cx = x, cy = y;
+  int bx = x, by = y; // the pixel before the current one (the start pixel at first)
   for (;;)
   {
     if (int(already + g.Pixels.size()) >= p.MaximumLength)
@@ -311,11 +318,19 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
       break;
     }
     const int nx = cx + NeighbourX[bestK], ny = cy + NeighbourY[bestK];
-    // A junction at the next pixel or beside it (the crest may cut a corner diagonally past the
-    // junction's own pixel, whose CurveSaliency is low). Direction-free, so that growing either
-    // way along a crest stops at the same pixel.
-    int jx = nx, jy = ny;
-    const bool junction = tracer.IsBlocked(nx, ny, &jx, &jy);
+    // A junction at the next pixel, or a corner: the tangent turns by more than MaximumTurn from
+    // one crest pixel to the next (the crest of an L cuts diagonally past the corner's own pixel,
+    // where CurveSaliency is low, so the junction map alone misses it). Both tests are about the
+    // pair of pixels, whichever way it is walked, so growth from either side stops at the same
+    // place.
+    // The turn is measured from the pixel before the current one (two steps): a rounded corner
+    // turns 90° over two or three pixels.
+    const double thetaN = view.Orientation[std::size_t(ny) * view.Width + nx];
+    const double thetaB = view.Orientation[std::size_t(by) * view.Width + bx];
+    const double turn = std::acos(std::min(
+      1.0, std::fabs(std::cos(thetaN) * std::cos(thetaB) + std::sin(thetaN) * std::sin(thetaB))));
+    const bool junction = tracer.IsBlocked(nx, ny) || turn > maximumTurn;
+    const int jx = nx, jy = ny;
     if (junction)
     {
       if (closes)
@@ -332,6 +347,8 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
     visited.insert(Key(nx, ny));
     tx = ux;
     ty = uy;
+    bx = cx;
+    by = cy;
     cx = nx;
     cy = ny;
   }
@@ -479,10 +496,10 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
     }
     // The start end: what lies beyond it, away from the chain?
     std::unordered_set<std::int64_t> behind(seen);
+    // A few steps only (MaximumLength − 3): the turn test looks two steps back.
     Growth beyond = GrowChain(*this, this->View, p, start.first, start.second, -dx, -dy, behind,
-      start.first, start.second, std::size_t(p.MaximumLength) - 1);
+      start.first, start.second, std::size_t(std::max(0, p.MaximumLength - 3)));
     startStop = Stop();
-    // MaximumLength - 1 lets it take one step only: a junction there stops it at once.
     if (beyond.End.AtJunction)
     {
       startStop = beyond.End;

@@ -26,14 +26,24 @@
  * for the next pixel are the crest pixels among the 8 neighbours that lie ahead (their step makes
  * an angle below 70° with the oriented tangent) and are not in the chain yet; the smoothest is
  * taken (smallest turn of the step from the tangent plus smallest change of tangent, ties broken
- * by a fixed neighbour order). Growth stops when no candidate remains, or at a junction: the next
- * pixel or one of its 8 neighbours is a junction pixel, with JunctionSaliency ≥ JunctionThreshold
- * and λ2 = Lambda1 − CurveSaliency ≥ JunctionMinimumLambda2, or such a pixel within two steps ahead
- * when the crest fades (where curves meet, λ2 grows and CurveSaliency falls). λ2 matters because
- * the junction map is a ratio: a pixel beside a curve, where both eigenvalues are small, can score
- * as high as a junction (measured with the default field at σ = 3: λ2 ≈ 0.13 there against 0.27 at
- * an L corner, 0.34 at a T and 0.68 at an X). A chain that comes back next to its first pixel is
- * closed. Edge finding never snaps to a junction pixel, and Trace refuses to start on one.
+ * by a fixed neighbour order). Growth stops when no candidate remains, or at a junction:
+ *  - the next pixel is a junction pixel: JunctionSaliency ≥ JunctionThreshold and λ2 = Lambda1 −
+ *    CurveSaliency ≥ JunctionMinimumLambda2 (the junction map is a ratio, as high a pixel beside
+ *    a curve, where both eigenvalues are small, as at a junction: λ2 tells them apart on the
+ *    crest — measured at σ = 2: ≈ 0 on a crest, 0.26 at a T, 0.55 at an X), or one of its
+ *    neighbours has that JunctionSaliency and λ2 ≥ 1.6 · JunctionMinimumLambda2 (a T's centre
+ *    lies beside the crest of its through-edge; beside a straight crest λ2 ≈ 0.11, beside a
+ *    circle ≤ 0.22, at a T ≥ 0.26);
+ *  - a corner: the tangent turns by more than MaximumTurn over two steps (a rounded corner turns
+ *    90° over two or three pixels; a circle of radius 20 turns 6°) — the crest of an L cuts
+ *    diagonally past the corner pixel, whose CurveSaliency is low; its
+ *    λ2, 0.18 at σ = 2, is no higher than beside a circle, so the junction map alone cannot tell);
+ *  - the crest fades (no candidate) with a junction pixel within two steps ahead, as where
+ *    curves cross.
+ * The junction test concerns one pixel and the turn test a pair of pixels two steps apart, so
+ * growth stops at the same junction from either side (at most a pixel apart). A chain that comes
+ * back next to its first pixel is closed. Edge finding never snaps to a junction pixel, and Trace
+ * refuses to start on one.
  *
  * Reproducibility: the chain does not depend on where on the crest the seed fell. After growing,
  * the chain is traced again from its canonical end — the end pixel that is smallest in (y, x) —
@@ -85,10 +95,11 @@ struct EdgeTracerParameters
 {
   double SearchRadius = 8.0;    ///< pixels between a click and its crest, at most
   double MinimumSaliency = 0.3; ///< CurveSaliency of an edge pixel, at least (≈1 on strong edges)
-  double JunctionThreshold = 0.2;      ///< JunctionSaliency that stops an edge, in (0, 0.25]
-  double JunctionMinimumLambda2 = 0.2; ///< λ2 a junction needs, at least (≈0.3–0.8 at junctions)
-  double JunctionRadius = 3.0;         ///< pixels: junction refinement and merging
-  int MaximumLength = 200000;          ///< points in one edge, at most
+  double JunctionThreshold = 0.2;       ///< JunctionSaliency that stops an edge, in (0, 0.25]
+  double JunctionMinimumLambda2 = 0.15; ///< λ2 a junction needs, at least (0.18–0.8 at junctions)
+  double MaximumTurn = 45.0;            ///< degrees the tangent may turn over two steps
+  double JunctionRadius = 3.0;          ///< pixels: junction refinement and merging
+  int MaximumLength = 200000;           ///< points in one edge, at most
 };
 
 struct EdgePoint
@@ -161,9 +172,9 @@ public:
   /// λ2 ≥ JunctionMinimumLambda2.
   bool IsJunction(int x, int y) const;
 
-  /// True if (x, y) or one of its 8 neighbours is a junction pixel (an edge stops before it);
-  /// the most junction-salient of them in *junctionX, *junctionY.
-  bool IsBlocked(int x, int y, int* junctionX = nullptr, int* junctionY = nullptr) const;
+  /// True if an edge stops before (x, y): it is a junction pixel, or a neighbour has
+  /// JunctionSaliency ≥ JunctionThreshold and λ2 ≥ 1.6 · JunctionMinimumLambda2.
+  bool IsBlocked(int x, int y) const;
 
   const EdgeTracerParameters& GetParameters() const { return this->Parameters; }
 

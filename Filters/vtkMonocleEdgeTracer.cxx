@@ -1,0 +1,401 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMonocleEdgeTracer.h"
+
+#include "EdgeTracer.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+vtkStandardNewMacro(vtkMonocleEdgeTracer);
+
+namespace
+{
+// A float view of a named array of the saliency image (a float copy when it is another type).
+vtkSmartPointer<vtkFloatArray> FloatMap(vtkDataSetAttributes* attributes, const char* name)
+{
+  vtkDataArray* a = attributes ? attributes->GetArray(name) : nullptr;
+  if (!a || a->GetNumberOfComponents() != 1)
+  {
+    return nullptr;
+  }
+  if (auto* f = vtkFloatArray::SafeDownCast(a))
+  {
+    return f;
+  }
+  auto copy = vtkSmartPointer<vtkFloatArray>::New();
+  copy->DeepCopy(a);
+  return copy;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkMonocleEdgeTracer::vtkMonocleEdgeTracer()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleEdgeTracer::AddSeedPoint(double x, double y)
+{
+  this->SeedPoints.push_back(x);
+  this->SeedPoints.push_back(y);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleEdgeTracer::RemoveAllSeedPoints()
+{
+  if (!this->SeedPoints.empty())
+  {
+    this->SeedPoints.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleEdgeTracer::GetSeedPoint(int i, double xy[2]) const
+{
+  if (i < 0 || i >= this->GetNumberOfSeedPoints())
+  {
+    vtkErrorMacro("Seed point " << i << " does not exist.");
+    xy[0] = xy[1] = 0.0;
+    return;
+  }
+  xy[0] = this->SeedPoints[2 * i];
+  xy[1] = this->SeedPoints[2 * i + 1];
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleEdgeTracer::SetSeedPoints(const double* xy, int count)
+{
+  this->SeedPoints.assign(xy, xy + 2 * std::max(count, 0));
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleEdgeTracer::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleEdgeTracer::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // An edge may run anywhere in the photo: the whole saliency image, in one piece.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    int whole[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+  }
+  vtkInformation* seedInfo = inputVector[1]->GetInformationObject(0);
+  if (seedInfo)
+  {
+    seedInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    seedInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleEdgeTracer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkPointSet* seedSet = vtkPointSet::GetData(inputVector[1]);
+  vtkPolyData* edges = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* junctions = vtkPolyData::GetData(outputVector, 1);
+  edges->Initialize();
+  junctions->Initialize();
+  this->NumberOfRefusedSeeds = 0;
+  if (!image)
+  {
+    vtkErrorMacro("No saliency image on input 0.");
+    return 0;
+  }
+  int ext[6];
+  image->GetExtent(ext);
+  if (ext[0] > ext[1] || ext[2] > ext[3] || ext[4] > ext[5])
+  {
+    vtkErrorMacro("The saliency image is empty.");
+    return 0;
+  }
+  if (ext[4] != ext[5])
+  {
+    vtkErrorMacro("The saliency image is 3-D; edges are traced on one XY image.");
+    return 0;
+  }
+  // The pixel grid: the points' grid, or the cells' when the maps are cell data.
+  const char* names[] = { "CurveSaliency", "Lambda1", "Orientation", "JunctionSaliency" };
+  bool cells = false;
+  vtkSmartPointer<vtkFloatArray> maps[4];
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    vtkDataSetAttributes* attributes = pass == 0
+      ? static_cast<vtkDataSetAttributes*>(image->GetPointData())
+      : static_cast<vtkDataSetAttributes*>(image->GetCellData());
+    bool all = true;
+    for (int i = 0; i < 4; ++i)
+    {
+      maps[i] = FloatMap(attributes, names[i]);
+      all = all && maps[i];
+    }
+    if (all)
+    {
+      cells = pass == 1;
+      break;
+    }
+    if (pass == 1)
+    {
+      vtkErrorMacro("The input has no CurveSaliency, Lambda1, Orientation and JunctionSaliency "
+                    "arrays (point or cell data): connect the output of vtkMonocleSaliency.");
+      return 0;
+    }
+  }
+  const int shrink = cells ? 1 : 0;
+  monocle::SaliencyView view;
+  view.Width = ext[1] - ext[0] + 1 - shrink;
+  view.Height = ext[3] - ext[2] + 1 - shrink;
+  if (view.Width <= 0 || view.Height <= 0 ||
+    maps[0]->GetNumberOfTuples() != vtkIdType(view.Width) * view.Height)
+  {
+    vtkErrorMacro("The saliency arrays do not match the image's " << view.Width << " x "
+                                                                  << view.Height << " pixels.");
+    return 0;
+  }
+  view.CurveSaliency = maps[0]->GetPointer(0);
+  view.Lambda1 = maps[1]->GetPointer(0);
+  view.Orientation = maps[2]->GetPointer(0);
+  view.JunctionSaliency = maps[3]->GetPointer(0);
+
+  // World (x, y) <-> pixel (i, j) of the grid above.
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  const double half = cells ? 0.5 : 0.0;
+  const double ox = origin[0] + (ext[0] + half) * spacing[0];
+  const double oy = origin[1] + (ext[2] + half) * spacing[1];
+  const double oz = origin[2] + ext[4] * spacing[2];
+
+  std::vector<double> seeds;
+  if (seedSet && seedSet->GetPoints())
+  {
+    for (vtkIdType i = 0; i < seedSet->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      seedSet->GetPoint(i, p);
+      seeds.push_back(p[0]);
+      seeds.push_back(p[1]);
+    }
+  }
+  seeds.insert(seeds.end(), this->SeedPoints.begin(), this->SeedPoints.end());
+  std::vector<double> pixels(seeds.size());
+  for (std::size_t i = 0; i < seeds.size(); i += 2)
+  {
+    pixels[i] = (seeds[i] - ox) / spacing[0];
+    pixels[i + 1] = (seeds[i + 1] - oy) / spacing[1];
+  }
+
+  monocle::EdgeTracerParameters parameters;
+  parameters.SearchRadius = this->SearchRadius;
+  parameters.MinimumSaliency = this->MinimumSaliency;
+  parameters.JunctionThreshold = this->JunctionThreshold;
+  parameters.JunctionMinimumLambda2 = this->JunctionMinimumLambda2;
+  parameters.JunctionRadius = this->JunctionRadius;
+  parameters.MaximumLength = this->MaximumLength;
+  monocle::TraceResult result;
+  try
+  {
+    const monocle::EdgeTracer tracer(view, parameters);
+    result = tracer.TraceSeeds(pixels);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Edge tracing failed: " << e.what());
+    return 0;
+  }
+
+  // Output 0: the edges.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkFloatArray> tangents;
+  tangents->SetName("Tangent");
+  tangents->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> saliency;
+  saliency->SetName("Saliency");
+  vtkNew<vtkIntArray> pixelIndex;
+  pixelIndex->SetName("PixelIndex");
+  pixelIndex->SetNumberOfComponents(2);
+  vtkNew<vtkIdTypeArray> seedIds;
+  seedIds->SetName("SeedId");
+  vtkNew<vtkUnsignedCharArray> closed;
+  closed->SetName("Closed");
+  vtkNew<vtkFloatArray> meanSaliency;
+  meanSaliency->SetName("MeanSaliency");
+  vtkNew<vtkIdTypeArray> startJunction, endJunction;
+  startJunction->SetName("StartJunction");
+  endJunction->SetName("EndJunction");
+  std::vector<vtkIdType> firstSeed(result.Edges.size(), -1);
+  for (std::size_t s = 0; s < result.Seeds.size(); ++s)
+  {
+    const int e = result.Seeds[s].Edge;
+    if (e >= 0 && firstSeed[e] < 0)
+    {
+      firstSeed[e] = static_cast<vtkIdType>(s);
+    }
+  }
+  for (std::size_t e = 0; e < result.Edges.size(); ++e)
+  {
+    const monocle::TracedEdge& edge = result.Edges[e];
+    const vtkIdType first = points->GetNumberOfPoints();
+    std::vector<vtkIdType> ids;
+    for (const monocle::EdgePoint& q : edge.Points)
+    {
+      ids.push_back(
+        points->InsertNextPoint(ox + q.SubX * spacing[0], oy + q.SubY * spacing[1], oz));
+      double t[3] = { q.TangentX * spacing[0], q.TangentY * spacing[1], 0.0 };
+      const double norm = std::hypot(t[0], t[1]);
+      tangents->InsertNextTuple3(t[0] / norm, t[1] / norm, 0.0);
+      saliency->InsertNextValue(q.Saliency);
+      const int ij[2] = { q.X + ext[0], q.Y + ext[2] };
+      pixelIndex->InsertNextTypedTuple(ij);
+    }
+    if (edge.Closed)
+    {
+      ids.push_back(first);
+    }
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    seedIds->InsertNextValue(firstSeed[e]);
+    closed->InsertNextValue(edge.Closed ? 1 : 0);
+    meanSaliency->InsertNextValue(static_cast<float>(edge.MeanSaliency));
+    startJunction->InsertNextValue(edge.StartJunction);
+    endJunction->InsertNextValue(edge.EndJunction);
+  }
+  edges->SetPoints(points);
+  edges->SetLines(lines);
+  edges->GetPointData()->AddArray(tangents);
+  edges->GetPointData()->AddArray(saliency);
+  edges->GetPointData()->AddArray(pixelIndex);
+  edges->GetPointData()->SetActiveScalars("Saliency");
+  edges->GetCellData()->AddArray(seedIds);
+  edges->GetCellData()->AddArray(closed);
+  edges->GetCellData()->AddArray(meanSaliency);
+  edges->GetCellData()->AddArray(startJunction);
+  edges->GetCellData()->AddArray(endJunction);
+
+  // Field data: what became of every seed.
+  vtkNew<vtkIdTypeArray> seedEdges;
+  seedEdges->SetName("SeedEdgeIds");
+  vtkNew<vtkIdTypeArray> refusedIds;
+  refusedIds->SetName("RefusedSeedIds");
+  vtkNew<vtkStringArray> refusedReasons;
+  refusedReasons->SetName("RefusedSeedReasons");
+  std::ostringstream refused;
+  for (std::size_t s = 0; s < result.Seeds.size(); ++s)
+  {
+    const monocle::SeedResult& seed = result.Seeds[s];
+    seedEdges->InsertNextValue(seed.Edge);
+    if (seed.Status != monocle::SeedStatus::Traced)
+    {
+      refusedIds->InsertNextValue(static_cast<vtkIdType>(s));
+      refusedReasons->InsertNextValue(seed.Reason);
+      if (this->NumberOfRefusedSeeds < 5)
+      {
+        refused << "\n  seed " << s << " at (" << seeds[2 * s] << ", " << seeds[2 * s + 1]
+                << "): " << seed.Reason;
+      }
+      ++this->NumberOfRefusedSeeds;
+    }
+  }
+  edges->GetFieldData()->AddArray(seedEdges);
+  edges->GetFieldData()->AddArray(refusedIds);
+  edges->GetFieldData()->AddArray(refusedReasons);
+  if (this->NumberOfRefusedSeeds)
+  {
+    vtkWarningMacro(<< this->NumberOfRefusedSeeds << " of " << result.Seeds.size()
+                    << " seeds were refused:" << refused.str()
+                    << (this->NumberOfRefusedSeeds > 5 ? "\n  ..." : ""));
+  }
+
+  // Output 1: the junctions.
+  vtkNew<vtkPoints> junctionPoints;
+  junctionPoints->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> verts;
+  std::size_t busiest = 1;
+  for (const monocle::Junction& j : result.Junctions)
+  {
+    busiest = std::max(busiest, j.Edges.size());
+  }
+  vtkNew<vtkIdTypeArray> edgeIds;
+  edgeIds->SetName("EdgeIds");
+  edgeIds->SetNumberOfComponents(static_cast<int>(busiest));
+  vtkNew<vtkIntArray> edgeCounts;
+  edgeCounts->SetName("NumberOfEdges");
+  vtkNew<vtkFloatArray> junctionSaliency;
+  junctionSaliency->SetName("JunctionSaliency");
+  for (const monocle::Junction& j : result.Junctions)
+  {
+    const vtkIdType id =
+      junctionPoints->InsertNextPoint(ox + j.X * spacing[0], oy + j.Y * spacing[1], oz);
+    verts->InsertNextCell(1, &id);
+    std::vector<vtkIdType> tuple(busiest, -1);
+    std::copy(j.Edges.begin(), j.Edges.end(), tuple.begin());
+    edgeIds->InsertNextTypedTuple(tuple.data());
+    edgeCounts->InsertNextValue(static_cast<int>(j.Edges.size()));
+    junctionSaliency->InsertNextValue(j.Saliency);
+  }
+  junctions->SetPoints(junctionPoints);
+  junctions->SetVerts(verts);
+  junctions->GetPointData()->AddArray(edgeIds);
+  junctions->GetPointData()->AddArray(edgeCounts);
+  junctions->GetPointData()->AddArray(junctionSaliency);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleEdgeTracer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SearchRadius: " << this->SearchRadius << "\n";
+  os << indent << "MinimumSaliency: " << this->MinimumSaliency << "\n";
+  os << indent << "JunctionThreshold: " << this->JunctionThreshold << "\n";
+  os << indent << "JunctionMinimumLambda2: " << this->JunctionMinimumLambda2 << "\n";
+  os << indent << "JunctionRadius: " << this->JunctionRadius << "\n";
+  os << indent << "MaximumLength: " << this->MaximumLength << "\n";
+  os << indent << "NumberOfSeedPoints: " << this->GetNumberOfSeedPoints() << "\n";
+  os << indent << "NumberOfRefusedSeeds: " << this->NumberOfRefusedSeeds << "\n";
+}

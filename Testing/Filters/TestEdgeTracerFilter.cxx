@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tests of vtkMonocleEdgeTracer: photo -> saliency -> traced edges and junctions, seeds from a
+// point set and from the list, world coordinates, refused seeds, cell-data maps, bad input.
+#include "vtkMonocleEdgeTracer.h"
+#include "vtkMonocleSaliency.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageChangeInformation.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTestErrorObserver.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace
+{
+// A 200 × 160 image: a bright rectangle [40, 159] × [30, 119] on grey (corners are L junctions).
+vtkNew<vtkImageData> Rectangle()
+{
+  vtkNew<vtkImageData> image;
+  image->SetExtent(0, 199, 0, 159, 0, 0);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int j = 0; j < 160; ++j)
+    for (int i = 0; i < 200; ++i)
+      p[j * 200 + i] = (i >= 40 && i < 160 && j >= 30 && j < 120) ? 220 : 60;
+  return image;
+}
+} // namespace
+
+TEST(vtkMonocleEdgeTracer, RectangleSidesStopAtSharedCorners)
+{
+  auto image = Rectangle();
+  vtkNew<vtkImageChangeInformation> moved; // world = (-10, 5) + 0.5 (i, j)
+  moved->SetInputData(image);
+  moved->SetOutputOrigin(-10.0, 5.0, 0.0);
+  moved->SetOutputSpacing(0.5, 0.5, 1.0);
+  vtkNew<vtkMonocleSaliency> saliency;
+  saliency->SetInputConnection(moved->GetOutputPort());
+  vtkNew<vtkMonocleEdgeTracer> tracer;
+  tracer->SetInputConnection(saliency->GetOutputPort());
+  // a coarse click near the bottom side (j = 29.5: world y = 19.75) and one near the left side
+  tracer->AddSeedPoint(-10 + 0.5 * 100, 5 + 0.5 * 27);
+  tracer->AddSeedPoint(-10 + 0.5 * 37, 5 + 0.5 * 70);
+  // a click on the bottom side again, elsewhere: the same edge
+  tracer->AddSeedPoint(-10 + 0.5 * 70, 5 + 0.5 * 32);
+  tracer->Update();
+  vtkPolyData* edges = tracer->GetOutput(0);
+  vtkPolyData* junctions = tracer->GetOutput(1);
+  ASSERT_EQ(edges->GetNumberOfCells(), 2);
+  EXPECT_EQ(tracer->GetNumberOfRefusedSeeds(), 0);
+  auto* seedEdges = vtkIdTypeArray::SafeDownCast(edges->GetFieldData()->GetArray("SeedEdgeIds"));
+  ASSERT_NE(seedEdges, nullptr);
+  EXPECT_EQ(seedEdges->GetValue(0), seedEdges->GetValue(2));
+  EXPECT_NE(seedEdges->GetValue(0), seedEdges->GetValue(1));
+  auto* seedIds = vtkIdTypeArray::SafeDownCast(edges->GetCellData()->GetArray("SeedId"));
+  EXPECT_EQ(seedIds->GetValue(seedEdges->GetValue(0)), 0);
+  EXPECT_EQ(seedIds->GetValue(seedEdges->GetValue(1)), 1);
+  // the bottom side lies at world y = 5 + 0.5 · 29.5 and spans most of x ∈ [10, 70]
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkNew<vtkIdList> cell;
+  edges->GetCellPoints(seedEdges->GetValue(0), cell);
+  ASSERT_GT(cell->GetNumberOfIds(), 100);
+  double xmin = 1e9, xmax = -1e9;
+  for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+  {
+    double p[3];
+    edges->GetPoint(cell->GetId(k), p);
+    EXPECT_NEAR(p[1], 5 + 0.5 * 29.5, 0.5);
+    xmin = std::min(xmin, p[0]);
+    xmax = std::max(xmax, p[0]);
+  }
+  EXPECT_LT(xmin, 14.0);
+  EXPECT_GT(xmax, 66.0);
+  (void)n;
+  (void)ids;
+  // arrays
+  for (const char* name : { "Tangent", "Saliency", "PixelIndex" })
+    EXPECT_NE(edges->GetPointData()->GetArray(name), nullptr) << name;
+  for (const char* name : { "SeedId", "Closed", "MeanSaliency", "StartJunction", "EndJunction" })
+    EXPECT_NE(edges->GetCellData()->GetArray(name), nullptr) << name;
+  auto* tangent = vtkFloatArray::SafeDownCast(edges->GetPointData()->GetArray("Tangent"));
+  double t[3];
+  tangent->GetTuple(cell->GetId(cell->GetNumberOfIds() / 2), t);
+  EXPECT_NEAR(std::fabs(t[0]), 1.0, 0.05); // the bottom side is horizontal
+  auto* pixel = vtkIntArray::SafeDownCast(edges->GetPointData()->GetArray("PixelIndex"));
+  const int j = pixel->GetTypedComponent(cell->GetId(10), 1);
+  EXPECT_TRUE(j == 29 || j == 30) << j;
+  // the two sides meet at the bottom-left corner junction: one shared junction object
+  auto* start = vtkIdTypeArray::SafeDownCast(edges->GetCellData()->GetArray("StartJunction"));
+  auto* end = vtkIdTypeArray::SafeDownCast(edges->GetCellData()->GetArray("EndJunction"));
+  const vtkIdType a = seedEdges->GetValue(0), b = seedEdges->GetValue(1);
+  bool shared = false;
+  for (vtkIdType ja : { start->GetValue(a), end->GetValue(a) })
+    for (vtkIdType jb : { start->GetValue(b), end->GetValue(b) })
+      shared = shared || (ja >= 0 && ja == jb);
+  EXPECT_TRUE(shared);
+  ASSERT_GE(junctions->GetNumberOfPoints(), 3);
+  EXPECT_EQ(junctions->GetNumberOfVerts(), junctions->GetNumberOfPoints());
+  auto* counts = vtkIntArray::SafeDownCast(junctions->GetPointData()->GetArray("NumberOfEdges"));
+  auto* edgeIds = vtkIdTypeArray::SafeDownCast(junctions->GetPointData()->GetArray("EdgeIds"));
+  ASSERT_TRUE(counts && edgeIds);
+  bool twoEdges = false;
+  for (vtkIdType k = 0; k < junctions->GetNumberOfPoints(); ++k)
+  {
+    double p[3];
+    junctions->GetPoint(k, p);
+    if (counts->GetValue(k) == 2)
+    {
+      twoEdges = true;
+      // the bottom-left corner, world (-10 + 0.5·39.5, 5 + 0.5·29.5)
+      EXPECT_NEAR(p[0], -10 + 0.5 * 39.5, 1.5);
+      EXPECT_NEAR(p[1], 5 + 0.5 * 29.5, 1.5);
+    }
+  }
+  EXPECT_TRUE(twoEdges);
+}
+
+TEST(vtkMonocleEdgeTracer, SeedsFromAPointSetAndRefusedSeeds)
+{
+  auto image = Rectangle();
+  vtkNew<vtkMonocleSaliency> saliency;
+  saliency->SetInputData(image);
+  vtkNew<vtkPolyData> seeds;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(100, 122, 0); // near the top side
+  points->InsertNextPoint(100, 75, 0);  // the middle of the rectangle: nothing near
+  points->InsertNextPoint(500, 75, 0);  // outside the image
+  seeds->SetPoints(points);
+  vtkNew<vtkMonocleEdgeTracer> tracer;
+  tracer->SetInputConnection(saliency->GetOutputPort());
+  tracer->SetSeedData(seeds);
+  tracer->AddSeedPoint(162, 70); // the list comes after the point set: seed 3
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  tracer->AddObserver(vtkCommand::WarningEvent, warnings);
+  tracer->Update();
+  EXPECT_EQ(tracer->GetNumberOfRefusedSeeds(), 2);
+  EXPECT_TRUE(warnings->GetWarning());
+  EXPECT_NE(warnings->GetWarningMessage().find("2 of 4 seeds were refused"), std::string::npos)
+    << warnings->GetWarningMessage();
+  vtkPolyData* edges = tracer->GetOutput();
+  EXPECT_EQ(edges->GetNumberOfCells(), 2);
+  auto* refused = vtkIdTypeArray::SafeDownCast(edges->GetFieldData()->GetArray("RefusedSeedIds"));
+  auto* reasons =
+    vtkStringArray::SafeDownCast(edges->GetFieldData()->GetAbstractArray("RefusedSeedReasons"));
+  ASSERT_TRUE(refused && reasons);
+  ASSERT_EQ(refused->GetNumberOfTuples(), 2);
+  EXPECT_EQ(refused->GetValue(0), 1);
+  EXPECT_EQ(refused->GetValue(1), 2);
+  EXPECT_NE(reasons->GetValue(0).find("no salient edge"), std::string::npos);
+  EXPECT_NE(reasons->GetValue(1).find("outside the image"), std::string::npos);
+  auto* seedEdges = vtkIdTypeArray::SafeDownCast(edges->GetFieldData()->GetArray("SeedEdgeIds"));
+  EXPECT_EQ(seedEdges->GetValue(1), -1);
+  EXPECT_GE(seedEdges->GetValue(3), 0);
+  // no seed at all: empty outputs, no error
+  vtkNew<vtkMonocleEdgeTracer> idle;
+  idle->SetInputConnection(saliency->GetOutputPort());
+  idle->Update();
+  EXPECT_EQ(idle->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(idle->GetOutput(1)->GetNumberOfPoints(), 0);
+}
+
+// Cell-data saliency (as for ParaView's GDAL photos) gives the same edges, at the cell centres.
+TEST(vtkMonocleEdgeTracer, CellDataSaliency)
+{
+  auto image = Rectangle();
+  vtkNew<vtkMonocleSaliency> saliency;
+  saliency->SetInputData(image);
+  saliency->Update();
+  vtkNew<vtkImageData> cells;
+  cells->SetExtent(0, 200, 0, 160, 0, 0);
+  cells->SetOrigin(-0.5, -0.5, 0);
+  cells->GetCellData()->ShallowCopy(saliency->GetOutput()->GetPointData());
+  vtkNew<vtkMonocleEdgeTracer> a, b;
+  a->SetInputConnection(saliency->GetOutputPort());
+  b->SetInputData(cells);
+  for (auto* t : { a.Get(), b.Get() })
+  {
+    t->AddSeedPoint(100, 27);
+    t->Update();
+  }
+  ASSERT_EQ(a->GetOutput()->GetNumberOfPoints(), b->GetOutput()->GetNumberOfPoints());
+  ASSERT_GT(a->GetOutput()->GetNumberOfPoints(), 100);
+  for (vtkIdType k = 0; k < a->GetOutput()->GetNumberOfPoints(); k += 7)
+  {
+    double p[3], q[3];
+    a->GetOutput()->GetPoint(k, p);
+    b->GetOutput()->GetPoint(k, q);
+    EXPECT_NEAR(p[0], q[0], 1e-9);
+    EXPECT_NEAR(p[1], q[1], 1e-9);
+  }
+}
+
+TEST(vtkMonocleEdgeTracer, BadInput)
+{
+  vtkNew<vtkImageData> photo; // not a saliency image
+  photo->SetExtent(0, 9, 0, 9, 0, 0);
+  photo->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  vtkNew<vtkMonocleEdgeTracer> tracer;
+  vtkNew<vtkTest::ErrorObserver> errors;
+  tracer->AddObserver(vtkCommand::ErrorEvent, errors);
+  tracer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  tracer->SetInputData(photo);
+  tracer->AddSeedPoint(5, 5);
+  tracer->Update();
+  EXPECT_NE(
+    errors->GetErrorMessage().find("connect the output of vtkMonocleSaliency"), std::string::npos)
+    << errors->GetErrorMessage();
+  EXPECT_EQ(tracer->GetOutput()->GetNumberOfPoints(), 0);
+
+  vtkNew<vtkImageData> volume;
+  volume->SetExtent(0, 9, 0, 9, 0, 2);
+  for (const char* name : { "CurveSaliency", "Lambda1", "Orientation", "JunctionSaliency" })
+  {
+    vtkNew<vtkFloatArray> a;
+    a->SetName(name);
+    a->SetNumberOfTuples(300);
+    a->Fill(0);
+    volume->GetPointData()->AddArray(a);
+  }
+  vtkNew<vtkTest::ErrorObserver> errors3d;
+  vtkNew<vtkMonocleEdgeTracer> tracer3d;
+  tracer3d->AddObserver(vtkCommand::ErrorEvent, errors3d);
+  tracer3d->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors3d);
+  tracer3d->SetInputData(volume);
+  tracer3d->Update();
+  EXPECT_NE(errors3d->GetErrorMessage().find("3-D"), std::string::npos);
+
+  double xy[2];
+  vtkNew<vtkTest::ErrorObserver> errorsSeed;
+  tracer->AddObserver(vtkCommand::ErrorEvent, errorsSeed);
+  tracer->GetSeedPoint(7, xy);
+  EXPECT_TRUE(errorsSeed->GetError());
+  const double list[4] = { 1, 2, 3, 4 };
+  tracer->SetSeedPoints(list, 2);
+  EXPECT_EQ(tracer->GetNumberOfSeedPoints(), 2);
+  tracer->GetSeedPoint(1, xy);
+  EXPECT_EQ(xy[0], 3);
+  tracer->RemoveAllSeedPoints();
+  EXPECT_EQ(tracer->GetNumberOfSeedPoints(), 0);
+}
