@@ -8,8 +8,12 @@ add_test(NAME Plugin.Saliency.pvbatch
   COMMAND "${monocle_pvbatch}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSaliency.py"
           "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png")
+add_test(NAME Plugin.EdgeTracer.pvbatch
+  COMMAND "${monocle_pvbatch}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginEdgeTracer.py"
+          "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png")
 # The scripts assert; ctest uses their exit code (no PASS_REGULAR_EXPRESSION, which would
 # ignore it).
-set_tests_properties(Plugin.Saliency.pvbatch PROPERTIES
+set_tests_properties(Plugin.Saliency.pvbatch Plugin.EdgeTracer.pvbatch PROPERTIES
   TIMEOUT 300 LABELS "plugin"
   ENVIRONMENT "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")

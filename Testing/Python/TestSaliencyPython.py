@@ -49,3 +49,26 @@ err = np.abs(direct - maps["CurveSaliency"]).max() / maps["CurveSaliency"].max()
 print("max |direct - fourier| / max =", err)
 assert err <= 1e-3
 print("PYTHON OK")
+
+# §2.2–2.3: the edge tracer on the same saliency, with clicks from Python.
+s.SetVotingMethodToAutomatic()
+tracer = monocle.vtkMonocleEdgeTracer()
+tracer.SetInputConnection(s.GetOutputPort())
+tracer.AddSeedPoint(300.0, 18.0)   # the saucer's rim (y up)
+tracer.Update()
+first = vtk_to_numpy(tracer.GetOutput(0).GetPoints().GetData()).copy()
+assert first.shape[0] > 50, first.shape
+middle = first[first.shape[0] // 2]
+tracer.AddSeedPoint(middle[0] + 0.7, middle[1] - 0.6)  # another, coarse click on the same edge
+tracer.AddSeedPoint(560.0, 390.0)  # nothing there
+tracer.Update()
+edges = tracer.GetOutput(0)
+seed_edges = vtk_to_numpy(edges.GetFieldData().GetArray("SeedEdgeIds"))
+print("seed -> edge", seed_edges, "refused", tracer.GetNumberOfRefusedSeeds())
+assert seed_edges[0] >= 0 and seed_edges[0] == seed_edges[1], seed_edges
+assert seed_edges[2] == -1 and tracer.GetNumberOfRefusedSeeds() == 1
+points = vtk_to_numpy(edges.GetPoints().GetData())
+assert np.array_equal(points[: first.shape[0]], first), "the same edge, bit for bit"
+tangents = vtk_to_numpy(edges.GetPointData().GetArray("Tangent"))
+assert np.allclose(np.linalg.norm(tangents, axis=1), 1.0, atol=1e-5)
+print("TRACER OK")

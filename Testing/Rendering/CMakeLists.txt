@@ -31,3 +31,4 @@ function (monocle_add_rendering_test name source)
 endfunction ()
 
 monocle_add_rendering_test(TestSaliencyRender TestSaliencyRender.cxx)
+monocle_add_rendering_test(TestEdgeTracerRender TestEdgeTracerRender.cxx)

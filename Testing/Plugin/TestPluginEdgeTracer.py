@@ -1,0 +1,49 @@
+"""pvbatch test: the Monocle plug-in's "Edge Tracer" traces clicks on a photo's saliency.
+
+usage: pvbatch --force-offscreen-rendering TestPluginEdgeTracer.py PLUGIN.so PHOTO.png
+"""
+import sys
+
+from paraview import servermanager as sm
+from paraview.simple import LoadPlugin, PNGSeriesReader
+
+plugin, photo = sys.argv[1], sys.argv[2]
+LoadPlugin(plugin, remote=False, ns=globals())
+
+pxm = sm.vtkSMProxyManager.GetProxyManager().GetActiveSessionProxyManager()
+prototype = pxm.GetPrototypeProxy("filters", "MonocleEdgeTracer")
+assert prototype is not None and prototype.GetXMLLabel() == "Edge Tracer"
+for name in ("SeedPoints", "SearchRadius", "MinimumSaliency", "JunctionThreshold",
+             "JunctionMinimumLambda2", "JunctionRadius", "MaximumLength", "Seeds"):
+    prop = prototype.GetProperty(name)
+    assert prop is not None, name
+    assert len(prop.GetDocumentation().GetDescription().strip()) > 20, "undocumented: " + name
+
+reader = PNGSeriesReader(FileNames=[photo])
+saliency = Saliency(Input=reader)  # noqa: F821 (defined by LoadPlugin)
+tracer = EdgeTracer(Input=saliency)  # noqa: F821
+# the saucer's outer rim near the bottom of the coffee photo (y up), a click far from anything,
+# and one outside the image
+tracer.SeedPoints = [300.0, 18.0, 560.0, 390.0, -50.0, 10.0]
+tracer.UpdatePipeline()
+edges = sm.Fetch(tracer, idx=0)
+junctions = sm.Fetch(tracer, idx=1)
+print("edges", edges.GetNumberOfCells(), "points", edges.GetNumberOfPoints(),
+      "junctions", junctions.GetNumberOfPoints())
+assert edges.GetNumberOfCells() >= 1
+assert edges.GetNumberOfPoints() > 50, edges.GetNumberOfPoints()
+for name in ("Tangent", "Saliency", "PixelIndex"):
+    assert edges.GetPointData().GetArray(name) is not None, name
+for name in ("SeedId", "Closed", "MeanSaliency", "StartJunction", "EndJunction"):
+    assert edges.GetCellData().GetArray(name) is not None, name
+seed_edges = edges.GetFieldData().GetArray("SeedEdgeIds")
+assert seed_edges.GetValue(0) >= 0
+refused = edges.GetFieldData().GetArray("RefusedSeedIds")
+reasons = edges.GetFieldData().GetAbstractArray("RefusedSeedReasons")
+assert refused.GetNumberOfTuples() >= 1, "the click outside the image was not refused"
+assert "outside the image" in reasons.GetValue(refused.GetNumberOfTuples() - 1)
+# the traced points lie near the clicked rim: within the saliency's search radius of y = 18
+ys = [edges.GetPoint(i)[1] for i in range(edges.GetNumberOfPoints())]
+print("y range of the traced points", min(ys), max(ys))
+assert abs(min(ys) - 18.0) <= 8.0, "the edge is not the clicked one"
+print("PLUGIN EDGE TRACER OK")
