@@ -60,7 +60,7 @@ set(monocle_vtk_components
   CommonCore CommonDataModel CommonExecutionModel
   # examples and tests
   IOImage ImagingCore ImagingColor ImagingSources ImagingGeneral RenderingCore
-  RenderingOpenGL2 InteractionStyle TestingRendering Python WrappingPythonCore)
+  RenderingOpenGL2 InteractionStyle TestingRendering FiltersModeling Python WrappingPythonCore)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${monocle_vtk_components})
 message(STATUS "Monocle: VTK ${VTK_VERSION} (${VTK_DIR})")
 

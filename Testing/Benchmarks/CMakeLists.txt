@@ -17,3 +17,14 @@ add_test(NAME Benchmarks.Saliency.Smoke
   COMMAND MonocleBenchmarkSaliency "--benchmark_filter=BM_(ReferenceDFT/1|CoreSaliency/sigma:5/threads:2/method:0)$"
           --benchmark_min_time=0.01)
 set_tests_properties(Benchmarks.Saliency.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300)
+
+add_executable(MonocleBenchmarkEdgeTracer BenchmarkEdgeTracer.cxx)
+target_link_libraries(MonocleBenchmarkEdgeTracer PRIVATE
+  Monocle::Core VTK::CommonCore VTK::CommonDataModel VTK::FiltersModeling opencv_imgcodecs
+  benchmark::benchmark)
+target_compile_definitions(MonocleBenchmarkEdgeTracer PRIVATE
+  "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\"")
+monocle_set_warnings(MonocleBenchmarkEdgeTracer)
+add_test(NAME Benchmarks.EdgeTracer.Smoke
+  COMMAND MonocleBenchmarkEdgeTracer "--benchmark_filter=BM_Monocle")
+set_tests_properties(Benchmarks.EdgeTracer.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 600)
