@@ -85,7 +85,7 @@ enum class VotingMethod
 /// Parameters of §2.1. All lengths in pixels.
 struct SaliencyParameters
 {
-  double Scale = 2.0;         ///< σ of the voting field, pixels, in [0.5, 200]
+  double Scale = 2.5;         ///< σ of the voting field, pixels, in [0.5, 200]
   double LowThreshold = 0.25; ///< Canny low threshold (Sobel L2 magnitude, intensities in [0,1])
   double HighThreshold = 0.6; ///< Canny high threshold; == LowThreshold disables hysteresis
   int AngularExponent = 4;    ///< n of cos^{2n}: angular selectivity of the stick field, 1..8

@@ -35,7 +35,7 @@
         </ArrayListDomain>
         <Documentation>The point array holding the photo's pixels.</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1" default_values="2.0">
+      <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1" default_values="2.5">
         <DoubleRangeDomain name="range" min="0.5" max="200.0"/>
         <Documentation>Sigma of the voting field in pixels. Larger scales bridge larger gaps and smooth more; votes reach ceil(3 sigma) pixels.</Documentation>
       </DoubleVectorProperty>

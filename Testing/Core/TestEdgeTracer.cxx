@@ -486,6 +486,6 @@ TEST(EdgeTracer, TracedPointsLieOnHumanBoundaries)
     GTEST_SKIP() << "BSDS500 not found in " << dir;
   const double mean = sum / images;
   std::cout << "BSDS mean: " << 100.0 * mean << " %\n";
-  // Measured 96.6 % at the default σ = 2 (goal 95 %); the floor leaves room for rounding only.
+  // Measured 96.9 % at the default σ = 2.5 (goal 95 %); the floor leaves room for rounding only.
   EXPECT_GE(mean, 0.93);
 }

@@ -440,7 +440,7 @@ TEST(vtkMonocleSaliency, PrintSelf)
   vtkNew<vtkMonocleSaliency> s;
   std::ostringstream os;
   s->Print(os);
-  for (const char* key : { "Scale: 2", "LowThreshold", "HighThreshold", "AngularExponent: 4",
+  for (const char* key : { "Scale: 2.5", "LowThreshold", "HighThreshold", "AngularExponent: 4",
          "VotingMethod: Automatic", "NumberOfThreads: 0", "MaximumNumberOfPixels: 67108864" })
     EXPECT_NE(os.str().find(key), std::string::npos) << key;
 }

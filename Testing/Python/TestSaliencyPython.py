@@ -15,7 +15,7 @@ import monocle
 photo = sys.argv[1]
 assert monocle.__version__.count(".") == 2, monocle.__version__
 s = monocle.vtkMonocleSaliency()
-assert s.GetScale() == 2.0 and s.GetVotingMethod() == monocle.vtkMonocleSaliency.AUTOMATIC
+assert s.GetScale() == 2.5 and s.GetVotingMethod() == monocle.vtkMonocleSaliency.AUTOMATIC
 s.SetScale(250.0)  # clamped to the documented range
 assert s.GetScale() == 200.0, s.GetScale()
 s.SetScale(4.0)
