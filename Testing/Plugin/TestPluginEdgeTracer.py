@@ -24,7 +24,7 @@ saliency = Saliency(Input=reader)  # noqa: F821 (defined by LoadPlugin)
 tracer = EdgeTracer(Input=saliency)  # noqa: F821
 # the saucer's outer rim near the bottom of the coffee photo (y up), a click far from anything,
 # and one outside the image
-tracer.SeedPoints = [300.0, 18.0, 560.0, 390.0, -50.0, 10.0]
+tracer.SeedPoints = [300.0, 16.0, 560.0, 390.0, -50.0, 10.0]
 tracer.UpdatePipeline()
 edges = sm.Fetch(tracer, idx=0)
 junctions = sm.Fetch(tracer, idx=1)
@@ -45,5 +45,5 @@ assert "outside the image" in reasons.GetValue(refused.GetNumberOfTuples() - 1)
 # the traced points lie near the clicked rim: within the saliency's search radius of y = 18
 ys = [edges.GetPoint(i)[1] for i in range(edges.GetNumberOfPoints())]
 print("y range of the traced points", min(ys), max(ys))
-assert abs(min(ys) - 18.0) <= 8.0, "the edge is not the clicked one"
+assert abs(min(ys) - 16.0) <= 8.0, "the edge is not the clicked one"
 print("PLUGIN EDGE TRACER OK")

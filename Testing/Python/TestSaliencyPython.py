@@ -54,7 +54,7 @@ print("PYTHON OK")
 s.SetVotingMethodToAutomatic()
 tracer = monocle.vtkMonocleEdgeTracer()
 tracer.SetInputConnection(s.GetOutputPort())
-tracer.AddSeedPoint(300.0, 18.0)   # the saucer's rim (y up)
+tracer.AddSeedPoint(300.0, 16.0)   # the saucer's rim (y up)
 tracer.Update()
 first = vtk_to_numpy(tracer.GetOutput(0).GetPoints().GetData()).copy()
 assert first.shape[0] > 50, first.shape
