@@ -2,6 +2,7 @@
 // GoogleTest of §2.2–2.3 (Filters/Core/EdgeTracer.h) on synthetic images and real photos.
 #include "EdgeTracer.h"
 #include "Saliency.h"
+#include "TestPhotos.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -39,8 +40,6 @@ struct Field
   }
 };
 
-int Exponent = 4;
-
 Field Saliency(const cv::Mat& grey, double sigma)
 {
   cv::Mat g;
@@ -53,7 +52,6 @@ Field Saliency(const cv::Mat& grey, double sigma)
     m->assign(n, 0.f);
   SaliencyParameters p;
   p.Scale = sigma;
-  p.AngularExponent = Exponent;
   const SaliencyMaps maps{ f.L1.data(), f.L2.data(), f.Theta.data(), f.CS.data(), f.JS.data() };
   EXPECT_TRUE(ComputeSaliency(g.ptr<float>(), f.W, f.H, { 0, 0, f.W, f.H }, p, maps));
   return f;
@@ -61,13 +59,7 @@ Field Saliency(const cv::Mat& grey, double sigma)
 
 cv::Mat Photo(const std::string& path)
 {
-  cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-  if (bgr.empty())
-    return {};
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  grey.convertTo(grey, CV_32F, 1.0 / 255);
-  return grey;
+  return testing::GreyPhoto(path, false);
 }
 
 bool SameChain(const TracedEdge& a, const TracedEdge& b)
@@ -266,7 +258,6 @@ TEST(EdgeTracer, DashedLineIsTracedThroughItsGaps)
     m->assign(std::size_t(f.W) * f.H, 0.f);
   SaliencyParameters p;
   p.Scale = 5.0;
-  p.AngularExponent = Exponent;
   const SaliencyMaps maps{ f.L1.data(), f.L2.data(), f.Theta.data(), f.CS.data(), f.JS.data() };
   ASSERT_TRUE(VoteTokens(tokens, { 0, 0, f.W, f.H }, p, maps));
   const EdgeTracer tracer(f.View());

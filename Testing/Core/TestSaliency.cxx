@@ -2,6 +2,7 @@
 // GoogleTest of §2.1 (Filters/Core/Saliency.h): geometry on synthetic images, the agreement of
 // the two implementations on real photos, threads, pieces and bad input.
 #include "Saliency.h"
+#include "TestPhotos.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -120,17 +121,10 @@ cv::Mat Blank(int w = 160, int h = 160)
   return cv::Mat(h, w, CV_32F, cv::Scalar(0.f));
 }
 
-// The photo as [0, 1] grey floats, or an empty Mat.
+// The photo as [0, 1] grey floats, rows bottom-up as VTK's readers deliver them.
 cv::Mat Photo(const std::string& path)
 {
-  cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-  if (bgr.empty())
-    return {};
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  grey.convertTo(grey, CV_32F, 1.0 / 255);
-  cv::flip(grey, grey, 0); // rows bottom-up, as VTK's readers deliver them
-  return grey;
+  return testing::GreyPhoto(path, true);
 }
 
 double MaxOf(const std::vector<float>& v)

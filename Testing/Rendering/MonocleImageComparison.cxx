@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MonocleImageComparison.h"
 
+#include "vtkCamera.h"
 #include "vtkImageDifference.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkTesting.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
@@ -46,6 +48,23 @@ const char* Value(int argc, char* argv[], const char* flag)
   return nullptr;
 }
 } // namespace
+
+void FramePhoto(vtkRenderWindow* window, vtkRenderer* renderer, int width, int height)
+{
+  renderer->SetBackground(0.1, 0.1, 0.12);
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  const double cx = 0.5 * (width - 1), cy = 0.5 * (height - 1);
+  camera->SetFocalPoint(cx, cy, 0.0);
+  camera->SetPosition(cx, cy, 1000.0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(0.5 * height);
+  renderer->ResetCameraClippingRange();
+}
 
 int CompareWithBaseline(vtkRenderWindow* window, int argc, char* argv[])
 {

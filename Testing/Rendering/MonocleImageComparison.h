@@ -19,6 +19,7 @@
 #define MonocleImageComparison_h
 
 class vtkRenderWindow;
+class vtkRenderer;
 
 namespace monocle
 {
@@ -26,6 +27,10 @@ namespace testing
 {
 /// True if argv has `flag`.
 bool HasFlag(int argc, char* argv[], const char* flag);
+
+/// An offscreen window of width × height showing `renderer` with an orthographic camera that
+/// fits a photo of that many pixels exactly (one pixel per photo pixel, VTK's frame, y up).
+void FramePhoto(vtkRenderWindow* window, vtkRenderer* renderer, int width, int height);
 
 /// Compares `window` with the baseline named on the command line; returns the process exit code.
 int CompareWithBaseline(vtkRenderWindow* window, int argc, char* argv[]);

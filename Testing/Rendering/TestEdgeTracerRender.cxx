@@ -7,7 +7,6 @@
 #include "vtkMonocleSaliency.h"
 
 #include "vtkActor.h"
-#include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkImageActor.h"
@@ -115,18 +114,7 @@ int main(int argc, char* argv[])
   renderer->AddActor(edgeActor);
   renderer->AddActor(junctionActor);
   renderer->AddActor(clickActor);
-  renderer->SetBackground(0.1, 0.1, 0.12);
   vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(600, 400);
-  window->AddRenderer(renderer);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->ParallelProjectionOn();
-  camera->SetFocalPoint(299.5, 199.5, 0.0);
-  camera->SetPosition(299.5, 199.5, 1000.0);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetParallelScale(200.0);
-  renderer->ResetCameraClippingRange();
+  monocle::testing::FramePhoto(window, renderer, 600, 400);
   return monocle::testing::CompareWithBaseline(window, argc, argv);
 }

@@ -5,7 +5,6 @@
 #include "MonocleImageComparison.h"
 #include "vtkMonocleSaliency.h"
 
-#include "vtkCamera.h"
 #include "vtkImageActor.h"
 #include "vtkImageData.h"
 #include "vtkImageMapToColors.h"
@@ -57,19 +56,7 @@ int main(int argc, char* argv[])
   actor->InterpolateOff();
   vtkNew<vtkRenderer> renderer;
   renderer->AddViewProp(actor);
-  renderer->SetBackground(0.1, 0.1, 0.12);
   vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(600, 400);
-  window->AddRenderer(renderer);
-  // Orthographic camera fitting the photo exactly: one pixel per photo pixel.
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->ParallelProjectionOn();
-  camera->SetFocalPoint(299.5, 199.5, 0.0);
-  camera->SetPosition(299.5, 199.5, 1000.0);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetParallelScale(200.0);
-  renderer->ResetCameraClippingRange();
+  monocle::testing::FramePhoto(window, renderer, 600, 400);
   return monocle::testing::CompareWithBaseline(window, argc, argv);
 }
