@@ -59,7 +59,7 @@ Field Saliency(const cv::Mat& grey, double sigma)
 
 cv::Mat Photo(const std::string& path)
 {
-  return testing::GreyPhoto(path, false);
+  return monocle::testing::GreyPhoto(path, false);
 }
 
 bool SameChain(const TracedEdge& a, const TracedEdge& b)

@@ -124,7 +124,7 @@ cv::Mat Blank(int w = 160, int h = 160)
 // The photo as [0, 1] grey floats, rows bottom-up as VTK's readers deliver them.
 cv::Mat Photo(const std::string& path)
 {
-  return testing::GreyPhoto(path, true);
+  return monocle::testing::GreyPhoto(path, true);
 }
 
 double MaxOf(const std::vector<float>& v)
