@@ -289,7 +289,14 @@ int vtkMonocleEdgeTracer::RequestData(
         points->InsertNextPoint(ox + q.SubX * spacing[0], oy + q.SubY * spacing[1], oz));
       double t[3] = { q.TangentX * spacing[0], q.TangentY * spacing[1], 0.0 };
       const double norm = std::hypot(t[0], t[1]);
-      tangents->InsertNextTuple3(t[0] / norm, t[1] / norm, 0.0);
+      if (norm > 0)
+      {
+        tangents->InsertNextTuple3(t[0] / norm, t[1] / norm, 0.0);
+      }
+      else
+      {
+        tangents->InsertNextTuple3(1.0, 0.0, 0.0);
+      }
       saliency->InsertNextValue(q.Saliency);
       const int ij[2] = { q.X + ext[0], q.Y + ext[2] };
       pixelIndex->InsertNextTypedTuple(ij);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -83,6 +84,10 @@ EdgeTracer::EdgeTracer(const SaliencyView& view, const EdgeTracerParameters& par
 
 float EdgeTracer::Sample(const float* map, double x, double y) const
 {
+  if (!std::isfinite(x) || !std::isfinite(y))
+  {
+    return std::numeric_limits<float>::quiet_NaN(); // compares false: never a crest
+  }
   x = std::min(std::max(x, 0.0), double(this->View.Width - 1));
   y = std::min(std::max(y, 0.0), double(this->View.Height - 1));
   const int x0 = std::min(int(x), this->View.Width - 2 < 0 ? 0 : this->View.Width - 2);
@@ -394,6 +399,13 @@ TracedEdge EdgeTracer::FromChain(const std::vector<std::pair<int, int>>& chain, 
     std::size_t next = i + 1 < chain.size() ? i + 1 : (closed ? 0 : i);
     const double dx = chain[next].first - chain[prev].first;
     const double dy = chain[next].second - chain[prev].second;
+    if (!std::isfinite(tx) || !std::isfinite(ty))
+    {
+      // a non-finite orientation (a field not made by Saliency.h): the chain's own direction
+      const double length = std::hypot(dx, dy);
+      tx = length > 0 ? dx / length : 1.0;
+      ty = length > 0 ? dy / length : 0.0;
+    }
     if (tx * dx + ty * dy < 0)
     {
       tx = -tx;

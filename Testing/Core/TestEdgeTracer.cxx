@@ -480,3 +480,62 @@ TEST(EdgeTracer, TracedPointsLieOnHumanBoundaries)
   // Measured 96.9 % at the default σ = 2.5 (goal 95 %); the floor leaves room for rounding only.
   EXPECT_GE(mean, 0.93);
 }
+
+// Arbitrary fields (noise, NaN, Inf) and clicks (anywhere, non-finite): every call returns, no
+// exception but the documented ones, and every traced point is finite and inside the image.
+TEST(EdgeTracer, ArbitraryFieldsAndClicksNeverBreakIt)
+{
+  std::mt19937 random(99);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    Field f;
+    f.W = 16 + trial * 5;
+    f.H = 12 + trial * 3;
+    const std::size_t n = std::size_t(f.W) * f.H;
+    for (auto* m : { &f.L1, &f.L2, &f.Theta, &f.CS, &f.JS })
+    {
+      m->resize(n);
+      for (float& v : *m)
+        v = unit(random);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      f.CS[i] *= 1.5f;
+      f.Theta[i] *= float(M_PI);
+      f.JS[i] *= 0.25f;
+      if (i % 97 == 3)
+        f.CS[i] = std::nanf("");
+      if (i % 89 == 5)
+        f.Theta[i] = INFINITY;
+      if (i % 83 == 7)
+        f.JS[i] = -INFINITY;
+    }
+    const EdgeTracer tracer(f.View());
+    std::vector<double> clicks;
+    for (int k = 0; k < 40; ++k)
+    {
+      clicks.push_back(unit(random) * (f.W + 20) - 10);
+      clicks.push_back(unit(random) * (f.H + 20) - 10);
+    }
+    clicks.push_back(std::nan(""));
+    clicks.push_back(3);
+    clicks.push_back(INFINITY);
+    clicks.push_back(-INFINITY);
+    const TraceResult r = tracer.TraceSeeds(clicks);
+    ASSERT_EQ(r.Seeds.size(), clicks.size() / 2);
+    for (const TracedEdge& e : r.Edges)
+    {
+      ASSERT_FALSE(e.Points.empty());
+      for (const EdgePoint& p : e.Points)
+      {
+        ASSERT_TRUE(std::isfinite(p.SubX) && std::isfinite(p.SubY));
+        ASSERT_TRUE(p.X >= 0 && p.X < f.W && p.Y >= 0 && p.Y < f.H);
+        ASSERT_LE(std::fabs(p.SubX - p.X), 0.5 + 1e-9);
+        ASSERT_TRUE(std::isfinite(p.TangentX) && std::isfinite(p.TangentY));
+      }
+    }
+    for (std::size_t s = clicks.size() / 2 - 2; s < clicks.size() / 2; ++s)
+      EXPECT_EQ(r.Seeds[s].Status, SeedStatus::OutsideImage);
+  }
+}
