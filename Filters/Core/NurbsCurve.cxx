@@ -467,7 +467,8 @@ std::vector<double> Parameters(
   std::vector<double> s(n, 0.0);
   for (int i = 1; i < n; ++i)
   {
-    double d = std::hypot(c.X[i] - c.X[i - 1], c.Y[i] - c.Y[i - 1]);
+    const double dx = c.X[i] - c.X[i - 1], dy = c.Y[i] - c.Y[i - 1];
+    double d = std::sqrt(dx * dx + dy * dy);
     if (kind == NurbsParameterization::Centripetal)
     {
       d = std::sqrt(d);
@@ -487,10 +488,73 @@ std::vector<double> Parameters(
   return s;
 }
 
+// Banded Cholesky solve of the normal equations of an open curve (half-bandwidth p): the matrix
+// is assembled as rows of p + 1 entries, L[i][m] = A(i, i − p + m). Returns false if not
+// positive definite.
+bool SolveBanded(
+  std::vector<double>& band, int size, int p, std::vector<double>& bx, std::vector<double>& by)
+{
+  const int w = p + 1;
+  for (int i = 0; i < size; ++i)
+  {
+    for (int m = 0; m <= p; ++m)
+    {
+      const int j = i - p + m; // column
+      if (j < 0)
+      {
+        continue;
+      }
+      double sum = band[i * w + m];
+      for (int k = std::max(0, i - p); k < j; ++k)
+      {
+        sum -= band[i * w + (k - i + p)] * band[j * w + (k - j + p)];
+      }
+      if (j == i)
+      {
+        if (!(sum > 0))
+        {
+          return false;
+        }
+        band[i * w + p] = std::sqrt(sum);
+      }
+      else
+      {
+        band[i * w + m] = sum / band[j * w + p];
+      }
+    }
+  }
+  for (std::vector<double>* b : { &bx, &by })
+  {
+    std::vector<double>& v = *b;
+    for (int i = 0; i < size; ++i) // L y = b
+    {
+      double sum = v[i];
+      for (int k = std::max(0, i - p); k < i; ++k)
+      {
+        sum -= band[i * w + (k - i + p)] * v[k];
+      }
+      v[i] = sum / band[i * w + p];
+    }
+    for (int i = size - 1; i >= 0; --i) // Lᵀ x = y
+    {
+      double sum = v[i];
+      for (int k = i + 1; k <= std::min(size - 1, i + p); ++k)
+      {
+        sum -= band[k * w + (i - k + p)] * v[k];
+      }
+      v[i] = sum / band[i * w + p];
+    }
+  }
+  return true;
+}
+
 // Least-squares control points for given knots (§3.1.3). Open curves keep their end points
-// fixed on the chain's ends. Closed curves: N distinct control points, wrapped.
+// fixed on the chain's ends and are solved through their banded normal matrix; closed curves
+// (N distinct control points, wrapped, so the matrix has corner blocks) through Eigen's sparse
+// LDLᵀ. When `deviations` is given it receives |P(s_i) − c_i| for every chain point, from the
+// same basis values.
 NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector<double>& knots,
-  int order, int distinct, bool closed)
+  int order, int distinct, bool closed, std::vector<double>* deviations = nullptr)
 {
   const int p = order - 1;
   const int n = c.Size();
@@ -514,16 +578,34 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
     control[2 * (distinct - 1)] = c.X[n - 1];
     control[2 * (distinct - 1) + 1] = c.Y[n - 1];
   }
+  // the basis of every chain point, kept for the deviations
+  std::vector<double> basis(std::size_t(n) * order);
+  std::vector<int> spans(n);
+  for (int i = 0; i < n; ++i)
+  {
+    spans[i] = Span(knots, p, lastControl, s[i]);
+    BasisFunctions(knots, spans[i], s[i], p, &basis[std::size_t(i) * order]);
+  }
   if (unknowns > 0)
   {
+    std::vector<double> bx(unknowns, 0.0), by(unknowns, 0.0);
+    // A vanishing ridge keeps spans without chain points well posed; it is 1e-9 of the data
+    // term's scale and changes no fit measurably.
+    const double ridge = 1e-9 * double(n) / unknowns;
     std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(std::size_t(n) * order * order + 2 * unknowns);
-    Eigen::VectorXd bx = Eigen::VectorXd::Zero(unknowns), by = Eigen::VectorXd::Zero(unknowns);
-    double N[MaximumOrder + 1];
+    std::vector<double> band;
+    if (closed)
+    {
+      triplets.reserve(std::size_t(n) * order * order + unknowns);
+    }
+    else
+    {
+      band.assign(std::size_t(unknowns) * order, 0.0);
+    }
     for (int i = 0; i < n; ++i)
     {
-      const int span = Span(knots, p, lastControl, s[i]);
-      BasisFunctions(knots, span, s[i], p, N);
+      const double* N = &basis[std::size_t(i) * order];
+      const int span = spans[i];
       double rx = c.X[i], ry = c.Y[i];
       int index[MaximumOrder + 1];
       for (int j = 0; j <= p; ++j)
@@ -546,57 +628,85 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
         by[index[j]] += N[j] * ry;
         for (int k = 0; k <= p; ++k)
         {
-          if (index[k] >= 0)
+          if (index[k] < 0)
+          {
+            continue;
+          }
+          if (closed)
           {
             triplets.emplace_back(index[j], index[k], N[j] * N[k]);
+          }
+          else if (index[k] <= index[j]) // lower band: row index[j], column index[k]
+          {
+            band[std::size_t(index[j]) * order + (index[k] - index[j] + p)] += N[j] * N[k];
           }
         }
       }
     }
-    // A vanishing first-difference penalty keeps spans without chain points well posed; it is
-    // 1e-9 of the data term's scale and changes no fit measurably.
-    const double ridge = 1e-9 * double(n) / unknowns;
-    for (int j = 0; j < unknowns; ++j)
+    bool solved;
+    if (closed)
     {
-      triplets.emplace_back(j, j, ridge);
+      for (int j = 0; j < unknowns; ++j)
+      {
+        triplets.emplace_back(j, j, ridge);
+      }
+      Eigen::SparseMatrix<double> normal(unknowns, unknowns);
+      normal.setFromTriplets(triplets.begin(), triplets.end());
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(normal);
+      solved = solver.info() == Eigen::Success;
+      if (solved)
+      {
+        const Eigen::VectorXd px = solver.solve(Eigen::Map<Eigen::VectorXd>(bx.data(), unknowns));
+        const Eigen::VectorXd py = solver.solve(Eigen::Map<Eigen::VectorXd>(by.data(), unknowns));
+        solved = solver.info() == Eigen::Success;
+        std::copy(px.data(), px.data() + unknowns, bx.begin());
+        std::copy(py.data(), py.data() + unknowns, by.begin());
+      }
     }
-    Eigen::SparseMatrix<double> normal(unknowns, unknowns);
-    normal.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(normal);
-    if (solver.info() != Eigen::Success)
+    else
+    {
+      for (int j = 0; j < unknowns; ++j)
+      {
+        band[std::size_t(j) * order + p] += ridge;
+      }
+      solved = SolveBanded(band, unknowns, p, bx, by);
+    }
+    if (!solved)
     {
       throw NurbsError("the least-squares system of the NURBS fit is singular");
-    }
-    const Eigen::VectorXd px = solver.solve(bx), py = solver.solve(by);
-    if (solver.info() != Eigen::Success || !px.allFinite() || !py.allFinite())
-    {
-      throw NurbsError("the least-squares system of the NURBS fit could not be solved");
     }
     for (int j = 0; j < total; ++j)
     {
       const int u = unknown(j);
       if (u >= 0)
       {
-        control[2 * j] = px[u];
-        control[2 * j + 1] = py[u];
+        if (!std::isfinite(bx[u]) || !std::isfinite(by[u]))
+        {
+          throw NurbsError("the least-squares system of the NURBS fit could not be solved");
+        }
+        control[2 * j] = bx[u];
+        control[2 * j + 1] = by[u];
       }
     }
   }
-  return NurbsCurve(order, 2, knots, control, {}, closed);
-}
-
-// Distance of every chain point to the curve point at its parameter (an upper bound of its
-// distance to the curve).
-void Deviations(
-  const NurbsCurve& curve, const Chain& c, const std::vector<double>& s, std::vector<double>& e)
-{
-  e.resize(c.Size());
-  double p[2];
-  for (int i = 0; i < c.Size(); ++i)
+  if (deviations)
   {
-    curve.Evaluate(s[i], 0, p);
-    e[i] = std::hypot(p[0] - c.X[i], p[1] - c.Y[i]);
+    deviations->resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      const double* N = &basis[std::size_t(i) * order];
+      double x = 0, y = 0;
+      for (int j = 0; j <= p; ++j)
+      {
+        const int cp = spans[i] - p + j;
+        x += N[j] * control[2 * cp];
+        y += N[j] * control[2 * cp + 1];
+      }
+      const double dx = x - c.X[i], dy = y - c.Y[i];
+      (*deviations)[i] = std::sqrt(dx * dx + dy * dy); // not std::hypot: a third of a fit
+    }
   }
+  return NurbsCurve(order, 2, knots, control, {}, closed);
 }
 
 std::vector<double> UniformKnots(int order, int distinct, bool closed)
@@ -713,9 +823,8 @@ NurbsFitResult FitNurbs(
       : Parameters(c, false, parameters.Parameterization, U[order - 1], U[N] - U[order - 1]);
   };
   std::vector<double> s = parameterize(knots, distinct);
-  NurbsCurve curve = Solve(c, s, knots, order, distinct, closed);
   std::vector<double> e;
-  Deviations(curve, c, s, e);
+  NurbsCurve curve = Solve(c, s, knots, order, distinct, closed, &e);
 
   if (parameters.Mode == NurbsFitMode::Tolerance)
   {
@@ -732,41 +841,87 @@ NurbsFitResult FitNurbs(
       }
       else
       {
-        // a knot in the middle of the span where the error is largest (parameters unchanged)
-        const double u = s[worst()];
-        const int span = Span(knots, p, distinct - 1, u);
-        const double knot = 0.5 * (knots[span] + knots[span + 1]);
-        knots.insert(knots.begin() + span + 1, knot);
-        inserted.push_back(knot);
-        ++distinct;
+        // a knot in the middle of every span holding a point beyond the tolerance (parameters
+        // unchanged): the worst spans first, all of them in one round
+        std::vector<int> spans;
+        for (int i = 0; i < c.Size(); ++i)
+        {
+          if (e[i] > parameters.Tolerance)
+          {
+            const int span = Span(knots, p, distinct - 1, s[i]);
+            if (spans.empty() || spans.back() != span)
+            {
+              spans.push_back(span);
+            }
+          }
+        }
+        std::sort(spans.begin(), spans.end());
+        spans.erase(std::unique(spans.begin(), spans.end()), spans.end());
+        std::vector<double> added;
+        for (int span : spans)
+        {
+          if (distinct + int(added.size()) >= limit)
+          {
+            break;
+          }
+          added.push_back(0.5 * (knots[span] + knots[span + 1]));
+        }
+        for (double knot : added)
+        {
+          knots.insert(std::upper_bound(knots.begin() + order, knots.end() - order, knot), knot);
+          inserted.push_back(knot);
+        }
+        distinct += int(added.size());
       }
-      curve = Solve(c, s, knots, order, distinct, closed);
-      Deviations(curve, c, s, e);
+      curve = Solve(c, s, knots, order, distinct, closed, &e);
     }
     // Fewer control points than the paper's count, if the bound allows: the smallest uniform
     // count that still holds it (bisection; the error falls as control points are added).
     if (inserted.empty() && distinct > order)
     {
+      // The approximation error of a smooth curve falls about as N^−order: start from the count
+      // that predicts (with a 10 % margin), then bisect between what fails and what holds.
+      const double worstNow = *std::max_element(e.begin(), e.end());
       int lo = order, hi = distinct; // hi holds the bound
+      const auto attempt = [&](int mid)
+      {
+        const std::vector<double> U = UniformKnots(order, mid, closed);
+        const std::vector<double> sm = parameterize(U, mid);
+        std::vector<double> ce;
+        NurbsCurve candidate = Solve(c, sm, U, order, mid, closed, &ce);
+        if (*std::max_element(ce.begin(), ce.end()) > parameters.Tolerance)
+        {
+          return false;
+        }
+        distinct = mid;
+        knots = U;
+        s = sm;
+        curve = candidate;
+        e.swap(ce);
+        return true;
+      };
+      if (worstNow > 0)
+      {
+        const double ratio = std::pow(worstNow / parameters.Tolerance, 1.0 / order);
+        const int guess = std::max(order, std::min(hi - 1, int(std::ceil(1.1 * distinct * ratio))));
+        if (guess < hi)
+        {
+          if (attempt(guess))
+          {
+            hi = guess;
+          }
+          else
+          {
+            lo = guess + 1;
+          }
+        }
+      }
       while (lo < hi)
       {
         const int mid = (lo + hi) / 2;
-        const std::vector<double> U = UniformKnots(order, mid, closed);
-        const std::vector<double> sm = parameterize(U, mid);
-        NurbsCurve candidate = Solve(c, sm, U, order, mid, closed);
-        std::vector<double> ce;
-        Deviations(candidate, c, sm, ce);
-        if (*std::max_element(ce.begin(), ce.end()) <= parameters.Tolerance)
+        if (attempt(mid))
         {
           hi = mid;
-          if (mid < distinct)
-          {
-            distinct = mid;
-            knots = U;
-            s = sm;
-            curve = candidate;
-            e.swap(ce);
-          }
         }
         else
         {
@@ -784,9 +939,8 @@ NurbsFitResult FitNurbs(
         continue;
       }
       fewer.erase(where);
-      NurbsCurve candidate = Solve(c, s, fewer, order, distinct - 1, false);
       std::vector<double> ce;
-      Deviations(candidate, c, s, ce);
+      NurbsCurve candidate = Solve(c, s, fewer, order, distinct - 1, false, &ce);
       if (*std::max_element(ce.begin(), ce.end()) <= parameters.Tolerance)
       {
         knots.swap(fewer);

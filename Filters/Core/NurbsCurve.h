@@ -27,7 +27,7 @@
  *      their first and last chain points (§3.1.2: they are control points).
  * Tolerance mode (beyond the paper) guarantees max_i dist(c_i, curve) ≤ Tolerance, where dist is
  * the distance from the chain point to its nearest curve point: while it is exceeded, a knot is
- * inserted in the middle of the span where the error is largest and the fit is redone (closed
+ * inserted in the middle of every span that holds a point beyond it and the fit is redone (closed
  * curves: one more uniform control point), then the inserted knots are removed one at a time
  * while the bound still holds; when the paper's count already holds it, the smallest uniform count
  * that does is searched for by bisection. (The bound is checked on |P(s_i) − c_i|, the distance to

@@ -28,3 +28,13 @@ monocle_set_warnings(MonocleBenchmarkEdgeTracer)
 add_test(NAME Benchmarks.EdgeTracer.Smoke
   COMMAND MonocleBenchmarkEdgeTracer "--benchmark_filter=BM_Monocle")
 set_tests_properties(Benchmarks.EdgeTracer.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 600)
+
+add_executable(MonocleBenchmarkNurbsFit BenchmarkNurbsFit.cxx)
+target_link_libraries(MonocleBenchmarkNurbsFit PRIVATE Monocle::Core opencv_imgcodecs
+  benchmark::benchmark)
+target_compile_definitions(MonocleBenchmarkNurbsFit PRIVATE
+  "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\"")
+monocle_set_warnings(MonocleBenchmarkNurbsFit)
+add_test(NAME Benchmarks.NurbsFit.Smoke
+  COMMAND MonocleBenchmarkNurbsFit --benchmark_min_time=0.01)
+set_tests_properties(Benchmarks.NurbsFit.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300)
