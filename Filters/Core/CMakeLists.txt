@@ -4,17 +4,20 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED)
 
 set(monocle_core_sources
   EdgeTracer.cxx
   LargeBuffer.cxx
   NurbsCurve.cxx
+  NurbsIO.cxx
   Saliency.cxx
   WorkQueue.cxx)
 set(monocle_core_headers
   EdgeTracer.h
   LargeBuffer.h
   NurbsCurve.h
+  NurbsIO.h
   Saliency.h
   WorkQueue.h)
 
@@ -29,8 +32,9 @@ target_include_directories(MonocleCore PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/monocle/core>")
 # Only the OpenCV components used: opencv_viz would drag the system VTK into the plug-in.
 target_link_libraries(MonocleCore PUBLIC opencv_core opencv_imgproc Threads::Threads)
-# Eigen is header-only and used inside Core's .cxx files only.
-target_link_libraries(MonocleCore PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
+# Eigen and nlohmann-json are header-only and used inside Core's .cxx files only.
+target_link_libraries(MonocleCore PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>
+  $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 monocle_set_warnings(MonocleCore)
 
 install(TARGETS MonocleCore EXPORT MonocleCoreTargets

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // GoogleTest of §3 (Filters/Core/NurbsCurve.h): evaluation, geometry queries and fitting.
 #include "NurbsCurve.h"
+#include "NurbsIO.h"
 
 #include <gtest/gtest.h>
 
@@ -226,4 +227,77 @@ TEST(NurbsCurve, DegenerateChains)
   EXPECT_THROW(
     NurbsCurve(3, 2, { 0, 0, 0, 1, 1, 1 }, { 0, 0, 1, 1, 2, 2 }, { 1, -1, 1 }), NurbsError);
   EXPECT_THROW(NurbsCurve(3, 4, { 0, 0, 0, 1, 1, 1 }, { 0, 0, 0, 0 }), NurbsError);
+}
+
+TEST(NurbsCurve, OBJAndJSONRoundTrips)
+{
+  const double w = std::sqrt(0.5);
+  std::vector<NurbsCurve> curves = { Known(),
+    NurbsCurve(3, 2, { 0, 0, 0, 1, 1, 1 }, { 1, 0, 1, 1, 0, 1 }, { 1, w, 1 }),
+    NurbsCurve(2, 3, { 0, 0, 1, 1 }, { 0, 0, 0, 1, 2, 3 }) };
+  const auto xy = Sampled([](double t) { return 80 + 30 * std::cos(t); },
+    [](double t) { return 60 + 45 * std::sin(t); }, 0, 2 * M_PI - 0.03, 1.0, 0.0, 1);
+  curves.push_back(FitNurbs(xy.data(), int(xy.size() / 2), true, {}).Curve);
+  for (int format = 0; format < 2; ++format)
+  {
+    const std::string text = format ? WriteNurbsJSON(curves) : WriteNurbsOBJ(curves);
+    const std::vector<NurbsCurve> back = format ? ReadNurbsJSON(text) : ReadNurbsOBJ(text);
+    ASSERT_EQ(back.size(), curves.size()) << text;
+    for (std::size_t i = 0; i < curves.size(); ++i)
+    {
+      EXPECT_EQ(back[i].GetOrder(), curves[i].GetOrder());
+      EXPECT_EQ(back[i].GetDimension(), curves[i].GetDimension());
+      EXPECT_EQ(back[i].IsClosed(), curves[i].IsClosed());
+      EXPECT_EQ(back[i].GetKnots(), curves[i].GetKnots());
+      EXPECT_EQ(back[i].GetControlPoints(), curves[i].GetControlPoints());
+      EXPECT_EQ(back[i].GetWeights(), curves[i].GetWeights());
+    }
+  }
+  // the OBJ is plain free-form OBJ
+  const std::string obj = WriteNurbsOBJ({ Known() });
+  EXPECT_NE(obj.find("cstype bspline"), std::string::npos);
+  EXPECT_NE(obj.find("deg 2"), std::string::npos);
+  EXPECT_NE(obj.find("curv 0 4 1 2 3 4 5 6"), std::string::npos) << obj;
+  EXPECT_NE(obj.find("parm u 0 0 0 1 2 3 4 4 4"), std::string::npos);
+}
+
+TEST(NurbsCurve, MalformedFilesAreRefused)
+{
+  const auto message = [](const auto& read, const std::string& text)
+  {
+    try
+    {
+      read(text);
+    }
+    catch (const NurbsError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const auto obj = [](const std::string& t) { return ReadNurbsOBJ(t); };
+  const auto json = [](const std::string& t) { return ReadNurbsJSON(t); };
+  EXPECT_NE(message(obj, "v 0 0\n").find("line 1"), std::string::npos);
+  EXPECT_NE(
+    message(obj, "v 0 0 0\nv 1 1 0\ncstype bezier\n").find("only B-spline"), std::string::npos);
+  EXPECT_NE(message(obj, "v 0 0 0\ncstype bspline\ndeg 1\ncurv 0 1 1 7\n").find("vertex 7"),
+    std::string::npos);
+  EXPECT_NE(message(obj, "v 0 0 0\nv 1 1 0\ncstype bspline\ndeg 1\ncurv 0 1 1 2\nparm u 0 1\nend\n")
+              .find("line 7"),
+    std::string::npos); // too few knots: refused at its end
+  EXPECT_NE(message(obj, "v 0 0 0\ncstype bspline\ndeg 1\n").find("no 'end'"), std::string::npos);
+  EXPECT_NE(message(json, "{").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(message(json, R"({"format": "x"})").find("'format'"), std::string::npos);
+  EXPECT_NE(
+    message(json, R"({"format": "monocle-nurbs", "version": 2, "curves": []})").find("version 2"),
+    std::string::npos);
+  EXPECT_NE(message(json, R"({"format": "monocle-nurbs", "version": 1, "curves": [{"order": 3}]})")
+              .find("curves[0].dimension"),
+    std::string::npos);
+  EXPECT_NE(
+    message(json,
+      R"({"format": "monocle-nurbs", "version": 1, "curves": [{"order": 3, "dimension": 2, "knots": [0, 0, 0, 1, 1, 1], "controlPoints": [[0, 0], [1, 1]]}]})")
+      .find("curves[0]"),
+    std::string::npos);
+  EXPECT_TRUE(ReadNurbsJSON(R"({"format": "monocle-nurbs", "version": 1, "curves": []})").empty());
 }
