@@ -2,10 +2,14 @@
 # system VTK 9.1 and against ParaView 5.11's VTK 9.2 (the plug-in).
 set(classes
   vtkMonocleEdgeTracer
+  vtkMonocleNurbsFit
+  vtkMonocleNurbsReader
   vtkMonocleSaliency)
 
 vtk_module_add_module(Monocle::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES MonocleNurbsPolyData.cxx
+  PRIVATE_HEADERS MonocleNurbsPolyData.h)
 
 # Core is static and private: consumers of the module never see OpenCV or Core.
 vtk_module_link(Monocle::Filters PRIVATE $<BUILD_INTERFACE:Monocle::Core>)

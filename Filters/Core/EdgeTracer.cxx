@@ -606,6 +606,14 @@ TraceResult EdgeTracer::TraceSeeds(const std::vector<double>& xy) const
     }
     int stops[4];
     TracedEdge edge = this->Trace(cx, cy, stops);
+    if (edge.Points.size() < 2)
+    {
+      seed.Status = SeedStatus::TooShort;
+      seed.Reason = "the crest at (" + std::to_string(cx) + ", " + std::to_string(cy) +
+        ") is a single pixel between junctions: no edge to trace there";
+      result.Seeds.push_back(seed);
+      continue;
+    }
     int id = -1;
     for (std::size_t e = 0; e < result.Edges.size() && id < 0; ++e)
     {

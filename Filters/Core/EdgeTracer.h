@@ -130,7 +130,8 @@ enum class SeedStatus
 {
   Traced = 0,
   OutsideImage = 1,
-  NoEdgeNearby = 2
+  NoEdgeNearby = 2,
+  TooShort = 3 ///< the crest there is a single pixel (between junctions): no edge to trace
 };
 
 struct SeedResult

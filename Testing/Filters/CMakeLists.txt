@@ -1,9 +1,14 @@
 # Tests of the VTK filters (system VTK build; no X server needed).
-add_executable(MonocleFilterTests TestSaliencyFilter.cxx TestEdgeTracerFilter.cxx)
+add_executable(MonocleFilterTests TestSaliencyFilter.cxx TestEdgeTracerFilter.cxx
+  TestNurbsFitFilter.cxx)
 target_link_libraries(MonocleFilterTests PRIVATE
   Monocle::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::IOImage VTK::ImagingCore VTK::ImagingColor VTK::TestingRendering GTest::gtest_main)
-target_compile_definitions(MonocleFilterTests PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\"")
+target_compile_definitions(MonocleFilterTests PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\""
+  "MONOCLE_SHARED_DATA_DIR=\"${MONOCLE_SHARED_DATA_DIR}\""
+  "MONOCLE_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/Output\"")
+# the tests rebuild curves from the output arrays with Core
+target_link_libraries(MonocleFilterTests PRIVATE Monocle::Core)
 vtk_module_autoinit(TARGETS MonocleFilterTests MODULES Monocle::Filters VTK::IOImage)
 monocle_set_warnings(MonocleFilterTests)
 gtest_discover_tests(MonocleFilterTests DISCOVERY_TIMEOUT 60 TEST_PREFIX "Filters."

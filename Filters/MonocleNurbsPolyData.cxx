@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MonocleNurbsPolyData.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace monocle
+{
+
+void NurbsToPolyData(const std::vector<NurbsCurve>& curves, const std::vector<double>& z,
+  int samplesPerSpan, vtkPolyData* out, vtkPolyData* polygons)
+{
+  out->Initialize();
+  polygons->Initialize();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkDoubleArray> parameter;
+  parameter->SetName("Parameter");
+  vtkNew<vtkDoubleArray> tangent;
+  tangent->SetName("Tangent");
+  tangent->SetNumberOfComponents(3);
+  vtkNew<vtkIntArray> order, count;
+  order->SetName("Order");
+  count->SetName("NumberOfControlPoints");
+  vtkNew<vtkUnsignedCharArray> closed;
+  closed->SetName("Closed");
+  vtkNew<vtkIdTypeArray> knotOffset, controlOffset;
+  knotOffset->SetName("KnotOffset");
+  controlOffset->SetName("ControlPointOffset");
+  vtkNew<vtkDoubleArray> knots, weights, control;
+  knots->SetName("Knots");
+  weights->SetName("Weights");
+  control->SetName("ControlPoints");
+  control->SetNumberOfComponents(3);
+  vtkNew<vtkPoints> polygonPoints;
+  polygonPoints->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polygonLines;
+
+  for (std::size_t c = 0; c < curves.size(); ++c)
+  {
+    const NurbsCurve& curve = curves[c];
+    const int dim = curve.GetDimension();
+    const double height = c < z.size() ? z[c] : 0.0;
+    // distinct knot values of the domain: the spans
+    std::vector<double> breaks;
+    for (double k : curve.GetKnots())
+    {
+      if (k >= curve.GetFirstParameter() && k <= curve.GetLastParameter() &&
+        (breaks.empty() || k > breaks.back()))
+      {
+        breaks.push_back(k);
+      }
+    }
+    std::vector<vtkIdType> ids;
+    double d[9];
+    for (std::size_t b = 0; b + 1 < breaks.size(); ++b)
+    {
+      const bool last = b + 2 == breaks.size();
+      for (int k = 0; k < samplesPerSpan + (last && !curve.IsClosed() ? 1 : 0); ++k)
+      {
+        const double u = breaks[b] + (breaks[b + 1] - breaks[b]) * k / samplesPerSpan;
+        curve.Evaluate(u, 1, d);
+        ids.push_back(points->InsertNextPoint(d[0], d[1], dim == 3 ? d[2] : height));
+        parameter->InsertNextValue(u);
+        double t[3] = { d[dim], d[dim + 1], dim == 3 ? d[dim + 2] : 0.0 };
+        const double norm = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+        if (norm > 0)
+        {
+          tangent->InsertNextTuple3(t[0] / norm, t[1] / norm, t[2] / norm);
+        }
+        else
+        {
+          tangent->InsertNextTuple3(1, 0, 0);
+        }
+      }
+    }
+    if (curve.IsClosed() && !ids.empty())
+    {
+      ids.push_back(ids.front());
+    }
+    lines->InsertNextCell(vtkIdType(ids.size()), ids.data());
+    order->InsertNextValue(curve.GetOrder());
+    count->InsertNextValue(curve.GetNumberOfControlPoints());
+    closed->InsertNextValue(curve.IsClosed() ? 1 : 0);
+    knotOffset->InsertNextValue(knots->GetNumberOfTuples());
+    controlOffset->InsertNextValue(control->GetNumberOfTuples());
+    for (double k : curve.GetKnots())
+    {
+      knots->InsertNextValue(k);
+    }
+    std::vector<vtkIdType> polygon;
+    for (int i = 0; i < curve.GetNumberOfControlPoints(); ++i)
+    {
+      const double* p = &curve.GetControlPoints()[std::size_t(i) * dim];
+      const double q[3] = { p[0], p[1], dim == 3 ? p[2] : height };
+      control->InsertNextTuple(q);
+      weights->InsertNextValue(curve.GetWeights()[i]);
+      polygon.push_back(polygonPoints->InsertNextPoint(q));
+    }
+    polygonLines->InsertNextCell(vtkIdType(polygon.size()), polygon.data());
+  }
+  out->SetPoints(points);
+  out->SetLines(lines);
+  out->GetPointData()->AddArray(parameter);
+  out->GetPointData()->AddArray(tangent);
+  for (vtkDataArray* a :
+    std::initializer_list<vtkDataArray*>{ order, count, closed, knotOffset, controlOffset })
+  {
+    out->GetCellData()->AddArray(a);
+  }
+  out->GetFieldData()->AddArray(knots);
+  out->GetFieldData()->AddArray(weights);
+  out->GetFieldData()->AddArray(control);
+  polygons->SetPoints(polygonPoints);
+  polygons->SetLines(polygonLines);
+}
+
+} // namespace monocle
