@@ -85,7 +85,7 @@ TEST(vtkMonocleNurbsFit, TracedEdgesBecomeCurvesWithinTolerance)
 {
   Pipeline p(std::string(MONOCLE_DATA_DIR) + "/coffee.png");
   const double clicks[][2] = { { 300, 16 }, { 290, 381 }, { 290, 297 }, { 80, 169 }, { 478, 169 },
-    { 330, 99 }, { 200, 124 }, { 405, 249 } };
+    { 400, 120 }, { 200, 124 }, { 405, 249 } };
   for (const auto& c : clicks)
     p.Tracer->AddSeedPoint(c[0], c[1]);
   p.Fit->SetTolerance(0.5);

@@ -36,7 +36,7 @@ int main(int argc, char* argv[])
   tracer->SetInputConnection(saliency->GetOutputPort());
   // coarse clicks (VTK frame, y up): saucer rim, cup rim, coffee surface, spoon, handle, cup side
   const double clicks[][2] = { { 300, 16 }, { 290, 381 }, { 290, 297 }, { 80, 169 }, { 478, 169 },
-    { 330, 99 }, { 200, 124 }, { 405, 249 } };
+    { 400, 120 }, { 200, 124 }, { 405, 249 } };
   vtkNew<vtkPoints> clickPoints;
   vtkNew<vtkCellArray> clickVerts;
   for (int i = 0; i < 8; ++i)
