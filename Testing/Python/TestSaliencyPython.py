@@ -72,3 +72,26 @@ assert np.array_equal(points[: first.shape[0]], first), "the same edge, bit for 
 tangents = vtk_to_numpy(edges.GetPointData().GetArray("Tangent"))
 assert np.allclose(np.linalg.norm(tangents, axis=1), 1.0, atol=1e-5)
 print("TRACER OK")
+
+# §3: NURBS curves of the traced edges, written as OBJ and JSON and read back.
+import os  # noqa: E402
+import tempfile  # noqa: E402
+
+fit = monocle.vtkMonocleNurbsFit()
+fit.SetInputConnection(tracer.GetOutputPort())
+fit.SetTolerance(0.5)
+fit.Update()
+curves = fit.GetOutput(0)
+assert curves.GetNumberOfCells() == edges.GetNumberOfCells()
+max_error = vtk_to_numpy(curves.GetCellData().GetArray("MaxError"))
+assert (max_error <= 0.5).all(), max_error
+with tempfile.TemporaryDirectory() as folder:
+    for name in ("curves.obj", "curves.json"):
+        path = os.path.join(folder, name)
+        assert (fit.WriteOBJ if name.endswith(".obj") else fit.WriteJSON)(path)
+        reader = monocle.vtkMonocleNurbsReader()
+        reader.SetFileName(path)
+        reader.Update()
+        back = vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
+        assert np.array_equal(back, vtk_to_numpy(curves.GetPoints().GetData())), name
+print("NURBS OK")
