@@ -32,3 +32,4 @@ endfunction ()
 
 monocle_add_rendering_test(TestSaliencyRender TestSaliencyRender.cxx)
 monocle_add_rendering_test(TestEdgeTracerRender TestEdgeTracerRender.cxx)
+monocle_add_rendering_test(TestNurbsFitRender TestNurbsFitRender.cxx)

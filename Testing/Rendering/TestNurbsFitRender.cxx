@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Rendering test (§3): traced edges of the coffee photo (thin white), their fitted NURBS curves
+// (thick, one colour per curve) and control polygons (black lines with points). --change fits
+// with order 2 (polylines): a scene that must not match the baseline.
+#include "MonocleImageComparison.h"
+#include "vtkMonocleEdgeTracer.h"
+#include "vtkMonocleNurbsFit.h"
+#include "vtkMonocleSaliency.h"
+
+#include "vtkActor.h"
+#include "vtkCellData.h"
+#include "vtkImageActor.h"
+#include "vtkImageMapper3D.h"
+#include "vtkIntArray.h"
+#include "vtkLookupTable.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <cstdlib>
+#include <iostream>
+
+int main(int argc, char* argv[])
+{
+  const bool change = monocle::testing::HasFlag(argc, argv, "--change");
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(MONOCLE_DATA_DIR "/coffee.png");
+  vtkNew<vtkMonocleSaliency> saliency;
+  saliency->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkMonocleEdgeTracer> tracer;
+  tracer->SetInputConnection(saliency->GetOutputPort());
+  const double clicks[][2] = { { 300, 16 }, { 290, 381 }, { 290, 297 }, { 80, 169 }, { 478, 169 },
+    { 400, 120 }, { 200, 124 }, { 405, 249 } };
+  for (const auto& c : clicks)
+  {
+    tracer->AddSeedPoint(c[0], c[1]);
+  }
+  vtkNew<vtkMonocleNurbsFit> fit;
+  fit->SetInputConnection(tracer->GetOutputPort());
+  fit->SetOrder(change ? 2 : 3);
+  fit->SetTolerance(change ? 3.0 : 0.5);
+  fit->Update();
+  vtkPolyData* curves = fit->GetOutput(0);
+  std::cout << curves->GetNumberOfCells() << " curves from "
+            << tracer->GetOutput()->GetNumberOfCells() << " edges\n";
+  if (curves->GetNumberOfCells() != tracer->GetOutput()->GetNumberOfCells() ||
+    curves->GetNumberOfCells() < 6)
+  {
+    std::cerr << "unexpected fit result\n";
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkPolyData> colored;
+  colored->ShallowCopy(curves);
+  vtkNew<vtkIntArray> index;
+  for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c)
+  {
+    index->InsertNextValue(static_cast<int>(c));
+  }
+  colored->GetCellData()->SetScalars(index);
+  vtkNew<vtkLookupTable> hues;
+  hues->SetNumberOfTableValues(8);
+  hues->SetHueRange(0.0, 0.85);
+  hues->SetRange(0, 7);
+  hues->Build();
+  vtkNew<vtkPolyDataMapper> curveMapper;
+  curveMapper->SetInputData(colored);
+  curveMapper->SetLookupTable(hues);
+  curveMapper->SetScalarModeToUseCellData();
+  curveMapper->SetScalarRange(0, 7);
+  vtkNew<vtkActor> curveActor;
+  curveActor->SetMapper(curveMapper);
+  curveActor->GetProperty()->SetLineWidth(4);
+  curveActor->SetPosition(0, 0, 1);
+
+  vtkNew<vtkPolyDataMapper> edgeMapper;
+  edgeMapper->SetInputConnection(tracer->GetOutputPort(0));
+  edgeMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> edgeActor;
+  edgeActor->SetMapper(edgeMapper);
+  edgeActor->GetProperty()->SetColor(1, 1, 1);
+  edgeActor->SetPosition(0, 0, 2);
+
+  vtkNew<vtkPolyDataMapper> polygonMapper;
+  polygonMapper->SetInputConnection(fit->GetOutputPort(1));
+  polygonMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> polygonActor;
+  polygonActor->SetMapper(polygonMapper);
+  polygonActor->GetProperty()->SetColor(0, 0, 0);
+  polygonActor->GetProperty()->SetPointSize(5);
+  polygonActor->GetProperty()->SetVertexVisibility(true);
+  polygonActor->GetProperty()->SetVertexColor(0, 0, 0);
+  polygonActor->SetPosition(0, 0, 3);
+
+  vtkNew<vtkImageActor> photo;
+  photo->GetMapper()->SetInputConnection(reader->GetOutputPort());
+  photo->InterpolateOff();
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddViewProp(photo);
+  renderer->AddActor(curveActor);
+  renderer->AddActor(edgeActor);
+  renderer->AddActor(polygonActor);
+  vtkNew<vtkRenderWindow> window;
+  monocle::testing::FramePhoto(window, renderer, 600, 400);
+  return monocle::testing::CompareWithBaseline(window, argc, argv);
+}
