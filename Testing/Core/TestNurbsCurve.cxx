@@ -176,6 +176,27 @@ TEST(NurbsCurve, ToleranceIsGuaranteedOnAnalyticCurves)
   }
 }
 
+// Centripetal parameters (√ of the chord) keep the guarantee, on a chain with uneven spacing.
+TEST(NurbsCurve, CentripetalParameterization)
+{
+  std::vector<double> xy;
+  for (int i = 0; i < 300; ++i)
+  {
+    const double t = std::pow(i / 299.0, 2.0) * 3 * M_PI; // denser at the start
+    xy.push_back(10 * t);
+    xy.push_back(30 * std::sin(t));
+  }
+  NurbsFitParameters p;
+  p.Parameterization = NurbsParameterization::Centripetal;
+  const NurbsFitResult r = FitNurbs(xy.data(), 300, false, p);
+  EXPECT_LE(r.MaxError, 0.5);
+  EXPECT_LE(WorstDistance(r.Curve, xy), 0.5 + 1e-9);
+  p.Parameterization = NurbsParameterization::ChordLength;
+  const NurbsFitResult chord = FitNurbs(xy.data(), 300, false, p);
+  EXPECT_LE(chord.MaxError, 0.5);
+  EXPECT_NE(r.Curve.GetControlPoints(), chord.Curve.GetControlPoints());
+}
+
 TEST(NurbsCurve, ClosedCurvesHaveNoSeam)
 {
   const auto xy = Sampled([](double t) { return 80 + 30 * std::cos(t); },

@@ -17,12 +17,14 @@
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
-#include "vtkPNGReader.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkUnsignedCharArray.h"
@@ -67,12 +69,13 @@ monocle::NurbsCurve CurveOf(vtkPolyData* curves, vtkIdType c)
 
 struct Pipeline
 {
-  vtkNew<vtkPNGReader> Reader;
+  vtkSmartPointer<vtkImageReader2> Reader;
   vtkNew<vtkMonocleSaliency> Saliency;
   vtkNew<vtkMonocleEdgeTracer> Tracer;
   vtkNew<vtkMonocleNurbsFit> Fit;
   explicit Pipeline(const std::string& photo)
   {
+    this->Reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(photo.c_str()));
     this->Reader->SetFileName(photo.c_str());
     this->Saliency->SetInputConnection(this->Reader->GetOutputPort());
     this->Tracer->SetInputConnection(this->Saliency->GetOutputPort());
@@ -248,8 +251,7 @@ TEST(vtkMonocleNurbsFit, SharedPhotosAgainstThePapersCount)
          "skimage_rocket.jpg", "opencv_home.jpg" })
   {
     const std::string path = std::string(MONOCLE_SHARED_DATA_DIR) + "/photos/" + name;
-    if (vtksys::SystemTools::FileExists(path) &&
-      std::string(name).find(".png") != std::string::npos)
+    if (vtksys::SystemTools::FileExists(path))
       photos.push_back(path);
   }
   for (const std::string& photo : photos)
