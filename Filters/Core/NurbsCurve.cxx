@@ -816,11 +816,22 @@ NurbsFitResult FitNurbs(
 
   std::vector<double> knots = UniformKnots(order, distinct, closed);
   const int p = order - 1;
+  // the chain's normalised chord (or centripetal) parameters in [0, 1), computed once
+  const std::vector<double> unit = Parameters(c, closed, parameters.Parameterization, 0.0, 1.0);
   const auto parameterize = [&](const std::vector<double>& U, int N)
   {
-    return closed
-      ? Parameters(c, true, parameters.Parameterization, double(p), double(N))
-      : Parameters(c, false, parameters.Parameterization, U[order - 1], U[N] - U[order - 1]);
+    const double first = closed ? double(p) : U[order - 1];
+    const double span = closed ? double(N) : U[N] - U[order - 1];
+    std::vector<double> mapped(unit.size());
+    for (std::size_t i = 0; i < unit.size(); ++i)
+    {
+      mapped[i] = first + span * unit[i];
+    }
+    if (!closed)
+    {
+      mapped.back() = U[N]; // exactly the end of the domain
+    }
+    return mapped;
   };
   std::vector<double> s = parameterize(knots, distinct);
   std::vector<double> e;
