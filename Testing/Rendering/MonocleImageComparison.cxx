@@ -1,11 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MonocleImageComparison.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkImageDifference.h"
+#include "vtkIntArray.h"
+#include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTesting.h"
@@ -48,6 +55,36 @@ const char* Value(int argc, char* argv[], const char* flag)
   return nullptr;
 }
 } // namespace
+
+vtkSmartPointer<vtkActor> ColourPerCell(vtkPolyData* lines, double width, double z)
+{
+  vtkNew<vtkPolyData> colored;
+  colored->ShallowCopy(lines);
+  vtkNew<vtkIntArray> index;
+  index->SetName("CellIndex");
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+  {
+    index->InsertNextValue(static_cast<int>(c));
+  }
+  colored->GetCellData()->SetScalars(index);
+  vtkNew<vtkLookupTable> hues;
+  hues->SetNumberOfTableValues(8);
+  hues->SetHueRange(0.0, 0.85);
+  hues->SetSaturationRange(1.0, 1.0);
+  hues->SetValueRange(1.0, 1.0);
+  hues->SetRange(0, 7);
+  hues->Build();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(colored);
+  mapper->SetLookupTable(hues);
+  mapper->SetScalarModeToUseCellData();
+  mapper->SetScalarRange(0, 7);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->SetPosition(0, 0, z);
+  return actor;
+}
 
 void FramePhoto(vtkRenderWindow* window, vtkRenderer* renderer, int width, int height)
 {

@@ -18,6 +18,10 @@
 #ifndef MonocleImageComparison_h
 #define MonocleImageComparison_h
 
+#include "vtkSmartPointer.h"
+
+class vtkActor;
+class vtkPolyData;
 class vtkRenderWindow;
 class vtkRenderer;
 
@@ -31,6 +35,14 @@ bool HasFlag(int argc, char* argv[], const char* flag);
 /// An offscreen window of width × height showing `renderer` with an orthographic camera that
 /// fits a photo of that many pixels exactly (one pixel per photo pixel, VTK's frame, y up).
 void FramePhoto(vtkRenderWindow* window, vtkRenderer* renderer, int width, int height);
+
+/// Eight coarse clicks on the bundled coffee photo (VTK frame, y up): saucer rim, cup rim, coffee
+/// surface, saucer left and right, spoon, handle, cup side. Shared by the tests that trace it.
+constexpr double CoffeeClicks[8][2] = { { 300, 16 }, { 290, 381 }, { 290, 297 }, { 80, 169 },
+  { 478, 169 }, { 400, 120 }, { 200, 124 }, { 405, 249 } };
+
+/// An actor drawing `lines` with one hue per cell (8 hues), `width` pixels wide, at height z.
+vtkSmartPointer<vtkActor> ColourPerCell(vtkPolyData* lines, double width, double z);
 
 /// Compares `window` with the baseline named on the command line; returns the process exit code.
 int CompareWithBaseline(vtkRenderWindow* window, int argc, char* argv[]);

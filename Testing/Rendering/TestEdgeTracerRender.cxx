@@ -35,8 +35,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkMonocleEdgeTracer> tracer;
   tracer->SetInputConnection(saliency->GetOutputPort());
   // coarse clicks (VTK frame, y up): saucer rim, cup rim, coffee surface, spoon, handle, cup side
-  const double clicks[][2] = { { 300, 16 }, { 290, 381 }, { 290, 297 }, { 80, 169 }, { 478, 169 },
-    { 400, 120 }, { 200, 124 }, { 405, 249 } };
+  const auto& clicks = monocle::testing::CoffeeClicks;
   vtkNew<vtkPoints> clickPoints;
   vtkNew<vtkCellArray> clickVerts;
   for (int i = 0; i < 8; ++i)
@@ -61,31 +60,7 @@ int main(int argc, char* argv[])
   }
 
   // one colour per edge
-  vtkNew<vtkPolyData> colored;
-  colored->ShallowCopy(edges);
-  vtkNew<vtkIntArray> index;
-  index->SetName("EdgeIndex");
-  for (vtkIdType c = 0; c < edges->GetNumberOfCells(); ++c)
-  {
-    index->InsertNextValue(static_cast<int>(c));
-  }
-  colored->GetCellData()->SetScalars(index);
-  vtkNew<vtkLookupTable> hues;
-  hues->SetNumberOfTableValues(8);
-  hues->SetHueRange(0.0, 0.85);
-  hues->SetSaturationRange(1.0, 1.0);
-  hues->SetValueRange(1.0, 1.0);
-  hues->SetRange(0, 7);
-  hues->Build();
-  vtkNew<vtkPolyDataMapper> edgeMapper;
-  edgeMapper->SetInputData(colored);
-  edgeMapper->SetLookupTable(hues);
-  edgeMapper->SetScalarModeToUseCellData();
-  edgeMapper->SetScalarRange(0, 7);
-  vtkNew<vtkActor> edgeActor;
-  edgeActor->SetMapper(edgeMapper);
-  edgeActor->GetProperty()->SetLineWidth(3);
-  edgeActor->SetPosition(0, 0, 1);
+  const vtkSmartPointer<vtkActor> edgeActor = monocle::testing::ColourPerCell(edges, 3, 1);
 
   vtkNew<vtkPolyDataMapper> junctionMapper;
   junctionMapper->SetInputConnection(tracer->GetOutputPort(1));

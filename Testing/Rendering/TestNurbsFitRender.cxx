@@ -33,8 +33,7 @@ int main(int argc, char* argv[])
   saliency->SetInputConnection(reader->GetOutputPort());
   vtkNew<vtkMonocleEdgeTracer> tracer;
   tracer->SetInputConnection(saliency->GetOutputPort());
-  const double clicks[][2] = { { 300, 16 }, { 290, 381 }, { 290, 297 }, { 80, 169 }, { 478, 169 },
-    { 400, 120 }, { 200, 124 }, { 405, 249 } };
+  const auto& clicks = monocle::testing::CoffeeClicks;
   for (const auto& c : clicks)
   {
     tracer->AddSeedPoint(c[0], c[1]);
@@ -53,28 +52,7 @@ int main(int argc, char* argv[])
     std::cerr << "unexpected fit result\n";
     return EXIT_FAILURE;
   }
-  vtkNew<vtkPolyData> colored;
-  colored->ShallowCopy(curves);
-  vtkNew<vtkIntArray> index;
-  for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c)
-  {
-    index->InsertNextValue(static_cast<int>(c));
-  }
-  colored->GetCellData()->SetScalars(index);
-  vtkNew<vtkLookupTable> hues;
-  hues->SetNumberOfTableValues(8);
-  hues->SetHueRange(0.0, 0.85);
-  hues->SetRange(0, 7);
-  hues->Build();
-  vtkNew<vtkPolyDataMapper> curveMapper;
-  curveMapper->SetInputData(colored);
-  curveMapper->SetLookupTable(hues);
-  curveMapper->SetScalarModeToUseCellData();
-  curveMapper->SetScalarRange(0, 7);
-  vtkNew<vtkActor> curveActor;
-  curveActor->SetMapper(curveMapper);
-  curveActor->GetProperty()->SetLineWidth(4);
-  curveActor->SetPosition(0, 0, 1);
+  const vtkSmartPointer<vtkActor> curveActor = monocle::testing::ColourPerCell(curves, 4, 1);
 
   vtkNew<vtkPolyDataMapper> edgeMapper;
   edgeMapper->SetInputConnection(tracer->GetOutputPort(0));
