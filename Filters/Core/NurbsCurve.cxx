@@ -837,10 +837,24 @@ NurbsFitResult FitNurbs(
   std::vector<double> e;
   NurbsCurve curve = Solve(c, s, knots, order, distinct, closed, &e);
 
+  if (parameters.Mode == NurbsFitMode::Tolerance && !closed && distinct > order)
+  {
+    // Open curves start from half the paper's count and refine where the bound fails: knot
+    // insertion places control points where the curve needs them, in a few rounds (each a fit).
+    const int start = std::max(order, (distinct + 1) / 2);
+    std::vector<double> U = UniformKnots(order, start, false);
+    std::vector<double> sm = parameterize(U, start);
+    std::vector<double> ce;
+    NurbsCurve candidate = Solve(c, sm, U, order, start, false, &ce);
+    distinct = start;
+    knots.swap(U);
+    s.swap(sm);
+    curve = candidate;
+    e.swap(ce);
+  }
   if (parameters.Mode == NurbsFitMode::Tolerance)
   {
     const auto worst = [&]() { return int(std::max_element(e.begin(), e.end()) - e.begin()); };
-    std::vector<double> inserted;
     while (e[worst()] > parameters.Tolerance && distinct < limit)
     {
       if (closed)
@@ -880,15 +894,15 @@ NurbsFitResult FitNurbs(
         for (double knot : added)
         {
           knots.insert(std::upper_bound(knots.begin() + order, knots.end() - order, knot), knot);
-          inserted.push_back(knot);
         }
         distinct += int(added.size());
       }
       curve = Solve(c, s, knots, order, distinct, closed, &e);
     }
-    // Fewer control points than the paper's count, if the bound allows: the smallest uniform
-    // count that still holds it (bisection; the error falls as control points are added).
-    if (inserted.empty() && distinct > order)
+    // Closed curves, whose knots stay uniform: fewer control points than the paper's count if
+    // the bound allows, the smallest uniform count that still holds it (bisection; the error
+    // falls as control points are added).
+    if (closed && distinct > order)
     {
       // The approximation error of a smooth curve falls about as N^−order: start from the count
       // that predicts (with a 10 % margin), then bisect between what fails and what holds.
@@ -938,26 +952,6 @@ NurbsFitResult FitNurbs(
         {
           lo = mid + 1;
         }
-      }
-    }
-    // then try to remove the inserted knots again, newest first, while the bound holds
-    for (auto it = inserted.rbegin(); it != inserted.rend() && distinct > order; ++it)
-    {
-      std::vector<double> fewer = knots;
-      const auto where = std::find(fewer.begin(), fewer.end(), *it);
-      if (where == fewer.end())
-      {
-        continue;
-      }
-      fewer.erase(where);
-      std::vector<double> ce;
-      NurbsCurve candidate = Solve(c, s, fewer, order, distinct - 1, false, &ce);
-      if (*std::max_element(ce.begin(), ce.end()) <= parameters.Tolerance)
-      {
-        knots.swap(fewer);
-        curve = candidate;
-        e.swap(ce);
-        --distinct;
       }
     }
   }

@@ -26,14 +26,16 @@
  *      normal matrix (Eigen's SimplicialLDLT), never a dense inverse. Open curves pass through
  *      their first and last chain points (§3.1.2: they are control points).
  * Tolerance mode (beyond the paper) guarantees max_i dist(c_i, curve) ≤ Tolerance, where dist is
- * the distance from the chain point to its nearest curve point: while it is exceeded, a knot is
- * inserted in the middle of every span that holds a point beyond it and the fit is redone (closed
- * curves: one more uniform control point), then the inserted knots are removed one at a time
- * while the bound still holds; when the paper's count already holds it, the smallest uniform count
- * that does is searched for by bisection. (The bound is checked on |P(s_i) − c_i|, the distance to
- * the curve point at the chain point's own parameter, which is never less than its distance to
- * the curve.) The achieved MaxError and RmsError are
- * reported. FixedCount mode is the paper's method alone (step 1–4), with its errors reported.
+ * the distance from the chain point to its nearest curve point. Open curves start from half the
+ * paper's count and, while the bound fails, get a knot in the middle of every span that holds a
+ * point beyond it (all such spans in one round, a refit per round): the control points go where
+ * the curve needs them, in a few rounds. Closed curves keep uniform periodic knots: one more
+ * control point per round (10 % at least) while the bound fails, or, when the paper's count holds
+ * it, the smallest uniform count that does (a prediction from the error's N^−order decay, then
+ * bisection). The bound is checked on |P(s_i) − c_i|, the distance to the curve point at the chain
+ * point's own parameter, which is never less than its distance to the curve. The achieved
+ * MaxError and RmsError are reported. FixedCount mode is the paper's method alone (step 1–4),
+ * with its errors reported.
  *
  * Degenerate chains: fewer than two distinct points → NurbsError; fewer points than the order →
  * the order is lowered to the point count (two points give a straight segment, order 2) and
