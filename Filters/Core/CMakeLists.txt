@@ -12,6 +12,7 @@ set(monocle_core_sources
   NurbsCurve.cxx
   NurbsIO.cxx
   Saliency.cxx
+  SmoothLocalSymmetry.cxx
   WorkQueue.cxx)
 set(monocle_core_headers
   EdgeTracer.h
@@ -19,6 +20,7 @@ set(monocle_core_headers
   NurbsCurve.h
   NurbsIO.h
   Saliency.h
+  SmoothLocalSymmetry.h
   WorkQueue.h)
 
 add_library(MonocleCore STATIC ${monocle_core_sources})
