@@ -8,6 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 set(monocle_core_sources
   EdgeTracer.cxx
+  GeneralizedCylinder.cxx
   LargeBuffer.cxx
   NurbsCurve.cxx
   NurbsIO.cxx
@@ -16,6 +17,7 @@ set(monocle_core_sources
   WorkQueue.cxx)
 set(monocle_core_headers
   EdgeTracer.h
+  GeneralizedCylinder.h
   LargeBuffer.h
   NurbsCurve.h
   NurbsIO.h

@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// §4.1.2 — generalized-cylinder inference. The contract is in GeneralizedCylinder.h.
+#include "GeneralizedCylinder.h"
+
+#include "SmoothLocalSymmetry.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace monocle
+{
+
+GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
+  const NurbsCurve& limb2, const NurbsCurve& crossSection,
+  const GeneralizedCylinderParameters& parameters)
+{
+  if (parameters.RingResolution < 3 || parameters.Samples < 8)
+  {
+    throw GeneralizedCylinderError("RingResolution must be at least 3 and Samples at least 8");
+  }
+  GeneralizedCylinderPart part;
+  // 1. the projected axis and the sweep function from the limbs' symmetry lines (§4.1.1)
+  SymmetryAxis symmetry;
+  try
+  {
+    SymmetryParameters sp;
+    sp.Samples = parameters.Samples;
+    symmetry = ComputeSmoothLocalSymmetry(limb1, limb2, sp);
+  }
+  catch (const SymmetryError& e)
+  {
+    throw GeneralizedCylinderError(e.what());
+  }
+  if (symmetry.Lines.size() < 2)
+  {
+    throw GeneralizedCylinderError("the limbs give fewer than two symmetry lines: no axis");
+  }
+  // 2. the cross-section's ellipse (Fitzgibbon's direct fit, OpenCV)
+  if (crossSection.GetDimension() != 2)
+  {
+    throw GeneralizedCylinderError("the cross-section must be a 2-D curve");
+  }
+  std::vector<cv::Point2f> samples;
+  const double a = crossSection.GetFirstParameter(), b = crossSection.GetLastParameter();
+  for (int k = 0; k < parameters.Samples; ++k)
+  {
+    const auto p = crossSection.Point(a + (b - a) * k / (parameters.Samples - 1));
+    samples.emplace_back(float(p[0]), float(p[1]));
+  }
+  {
+    std::vector<cv::Point2f> distinct = samples;
+    std::sort(distinct.begin(), distinct.end(),
+      [](const cv::Point2f& u, const cv::Point2f& v)
+      { return u.x != v.x ? u.x < v.x : u.y < v.y; });
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    if (distinct.size() < 5)
+    {
+      throw GeneralizedCylinderError(
+        "the cross-section has fewer than 5 distinct points: no ellipse");
+    }
+  }
+  const cv::RotatedRect ellipse = cv::fitEllipseDirect(samples);
+  const bool widthMajor = ellipse.size.width >= ellipse.size.height;
+  part.EllipseMajor = 0.5 * std::max(ellipse.size.width, ellipse.size.height);
+  part.EllipseMinor = 0.5 * std::min(ellipse.size.width, ellipse.size.height);
+  part.EllipseAngle = (ellipse.angle + (widthMajor ? 0.0 : 90.0)) * M_PI / 180.0;
+  part.EllipseCentre[0] = ellipse.center.x;
+  part.EllipseCentre[1] = ellipse.center.y;
+  const double ratio = part.EllipseMajor > 0 ? part.EllipseMinor / part.EllipseMajor : NAN;
+  if (!(part.EllipseMajor >= 0.5) || !std::isfinite(ratio))
+  {
+    throw GeneralizedCylinderError("the cross-section is too small or degenerate for an ellipse");
+  }
+  part.Tilt = std::acos(std::min(1.0, ratio));
+  const double sine = std::sin(part.Tilt);
+  if (sine < 0.1) // γ < 5.7°: cot γ > 10 turns ellipse-fit noise into depth
+  {
+    throw GeneralizedCylinderError(
+      "the cross-section is a circle: the axis points at the viewer and its depth cannot be "
+      "inferred from it");
+  }
+  const double cotangent = std::cos(part.Tilt) / sine;
+  // 3. the planar axis sloping along the projected chord, the cross-section end nearer
+  const SymmetryLine& first = symmetry.Lines.front();
+  const SymmetryLine& last = symmetry.Lines.back();
+  double d[2] = { last.Centre[0] - first.Centre[0], last.Centre[1] - first.Centre[1] };
+  const double chord = std::hypot(d[0], d[1]);
+  if (!(chord > 0))
+  {
+    throw GeneralizedCylinderError("the projected axis has no length");
+  }
+  d[0] /= chord;
+  d[1] /= chord;
+  const double toFirst =
+    std::hypot(part.EllipseCentre[0] - first.Centre[0], part.EllipseCentre[1] - first.Centre[1]);
+  const double toLast =
+    std::hypot(part.EllipseCentre[0] - last.Centre[0], part.EllipseCentre[1] - last.Centre[1]);
+  double sign = toLast <= toFirst ? 1.0 : -1.0;
+  if (parameters.FlipDepth)
+  {
+    sign = -sign;
+  }
+  for (const SymmetryLine& l : symmetry.Lines)
+  {
+    const double along =
+      (l.Centre[0] - first.Centre[0]) * d[0] + (l.Centre[1] - first.Centre[1]) * d[1];
+    part.Axis.push_back(
+      { l.Centre[0], l.Centre[1], parameters.DepthOffset + sign * along * cotangent });
+    part.Radii.push_back(0.5 * l.Length);
+  }
+  // 4. the cross-section's shape, un-foreshortened, as a radius per angle (unit major half-axis)
+  const double ux = std::cos(part.EllipseAngle), uy = std::sin(part.EllipseAngle);
+  const int R = parameters.RingResolution;
+  std::vector<double> shape(R, 0.0), weight(R, 0.0);
+  for (const cv::Point2f& q : samples)
+  {
+    const double qx = q.x - part.EllipseCentre[0], qy = q.y - part.EllipseCentre[1];
+    const double x = (qx * ux + qy * uy) / part.EllipseMajor;
+    const double y = (-qx * uy + qy * ux) / (part.EllipseMajor * ratio);
+    double phi = std::atan2(y, x);
+    if (phi < 0)
+    {
+      phi += 2 * M_PI;
+    }
+    const int bin = std::min(R - 1, int(phi / (2 * M_PI) * R));
+    shape[bin] += std::hypot(x, y);
+    weight[bin] += 1;
+  }
+  for (int j = 0; j < R; ++j)
+  {
+    shape[j] = weight[j] > 0 ? shape[j] / weight[j] : 1.0; // unseen directions: the ellipse
+  }
+  // the sweep: rings orthogonal to the 3-D axis, the shape's major direction across the axis
+  const int n = int(part.Axis.size());
+  for (int i = 0; i < n; ++i)
+  {
+    const auto& p = part.Axis[i];
+    const auto& before = part.Axis[std::max(0, i - 1)];
+    const auto& after = part.Axis[std::min(n - 1, i + 1)];
+    double t[3] = { after[0] - before[0], after[1] - before[1], after[2] - before[2] };
+    const double tn = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    for (double& c : t)
+    {
+      c /= tn;
+    }
+    // e1 = t × z (in the image plane, across the axis), towards the ellipse's major direction
+    double e1[3] = { t[1], -t[0], 0.0 };
+    const double e1n = std::hypot(e1[0], e1[1]);
+    e1[0] /= e1n;
+    e1[1] /= e1n;
+    if (e1[0] * ux + e1[1] * uy < 0)
+    {
+      e1[0] = -e1[0];
+      e1[1] = -e1[1];
+    }
+    const double e2[3] = { t[1] * e1[2] - t[2] * e1[1], t[2] * e1[0] - t[0] * e1[2],
+      t[0] * e1[1] - t[1] * e1[0] };
+    for (int j = 0; j < R; ++j)
+    {
+      const double phi = 2 * M_PI * (j + 0.5) / R;
+      const double x = shape[j] * std::cos(phi) * part.Radii[i];
+      const double y = shape[j] * std::sin(phi) * part.Radii[i];
+      const std::array<double, 3> v = { p[0] + x * e1[0] + y * e2[0], p[1] + x * e1[1] + y * e2[1],
+        p[2] + x * e1[2] + y * e2[2] };
+      part.Vertices.push_back(v);
+      part.ImagePositions.push_back({ v[0], v[1] });
+    }
+  }
+  part.Rings = n;
+  return part;
+}
+
+} // namespace monocle

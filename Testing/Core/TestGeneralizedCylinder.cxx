@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// GoogleTest of §4.1.2 (Filters/Core/GeneralizedCylinder.h) on exact orthographic projections of
+// known generalized cylinders (the ground-truth harness's case (a)).
+#include "GeneralizedCylinder.h"
+#include "NurbsCurve.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace monocle;
+
+namespace
+{
+NurbsCurve Fit(const std::vector<double>& xy, bool closed)
+{
+  NurbsFitParameters p;
+  p.Tolerance = 0.01;
+  return FitNurbs(xy.data(), int(xy.size() / 2), closed, p).Curve;
+}
+
+// A straight GC along n = (cos e, 0, sin e) (e: elevation out of the image plane) from
+// (x0, 100, 0), length L, radius r(t) for t in [0, 1]; returns the limbs, the cross-section at
+// the far end and the true axis.
+struct Truth
+{
+  NurbsCurve Limb1, Limb2, CrossSection;
+  double Elevation, Length;
+  double (*Radius)(double);
+};
+
+Truth Straight(double elevation, double length, double (*radius)(double))
+{
+  const double x0 = 50, y0 = 100, c = std::cos(elevation);
+  std::vector<double> upper, lower, rim;
+  for (int i = 0; i <= 400; ++i)
+  {
+    const double t = i / 400.0;
+    // silhouette of a body of revolution under orthography: the projected axis ± r(t) (exact for
+    // a cylinder; for a slowly varying radius the error is second order in r')
+    upper.push_back(x0 + t * length * c);
+    upper.push_back(y0 + radius(t));
+    lower.push_back(x0 + t * length * c);
+    lower.push_back(y0 - radius(t));
+  }
+  // the far end's rim: a circle of radius r(1) in the plane orthogonal to n, projected
+  const double r1 = radius(1.0), s = std::sin(elevation);
+  for (int k = 0; k < 360; ++k)
+  {
+    const double phi = 2 * M_PI * k / 360;
+    // circle basis: e1 = y axis, e2 = n × y = (−sin e, 0, cos e)
+    rim.push_back(x0 + length * c + r1 * std::sin(phi) * (-s));
+    rim.push_back(y0 + r1 * std::cos(phi));
+  }
+  return { Fit(upper, false), Fit(lower, false), Fit(rim, true), elevation, length, radius };
+}
+
+double AngleBetween(const double a[3], const double b[3])
+{
+  const double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  const double nb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+  return std::acos(std::min(1.0, std::fabs(d) / (na * nb)));
+}
+} // namespace
+
+TEST(GeneralizedCylinder, TiltedCylinderFromExactProjection)
+{
+  const Truth truth = Straight(30 * M_PI / 180, 100, [](double) { return 10.0; });
+  const GeneralizedCylinderPart part =
+    ReconstructGeneralizedCylinder(truth.Limb1, truth.Limb2, truth.CrossSection);
+  ASSERT_GT(part.Axis.size(), 50u);
+  // tilt: the axis makes 30° with the image plane, i.e. 60° with the view
+  EXPECT_NEAR(part.Tilt * 180 / M_PI, 60.0, 1.0);
+  const auto& a = part.Axis.front();
+  const auto& b = part.Axis.back();
+  const double recovered[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double expected[3] = { std::cos(truth.Elevation), 0, std::sin(truth.Elevation) };
+  EXPECT_LT(AngleBetween(recovered, expected) * 180 / M_PI, 1.0);
+  // the axis towards the cross-section end rises towards the viewer (z grows)
+  EXPECT_GT(b[2], a[2]);
+  // axis points against the true axis, after removing the free depth offset (RMS ≤ 0.5 % L)
+  double sum = 0;
+  for (const auto& p : part.Axis)
+  {
+    const double t = (p[0] - 50) / (100 * std::cos(truth.Elevation));
+    const double z = t * 100 * std::sin(truth.Elevation);
+    sum += (p[1] - 100) * (p[1] - 100) + (p[2] - z) * (p[2] - z);
+  }
+  EXPECT_LE(std::sqrt(sum / part.Axis.size()), 0.005 * 100);
+  for (double r : part.Radii)
+    EXPECT_NEAR(r, 10.0, 0.1); // ≤ 1 %
+  EXPECT_EQ(part.Vertices.size(), part.Axis.size() * 36);
+  // every vertex lies at its radius from the 3-D axis line
+  for (std::size_t v = 0; v < part.Vertices.size(); v += 17)
+  {
+    const auto& q = part.Vertices[v];
+    const double w[3] = { q[0] - a[0], q[1] - a[1], q[2] - a[2] };
+    const double along = (w[0] * expected[0] + w[1] * expected[1] + w[2] * expected[2]);
+    const double off =
+      std::sqrt(std::max(0.0, w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - along * along));
+    EXPECT_NEAR(off, 10.0, 0.2) << v;
+  }
+  // FlipDepth turns the axis away from the viewer
+  GeneralizedCylinderParameters flipped;
+  flipped.FlipDepth = true;
+  const GeneralizedCylinderPart away =
+    ReconstructGeneralizedCylinder(truth.Limb1, truth.Limb2, truth.CrossSection, flipped);
+  EXPECT_LT(away.Axis.back()[2], away.Axis.front()[2]);
+}
+
+TEST(GeneralizedCylinder, VaseRadiusFollowsTheLimbs)
+{
+  const Truth truth =
+    Straight(20 * M_PI / 180, 120, [](double t) { return 12 + 4 * std::sin(3 * t); });
+  const GeneralizedCylinderPart part =
+    ReconstructGeneralizedCylinder(truth.Limb1, truth.Limb2, truth.CrossSection);
+  ASSERT_GT(part.Axis.size(), 50u);
+  EXPECT_NEAR(part.Tilt * 180 / M_PI, 70.0, 1.0);
+  for (std::size_t i = 0; i < part.Axis.size(); ++i)
+  {
+    const double t = (part.Axis[i][0] - 50) / (120 * std::cos(truth.Elevation));
+    EXPECT_NEAR(part.Radii[i], truth.Radius(t), 0.01 * truth.Radius(t));
+  }
+}
+
+TEST(GeneralizedCylinder, DegenerateInputsAreRefused)
+{
+  const Truth truth = Straight(30 * M_PI / 180, 100, [](double) { return 10.0; });
+  // a cross-section too small for an ellipse
+  const NurbsCurve dot = Fit({ 10, 10, 10.1, 10, 10.1, 10.1, 10, 10.1, 10.05, 10.15 }, true);
+  EXPECT_THROW(
+    ReconstructGeneralizedCylinder(truth.Limb1, truth.Limb2, dot), GeneralizedCylinderError);
+  // limbs that do not overlap
+  const NurbsCurve far = Fit({ 500, 0, 520, 0, 540, 0 }, false);
+  EXPECT_THROW(
+    ReconstructGeneralizedCylinder(truth.Limb1, far, truth.CrossSection), GeneralizedCylinderError);
+  // a circular cross-section: the axis points at the viewer
+  std::vector<double> circle;
+  for (int k = 0; k < 100; ++k)
+  {
+    circle.push_back(140 + 10 * std::cos(2 * M_PI * k / 100));
+    circle.push_back(100 + 10 * std::sin(2 * M_PI * k / 100));
+  }
+  EXPECT_THROW(ReconstructGeneralizedCylinder(truth.Limb1, truth.Limb2, Fit(circle, true)),
+    GeneralizedCylinderError);
+}
