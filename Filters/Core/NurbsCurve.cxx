@@ -329,63 +329,75 @@ double NurbsCurve::ClosestParameter(const double* point, double* distance) const
   const double a = this->GetFirstParameter(), b = this->GetLastParameter();
   const int samples = 16 * (this->GetNumberOfControlPoints() + 1);
   const int dim = this->Dimension;
-  double best = a, bestD2 = std::numeric_limits<double>::max();
   double d[9];
-  for (int i = 0; i <= samples; ++i)
+  const auto squared = [&](double u)
   {
-    const double u = a + (b - a) * i / samples;
     this->Evaluate(u, 0, d);
     double d2 = 0;
     for (int c = 0; c < dim; ++c)
     {
       d2 += (d[c] - point[c]) * (d[c] - point[c]);
     }
+    return d2;
+  };
+  std::vector<double> grid(samples + 1), distances(samples + 1);
+  for (int i = 0; i <= samples; ++i)
+  {
+    grid[i] = a + (b - a) * i / samples;
+    distances[i] = squared(grid[i]);
+  }
+  // Newton on f(u) = C'(u)·(C(u) − P) from every local minimum of the sampled distance: the
+  // nearest sample alone can sit on the wrong branch of a curve that passes near twice.
+  double best = a, bestD2 = std::numeric_limits<double>::max();
+  for (int i = 0; i <= samples; ++i)
+  {
+    const bool minimum = (i == 0 || distances[i] <= distances[i - 1]) &&
+      (i == samples || distances[i] <= distances[i + 1]);
+    if (!minimum)
+    {
+      continue;
+    }
+    if (distances[i] < bestD2)
+    {
+      bestD2 = distances[i];
+      best = grid[i];
+    }
+    const double lo = grid[std::max(0, i - 1)], hi = grid[std::min(samples, i + 1)];
+    double u = grid[i];
+    for (int iteration = 0; iteration < 12; ++iteration)
+    {
+      this->Evaluate(u, 2, d);
+      double f = 0, df = 0;
+      for (int c = 0; c < dim; ++c)
+      {
+        const double r = d[c] - point[c];
+        f += d[dim + c] * r;
+        df += d[2 * dim + c] * r + d[dim + c] * d[dim + c];
+      }
+      if (!(std::fabs(df) > 1e-300))
+      {
+        break;
+      }
+      const double next = std::min(std::max(u - f / df, lo), hi); // stay in this bracket
+      if (std::fabs(next - u) < 1e-14 * (b - a))
+      {
+        u = next;
+        break;
+      }
+      u = next;
+    }
+    const double d2 = squared(u);
     if (d2 < bestD2)
     {
       bestD2 = d2;
       best = u;
     }
   }
-  // Newton on f(u) = C'(u)·(C(u) − P)
-  double u = best;
-  for (int iteration = 0; iteration < 12; ++iteration)
-  {
-    this->Evaluate(u, 2, d);
-    double f = 0, df = 0;
-    for (int c = 0; c < dim; ++c)
-    {
-      const double r = d[c] - point[c];
-      f += d[dim + c] * r;
-      df += d[2 * dim + c] * r + d[dim + c] * d[dim + c];
-    }
-    if (!(std::fabs(df) > 1e-300))
-    {
-      break;
-    }
-    const double next = this->Closed ? u - f / df : std::min(std::max(u - f / df, a), b);
-    if (std::fabs(next - u) < 1e-12 * (b - a))
-    {
-      u = next;
-      break;
-    }
-    u = next;
-  }
-  this->Evaluate(u, 0, d);
-  double d2 = 0;
-  for (int c = 0; c < dim; ++c)
-  {
-    d2 += (d[c] - point[c]) * (d[c] - point[c]);
-  }
-  if (d2 > bestD2) // Newton wandered off: keep the best sample
-  {
-    u = best;
-    d2 = bestD2;
-  }
   if (distance)
   {
-    *distance = std::sqrt(d2);
+    *distance = std::sqrt(bestD2);
   }
-  return this->Wrap(u);
+  return this->Wrap(best);
 }
 
 std::vector<double> NurbsCurve::IntersectLine(
@@ -954,6 +966,40 @@ NurbsFitResult FitNurbs(
         }
       }
     }
+  }
+  if (parameters.Mode == NurbsFitMode::Tolerance &&
+    *std::max_element(e.begin(), e.end()) > parameters.Tolerance)
+  {
+    // No curve of this order within the control-point limit meets the bound (a chain noisier
+    // than the tolerance): the guarantee is kept with the order-2 curve through every chain
+    // point, knots at the chain's own parameters.
+    const int m = c.Size();
+    std::vector<double> t = Parameters(c, closed, parameters.Parameterization, 0.0, 1.0);
+    std::vector<double> control;
+    std::vector<double> U;
+    for (int i = 0; i < m; ++i)
+    {
+      control.push_back(c.X[i]);
+      control.push_back(c.Y[i]);
+    }
+    if (closed)
+    {
+      control.push_back(c.X[0]); // the wrapped control point
+      control.push_back(c.Y[0]);
+      U.push_back(t[m - 1] - 1.0);
+      U.insert(U.end(), t.begin(), t.end());
+      U.push_back(1.0);
+      U.push_back(1.0 + t[1]);
+    }
+    else
+    {
+      U.push_back(t[0]);
+      U.insert(U.end(), t.begin(), t.end());
+      U.push_back(t[m - 1]);
+    }
+    curve = NurbsCurve(2, 2, U, control, {}, closed);
+    result.Order = 2;
+    std::fill(e.begin(), e.end(), 0.0);
   }
   result.Curve = curve;
   double sum = 0;

@@ -33,8 +33,11 @@
  * control point per round (10 % at least) while the bound fails, or, when the paper's count holds
  * it, the smallest uniform count that does (a prediction from the error's N^−order decay, then
  * bisection). The bound is checked on |P(s_i) − c_i|, the distance to the curve point at the chain
- * point's own parameter, which is never less than its distance to the curve. The achieved
- * MaxError and RmsError are reported. FixedCount mode is the paper's method alone (step 1–4),
+ * point's own parameter, which is never less than its distance to the curve. When no curve of
+ * the requested order within MaximumControlPoints meets the bound (a chain noisier than the
+ * tolerance), the result is the order-2 curve through every chain point (knots at the chain's
+ * own parameters; Result::Order says 2), which does. The achieved MaxError and RmsError are
+ * reported. FixedCount mode is the paper's method alone (step 1–4),
  * with its errors reported.
  *
  * Degenerate chains: fewer than two distinct points → NurbsError; fewer points than the order →
@@ -90,8 +93,9 @@ public:
     return this->ArcLength(this->GetFirstParameter(), this->GetLastParameter());
   }
 
-  /// The parameter of the curve point nearest to `point` (Dimension values): dense sampling then
-  /// Newton steps; *distance receives that distance.
+  /// The parameter of the curve point nearest to `point` (Dimension values): 16 samples per
+  /// control point, then Newton steps from every local minimum of the sampled distance (kept
+  /// within its neighbouring samples); *distance receives that distance.
   double ClosestParameter(const double* point, double* distance = nullptr) const;
 
   /// 2-D curves: every parameter where the curve crosses the line through `point` with

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -321,4 +322,73 @@ TEST(NurbsCurve, MalformedFilesAreRefused)
       .find("curves[0]"),
     std::string::npos);
   EXPECT_TRUE(ReadNurbsJSON(R"({"format": "monocle-nurbs", "version": 1, "curves": []})").empty());
+}
+
+// Random chains (random walks, repeated points, collinear runs, huge and tiny scales): FitNurbs
+// returns finite curves within the tolerance it reports, or a NurbsError — never a crash or NaN.
+TEST(NurbsCurve, RandomChainsNeverBreakTheFit)
+{
+  std::mt19937 random(2024);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> length(1, 120), order(2, 6), coin(0, 3);
+  int fitted = 0, refused = 0;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const int n = length(random);
+    const double scale = std::pow(10.0, unit(random) * 4);
+    std::vector<double> xy;
+    double x = 0, y = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      const int kind = coin(random);
+      if (kind == 0 && i > 0)
+      {
+        // repeat the previous point
+      }
+      else if (kind == 1)
+      {
+        x += scale; // a collinear run
+      }
+      else
+      {
+        x += scale * unit(random);
+        y += scale * unit(random);
+      }
+      xy.push_back(x);
+      xy.push_back(y);
+    }
+    NurbsFitParameters p;
+    p.Order = order(random);
+    p.Tolerance = scale * std::pow(10.0, unit(random) * 2);
+    p.Mode = coin(random) == 0 ? NurbsFitMode::FixedCount : NurbsFitMode::Tolerance;
+    const bool closed = coin(random) == 0;
+    try
+    {
+      const NurbsFitResult r = FitNurbs(xy.data(), n, closed, p);
+      for (double v : r.Curve.GetControlPoints())
+        ASSERT_TRUE(std::isfinite(v)) << "trial " << trial;
+      ASSERT_TRUE(std::isfinite(r.MaxError) && std::isfinite(r.RmsError));
+      if (p.Mode == NurbsFitMode::Tolerance)
+      {
+        EXPECT_LE(r.MaxError, p.Tolerance * (1 + 1e-9))
+          << "trial " << trial << ", " << n << " points, order " << p.Order;
+        // independently, for a few chain points: the nearest curve point is within the bound
+        for (int i = 0; i < n; i += std::max(1, n / 5))
+        {
+          double d;
+          r.Curve.ClosestParameter(&xy[2 * i], &d);
+          EXPECT_LE(d, p.Tolerance * (1 + 1e-6) + 1e-9 * scale)
+            << "trial " << trial << " closed " << closed << " order " << r.Order << " n " << n
+            << " N " << r.Curve.GetNumberOfControlPoints() << " point " << i;
+        }
+      }
+      ++fitted;
+    }
+    catch (const NurbsError&)
+    {
+      ++refused;
+    }
+  }
+  EXPECT_GT(fitted, 200);
+  std::cout << fitted << " random chains fitted, " << refused << " refused\n";
 }
