@@ -823,7 +823,7 @@ NurbsFitResult FitNurbs(
   std::vector<cv::Point2f> polygon;
   cv::approxPolyDP(polyline, polygon, parameters.Tolerance, closed);
   result.PolygonControlPoints = int(polygon.size());
-  const int limit = std::min(parameters.MaximumControlPoints, closed ? c.Size() : c.Size());
+  const int limit = std::min(parameters.MaximumControlPoints, c.Size());
   int distinct = std::min(std::max(int(polygon.size()), order), std::max(limit, order));
 
   std::vector<double> knots = UniformKnots(order, distinct, closed);
