@@ -4,6 +4,7 @@ set(classes
   vtkMonocleEdgeTracer
   vtkMonocleNurbsFit
   vtkMonocleNurbsReader
+  vtkMonocleNurbsWriter
   vtkMonocleSaliency)
 
 vtk_module_add_module(Monocle::Filters

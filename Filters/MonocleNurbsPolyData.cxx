@@ -3,6 +3,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -126,6 +127,49 @@ void NurbsToPolyData(const std::vector<NurbsCurve>& curves, const std::vector<do
   out->GetFieldData()->AddArray(control);
   polygons->SetPoints(polygonPoints);
   polygons->SetLines(polygonLines);
+}
+
+std::vector<NurbsCurve> PolyDataToNurbs(vtkPolyData* in)
+{
+  vtkDataArray* order = in->GetCellData()->GetArray("Order");
+  vtkDataArray* count = in->GetCellData()->GetArray("NumberOfControlPoints");
+  vtkDataArray* closed = in->GetCellData()->GetArray("Closed");
+  vtkDataArray* knotOffset = in->GetCellData()->GetArray("KnotOffset");
+  vtkDataArray* controlOffset = in->GetCellData()->GetArray("ControlPointOffset");
+  vtkDataArray* knots = in->GetFieldData()->GetArray("Knots");
+  vtkDataArray* control = in->GetFieldData()->GetArray("ControlPoints");
+  vtkDataArray* weights = in->GetFieldData()->GetArray("Weights");
+  if (!order || !count || !knotOffset || !controlOffset || !knots || !control ||
+    control->GetNumberOfComponents() != 3)
+  {
+    throw NurbsError("the input has no NURBS arrays (Order, NumberOfControlPoints, KnotOffset, "
+                     "ControlPointOffset, Knots, ControlPoints): connect NURBS Fit or the reader");
+  }
+  std::vector<NurbsCurve> curves;
+  for (vtkIdType c = 0; c < order->GetNumberOfTuples(); ++c)
+  {
+    const int d = int(order->GetTuple1(c)), n = int(count->GetTuple1(c));
+    const vtkIdType k0 = vtkIdType(knotOffset->GetTuple1(c));
+    const vtkIdType p0 = vtkIdType(controlOffset->GetTuple1(c));
+    if (d < 2 || n < d || k0 < 0 || p0 < 0 || k0 + n + d > knots->GetNumberOfTuples() ||
+      p0 + n > control->GetNumberOfTuples())
+    {
+      throw NurbsError("curve " + std::to_string(c) + ": its offsets or counts are out of range");
+    }
+    std::vector<double> k, p, w;
+    for (int i = 0; i < n + d; ++i)
+    {
+      k.push_back(knots->GetTuple1(k0 + i));
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      p.push_back(control->GetComponent(p0 + i, 0));
+      p.push_back(control->GetComponent(p0 + i, 1));
+      w.push_back(weights ? weights->GetTuple1(p0 + i) : 1.0);
+    }
+    curves.emplace_back(d, 2, k, p, w, closed && closed->GetTuple1(c) != 0);
+  }
+  return curves;
 }
 
 } // namespace monocle

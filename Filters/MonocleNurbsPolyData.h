@@ -18,6 +18,9 @@ namespace monocle
 /// polygons into `polygons`. Both are reset first.
 void NurbsToPolyData(const std::vector<NurbsCurve>& curves, const std::vector<double>& z,
   int samplesPerSpan, vtkPolyData* curves0, vtkPolyData* polygons);
+/// The inverse: the curves described by the arrays of `curves0` (as NurbsToPolyData writes them;
+/// z of 2-D curves dropped). Throws NurbsError naming what is missing or inconsistent.
+std::vector<NurbsCurve> PolyDataToNurbs(vtkPolyData* curves0);
 } // namespace monocle
 
 #endif

@@ -250,4 +250,27 @@
       <OutputPort name="ControlPolygons" index="1"/>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="writers">
+    <!-- NURBS curves to free-form OBJ or JSON -->
+    <WriterProxy name="MonocleNurbsWriter" class="vtkMonocleNurbsWriter" label="Monocle NURBS curves">
+      <Documentation short_help="Write the NURBS curves of NURBS Fit as free-form OBJ or JSON.">
+        Writes the exact curves (not their samples) described by the arrays of NURBS Fit's
+        Curves output: a .json name gives Monocle's JSON, any other free-form OBJ.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The Curves output of NURBS Fit (or of the Monocle NURBS Reader).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The .obj or .json file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="obj json" file_description="Monocle NURBS curves"/>
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

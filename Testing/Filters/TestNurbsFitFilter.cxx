@@ -4,6 +4,7 @@
 #include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleNurbsFit.h"
 #include "vtkMonocleNurbsReader.h"
+#include "vtkMonocleNurbsWriter.h"
 #include "vtkMonocleSaliency.h"
 
 #include "NurbsCurve.h"
@@ -191,6 +192,37 @@ TEST(vtkMonocleNurbsFit, OBJAndJSONFilesRoundTripThroughTheReader)
       ASSERT_EQ(a[0], b[0]) << name;
       ASSERT_EQ(a[1], b[1]) << name;
     }
+  }
+  // the writer rebuilds the exact curves from the fit's arrays
+  for (const char* name : { "/written.obj", "/written.json" })
+  {
+    const std::string file = dir + name;
+    vtkNew<vtkMonocleNurbsWriter> writer;
+    writer->SetInputConnection(p.Fit->GetOutputPort());
+    writer->SetFileName(file.c_str());
+    ASSERT_EQ(writer->Write(), 1) << name;
+    vtkNew<vtkMonocleNurbsReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    ASSERT_EQ(reader->GetOutput()->GetNumberOfPoints(), p.Fit->GetOutput()->GetNumberOfPoints());
+    for (vtkIdType k = 0; k < reader->GetOutput()->GetNumberOfPoints(); k += 5)
+    {
+      double a[3], b[3];
+      reader->GetOutput()->GetPoint(k, a);
+      p.Fit->GetOutput()->GetPoint(k, b);
+      ASSERT_EQ(a[0], b[0]) << name;
+    }
+  }
+  // a writer given something else: a clear error
+  {
+    vtkNew<vtkPolyData> nothing;
+    vtkNew<vtkMonocleNurbsWriter> writer;
+    vtkNew<vtkTest::ErrorObserver> errors;
+    writer->AddObserver(vtkCommand::ErrorEvent, errors);
+    writer->SetInputData(nothing);
+    writer->SetFileName((dir + "/nothing.obj").c_str());
+    writer->Write();
+    EXPECT_NE(errors->GetErrorMessage().find("no NURBS arrays"), std::string::npos);
   }
   // a malformed file: an error naming the line, empty outputs
   const std::string bad = dir + "/bad.obj";

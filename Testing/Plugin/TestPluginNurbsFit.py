@@ -57,4 +57,19 @@ quarter = read.GetCell(0)
 for k in range(quarter.GetNumberOfPoints()):
     x, y, _ = read.GetPoint(quarter.GetPointId(k))
     assert abs((x * x + y * y) ** 0.5 - 1.0) < 1e-12, (x, y)
+
+# the writer proxy writes the fitted curves; the reader reads them back
+written = os.path.join(outdir, "plugin-fit.json")
+writer = sm._getPyProxy(pxm.NewProxy("writers", "MonocleNurbsWriter"))
+writer.Input = fit
+writer.FileName = written
+writer.UpdatePipeline()
+# and File > Save Data finds it for a .json name
+from paraview.simple import CreateWriter  # noqa: E402
+
+assert CreateWriter(os.path.join(outdir, "by-extension.json"), fit).GetXMLName() == "MonocleNurbsWriter"
+assert os.path.exists(written), written
+again = MonocleNURBSReader(FileName=written)  # noqa: F821
+again.UpdatePipeline()
+assert sm.Fetch(again, idx=0).GetNumberOfCells() == curves.GetNumberOfCells()
 print("PLUGIN NURBS OK")
