@@ -2,6 +2,7 @@
 # system VTK 9.1 and against ParaView 5.11's VTK 9.2 (the plug-in).
 set(classes
   vtkMonocleEdgeTracer
+  vtkMonocleGeneralizedCylinder
   vtkMonocleNurbsFit
   vtkMonocleNurbsReader
   vtkMonocleNurbsWriter

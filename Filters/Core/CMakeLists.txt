@@ -18,6 +18,7 @@ set(monocle_core_sources
 set(monocle_core_headers
   EdgeTracer.h
   GeneralizedCylinder.h
+  Labels.h
   LargeBuffer.h
   NurbsCurve.h
   NurbsIO.h

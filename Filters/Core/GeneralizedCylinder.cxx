@@ -169,6 +169,39 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
     }
   }
   part.Rings = n;
+  // outward normals: the cross product of the mesh's two directions by central differences,
+  // oriented away from the ring's axis point (robust where the radius varies or the shape is
+  // not convex)
+  part.Normals.resize(part.Vertices.size());
+  const auto at = [&](int i, int j) -> const std::array<double, 3>&
+  { return part.Vertices[size_t(std::clamp(i, 0, n - 1)) * R + size_t((j + R) % R)]; };
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < R; ++j)
+    {
+      const auto &a0 = at(i, j - 1), &a1 = at(i, j + 1), &b0 = at(i - 1, j), &b1 = at(i + 1, j);
+      const double u[3] = { a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2] };
+      const double w[3] = { b1[0] - b0[0], b1[1] - b0[1], b1[2] - b0[2] };
+      double c[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+        u[0] * w[1] - u[1] * w[0] };
+      const auto& v = at(i, j);
+      const double out[3] = { v[0] - part.Axis[i][0], v[1] - part.Axis[i][1],
+        v[2] - part.Axis[i][2] };
+      double cn = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+      if (!(cn > 0)) // a zero radius: the direction from the axis, else the view direction
+      {
+        std::copy(out, out + 3, c);
+        cn = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+        if (!(cn > 0))
+        {
+          c[0] = c[1] = 0;
+          c[2] = cn = 1;
+        }
+      }
+      const double sign = (c[0] * out[0] + c[1] * out[1] + c[2] * out[2]) < 0 ? -1.0 : 1.0;
+      part.Normals[size_t(i) * R + j] = { sign * c[0] / cn, sign * c[1] / cn, sign * c[2] / cn };
+    }
+  }
   return part;
 }
 

@@ -22,7 +22,8 @@
  *    swept along the 3-D axis, orthogonal to it, scaled by each radius, its major direction kept
  *    perpendicular to the axis in the image.
  * Result: the 3-D axis points, radii, the tilt γ, and a quad mesh (Rings rings of
- * RingResolution vertices) with per-vertex image positions for texture coordinates.
+ * RingResolution vertices, vertex i·RingResolution + j) with per-vertex image positions for
+ * texture coordinates and unit outward normals.
  *
  * Errors: GeneralizedCylinderError for limbs with no symmetry lines, a cross-section too small or
  * degenerate for an ellipse (fewer than 5 distinct points, a major half-axis under 0.5 px, a ratio
@@ -65,6 +66,7 @@ struct GeneralizedCylinderPart
   double EllipseAngle = 0;                           ///< of the major axis, radians from +x
   std::vector<std::array<double, 3>> Vertices;       ///< rings of RingResolution vertices
   std::vector<std::array<double, 2>> ImagePositions; ///< the vertices' x, y (texture lookup)
+  std::vector<std::array<double, 3>> Normals;        ///< unit, outward, one per vertex
   int Rings = 0;
 };
 

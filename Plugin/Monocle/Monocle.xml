@@ -226,6 +226,64 @@
         <ShowInMenu category="Monocle"/>
       </Hints>
     </SourceProxy>
+
+    <SourceProxy name="MonocleGeneralizedCylinder" class="vtkMonocleGeneralizedCylinder" label="Generalized Cylinder">
+      <Documentation
+        long_help="Labelled limb edges and a cross-section become a 3-D generalized cylinder per part (§4.1 of François and Medioni)."
+        short_help="Reconstruct generalized cylinders from labelled NURBS curves.">
+        Input: the NURBS curves of NURBS Fit (or of the Monocle NURBS Reader) with cell arrays
+        Label (1 limb edge, 2 cross-section) and PartId; every part needs two limb edges and one
+        cross-section. Optional Photo: the image, for TextureCoordinates. Output: each part's
+        surface with Normals, TextureCoordinates and PartId; field arrays Axis, Radii,
+        AxisPartId and Tilt (degrees between each part's axis and the viewing direction).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" data_type="vtkIntArray" number_of_components="1"/>
+        <Documentation>Labelled NURBS curves (cell arrays Label and PartId).</Documentation>
+      </InputProperty>
+      <InputProperty name="Photo" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>The photo, for texture coordinates (optional).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="RingResolution" command="SetRingResolution" number_of_elements="1" default_values="36">
+        <IntRangeDomain name="range" min="3" max="720"/>
+        <Documentation>Vertices around each cross-section ring.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Samples" command="SetSamples" number_of_elements="1" default_values="200" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="10" max="5000"/>
+        <Documentation>Samples of the smooth local symmetry and of the cross-section.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FlipDepth" command="SetFlipDepth" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Turn the depth over: the axis runs away from the viewer instead of towards it (the orthographic ambiguity).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DepthOffset" command="SetDepthOffset" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <Documentation>z of each part's first axis point (the depth is free under orthography).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Capping" command="SetCapping" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Close both ends of each part.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Monocle"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="sources">
     <!-- NURBS curves from free-form OBJ or JSON -->

@@ -17,9 +17,14 @@ add_test(NAME Plugin.NurbsFit.pvbatch
           "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginNurbsFit.py"
           "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png"
           "${CMAKE_CURRENT_BINARY_DIR}/Output")
+add_test(NAME Plugin.GeneralizedCylinder.pvbatch
+  COMMAND "${monocle_pvbatch}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginGeneralizedCylinder.py"
+          "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png")
 # The scripts assert; ctest uses their exit code (no PASS_REGULAR_EXPRESSION, which would
 # ignore it).
 set_tests_properties(Plugin.Saliency.pvbatch Plugin.EdgeTracer.pvbatch Plugin.NurbsFit.pvbatch
+  Plugin.GeneralizedCylinder.pvbatch
   PROPERTIES
   TIMEOUT 300 LABELS "plugin"
   ENVIRONMENT "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")

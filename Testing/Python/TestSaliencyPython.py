@@ -95,3 +95,39 @@ with tempfile.TemporaryDirectory() as folder:
         back = vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
         assert np.array_equal(back, vtk_to_numpy(curves.GetPoints().GetData())), name
 print("NURBS OK")
+
+# §4.1 from Python: a cylinder tilted 30 degrees out of the image plane, from its labelled limbs
+# and rim (exact orthographic projection), through the NURBS fit
+from vtkmodules.vtkCommonCore import vtkIntArray, vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
+
+points, lines, label = vtkPoints(), vtkCellArray(), vtkIntArray()
+label.SetName("Label")
+e = math.radians(30)
+for side in (1, -1):
+    lines.InsertNextCell(201)
+    for i in range(201):
+        lines.InsertCellPoint(points.InsertNextPoint(50 + i / 2 * math.cos(e), 100 + 10 * side, 0))
+    label.InsertNextValue(1)
+lines.InsertNextCell(181)
+for k in range(181):
+    phi = 2 * math.pi * (k % 180) / 180
+    lines.InsertCellPoint(points.InsertNextPoint(
+        50 + 100 * math.cos(e) - 10 * math.sin(phi) * math.sin(e), 100 + 10 * math.cos(phi), 0))
+label.InsertNextValue(2)
+labelled = vtkPolyData()
+labelled.SetPoints(points)
+labelled.SetLines(lines)
+labelled.GetCellData().AddArray(label)
+fit = monocle.vtkMonocleNurbsFit()
+fit.SetInputData(labelled)
+fit.SetTolerance(0.05)
+gc = monocle.vtkMonocleGeneralizedCylinder()
+gc.SetInputConnection(fit.GetOutputPort(0))
+gc.SetRingResolution(16)
+gc.Update()
+tilt = gc.GetOutput().GetFieldData().GetArray("Tilt").GetValue(0)
+assert abs(tilt - 60.0) < 1.0, tilt
+assert gc.GetOutput().GetNumberOfCells() == (gc.GetOutput().GetFieldData().GetArray(
+    "Axis").GetNumberOfTuples() - 1) * 16 + 2 * 16
+print("generalized cylinder tilt", tilt)

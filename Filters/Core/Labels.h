@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Labels.h
+ * @brief The labelling contract: how a person says what a traced curve is. One definition for
+ *        every reconstruction stage (§4.1, §4.2), the widget and the scene file.
+ *
+ * On a vtkPolyData of NURBS curves (output 0 of vtkMonocleNurbsFit or vtkMonocleNurbsReader,
+ * one cell per curve) the labels are cell data:
+ * - `Label` (integer array, one component): a CurveLabel value; a missing array means every
+ *   curve is Unlabelled.
+ * - `PartId` (integer array, one component, ≥ 0): the part of the object the curve belongs to;
+ *   a missing array means every curve is in part 0.
+ * A generalized-cylinder part (§4.1) is two LimbEdge curves and one CrossSection curve with the
+ * same PartId; Unlabelled curves are ignored. Values outside the enumeration are an error.
+ */
+#ifndef monocle_Labels_h
+#define monocle_Labels_h
+
+namespace monocle
+{
+enum CurveLabel : int
+{
+  Unlabelled = 0,
+  LimbEdge = 1,      ///< an occluding contour of a part's side (§4.1.1)
+  CrossSection = 2,  ///< a part's cross-section seen end-on, usually an ellipse (§4.1.2)
+  SymmetricPair = 3, ///< one of two bilaterally symmetric curves (§4.2)
+  Surface = 4,       ///< a boundary of a surface patch (§4.2)
+};
+constexpr int CurveLabelCount = 5;
+
+constexpr const char* LabelArrayName = "Label";
+constexpr const char* PartIdArrayName = "PartId";
+} // namespace monocle
+
+#endif

@@ -1,0 +1,311 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMonocleGeneralizedCylinder.h"
+
+#include "GeneralizedCylinder.h"
+#include "Labels.h"
+#include "MonocleNurbsPolyData.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkMonocleGeneralizedCylinder);
+
+//------------------------------------------------------------------------------
+vtkMonocleGeneralizedCylinder::vtkMonocleGeneralizedCylinder()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleGeneralizedCylinder::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+namespace
+{
+struct PartCurves
+{
+  std::vector<vtkIdType> Limbs, CrossSections;
+};
+
+int ValueOf(vtkDataArray* array, vtkIdType cell, int fallback)
+{
+  return array ? static_cast<int>(array->GetComponent(cell, 0)) : fallback;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int vtkMonocleGeneralizedCylinder::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkImageData* photo = vtkImageData::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("No input curves.");
+    return 0;
+  }
+
+  // the labelling contract (Labels.h): which curves make up which part
+  vtkDataArray* labels = input->GetCellData()->GetArray(monocle::LabelArrayName);
+  vtkDataArray* partIds = input->GetCellData()->GetArray(monocle::PartIdArrayName);
+  if (!labels)
+  {
+    vtkErrorMacro("The curves have no cell data '"
+      << monocle::LabelArrayName << "': label two limb edges (" << monocle::LimbEdge
+      << ") and a cross-section (" << monocle::CrossSection << ") per part.");
+    return 0;
+  }
+  std::vector<monocle::NurbsCurve> curves;
+  try
+  {
+    curves = monocle::PolyDataToNurbs(input);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "Input 0 is not NURBS curves: " << e.what());
+    return 0;
+  }
+  std::map<int, PartCurves> parts;
+  for (vtkIdType c = 0; c < static_cast<vtkIdType>(curves.size()); ++c)
+  {
+    const int label = ValueOf(labels, c, monocle::Unlabelled);
+    const int part = ValueOf(partIds, c, 0);
+    if (label < 0 || label >= monocle::CurveLabelCount || part < 0)
+    {
+      vtkErrorMacro("Curve " << c << " has Label " << label << " and PartId " << part
+                             << ": not a label of Filters/Core/Labels.h or a negative part.");
+      return 0;
+    }
+    if (label == monocle::LimbEdge)
+    {
+      parts[part].Limbs.push_back(c);
+    }
+    else if (label == monocle::CrossSection)
+    {
+      parts[part].CrossSections.push_back(c);
+    }
+  }
+  if (parts.empty())
+  {
+    vtkErrorMacro("No curve is labelled as a limb edge or a cross-section.");
+    return 0;
+  }
+
+  // the photo's texture space: pixel centres at (i + 0.5) / n
+  double textureOrigin[2] = { 0, 0 }, textureSize[2] = { 1, 1 };
+  if (photo)
+  {
+    int dims[3];
+    photo->GetDimensions(dims);
+    double origin[3], spacing[3];
+    photo->GetOrigin(origin);
+    photo->GetSpacing(spacing);
+    int extent[6];
+    photo->GetExtent(extent);
+    // pixels as points (VTK's readers): the texture spans half a pixel beyond the first and
+    // last point; pixels as cells (ParaView's GDAL reader): it spans the bounds
+    const bool cellPixels =
+      !photo->GetPointData()->GetScalars() && photo->GetCellData()->GetScalars();
+    for (int k = 0; k < 2; ++k)
+    {
+      textureOrigin[k] = origin[k] + (extent[2 * k] - (cellPixels ? 0.0 : 0.5)) * spacing[k];
+      textureSize[k] = (cellPixels ? dims[k] - 1 : dims[k]) * spacing[k];
+    }
+    if (!(textureSize[0] != 0 && textureSize[1] != 0))
+    {
+      vtkErrorMacro("The photo (input 1) is empty.");
+      return 0;
+    }
+  }
+
+  monocle::GeneralizedCylinderParameters parameters;
+  parameters.DepthOffset = this->DepthOffset;
+  parameters.FlipDepth = this->FlipDepth;
+  parameters.RingResolution = this->RingResolution;
+  parameters.Samples = this->Samples;
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetName("TextureCoordinates");
+  tcoords->SetNumberOfComponents(2);
+  vtkNew<vtkIntArray> cellPartId;
+  cellPartId->SetName(monocle::PartIdArrayName);
+  vtkNew<vtkDoubleArray> axis;
+  axis->SetName("Axis");
+  axis->SetNumberOfComponents(3);
+  vtkNew<vtkDoubleArray> radii;
+  radii->SetName("Radii");
+  vtkNew<vtkIntArray> axisPartId;
+  axisPartId->SetName("AxisPartId");
+  vtkNew<vtkDoubleArray> tilt;
+  tilt->SetName("Tilt");
+
+  const int R = this->RingResolution;
+  for (const auto& entry : parts)
+  {
+    const int id = entry.first;
+    const PartCurves& part = entry.second;
+    if (part.Limbs.size() != 2 || part.CrossSections.size() != 1)
+    {
+      vtkErrorMacro("Part " << id << " has " << part.Limbs.size() << " limb edges and "
+                            << part.CrossSections.size()
+                            << " cross-sections; a generalized cylinder needs 2 and 1.");
+      return 0;
+    }
+    monocle::GeneralizedCylinderPart gc;
+    try
+    {
+      gc = monocle::ReconstructGeneralizedCylinder(
+        curves[part.Limbs[0]], curves[part.Limbs[1]], curves[part.CrossSections[0]], parameters);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("Part " << id << ": " << e.what());
+      return 0;
+    }
+    const vtkIdType first = points->GetNumberOfPoints();
+    const auto addVertex = [&](const std::array<double, 3>& p, const std::array<double, 3>& n)
+    {
+      points->InsertNextPoint(p.data());
+      normals->InsertNextTuple3(n[0], n[1], n[2]);
+      tcoords->InsertNextTuple2(
+        (p[0] - textureOrigin[0]) / textureSize[0], (p[1] - textureOrigin[1]) / textureSize[1]);
+    };
+    // cells wound counter-clockwise seen from their vertices' normals, so that renderers'
+    // two-sided lighting and back-face culling agree with Normals
+    const auto insertOriented = [&](vtkIdType count, vtkIdType* ids)
+    {
+      double geometric[3] = { 0, 0, 0 }, shading[3] = { 0, 0, 0 };
+      for (vtkIdType k = 0; k < count; ++k)
+      {
+        double a[3], b[3], n[3];
+        points->GetPoint(ids[k], a);
+        points->GetPoint(ids[(k + 1) % count], b);
+        geometric[0] += (a[1] - b[1]) * (a[2] + b[2]); // Newell's normal
+        geometric[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        geometric[2] += (a[0] - b[0]) * (a[1] + b[1]);
+        normals->GetTuple(ids[k], n);
+        for (int c = 0; c < 3; ++c)
+        {
+          shading[c] += n[c];
+        }
+      }
+      if (geometric[0] * shading[0] + geometric[1] * shading[1] + geometric[2] * shading[2] < 0)
+      {
+        std::reverse(ids, ids + count);
+      }
+      polys->InsertNextCell(count, ids);
+      cellPartId->InsertNextValue(id);
+    };
+    for (size_t v = 0; v < gc.Vertices.size(); ++v)
+    {
+      addVertex(gc.Vertices[v], gc.Normals[v]);
+    }
+    for (int i = 0; i + 1 < gc.Rings; ++i)
+    {
+      for (int j = 0; j < R; ++j)
+      {
+        vtkIdType quad[4] = { first + i * R + j, first + i * R + (j + 1) % R,
+          first + (i + 1) * R + (j + 1) % R, first + (i + 1) * R + j };
+        insertOriented(4, quad);
+      }
+    }
+    if (this->Capping && gc.Rings >= 2)
+    {
+      // each end: a fan around its axis point, its normal along the axis, outward
+      for (const int end : { 0, gc.Rings - 1 })
+      {
+        const auto& centre = gc.Axis[end];
+        const auto& other = gc.Axis[end == 0 ? 1 : end - 1];
+        std::array<double, 3> n = { centre[0] - other[0], centre[1] - other[1],
+          centre[2] - other[2] };
+        const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (double& c : n)
+        {
+          c = length > 0 ? c / length : 0;
+        }
+        // the rim again, with the cap's normal (a sharp edge, as vtkPolyDataNormals splits it)
+        const vtkIdType rim = points->GetNumberOfPoints();
+        for (int j = 0; j < R; ++j)
+        {
+          addVertex(gc.Vertices[size_t(end) * R + j], n);
+        }
+        const vtkIdType hub = points->GetNumberOfPoints();
+        addVertex(centre, n);
+        for (int j = 0; j < R; ++j)
+        {
+          vtkIdType triangle[3] = { hub, rim + j, rim + (j + 1) % R };
+          insertOriented(3, triangle);
+        }
+      }
+    }
+    for (size_t i = 0; i < gc.Axis.size(); ++i)
+    {
+      axis->InsertNextTuple(gc.Axis[i].data());
+      radii->InsertNextValue(gc.Radii[i]);
+      axisPartId->InsertNextValue(id);
+    }
+    tilt->InsertNextValue(gc.Tilt * 180.0 / M_PI);
+  }
+
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetPointData()->SetNormals(normals);
+  if (photo)
+  {
+    output->GetPointData()->SetTCoords(tcoords);
+  }
+  output->GetCellData()->AddArray(cellPartId);
+  output->GetFieldData()->AddArray(axis);
+  output->GetFieldData()->AddArray(radii);
+  output->GetFieldData()->AddArray(axisPartId);
+  output->GetFieldData()->AddArray(tilt);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleGeneralizedCylinder::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RingResolution: " << this->RingResolution << "\n";
+  os << indent << "Samples: " << this->Samples << "\n";
+  os << indent << "FlipDepth: " << this->FlipDepth << "\n";
+  os << indent << "DepthOffset: " << this->DepthOffset << "\n";
+  os << indent << "Capping: " << this->Capping << "\n";
+}

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMonocleGeneralizedCylinder
+ * @brief   §4.1 of the paper: labelled limb edges and cross-sections become 3-D generalized
+ *          cylinders (one surface per part), textured from the photo.
+ *
+ * Input 0: NURBS curves, as output 0 of vtkMonocleNurbsFit or vtkMonocleNurbsReader, labelled by
+ * the contract of Filters/Core/Labels.h: cell data `Label` (1 = limb edge, 2 = cross-section;
+ * others ignored here) and `PartId`. Every part must have exactly two limb edges and one
+ * cross-section. Input 1 (optional): the photo (vtkImageData), for texture coordinates.
+ *
+ * Output: vtkPolyData of every part's surface in the image frame (x, y in the photo's world
+ * coordinates, z towards the viewer; orthographic, each part's depth free up to DepthOffset):
+ * RingResolution quads around each of the part's rings, and with Capping a triangle fan closing
+ * each end. Point data `Normals` (unit, outward) and, with a photo, `TextureCoordinates` (the
+ * vertex's image position in the photo's [0, 1]² texture space, pixels as points or as cells;
+ * back-facing vertices see the pixel in front of them, as an orthographic projection of the
+ * photo does). Cell data
+ * `PartId`. Field data: `Axis` (3 components, the 3-D axis points of all parts in order),
+ * `Radii` (the sweep function, one per axis point), `AxisPartId` (the part of each axis point),
+ * `Tilt` (per part, in order of PartId: degrees between the axis and the viewing direction).
+ *
+ * Parts are reconstructed independently, each with DepthOffset (the attachment of parts, which
+ * fixes their relative depth, is not implemented yet). The numeric contract is in
+ * Filters/Core/GeneralizedCylinder.h. Errors (vtkErrorMacro, failed request, empty output): a
+ * part without two limbs and one cross-section, an unknown label, limbs without symmetry lines,
+ * a degenerate or nearly circular cross-section.
+ */
+#ifndef vtkMonocleGeneralizedCylinder_h
+#define vtkMonocleGeneralizedCylinder_h
+
+#include "MonocleFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class MONOCLEFILTERS_EXPORT vtkMonocleGeneralizedCylinder : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMonocleGeneralizedCylinder* New();
+  vtkTypeMacro(vtkMonocleGeneralizedCylinder, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The optional photo (input 1), for TextureCoordinates.
+  void SetPhotoConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /// Vertices per ring (default 36).
+  vtkSetClampMacro(RingResolution, int, 3, 4096);
+  vtkGetMacro(RingResolution, int);
+  ///@}
+
+  ///@{
+  /// Samples of the symmetry computation and of the cross-section (default 200).
+  vtkSetClampMacro(Samples, int, 10, 100000);
+  vtkGetMacro(Samples, int);
+  ///@}
+
+  ///@{
+  /// Turns the depth sign over: the axis runs away from the viewer instead (default off).
+  vtkSetMacro(FlipDepth, bool);
+  vtkGetMacro(FlipDepth, bool);
+  vtkBooleanMacro(FlipDepth, bool);
+  ///@}
+
+  ///@{
+  /// z of each part's first axis point (default 0).
+  vtkSetMacro(DepthOffset, double);
+  vtkGetMacro(DepthOffset, double);
+  ///@}
+
+  ///@{
+  /// Closes both ends of each part with a triangle fan (default on).
+  vtkSetMacro(Capping, bool);
+  vtkGetMacro(Capping, bool);
+  vtkBooleanMacro(Capping, bool);
+  ///@}
+
+protected:
+  vtkMonocleGeneralizedCylinder();
+  ~vtkMonocleGeneralizedCylinder() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int RingResolution = 36;
+  int Samples = 200;
+  bool FlipDepth = false;
+  double DepthOffset = 0.0;
+  bool Capping = true;
+
+private:
+  vtkMonocleGeneralizedCylinder(const vtkMonocleGeneralizedCylinder&) = delete;
+  void operator=(const vtkMonocleGeneralizedCylinder&) = delete;
+};
+
+#endif

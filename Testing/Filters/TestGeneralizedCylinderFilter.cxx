@@ -1,0 +1,276 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tests of vtkMonocleGeneralizedCylinder (§4.1): labelled exact projections of known tilted
+// cylinders, through vtkMonocleNurbsFit, become two parts with the right tilt, radius, normals
+// and texture coordinates; mislabelled input fails with a clear error.
+#include "vtkMonocleGeneralizedCylinder.h"
+#include "vtkMonocleNurbsFit.h"
+
+#include "Labels.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTestErrorObserver.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+// Exact orthographic projection of a cylinder of radius r, axis from (x0, y0, 0) along
+// (cos e, 0, sin e), length L: two limbs and the far rim, appended as labelled polylines.
+void AddCylinder(vtkPoints* points, vtkCellArray* lines, vtkIntArray* labels, vtkIntArray* parts,
+  int part, double x0, double y0, double elevation, double length, double r, bool withRim = true)
+{
+  const double c = std::cos(elevation), s = std::sin(elevation);
+  for (const double side : { 1.0, -1.0 })
+  {
+    lines->InsertNextCell(201);
+    for (int i = 0; i <= 200; ++i)
+    {
+      lines->InsertCellPoint(
+        points->InsertNextPoint(x0 + i / 200.0 * length * c, y0 + side * r, 0));
+    }
+    labels->InsertNextValue(monocle::LimbEdge);
+    parts->InsertNextValue(part);
+  }
+  if (withRim)
+  {
+    lines->InsertNextCell(181); // closed: the last point repeats the first
+    for (int k = 0; k <= 180; ++k)
+    {
+      const double phi = 2 * M_PI * (k % 180) / 180;
+      lines->InsertCellPoint(points->InsertNextPoint(
+        x0 + length * c - r * std::sin(phi) * s, y0 + r * std::cos(phi), 0));
+    }
+    labels->InsertNextValue(monocle::CrossSection);
+    parts->InsertNextValue(part);
+  }
+}
+
+struct Scene
+{
+  vtkNew<vtkPolyData> Curves;
+  vtkNew<vtkMonocleNurbsFit> Fit;
+  vtkNew<vtkMonocleGeneralizedCylinder> Cylinder;
+  vtkNew<vtkImageData> Photo;
+
+  explicit Scene(bool secondRim = true)
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    vtkNew<vtkIntArray> labels;
+    labels->SetName(monocle::LabelArrayName);
+    vtkNew<vtkIntArray> parts;
+    parts->SetName(monocle::PartIdArrayName);
+    AddCylinder(points, lines, labels, parts, 0, 50, 100, 30 * M_PI / 180, 100, 10);
+    AddCylinder(points, lines, labels, parts, 1, 50, 200, 45 * M_PI / 180, 120, 15, secondRim);
+    // an unlabelled curve is ignored
+    lines->InsertNextCell(2);
+    lines->InsertCellPoint(points->InsertNextPoint(10, 10, 0));
+    lines->InsertCellPoint(points->InsertNextPoint(20, 15, 0));
+    labels->InsertNextValue(monocle::Unlabelled);
+    parts->InsertNextValue(0);
+    this->Curves->SetPoints(points);
+    this->Curves->SetLines(lines);
+    this->Curves->GetCellData()->AddArray(labels);
+    this->Curves->GetCellData()->AddArray(parts);
+    this->Fit->SetInputData(this->Curves);
+    this->Fit->SetTolerance(0.05);
+    this->Cylinder->SetInputConnection(this->Fit->GetOutputPort(0));
+    this->Photo->SetDimensions(300, 300, 1);
+    this->Photo->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  }
+};
+} // namespace
+
+TEST(GeneralizedCylinderFilter, TwoTiltedPartsWithNormalsAndTexture)
+{
+  Scene scene;
+  scene.Cylinder->SetInputData(1, scene.Photo);
+  scene.Cylinder->SetRingResolution(24);
+  ASSERT_EQ(scene.Cylinder->GetExecutive()->Update(), 1);
+  vtkPolyData* out = scene.Cylinder->GetOutput();
+  ASSERT_GT(out->GetNumberOfPolys(), 100);
+
+  auto* tilt = out->GetFieldData()->GetArray("Tilt");
+  ASSERT_TRUE(tilt);
+  ASSERT_EQ(tilt->GetNumberOfTuples(), 2);
+  EXPECT_NEAR(tilt->GetComponent(0, 0), 60.0, 1.0); // 30° out of the image plane
+  EXPECT_NEAR(tilt->GetComponent(1, 0), 45.0, 1.0);
+
+  auto* radii = out->GetFieldData()->GetArray("Radii");
+  auto* axisPart = out->GetFieldData()->GetArray("AxisPartId");
+  auto* axis = out->GetFieldData()->GetArray("Axis");
+  ASSERT_TRUE(radii && axisPart && axis);
+  ASSERT_EQ(axis->GetNumberOfComponents(), 3);
+  ASSERT_EQ(radii->GetNumberOfTuples(), axis->GetNumberOfTuples());
+  std::vector<double> r0, r1;
+  for (vtkIdType i = 0; i < radii->GetNumberOfTuples(); ++i)
+  {
+    (axisPart->GetComponent(i, 0) == 0 ? r0 : r1).push_back(radii->GetComponent(i, 0));
+  }
+  ASSERT_FALSE(r0.empty());
+  ASSERT_FALSE(r1.empty());
+  std::nth_element(r0.begin(), r0.begin() + r0.size() / 2, r0.end());
+  std::nth_element(r1.begin(), r1.begin() + r1.size() / 2, r1.end());
+  EXPECT_NEAR(r0[r0.size() / 2], 10.0, 0.1);
+  EXPECT_NEAR(r1[r1.size() / 2], 15.0, 0.15);
+
+  std::set<int> partIds;
+  auto* cellPart = out->GetCellData()->GetArray(monocle::PartIdArrayName);
+  ASSERT_TRUE(cellPart);
+  for (vtkIdType c = 0; c < cellPart->GetNumberOfTuples(); ++c)
+  {
+    partIds.insert(int(cellPart->GetComponent(c, 0)));
+  }
+  EXPECT_EQ(partIds, (std::set<int>{ 0, 1 }));
+
+  // normals: unit; on the side of part 0 they point away from the axis (the nearest axis point)
+  auto* normals = out->GetPointData()->GetNormals();
+  auto* tcoords = out->GetPointData()->GetTCoords();
+  ASSERT_TRUE(normals && tcoords);
+  int outward = 0, sides = 0;
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    double x[3], n[3];
+    out->GetPoint(p, x);
+    normals->GetTuple(p, n);
+    ASSERT_NEAR(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0, 1e-4);
+    // orthographic texture: the vertex's image position, pixel centres at (i + 0.5) / 300
+    EXPECT_NEAR(tcoords->GetComponent(p, 0), (x[0] + 0.5) / 300, 1e-5);
+    EXPECT_NEAR(tcoords->GetComponent(p, 1), (x[1] + 0.5) / 300, 1e-5);
+    if (std::fabs(x[1] - 100) < 20 && p < out->GetNumberOfPoints() / 2)
+    {
+      double best = 1e300, d[3] = { 0, 0, 0 };
+      for (vtkIdType i = 0; i < axis->GetNumberOfTuples(); ++i)
+      {
+        if (axisPart->GetComponent(i, 0) != 0)
+        {
+          continue;
+        }
+        double a[3];
+        axis->GetTuple(i, a);
+        const double e = std::hypot(x[0] - a[0], x[1] - a[1], x[2] - a[2]);
+        if (e < best)
+        {
+          best = e;
+          d[0] = x[0] - a[0];
+          d[1] = x[1] - a[1];
+          d[2] = x[2] - a[2];
+        }
+      }
+      if (best > 5) // a side vertex, not a cap's hub
+      {
+        ++sides;
+        outward += (d[0] * n[0] + d[1] * n[1] + d[2] * n[2]) > 0;
+      }
+    }
+  }
+  ASSERT_GT(sides, 100);
+  EXPECT_GT(outward, 0.95 * sides);
+
+  // capping off: fewer cells, no texture without a photo
+  vtkNew<vtkMonocleGeneralizedCylinder> open;
+  open->SetInputConnection(scene.Fit->GetOutputPort(0));
+  open->SetRingResolution(24);
+  open->CappingOff();
+  ASSERT_EQ(open->GetExecutive()->Update(), 1);
+  EXPECT_EQ(open->GetOutput()->GetNumberOfPolys(), out->GetNumberOfPolys() - 4 * 24);
+  EXPECT_EQ(open->GetOutput()->GetPointData()->GetTCoords(), nullptr);
+
+  // FlipDepth mirrors the depth of the axis about its first point
+  vtkNew<vtkMonocleGeneralizedCylinder> flipped;
+  flipped->SetInputConnection(scene.Fit->GetOutputPort(0));
+  flipped->FlipDepthOn();
+  ASSERT_EQ(flipped->GetExecutive()->Update(), 1);
+  auto* flippedAxis = flipped->GetOutput()->GetFieldData()->GetArray("Axis");
+  const vtkIdType last = r0.size() - 1;
+  EXPECT_NEAR(flippedAxis->GetComponent(last, 2), -axis->GetComponent(last, 2), 1e-6);
+  EXPECT_GT(std::fabs(axis->GetComponent(last, 2)), 10.0);
+}
+
+namespace
+{
+std::string ErrorOf(vtkMonocleGeneralizedCylinder* cylinder)
+{
+  vtkNew<vtkTest::ErrorObserver> errors;
+  cylinder->AddObserver(vtkCommand::ErrorEvent, errors);
+  cylinder->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  EXPECT_EQ(cylinder->GetExecutive()->Update(), 0);
+  EXPECT_EQ(cylinder->GetOutput()->GetNumberOfPoints(), 0);
+  return errors->GetErrorMessage();
+}
+} // namespace
+
+TEST(GeneralizedCylinderFilter, InconsistentLabelsFailClearly)
+{
+  {
+    Scene scene(false); // part 1 has no cross-section
+    EXPECT_NE(ErrorOf(scene.Cylinder).find("Part 1 has 2 limb edges and 0 cross-sections"),
+      std::string::npos);
+  }
+  {
+    Scene scene;
+    vtkIntArray::SafeDownCast(scene.Curves->GetCellData()->GetArray("Label"))->SetValue(2, 9);
+    scene.Curves->Modified();
+    EXPECT_NE(ErrorOf(scene.Cylinder).find("Label 9"), std::string::npos);
+  }
+  {
+    Scene scene;
+    scene.Curves->GetCellData()->RemoveArray("Label");
+    scene.Curves->Modified();
+    EXPECT_NE(ErrorOf(scene.Cylinder).find("no cell data 'Label'"), std::string::npos);
+  }
+  {
+    // limbs that do not overlap: the second limb of part 0 moved far to the right
+    Scene scene;
+    for (vtkIdType i = 201; i < 402; ++i)
+    {
+      double x[3];
+      scene.Curves->GetPoint(i, x);
+      x[0] += 1000;
+      scene.Curves->GetPoints()->SetPoint(i, x);
+    }
+    scene.Curves->Modified();
+    EXPECT_NE(ErrorOf(scene.Cylinder).find("Part 0"), std::string::npos);
+  }
+}
+
+TEST(GeneralizedCylinderFilter, CellsWoundWithTheirNormals)
+{
+  Scene scene;
+  ASSERT_EQ(scene.Cylinder->GetExecutive()->Update(), 1);
+  vtkPolyData* out = scene.Cylinder->GetOutput();
+  auto* normals = out->GetPointData()->GetNormals();
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    out->GetCellPoints(c, ids);
+    double a[3], b[3], d[3], n[3];
+    out->GetPoint(ids->GetId(0), a);
+    out->GetPoint(ids->GetId(1), b);
+    out->GetPoint(ids->GetId(2), d);
+    normals->GetTuple(ids->GetId(1), n);
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double w[3] = { d[0] - b[0], d[1] - b[1], d[2] - b[2] };
+    const double g[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+      u[0] * w[1] - u[1] * w[0] };
+    ASSERT_GT(g[0] * n[0] + g[1] * n[1] + g[2] * n[2], 0) << "cell " << c;
+  }
+}
