@@ -134,6 +134,8 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   }
   // the sweep: rings orthogonal to the 3-D axis, the shape's major direction across the axis
   const int n = int(part.Axis.size());
+  part.Vertices.reserve(size_t(n) * R);
+  part.ImagePositions.reserve(size_t(n) * R);
   for (int i = 0; i < n; ++i)
   {
     const auto& p = part.Axis[i];

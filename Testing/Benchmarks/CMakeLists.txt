@@ -38,3 +38,12 @@ monocle_set_warnings(MonocleBenchmarkNurbsFit)
 add_test(NAME Benchmarks.NurbsFit.Smoke
   COMMAND MonocleBenchmarkNurbsFit --benchmark_min_time=0.01)
 set_tests_properties(Benchmarks.NurbsFit.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300)
+
+add_executable(MonocleBenchmarkGeneralizedCylinder BenchmarkGeneralizedCylinder.cxx)
+target_link_libraries(MonocleBenchmarkGeneralizedCylinder PRIVATE Monocle::Core
+  benchmark::benchmark)
+monocle_set_warnings(MonocleBenchmarkGeneralizedCylinder)
+add_test(NAME Benchmarks.GeneralizedCylinder.Smoke
+  COMMAND MonocleBenchmarkGeneralizedCylinder --benchmark_min_time=0.01)
+set_tests_properties(Benchmarks.GeneralizedCylinder.Smoke PROPERTIES LABELS "benchmark"
+  TIMEOUT 300)
