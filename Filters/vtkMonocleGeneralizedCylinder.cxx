@@ -177,6 +177,9 @@ int vtkMonocleGeneralizedCylinder::RequestData(
   tilt->SetName("Tilt");
 
   const int R = this->RingResolution;
+  std::vector<monocle::GeneralizedCylinderPart> reconstructed;
+  std::vector<int> ids;     // PartId of each reconstructed part
+  std::map<int, int> index; // PartId → index into reconstructed
   for (const auto& entry : parts)
   {
     const int id = entry.first;
@@ -188,17 +191,69 @@ int vtkMonocleGeneralizedCylinder::RequestData(
                             << " cross-sections; a generalized cylinder needs 2 and 1.");
       return 0;
     }
-    monocle::GeneralizedCylinderPart gc;
     try
     {
-      gc = monocle::ReconstructGeneralizedCylinder(
-        curves[part.Limbs[0]], curves[part.Limbs[1]], curves[part.CrossSections[0]], parameters);
+      reconstructed.push_back(monocle::ReconstructGeneralizedCylinder(
+        curves[part.Limbs[0]], curves[part.Limbs[1]], curves[part.CrossSections[0]], parameters));
     }
     catch (const std::exception& e)
     {
       vtkErrorMacro("Part " << id << ": " << e.what());
       return 0;
     }
+    index[id] = int(ids.size());
+    ids.push_back(id);
+  }
+
+  // the part graph (§4.1): attachments from the input's field data and from AddAttachment
+  std::vector<std::array<int, 2>> relations = this->Attachments;
+  if (vtkDataArray* field = input->GetFieldData()->GetArray(monocle::AttachmentsArrayName))
+  {
+    if (field->GetNumberOfComponents() != 2)
+    {
+      vtkErrorMacro("Field data '" << monocle::AttachmentsArrayName
+                                   << "' must have 2 components (child PartId, parent PartId).");
+      return 0;
+    }
+    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
+    {
+      relations.push_back({ int(field->GetComponent(t, 0)), int(field->GetComponent(t, 1)) });
+    }
+  }
+  std::vector<monocle::PartAttachment> attachments;
+  for (const auto& relation : relations)
+  {
+    for (const int part : relation)
+    {
+      if (!index.count(part))
+      {
+        vtkErrorMacro("An attachment (" << relation[0] << " to " << relation[1] << ") names part "
+                                        << part << ", which has no curves.");
+        return 0;
+      }
+    }
+    attachments.push_back({ index[relation[0]], index[relation[1]] });
+  }
+  try
+  {
+    monocle::AttachParts(reconstructed, attachments);
+  }
+  catch (const std::exception& e)
+  {
+    // Core speaks of indices; name the PartIds
+    std::ostringstream names;
+    for (size_t i = 0; i < ids.size(); ++i)
+    {
+      names << (i ? ", " : "") << i << " = PartId " << ids[i];
+    }
+    vtkErrorMacro(<< e.what() << " (parts " << names.str() << ")");
+    return 0;
+  }
+
+  for (size_t k = 0; k < ids.size(); ++k)
+  {
+    const int id = ids[k];
+    const monocle::GeneralizedCylinderPart& gc = reconstructed[k];
     const vtkIdType first = points->GetNumberOfPoints();
     const auto addVertex = [&](const std::array<double, 3>& p, const std::array<double, 3>& n)
     {
@@ -300,6 +355,29 @@ int vtkMonocleGeneralizedCylinder::RequestData(
 }
 
 //------------------------------------------------------------------------------
+void vtkMonocleGeneralizedCylinder::AddAttachment(int childPartId, int parentPartId)
+{
+  this->Attachments.push_back({ childPartId, parentPartId });
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleGeneralizedCylinder::RemoveAllAttachments()
+{
+  if (!this->Attachments.empty())
+  {
+    this->Attachments.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleGeneralizedCylinder::GetNumberOfAttachments()
+{
+  return static_cast<int>(this->Attachments.size());
+}
+
+//------------------------------------------------------------------------------
 void vtkMonocleGeneralizedCylinder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -308,4 +386,10 @@ void vtkMonocleGeneralizedCylinder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FlipDepth: " << this->FlipDepth << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << "\n";
   os << indent << "Capping: " << this->Capping << "\n";
+  os << indent << "Attachments:";
+  for (const auto& a : this->Attachments)
+  {
+    os << " (" << a[0] << " to " << a[1] << ")";
+  }
+  os << "\n";
 }

@@ -20,17 +20,22 @@
  * `Radii` (the sweep function, one per axis point), `AxisPartId` (the part of each axis point),
  * `Tilt` (per part, in order of PartId: degrees between the axis and the viewing direction).
  *
- * Parts are reconstructed independently, each with DepthOffset (the attachment of parts, which
- * fixes their relative depth, is not implemented yet). The numeric contract is in
- * Filters/Core/GeneralizedCylinder.h. Errors (vtkErrorMacro, failed request, empty output): a
- * part without two limbs and one cross-section, an unknown label, limbs without symmetry lines,
- * a degenerate or nearly circular cross-section.
+ * Each part is reconstructed on its own at DepthOffset; then the part graph (AddAttachment and
+ * the input's field data `Attachments`: (child, parent) PartIds) shifts every attached part in
+ * depth so that its joint lies on its parent (monocle::AttachParts), all parts in one frame. The
+ * numeric contract is in Filters/Core/GeneralizedCylinder.h. Errors (vtkErrorMacro, failed request,
+ * empty output): a part without two limbs and one cross-section, an unknown label, limbs without
+ * symmetry lines, a degenerate or nearly circular cross-section, an attachment naming a missing
+ * part, a part with two parents, a cyclic part graph.
  */
 #ifndef vtkMonocleGeneralizedCylinder_h
 #define vtkMonocleGeneralizedCylinder_h
 
 #include "MonocleFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <array>  // for Attachments
+#include <vector> // for Attachments
 
 class MONOCLEFILTERS_EXPORT vtkMonocleGeneralizedCylinder : public vtkPolyDataAlgorithm
 {
@@ -74,6 +79,15 @@ public:
   vtkBooleanMacro(Capping, bool);
   ///@}
 
+  ///@{
+  /// The part graph: part childPartId (e.g. a mug's handle) is attached to parentPartId (its
+  /// body), which fixes the child's depth (see monocle::AttachParts). Added to the relations of
+  /// the input's field data `Attachments` (Filters/Core/Labels.h).
+  void AddAttachment(int childPartId, int parentPartId);
+  void RemoveAllAttachments();
+  int GetNumberOfAttachments();
+  ///@}
+
 protected:
   vtkMonocleGeneralizedCylinder();
   ~vtkMonocleGeneralizedCylinder() override = default;
@@ -86,6 +100,7 @@ protected:
   bool FlipDepth = false;
   double DepthOffset = 0.0;
   bool Capping = true;
+  std::vector<std::array<int, 2>> Attachments;
 
 private:
   vtkMonocleGeneralizedCylinder(const vtkMonocleGeneralizedCylinder&) = delete;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleNurbsFit.h"
+#include "Labels.h"
 
 #include "MonocleNurbsPolyData.h"
 #include "NurbsCurve.h"
@@ -207,6 +208,12 @@ int vtkMonocleNurbsFit::RequestData(
   outCD->AddArray(maxError);
   outCD->AddArray(rmsError);
   outCD->AddArray(polygonCount);
+  // the relations between parts (Labels.h) travel with the curves to the reconstruction
+  if (vtkAbstractArray* attachments =
+        input->GetFieldData()->GetAbstractArray(monocle::AttachmentsArrayName))
+  {
+    curvesOut->GetFieldData()->AddArray(attachments);
+  }
   curvesOut->GetFieldData()->AddArray(failedIds);
   curvesOut->GetFieldData()->AddArray(failedReasons);
   if (failedIds->GetNumberOfTuples())

@@ -75,6 +75,23 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   const NurbsCurve& limb2, const NurbsCurve& crossSection,
   const GeneralizedCylinderParameters& parameters = {});
 
+/// One relation of a part graph (a mug's handle attached to its body): indices into the parts.
+struct PartAttachment
+{
+  int Child = 0;
+  int Parent = 0;
+};
+
+/// Multi-part objects (§4.1): each part's depth is free under orthography; an attachment fixes
+/// the child's. The joint is the child's axis end nearest, in the image, to the parent's
+/// projected axis; it gets the parent's axis depth at the nearest point of that axis (the limbs
+/// of a part lie at its axis depth, so a handle joining the body at its silhouette joins it
+/// there). Children are shifted after their parents, so chains (a lid's knob on the lid on the
+/// pot) come out in one frame; only z changes (Axis, Vertices). Throws GeneralizedCylinderError
+/// for an index out of range, a part attached to itself or to two parents, or a cycle.
+void AttachParts(
+  std::vector<GeneralizedCylinderPart>& parts, const std::vector<PartAttachment>& attachments);
+
 } // namespace monocle
 
 #endif

@@ -10,6 +10,10 @@
  *   curve is Unlabelled.
  * - `PartId` (integer array, one component, ≥ 0): the part of the object the curve belongs to;
  *   a missing array means every curve is in part 0.
+ * Relations between parts are field data:
+ * - `Attachments` (integer array, two components per tuple): (child PartId, parent PartId) — the
+ *   child (e.g. a mug's handle) is attached to the parent (its body), which fixes the child's
+ *   free depth offset (§4.1). Each part has at most one parent and the relation has no cycle.
  * A generalized-cylinder part (§4.1) is two LimbEdge curves and one CrossSection curve with the
  * same PartId; Unlabelled curves are ignored. Values outside the enumeration are an error.
  */
@@ -30,6 +34,7 @@ constexpr int CurveLabelCount = 5;
 
 constexpr const char* LabelArrayName = "Label";
 constexpr const char* PartIdArrayName = "PartId";
+constexpr const char* AttachmentsArrayName = "Attachments";
 } // namespace monocle
 
 #endif

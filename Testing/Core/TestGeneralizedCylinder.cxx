@@ -146,3 +146,30 @@ TEST(GeneralizedCylinder, DegenerateInputsAreRefused)
   EXPECT_THROW(ReconstructGeneralizedCylinder(truth.Limb1, truth.Limb2, Fit(circle, true)),
     GeneralizedCylinderError);
 }
+
+TEST(GeneralizedCylinder, AttachPartsFollowsChainsAndRejectsCycles)
+{
+  // three straight parts along x in the image: 0 sloping in depth, 1 after it, 2 after 1
+  std::vector<GeneralizedCylinderPart> parts(3);
+  for (int p = 0; p < 3; ++p)
+  {
+    for (int i = 0; i <= 10; ++i)
+    {
+      const double z = p == 0 ? 2.0 * i : (p == 1 ? -1.0 * i : 0.5 * i);
+      parts[p].Axis.push_back({ 10.0 * p + i, 0.0, z });
+      parts[p].Vertices.push_back({ 10.0 * p + i, 1.0, z });
+    }
+  }
+  // listed child-first: the order of the relations must not matter
+  AttachParts(parts, { { 2, 1 }, { 1, 0 } });
+  EXPECT_DOUBLE_EQ(parts[0].Axis.back()[2], 20.0);
+  EXPECT_DOUBLE_EQ(parts[1].Axis.front()[2], 20.0); // joins 0's end (x = 10)
+  EXPECT_DOUBLE_EQ(parts[1].Axis.back()[2], 10.0);
+  EXPECT_DOUBLE_EQ(parts[2].Axis.front()[2], 10.0); // joins 1's end (x = 20), after 1 moved
+  EXPECT_DOUBLE_EQ(parts[2].Vertices.back()[2], 15.0);
+
+  EXPECT_THROW(AttachParts(parts, { { 0, 1 }, { 1, 2 }, { 2, 0 } }), GeneralizedCylinderError);
+  EXPECT_THROW(AttachParts(parts, { { 1, 0 }, { 1, 2 } }), GeneralizedCylinderError);
+  EXPECT_THROW(AttachParts(parts, { { 3, 0 } }), GeneralizedCylinderError);
+  EXPECT_THROW(AttachParts(parts, { { 1, 1 } }), GeneralizedCylinderError);
+}

@@ -25,6 +25,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <string>
@@ -272,5 +273,104 @@ TEST(GeneralizedCylinderFilter, CellsWoundWithTheirNormals)
     const double g[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
       u[0] * w[1] - u[1] * w[0] };
     ASSERT_GT(g[0] * n[0] + g[1] * n[1] + g[2] * n[2], 0) << "cell " << c;
+  }
+}
+
+namespace
+{
+// z of the first and last axis point of each part
+std::vector<std::array<double, 2>> AxisEndDepths(vtkPolyData* out)
+{
+  auto* axis = out->GetFieldData()->GetArray("Axis");
+  auto* axisPart = out->GetFieldData()->GetArray("AxisPartId");
+  std::vector<std::array<double, 2>> ends;
+  for (vtkIdType i = 0; i < axis->GetNumberOfTuples(); ++i)
+  {
+    const size_t part = size_t(axisPart->GetComponent(i, 0));
+    if (ends.size() <= part)
+    {
+      ends.resize(part + 1, { axis->GetComponent(i, 2), 0 });
+    }
+    ends[part][1] = axis->GetComponent(i, 2);
+  }
+  return ends;
+}
+
+// A body (part 0, tilted 30°) and a second part continuing it in the image from where it ends.
+struct TwoParts
+{
+  vtkNew<vtkPolyData> Curves;
+  vtkNew<vtkMonocleNurbsFit> Fit;
+  vtkNew<vtkMonocleGeneralizedCylinder> Cylinder;
+  TwoParts()
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    vtkNew<vtkIntArray> labels;
+    labels->SetName(monocle::LabelArrayName);
+    vtkNew<vtkIntArray> parts;
+    parts->SetName(monocle::PartIdArrayName);
+    AddCylinder(points, lines, labels, parts, 0, 50, 100, 30 * M_PI / 180, 100, 10);
+    AddCylinder(points, lines, labels, parts, 1, 50 + 100 * std::cos(30 * M_PI / 180) + 2, 100,
+      45 * M_PI / 180, 60, 5);
+    this->Curves->SetPoints(points);
+    this->Curves->SetLines(lines);
+    this->Curves->GetCellData()->AddArray(labels);
+    this->Curves->GetCellData()->AddArray(parts);
+    this->Fit->SetInputData(this->Curves);
+    this->Fit->SetTolerance(0.05);
+    this->Cylinder->SetInputConnection(this->Fit->GetOutputPort(0));
+  }
+};
+} // namespace
+
+TEST(GeneralizedCylinderFilter, AttachedPartJoinsItsParentInDepth)
+{
+  TwoParts scene;
+  ASSERT_EQ(scene.Cylinder->GetExecutive()->Update(), 1);
+  const auto free = AxisEndDepths(scene.Cylinder->GetOutput());
+  ASSERT_EQ(free.size(), 2u);
+  EXPECT_EQ(free[1][0], 0.0); // unattached: each part at DepthOffset
+  ASSERT_GT(std::fabs(free[0][1]), 20.0);
+
+  scene.Cylinder->AddAttachment(1, 0);
+  EXPECT_EQ(scene.Cylinder->GetNumberOfAttachments(), 1);
+  ASSERT_EQ(scene.Cylinder->GetExecutive()->Update(), 1);
+  const auto joined = AxisEndDepths(scene.Cylinder->GetOutput());
+  // the joint: the child's first axis point at the depth of the parent's nearest axis point
+  EXPECT_NEAR(joined[1][0], joined[0][1], 0.5);
+  EXPECT_EQ(joined[0][0], free[0][0]); // the parent did not move
+  // the child moved rigidly in depth
+  EXPECT_NEAR(joined[1][1] - joined[1][0], free[1][1] - free[1][0], 1e-9);
+
+  // the same relation as field data on the curves, passed through the NURBS fit
+  scene.Cylinder->RemoveAllAttachments();
+  vtkNew<vtkIntArray> relation;
+  relation->SetName(monocle::AttachmentsArrayName);
+  relation->SetNumberOfComponents(2);
+  relation->InsertNextTuple2(1, 0);
+  scene.Curves->GetFieldData()->AddArray(relation);
+  scene.Curves->Modified();
+  ASSERT_EQ(scene.Cylinder->GetExecutive()->Update(), 1);
+  EXPECT_NEAR(AxisEndDepths(scene.Cylinder->GetOutput())[1][0], joined[1][0], 1e-9);
+}
+
+TEST(GeneralizedCylinderFilter, BadPartGraphsFailClearly)
+{
+  {
+    TwoParts scene;
+    scene.Cylinder->AddAttachment(1, 0);
+    scene.Cylinder->AddAttachment(0, 1);
+    EXPECT_NE(ErrorOf(scene.Cylinder).find("cycle"), std::string::npos);
+  }
+  {
+    TwoParts scene;
+    scene.Cylinder->AddAttachment(1, 7);
+    EXPECT_NE(ErrorOf(scene.Cylinder).find("part 7, which has no curves"), std::string::npos);
+  }
+  {
+    TwoParts scene;
+    scene.Cylinder->AddAttachment(1, 1);
+    EXPECT_NE(ErrorOf(scene.Cylinder).find("attached to itself"), std::string::npos);
   }
 }
