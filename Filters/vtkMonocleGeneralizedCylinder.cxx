@@ -255,12 +255,14 @@ int vtkMonocleGeneralizedCylinder::RequestData(
     const int id = ids[k];
     const monocle::GeneralizedCylinderPart& gc = reconstructed[k];
     const vtkIdType first = points->GetNumberOfPoints();
-    const auto addVertex = [&](const std::array<double, 3>& p, const std::array<double, 3>& n)
+    // texture: the image position of `seen` (the vertex itself, or its mirrored counterpart)
+    const auto addVertex = [&](const std::array<double, 3>& p, const std::array<double, 3>& n,
+                             const std::array<double, 3>& seen)
     {
       points->InsertNextPoint(p.data());
       normals->InsertNextTuple3(n[0], n[1], n[2]);
-      tcoords->InsertNextTuple2(
-        (p[0] - textureOrigin[0]) / textureSize[0], (p[1] - textureOrigin[1]) / textureSize[1]);
+      tcoords->InsertNextTuple2((seen[0] - textureOrigin[0]) / textureSize[0],
+        (seen[1] - textureOrigin[1]) / textureSize[1]);
     };
     // cells wound counter-clockwise seen from their vertices' normals, so that renderers'
     // two-sided lighting and back-face culling agree with Normals
@@ -288,9 +290,18 @@ int vtkMonocleGeneralizedCylinder::RequestData(
       polys->InsertNextCell(count, ids);
       cellPartId->InsertNextValue(id);
     };
-    for (size_t v = 0; v < gc.Vertices.size(); ++v)
+    for (int i = 0; i < gc.Rings; ++i)
     {
-      addVertex(gc.Vertices[v], gc.Normals[v]);
+      for (int j = 0; j < R; ++j)
+      {
+        // the photo never saw a back-facing vertex (normal away from the viewer, +z): with
+        // MirrorBackTexture it takes the texture of its mirror image through the plane of the
+        // axis and the limbs — ring vertex R − 1 − j — when that one faces the viewer
+        const size_t v = size_t(i) * R + j, mirror = size_t(i) * R + (R - 1 - j);
+        const bool mirrored =
+          this->MirrorBackTexture && gc.Normals[v][2] < 0 && gc.Normals[mirror][2] > 0;
+        addVertex(gc.Vertices[v], gc.Normals[v], gc.Vertices[mirrored ? mirror : v]);
+      }
     }
     for (int i = 0; i + 1 < gc.Rings; ++i)
     {
@@ -319,10 +330,10 @@ int vtkMonocleGeneralizedCylinder::RequestData(
         const vtkIdType rim = points->GetNumberOfPoints();
         for (int j = 0; j < R; ++j)
         {
-          addVertex(gc.Vertices[size_t(end) * R + j], n);
+          addVertex(gc.Vertices[size_t(end) * R + j], n, gc.Vertices[size_t(end) * R + j]);
         }
         const vtkIdType hub = points->GetNumberOfPoints();
-        addVertex(centre, n);
+        addVertex(centre, n, centre);
         for (int j = 0; j < R; ++j)
         {
           vtkIdType triangle[3] = { hub, rim + j, rim + (j + 1) % R };
@@ -386,6 +397,7 @@ void vtkMonocleGeneralizedCylinder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FlipDepth: " << this->FlipDepth << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << "\n";
   os << indent << "Capping: " << this->Capping << "\n";
+  os << indent << "MirrorBackTexture: " << this->MirrorBackTexture << "\n";
   os << indent << "Attachments:";
   for (const auto& a : this->Attachments)
   {

@@ -15,7 +15,7 @@
  * each end. Point data `Normals` (unit, outward) and, with a photo, `TextureCoordinates` (the
  * vertex's image position in the photo's [0, 1]² texture space, pixels as points or as cells;
  * back-facing vertices see the pixel in front of them, as an orthographic projection of the
- * photo does). Cell data
+ * photo does, or with MirrorBackTexture their mirrored front counterpart's). Cell data
  * `PartId`. Field data: `Axis` (3 components, the 3-D axis points of all parts in order),
  * `Radii` (the sweep function, one per axis point), `AxisPartId` (the part of each axis point),
  * `Tilt` (per part, in order of PartId: degrees between the axis and the viewing direction).
@@ -80,6 +80,16 @@ public:
   ///@}
 
   ///@{
+  /// Back-facing side vertices (normal z < 0) take the texture coordinates of their mirror image
+  /// through the plane of the axis and the limbs, when it faces the viewer, instead of the photo's
+  /// pixel in front of them (default off). The photo never saw the back; the mirror assumes the
+  /// part looks the same on both sides of its silhouette.
+  vtkSetMacro(MirrorBackTexture, bool);
+  vtkGetMacro(MirrorBackTexture, bool);
+  vtkBooleanMacro(MirrorBackTexture, bool);
+  ///@}
+
+  ///@{
   /// The part graph: part childPartId (e.g. a mug's handle) is attached to parentPartId (its
   /// body), which fixes the child's depth (see monocle::AttachParts). Added to the relations of
   /// the input's field data `Attachments` (Filters/Core/Labels.h).
@@ -100,6 +110,7 @@ protected:
   bool FlipDepth = false;
   double DepthOffset = 0.0;
   bool Capping = true;
+  bool MirrorBackTexture = false;
   std::vector<std::array<int, 2>> Attachments;
 
 private:

@@ -280,6 +280,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Close both ends of each part.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MirrorBackTexture" command="SetMirrorBackTexture" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Back-facing vertices take the texture of their mirror image through the plane of the axis and the limbs (the photo never saw them), instead of the pixel in front of them.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Attachments" command="AddAttachment" clean_command="RemoveAllAttachments"
         repeat_command="1" number_of_elements_per_command="2" number_of_elements="0" use_index="0">
         <Documentation>The part graph: pairs (child PartId, parent PartId), e.g. a mug's handle attached to its body; each attached part is moved in depth so that its joint lies on its parent. Added to the curves' field data Attachments.</Documentation>

@@ -374,3 +374,38 @@ TEST(GeneralizedCylinderFilter, BadPartGraphsFailClearly)
     EXPECT_NE(ErrorOf(scene.Cylinder).find("attached to itself"), std::string::npos);
   }
 }
+
+TEST(GeneralizedCylinderFilter, MirrorBackTextureUsesTheFrontCounterpart)
+{
+  Scene scene;
+  scene.Cylinder->SetInputData(1, scene.Photo);
+  scene.Cylinder->SetRingResolution(24);
+  scene.Cylinder->CappingOff();
+  ASSERT_EQ(scene.Cylinder->GetExecutive()->Update(), 1);
+  vtkNew<vtkPolyData> plain;
+  plain->DeepCopy(scene.Cylinder->GetOutput());
+  scene.Cylinder->MirrorBackTextureOn();
+  ASSERT_EQ(scene.Cylinder->GetExecutive()->Update(), 1);
+  vtkPolyData* mirrored = scene.Cylinder->GetOutput();
+  ASSERT_EQ(mirrored->GetNumberOfPoints(), plain->GetNumberOfPoints());
+  auto* normals = mirrored->GetPointData()->GetNormals();
+  auto* before = plain->GetPointData()->GetTCoords();
+  auto* after = mirrored->GetPointData()->GetTCoords();
+  const int R = 24;
+  // without caps the points are the parts' rings, R vertices each, one after the other
+  int back = 0, moved = 0;
+  for (vtkIdType p = 0; p < mirrored->GetNumberOfPoints(); ++p)
+  {
+    const vtkIdType ring = p / R, j = p % R, mirror = ring * R + (R - 1 - j);
+    const bool isBack = normals->GetComponent(p, 2) < 0 && normals->GetComponent(mirror, 2) > 0;
+    for (int c = 0; c < 2; ++c)
+    {
+      // back vertices: the mirror's own (unmirrored) texture; the others unchanged
+      EXPECT_DOUBLE_EQ(after->GetComponent(p, c), before->GetComponent(isBack ? mirror : p, c));
+    }
+    back += isBack;
+    moved += std::fabs(after->GetComponent(p, 0) - before->GetComponent(p, 0)) > 1e-6;
+  }
+  EXPECT_GT(back, mirrored->GetNumberOfPoints() / 4); // about half the side faces away
+  EXPECT_GT(moved, back / 2); // tilted parts: the mirror is elsewhere in the photo
+}
