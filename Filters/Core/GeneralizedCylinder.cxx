@@ -112,15 +112,28 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
       { l.Centre[0], l.Centre[1], parameters.DepthOffset + sign * along * cotangent });
     part.Radii.push_back(0.5 * l.Length);
   }
-  // 4. the cross-section's shape, un-foreshortened, as a radius per angle (unit major half-axis)
+  // 4. the cross-section's shape, un-foreshortened, as a radius per angle (unit half-width)
   const double ux = std::cos(part.EllipseAngle), uy = std::sin(part.EllipseAngle);
   const int R = parameters.RingResolution;
   std::vector<double> shape(R, 0.0), weight(R, 0.0);
+  // the limbs touch the cross-section where it is widest across the axis, so the shape is
+  // scaled to unit half-width along the major direction (for an ellipse, its major half-axis;
+  // a square-ish section is wider than its fitted ellipse's major half-axis suggests at the sides)
+  double halfWidth = 0;
   for (const cv::Point2f& q : samples)
   {
     const double qx = q.x - part.EllipseCentre[0], qy = q.y - part.EllipseCentre[1];
-    const double x = (qx * ux + qy * uy) / part.EllipseMajor;
-    const double y = (-qx * uy + qy * ux) / (part.EllipseMajor * ratio);
+    halfWidth = std::max(halfWidth, std::fabs(qx * ux + qy * uy) / part.EllipseMajor);
+  }
+  if (!(halfWidth > 0))
+  {
+    halfWidth = 1;
+  }
+  for (const cv::Point2f& q : samples)
+  {
+    const double qx = q.x - part.EllipseCentre[0], qy = q.y - part.EllipseCentre[1];
+    const double x = (qx * ux + qy * uy) / (part.EllipseMajor * halfWidth);
+    const double y = (-qx * uy + qy * ux) / (part.EllipseMajor * ratio * halfWidth);
     double phi = std::atan2(y, x);
     if (phi < 0)
     {
@@ -132,7 +145,8 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   }
   for (int j = 0; j < R; ++j)
   {
-    shape[j] = weight[j] > 0 ? shape[j] / weight[j] : 1.0; // unseen directions: the ellipse
+    // unseen directions: the ellipse
+    shape[j] = weight[j] > 0 ? shape[j] / weight[j] : 1.0 / halfWidth;
   }
   // the sweep: rings orthogonal to the 3-D axis, the shape's major direction across the axis
   const int n = int(part.Axis.size());

@@ -18,9 +18,11 @@
  *    end is the nearer end (the end whose rim is seen whole on a cup seen from above), flipped
  *    by FlipDepth.
  * 4. The cross-section shape: the cross-section curve's samples in the ellipse's frame, the minor
- *    direction divided by the ratio (un-foreshortened), normalised by the major half-axis; it is
- *    swept along the 3-D axis, orthogonal to it, scaled by each radius, its major direction kept
- *    perpendicular to the axis in the image.
+ *    direction divided by the ratio (un-foreshortened), normalised to unit half-width along the
+ *    major direction (the limbs touch the section where it is widest across the axis, so a
+ *    square-ish section is as wide as its silhouette); it is swept along the 3-D axis,
+ *    orthogonal to it, scaled by each radius, its major direction kept perpendicular to the axis
+ *    in the image.
  * Result: the 3-D axis points, radii, the tilt γ, and a quad mesh (Rings rings of
  * RingResolution vertices, vertex i·RingResolution + j) with per-vertex image positions for
  * texture coordinates and unit outward normals.

@@ -173,3 +173,49 @@ TEST(GeneralizedCylinder, AttachPartsFollowsChainsAndRejectsCycles)
   EXPECT_THROW(AttachParts(parts, { { 3, 0 } }), GeneralizedCylinderError);
   EXPECT_THROW(AttachParts(parts, { { 1, 1 } }), GeneralizedCylinderError);
 }
+
+TEST(GeneralizedCylinder, SquareishCrossSectionKeepsItsShape)
+{
+  // a straight GC tilted 30° out of the image plane whose cross-section is the superellipse
+  // |a|⁴ + |b|⁴ = r⁴ (a square with round corners), in the plane orthogonal to the axis:
+  // a along the image's y, b along n × y = (−sin e, 0, cos e)
+  const double e = 30 * M_PI / 180, c = std::cos(e), s = std::sin(e), r = 12, L = 120;
+  const double x0 = 40, y0 = 100;
+  std::vector<double> upper, lower, rim;
+  for (int i = 0; i <= 400; ++i)
+  {
+    // the silhouette: the cross-section's extent across the image axis is ±r
+    upper.insert(upper.end(), { x0 + i / 400.0 * L * c, y0 + r });
+    lower.insert(lower.end(), { x0 + i / 400.0 * L * c, y0 - r });
+  }
+  for (int k = 0; k < 720; ++k)
+  {
+    const double phi = 2 * M_PI * k / 720;
+    const double rho = r / std::pow(std::pow(std::cos(phi), 4) + std::pow(std::sin(phi), 4), 0.25);
+    const double a = rho * std::cos(phi), b = rho * std::sin(phi);
+    rim.insert(rim.end(), { x0 + L * c - b * s, y0 + a });
+  }
+  GeneralizedCylinderParameters p;
+  p.RingResolution = 72; // vertex j at 5° (j + 0.5) from the across-axis direction
+  const GeneralizedCylinderPart part =
+    ReconstructGeneralizedCylinder(Fit(upper, false), Fit(lower, false), Fit(rim, true), p);
+  ASSERT_GT(part.Rings, 10);
+  const int ring = part.Rings / 2, R = p.RingResolution;
+  const auto radiusOf = [&](int j)
+  {
+    const auto& v = part.Vertices[size_t(ring) * R + j];
+    const auto& a = part.Axis[ring];
+    return std::sqrt((v[0] - a[0]) * (v[0] - a[0]) + (v[1] - a[1]) * (v[1] - a[1]) +
+      (v[2] - a[2]) * (v[2] - a[2]));
+  };
+  // the truth: ρ(42.5°) / ρ(2.5°) of the superellipse, 1.186 (a circle would give 1)
+  const auto rho = [](double t)
+  { return 1 / std::pow(std::pow(std::cos(t), 4) + std::pow(std::sin(t), 4), 0.25); };
+  const double expected = rho(42.5 * M_PI / 180) / rho(2.5 * M_PI / 180);
+  for (const int diagonal : { 8, 27, 44, 63 }) // 42.5°, 137.5°, 222.5°, 317.5°
+  {
+    EXPECT_NEAR(radiusOf(diagonal) / radiusOf(0), expected, 0.03 * expected) << diagonal;
+  }
+  EXPECT_NEAR(radiusOf(0), r, 0.02 * r);
+  EXPECT_NEAR(part.Tilt * 180 / M_PI, 60.0, 1.0);
+}
