@@ -10,6 +10,7 @@
 // default), 400, RingResolution 36.
 // Run: build/bin/MonocleBenchmarkGeneralizedCylinder
 #include "GeneralizedCylinder.h"
+#include "GeneralizedCylinderTruth.h"
 #include "NurbsCurve.h"
 
 #include <benchmark/benchmark.h>
@@ -39,20 +40,9 @@ const Vase& TheVase()
 {
   static const Vase vase = []
   {
-    const double e = 30 * M_PI / 180, c = std::cos(e), s = std::sin(e);
-    std::vector<double> upper, lower, rim;
-    for (int i = 0; i <= 400; ++i)
-    {
-      const double t = i / 400.0, r = 10 + 6 * std::sin(M_PI * t);
-      upper.insert(upper.end(), { 50 + t * 100 * c, 100 + r });
-      lower.insert(lower.end(), { 50 + t * 100 * c, 100 - r });
-    }
-    for (int k = 0; k < 360; ++k)
-    {
-      const double phi = 2 * M_PI * k / 360;
-      rim.insert(rim.end(), { 50 + 100 * c - 10 * std::sin(phi) * s, 100 + 10 * std::cos(phi) });
-    }
-    return Vase{ Fit(upper, false), Fit(lower, false), Fit(rim, true) };
+    const auto gc = monocle::testing::ProjectStraightGeneralizedCylinder(
+      50, 100, 30 * M_PI / 180, 100, [](double t) { return 10 + 6 * std::sin(M_PI * t); });
+    return Vase{ Fit(gc.Upper, false), Fit(gc.Lower, false), Fit(gc.Rim, true) };
   }();
   return vase;
 }

@@ -42,6 +42,8 @@ set_tests_properties(Benchmarks.NurbsFit.Smoke PROPERTIES LABELS "benchmark" TIM
 add_executable(MonocleBenchmarkGeneralizedCylinder BenchmarkGeneralizedCylinder.cxx)
 target_link_libraries(MonocleBenchmarkGeneralizedCylinder PRIVATE Monocle::Core
   benchmark::benchmark)
+target_include_directories(MonocleBenchmarkGeneralizedCylinder PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Core") # the §4.1 ground-truth harness
 monocle_set_warnings(MonocleBenchmarkGeneralizedCylinder)
 add_test(NAME Benchmarks.GeneralizedCylinder.Smoke
   COMMAND MonocleBenchmarkGeneralizedCylinder --benchmark_min_time=0.01)

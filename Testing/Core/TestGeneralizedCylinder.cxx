@@ -2,6 +2,7 @@
 // GoogleTest of §4.1.2 (Filters/Core/GeneralizedCylinder.h) on exact orthographic projections of
 // known generalized cylinders (the ground-truth harness's case (a)).
 #include "GeneralizedCylinder.h"
+#include "GeneralizedCylinderTruth.h"
 #include "NurbsCurve.h"
 
 #include <gtest/gtest.h>
@@ -32,28 +33,10 @@ struct Truth
 
 Truth Straight(double elevation, double length, double (*radius)(double))
 {
-  const double x0 = 50, y0 = 100, c = std::cos(elevation);
-  std::vector<double> upper, lower, rim;
-  for (int i = 0; i <= 400; ++i)
-  {
-    const double t = i / 400.0;
-    // silhouette of a body of revolution under orthography: the projected axis ± r(t) (exact for
-    // a cylinder; for a slowly varying radius the error is second order in r')
-    upper.push_back(x0 + t * length * c);
-    upper.push_back(y0 + radius(t));
-    lower.push_back(x0 + t * length * c);
-    lower.push_back(y0 - radius(t));
-  }
-  // the far end's rim: a circle of radius r(1) in the plane orthogonal to n, projected
-  const double r1 = radius(1.0), s = std::sin(elevation);
-  for (int k = 0; k < 360; ++k)
-  {
-    const double phi = 2 * M_PI * k / 360;
-    // circle basis: e1 = y axis, e2 = n × y = (−sin e, 0, cos e)
-    rim.push_back(x0 + length * c + r1 * std::sin(phi) * (-s));
-    rim.push_back(y0 + r1 * std::cos(phi));
-  }
-  return { Fit(upper, false), Fit(lower, false), Fit(rim, true), elevation, length, radius };
+  const auto gc =
+    monocle::testing::ProjectStraightGeneralizedCylinder(50, 100, elevation, length, radius);
+  return { Fit(gc.Upper, false), Fit(gc.Lower, false), Fit(gc.Rim, true), elevation, length,
+    radius };
 }
 
 double AngleBetween(const double a[3], const double b[3])
@@ -181,13 +164,10 @@ TEST(GeneralizedCylinder, SquareishCrossSectionKeepsItsShape)
   // a along the image's y, b along n × y = (−sin e, 0, cos e)
   const double e = 30 * M_PI / 180, c = std::cos(e), s = std::sin(e), r = 12, L = 120;
   const double x0 = 40, y0 = 100;
-  std::vector<double> upper, lower, rim;
-  for (int i = 0; i <= 400; ++i)
-  {
-    // the silhouette: the cross-section's extent across the image axis is ±r
-    upper.insert(upper.end(), { x0 + i / 400.0 * L * c, y0 + r });
-    lower.insert(lower.end(), { x0 + i / 400.0 * L * c, y0 - r });
-  }
+  // the silhouette: the cross-section's extent across the image axis is ±r, as a cylinder's
+  const auto limbs =
+    monocle::testing::ProjectStraightGeneralizedCylinder(x0, y0, e, L, [r](double) { return r; });
+  std::vector<double> rim;
   for (int k = 0; k < 720; ++k)
   {
     const double phi = 2 * M_PI * k / 720;
@@ -197,8 +177,8 @@ TEST(GeneralizedCylinder, SquareishCrossSectionKeepsItsShape)
   }
   GeneralizedCylinderParameters p;
   p.RingResolution = 72; // vertex j at 5° (j + 0.5) from the across-axis direction
-  const GeneralizedCylinderPart part =
-    ReconstructGeneralizedCylinder(Fit(upper, false), Fit(lower, false), Fit(rim, true), p);
+  const GeneralizedCylinderPart part = ReconstructGeneralizedCylinder(
+    Fit(limbs.Upper, false), Fit(limbs.Lower, false), Fit(rim, true), p);
   ASSERT_GT(part.Rings, 10);
   const int ring = part.Rings / 2, R = p.RingResolution;
   const auto radiusOf = [&](int j)

@@ -9,6 +9,8 @@ target_compile_definitions(MonocleFilterTests PRIVATE "MONOCLE_DATA_DIR=\"${MONO
   "MONOCLE_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/Output\"")
 # the tests rebuild curves from the output arrays with Core
 target_link_libraries(MonocleFilterTests PRIVATE Monocle::Core)
+# the §4.1 ground-truth harness (Testing/Core/GeneralizedCylinderTruth.h)
+target_include_directories(MonocleFilterTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core")
 vtk_module_autoinit(TARGETS MonocleFilterTests MODULES Monocle::Filters VTK::IOImage)
 monocle_set_warnings(MonocleFilterTests)
 gtest_discover_tests(MonocleFilterTests DISCOVERY_TIMEOUT 60 TEST_PREFIX "Filters."

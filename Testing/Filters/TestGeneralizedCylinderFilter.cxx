@@ -5,6 +5,7 @@
 #include "vtkMonocleGeneralizedCylinder.h"
 #include "vtkMonocleNurbsFit.h"
 
+#include "GeneralizedCylinderTruth.h"
 #include "Labels.h"
 
 #include "vtkCellArray.h"
@@ -33,67 +34,71 @@
 
 namespace
 {
-// Exact orthographic projection of a cylinder of radius r, axis from (x0, y0, 0) along
-// (cos e, 0, sin e), length L: two limbs and the far rim, appended as labelled polylines.
-void AddCylinder(vtkPoints* points, vtkCellArray* lines, vtkIntArray* labels, vtkIntArray* parts,
-  int part, double x0, double y0, double elevation, double length, double r, bool withRim = true)
-{
-  const double c = std::cos(elevation), s = std::sin(elevation);
-  for (const double side : { 1.0, -1.0 })
-  {
-    lines->InsertNextCell(201);
-    for (int i = 0; i <= 200; ++i)
-    {
-      lines->InsertCellPoint(
-        points->InsertNextPoint(x0 + i / 200.0 * length * c, y0 + side * r, 0));
-    }
-    labels->InsertNextValue(monocle::LimbEdge);
-    parts->InsertNextValue(part);
-  }
-  if (withRim)
-  {
-    lines->InsertNextCell(181); // closed: the last point repeats the first
-    for (int k = 0; k <= 180; ++k)
-    {
-      const double phi = 2 * M_PI * (k % 180) / 180;
-      lines->InsertCellPoint(points->InsertNextPoint(
-        x0 + length * c - r * std::sin(phi) * s, y0 + r * std::cos(phi), 0));
-    }
-    labels->InsertNextValue(monocle::CrossSection);
-    parts->InsertNextValue(part);
-  }
-}
-
-struct Scene
+// Labelled curves (cell data Label, PartId) and the NURBS fit → generalized cylinder pipeline
+// on them.
+struct Pipeline
 {
   vtkNew<vtkPolyData> Curves;
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkCellArray> Lines;
+  vtkNew<vtkIntArray> Labels;
+  vtkNew<vtkIntArray> Parts;
   vtkNew<vtkMonocleNurbsFit> Fit;
   vtkNew<vtkMonocleGeneralizedCylinder> Cylinder;
+
+  Pipeline()
+  {
+    this->Labels->SetName(monocle::LabelArrayName);
+    this->Parts->SetName(monocle::PartIdArrayName);
+    this->Curves->SetPoints(this->Points);
+    this->Curves->SetLines(this->Lines);
+    this->Curves->GetCellData()->AddArray(this->Labels);
+    this->Curves->GetCellData()->AddArray(this->Parts);
+    this->Fit->SetInputData(this->Curves);
+    this->Fit->SetTolerance(0.05);
+    this->Cylinder->SetInputConnection(this->Fit->GetOutputPort(0));
+  }
+
+  // one polyline of x y pairs; closed ones repeat their first point
+  void AddCurve(const std::vector<double>& xy, bool closed, int label, int part)
+  {
+    const vtkIdType n = vtkIdType(xy.size() / 2);
+    this->Lines->InsertNextCell(closed ? n + 1 : n);
+    for (vtkIdType i = 0; i < (closed ? n + 1 : n); ++i)
+    {
+      this->Lines->InsertCellPoint(
+        this->Points->InsertNextPoint(xy[2 * (i % n)], xy[2 * (i % n) + 1], 0));
+    }
+    this->Labels->InsertNextValue(label);
+    this->Parts->InsertNextValue(part);
+  }
+
+  // the exact projection of a cylinder of radius r (GeneralizedCylinderTruth.h): its two limbs
+  // (201 points each) and, with withRim, its far rim (180 points, closed)
+  void AddCylinder(
+    int part, double x0, double y0, double elevation, double length, double r, bool withRim = true)
+  {
+    const auto gc = monocle::testing::ProjectStraightGeneralizedCylinder(
+      x0, y0, elevation, length, [r](double) { return r; }, 200, 180);
+    this->AddCurve(gc.Upper, false, monocle::LimbEdge, part);
+    this->AddCurve(gc.Lower, false, monocle::LimbEdge, part);
+    if (withRim)
+    {
+      this->AddCurve(gc.Rim, true, monocle::CrossSection, part);
+    }
+  }
+};
+
+// Two separate tilted parts, an unlabelled curve and a 300 × 300 photo.
+struct Scene : Pipeline
+{
   vtkNew<vtkImageData> Photo;
 
   explicit Scene(bool secondRim = true)
   {
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkCellArray> lines;
-    vtkNew<vtkIntArray> labels;
-    labels->SetName(monocle::LabelArrayName);
-    vtkNew<vtkIntArray> parts;
-    parts->SetName(monocle::PartIdArrayName);
-    AddCylinder(points, lines, labels, parts, 0, 50, 100, 30 * M_PI / 180, 100, 10);
-    AddCylinder(points, lines, labels, parts, 1, 50, 200, 45 * M_PI / 180, 120, 15, secondRim);
-    // an unlabelled curve is ignored
-    lines->InsertNextCell(2);
-    lines->InsertCellPoint(points->InsertNextPoint(10, 10, 0));
-    lines->InsertCellPoint(points->InsertNextPoint(20, 15, 0));
-    labels->InsertNextValue(monocle::Unlabelled);
-    parts->InsertNextValue(0);
-    this->Curves->SetPoints(points);
-    this->Curves->SetLines(lines);
-    this->Curves->GetCellData()->AddArray(labels);
-    this->Curves->GetCellData()->AddArray(parts);
-    this->Fit->SetInputData(this->Curves);
-    this->Fit->SetTolerance(0.05);
-    this->Cylinder->SetInputConnection(this->Fit->GetOutputPort(0));
+    this->AddCylinder(0, 50, 100, 30 * M_PI / 180, 100, 10);
+    this->AddCylinder(1, 50, 200, 45 * M_PI / 180, 120, 15, secondRim);
+    this->AddCurve({ 10, 10, 20, 15 }, false, monocle::Unlabelled, 0); // ignored
     this->Photo->SetDimensions(300, 300, 1);
     this->Photo->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   }
@@ -297,29 +302,12 @@ std::vector<std::array<double, 2>> AxisEndDepths(vtkPolyData* out)
 }
 
 // A body (part 0, tilted 30°) and a second part continuing it in the image from where it ends.
-struct TwoParts
+struct TwoParts : Pipeline
 {
-  vtkNew<vtkPolyData> Curves;
-  vtkNew<vtkMonocleNurbsFit> Fit;
-  vtkNew<vtkMonocleGeneralizedCylinder> Cylinder;
   TwoParts()
   {
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkCellArray> lines;
-    vtkNew<vtkIntArray> labels;
-    labels->SetName(monocle::LabelArrayName);
-    vtkNew<vtkIntArray> parts;
-    parts->SetName(monocle::PartIdArrayName);
-    AddCylinder(points, lines, labels, parts, 0, 50, 100, 30 * M_PI / 180, 100, 10);
-    AddCylinder(points, lines, labels, parts, 1, 50 + 100 * std::cos(30 * M_PI / 180) + 2, 100,
-      45 * M_PI / 180, 60, 5);
-    this->Curves->SetPoints(points);
-    this->Curves->SetLines(lines);
-    this->Curves->GetCellData()->AddArray(labels);
-    this->Curves->GetCellData()->AddArray(parts);
-    this->Fit->SetInputData(this->Curves);
-    this->Fit->SetTolerance(0.05);
-    this->Cylinder->SetInputConnection(this->Fit->GetOutputPort(0));
+    this->AddCylinder(0, 50, 100, 30 * M_PI / 180, 100, 10);
+    this->AddCylinder(1, 50 + 100 * std::cos(30 * M_PI / 180) + 2, 100, 45 * M_PI / 180, 60, 5);
   }
 };
 } // namespace
