@@ -9,6 +9,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkObject.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -16,6 +17,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 
 namespace monocle
 {
@@ -170,6 +173,38 @@ std::vector<NurbsCurve> PolyDataToNurbs(vtkPolyData* in)
     curves.emplace_back(d, 2, k, p, w, closed && closed->GetTuple1(c) != 0);
   }
   return curves;
+}
+
+//------------------------------------------------------------------------------
+bool IsJSONFileName(const std::string& fileName)
+{
+  return fileName.size() >= 5 && fileName.compare(fileName.size() - 5, 5, ".json") == 0;
+}
+
+//------------------------------------------------------------------------------
+bool WriteTextFile(vtkObject* self, const char* fileName, const std::string& text)
+{
+  if (!fileName || !*fileName)
+  {
+    vtkErrorWithObjectMacro(self, "No file name to write the curves to.");
+    return false;
+  }
+  const std::string temporary = std::string(fileName) + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    if (!out.good())
+    {
+      vtkErrorWithObjectMacro(self, "Cannot write '" << temporary << "'.");
+      return false;
+    }
+  }
+  if (std::rename(temporary.c_str(), fileName) != 0)
+  {
+    vtkErrorWithObjectMacro(self, "Cannot rename '" << temporary << "' to '" << fileName << "'.");
+    return false;
+  }
+  return true;
 }
 
 } // namespace monocle

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Private to Monocle::Filters: NURBS curves (Core) to the vtkPolyData layout documented in
-// vtkMonocleNurbsFit.h, shared by the fit and the reader.
+// vtkMonocleNurbsFit.h and back, and the curve files' atomic write, shared by the fit, the
+// reader and the writer.
 #ifndef MonocleNurbsPolyData_h
 #define MonocleNurbsPolyData_h
 
 #include "NurbsCurve.h"
 
+#include <string>
 #include <vector>
+
+class vtkObject;
 
 class vtkPolyData;
 
@@ -21,6 +25,12 @@ void NurbsToPolyData(const std::vector<NurbsCurve>& curves, const std::vector<do
 /// The inverse: the curves described by the arrays of `curves0` (as NurbsToPolyData writes them;
 /// z of 2-D curves dropped). Throws NurbsError naming what is missing or inconsistent.
 std::vector<NurbsCurve> PolyDataToNurbs(vtkPolyData* curves0);
+/// Writes `text` to `fileName` through `fileName`.tmp and a rename, so that a failed write never
+/// leaves half a file; on failure (no name, unwritable, rename refused) reports an error on
+/// `self` and returns false.
+bool WriteTextFile(vtkObject* self, const char* fileName, const std::string& text);
+/// The curve files' format by name: true for `.json` (Monocle's JSON), false for OBJ.
+bool IsJSONFileName(const std::string& fileName);
 } // namespace monocle
 
 #endif

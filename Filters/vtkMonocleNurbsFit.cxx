@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleNurbsFit.h"
-#include "Labels.h"
 
+#include "Labels.h"
 #include "MonocleNurbsPolyData.h"
 #include "NurbsCurve.h"
 #include "NurbsIO.h"
@@ -22,8 +22,6 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
-#include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -54,43 +52,14 @@ int vtkMonocleNurbsFit::GetNumberOfCurves() const
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-bool WriteText(vtkObject* self, const char* fileName, const std::string& text)
-{
-  if (!fileName || !*fileName)
-  {
-    vtkErrorWithObjectMacro(self, "No file name to write the curves to.");
-    return false;
-  }
-  // write to a temporary file first, so that a failed write never leaves half a file
-  const std::string temporary = std::string(fileName) + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out.good())
-    {
-      vtkErrorWithObjectMacro(self, "Cannot write '" << temporary << "'.");
-      return false;
-    }
-  }
-  if (std::rename(temporary.c_str(), fileName) != 0)
-  {
-    vtkErrorWithObjectMacro(self, "Cannot rename '" << temporary << "' to '" << fileName << "'.");
-    return false;
-  }
-  return true;
-}
-} // namespace
-
 bool vtkMonocleNurbsFit::WriteOBJ(const char* fileName)
 {
-  return WriteText(this, fileName, monocle::WriteNurbsOBJ(this->Impl->Curves));
+  return monocle::WriteTextFile(this, fileName, monocle::WriteNurbsOBJ(this->Impl->Curves));
 }
 
 bool vtkMonocleNurbsFit::WriteJSON(const char* fileName)
 {
-  return WriteText(this, fileName, monocle::WriteNurbsJSON(this->Impl->Curves));
+  return monocle::WriteTextFile(this, fileName, monocle::WriteNurbsJSON(this->Impl->Curves));
 }
 
 //------------------------------------------------------------------------------

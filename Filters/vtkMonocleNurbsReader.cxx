@@ -49,7 +49,7 @@ int vtkMonocleNurbsReader::RequestData(
   std::ostringstream text;
   text << in.rdbuf();
   const std::string name = this->FileName;
-  const bool json = name.size() >= 5 && name.compare(name.size() - 5, 5, ".json") == 0;
+  const bool json = monocle::IsJSONFileName(name);
   try
   {
     const std::vector<monocle::NurbsCurve> read =

@@ -9,8 +9,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
-#include <cstdio>
-#include <fstream>
 #include <string>
 
 vtkStandardNewMacro(vtkMonocleNurbsWriter);
@@ -49,7 +47,7 @@ void vtkMonocleNurbsWriter::WriteData()
   try
   {
     const auto curves = monocle::PolyDataToNurbs(input);
-    const bool json = name.size() >= 5 && name.compare(name.size() - 5, 5, ".json") == 0;
+    const bool json = monocle::IsJSONFileName(name);
     text = json ? monocle::WriteNurbsJSON(curves) : monocle::WriteNurbsOBJ(curves);
   }
   catch (const std::exception& e)
@@ -58,20 +56,8 @@ void vtkMonocleNurbsWriter::WriteData()
     this->SetErrorCode(vtkErrorCode::UnknownError);
     return;
   }
-  const std::string temporary = name + ".tmp";
+  if (!monocle::WriteTextFile(this, name.c_str(), text))
   {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out.good())
-    {
-      vtkErrorMacro("Cannot write '" << temporary << "'.");
-      this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-      return;
-    }
-  }
-  if (std::rename(temporary.c_str(), name.c_str()) != 0)
-  {
-    vtkErrorMacro("Cannot rename '" << temporary << "' to '" << name << "'.");
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
   }
 }
