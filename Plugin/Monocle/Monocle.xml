@@ -245,7 +245,6 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="cell" data_type="vtkIntArray" number_of_components="1"/>
         <Documentation>Labelled NURBS curves (cell arrays Label and PartId).</Documentation>
       </InputProperty>
       <InputProperty name="Photo" port_index="1" command="SetInputConnection">

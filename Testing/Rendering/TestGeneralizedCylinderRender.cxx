@@ -113,8 +113,6 @@ int main(int argc, char* argv[])
   // eight rings as closed polylines over the photo
   const int R = 48;
   const vtkIdType rings = part->GetFieldData()->GetArray("Axis")->GetNumberOfTuples();
-  vtkNew<vtkPolyData> sections;
-  sections->SetPoints(part->GetPoints());
   vtkNew<vtkCellArray> sectionLines;
   for (vtkIdType i = 0; i < rings; i += std::max<vtkIdType>(1, rings / 7))
   {
@@ -124,7 +122,6 @@ int main(int argc, char* argv[])
       sectionLines->InsertCellPoint(i * R + j % R);
     }
   }
-  sections->SetLines(sectionLines);
   vtkNew<vtkPolyData> flat; // the rings projected: drop z
   {
     vtkNew<vtkPoints> projected;
