@@ -189,19 +189,13 @@ bool WriteTextFile(vtkObject* self, const char* fileName, const std::string& tex
     vtkErrorWithObjectMacro(self, "No file name to write the curves to.");
     return false;
   }
-  const std::string temporary = std::string(fileName) + ".tmp";
+  try
   {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out.good())
-    {
-      vtkErrorWithObjectMacro(self, "Cannot write '" << temporary << "'.");
-      return false;
-    }
+    WriteFileAtomically(fileName, text);
   }
-  if (std::rename(temporary.c_str(), fileName) != 0)
+  catch (const FileError& e)
   {
-    vtkErrorWithObjectMacro(self, "Cannot rename '" << temporary << "' to '" << fileName << "'.");
+    vtkErrorWithObjectMacro(self, << e.what());
     return false;
   }
   return true;

@@ -8,21 +8,25 @@ find_package(nlohmann_json 3 REQUIRED)
 
 set(monocle_core_sources
   EdgeTracer.cxx
+  FileIO.cxx
   GeneralizedCylinder.cxx
   LargeBuffer.cxx
   NurbsCurve.cxx
   NurbsIO.cxx
   Saliency.cxx
+  Scene.cxx
   SmoothLocalSymmetry.cxx
   WorkQueue.cxx)
 set(monocle_core_headers
   EdgeTracer.h
+  FileIO.h
   GeneralizedCylinder.h
   Labels.h
   LargeBuffer.h
   NurbsCurve.h
   NurbsIO.h
   Saliency.h
+  Scene.h
   SmoothLocalSymmetry.h
   WorkQueue.h)
 

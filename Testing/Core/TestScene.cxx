@@ -1,0 +1,373 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The scene file (Filters/Core/Scene.h) and its file I/O (FileIO.h): round trips, the malformed
+// scene matrix (each case asserts the field its message names), the photo check, and a writer
+// killed mid-save that must leave the previous scene intact.
+#include "FileIO.h"
+#include "Scene.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <dirent.h>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace
+{
+std::string TemporaryDirectory()
+{
+  char pattern[] = "/tmp/monocle-scene-XXXXXX";
+  const char* dir = ::mkdtemp(pattern);
+  return dir ? dir : "/tmp";
+}
+
+monocle::Scene FullScene()
+{
+  monocle::Scene s;
+  s.Photo.Path = "photo.png";
+  s.Photo.Width = 600;
+  s.Photo.Height = 400;
+  s.Photo.Sha256 = std::string(64, 'a');
+  s.Saliency.Scale = 5;
+  s.Saliency.LowThreshold = 20.5;
+  s.Saliency.AngularExponent = 4;
+  s.Tracing.SearchRadius = 8;
+  s.Tracing.MaximumLength = 5000;
+  s.Fitting.Order = 3;
+  s.Fitting.Tolerance = 0.1 + 0.2; // not exactly representable: tests round-trip precision
+  s.Cylinders.RingResolution = 48;
+  s.Cylinders.FlipDepth = true;
+  s.Cylinders.DepthOffset = -3.25;
+  s.Symmetry.Direction = { { 1.0 / 3, -2.0 / 7 } };
+  s.Symmetry.PlaneAngle = 45;
+  monocle::SceneCurve limb;
+  limb.Id = 0;
+  limb.Label = monocle::LimbEdge;
+  limb.Seed = { { 190.25, 185 } };
+  s.Curves.push_back(limb);
+  monocle::SceneCurve rim;
+  rim.Id = 7;
+  rim.Label = monocle::CrossSection;
+  rim.Part = 1;
+  rim.Points = { { 1, 2 }, { 3.5, 4 }, { 5, 6.125 } };
+  rim.Closed = true;
+  s.Curves.push_back(rim);
+  monocle::SceneCurve a, b;
+  a.Id = 3;
+  a.Label = b.Label = monocle::SymmetricPair;
+  b.Id = 4;
+  a.Partner = 4;
+  b.Partner = 3;
+  a.Surface = 2;
+  a.Seed = { { 10, 10 } };
+  b.Seed = { { 20, 10 } };
+  s.Curves.push_back(a);
+  s.Curves.push_back(b);
+  s.Parts.emplace();
+  monocle::ScenePart p0, p1;
+  p0.Id = 0;
+  p1.Id = 1;
+  p1.Parent = 0;
+  p1.FlipDepth = false;
+  p1.DepthOffset = 2;
+  s.Parts->push_back(p0);
+  s.Parts->push_back(p1);
+  return s;
+}
+
+const char* Minimal = R"({"format": "monocle-scene", "version": 1,
+  "photo": {"path": "p.png", "width": 100, "height": 50},
+  "curves": [{"id": 0, "label": "limb", "seed": [10, 20]}]})";
+
+// the minimal scene with `from` replaced by `to`
+std::string Edited(const std::string& from, const std::string& to)
+{
+  std::string s = Minimal;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? s : s.replace(at, from.size(), to);
+}
+
+std::string ErrorOf(const std::string& text)
+{
+  try
+  {
+    monocle::ParseScene(text);
+  }
+  catch (const monocle::SceneError& e)
+  {
+    return e.what();
+  }
+  return "(accepted)";
+}
+} // namespace
+
+TEST(FileIO, Sha256KnownAnswers)
+{
+  // FIPS 180-4 examples and the empty message
+  EXPECT_EQ(
+    monocle::Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(
+    monocle::Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(monocle::Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+    "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(monocle::Sha256Hex(std::string(1000000, 'a')),
+    "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST(FileIO, ReadRefusesMissingAndOversizedFiles)
+{
+  EXPECT_THROW(monocle::ReadFile("/nonexistent/monocle"), monocle::FileError);
+  const std::string dir = TemporaryDirectory();
+  monocle::WriteFileAtomically(dir + "/f", std::string(1000, 'x'));
+  EXPECT_EQ(monocle::ReadFile(dir + "/f").size(), 1000u);
+  EXPECT_THROW(monocle::ReadFile(dir + "/f", 999), monocle::FileError);
+  // a failed write leaves the previous file as it was
+  EXPECT_THROW(monocle::WriteFileAtomically(dir + "/no/such/dir/f", "y"), monocle::FileError);
+  EXPECT_THROW(monocle::WriteFileAtomically(dir + "/", "y"), monocle::FileError);
+  EXPECT_EQ(monocle::ReadFile(dir + "/f"), std::string(1000, 'x'));
+}
+
+TEST(Scene, RoundTripIsIdentical)
+{
+  const monocle::Scene s = FullScene();
+  const std::string text = monocle::WriteScene(s);
+  const monocle::Scene back = monocle::ParseScene(text);
+  EXPECT_TRUE(back == s);
+  EXPECT_EQ(monocle::WriteScene(back), text);
+  EXPECT_EQ(back.Fitting.Tolerance.value(), 0.1 + 0.2); // bit for bit
+  EXPECT_EQ(back.Symmetry.Direction.value()[1], -2.0 / 7);
+  ASSERT_EQ(back.Curves.size(), 4u);
+  EXPECT_EQ(back.Curves[1].Label, monocle::CrossSection);
+  EXPECT_EQ(back.Curves[1].Points[2][1], 6.125);
+  EXPECT_EQ(back.Parts->at(1).Parent.value(), 0);
+  // absent parameters stay absent
+  EXPECT_FALSE(back.Saliency.HighThreshold.has_value());
+  EXPECT_FALSE(back.Curves[0].Closed.has_value());
+
+  monocle::Scene changed = s;
+  changed.Curves[0].Seed = { { 190.25, 185.5 } };
+  EXPECT_FALSE(changed == s);
+}
+
+TEST(Scene, MinimalSceneHasDefaults)
+{
+  const monocle::Scene s = monocle::ParseScene(Minimal);
+  EXPECT_EQ(s.Photo.Path, "p.png");
+  ASSERT_EQ(s.Curves.size(), 1u);
+  EXPECT_EQ(s.Curves[0].Part, 0);
+  EXPECT_FALSE(s.Parts.has_value());
+  EXPECT_FALSE(s.Saliency.Scale.has_value());
+  // y down in the scene, up in VTK's image frame
+  const auto p = monocle::SceneToImageFrame(*s.Curves[0].Seed, 50);
+  EXPECT_EQ(p[1], 29);
+  EXPECT_EQ(monocle::ImageFrameToScene(p, 50)[1], 20);
+}
+
+TEST(Scene, MalformedScenesNameTheirField)
+{
+  struct Case
+  {
+    const char* Name;
+    std::string Text;
+    const char* Expected; // a substring of the message
+  };
+  const std::string curve = R"({"id": 0, "label": "limb", "seed": [10, 20]})";
+  const std::vector<Case> cases = {
+    { "not JSON", "{\"format\": ", "(file): not JSON" },
+    { "empty file", "", "(file): not JSON" },
+    { "truncated", std::string(Minimal).substr(0, 80), "(file): not JSON" },
+    { "top level not an object", "[1, 2]", ": expected an object" },
+    { "wrong format", Edited("monocle-scene", "monocle-nurbs"), "format: expected" },
+    { "missing format", Edited(R"("format": "monocle-scene", )", ""), "format: missing" },
+    { "unknown version", Edited(R"("version": 1)", R"("version": 2)"), "version: this Monocle" },
+    { "version as string", Edited(R"("version": 1)", R"("version": "1")"), "version:" },
+    { "missing photo", Edited(R"("photo": {"path": "p.png", "width": 100, "height": 50},)", ""),
+      "photo: missing" },
+    { "empty photo path", Edited(R"("path": "p.png")", R"("path": "")"), "photo.path:" },
+    { "negative width", Edited(R"("width": 100)", R"("width": -3)"), "photo.width: must be" },
+    { "bad hash", Edited(R"("height": 50})", R"("height": 50, "sha256": "xyz"})"),
+      "photo.sha256:" },
+    { "unknown top-level key", Edited(R"("version": 1,)", R"("version": 1, "lables": [],)"),
+      "lables: unknown key" },
+    { "misspelt curve key", Edited(R"("label": "limb")", R"("lable": "limb")"),
+      "curves[0].lable: unknown key" },
+    { "unknown label", Edited(R"("label": "limb")", R"("label": "handle")"),
+      "curves[0].label: unknown label \"handle\"" },
+    { "label of wrong type", Edited(R"("label": "limb")", R"("label": 1)"), "curves[0].label:" },
+    { "missing curves",
+      Edited(R"(,
+  "curves": [{"id": 0, "label": "limb", "seed": [10, 20]}])",
+        ""),
+      "curves: missing" },
+    { "curves not an array", Edited(R"([{"id": 0, "label": "limb", "seed": [10, 20]}])", "{}"),
+      "curves: expected an array" },
+    { "missing curve id", Edited(R"("id": 0, )", ""), "curves[0].id: missing" },
+    { "fractional id", Edited(R"("id": 0)", R"("id": 0.5)"), "curves[0].id: expected an integer" },
+    { "duplicate curve id", Edited(curve, curve + ", " + curve),
+      "curves[1].id: curve 0 is defined twice" },
+    { "seed and points",
+      Edited(R"("seed": [10, 20])", R"("seed": [10, 20], "points": [[1, 1], [2, 2]])"),
+      "curves[0]: a curve has either" },
+    { "neither seed nor points", Edited(R"(, "seed": [10, 20])", ""),
+      "curves[0]: a curve has either" },
+    { "one point", Edited(R"("seed": [10, 20])", R"("points": [[1, 1]])"),
+      "curves[0].points: a drawn curve needs 2" },
+    { "seed of three numbers", Edited("[10, 20]", "[10, 20, 30]"),
+      "curves[0].seed: expected [x, y]" },
+    { "seed outside the photo", Edited("[10, 20]", "[10, 60]"),
+      "curves[0].seed: (10.0, 60.0) is outside" },
+    { "point not a number", Edited(R"("seed": [10, 20])", R"("points": [[1, 1], [2, "a"]])"),
+      "curves[0].points[1][1]: expected a number" },
+    { "closed traced curve", Edited(R"("seed": [10, 20])", R"("seed": [10, 20], "closed": true)"),
+      "curves[0].closed:" },
+    { "partner that does not exist",
+      Edited(R"("label": "limb")", R"("label": "symmetric", "partner": 9)"),
+      "curves[0].partner: curve 9 does not exist" },
+    { "partner on a limb", Edited(R"("label": "limb")", R"("label": "limb", "partner": 0)"),
+      "curves[0].partner: only a curve labelled" },
+    { "one-sided partner",
+      Edited(curve, R"({"id": 0, "label": "symmetric", "partner": 1, "seed": [1, 1]},
+        {"id": 1, "label": "symmetric", "seed": [2, 2]})"),
+      "curves[0].partner: curve 1 does not name curve 0" },
+    { "curve in an unlisted part", Edited(R"(}]})", R"(, "part": 3}], "parts": [{"id": 0}]})"),
+      "curves[0].part: part 3 is not in" },
+    { "part attached to itself", Edited(R"(}]})", R"(}], "parts": [{"id": 0, "parent": 0}]})"),
+      "parts[0].parent: a part cannot be attached to itself" },
+    { "cyclic part graph",
+      Edited(R"(}]})", R"(}], "parts": [{"id": 0, "parent": 2}, {"id": 1, "parent": 0},
+        {"id": 2, "parent": 1}]})"),
+      "parts[0].parent: the part graph has a cycle" },
+    { "parent that does not exist", Edited(R"(}]})", R"(}], "parts": [{"id": 0, "parent": 5}]})"),
+      "parts[0].parent: part 5 does not exist" },
+    { "duplicate part", Edited(R"(}]})", R"(}], "parts": [{"id": 0}, {"id": 0}]})"),
+      "parts[1].id: part 0 is defined twice" },
+    { "scale out of range", Edited(R"("curves")", R"("saliency": {"scale": 0}, "curves")"),
+      "saliency.scale: must be a number in [0.5, 200.0]" },
+    { "threshold not a number",
+      Edited(R"("curves")", R"("saliency": {"lowThreshold": "high"}, "curves")"),
+      "saliency.lowThreshold: expected a number" },
+    { "unknown parameter", Edited(R"("curves")", R"("tracing": {"radius": 3}, "curves")"),
+      "tracing.radius: unknown key" },
+    { "flip not a boolean", Edited(R"("curves")", R"("cylinders": {"flipDepth": 1}, "curves")"),
+      "cylinders.flipDepth: expected true or false" },
+    { "zero symmetry direction",
+      Edited(R"("curves")", R"("symmetry": {"direction": [0, 0]}, "curves")"),
+      "symmetry.direction: must not be the zero vector" },
+    { "plane angle of 90°", Edited(R"("curves")", R"("symmetry": {"planeAngle": 90}, "curves")"),
+      "symmetry.planeAngle: must be a number in [1.0, 89.0]" },
+  };
+  EXPECT_GE(cases.size(), 15u);
+  for (const Case& c : cases)
+  {
+    const std::string message = ErrorOf(c.Text);
+    EXPECT_NE(message.find(c.Expected), std::string::npos)
+      << c.Name << ": expected \"" << c.Expected << "\", got \"" << message << "\"";
+  }
+}
+
+TEST(Scene, PhotoMustExistAndBeUnchanged)
+{
+  const std::string dir = TemporaryDirectory();
+  monocle::WriteFileAtomically(dir + "/p.png", "pretend photo");
+  monocle::Scene s = monocle::ParseScene(Minimal);
+  s.Photo.Sha256 = monocle::Sha256Hex("pretend photo");
+  monocle::WriteSceneFile(s, dir + "/scene.json");
+  EXPECT_TRUE(monocle::ReadSceneFile(dir + "/scene.json") == s);
+  EXPECT_EQ(monocle::ResolveScenePhotoPath(s, dir + "/scene.json"), dir + "/p.png");
+
+  monocle::WriteFileAtomically(dir + "/p.png", "another photo");
+  try
+  {
+    monocle::ReadSceneFile(dir + "/scene.json");
+    FAIL() << "a changed photo was accepted";
+  }
+  catch (const monocle::SceneError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("photo.sha256: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(dir + "/scene.json: "), std::string::npos) << e.what();
+  }
+  std::remove((dir + "/p.png").c_str());
+  try
+  {
+    monocle::ReadSceneFile(dir + "/scene.json");
+    FAIL() << "a missing photo was accepted";
+  }
+  catch (const monocle::SceneError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("photo.path: Cannot open"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(monocle::ReadSceneFile(dir + "/none.json"), monocle::SceneError);
+}
+
+// A writer process is killed (SIGKILL) while it saves a large scene over a small one, at several
+// moments. Each time the file on disk must be one of the two complete scenes, never a mix.
+TEST(Scene, InterruptedSaveKeepsThePreviousScene)
+{
+  const std::string dir = TemporaryDirectory();
+  const std::string path = dir + "/scene.json";
+  const monocle::Scene previous = monocle::ParseScene(Minimal);
+  monocle::Scene large = previous;
+  large.Photo.Width = large.Photo.Height = 100000;
+  large.Curves[0].Seed.reset();
+  for (int i = 0; i < 400000; ++i)
+  {
+    large.Curves[0].Points.push_back({ { i * 0.25, i * 0.125 } });
+  }
+  const std::string previousText = monocle::WriteScene(previous);
+  const std::string largeText = monocle::WriteScene(large);
+
+  int interruptedMidWrite = 0;
+  for (int delayMs : { 0, 1, 2, 5, 10, 20 })
+  {
+    monocle::WriteSceneFile(previous, path);
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0)
+    {
+      ::close(ready[0]);
+      (void)!::write(ready[1], "r", 1);
+      for (;;)
+      {
+        monocle::WriteFileAtomically(path, largeText); // until killed
+      }
+    }
+    ::close(ready[1]);
+    char byte;
+    ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+    ::close(ready[0]);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delayMs));
+    ::kill(child, SIGKILL);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+
+    const std::string onDisk = monocle::ReadFile(path);
+    EXPECT_TRUE(onDisk == previousText || onDisk == largeText)
+      << "after a kill at " << delayMs << " ms the scene is " << onDisk.size() << " bytes";
+    EXPECT_NO_THROW(monocle::ParseScene(onDisk));
+    // a temporary file left behind shows the kill came in the middle of a write
+    if (DIR* d = ::opendir(dir.c_str()))
+    {
+      while (dirent* e = ::readdir(d))
+      {
+        const std::string name = e->d_name;
+        if (name.rfind(".scene.json.", 0) == 0)
+        {
+          ++interruptedMidWrite;
+          std::remove((dir + "/" + name).c_str());
+        }
+      }
+      ::closedir(d);
+    }
+  }
+  EXPECT_GT(interruptedMidWrite, 0) << "no kill landed during a write: the test proved nothing";
+}
