@@ -59,7 +59,7 @@ endif ()
 set(monocle_vtk_components
   CommonCore CommonDataModel CommonExecutionModel
   # examples and tests
-  IOImage ImagingCore ImagingColor ImagingSources ImagingGeneral RenderingCore
+  IOImage IOGeometry IOPLY IOXML FiltersCore ImagingCore ImagingColor ImagingSources ImagingGeneral RenderingCore
   RenderingOpenGL2 InteractionStyle TestingRendering FiltersModeling Python WrappingPythonCore)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${monocle_vtk_components})
 message(STATUS "Monocle: VTK ${VTK_VERSION} (${VTK_DIR})")

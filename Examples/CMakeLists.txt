@@ -1,1 +1,2 @@
 add_subdirectory(Saliency)
+add_subdirectory(Modeler)

@@ -3,10 +3,13 @@
 set(classes
   vtkMonocleEdgeTracer
   vtkMonocleGeneralizedCylinder
+  vtkMonocleGLTFWriter
   vtkMonocleNurbsFit
   vtkMonocleNurbsReader
   vtkMonocleNurbsWriter
-  vtkMonocleSaliency)
+  vtkMonocleSaliency
+  vtkMonocleSceneCurves
+  vtkMonocleSceneReader)
 
 vtk_module_add_module(Monocle::Filters
   CLASSES ${classes}

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -176,6 +177,30 @@ int vtkMonocleGeneralizedCylinder::RequestData(
   vtkNew<vtkDoubleArray> tilt;
   tilt->SetName("Tilt");
 
+  // per-part choices (Labels.h): flipped depth signs and depth offsets
+  std::set<int> flipped;
+  if (vtkDataArray* field = input->GetFieldData()->GetArray(monocle::FlipDepthPartIdsArrayName))
+  {
+    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
+    {
+      flipped.insert(int(field->GetComponent(t, 0)));
+    }
+  }
+  std::map<int, double> depthOffsets;
+  if (vtkDataArray* field = input->GetFieldData()->GetArray(monocle::PartDepthOffsetsArrayName))
+  {
+    if (field->GetNumberOfComponents() != 2)
+    {
+      vtkErrorMacro("Field data '" << monocle::PartDepthOffsetsArrayName
+                                   << "' must have 2 components (PartId, depth offset).");
+      return 0;
+    }
+    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
+    {
+      depthOffsets[int(field->GetComponent(t, 0))] = field->GetComponent(t, 1);
+    }
+  }
+
   const int R = this->RingResolution;
   std::vector<monocle::GeneralizedCylinderPart> reconstructed;
   std::vector<int> ids;     // PartId of each reconstructed part
@@ -191,10 +216,16 @@ int vtkMonocleGeneralizedCylinder::RequestData(
                             << " cross-sections; a generalized cylinder needs 2 and 1.");
       return 0;
     }
+    monocle::GeneralizedCylinderParameters partParameters = parameters;
+    partParameters.FlipDepth = parameters.FlipDepth != (flipped.count(id) > 0);
+    if (depthOffsets.count(id))
+    {
+      partParameters.DepthOffset = depthOffsets[id];
+    }
     try
     {
-      reconstructed.push_back(monocle::ReconstructGeneralizedCylinder(
-        curves[part.Limbs[0]], curves[part.Limbs[1]], curves[part.CrossSections[0]], parameters));
+      reconstructed.push_back(monocle::ReconstructGeneralizedCylinder(curves[part.Limbs[0]],
+        curves[part.Limbs[1]], curves[part.CrossSections[0]], partParameters));
     }
     catch (const std::exception& e)
     {

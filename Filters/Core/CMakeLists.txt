@@ -10,6 +10,7 @@ set(monocle_core_sources
   EdgeTracer.cxx
   FileIO.cxx
   GeneralizedCylinder.cxx
+  Gltf.cxx
   LargeBuffer.cxx
   NurbsCurve.cxx
   NurbsIO.cxx
@@ -21,6 +22,7 @@ set(monocle_core_headers
   EdgeTracer.h
   FileIO.h
   GeneralizedCylinder.h
+  Gltf.h
   Labels.h
   LargeBuffer.h
   NurbsCurve.h

@@ -14,6 +14,10 @@
  * - `Attachments` (integer array, two components per tuple): (child PartId, parent PartId) — the
  *   child (e.g. a mug's handle) is attached to the parent (its body), which fixes the child's
  *   free depth offset (§4.1). Each part has at most one parent and the relation has no cycle.
+ * - `FlipDepthPartIds` (integer array, one component): the PartIds whose depth sign (the §4.1.2
+ *   ellipse ambiguity) is flipped relative to the filter's FlipDepth.
+ * - `PartDepthOffsets` (two components per tuple): (PartId, depth offset) replacing the filter's
+ *   DepthOffset for that part (an attached part's depth comes from its parent instead).
  * A generalized-cylinder part (§4.1) is two LimbEdge curves and one CrossSection curve with the
  * same PartId; Unlabelled curves are ignored. Values outside the enumeration are an error.
  */
@@ -35,6 +39,9 @@ constexpr int CurveLabelCount = 5;
 constexpr const char* LabelArrayName = "Label";
 constexpr const char* PartIdArrayName = "PartId";
 constexpr const char* AttachmentsArrayName = "Attachments";
+constexpr const char* FlipDepthPartIdsArrayName = "FlipDepthPartIds";
+constexpr const char* PartDepthOffsetsArrayName = "PartDepthOffsets";
+constexpr const char* CurveIdArrayName = "CurveId"; ///< a curve's id in the scene file (Scene.h)
 } // namespace monocle
 
 #endif

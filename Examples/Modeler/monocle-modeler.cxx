@@ -1,0 +1,497 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// monocle-modeler SCENE.json --export MODEL.gltf|.obj|.ply|.vtp [--export …]
+//                 [--screenshot VIEW.png] [--view original|orbit] [--size WxH]
+//                 [--threads N] [--quiet] [--verbose]
+//
+// The main job, headless: the scene file (docs/scene-format.md) drives the whole pipeline —
+// saliency (§2.1) → tracing of the clicks (§2.2–2.3) → NURBS curves (§3) → generalized
+// cylinders (§4.1) — and the textured model is written in every format asked for:
+//   .gltf  one self-contained glTF 2.0 file, texture embedded, linear filtering
+//   .obj   OBJ + MTL + PNG (the texture, MODEL.png)
+//   .ply   binary PLY with texture coordinates, the texture MODEL.png named in a header comment
+//          ("comment TextureFile MODEL.png", the convention MeshLab reads)
+//   .vtp   VTK XML polydata (all arrays), the texture MODEL.png beside it
+// --screenshot renders the model (original: from the photo's viewpoint, over the dimmed photo;
+// orbit: turned 35° about the vertical and 20° about the horizontal axis) at the photo's size or
+// --size; it needs an X display (on a server: xvfb-run). A progress bar is drawn on a terminal,
+// --verbose adds per-stage timings, --quiet prints only errors. Exit status 0 on success, 1 with
+// a message naming the stage on any error, 2 for a wrong command line. The same scene gives
+// byte-identical model files.
+#include "vtkMonocleEdgeTracer.h"
+#include "vtkMonocleGLTFWriter.h"
+#include "vtkMonocleGeneralizedCylinder.h"
+#include "vtkMonocleNurbsFit.h"
+#include "vtkMonocleSaliency.h"
+#include "vtkMonocleSceneCurves.h"
+#include "vtkMonocleSceneReader.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageActor.h"
+#include "vtkImageData.h"
+#include "vtkImageMapper3D.h"
+#include "vtkImageProperty.h"
+#include "vtkNew.h"
+#include "vtkOBJWriter.h"
+#include "vtkPLYWriter.h"
+#include "vtkPNGWriter.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkTexture.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+int Usage(const std::string& why)
+{
+  std::cerr << "monocle-modeler: " << why << "\n"
+            << "usage: monocle-modeler SCENE.json --export MODEL.gltf|.obj|.ply|.vtp [--export …]\n"
+               "       [--screenshot VIEW.png] [--view original|orbit] [--size WxH]\n"
+               "       [--threads N] [--quiet] [--verbose]\n";
+  return 2;
+}
+
+std::string Extension(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return "";
+  }
+  std::string e = path.substr(dot + 1);
+  for (char& c : e)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return e;
+}
+
+std::string Stem(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  return path.substr(0, dot);
+}
+
+std::string BaseName(const std::string& path)
+{
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+/// Collects a filter's errors (instead of VTK's output window) and draws the progress bar.
+struct Monitor
+{
+  bool Bar = false;
+  bool Quiet = false;
+  std::string Stage;
+  std::string Errors;
+  std::vector<std::string> Warnings;
+
+  static void OnEvent(vtkObject*, unsigned long event, void* self, void* data)
+  {
+    auto* m = static_cast<Monitor*>(self);
+    if (event == vtkCommand::ErrorEvent)
+    {
+      m->Errors += (m->Errors.empty() ? "" : "\n") + std::string(static_cast<const char*>(data));
+    }
+    else if (event == vtkCommand::WarningEvent)
+    {
+      m->Warnings.emplace_back(static_cast<const char*>(data));
+    }
+    else if (event == vtkCommand::ProgressEvent && m->Bar)
+    {
+      m->Draw(*static_cast<double*>(data));
+    }
+  }
+
+  void Draw(double fraction)
+  {
+    const int width = 30, filled = static_cast<int>(fraction * width + 0.5);
+    std::fprintf(stderr, "\r%-14s [%s%s] %3d%%", this->Stage.c_str(),
+      std::string(static_cast<std::size_t>(filled), '#').c_str(),
+      std::string(static_cast<std::size_t>(width - filled), ' ').c_str(),
+      static_cast<int>(100 * fraction + 0.5));
+  }
+
+  void Watch(vtkObject* object)
+  {
+    vtkNew<vtkCallbackCommand> callback;
+    callback->SetCallback(&Monitor::OnEvent);
+    callback->SetClientData(this);
+    object->AddObserver(vtkCommand::ErrorEvent, callback);
+    object->AddObserver(vtkCommand::WarningEvent, callback);
+    object->AddObserver(vtkCommand::ProgressEvent, callback);
+  }
+};
+
+// `update` runs one stage; false (and the message) if it failed.
+template <typename F>
+bool RunStage(Monitor& monitor, bool verbose, const char* name, F update)
+{
+  monitor.Stage = name;
+  monitor.Errors.clear();
+  monitor.Warnings.clear();
+  if (monitor.Bar)
+  {
+    monitor.Draw(0);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const bool ok = update() && monitor.Errors.empty();
+  const double ms =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (monitor.Bar)
+  {
+    monitor.Draw(1);
+    std::fprintf(stderr, "\n");
+  }
+  if (!monitor.Quiet)
+  {
+    for (const auto& w : monitor.Warnings)
+    {
+      std::cerr << "monocle-modeler: " << name << ": warning: " << w << "\n";
+    }
+  }
+  if (!ok)
+  {
+    std::cerr << "monocle-modeler: " << name << " failed: "
+              << (monitor.Errors.empty() ? "(no message)" : monitor.Errors) << "\n";
+    return false;
+  }
+  if (verbose)
+  {
+    std::fprintf(stderr, "  %-14s %9.1f ms\n", name, ms);
+  }
+  return true;
+}
+
+bool WritePNG(vtkImageData* image, const std::string& path)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(image);
+  writer->Write();
+  return writer->GetErrorCode() == 0;
+}
+
+bool Screenshot(vtkPolyData* model, vtkImageData* photo, const std::string& view, int width,
+  int height, const std::string& path)
+{
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(photo);
+  texture->InterpolateOn();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(model);
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->SetTexture(texture);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  renderer->SetBackground(0.12, 0.12, 0.15);
+  double bounds[6];
+  model->GetBounds(bounds);
+  int dims[3];
+  photo->GetDimensions(dims);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  if (view == "original")
+  {
+    // the photo's own viewpoint (orthographic, §4), the photo dimmed to 40 % behind the model
+    vtkNew<vtkImageActor> background;
+    background->GetMapper()->SetInputData(photo);
+    background->GetProperty()->SetColorWindow(255 / 0.4);
+    background->GetProperty()->SetColorLevel(255 / 0.8);
+    background->SetPosition(0, 0, bounds[4] - 10);
+    renderer->AddViewProp(background);
+    actor->GetProperty()->LightingOff(); // the photo's own shading, as the camera saw it
+    const double cx = 0.5 * (dims[0] - 1), cy = 0.5 * (dims[1] - 1);
+    camera->SetFocalPoint(cx, cy, 0);
+    camera->SetPosition(cx, cy, bounds[5] + 1000);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetParallelScale(0.5 * dims[1]);
+    renderer->ResetCameraClippingRange();
+  }
+  else
+  {
+    renderer->ResetCamera(bounds);
+    camera->Azimuth(35);
+    camera->Elevation(20);
+    camera->OrthogonalizeViewUp();
+    renderer->ResetCamera(bounds);
+    camera->Zoom(1.2);
+    renderer->ResetCameraClippingRange();
+  }
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  return WritePNG(grab->GetOutput(), path);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::string scene, screenshot, view = "original";
+  std::vector<std::string> exports;
+  bool quiet = false, verbose = false;
+  int width = 0, height = 0, threads = 0;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const bool hasValue = i + 1 < argc;
+    if (a == "--export" && hasValue)
+    {
+      exports.emplace_back(argv[++i]);
+    }
+    else if (a == "--screenshot" && hasValue)
+    {
+      screenshot = argv[++i];
+    }
+    else if (a == "--view" && hasValue)
+    {
+      view = argv[++i];
+      if (view != "original" && view != "orbit")
+      {
+        return Usage("--view is original or orbit, not '" + view + "'");
+      }
+    }
+    else if (a == "--size" && hasValue)
+    {
+      if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2 || width < 16 || height < 16 ||
+        width > 8192 || height > 8192)
+      {
+        return Usage("--size is WxH, 16 to 8192 pixels each");
+      }
+    }
+    else if (a == "--threads" && hasValue)
+    {
+      threads = std::atoi(argv[++i]);
+    }
+    else if (a == "--quiet")
+    {
+      quiet = true;
+    }
+    else if (a == "--verbose")
+    {
+      verbose = true;
+    }
+    else if (a == "--help" || a == "-h")
+    {
+      Usage("builds a textured 3-D model from a scene file");
+      return 0;
+    }
+    else if (!a.empty() && a[0] != '-' && scene.empty())
+    {
+      scene = a;
+    }
+    else
+    {
+      return Usage("unexpected argument '" + a + "'");
+    }
+  }
+  if (scene.empty())
+  {
+    return Usage("no scene file");
+  }
+  if (exports.empty() && screenshot.empty())
+  {
+    return Usage("nothing to do: give --export and/or --screenshot");
+  }
+  for (const auto& e : exports)
+  {
+    const std::string ext = Extension(e);
+    if (ext != "gltf" && ext != "obj" && ext != "ply" && ext != "vtp")
+    {
+      return Usage("cannot export '" + e + "': the formats are .gltf, .obj, .ply and .vtp");
+    }
+  }
+  if (!screenshot.empty() && !std::getenv("DISPLAY"))
+  {
+    std::cerr << "monocle-modeler: --screenshot renders with OpenGL and needs an X display; "
+                 "on a server run it under xvfb-run\n";
+    return 1;
+  }
+
+  Monitor monitor;
+  monitor.Quiet = quiet;
+  monitor.Bar = !quiet && ::isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+
+  vtkNew<vtkMonocleSceneReader> reader;
+  reader->SetFileName(scene.c_str());
+  monitor.Watch(reader);
+  if (!RunStage(monitor, verbose, "scene", [&] { return reader->GetExecutive()->Update() == 1; }))
+  {
+    return 1;
+  }
+  vtkImageData* photo = reader->GetPhotoOutput();
+
+  vtkNew<vtkMonocleSaliency> saliency;
+  vtkNew<vtkMonocleEdgeTracer> tracer;
+  vtkNew<vtkMonocleSceneCurves> curves;
+  vtkNew<vtkMonocleNurbsFit> fit;
+  vtkNew<vtkMonocleGeneralizedCylinder> cylinder;
+  for (vtkObject* o : std::initializer_list<vtkObject*>{ saliency, tracer, curves, fit, cylinder })
+  {
+    monitor.Watch(o);
+  }
+  saliency->SetInputConnection(reader->GetOutputPort(0));
+  saliency->SetNumberOfThreads(threads);
+  reader->ConfigureSaliency(saliency);
+  tracer->SetInputConnection(saliency->GetOutputPort());
+  tracer->SetSeedConnection(reader->GetOutputPort(1));
+  reader->ConfigureEdgeTracer(tracer);
+  curves->SetInputConnection(0, tracer->GetOutputPort(0));
+  curves->SetSeedConnection(reader->GetOutputPort(1));
+  curves->SetDrawnCurvesConnection(reader->GetOutputPort(2));
+  fit->SetInputConnection(curves->GetOutputPort());
+  reader->ConfigureNurbsFit(fit);
+  cylinder->SetInputConnection(fit->GetOutputPort(0));
+  cylinder->SetPhotoConnection(reader->GetOutputPort(0));
+  reader->ConfigureGeneralizedCylinder(cylinder);
+
+  if (reader->GetNumberOfTracedCurves() > 0)
+  {
+    // the saliency is computed once and only when a click needs tracing
+    if (!RunStage(monitor, verbose, "saliency", [&] { return saliency->GetExecutive()->Update() == 1; }) ||
+      !RunStage(monitor, verbose, "tracing", [&] { return tracer->GetExecutive()->Update() == 1; }))
+    {
+      return 1;
+    }
+  }
+  else
+  {
+    // no clicks to trace: the drawn curves go straight on
+    tracer->SetInputConnection(nullptr);
+    curves->SetInputData(0, vtkNew<vtkPolyData>().Get());
+  }
+  if (!RunStage(monitor, verbose, "curves", [&] { return curves->GetExecutive()->Update() == 1; }) ||
+    !RunStage(monitor, verbose, "NURBS fit", [&] { return fit->GetExecutive()->Update() == 1; }))
+  {
+    return 1;
+  }
+  if (!RunStage(monitor, verbose, "cylinders", [&] { return cylinder->GetExecutive()->Update() == 1; }))
+  {
+    return 1;
+  }
+  vtkPolyData* model = cylinder->GetOutput();
+  if (model->GetNumberOfPolys() == 0)
+  {
+    std::cerr << "monocle-modeler: " << scene << ": nothing to reconstruct: "
+              << (reader->GetNumberOfSymmetryCurves() > 0
+                     ? "the curves are labelled for bilateral-symmetric surfaces (§4.2), which "
+                       "this version of Monocle does not reconstruct yet"
+                     : "no part has two limb edges and a cross-section")
+              << "\n";
+    return 1;
+  }
+  if (!quiet && reader->GetNumberOfSymmetryCurves() > 0)
+  {
+    std::cerr << "monocle-modeler: warning: " << reader->GetNumberOfSymmetryCurves()
+              << " curves labelled symmetric or surface (§4.2) are not reconstructed yet\n";
+  }
+
+  for (const std::string& path : exports)
+  {
+    const std::string ext = Extension(path);
+    const std::string texture = Stem(path) + ".png";
+    const auto write = [&]() -> bool {
+      if (ext == "gltf")
+      {
+        vtkNew<vtkMonocleGLTFWriter> writer;
+        monitor.Watch(writer);
+        writer->SetFileName(path.c_str());
+        writer->SetInputData(model);
+        writer->SetTextureData(photo);
+        return writer->Write() == 1;
+      }
+      if (!WritePNG(photo, texture))
+      {
+        monitor.Errors = "cannot write the texture '" + texture + "'";
+        return false;
+      }
+      if (ext == "obj")
+      {
+        vtkNew<vtkOBJWriter> writer;
+        monitor.Watch(writer);
+        writer->SetFileName(path.c_str());
+        writer->SetInputData(0, model);
+        writer->SetTextureFileName(BaseName(texture).c_str());
+        return writer->Write() == 1;
+      }
+      if (ext == "ply")
+      {
+        vtkNew<vtkPLYWriter> writer;
+        monitor.Watch(writer);
+        writer->SetFileName(path.c_str());
+        writer->SetInputData(model);
+        writer->SetFileTypeToBinary();
+        writer->AddComment("TextureFile " + BaseName(texture));
+        writer->AddComment("made by Monocle from " + BaseName(scene));
+        return writer->Write() == 1;
+      }
+      vtkNew<vtkPolyData> withTexture;
+      withTexture->ShallowCopy(model);
+      vtkNew<vtkStringArray> name;
+      name->SetName("TextureFileName");
+      name->InsertNextValue(BaseName(texture));
+      withTexture->GetFieldData()->AddArray(name);
+      vtkNew<vtkXMLPolyDataWriter> writer;
+      monitor.Watch(writer);
+      writer->SetFileName(path.c_str());
+      writer->SetInputData(withTexture);
+      return writer->Write() == 1;
+    };
+    if (!RunStage(monitor, verbose, ("export ." + ext).c_str(), write))
+    {
+      return 1;
+    }
+  }
+  if (!screenshot.empty())
+  {
+    int dims[3];
+    photo->GetDimensions(dims);
+    const bool ok = RunStage(monitor, verbose, "screenshot", [&] {
+      return Screenshot(model, photo, view, width ? width : dims[0], height ? height : dims[1],
+        screenshot);
+    });
+    if (!ok)
+    {
+      return 1;
+    }
+  }
+  if (!quiet)
+  {
+    const double s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "monocle-modeler: " << model->GetNumberOfPolys() << " polygons from "
+              << reader->GetNumberOfCurves() << " curves in " << s << " s\n";
+  }
+  return 0;
+}

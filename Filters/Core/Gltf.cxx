@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Gltf.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+namespace monocle
+{
+std::string Base64(const std::string& bytes)
+{
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3)
+  {
+    const unsigned v = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 |
+      (unsigned char)bytes[i + 2];
+    out += alphabet[v >> 18];
+    out += alphabet[(v >> 12) & 63];
+    out += alphabet[(v >> 6) & 63];
+    out += alphabet[v & 63];
+  }
+  if (i < bytes.size())
+  {
+    const bool two = i + 1 < bytes.size();
+    const unsigned v = (unsigned char)bytes[i] << 16 | (two ? (unsigned char)bytes[i + 1] << 8 : 0);
+    out += alphabet[v >> 18];
+    out += alphabet[(v >> 12) & 63];
+    out += two ? alphabet[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const std::string& name)
+{
+  using json = nlohmann::ordered_json;
+  const std::size_t n = mesh.Positions.size() / 3;
+  if (mesh.Positions.size() % 3 || n == 0 ||
+    (!mesh.Normals.empty() && mesh.Normals.size() != 3 * n) ||
+    (!mesh.TextureCoordinates.empty() && mesh.TextureCoordinates.size() != 2 * n) ||
+    mesh.Triangles.empty() || mesh.Triangles.size() % 3)
+  {
+    throw std::invalid_argument("WriteGltf: inconsistent or empty mesh arrays");
+  }
+  if (*std::max_element(mesh.Triangles.begin(), mesh.Triangles.end()) >= n)
+  {
+    throw std::invalid_argument("WriteGltf: a triangle index is out of range");
+  }
+  std::string buffer;
+  json views = json::array(), accessors = json::array(), attributes;
+  // each view starts on a 4-byte boundary (all components here are 4 bytes)
+  const auto addView = [&](const void* data, std::size_t bytes, int target) {
+    json view;
+    view["buffer"] = 0;
+    view["byteOffset"] = buffer.size();
+    view["byteLength"] = bytes;
+    view["target"] = target;
+    buffer.append(static_cast<const char*>(data), bytes);
+    views.push_back(view);
+    return views.size() - 1;
+  };
+  const auto addAccessor = [&](std::size_t view, int componentType, std::size_t count,
+                             const char* type) {
+    json accessor;
+    accessor["bufferView"] = view;
+    accessor["componentType"] = componentType;
+    accessor["count"] = count;
+    accessor["type"] = type;
+    accessors.push_back(accessor);
+    return accessors.size() - 1;
+  };
+  constexpr int ArrayBuffer = 34962, ElementArrayBuffer = 34963, Float = 5126, UInt = 5125;
+
+  float lo[3], hi[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    lo[k] = std::numeric_limits<float>::max();
+    hi[k] = std::numeric_limits<float>::lowest();
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], mesh.Positions[3 * i + k]);
+      hi[k] = std::max(hi[k], mesh.Positions[3 * i + k]);
+    }
+  }
+  std::size_t a = addAccessor(
+    addView(mesh.Positions.data(), 4 * mesh.Positions.size(), ArrayBuffer), Float, n, "VEC3");
+  accessors[a]["min"] = { lo[0], lo[1], lo[2] };
+  accessors[a]["max"] = { hi[0], hi[1], hi[2] };
+  attributes["POSITION"] = a;
+  if (!mesh.Normals.empty())
+  {
+    attributes["NORMAL"] = addAccessor(
+      addView(mesh.Normals.data(), 4 * mesh.Normals.size(), ArrayBuffer), Float, n, "VEC3");
+  }
+  const bool textured = !mesh.TextureCoordinates.empty() && !png.empty();
+  if (textured)
+  {
+    std::vector<float> uv(mesh.TextureCoordinates);
+    for (std::size_t i = 1; i < uv.size(); i += 2)
+    {
+      uv[i] = 1.0f - uv[i]; // VTK's t = 0 is the image's bottom row, glTF's v = 0 its top
+    }
+    attributes["TEXCOORD_0"] =
+      addAccessor(addView(uv.data(), 4 * uv.size(), ArrayBuffer), Float, n, "VEC2");
+  }
+  const std::size_t indices = addAccessor(
+    addView(mesh.Triangles.data(), 4 * mesh.Triangles.size(), ElementArrayBuffer), UInt,
+    mesh.Triangles.size(), "SCALAR");
+
+  json root;
+  root["asset"] = { { "version", "2.0" }, { "generator", "Monocle" } };
+  root["scene"] = 0;
+  root["scenes"] = json::array({ { { "nodes", { 0 } } } });
+  root["nodes"] = json::array({ { { "mesh", 0 }, { "name", name } } });
+  json primitive;
+  primitive["attributes"] = attributes;
+  primitive["indices"] = indices;
+  primitive["material"] = 0;
+  primitive["mode"] = 4;
+  root["meshes"] = json::array({ { { "name", name }, { "primitives", { primitive } } } });
+  json pbr;
+  pbr["metallicFactor"] = 0.0;
+  pbr["roughnessFactor"] = 1.0;
+  if (textured)
+  {
+    pbr["baseColorTexture"] = { { "index", 0 } };
+  }
+  json material;
+  material["name"] = name;
+  material["pbrMetallicRoughness"] = pbr;
+  material["doubleSided"] = true;
+  root["materials"] = json::array({ material });
+  if (textured)
+  {
+    root["samplers"] = json::array(
+      { { { "magFilter", 9729 }, { "minFilter", 9987 }, { "wrapS", 33071 }, { "wrapT", 33071 } } });
+    root["images"] =
+      json::array({ { { "uri", "data:image/png;base64," + Base64(png) }, { "name", name } } });
+    root["textures"] = json::array({ { { "sampler", 0 }, { "source", 0 } } });
+  }
+  root["accessors"] = accessors;
+  root["bufferViews"] = views;
+  root["buffers"] = json::array({ { { "byteLength", buffer.size() },
+    { "uri", "data:application/octet-stream;base64," + Base64(buffer) } } });
+  return root.dump(1) + "\n";
+}
+} // namespace monocle

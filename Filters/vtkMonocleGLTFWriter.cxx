@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMonocleGLTFWriter.h"
+
+#include "FileIO.h"
+#include "Gltf.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+vtkStandardNewMacro(vtkMonocleGLTFWriter);
+
+//------------------------------------------------------------------------------
+vtkMonocleGLTFWriter::vtkMonocleGLTFWriter()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkMonocleGLTFWriter::~vtkMonocleGLTFWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleGLTFWriter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleGLTFWriter::WriteData()
+{
+  vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInput(0));
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName.");
+    return;
+  }
+  if (!input || input->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro("The model has no polygons to write to '" << this->FileName << "'.");
+    return;
+  }
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(input);
+  triangles->PassVertsOff();
+  triangles->PassLinesOff();
+  triangles->Update();
+  vtkPolyData* mesh = triangles->GetOutput();
+
+  monocle::TexturedMesh out;
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
+  if (!normals)
+  {
+    normals = mesh->GetPointData()->GetArray("Normals");
+  }
+  vtkDataArray* tcoords = mesh->GetPointData()->GetTCoords();
+  out.Positions.reserve(3 * n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double x[3];
+    mesh->GetPoint(i, x);
+    out.Positions.insert(out.Positions.end(), { float(x[0]), float(x[1]), float(x[2]) });
+    if (normals && normals->GetNumberOfComponents() == 3)
+    {
+      const double* v = normals->GetTuple3(i);
+      out.Normals.insert(out.Normals.end(), { float(v[0]), float(v[1]), float(v[2]) });
+    }
+    if (tcoords && tcoords->GetNumberOfComponents() >= 2)
+    {
+      out.TextureCoordinates.push_back(float(tcoords->GetComponent(i, 0)));
+      out.TextureCoordinates.push_back(float(tcoords->GetComponent(i, 1)));
+    }
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    if (ids->GetNumberOfIds() == 3)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        out.Triangles.push_back(static_cast<std::uint32_t>(ids->GetId(k)));
+      }
+    }
+  }
+
+  std::string png;
+  if (vtkImageData* texture = vtkImageData::SafeDownCast(this->GetInput(1)))
+  {
+    vtkDataArray* scalars = texture->GetPointData()->GetScalars();
+    if (!scalars || scalars->GetDataType() != VTK_UNSIGNED_CHAR)
+    {
+      vtkErrorMacro("The texture (input 1) needs 8-bit point scalars.");
+      return;
+    }
+    vtkNew<vtkPNGWriter> encoder;
+    encoder->SetInputData(texture);
+    encoder->WriteToMemoryOn();
+    encoder->Write();
+    vtkUnsignedCharArray* bytes = encoder->GetResult();
+    if (!bytes || bytes->GetNumberOfValues() == 0)
+    {
+      vtkErrorMacro("Cannot encode the texture as PNG.");
+      return;
+    }
+    png.assign(reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
+  }
+  try
+  {
+    monocle::WriteFileAtomically(this->FileName, monocle::WriteGltf(out, png, "monocle-model"));
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleGLTFWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}
