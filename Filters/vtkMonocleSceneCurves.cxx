@@ -96,14 +96,15 @@ int vtkMonocleSceneCurves::RequestData(
   vtkDataArray* seedEdges = edges->GetFieldData()->GetArray("SeedEdgeIds");
   if (seedCount > 0 && (!seedEdges || seedEdges->GetNumberOfTuples() != seedCount))
   {
-    vtkErrorMacro("Input 0 has no field data 'SeedEdgeIds' for the " << seedCount
-                                                                    << " seeds of input 1: "
-                                                                       "is it vtkMonocleEdgeTracer's "
-                                                                       "output for those seeds?");
+    vtkErrorMacro("Input 0 has no field data 'SeedEdgeIds' for the "
+      << seedCount
+      << " seeds of input 1: "
+         "is it vtkMonocleEdgeTracer's "
+         "output for those seeds?");
     return 0;
   }
-  auto* refusedIds = vtkDataArray::SafeDownCast(
-    edges->GetFieldData()->GetAbstractArray("RefusedSeedIds"));
+  auto* refusedIds =
+    vtkDataArray::SafeDownCast(edges->GetFieldData()->GetAbstractArray("RefusedSeedIds"));
   auto* refusedReasons =
     vtkStringArray::SafeDownCast(edges->GetFieldData()->GetAbstractArray("RefusedSeedReasons"));
   std::map<vtkIdType, int> curveOfEdge;
@@ -208,9 +209,9 @@ int vtkMonocleSceneCurves::RequestData(
   }
   output->GetCellData()->AddArray(closed);
   // the scene's relations: from the seeds, or from the drawn curves when there are no seeds
-  vtkFieldData* relations =
-    (seeds->GetFieldData()->GetNumberOfArrays() || !drawn) ? seeds->GetFieldData()
-                                                           : drawn->GetFieldData();
+  vtkFieldData* relations = (seeds->GetFieldData()->GetNumberOfArrays() || !drawn)
+    ? seeds->GetFieldData()
+    : drawn->GetFieldData();
   output->GetFieldData()->PassData(relations);
   return 1;
 }

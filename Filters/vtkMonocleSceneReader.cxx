@@ -100,8 +100,8 @@ int vtkMonocleSceneReader::RequestInformation(vtkInformationVector* outputVector
   impl = Internals();
   for (int port = 0; port < 3; ++port)
   {
-    if (vtkDataObject* output = outputVector->GetInformationObject(port)->Get(
-          vtkDataObject::DATA_OBJECT()))
+    if (vtkDataObject* output =
+          outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
     {
       output->Initialize(); // a failed read leaves nothing stale behind
     }
@@ -258,9 +258,8 @@ int vtkMonocleSceneReader::RequestData(vtkInformationVector* outputVector)
   photo->SetSpacing(1, 1, 1);
   const int height = read->GetDimensions()[1];
 
-  const auto frame = [height](const std::array<double, 2>& p) {
-    return monocle::SceneToImageFrame(p, height);
-  };
+  const auto frame = [height](const std::array<double, 2>& p)
+  { return monocle::SceneToImageFrame(p, height); };
   vtkNew<vtkPoints> seedPoints;
   vtkNew<vtkCellArray> seedVerts;
   vtkNew<vtkPoints> drawnPoints;

@@ -112,16 +112,32 @@ struct Monitor
     auto* m = static_cast<Monitor*>(self);
     if (event == vtkCommand::ErrorEvent)
     {
-      m->Errors += (m->Errors.empty() ? "" : "\n") + std::string(static_cast<const char*>(data));
+      m->Errors += (m->Errors.empty() ? "" : "\n") + Message(data);
     }
     else if (event == vtkCommand::WarningEvent)
     {
-      m->Warnings.emplace_back(static_cast<const char*>(data));
+      m->Warnings.push_back(Message(data));
     }
     else if (event == vtkCommand::ProgressEvent && m->Bar)
     {
       m->Draw(*static_cast<double*>(data));
     }
+  }
+
+  // VTK's "vtkClass (0x…): message" without the object's address
+  static std::string Message(void* data)
+  {
+    std::string text = static_cast<const char*>(data);
+    const auto at = text.find("): ");
+    if (text.rfind("vtk", 0) == 0 && at != std::string::npos && text.find(" (0x") < at)
+    {
+      text = text.substr(0, text.find(" (0x")) + ": " + text.substr(at + 3);
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    {
+      text.pop_back();
+    }
+    return text;
   }
 
   void Draw(double fraction)
@@ -173,8 +189,8 @@ bool RunStage(Monitor& monitor, bool verbose, const char* name, F update)
   }
   if (!ok)
   {
-    std::cerr << "monocle-modeler: " << name << " failed: "
-              << (monitor.Errors.empty() ? "(no message)" : monitor.Errors) << "\n";
+    std::cerr << "monocle-modeler: " << name
+              << " failed: " << (monitor.Errors.empty() ? "(no message)" : monitor.Errors) << "\n";
     return false;
   }
   if (verbose)
@@ -233,6 +249,8 @@ bool Screenshot(vtkPolyData* model, vtkImageData* photo, const std::string& view
   }
   else
   {
+    actor->GetProperty()->SetAmbient(0.35); // the texture carries the shading; light it softly
+    actor->GetProperty()->SetDiffuse(0.75);
     renderer->ResetCamera(bounds);
     camera->Azimuth(35);
     camera->Elevation(20);
@@ -379,7 +397,8 @@ int main(int argc, char* argv[])
   if (reader->GetNumberOfTracedCurves() > 0)
   {
     // the saliency is computed once and only when a click needs tracing
-    if (!RunStage(monitor, verbose, "saliency", [&] { return saliency->GetExecutive()->Update() == 1; }) ||
+    if (!RunStage(
+          monitor, verbose, "saliency", [&] { return saliency->GetExecutive()->Update() == 1; }) ||
       !RunStage(monitor, verbose, "tracing", [&] { return tracer->GetExecutive()->Update() == 1; }))
     {
       return 1;
@@ -391,12 +410,14 @@ int main(int argc, char* argv[])
     tracer->SetInputConnection(nullptr);
     curves->SetInputData(0, vtkNew<vtkPolyData>().Get());
   }
-  if (!RunStage(monitor, verbose, "curves", [&] { return curves->GetExecutive()->Update() == 1; }) ||
+  if (!RunStage(
+        monitor, verbose, "curves", [&] { return curves->GetExecutive()->Update() == 1; }) ||
     !RunStage(monitor, verbose, "NURBS fit", [&] { return fit->GetExecutive()->Update() == 1; }))
   {
     return 1;
   }
-  if (!RunStage(monitor, verbose, "cylinders", [&] { return cylinder->GetExecutive()->Update() == 1; }))
+  if (!RunStage(
+        monitor, verbose, "cylinders", [&] { return cylinder->GetExecutive()->Update() == 1; }))
   {
     return 1;
   }
@@ -421,7 +442,8 @@ int main(int argc, char* argv[])
   {
     const std::string ext = Extension(path);
     const std::string texture = Stem(path) + ".png";
-    const auto write = [&]() -> bool {
+    const auto write = [&]() -> bool
+    {
       if (ext == "gltf")
       {
         vtkNew<vtkMonocleGLTFWriter> writer;
@@ -477,10 +499,12 @@ int main(int argc, char* argv[])
   {
     int dims[3];
     photo->GetDimensions(dims);
-    const bool ok = RunStage(monitor, verbose, "screenshot", [&] {
-      return Screenshot(model, photo, view, width ? width : dims[0], height ? height : dims[1],
-        screenshot);
-    });
+    const bool ok = RunStage(monitor, verbose, "screenshot",
+      [&]
+      {
+        return Screenshot(
+          model, photo, view, width ? width : dims[0], height ? height : dims[1], screenshot);
+      });
     if (!ok)
     {
       return 1;

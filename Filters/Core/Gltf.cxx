@@ -55,7 +55,8 @@ std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const st
   std::string buffer;
   json views = json::array(), accessors = json::array(), attributes;
   // each view starts on a 4-byte boundary (all components here are 4 bytes)
-  const auto addView = [&](const void* data, std::size_t bytes, int target) {
+  const auto addView = [&](const void* data, std::size_t bytes, int target)
+  {
     json view;
     view["buffer"] = 0;
     view["byteOffset"] = buffer.size();
@@ -65,8 +66,9 @@ std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const st
     views.push_back(view);
     return views.size() - 1;
   };
-  const auto addAccessor = [&](std::size_t view, int componentType, std::size_t count,
-                             const char* type) {
+  const auto addAccessor =
+    [&](std::size_t view, int componentType, std::size_t count, const char* type)
+  {
     json accessor;
     accessor["bufferView"] = view;
     accessor["componentType"] = componentType;
@@ -112,9 +114,9 @@ std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const st
     attributes["TEXCOORD_0"] =
       addAccessor(addView(uv.data(), 4 * uv.size(), ArrayBuffer), Float, n, "VEC2");
   }
-  const std::size_t indices = addAccessor(
-    addView(mesh.Triangles.data(), 4 * mesh.Triangles.size(), ElementArrayBuffer), UInt,
-    mesh.Triangles.size(), "SCALAR");
+  const std::size_t indices =
+    addAccessor(addView(mesh.Triangles.data(), 4 * mesh.Triangles.size(), ElementArrayBuffer), UInt,
+      mesh.Triangles.size(), "SCALAR");
 
   json root;
   root["asset"] = { { "version", "2.0" }, { "generator", "Monocle" } };

@@ -34,3 +34,33 @@ monocle_add_rendering_test(TestSaliencyRender TestSaliencyRender.cxx)
 monocle_add_rendering_test(TestEdgeTracerRender TestEdgeTracerRender.cxx)
 monocle_add_rendering_test(TestNurbsFitRender TestNurbsFitRender.cxx)
 monocle_add_rendering_test(TestGeneralizedCylinderRender TestGeneralizedCylinderRender.cxx)
+
+# The main job's screenshots (monocle-modeler --screenshot) against baselines: for each bundled
+# scene and view, a fixture renders it, the comparison checks it; the orbit rendering compared with
+# the original view's baseline must fail.
+add_executable(MonocleCompareImage MonocleCompareImage.cxx)
+target_link_libraries(MonocleCompareImage PRIVATE MonocleImageComparison VTK::IOImage)
+vtk_module_autoinit(TARGETS MonocleCompareImage MODULES VTK::RenderingOpenGL2 VTK::IOImage)
+monocle_set_warnings(MonocleCompareImage)
+foreach (example IN ITEMS coffee)
+  foreach (view IN ITEMS original orbit)
+    set(name Modeler-${example}-${view})
+    set(shot "${monocle_rendering_tmp}/${name}-screenshot.png")
+    add_test(NAME Rendering.${name}.Screenshot
+      COMMAND monocle-modeler "${MONOCLE_DATA_DIR}/${example}.monocle.json"
+        --screenshot "${shot}" --view ${view} --quiet)
+    set_tests_properties(Rendering.${name}.Screenshot PROPERTIES
+      FIXTURES_SETUP ${name} LABELS "rendering" TIMEOUT 120)
+    add_test(NAME Rendering.${name}
+      COMMAND MonocleCompareImage "${shot}" -V "${MONOCLE_BASELINE_DIR}/${name}.png"
+        -T "${monocle_rendering_tmp}")
+    set_tests_properties(Rendering.${name} PROPERTIES
+      FIXTURES_REQUIRED ${name} LABELS "rendering" TIMEOUT 120)
+  endforeach ()
+  add_test(NAME Rendering.Modeler-${example}.OrbitIsNotOriginal
+    COMMAND MonocleCompareImage "${monocle_rendering_tmp}/Modeler-${example}-orbit-screenshot.png"
+      --expect-mismatch -V "${MONOCLE_BASELINE_DIR}/Modeler-${example}-original.png"
+      -T "${monocle_rendering_tmp}")
+  set_tests_properties(Rendering.Modeler-${example}.OrbitIsNotOriginal PROPERTIES
+    FIXTURES_REQUIRED "Modeler-${example}-orbit;Modeler-${example}-original" LABELS "rendering")
+endforeach ()

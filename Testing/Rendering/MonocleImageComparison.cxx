@@ -110,12 +110,16 @@ int CompareWithBaseline(vtkRenderWindow* window, int argc, char* argv[])
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
   grab->Update();
+  return CompareImageWithBaseline(grab, argc, argv);
+}
 
+int CompareImageWithBaseline(vtkAlgorithm* image, int argc, char* argv[])
+{
   if (const char* out = Value(argc, argv, "--generate-baseline"))
   {
     vtkNew<vtkPNGWriter> writer;
     writer->SetFileName(out);
-    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetInputConnection(image->GetOutputPort());
     writer->Write();
     std::cout << "baseline written to " << out << "\n";
     return writer->GetErrorCode() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
@@ -142,21 +146,20 @@ int CompareWithBaseline(vtkRenderWindow* window, int argc, char* argv[])
   {
     vtkNew<vtkPNGWriter> writer;
     writer->SetFileName(rendered.c_str());
-    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetInputConnection(image->GetOutputPort());
     writer->Write();
   }
   vtkNew<vtkPNGReader> reader;
   reader->SetFileName(baseline.c_str());
   vtkNew<vtkImageDifference> strict;
-  strict->SetInputConnection(grab->GetOutputPort());
+  strict->SetInputConnection(image->GetOutputPort());
   strict->SetImageConnection(reader->GetOutputPort());
   strict->SetThreshold(0);
   strict->AllowShiftOff();
   strict->AveragingOff();
   strict->Update();
   const double strictError = strict->GetThresholdedError();
-  testing->SetRenderWindow(window);
-  const bool stockPassed = testing->RegressionTest(10.0) == vtkTesting::PASSED;
+  const bool stockPassed = testing->RegressionTest(image, 10.0) == vtkTesting::PASSED;
   const bool passed = stockPassed && strictError <= maxError;
   std::cout << "rendering " << rendered << " vs " << baseline << ": strict error " << strictError
             << " (max " << maxError << "), vtkTesting " << (stockPassed ? "passed" : "failed")

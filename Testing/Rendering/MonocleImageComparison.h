@@ -21,6 +21,7 @@
 #include "vtkSmartPointer.h"
 
 class vtkActor;
+class vtkAlgorithm;
 class vtkPolyData;
 class vtkRenderWindow;
 class vtkRenderer;
@@ -46,6 +47,9 @@ vtkSmartPointer<vtkActor> ColourPerCell(vtkPolyData* lines, double width, double
 
 /// Compares `window` with the baseline named on the command line; returns the process exit code.
 int CompareWithBaseline(vtkRenderWindow* window, int argc, char* argv[]);
+
+/// The same for an image made elsewhere (e.g. a screenshot file read by `image`).
+int CompareImageWithBaseline(vtkAlgorithm* image, int argc, char* argv[]);
 } // namespace testing
 } // namespace monocle
 
