@@ -7,10 +7,10 @@
 // saliency (§2.1) → tracing of the clicks (§2.2–2.3) → NURBS curves (§3) → generalized
 // cylinders (§4.1) — and the textured model is written in every format asked for:
 //   .gltf  one self-contained glTF 2.0 file, texture embedded, linear filtering
-//   .obj   OBJ + MTL + PNG (the texture, MODEL.png)
-//   .ply   binary PLY with texture coordinates, the texture MODEL.png named in a header comment
-//          ("comment TextureFile MODEL.png", the convention MeshLab reads)
-//   .vtp   VTK XML polydata (all arrays), the texture MODEL.png beside it
+//   .obj   OBJ + MTL + PNG (the texture, MODEL-texture.png)
+//   .ply   binary PLY with texture coordinates, the texture MODEL-texture.png named in a header comment
+//          ("comment TextureFile MODEL-texture.png", the convention MeshLab reads)
+//   .vtp   VTK XML polydata (all arrays), the texture MODEL-texture.png beside it
 // --screenshot renders the model (original: from the photo's viewpoint, over the dimmed photo;
 // orbit: turned 35° about the vertical and 20° about the horizontal axis) at the photo's size or
 // --size; it needs an X display (on a server: xvfb-run). A progress bar is drawn on a terminal,
@@ -26,6 +26,7 @@
 #include "vtkMonocleSceneReader.h"
 
 #include "vtkActor.h"
+#include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
@@ -128,6 +129,12 @@ struct Monitor
   static std::string Message(void* data)
   {
     std::string text = static_cast<const char*>(data);
+    // "ERROR: In file.cxx, line N\n" / "Warning: In …\n" locate the source, not the problem
+    if ((text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0) &&
+      text.find('\n') != std::string::npos)
+    {
+      text = text.substr(text.find('\n') + 1);
+    }
     const auto at = text.find("): ");
     if (text.rfind("vtk", 0) == 0 && at != std::string::npos && text.find(" (0x") < at)
     {
@@ -157,6 +164,12 @@ struct Monitor
     object->AddObserver(vtkCommand::ErrorEvent, callback);
     object->AddObserver(vtkCommand::WarningEvent, callback);
     object->AddObserver(vtkCommand::ProgressEvent, callback);
+    // the executive repeats a failed request as its own error: the filter's message says it all
+    if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
+    {
+      vtkNew<vtkCallbackCommand> ignore;
+      algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, ignore);
+    }
   }
 };
 
@@ -441,7 +454,7 @@ int main(int argc, char* argv[])
   for (const std::string& path : exports)
   {
     const std::string ext = Extension(path);
-    const std::string texture = Stem(path) + ".png";
+    const std::string texture = Stem(path) + "-texture.png"; // never the photo itself
     const auto write = [&]() -> bool
     {
       if (ext == "gltf")

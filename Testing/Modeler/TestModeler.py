@@ -55,7 +55,7 @@ model = vtp.GetOutput()
 points, polys = model.GetNumberOfPoints(), model.GetNumberOfPolys()
 check(polys > 1000, "the model has polygons (%d)" % polys)
 check(model.GetPointData().GetTCoords() is not None, "the VTP has texture coordinates")
-check(model.GetFieldData().GetAbstractArray("TextureFileName").GetValue(0) == "model.png",
+check(model.GetFieldData().GetAbstractArray("TextureFileName").GetValue(0) == "model-texture.png",
       "the VTP names its texture")
 triangles = 0
 for c in range(polys):
@@ -67,8 +67,8 @@ obj.Update()
 check(obj.GetOutput().GetNumberOfPolys() == polys, "OBJ: %d polygons" % obj.GetOutput().GetNumberOfPolys())
 check(obj.GetOutput().GetPointData().GetTCoords() is not None, "OBJ: texture coordinates")
 with open(os.path.join(work, "a", "model.mtl")) as f:
-    check("map_Kd model.png" in f.read(), "the MTL names the texture")
-check(os.path.getsize(os.path.join(work, "a", "model.png")) > 10000, "the texture PNG is written")
+    check("map_Kd model-texture.png" in f.read(), "the MTL names the texture")
+check(os.path.getsize(os.path.join(work, "a", "model-texture.png")) > 10000, "the texture PNG is written")
 
 ply = vtkPLYReader()
 ply.SetFileName(models["ply"])
@@ -78,7 +78,7 @@ check(ply.GetOutput().GetNumberOfPoints() == points and ply.GetOutput().GetNumbe
 check(ply.GetOutput().GetPointData().GetTCoords() is not None, "PLY: texture coordinates")
 with open(models["ply"], "rb") as f:
     header = f.read(2000).split(b"end_header")[0].decode()
-check("comment TextureFile model.png" in header, "the PLY header names the texture")
+check("comment TextureFile model-texture.png" in header, "the PLY header names the texture")
 
 gltf = vtkGLTFReader()
 gltf.SetFileName(models["gltf"])
