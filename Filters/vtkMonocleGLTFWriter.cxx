@@ -115,6 +115,7 @@ void vtkMonocleGLTFWriter::WriteData()
     }
     vtkNew<vtkPNGWriter> encoder;
     encoder->SetInputData(texture);
+    encoder->SetCompressionLevel(1); // a photo compresses little more at 9, five times slower
     encoder->WriteToMemoryOn();
     encoder->Write();
     vtkUnsignedCharArray* bytes = encoder->GetResult();
@@ -127,7 +128,9 @@ void vtkMonocleGLTFWriter::WriteData()
   }
   try
   {
-    monocle::WriteFileAtomically(this->FileName, monocle::WriteGltf(out, png, "monocle-model"));
+    // a model can be remade from its scene: atomic, but without the fsync a scene gets
+    monocle::WriteFileAtomically(
+      this->FileName, monocle::WriteGltf(out, png, "monocle-model"), /*durable=*/false);
   }
   catch (const std::exception& e)
   {

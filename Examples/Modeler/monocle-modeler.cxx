@@ -8,7 +8,8 @@
 // cylinders (§4.1) — and the textured model is written in every format asked for:
 //   .gltf  one self-contained glTF 2.0 file, texture embedded, linear filtering
 //   .obj   OBJ + MTL + PNG (the texture, MODEL-texture.png)
-//   .ply   binary PLY with texture coordinates, the texture MODEL-texture.png named in a header comment
+//   .ply   binary PLY with texture coordinates, the texture MODEL-texture.png named in a header
+//   comment
 //          ("comment TextureFile MODEL-texture.png", the convention MeshLab reads)
 //   .vtp   VTK XML polydata (all arrays), the texture MODEL-texture.png beside it
 // --screenshot renders the model (original: from the photo's viewpoint, over the dimmed photo;

@@ -29,7 +29,7 @@ void SplitPath(const std::string& path, std::string& directory, std::string& nam
 }
 } // namespace
 
-void WriteFileAtomically(const std::string& path, const std::string& bytes)
+void WriteFileAtomically(const std::string& path, const std::string& bytes, bool durable)
 {
   if (path.empty())
   {
@@ -68,7 +68,7 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes)
   }
   // the data must be on disk before the rename makes it the file: otherwise a power cut could
   // leave the new name pointing at an empty file
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
+  if ((durable && ::fsync(fd) != 0) || ::close(fd) != 0)
   {
     const std::string message = SystemError("Cannot flush", temporary);
     ::unlink(temporary.c_str());
@@ -80,7 +80,7 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes)
     ::unlink(temporary.c_str());
     throw FileError(message);
   }
-  const int dir = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int dir = durable ? ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC) : -1;
   if (dir >= 0)
   {
     ::fsync(dir); // best effort: some file systems refuse to sync a directory

@@ -4,11 +4,14 @@
  * @brief Whole-file reads, crash-safe whole-file writes and content hashes, for the files a
  *        person's work lives in (scenes, curves, models).
  *
- * WriteFileAtomically(path, bytes): the bytes go to a new temporary file in the same directory
- * (`.<name>.<pid>.<counter>.tmp`), are flushed to disk (fsync), and the temporary file is then
- * renamed over `path` (atomic on POSIX file systems) and the directory is synced. A writer killed
- * at any moment therefore leaves either the previous file or the new one, never a mix; a failed
- * write removes its temporary file and throws FileError, leaving `path` untouched.
+ * WriteFileAtomically(path, bytes, durable): the bytes go to a new temporary file in the same
+ * directory (`.<name>.<pid>.<counter>.tmp`), which is then renamed over `path` (atomic on POSIX
+ * file systems). A writer killed at any moment therefore leaves either the previous file or the
+ * new one, never a mix; a failed write removes its temporary file and throws FileError, leaving
+ * `path` untouched. With `durable` (the default, for a person's work: scenes) the data is also
+ * flushed to disk (fsync) before the rename and the directory synced after it, so that a power cut
+ * cannot leave an empty file either; exports that can be remade pass false and skip the syncs
+ * (100 ms for a few megabytes here).
  *
  * ReadFile(path, maximumBytes): the whole file, or FileError if it cannot be opened, read, or is
  * larger than maximumBytes (a cap against accidentally opening a huge file as a scene).
@@ -31,7 +34,7 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-void WriteFileAtomically(const std::string& path, const std::string& bytes);
+void WriteFileAtomically(const std::string& path, const std::string& bytes, bool durable = true);
 std::string ReadFile(const std::string& path, std::size_t maximumBytes = std::size_t(1) << 30);
 std::string Sha256Hex(const std::string& bytes);
 } // namespace monocle

@@ -145,14 +145,29 @@ std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const st
   {
     root["samplers"] = json::array(
       { { { "magFilter", 9729 }, { "minFilter", 9987 }, { "wrapS", 33071 }, { "wrapT", 33071 } } });
-    root["images"] =
-      json::array({ { { "uri", "data:image/png;base64," + Base64(png) }, { "name", name } } });
+    root["images"] = json::array({ { { "uri", "@MONOCLE_IMAGE@" }, { "name", name } } });
     root["textures"] = json::array({ { { "sampler", 0 }, { "source", 0 } } });
   }
   root["accessors"] = accessors;
   root["bufferViews"] = views;
-  root["buffers"] = json::array({ { { "byteLength", buffer.size() },
-    { "uri", "data:application/octet-stream;base64," + Base64(buffer) } } });
-  return root.dump(1) + "\n";
+  root["buffers"] =
+    json::array({ { { "byteLength", buffer.size() }, { "uri", "@MONOCLE_BUFFER@" } } });
+  // the data URIs are spliced in after dump(): base64 needs no escaping, and running megabytes
+  // through the JSON string escaper took longer than everything else here
+  std::string text = root.dump(1) + "\n";
+  const auto splice = [&text](const std::string& placeholder, const std::string& value)
+  {
+    const auto at = text.find(placeholder);
+    if (at != std::string::npos)
+    {
+      text.replace(at, placeholder.size(), value);
+    }
+  };
+  if (textured)
+  {
+    splice("@MONOCLE_IMAGE@", "data:image/png;base64," + Base64(png));
+  }
+  splice("@MONOCLE_BUFFER@", "data:application/octet-stream;base64," + Base64(buffer));
+  return text;
 }
 } // namespace monocle

@@ -49,3 +49,14 @@ add_test(NAME Benchmarks.GeneralizedCylinder.Smoke
   COMMAND MonocleBenchmarkGeneralizedCylinder --benchmark_min_time=0.01)
 set_tests_properties(Benchmarks.GeneralizedCylinder.Smoke PROPERTIES LABELS "benchmark"
   TIMEOUT 300)
+
+add_executable(MonocleBenchmarkModeler BenchmarkModeler.cxx)
+target_link_libraries(MonocleBenchmarkModeler PRIVATE opencv_core opencv_imgproc opencv_imgcodecs
+  benchmark::benchmark)
+target_compile_definitions(MonocleBenchmarkModeler PRIVATE
+  "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\"")
+monocle_set_warnings(MonocleBenchmarkModeler)
+add_dependencies(MonocleBenchmarkModeler monocle-modeler)
+add_test(NAME Benchmarks.Modeler.Smoke
+  COMMAND MonocleBenchmarkModeler "$<TARGET_FILE:monocle-modeler>" --benchmark_filter=BM_HeadlessRun)
+set_tests_properties(Benchmarks.Modeler.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300)

@@ -131,3 +131,35 @@ assert abs(tilt - 60.0) < 1.0, tilt
 assert gc.GetOutput().GetNumberOfCells() == (gc.GetOutput().GetFieldData().GetArray(
     "Axis").GetNumberOfTuples() - 1) * 16 + 2 * 16
 print("generalized cylinder tilt", tilt)
+
+# the scene file from Python: reader → scene curves → fit → cylinder → glTF, as monocle-modeler
+scene = monocle.vtkMonocleSceneReader()
+scene.SetFileName(os.path.join(os.path.dirname(photo), "coffee.monocle.json"))
+assert scene.GetNumberOfCurves() == 3 and scene.GetNumberOfTracedCurves() == 0
+scene.Update()
+drawn = scene.GetDrawnCurvesOutput()
+assert drawn.GetNumberOfCells() == 3, drawn.GetNumberOfCells()
+assert list(vtk_to_numpy(drawn.GetCellData().GetArray("Label"))) == [1, 1, 2]
+assert scene.GetPhotoOutput().GetDimensions()[:2] == (600, 400)
+fit = monocle.vtkMonocleNurbsFit()
+assert scene.ConfigureNurbsFit(fit) and abs(fit.GetTolerance() - 0.2) < 1e-12
+fit.SetInputConnection(scene.GetOutputPort(2))
+gc = monocle.vtkMonocleGeneralizedCylinder()
+assert scene.ConfigureGeneralizedCylinder(gc) and gc.GetCapping() and gc.GetMirrorBackTexture()
+gc.SetInputConnection(fit.GetOutputPort(0))
+gc.SetPhotoConnection(scene.GetOutputPort(0))
+out = tempfile.mkdtemp()
+gltf = monocle.vtkMonocleGLTFWriter()
+gltf.SetInputConnection(gc.GetOutputPort())
+gltf.SetTextureConnection(scene.GetOutputPort(0))
+gltf.SetFileName(os.path.join(out, "cup.gltf"))
+assert gltf.Write() == 1
+import json  # noqa: E402
+with open(os.path.join(out, "cup.gltf")) as f:
+    assert json.load(f)["samplers"][0]["magFilter"] == 9729
+bad = monocle.vtkMonocleSceneReader()
+bad.SetFileName(os.path.join(out, "missing.monocle.json"))
+bad.GetExecutive().SetGlobalWarningDisplay(0)
+bad.Update()
+assert bad.GetNumberOfCurves() == 0 and bad.GetPhotoOutput().GetNumberOfPoints() == 0
+print("scene file: 3 curves, glTF written")
