@@ -355,6 +355,13 @@ int vtkMonocleSceneReader::GetNumberOfSymmetryCurves()
 }
 
 //------------------------------------------------------------------------------
+// a parameter the scene gives goes to the filter; an absent one leaves the filter's value
+#define MONOCLE_APPLY(optional, setter)                                                            \
+  if (optional)                                                                                    \
+  {                                                                                                \
+    setter(*(optional));                                                                           \
+  }
+
 bool vtkMonocleSceneReader::ConfigureSaliency(vtkMonocleSaliency* saliency)
 {
   this->UpdateInformation();
@@ -363,22 +370,10 @@ bool vtkMonocleSceneReader::ConfigureSaliency(vtkMonocleSaliency* saliency)
     return false;
   }
   const auto& s = this->Impl->Scene.Saliency;
-  if (s.Scale)
-  {
-    saliency->SetScale(*s.Scale);
-  }
-  if (s.LowThreshold)
-  {
-    saliency->SetLowThreshold(*s.LowThreshold);
-  }
-  if (s.HighThreshold)
-  {
-    saliency->SetHighThreshold(*s.HighThreshold);
-  }
-  if (s.AngularExponent)
-  {
-    saliency->SetAngularExponent(*s.AngularExponent);
-  }
+  MONOCLE_APPLY(s.Scale, saliency->SetScale);
+  MONOCLE_APPLY(s.LowThreshold, saliency->SetLowThreshold);
+  MONOCLE_APPLY(s.HighThreshold, saliency->SetHighThreshold);
+  MONOCLE_APPLY(s.AngularExponent, saliency->SetAngularExponent);
   return true;
 }
 
@@ -390,30 +385,12 @@ bool vtkMonocleSceneReader::ConfigureEdgeTracer(vtkMonocleEdgeTracer* tracer)
     return false;
   }
   const auto& t = this->Impl->Scene.Tracing;
-  if (t.SearchRadius)
-  {
-    tracer->SetSearchRadius(*t.SearchRadius);
-  }
-  if (t.MinimumSaliency)
-  {
-    tracer->SetMinimumSaliency(*t.MinimumSaliency);
-  }
-  if (t.JunctionThreshold)
-  {
-    tracer->SetJunctionThreshold(*t.JunctionThreshold);
-  }
-  if (t.JunctionMinimumLambda2)
-  {
-    tracer->SetJunctionMinimumLambda2(*t.JunctionMinimumLambda2);
-  }
-  if (t.JunctionRadius)
-  {
-    tracer->SetJunctionRadius(*t.JunctionRadius);
-  }
-  if (t.MaximumLength)
-  {
-    tracer->SetMaximumLength(*t.MaximumLength);
-  }
+  MONOCLE_APPLY(t.SearchRadius, tracer->SetSearchRadius);
+  MONOCLE_APPLY(t.MinimumSaliency, tracer->SetMinimumSaliency);
+  MONOCLE_APPLY(t.JunctionThreshold, tracer->SetJunctionThreshold);
+  MONOCLE_APPLY(t.JunctionMinimumLambda2, tracer->SetJunctionMinimumLambda2);
+  MONOCLE_APPLY(t.JunctionRadius, tracer->SetJunctionRadius);
+  MONOCLE_APPLY(t.MaximumLength, tracer->SetMaximumLength);
   return true;
 }
 
@@ -425,14 +402,8 @@ bool vtkMonocleSceneReader::ConfigureNurbsFit(vtkMonocleNurbsFit* fit)
     return false;
   }
   const auto& f = this->Impl->Scene.Fitting;
-  if (f.Order)
-  {
-    fit->SetOrder(*f.Order);
-  }
-  if (f.Tolerance)
-  {
-    fit->SetTolerance(*f.Tolerance);
-  }
+  MONOCLE_APPLY(f.Order, fit->SetOrder);
+  MONOCLE_APPLY(f.Tolerance, fit->SetTolerance);
   return true;
 }
 
@@ -444,30 +415,12 @@ bool vtkMonocleSceneReader::ConfigureGeneralizedCylinder(vtkMonocleGeneralizedCy
     return false;
   }
   const auto& g = this->Impl->Scene.Cylinders;
-  if (g.RingResolution)
-  {
-    cylinder->SetRingResolution(*g.RingResolution);
-  }
-  if (g.Samples)
-  {
-    cylinder->SetSamples(*g.Samples);
-  }
-  if (g.FlipDepth)
-  {
-    cylinder->SetFlipDepth(*g.FlipDepth);
-  }
-  if (g.DepthOffset)
-  {
-    cylinder->SetDepthOffset(*g.DepthOffset);
-  }
-  if (g.Capping)
-  {
-    cylinder->SetCapping(*g.Capping);
-  }
-  if (g.MirrorBackTexture)
-  {
-    cylinder->SetMirrorBackTexture(*g.MirrorBackTexture);
-  }
+  MONOCLE_APPLY(g.RingResolution, cylinder->SetRingResolution);
+  MONOCLE_APPLY(g.Samples, cylinder->SetSamples);
+  MONOCLE_APPLY(g.FlipDepth, cylinder->SetFlipDepth);
+  MONOCLE_APPLY(g.DepthOffset, cylinder->SetDepthOffset);
+  MONOCLE_APPLY(g.Capping, cylinder->SetCapping);
+  MONOCLE_APPLY(g.MirrorBackTexture, cylinder->SetMirrorBackTexture);
   return true;
 }
 
