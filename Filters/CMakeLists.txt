@@ -9,7 +9,8 @@ set(classes
   vtkMonocleNurbsWriter
   vtkMonocleSaliency
   vtkMonocleSceneCurves
-  vtkMonocleSceneReader)
+  vtkMonocleSceneReader
+  vtkMonocleSceneWriter)
 
 vtk_module_add_module(Monocle::Filters
   CLASSES ${classes}

@@ -6,6 +6,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkErrorCode.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -48,15 +49,18 @@ int vtkMonocleGLTFWriter::FillInputPortInformation(int port, vtkInformation* inf
 //------------------------------------------------------------------------------
 void vtkMonocleGLTFWriter::WriteData()
 {
+  this->SetErrorCode(vtkErrorCode::NoError);
   vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInput(0));
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro("No FileName.");
+    this->SetErrorCode(vtkErrorCode::UserError);
     return;
   }
   if (!input || input->GetNumberOfPolys() == 0)
   {
     vtkErrorMacro("The model has no polygons to write to '" << this->FileName << "'.");
+    this->SetErrorCode(vtkErrorCode::UserError);
     return;
   }
   vtkNew<vtkTriangleFilter> triangles;
@@ -111,6 +115,7 @@ void vtkMonocleGLTFWriter::WriteData()
     if (!scalars || scalars->GetDataType() != VTK_UNSIGNED_CHAR)
     {
       vtkErrorMacro("The texture (input 1) needs 8-bit point scalars.");
+      this->SetErrorCode(vtkErrorCode::UserError);
       return;
     }
     vtkNew<vtkPNGWriter> encoder;
@@ -122,6 +127,7 @@ void vtkMonocleGLTFWriter::WriteData()
     if (!bytes || bytes->GetNumberOfValues() == 0)
     {
       vtkErrorMacro("Cannot encode the texture as PNG.");
+      this->SetErrorCode(vtkErrorCode::UserError);
       return;
     }
     png.assign(reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
@@ -135,6 +141,7 @@ void vtkMonocleGLTFWriter::WriteData()
   catch (const std::exception& e)
   {
     vtkErrorMacro(<< e.what());
+    this->SetErrorCode(vtkErrorCode::UserError);
   }
 }
 

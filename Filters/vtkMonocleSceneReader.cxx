@@ -260,9 +260,11 @@ int vtkMonocleSceneReader::RequestData(vtkInformationVector* outputVector)
 
   const auto frame = [height](const std::array<double, 2>& p)
   { return monocle::SceneToImageFrame(p, height); };
-  vtkNew<vtkPoints> seedPoints;
+  vtkNew<vtkPoints> seedPoints; // doubles: a scene saved back keeps its coordinates
+  seedPoints->SetDataTypeToDouble();
   vtkNew<vtkCellArray> seedVerts;
   vtkNew<vtkPoints> drawnPoints;
+  drawnPoints->SetDataTypeToDouble();
   vtkNew<vtkCellArray> drawnLines;
   const char* names[] = { monocle::CurveIdArrayName, monocle::LabelArrayName,
     monocle::PartIdArrayName, "Partner", "SurfaceId" };

@@ -1,0 +1,276 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMonocleSceneWriter.h"
+
+#include "FileIO.h"
+#include "Labels.h"
+#include "Scene.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkErrorCode.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+
+#include <map>
+#include <set>
+
+vtkStandardNewMacro(vtkMonocleSceneWriter);
+
+//------------------------------------------------------------------------------
+vtkMonocleSceneWriter::vtkMonocleSceneWriter()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkMonocleSceneWriter::~vtkMonocleSceneWriter()
+{
+  this->SetFileName(nullptr);
+  this->SetPhotoFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleSceneWriter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+namespace
+{
+int Value(vtkDataSetAttributes* data, const char* name, vtkIdType t, int absent)
+{
+  vtkDataArray* a = data->GetArray(name);
+  return a ? static_cast<int>(a->GetComponent(t, 0)) : absent;
+}
+
+std::string SceneText(vtkPolyData* data)
+{
+  auto* text = data
+    ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("SceneJSON"))
+    : nullptr;
+  return text && text->GetNumberOfValues() > 0 ? text->GetValue(0) : std::string();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkMonocleSceneWriter::WriteData()
+{
+  vtkPolyData* seeds = vtkPolyData::SafeDownCast(this->GetInput(0));
+  vtkPolyData* drawn = vtkPolyData::SafeDownCast(this->GetInput(1));
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName.");
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return;
+  }
+  this->SetErrorCode(vtkErrorCode::NoError);
+  const std::string fileName = this->FileName;
+  monocle::Scene scene;
+  try
+  {
+    std::string base = SceneText(seeds);
+    if (base.empty())
+    {
+      base = SceneText(drawn);
+    }
+    if (!base.empty())
+    {
+      scene = monocle::ParseScene(base);
+    }
+    else if (!this->PhotoFileName || !*this->PhotoFileName)
+    {
+      vtkErrorMacro("No base scene (field data 'SceneJSON') and no PhotoFileName: the scene "
+                    "needs its photo.");
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return;
+    }
+    if (this->PhotoFileName && *this->PhotoFileName)
+    {
+      // relative to the scene's folder when the photo is inside it
+      std::string photo = this->PhotoFileName;
+      const auto slash = fileName.find_last_of('/');
+      const std::string folder = slash == std::string::npos ? "" : fileName.substr(0, slash + 1);
+      if (!folder.empty() && photo.rfind(folder, 0) == 0)
+      {
+        photo = photo.substr(folder.size());
+      }
+      scene.Photo.Path = photo;
+      scene.Photo.Sha256 = monocle::Sha256Hex(monocle::ReadFile(this->PhotoFileName));
+      vtkNew<vtkImageReader2Factory> factory;
+      vtkSmartPointer<vtkImageReader2> reader;
+      reader.TakeReference(factory->CreateImageReader2(this->PhotoFileName));
+      if (!reader)
+      {
+        vtkErrorMacro("VTK cannot read the photo '" << this->PhotoFileName << "'.");
+        this->SetErrorCode(vtkErrorCode::UserError);
+        return;
+      }
+      reader->SetFileName(this->PhotoFileName);
+      reader->UpdateInformation();
+      int extent[6];
+      reader->GetDataExtent(extent);
+      scene.Photo.Width = extent[1] - extent[0] + 1;
+      scene.Photo.Height = extent[3] - extent[2] + 1;
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return;
+  }
+  if (!scene.Photo.Height)
+  {
+    vtkErrorMacro("The base scene does not give the photo's height, which the y flip needs.");
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return;
+  }
+  const int height = *scene.Photo.Height;
+
+  std::map<int, monocle::SceneCurve> curves; // by CurveId
+  const auto common = [&](vtkDataSetAttributes* data, vtkIdType t, monocle::SceneCurve& c)
+  {
+    c.Id = Value(data, monocle::CurveIdArrayName, t, -1);
+    const int label = Value(data, monocle::LabelArrayName, t, 0);
+    c.Label = static_cast<monocle::CurveLabel>(label);
+    c.Part = Value(data, monocle::PartIdArrayName, t, 0);
+    const int partner = Value(data, "Partner", t, -1);
+    const int surface = Value(data, "SurfaceId", t, -1);
+    if (partner >= 0)
+    {
+      c.Partner = partner;
+    }
+    if (surface >= 0)
+    {
+      c.Surface = surface;
+    }
+    return c.Id >= 0 && label >= 0 && label < monocle::CurveLabelCount && c.Part >= 0;
+  };
+  for (vtkIdType s = 0; seeds && s < seeds->GetNumberOfPoints(); ++s)
+  {
+    monocle::SceneCurve c;
+    if (!common(seeds->GetPointData(), s, c) || curves.count(c.Id))
+    {
+      vtkErrorMacro("Seed " << s
+                            << ": needs a new, non-negative CurveId, a known Label and a "
+                               "non-negative PartId.");
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return;
+    }
+    double x[3];
+    seeds->GetPoint(s, x);
+    c.Seed = monocle::ImageFrameToScene({ x[0], x[1] }, height);
+    curves[c.Id] = c;
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType d = 0; drawn && d < drawn->GetNumberOfCells(); ++d)
+  {
+    monocle::SceneCurve c;
+    if (!common(drawn->GetCellData(), d, c) || curves.count(c.Id))
+    {
+      vtkErrorMacro("Drawn curve " << d
+                                   << ": needs a new, non-negative CurveId, a known Label "
+                                      "and a non-negative PartId.");
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return;
+    }
+    drawn->GetCellPoints(d, ids);
+    vtkIdType n = ids->GetNumberOfIds();
+    const bool closed = Value(drawn->GetCellData(), "Closed", d, 0) != 0 ||
+      (n > 2 && ids->GetId(0) == ids->GetId(n - 1));
+    if (closed && n > 2 && ids->GetId(0) == ids->GetId(n - 1))
+    {
+      --n; // the reader repeats a closed curve's first point
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double x[3];
+      drawn->GetPoint(ids->GetId(i), x);
+      c.Points.push_back(monocle::ImageFrameToScene({ x[0], x[1] }, height));
+    }
+    if (closed)
+    {
+      c.Closed = true;
+    }
+    curves[c.Id] = c;
+  }
+  scene.Curves.clear();
+  std::set<int> usedParts;
+  for (const auto& entry : curves)
+  {
+    scene.Curves.push_back(entry.second);
+    usedParts.insert(entry.second.Part);
+  }
+  // the parts: the base scene's, the ones the curves use, parents from Attachments
+  vtkDataArray* attachments =
+    seeds ? seeds->GetFieldData()->GetArray(monocle::AttachmentsArrayName) : nullptr;
+  if (scene.Parts || (attachments && attachments->GetNumberOfTuples() > 0))
+  {
+    if (!scene.Parts)
+    {
+      scene.Parts.emplace();
+    }
+    std::set<int> known;
+    for (const auto& p : *scene.Parts)
+    {
+      known.insert(p.Id);
+    }
+    for (int id : usedParts)
+    {
+      if (!known.count(id))
+      {
+        monocle::ScenePart part;
+        part.Id = id;
+        scene.Parts->push_back(part);
+      }
+    }
+    if (attachments && attachments->GetNumberOfComponents() == 2)
+    {
+      for (auto& p : *scene.Parts)
+      {
+        p.Parent.reset();
+        for (vtkIdType t = 0; t < attachments->GetNumberOfTuples(); ++t)
+        {
+          if (int(attachments->GetComponent(t, 0)) == p.Id)
+          {
+            p.Parent = int(attachments->GetComponent(t, 1));
+          }
+        }
+      }
+    }
+  }
+  try
+  {
+    const std::string text = monocle::WriteScene(scene);
+    monocle::ParseScene(text); // never save a scene that cannot be read back
+    monocle::WriteFileAtomically(fileName, text);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Not saving '" << fileName << "': " << e.what());
+    this->SetErrorCode(vtkErrorCode::UserError);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleSceneWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "PhotoFileName: " << (this->PhotoFileName ? this->PhotoFileName : "(none)")
+     << "\n";
+}

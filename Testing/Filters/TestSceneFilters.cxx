@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The scene file's VTK side: vtkMonocleSceneReader (outputs, labels, errors leave empty outputs),
+// vtkMonocleSceneWriter (reader → writer gives the same scene), vtkMonocleSceneCurves (a click
+// that traces nothing, two clicks on one edge).
+#include "FileIO.h"
+#include "Scene.h"
+#include "vtkMonocleEdgeTracer.h"
+#include "vtkMonocleSaliency.h"
+#include "vtkMonocleSceneCurves.h"
+#include "vtkMonocleSceneReader.h"
+#include "vtkMonocleSceneWriter.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+#include <unistd.h>
+
+namespace
+{
+std::string Folder()
+{
+  char pattern[] = "/tmp/monocle-scene-filters-XXXXXX";
+  const char* dir = ::mkdtemp(pattern);
+  return dir ? dir : "/tmp";
+}
+
+// a scene on the bundled coffee photo, written next to a copy of it
+std::string WriteCoffeeScene(const std::string& folder, const std::string& curves)
+{
+  const std::string photo = monocle::ReadFile(MONOCLE_DATA_DIR "/coffee.png");
+  monocle::WriteFileAtomically(folder + "/coffee.png", photo);
+  const std::string path = folder + "/scene.monocle.json";
+  monocle::WriteFileAtomically(path,
+    R"({"format": "monocle-scene", "version": 1, "photo": {"path": "coffee.png", "width": 600,
+    "height": 400, "sha256": ")" +
+      monocle::Sha256Hex(photo) + R"("}, "curves": [)" + curves + "]}");
+  return path;
+}
+} // namespace
+
+TEST(SceneReader, BundledSceneGivesPhotoAndLabelledCurves)
+{
+  vtkNew<vtkMonocleSceneReader> reader;
+  reader->SetFileName(MONOCLE_DATA_DIR "/coffee.monocle.json");
+  ASSERT_EQ(reader->GetExecutive()->Update(), 1);
+  int dims[3];
+  reader->GetPhotoOutput()->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 600);
+  EXPECT_EQ(dims[1], 400);
+  vtkPolyData* drawn = reader->GetDrawnCurvesOutput();
+  ASSERT_EQ(drawn->GetNumberOfCells(), 3);
+  EXPECT_EQ(reader->GetSeedsOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(drawn->GetCellData()->GetArray("Label")->GetComponent(2, 0), 2);
+  EXPECT_EQ(drawn->GetCellData()->GetArray("Closed")->GetComponent(2, 0), 1);
+  // the first limb's first point: (176, 109) in the scene (y down) is (176, 290) in VTK's frame
+  double x[3];
+  drawn->GetPoint(0, x);
+  EXPECT_EQ(x[0], 176);
+  EXPECT_EQ(x[1], 290);
+  EXPECT_TRUE(drawn->GetFieldData()->GetAbstractArray("SceneJSON"));
+}
+
+TEST(SceneReader, ErrorsLeaveEmptyOutputs)
+{
+  const std::string folder = Folder();
+  vtkNew<vtkMonocleSceneReader> reader;
+  reader->SetFileName(MONOCLE_DATA_DIR "/coffee.monocle.json");
+  ASSERT_EQ(reader->GetExecutive()->Update(), 1);
+  ASSERT_GT(reader->GetDrawnCurvesOutput()->GetNumberOfCells(), 0);
+  // now a bad scene: nothing of the previous one may remain
+  monocle::WriteFileAtomically(folder + "/bad.json", R"({"format": "monocle-scene"})");
+  reader->SetFileName((folder + "/bad.json").c_str());
+  reader->GetExecutive()->SetGlobalWarningDisplay(0);
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  reader->GetExecutive()->SetGlobalWarningDisplay(1);
+  EXPECT_EQ(reader->GetDrawnCurvesOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(reader->GetPhotoOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(reader->GetNumberOfCurves(), 0);
+
+  // a size that does not match the photo
+  const std::string scene = WriteCoffeeScene(folder, R"({"id": 0, "seed": [10, 10]})");
+  std::string text = monocle::ReadFile(scene);
+  text.replace(text.find("\"width\": 600"), 12, "\"width\": 640");
+  monocle::WriteFileAtomically(scene, text);
+  reader->SetFileName(scene.c_str());
+  vtkObject::GlobalWarningDisplayOff();
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  vtkObject::GlobalWarningDisplayOn();
+}
+
+TEST(SceneWriter, ReaderToWriterGivesTheSameScene)
+{
+  const std::string folder = Folder();
+  const std::string scene = WriteCoffeeScene(folder,
+    R"({"id": 4, "label": "symmetric", "partner": 5, "seed": [200.5, 100]},
+       {"id": 5, "label": "symmetric", "partner": 4, "surface": 1, "seed": [300, 100.25]},
+       {"id": 1, "label": "limb", "part": 2, "points": [[1, 2], [3, 4], [5.5, 6]]},
+       {"id": 2, "label": "cross-section", "part": 2, "closed": true,
+        "points": [[10, 10], [20, 10], [15, 20]]})");
+  vtkNew<vtkMonocleSceneReader> reader;
+  reader->SetFileName(scene.c_str());
+  ASSERT_EQ(reader->GetExecutive()->Update(), 1);
+  vtkNew<vtkMonocleSceneWriter> writer;
+  writer->SetInputConnection(reader->GetOutputPort(1));
+  writer->SetDrawnCurvesConnection(reader->GetOutputPort(2));
+  writer->SetFileName((folder + "/saved.monocle.json").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  const monocle::Scene original = monocle::ReadSceneFile(scene);
+  const monocle::Scene saved = monocle::ReadSceneFile(folder + "/saved.monocle.json");
+  // the writer orders curves by id
+  monocle::Scene expected = original;
+  std::sort(expected.Curves.begin(), expected.Curves.end(),
+    [](const monocle::SceneCurve& a, const monocle::SceneCurve& b) { return a.Id < b.Id; });
+  EXPECT_EQ(monocle::WriteScene(saved), monocle::WriteScene(expected));
+
+  // without a base scene the writer needs the photo, and takes its size and hash from it
+  vtkNew<vtkPolyData> bare;
+  bare->DeepCopy(reader->GetSeedsOutput());
+  bare->GetFieldData()->Initialize();
+  vtkNew<vtkMonocleSceneWriter> fresh;
+  fresh->SetInputData(bare);
+  fresh->SetFileName((folder + "/fresh.monocle.json").c_str());
+  vtkObject::GlobalWarningDisplayOff();
+  EXPECT_EQ(fresh->Write(), 0);
+  vtkObject::GlobalWarningDisplayOn();
+  fresh->SetPhotoFileName((folder + "/coffee.png").c_str());
+  ASSERT_EQ(fresh->Write(), 1);
+  const monocle::Scene made = monocle::ReadSceneFile(folder + "/fresh.monocle.json");
+  EXPECT_EQ(made.Photo.Path, "coffee.png");
+  EXPECT_EQ(made.Photo.Height.value(), 400);
+  ASSERT_EQ(made.Curves.size(), 2u);
+  EXPECT_EQ(made.Curves[0].Seed.value()[0], 200.5);
+  EXPECT_EQ(made.Curves[1].Seed.value()[1], 100.25);
+
+  // an inconsistent scene is not saved: the partner of curve 4 removed
+  bare->GetPointData()->GetArray("Partner")->SetComponent(1, 0, -1);
+  vtkObject::GlobalWarningDisplayOff();
+  EXPECT_EQ(fresh->Write(), 0);
+  vtkObject::GlobalWarningDisplayOn();
+  EXPECT_TRUE(monocle::ReadSceneFile(folder + "/fresh.monocle.json") == made); // kept
+}
+
+TEST(SceneCurves, RefusedAndSharedClicksAreErrors)
+{
+  const std::string folder = Folder();
+  const auto run = [&](const std::string& curves)
+  {
+    vtkNew<vtkMonocleSceneReader> reader;
+    reader->SetFileName(WriteCoffeeScene(folder, curves).c_str());
+    vtkNew<vtkMonocleSaliency> saliency;
+    saliency->SetInputConnection(reader->GetOutputPort(0));
+    vtkNew<vtkMonocleEdgeTracer> tracer;
+    tracer->SetInputConnection(saliency->GetOutputPort());
+    tracer->SetSeedConnection(reader->GetOutputPort(1));
+    vtkNew<vtkMonocleSceneCurves> joined;
+    joined->SetInputConnection(0, tracer->GetOutputPort(0));
+    joined->SetSeedConnection(reader->GetOutputPort(1));
+    joined->SetDrawnCurvesConnection(reader->GetOutputPort(2));
+    vtkObject::GlobalWarningDisplayOff();
+    const int ok = joined->GetExecutive()->Update();
+    vtkObject::GlobalWarningDisplayOn();
+    return std::make_pair(ok, joined->GetOutput()->GetNumberOfCells());
+  };
+  // the saucer's rim (y down: 399 − 16) traced, plus a drawn curve: two labelled curves
+  auto result = run(R"({"id": 3, "label": "limb", "seed": [300, 383]},
+    {"id": 1, "label": "limb", "points": [[1, 2], [3, 4]]})");
+  EXPECT_EQ(result.first, 1);
+  EXPECT_EQ(result.second, 2);
+  // a click in the dark corner traces nothing
+  result = run(R"({"id": 0, "label": "limb", "seed": [3, 3]})");
+  EXPECT_EQ(result.first, 0);
+  EXPECT_EQ(result.second, 0);
+  // two clicks on the same edge
+  result = run(R"({"id": 0, "label": "limb", "seed": [300, 383]},
+    {"id": 1, "label": "limb", "seed": [300.5, 383]})");
+  EXPECT_EQ(result.first, 0);
+}
