@@ -29,6 +29,7 @@ vtkMonocleGLTFWriter::vtkMonocleGLTFWriter()
 vtkMonocleGLTFWriter::~vtkMonocleGLTFWriter()
 {
   this->SetFileName(nullptr);
+  this->SetTextureFileName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -109,7 +110,20 @@ void vtkMonocleGLTFWriter::WriteData()
   }
 
   std::string png;
-  if (vtkImageData* texture = vtkImageData::SafeDownCast(this->GetInput(1)))
+  if (this->TextureFileName && *this->TextureFileName)
+  {
+    try
+    {
+      png = monocle::ReadFile(this->TextureFileName);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< e.what());
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return;
+    }
+  }
+  else if (vtkImageData* texture = vtkImageData::SafeDownCast(this->GetInput(1)))
   {
     vtkDataArray* scalars = texture->GetPointData()->GetScalars();
     if (!scalars || scalars->GetDataType() != VTK_UNSIGNED_CHAR)
@@ -150,4 +164,6 @@ void vtkMonocleGLTFWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "TextureFileName: " << (this->TextureFileName ? this->TextureFileName : "(none)")
+     << "\n";
 }

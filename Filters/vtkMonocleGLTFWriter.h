@@ -30,6 +30,14 @@ public:
   ///@}
 
   void SetTextureConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /// A PNG or JPEG file to embed as the texture as it is, instead of encoding input 1: no
+  /// re-encoding (a JPEG photo stays a JPEG, and a megapixel photo is not compressed again). It
+  /// must be the image input 1 holds (the texture coordinates' image).
+  vtkSetStringMacro(TextureFileName);
+  vtkGetStringMacro(TextureFileName);
+  ///@}
   void SetTextureData(vtkDataObject* image) { this->SetInputData(1, image); }
 
 protected:
@@ -40,6 +48,7 @@ protected:
   void WriteData() override;
 
   char* FileName = nullptr;
+  char* TextureFileName = nullptr;
 
 private:
   vtkMonocleGLTFWriter(const vtkMonocleGLTFWriter&) = delete;

@@ -465,6 +465,7 @@ int main(int argc, char* argv[])
         writer->SetFileName(path.c_str());
         writer->SetInputData(model);
         writer->SetTextureData(photo);
+        writer->SetTextureFileName(reader->GetPhotoFileName()); // the photo's own bytes
         return writer->Write() == 1;
       }
       if (!WritePNG(photo, texture))

@@ -39,6 +39,12 @@ std::string Base64(const std::string& bytes)
 
 std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const std::string& name)
 {
+  const bool isPNG = png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+  const bool isJPEG = png.size() > 3 && png.compare(0, 3, "\xff\xd8\xff") == 0;
+  if (!png.empty() && !isPNG && !isJPEG)
+  {
+    throw std::invalid_argument("WriteGltf: the texture is neither PNG nor JPEG");
+  }
   using json = nlohmann::ordered_json;
   const std::size_t n = mesh.Positions.size() / 3;
   if (mesh.Positions.size() % 3 || n == 0 ||
@@ -165,7 +171,8 @@ std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const st
   };
   if (textured)
   {
-    splice("@MONOCLE_IMAGE@", "data:image/png;base64," + Base64(png));
+    splice("@MONOCLE_IMAGE@",
+      std::string(isPNG ? "data:image/png" : "data:image/jpeg") + ";base64," + Base64(png));
   }
   splice("@MONOCLE_BUFFER@", "data:application/octet-stream;base64," + Base64(buffer));
   return text;
