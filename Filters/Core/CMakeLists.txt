@@ -5,6 +5,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(CGAL 5 REQUIRED)
 
 set(monocle_core_sources
   EdgeTracer.cxx
@@ -17,6 +18,7 @@ set(monocle_core_sources
   Saliency.cxx
   Scene.cxx
   SmoothLocalSymmetry.cxx
+  SymmetricSurfaces.cxx
   WorkQueue.cxx)
 set(monocle_core_headers
   EdgeTracer.h
@@ -30,6 +32,7 @@ set(monocle_core_headers
   Saliency.h
   Scene.h
   SmoothLocalSymmetry.h
+  SymmetricSurfaces.h
   WorkQueue.h)
 
 add_library(MonocleCore STATIC ${monocle_core_sources})
@@ -45,7 +48,7 @@ target_include_directories(MonocleCore PUBLIC
 target_link_libraries(MonocleCore PUBLIC opencv_core opencv_imgproc Threads::Threads)
 # Eigen and nlohmann-json are header-only and used inside Core's .cxx files only.
 target_link_libraries(MonocleCore PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>
-  $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:CGAL::CGAL>)
 monocle_set_warnings(MonocleCore)
 
 install(TARGETS MonocleCore EXPORT MonocleCoreTargets

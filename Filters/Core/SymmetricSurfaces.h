@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SymmetricSurfaces.h
+ * @brief §4.2 of François & Medioni: bilaterally symmetric objects from one orthographic view —
+ *        pairs of symmetric edges lifted to 3-D, grouped into planar surfaces, the occluded half
+ *        completed by mirroring.
+ *
+ * Frame: Monocle's image frame (x right, y up, pixels; z towards the viewer), orthographic
+ * projection along z. The symmetry plane has unit normal n = (sin α · s, cos α), where s is the
+ * symmetry direction in the image (unit; the projection of n) and α ∈ (0°, 90°) the plane's angle
+ * to the image plane, and passes through (0, 0, DepthOffset): n·X = cos α · DepthOffset.
+ *
+ * 1. Symmetry direction (§4.2): SymmetricParameters::Direction, or estimated from the symmetric
+ *    pairs: each pair gives the unit vectors joining its corresponding end points (the pairing of
+ *    ends that makes them most parallel; closed curves: their centroids). A partly hidden edge
+ *    joins one end to a point that is not its mirror, so the axis is the join most others agree
+ *    with (within 2°), refined as the principal eigenvector of Σ v vᵀ over those (Eigen); the
+ *    result reports the RMS angle between them and s (DirectionResidual, degrees). s is oriented
+ *    along the first agreeing join, from the lower-index curve to its partner: the sign of s
+ *    chooses between the two depth interpretations (a Necker reversal); FlipDepth takes −s.
+ * 2. Correspondences (§4.2.2): every curve of a pair is sampled at Samples parameters; for each
+ *    sample p the line through p along s meets the partner at the zero crossings of s × l
+ *    (NurbsCurve::IntersectLine); of several, the one continuing the previous match (smoothness)
+ *    is kept, or for the first match the one whose tangent is the most parallel. A sample whose
+ *    line misses the partner has no visible partner (its depth comes from its surface).
+ * 3. Depth of a pair (§4.2.1): for p and its partner q, with t = (q − p)·s and m = (p + q)/2,
+ *      z_p = DepthOffset − tan α (s·m) − (t/2) cot α,   z_q = DepthOffset − tan α (s·m) + (t/2) cot
+ * α, the only 3-D points on their projection lines that are mirror images through the plane. At α =
+ * 45° this is the paper's construct. In the plane's own frame (u along the symmetry axis a ⟂ s, v
+ * in the plane across the axis, h along n) a point is (a·p, (s·m)/cos α, (t/2)/sin α): changing α
+ * keeps lengths along the axis, scales lengths in the plane across the axis by 1/cos α and lengths
+ * across the plane by 1/sin α — the one free aspect ratio of the model. PlaneAngleFromLengthRatio
+ * fixes α from one known ratio of two lengths.
+ * 4. Surfaces (§4.2.3): a surface is a group of curves; a plane z = a x + b y + c is fitted (least
+ *    squares) to the samples of its curves whose depth is known, the samples without a partner
+ *    are put onto it, and the surface is triangulated inside the polygon its curves form when
+ *    chained end to end (CGAL constrained Delaunay triangulation of the image-plane polygon,
+ *    lifted onto the plane). A surface with Mirror set also yields its mirror image through the
+ *    symmetry plane — the occluded half — whose vertices keep the image positions of the visible
+ *    vertices they mirror (their texture). Every curve's points without a visible partner are
+ *    mirrored too and reported as the partner's occluded points (Edge::Occluded).
+ *
+ * Errors (SymmetryError, SmoothLocalSymmetry.h): fewer than one pair when the direction is to be
+ * estimated; a partner index out of range or not naming the curve back; a symmetric pair with no
+ * correspondence; a symmetry direction within ParallelTolerance of a pair's mean edge direction
+ * (the lines along s would run along the edges); a surface with fewer than three points of known
+ * depth or with them on one line; a surface curve that has no depth at all; α outside (0°, 90°).
+ */
+#ifndef monocle_SymmetricSurfaces_h
+#define monocle_SymmetricSurfaces_h
+
+#include "NurbsCurve.h"
+#include "SmoothLocalSymmetry.h" // for SymmetryError
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace monocle
+{
+struct SymmetricCurve
+{
+  NurbsCurve Curve; ///< 2-D, the image frame
+  int Partner = -1; ///< index of the symmetric curve, −1 for a curve that only bounds surfaces
+};
+
+struct SymmetrySurface
+{
+  int Id = 0;
+  std::vector<int> Curves; ///< indices into the curves
+  bool Mirror = true;      ///< also build its mirror image (the occluded half)
+};
+
+struct SymmetricParameters
+{
+  std::optional<std::array<double, 2>> Direction; ///< s; absent: estimated from the pairs
+  double PlaneAngle = 45.0;                       ///< α, degrees, in (0, 90)
+  double DepthOffset = 0.0;
+  bool FlipDepth = false;         ///< use −s: the other (Necker-reversed) depth interpretation
+  int Samples = 200;              ///< per curve, at least 8
+  double ParallelTolerance = 5.0; ///< degrees
+};
+
+/// One 3-D point of a curve: its position, its image position (for its texture) and how its depth
+/// was found.
+struct SymmetricPoint
+{
+  std::array<double, 3> Position{};
+  std::array<double, 2> Image{}; ///< where the photo shows it (its mirror's, for occluded points)
+  enum Sources : int
+  {
+    Paired = 0,  ///< from a visible partner (§4.2.1)
+    Surface = 1, ///< put onto its surface's plane (§4.2.3)
+    Occluded = 2 ///< the mirror of a point without a visible partner
+  };
+  int Source = Paired;
+};
+
+struct SymmetricEdge
+{
+  int Curve = 0;                      ///< the curve index
+  std::vector<SymmetricPoint> Points; ///< in the curve's parameter order; occluded ones last
+};
+
+struct SymmetricSurfaceMesh
+{
+  int Id = 0;
+  bool Mirrored = false;         ///< the mirror image of surface Id
+  std::array<double, 3> Plane{}; ///< z = Plane[0] x + Plane[1] y + Plane[2] (visible surface)
+  std::vector<SymmetricPoint> Vertices;
+  std::vector<std::array<int, 3>> Triangles; ///< counter-clockwise seen from the viewer
+};
+
+struct SymmetricReconstruction
+{
+  std::array<double, 2> Direction{}; ///< s, unit
+  bool DirectionEstimated = false;
+  double DirectionResidual = 0.0; ///< degrees, RMS (0 when given)
+  int Correspondences = 0;        ///< matched samples over all pairs
+  std::vector<SymmetricEdge> Edges;
+  std::vector<SymmetricSurfaceMesh> Surfaces;
+};
+
+SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<SymmetricCurve>& curves,
+  const std::vector<SymmetrySurface>& surfaces, const SymmetricParameters& parameters = {});
+
+/// The 3-D mirror image of X through the symmetry plane of (s, α, DepthOffset).
+std::array<double, 3> MirrorPoint(const std::array<double, 3>& x, const std::array<double, 2>& s,
+  double planeAngleDegrees, double depthOffset);
+
+/// α from one known ratio of lengths (§4.2's aspect ratio fixed from a metric): `acrossPair` are
+/// the image positions of two mirror points (e.g. the ends of a car's width: in 3-D the length
+/// |t|/sin α across the plane, t = (q − p)·s), `inPlaneSegment` those of two points on the
+/// symmetry plane (e.g. the midpoints of two pairs: in 3-D the length
+/// √((a·Δm)² + (s·Δm)²/cos²α)), and `ratio` the known across / in-plane ratio. The ratio falls
+/// monotonically with α; the root on [0.5°, 89.5°] is found by bisection (1e-10°). Throws
+/// SymmetryError when the ratio cannot be reached in that range.
+double PlaneAngleFromLengthRatio(const std::array<double, 2>& s,
+  const std::array<std::array<double, 2>, 2>& acrossPair,
+  const std::array<std::array<double, 2>, 2>& inPlaneSegment, double ratio);
+} // namespace monocle
+
+#endif
