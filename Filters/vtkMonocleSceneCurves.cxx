@@ -28,14 +28,14 @@ vtkStandardNewMacro(vtkMonocleSceneCurves);
 namespace
 {
 const char* const ArrayNames[] = { monocle::CurveIdArrayName, monocle::LabelArrayName,
-  monocle::PartIdArrayName, "Partner", "SurfaceId" };
-constexpr int ArrayCount = 5;
+  monocle::PartIdArrayName, monocle::PartnerArrayName };
+constexpr int ArrayCount = 4;
 
 struct Curve
 {
   vtkPolyData* Source = nullptr;
   vtkIdType Cell = -1;
-  int Values[ArrayCount] = { 0, 0, 0, -1, -1 };
+  int Values[ArrayCount] = { 0, 0, 0, -1 };
   bool Closed = false;
 };
 

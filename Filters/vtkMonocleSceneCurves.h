@@ -6,14 +6,14 @@
  *
  * Input 0: output 0 of vtkMonocleEdgeTracer (its field data `SeedEdgeIds` and
  * `RefusedSeedReasons` say which edge each seed gave). Input 1: the seeds it traced from, with
- * point data `CurveId`, `Label`, `PartId` (and optionally `Partner`, `SurfaceId`): output 1 of
+ * point data `CurveId`, `Label`, `PartId` (and optionally `Partner`): output 1 of
  * vtkMonocleSceneReader. Input 2 (optional): drawn curves with the same arrays as cell data
  * (output 2 of the reader).
  *
  * Output: one polyline per curve, ordered by CurveId: each seed's traced edge, then — in that
- * order — the drawn curves; cell data `CurveId`, `Label`, `PartId`, `Partner`, `SurfaceId`,
- * `Closed`; the field data of inputs 1 and 2 (Attachments, FlipDepthPartIds, PartDepthOffsets,
- * SceneJSON) passed on.
+ * order — the drawn curves; cell data `CurveId`, `Label`, `PartId`, `Partner`, `Closed`; the
+ * field data of inputs 1 and 2 (Attachments, FlipDepthPartIds, PartDepthOffsets, Surfaces,
+ * UnmirroredSurfaceIds, SceneJSON) passed on.
  *
  * Errors (vtkErrorMacro, failed request, empty output): a seed the tracer refused (the message
  * names its curve, its position and the tracer's reason) — a model silently missing a curve is

@@ -225,6 +225,26 @@ void AddSceneFieldData(const monocle::Scene& scene, const std::string& text, vtk
   vtkNew<vtkStringArray> json;
   json->SetName("SceneJSON");
   json->InsertNextValue(text);
+  auto surfaces = IntArray(monocle::SurfacesArrayName);
+  surfaces->SetNumberOfComponents(2);
+  auto unmirrored = IntArray(monocle::UnmirroredSurfaceIdsArrayName);
+  if (scene.Surfaces)
+  {
+    for (const monocle::SceneSurface& f : *scene.Surfaces)
+    {
+      for (int c : f.Curves)
+      {
+        const int tuple[2] = { f.Id, c };
+        surfaces->InsertNextTypedTuple(tuple);
+      }
+      if (!f.Mirror.value_or(true))
+      {
+        unmirrored->InsertNextValue(f.Id);
+      }
+    }
+  }
+  fd->AddArray(surfaces);
+  fd->AddArray(unmirrored);
   fd->AddArray(attachments);
   fd->AddArray(flipped);
   fd->AddArray(offsets);
@@ -267,9 +287,9 @@ int vtkMonocleSceneReader::RequestData(vtkInformationVector* outputVector)
   drawnPoints->SetDataTypeToDouble();
   vtkNew<vtkCellArray> drawnLines;
   const char* names[] = { monocle::CurveIdArrayName, monocle::LabelArrayName,
-    monocle::PartIdArrayName, "Partner", "SurfaceId" };
-  vtkSmartPointer<vtkIntArray> seedArrays[5], drawnArrays[5];
-  for (int k = 0; k < 5; ++k)
+    monocle::PartIdArrayName, monocle::PartnerArrayName };
+  vtkSmartPointer<vtkIntArray> seedArrays[4], drawnArrays[4];
+  for (int k = 0; k < 4; ++k)
   {
     seedArrays[k] = IntArray(names[k]);
     drawnArrays[k] = IntArray(names[k]);
@@ -280,14 +300,13 @@ int vtkMonocleSceneReader::RequestData(vtkInformationVector* outputVector)
   drawn->GetCellData()->AddArray(closed);
   for (const monocle::SceneCurve& c : impl.Scene.Curves)
   {
-    const int values[5] = { c.Id, int(c.Label), c.Part, c.Partner.value_or(-1),
-      c.Surface.value_or(-1) };
+    const int values[4] = { c.Id, int(c.Label), c.Part, c.Partner.value_or(-1) };
     if (c.Seed)
     {
       const auto p = frame(*c.Seed);
       seedVerts->InsertNextCell(1);
       seedVerts->InsertCellPoint(seedPoints->InsertNextPoint(p[0], p[1], 0));
-      for (int k = 0; k < 5; ++k)
+      for (int k = 0; k < 4; ++k)
       {
         seedArrays[k]->InsertNextValue(values[k]);
       }
@@ -306,7 +325,7 @@ int vtkMonocleSceneReader::RequestData(vtkInformationVector* outputVector)
     {
       drawnLines->InsertCellPoint(first);
     }
-    for (int k = 0; k < 5; ++k)
+    for (int k = 0; k < 4; ++k)
     {
       drawnArrays[k]->InsertNextValue(values[k]);
     }

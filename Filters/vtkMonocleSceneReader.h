@@ -12,8 +12,9 @@
  * 2 ("DrawnCurves", vtkPolyData): one polyline per drawn curve (a closed one repeats its first
  *   point), in the photo's frame.
  * Outputs 1 and 2 carry the labels (Filters/Core/Labels.h): point data (1) or cell data (2)
- * `CurveId`, `Label`, `PartId`, `Partner` and `SurfaceId` (−1 when none), cell data (2) `Closed`;
- * and field data `Attachments`, `FlipDepthPartIds`, `PartDepthOffsets` (from the scene's parts)
+ * `CurveId`, `Label`, `PartId` and `Partner` (−1 when none), cell data (2) `Closed`; and field
+ * data `Attachments`, `FlipDepthPartIds`, `PartDepthOffsets` (from the scene's parts), `Surfaces`
+ * and `UnmirroredSurfaceIds` (from its surfaces)
  * and `SceneJSON` (one string: the scene as read, in canonical form, for vtkMonocleSceneWriter).
  * vtkMonocleSceneCurves joins the traced edges and the drawn curves into one labelled set.
  *

@@ -148,15 +148,10 @@ void vtkMonocleSceneWriter::WriteData()
     const int label = Value(data, monocle::LabelArrayName, t, 0);
     c.Label = static_cast<monocle::CurveLabel>(label);
     c.Part = Value(data, monocle::PartIdArrayName, t, 0);
-    const int partner = Value(data, "Partner", t, -1);
-    const int surface = Value(data, "SurfaceId", t, -1);
+    const int partner = Value(data, monocle::PartnerArrayName, t, -1);
     if (partner >= 0)
     {
       c.Partner = partner;
-    }
-    if (surface >= 0)
-    {
-      c.Surface = surface;
     }
     return c.Id >= 0 && label >= 0 && label < monocle::CurveLabelCount && c.Part >= 0;
   };

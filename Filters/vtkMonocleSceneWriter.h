@@ -5,16 +5,16 @@
  *          docs/scene-format.md) — the inverse of vtkMonocleSceneReader.
  *
  * Input 0: the seeds, one point per traced curve with point data `CurveId`, `Label` and
- * optionally `PartId`, `Partner`, `SurfaceId` (output 1 of vtkMonocleSceneReader, or what a
+ * optionally `PartId`, `Partner` (output 1 of vtkMonocleSceneReader, or what a
  * widget collects). Input 1 (optional): drawn curves, one polyline per curve with the same arrays
  * as cell data and `Closed` (output 2 of the reader). Points are in the photo's image frame
  * (origin 0, spacing 1, y up, as the reader gives them).
  *
- * Everything else — the photo, the parameters, the parts — comes from the base scene: the field
- * data `SceneJSON` of input 0 (or 1), which the reader attaches, or else PhotoFileName (the photo
- * is read for its size and hashed). The field data `Attachments` (Labels.h), when present,
- * replaces the parts' parents; a PartId used by a curve but missing from the parts is added.
- * Curves are written in the order of their CurveId. The file is written atomically (an
+ * Everything else — the photo, the parameters, the parts, the surfaces — comes from the base scene:
+ * the field data `SceneJSON` of input 0 (or 1), which the reader attaches, or else PhotoFileName
+ * (the photo is read for its size and hashed). The field data `Attachments` (Labels.h), when
+ * present, replaces the parts' parents; a PartId used by a curve but missing from the parts is
+ * added. Curves are written in the order of their CurveId. The file is written atomically (an
  * interrupted save leaves the previous scene), and what is written is validated first: an
  * inconsistent scene (e.g. a partner that does not exist, a cyclic part graph) is an error, not a
  * file. Reading the written file gives the same curves; coordinates survive the y flip exactly

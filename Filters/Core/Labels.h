@@ -18,6 +18,14 @@
  *   ellipse ambiguity) is flipped relative to the filter's FlipDepth.
  * - `PartDepthOffsets` (two components per tuple): (PartId, depth offset) replacing the filter's
  *   DepthOffset for that part (an attached part's depth comes from its parent instead).
+ * Bilateral symmetry (§4.2):
+ * - `Partner` (integer cell data): the `CurveId` of the curve's symmetric partner, −1 for none;
+ *   partners name each other.
+ * - `Surfaces` (integer field data, two components per tuple): (SurfaceId, CurveId) — the curve
+ *   bounds that surface (a curve may bound several); `UnmirroredSurfaceIds` (one component): the
+ *   surfaces whose mirror image is not to be built.
+ * - `CurveId` (integer cell data): the curve's id in the scene; without it a curve's id is its
+ *   cell index.
  * A generalized-cylinder part (§4.1) is two LimbEdge curves and one CrossSection curve with the
  * same PartId; Unlabelled curves are ignored. Values outside the enumeration are an error.
  */
@@ -42,6 +50,9 @@ constexpr const char* AttachmentsArrayName = "Attachments";
 constexpr const char* FlipDepthPartIdsArrayName = "FlipDepthPartIds";
 constexpr const char* PartDepthOffsetsArrayName = "PartDepthOffsets";
 constexpr const char* CurveIdArrayName = "CurveId"; ///< a curve's id in the scene file (Scene.h)
+constexpr const char* PartnerArrayName = "Partner";
+constexpr const char* SurfacesArrayName = "Surfaces";
+constexpr const char* UnmirroredSurfaceIdsArrayName = "UnmirroredSurfaceIds";
 } // namespace monocle
 
 #endif

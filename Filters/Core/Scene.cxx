@@ -251,7 +251,6 @@ SceneCurve ReadCurve(const json& j, const std::string& path, const ScenePhoto& p
     Fail(r.Child("closed"), "only a drawn curve says whether it is closed");
   }
   r.Integer("partner", curve.Partner, 0, INT_MAX);
-  r.Integer("surface", curve.Surface, 0, INT_MAX);
   r.Finish();
   return curve;
 }
@@ -309,6 +308,32 @@ void CheckRelations(const Scene& scene)
         Fail(p,
           "curve " + std::to_string(other.Id) + " does not name curve " + std::to_string(c.Id) +
             " as its partner");
+      }
+    }
+  }
+  if (scene.Surfaces)
+  {
+    std::set<int> surfaceIds;
+    for (std::size_t i = 0; i < scene.Surfaces->size(); ++i)
+    {
+      const SceneSurface& f = (*scene.Surfaces)[i];
+      const std::string path = "surfaces[" + std::to_string(i) + "]";
+      if (!surfaceIds.insert(f.Id).second)
+      {
+        Fail(path + ".id", "surface " + std::to_string(f.Id) + " is defined twice");
+      }
+      std::set<int> seen;
+      for (std::size_t k = 0; k < f.Curves.size(); ++k)
+      {
+        const std::string p = path + ".curves[" + std::to_string(k) + "]";
+        if (!curveIndex.count(f.Curves[k]))
+        {
+          Fail(p, "curve " + std::to_string(f.Curves[k]) + " does not exist");
+        }
+        if (!seen.insert(f.Curves[k]).second)
+        {
+          Fail(p, "curve " + std::to_string(f.Curves[k]) + " is listed twice");
+        }
       }
     }
   }
@@ -483,6 +508,7 @@ Scene ParseScene(const std::string& text)
     }
     g.Number("planeAngle", scene.Symmetry.PlaneAngle, 1, 89);
     g.Number("depthOffset", scene.Symmetry.DepthOffset, -1e9, 1e9);
+    g.Boolean("flipDepth", scene.Symmetry.FlipDepth);
     g.Finish();
   }
   const json& curves = r.Require("curves");
@@ -517,6 +543,33 @@ Scene ParseScene(const std::string& text)
       p.Number("depthOffset", part.DepthOffset, -1e9, 1e9);
       p.Finish();
       scene.Parts->push_back(part);
+    }
+  }
+  if (const json* surfaces = r.Find("surfaces"))
+  {
+    if (!surfaces->is_array())
+    {
+      Fail("surfaces", "expected an array of surfaces, found " + TypeName(*surfaces));
+    }
+    scene.Surfaces.emplace();
+    for (std::size_t i = 0; i < surfaces->size(); ++i)
+    {
+      ObjectReader p((*surfaces)[i], "surfaces[" + std::to_string(i) + "]");
+      SceneSurface surface;
+      surface.Id = ObjectReader::ReadInteger(p.Require("id"), p.Child("id"), 0, INT_MAX);
+      const json& ids = p.Require("curves");
+      if (!ids.is_array() || ids.empty())
+      {
+        Fail(p.Child("curves"), "expected a non-empty array of curve ids, found " + ids.dump());
+      }
+      for (std::size_t k = 0; k < ids.size(); ++k)
+      {
+        surface.Curves.push_back(ObjectReader::ReadInteger(
+          ids[k], p.Child("curves") + "[" + std::to_string(k) + "]", 0, INT_MAX));
+      }
+      p.Boolean("mirror", surface.Mirror);
+      p.Finish();
+      scene.Surfaces->push_back(surface);
     }
   }
   r.Finish();
@@ -569,6 +622,7 @@ std::string WriteScene(const Scene& scene)
   }
   Put(g, "planeAngle", scene.Symmetry.PlaneAngle);
   Put(g, "depthOffset", scene.Symmetry.DepthOffset);
+  Put(g, "flipDepth", scene.Symmetry.FlipDepth);
   PutGroup(root, "symmetry", g);
 
   ordered curves = ordered::array();
@@ -593,7 +647,6 @@ std::string WriteScene(const Scene& scene)
     }
     Put(o, "closed", c.Closed);
     Put(o, "partner", c.Partner);
-    Put(o, "surface", c.Surface);
     curves.push_back(o);
   }
   root["curves"] = curves;
@@ -610,6 +663,19 @@ std::string WriteScene(const Scene& scene)
       parts.push_back(o);
     }
     root["parts"] = parts;
+  }
+  if (scene.Surfaces)
+  {
+    ordered surfaces = ordered::array();
+    for (const SceneSurface& f : *scene.Surfaces)
+    {
+      ordered o;
+      o["id"] = f.Id;
+      o["curves"] = f.Curves;
+      Put(o, "mirror", f.Mirror);
+      surfaces.push_back(o);
+    }
+    root["surfaces"] = surfaces;
   }
   return root.dump(2) + "\n";
 }

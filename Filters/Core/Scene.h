@@ -19,8 +19,9 @@
  *   "curves": [ { "id": 0, "label": "limb", "part": 0, "seed": [190, 185] },
  *               { "id": 2, "label": "cross-section", "part": 0, "closed": true,
  *                 "points": [[176, 110], [201, 260], …] },
- *               { "id": 5, "label": "symmetric", "partner": 6, "surface": 1, "seed": [..] } ],
- *   "parts": [ { "id": 0 }, { "id": 1, "parent": 0, "flipDepth": true } ] }
+ *               { "id": 5, "label": "symmetric", "partner": 6, "seed": [..] } ],
+ *   "parts": [ { "id": 0 }, { "id": 1, "parent": 0, "flipDepth": true } ],
+ *   "surfaces": [ { "id": 0, "curves": [5, 6, 7], "mirror": true } ] }
  * @endcode
  * Coordinates are the photo's pixels as an image editor shows them: x to the right from the
  * left edge's pixel centre 0, y *down* from the top row's centre 0. (VTK's image frame has y up;
@@ -42,8 +43,10 @@
  * fewer than two points; a seed or point outside the photo (when its size is given); a curve in
  * a part that `parts` does not list (when `parts` is given); a partner that does not exist, is
  * itself, is not labelled symmetric or does not name this curve back; a parent that does not
- * exist, is the part itself, or closes a cycle. ParseScene never reads the photo; ReadSceneFile
- * also checks that it exists and that its content matches `sha256` (VerifyScenePhoto).
+ * exist, is the part itself, or closes a cycle; a surface id defined twice, a surface without
+ * curves, naming a curve that does not exist or one curve twice. ParseScene never reads the photo;
+ * ReadSceneFile also checks that it exists and that its content matches `sha256`
+ * (VerifyScenePhoto).
  *
  * Limits: a scene file of at most 64 MiB, at most 10 000 curves and 10⁶ points per curve.
  */
@@ -115,6 +118,7 @@ struct SceneSymmetry
 {
   std::optional<std::array<double, 2>> Direction;
   std::optional<double> PlaneAngle, DepthOffset;
+  std::optional<bool> FlipDepth; ///< take −direction: the other depth interpretation
 };
 
 struct SceneCurve
@@ -126,7 +130,14 @@ struct SceneCurve
   std::vector<std::array<double, 2>> Points; ///< or a drawn polyline
   std::optional<bool> Closed;                ///< drawn curves only
   std::optional<int> Partner;                ///< the other curve of a symmetric pair (§4.2)
-  std::optional<int> Surface;                ///< the surface a curve bounds (§4.2.3)
+};
+
+/// §4.2.3: a group of curves bounding one (planar) surface of a symmetric object.
+struct SceneSurface
+{
+  int Id = 0;
+  std::vector<int> Curves;    ///< curve ids, each at most once
+  std::optional<bool> Mirror; ///< also build its mirror image (default true)
 };
 
 struct ScenePart
@@ -147,6 +158,7 @@ struct Scene
   SceneSymmetry Symmetry;
   std::vector<SceneCurve> Curves;
   std::optional<std::vector<ScenePart>> Parts;
+  std::optional<std::vector<SceneSurface>> Surfaces;
 };
 
 bool operator==(const Scene& a, const Scene& b);

@@ -64,7 +64,6 @@ monocle::Scene FullScene()
   b.Id = 4;
   a.Partner = 4;
   b.Partner = 3;
-  a.Surface = 2;
   a.Seed = { { 10, 10 } };
   b.Seed = { { 20, 10 } };
   s.Curves.push_back(a);
@@ -78,6 +77,13 @@ monocle::Scene FullScene()
   p1.DepthOffset = 2;
   s.Parts->push_back(p0);
   s.Parts->push_back(p1);
+  s.Symmetry.FlipDepth = true;
+  s.Surfaces.emplace();
+  monocle::SceneSurface f;
+  f.Id = 2;
+  f.Curves = { 3, 0, 7 };
+  f.Mirror = false;
+  s.Surfaces->push_back(f);
   return s;
 }
 
@@ -260,6 +266,17 @@ TEST(Scene, MalformedScenesNameTheirField)
     { "zero symmetry direction",
       Edited(R"("curves")", R"("symmetry": {"direction": [0, 0]}, "curves")"),
       "symmetry.direction: must not be the zero vector" },
+    { "surface naming a missing curve",
+      Edited(R"(}]})", R"(}], "surfaces": [{"id": 0, "curves": [0, 4]}]})"),
+      "surfaces[0].curves[1]: curve 4 does not exist" },
+    { "surface without curves", Edited(R"(}]})", R"(}], "surfaces": [{"id": 0, "curves": []}]})"),
+      "surfaces[0].curves: expected a non-empty array" },
+    { "curve twice in a surface",
+      Edited(R"(}]})", R"(}], "surfaces": [{"id": 0, "curves": [0, 0]}]})"),
+      "surfaces[0].curves[1]: curve 0 is listed twice" },
+    { "duplicate surface",
+      Edited(R"(}]})", R"(}], "surfaces": [{"id": 1, "curves": [0]}, {"id": 1, "curves": [0]}]})"),
+      "surfaces[1].id: surface 1 is defined twice" },
     { "plane angle of 90°", Edited(R"("curves")", R"("symmetry": {"planeAngle": 90}, "curves")"),
       "symmetry.planeAngle: must be a number in [1.0, 89.0]" },
   };

@@ -35,7 +35,8 @@ std::string Folder()
 }
 
 // a scene on the bundled coffee photo, written next to a copy of it
-std::string WriteCoffeeScene(const std::string& folder, const std::string& curves)
+std::string WriteCoffeeScene(
+  const std::string& folder, const std::string& curves, const std::string& extra = "")
 {
   const std::string photo = monocle::ReadFile(MONOCLE_DATA_DIR "/coffee.png");
   monocle::WriteFileAtomically(folder + "/coffee.png", photo);
@@ -43,7 +44,7 @@ std::string WriteCoffeeScene(const std::string& folder, const std::string& curve
   monocle::WriteFileAtomically(path,
     R"({"format": "monocle-scene", "version": 1, "photo": {"path": "coffee.png", "width": 600,
     "height": 400, "sha256": ")" +
-      monocle::Sha256Hex(photo) + R"("}, "curves": [)" + curves + "]}");
+      monocle::Sha256Hex(photo) + R"("}, "curves": [)" + curves + "]" + extra + "}");
   return path;
 }
 } // namespace
@@ -103,10 +104,11 @@ TEST(SceneWriter, ReaderToWriterGivesTheSameScene)
   const std::string folder = Folder();
   const std::string scene = WriteCoffeeScene(folder,
     R"({"id": 4, "label": "symmetric", "partner": 5, "seed": [200.5, 100]},
-       {"id": 5, "label": "symmetric", "partner": 4, "surface": 1, "seed": [300, 100.25]},
+       {"id": 5, "label": "symmetric", "partner": 4, "seed": [300, 100.25]},
        {"id": 1, "label": "limb", "part": 2, "points": [[1, 2], [3, 4], [5.5, 6]]},
        {"id": 2, "label": "cross-section", "part": 2, "closed": true,
-        "points": [[10, 10], [20, 10], [15, 20]]})");
+        "points": [[10, 10], [20, 10], [15, 20]]})",
+    R"(, "surfaces": [{"id": 1, "curves": [4, 5, 1], "mirror": false}])");
   vtkNew<vtkMonocleSceneReader> reader;
   reader->SetFileName(scene.c_str());
   ASSERT_EQ(reader->GetExecutive()->Update(), 1);
