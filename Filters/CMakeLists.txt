@@ -10,7 +10,8 @@ set(classes
   vtkMonocleSaliency
   vtkMonocleSceneCurves
   vtkMonocleSceneReader
-  vtkMonocleSceneWriter)
+  vtkMonocleSceneWriter
+  vtkMonocleSymmetricSurfaces)
 
 vtk_module_add_module(Monocle::Filters
   CLASSES ${classes}

@@ -9,6 +9,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
@@ -184,6 +185,25 @@ bool IsJSONFileName(const std::string& fileName)
 }
 
 //------------------------------------------------------------------------------
+bool PhotoTextureFrame(vtkImageData* photo, double textureOrigin[2], double textureSize[2])
+{
+  int dims[3];
+  photo->GetDimensions(dims);
+  double origin[3], spacing[3];
+  photo->GetOrigin(origin);
+  photo->GetSpacing(spacing);
+  int extent[6];
+  photo->GetExtent(extent);
+  const bool cellPixels =
+    !photo->GetPointData()->GetScalars() && photo->GetCellData()->GetScalars();
+  for (int k = 0; k < 2; ++k)
+  {
+    textureOrigin[k] = origin[k] + (extent[2 * k] - (cellPixels ? 0.0 : 0.5)) * spacing[k];
+    textureSize[k] = (cellPixels ? dims[k] - 1 : dims[k]) * spacing[k];
+  }
+  return textureSize[0] != 0 && textureSize[1] != 0;
+}
+
 bool WriteTextFile(vtkObject* self, const char* fileName, const std::string& text)
 {
   if (!fileName || !*fileName)

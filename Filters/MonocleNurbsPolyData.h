@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+class vtkImageData;
 class vtkObject;
-
 class vtkPolyData;
 
 namespace monocle
@@ -25,12 +25,17 @@ void NurbsToPolyData(const std::vector<NurbsCurve>& curves, const std::vector<do
 /// The inverse: the curves described by the arrays of `curves0` (as NurbsToPolyData writes them;
 /// z of 2-D curves dropped). Throws NurbsError naming what is missing or inconsistent.
 std::vector<NurbsCurve> PolyDataToNurbs(vtkPolyData* curves0);
-/// Writes `text` to `fileName` through `fileName`.tmp and a rename, so that a failed write never
-/// leaves half a file; on failure (no name, unwritable, rename refused) reports an error on
+/// Writes `text` to `fileName` atomically (Core's WriteFileAtomically), so that a failed write
+/// never leaves half a file; on failure (no name, unwritable, rename refused) reports an error on
 /// `self` and returns false.
 bool WriteTextFile(vtkObject* self, const char* fileName, const std::string& text);
 /// The curve files' format by name: true for `.json` (Monocle's JSON), false for OBJ.
 bool IsJSONFileName(const std::string& fileName);
+/// The photo's texture space in world coordinates: a world point (x, y) has texture coordinates
+/// ((x − origin[0]) / size[0], (y − origin[1]) / size[1]). Pixels as points (VTK's readers): the
+/// texture spans half a pixel beyond the first and last point; pixels as cells (ParaView's GDAL
+/// reader): it spans the bounds. False for an empty photo.
+bool PhotoTextureFrame(vtkImageData* photo, double origin[2], double size[2]);
 } // namespace monocle
 
 #endif

@@ -125,29 +125,10 @@ int vtkMonocleGeneralizedCylinder::RequestData(
 
   // the photo's texture space: pixel centres at (i + 0.5) / n
   double textureOrigin[2] = { 0, 0 }, textureSize[2] = { 1, 1 };
-  if (photo)
+  if (photo && !monocle::PhotoTextureFrame(photo, textureOrigin, textureSize))
   {
-    int dims[3];
-    photo->GetDimensions(dims);
-    double origin[3], spacing[3];
-    photo->GetOrigin(origin);
-    photo->GetSpacing(spacing);
-    int extent[6];
-    photo->GetExtent(extent);
-    // pixels as points (VTK's readers): the texture spans half a pixel beyond the first and
-    // last point; pixels as cells (ParaView's GDAL reader): it spans the bounds
-    const bool cellPixels =
-      !photo->GetPointData()->GetScalars() && photo->GetCellData()->GetScalars();
-    for (int k = 0; k < 2; ++k)
-    {
-      textureOrigin[k] = origin[k] + (extent[2 * k] - (cellPixels ? 0.0 : 0.5)) * spacing[k];
-      textureSize[k] = (cellPixels ? dims[k] - 1 : dims[k]) * spacing[k];
-    }
-    if (!(textureSize[0] != 0 && textureSize[1] != 0))
-    {
-      vtkErrorMacro("The photo (input 1) is empty.");
-      return 0;
-    }
+    vtkErrorMacro("The photo (input 1) is empty.");
+    return 0;
   }
 
   monocle::GeneralizedCylinderParameters parameters;

@@ -177,11 +177,19 @@ int vtkMonocleNurbsFit::RequestData(
   outCD->AddArray(maxError);
   outCD->AddArray(rmsError);
   outCD->AddArray(polygonCount);
-  // the relations between parts (Labels.h) travel with the curves to the reconstruction
-  if (vtkAbstractArray* attachments =
-        input->GetFieldData()->GetAbstractArray(monocle::AttachmentsArrayName))
+  // the relations of the labelling contract (Labels.h: parts, surfaces, per-part choices) and
+  // whatever else the input carries travel with the curves to the reconstructions; the fit's own
+  // arrays (Knots, Weights, ControlPoints, Failed…) are not overwritten
+  vtkFieldData* inFD = input->GetFieldData();
+  for (int a = 0; a < inFD->GetNumberOfArrays(); ++a)
   {
-    curvesOut->GetFieldData()->AddArray(attachments);
+    vtkAbstractArray* array = inFD->GetAbstractArray(a);
+    const char* name = array ? array->GetName() : nullptr;
+    if (name && !curvesOut->GetFieldData()->GetAbstractArray(name) &&
+      std::string(name) != "FailedCellIds" && std::string(name) != "FailedCellReasons")
+    {
+      curvesOut->GetFieldData()->AddArray(array);
+    }
   }
   curvesOut->GetFieldData()->AddArray(failedIds);
   curvesOut->GetFieldData()->AddArray(failedReasons);

@@ -15,7 +15,8 @@
  *               `Closed`, `KnotOffset`, `ControlPointOffset`
  *   field data  `Knots`, `Weights` (1 component) and `ControlPoints` (3) of all curves one after
  *               the other: curve c's knots are Knots[KnotOffset(c) …] (NumberOfControlPoints +
- *               Order of them), its control points ControlPoints[ControlPointOffset(c) …]
+ *               Order of them), its control points ControlPoints[ControlPointOffset(c) …];
+ *               and the input's field data (the relations of Labels.h) passed on
  *   point data  `Parameter` (u of the sample) and `Tangent` (unit)
  * Output 1 ("ControlPolygons"): each curve's control polygon as a polyline.
  * Cells that cannot be fitted (fewer than two distinct points) are left out, with a warning and

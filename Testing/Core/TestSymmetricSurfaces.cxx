@@ -4,6 +4,7 @@
 // edges, some partly occluded, are reconstructed by monocle::ReconstructSymmetricSurfaces and
 // compared with the true 3-D corners, the hidden ones included.
 #include "SymmetricSurfaces.h"
+#include "SymmetricTruth.h"
 
 #include <gtest/gtest.h>
 
@@ -13,67 +14,6 @@ namespace
 {
 using P2 = std::array<double, 2>;
 using P3 = std::array<double, 3>;
-
-// the profile in the object's (Y, Z) plane: walls 40 high, 80 deep, the ridge at 60
-const double Profile[5][2] = { { 0, 0 }, { 40, 0 }, { 60, 40 }, { 40, 80 }, { 0, 80 } };
-constexpr double HalfWidth = 30;
-
-struct View
-{
-  double R[3][3];
-  P3 Camera(double X, double Y, double Z) const
-  {
-    P3 c{};
-    for (int i = 0; i < 3; ++i)
-    {
-      c[i] = R[i][0] * X + R[i][1] * Y + R[i][2] * Z;
-    }
-    c[0] += 150;
-    c[1] += 100;
-    return c;
-  }
-  P2 Image(double X, double Y, double Z) const
-  {
-    const P3 c = this->Camera(X, Y, Z);
-    return { c[0], c[1] };
-  }
-  // the true symmetry direction and angle (normal R e_x, turned to face the viewer)
-  void Symmetry(P2& s, double& alpha) const
-  {
-    double n[3] = { R[0][0], R[1][0], R[2][0] };
-    if (n[2] < 0)
-    {
-      n[0] = -n[0];
-      n[1] = -n[1];
-      n[2] = -n[2];
-    }
-    const double h = std::hypot(n[0], n[1]);
-    s = { n[0] / h, n[1] / h };
-    alpha = std::acos(n[2]) * 180 / M_PI;
-  }
-};
-
-View MakeView(double yawDegrees, double pitchDegrees)
-{
-  const double y = yawDegrees * M_PI / 180, p = pitchDegrees * M_PI / 180;
-  // R = Rx(pitch) · Ry(yaw)
-  const double ry[3][3] = { { std::cos(y), 0, std::sin(y) }, { 0, 1, 0 },
-    { -std::sin(y), 0, std::cos(y) } };
-  const double rx[3][3] = { { 1, 0, 0 }, { 0, std::cos(p), -std::sin(p) },
-    { 0, std::sin(p), std::cos(p) } };
-  View v{};
-  for (int i = 0; i < 3; ++i)
-  {
-    for (int j = 0; j < 3; ++j)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        v.R[i][j] += rx[i][k] * ry[k][j];
-      }
-    }
-  }
-  return v;
-}
 
 monocle::NurbsCurve Segment(const P2& a, const P2& b)
 {
@@ -91,44 +31,25 @@ double Distance(const P3& a, const P3& b)
     (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-// The visible edges. Right gable (X = +30): its 5 edges, curves 0–4. Left gable: the two roof
-// edges (curves 5, 6, complete) and the front wall's upper 40 % (curve 7; the rest is hidden).
-// Transverse edges along X (parallel to the symmetry direction): ridge (8), front eave (9).
-// Pairs: 1–6, 2–5 (roof edges), 0–7 (front wall). Surfaces: 0 = right gable (mirrored: the left
-// gable), 1 = front roof panel (across the plane: its own mirror image).
-struct House
+using monocle::testing::MakeHouseView;
+
+// the harness's edges as straight NURBS curves
+struct House : monocle::testing::ProjectedHouse
 {
-  View Camera;
   std::vector<monocle::SymmetricCurve> Curves;
   std::vector<monocle::SymmetrySurface> Surfaces;
-  P2 Right[5], Left[5];
+  const monocle::testing::HouseView& Camera = this->View;
 
-  explicit House(const View& view)
-    : Camera(view)
+  explicit House(const monocle::testing::HouseView& view)
+    : ProjectedHouse(view)
   {
-    for (int k = 0; k < 5; ++k)
+    for (std::size_t k = 0; k < Segments.size(); ++k)
     {
-      Right[k] = view.Image(HalfWidth, Profile[k][0], Profile[k][1]);
-      Left[k] = view.Image(-HalfWidth, Profile[k][0], Profile[k][1]);
+      Curves.push_back({ Segment(Segments[k][0], Segments[k][1]), Partners[k] });
     }
-    for (int k = 0; k < 5; ++k)
-    {
-      Curves.push_back({ Segment(Right[k], Right[(k + 1) % 5]), -1 });
-    }
-    Curves.push_back({ Segment(Left[2], Left[3]), 2 });                     // 5 ↔ 2
-    Curves.push_back({ Segment(Left[1], Left[2]), 1 });                     // 6 ↔ 1
-    Curves.push_back({ Segment(Lerp(Left[0], Left[1], 0.6), Left[1]), 0 }); // 7 ↔ 0
-    Curves[0].Partner = 7;
-    Curves[1].Partner = 6;
-    Curves[2].Partner = 5;
-    Curves.push_back({ Segment(Right[2], Left[2]), -1 }); // 8 ridge
-    Curves.push_back({ Segment(Right[1], Left[1]), -1 }); // 9 front eave
-    Surfaces.push_back({ 0, { 0, 1, 2, 3, 4 }, true });
-    Surfaces.push_back({ 1, { 1, 8, 6, 9 }, true });
+    Surfaces.push_back({ 0, ProjectedHouse::Surfaces[0], true });
+    Surfaces.push_back({ 1, ProjectedHouse::Surfaces[1], true });
   }
-
-  P3 TrueRight(int k) const { return Camera.Camera(HalfWidth, Profile[k][0], Profile[k][1]); }
-  P3 TrueLeft(int k) const { return Camera.Camera(-HalfWidth, Profile[k][0], Profile[k][1]); }
 };
 
 // the vertex of `mesh` shown at image position p
@@ -154,7 +75,7 @@ TEST(SymmetricSurfaces, HouseCornersAndHiddenGableFromExactEdges)
   for (const auto& angles : { std::array<double, 2>{ 35, 40 }, std::array<double, 2>{ -50, 40 },
          std::array<double, 2>{ 60, 35 } })
   {
-    House house(MakeView(angles[0], angles[1]));
+    House house(MakeHouseView(angles[0], angles[1]));
     P2 s;
     double trueAlpha;
     house.Camera.Symmetry(s, trueAlpha);
@@ -246,7 +167,7 @@ TEST(SymmetricSurfaces, HouseCornersAndHiddenGableFromExactEdges)
 // across the axis they scale as 1 / cos α, across the plane as 1 / sin α.
 TEST(SymmetricSurfaces, PlaneAngleOnlyChangesTheAspectRatio)
 {
-  House house(MakeView(35, 40));
+  House house(MakeHouseView(35, 40));
   P2 s;
   double trueAlpha;
   house.Camera.Symmetry(s, trueAlpha);
@@ -283,7 +204,7 @@ TEST(SymmetricSurfaces, PlaneAngleOnlyChangesTheAspectRatio)
 
 TEST(SymmetricSurfaces, ClearErrors)
 {
-  House house(MakeView(35, 40));
+  House house(MakeHouseView(35, 40));
   const auto fails = [](const std::vector<monocle::SymmetricCurve>& curves,
                        const std::vector<monocle::SymmetrySurface>& surfaces,
                        const monocle::SymmetricParameters& parameters, const char* expected)

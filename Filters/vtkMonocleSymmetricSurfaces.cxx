@@ -1,0 +1,358 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMonocleSymmetricSurfaces.h"
+
+#include "Labels.h"
+#include "MonocleNurbsPolyData.h"
+#include "SymmetricSurfaces.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+vtkStandardNewMacro(vtkMonocleSymmetricSurfaces);
+
+//------------------------------------------------------------------------------
+vtkMonocleSymmetricSurfaces::vtkMonocleSymmetricSurfaces()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleSymmetricSurfaces::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+namespace
+{
+vtkSmartPointer<vtkIntArray> NamedIntArray(const char* name, int components = 1)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  return a;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int vtkMonocleSymmetricSurfaces::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkImageData* photo = vtkImageData::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* edgesOut = vtkPolyData::GetData(outputVector, 1);
+  output->Initialize();
+  edgesOut->Initialize();
+  if (!input)
+  {
+    vtkErrorMacro("No input curves.");
+    return 0;
+  }
+  vtkDataArray* labels = input->GetCellData()->GetArray(monocle::LabelArrayName);
+  if (!labels)
+  {
+    vtkErrorMacro("The curves have no cell data '"
+      << monocle::LabelArrayName << "': label the symmetric pairs (" << monocle::SymmetricPair
+      << ").");
+    return 0;
+  }
+  std::vector<monocle::NurbsCurve> nurbs;
+  try
+  {
+    nurbs = monocle::PolyDataToNurbs(input);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "Input 0 is not NURBS curves: " << e.what());
+    return 0;
+  }
+  vtkDataArray* ids = input->GetCellData()->GetArray(monocle::CurveIdArrayName);
+  vtkDataArray* partners = input->GetCellData()->GetArray(monocle::PartnerArrayName);
+  const vtkIdType cells = vtkIdType(nurbs.size());
+  std::map<int, vtkIdType> cellOfId;
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    cellOfId[ids ? int(ids->GetComponent(c, 0)) : int(c)] = c;
+  }
+  const auto idOf = [&](vtkIdType c) { return ids ? int(ids->GetComponent(c, 0)) : int(c); };
+
+  // the surfaces (field data) and the curves taking part
+  std::map<int, monocle::SymmetrySurface> surfaces;
+  std::set<vtkIdType> used;
+  vtkDataArray* surfaceField = input->GetFieldData()->GetArray(monocle::SurfacesArrayName);
+  if (!surfaceField || surfaceField->GetNumberOfComponents() != 2 ||
+    surfaceField->GetNumberOfTuples() == 0)
+  {
+    vtkErrorMacro("No surfaces: field data '"
+      << monocle::SurfacesArrayName
+      << "' ((SurfaceId, CurveId) tuples) must group the curves into surfaces (§4.2.3).");
+    return 0;
+  }
+  for (vtkIdType t = 0; t < surfaceField->GetNumberOfTuples(); ++t)
+  {
+    const int surface = int(surfaceField->GetComponent(t, 0));
+    const int curve = int(surfaceField->GetComponent(t, 1));
+    if (!cellOfId.count(curve))
+    {
+      vtkErrorMacro("Surface " << surface << " names curve " << curve << ", which does not exist.");
+      return 0;
+    }
+    surfaces[surface].Id = surface;
+    surfaces[surface].Curves.push_back(int(cellOfId[curve]));
+    used.insert(cellOfId[curve]);
+  }
+  if (vtkDataArray* unmirrored =
+        input->GetFieldData()->GetArray(monocle::UnmirroredSurfaceIdsArrayName))
+  {
+    for (vtkIdType t = 0; t < unmirrored->GetNumberOfTuples(); ++t)
+    {
+      auto it = surfaces.find(int(unmirrored->GetComponent(t, 0)));
+      if (it != surfaces.end())
+      {
+        it->second.Mirror = false;
+      }
+    }
+  }
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    if (int(labels->GetComponent(c, 0)) == monocle::SymmetricPair)
+    {
+      used.insert(c);
+    }
+  }
+  // Core's curves: the used cells, in cell order
+  std::vector<monocle::SymmetricCurve> curves;
+  std::map<vtkIdType, int> index;
+  std::vector<vtkIdType> cellOf;
+  for (vtkIdType c : used)
+  {
+    index[c] = int(curves.size());
+    cellOf.push_back(c);
+    curves.push_back({ nurbs[std::size_t(c)], -1 });
+  }
+  for (vtkIdType c : used)
+  {
+    const int partner = partners ? int(partners->GetComponent(c, 0)) : -1;
+    if (partner < 0)
+    {
+      continue;
+    }
+    auto it = cellOfId.find(partner);
+    if (it == cellOfId.end() ||
+      int(labels->GetComponent(it->second, 0)) != monocle::SymmetricPair ||
+      int(labels->GetComponent(c, 0)) != monocle::SymmetricPair)
+    {
+      vtkErrorMacro("Curve " << idOf(c) << " names partner " << partner
+                             << ", which does not exist or is not labelled symmetric ("
+                             << monocle::SymmetricPair << "), or is not labelled so itself.");
+      return 0;
+    }
+    curves[std::size_t(index[c])].Partner = index[it->second];
+  }
+  std::vector<monocle::SymmetrySurface> groups;
+  for (auto& entry : surfaces)
+  {
+    for (int& c : entry.second.Curves)
+    {
+      c = index[c];
+    }
+    groups.push_back(entry.second);
+  }
+
+  monocle::SymmetricParameters parameters;
+  if (!this->EstimateSymmetryDirection)
+  {
+    parameters.Direction =
+      std::array<double, 2>{ this->SymmetryDirection[0], this->SymmetryDirection[1] };
+  }
+  parameters.PlaneAngle = this->PlaneAngle;
+  parameters.DepthOffset = this->DepthOffset;
+  parameters.FlipDepth = this->FlipDepth;
+  parameters.Samples = this->Samples;
+  monocle::SymmetricReconstruction result;
+  try
+  {
+    result = monocle::ReconstructSymmetricSurfaces(curves, groups, parameters);
+  }
+  catch (const std::exception& e)
+  {
+    // Core speaks of curve indices: name the CurveIds
+    std::string message = e.what();
+    std::ostringstream names;
+    for (std::size_t i = 0; i < cellOf.size(); ++i)
+    {
+      names << (i ? ", " : "") << i << " = CurveId " << idOf(cellOf[i]);
+    }
+    vtkErrorMacro(<< message << " (curves " << names.str() << ")");
+    return 0;
+  }
+
+  double textureOrigin[2] = { 0, 0 }, textureSize[2] = { 1, 1 };
+  if (photo && !monocle::PhotoTextureFrame(photo, textureOrigin, textureSize))
+  {
+    vtkErrorMacro("The photo (input 1) is empty.");
+    return 0;
+  }
+
+  // output 0: the surfaces
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> triangles;
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetName("TextureCoordinates");
+  tcoords->SetNumberOfComponents(2);
+  auto surfaceIds = NamedIntArray("SurfaceId");
+  auto mirrored = NamedIntArray("Mirrored");
+  const double sa = std::sin(this->PlaneAngle * M_PI / 180),
+               ca = std::cos(this->PlaneAngle * M_PI / 180);
+  const double N[3] = { sa * result.Direction[0], sa * result.Direction[1], ca };
+  for (const auto& mesh : result.Surfaces)
+  {
+    // the plane's normal towards the viewer; a mirror image's is reflected through the plane
+    double n[3] = { -mesh.Plane[0], -mesh.Plane[1], 1 };
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + 1);
+    for (double& v : n)
+    {
+      v /= length;
+    }
+    if (mesh.Mirrored)
+    {
+      const double d = n[0] * N[0] + n[1] * N[1] + n[2] * N[2];
+      for (int k = 0; k < 3; ++k)
+      {
+        n[k] -= 2 * d * N[k];
+      }
+    }
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (const auto& v : mesh.Vertices)
+    {
+      points->InsertNextPoint(v.Position.data());
+      normals->InsertNextTuple(n);
+      if (photo)
+      {
+        tcoords->InsertNextTuple2((v.Image[0] - textureOrigin[0]) / textureSize[0],
+          (v.Image[1] - textureOrigin[1]) / textureSize[1]);
+      }
+    }
+    for (const auto& t : mesh.Triangles)
+    {
+      const vtkIdType tri[3] = { first + t[0], first + t[1], first + t[2] };
+      triangles->InsertNextCell(3, tri);
+      surfaceIds->InsertNextValue(mesh.Id);
+      mirrored->InsertNextValue(mesh.Mirrored ? 1 : 0);
+    }
+  }
+  output->SetPoints(points);
+  output->SetPolys(triangles);
+  output->GetPointData()->SetNormals(normals);
+  if (photo)
+  {
+    output->GetPointData()->SetTCoords(tcoords);
+  }
+  output->GetCellData()->AddArray(surfaceIds);
+  output->GetCellData()->AddArray(mirrored);
+  vtkNew<vtkDoubleArray> direction;
+  direction->SetName("SymmetryDirection");
+  direction->SetNumberOfComponents(2);
+  direction->InsertNextTuple2(result.Direction[0], result.Direction[1]);
+  vtkNew<vtkDoubleArray> residual;
+  residual->SetName("DirectionResidual");
+  residual->InsertNextValue(result.DirectionResidual);
+  auto estimated = NamedIntArray("DirectionEstimated");
+  estimated->InsertNextValue(result.DirectionEstimated ? 1 : 0);
+  vtkNew<vtkDoubleArray> angle;
+  angle->SetName("PlaneAngle");
+  angle->InsertNextValue(this->PlaneAngle);
+  auto correspondences = NamedIntArray("Correspondences");
+  correspondences->InsertNextValue(result.Correspondences);
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{
+         direction, residual, estimated, angle, correspondences })
+  {
+    output->GetFieldData()->AddArray(a);
+  }
+
+  // output 1: the 3-D edges, visible and occluded parts as separate polylines
+  vtkNew<vtkPoints> edgePoints;
+  edgePoints->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto curveIds = NamedIntArray(monocle::CurveIdArrayName);
+  auto occluded = NamedIntArray("Occluded");
+  auto sources = NamedIntArray("Source");
+  for (const auto& edge : result.Edges)
+  {
+    for (const bool hidden : { false, true })
+    {
+      std::vector<vtkIdType> line;
+      for (const auto& p : edge.Points)
+      {
+        if ((p.Source == monocle::SymmetricPoint::Occluded) == hidden)
+        {
+          line.push_back(edgePoints->InsertNextPoint(p.Position.data()));
+          sources->InsertNextValue(p.Source);
+        }
+      }
+      if (line.size() >= 2)
+      {
+        lines->InsertNextCell(vtkIdType(line.size()), line.data());
+        curveIds->InsertNextValue(idOf(cellOf[std::size_t(edge.Curve)]));
+        occluded->InsertNextValue(hidden ? 1 : 0);
+      }
+      else if (line.size() == 1)
+      {
+        // a lone point makes no polyline: drop it and its Source
+        edgePoints->GetData()->SetNumberOfTuples(edgePoints->GetNumberOfPoints() - 1);
+        sources->SetNumberOfTuples(sources->GetNumberOfTuples() - 1);
+      }
+    }
+  }
+  edgesOut->SetPoints(edgePoints);
+  edgesOut->SetLines(lines);
+  edgesOut->GetCellData()->AddArray(curveIds);
+  edgesOut->GetCellData()->AddArray(occluded);
+  edgesOut->GetPointData()->AddArray(sources);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleSymmetricSurfaces::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SymmetryDirection: (" << this->SymmetryDirection[0] << ", "
+     << this->SymmetryDirection[1] << ")\n";
+  os << indent << "EstimateSymmetryDirection: " << this->EstimateSymmetryDirection << "\n";
+  os << indent << "PlaneAngle: " << this->PlaneAngle << "\n";
+  os << indent << "DepthOffset: " << this->DepthOffset << "\n";
+  os << indent << "FlipDepth: " << this->FlipDepth << "\n";
+  os << indent << "Samples: " << this->Samples << "\n";
+}

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMonocleSymmetricSurfaces
+ * @brief   §4.2 of the paper: pairs of bilaterally symmetric edges become textured 3-D surfaces,
+ *          the occluded half included.
+ *
+ * Input 0: NURBS curves (output 0 of vtkMonocleNurbsFit or vtkMonocleNurbsReader) labelled by the
+ * contract of Filters/Core/Labels.h: cell data `Label` (3 = symmetric, 4 = surface boundary),
+ * `Partner` (the partner's `CurveId`), `CurveId` (optional: else the cell index), and field data
+ * `Surfaces` ((SurfaceId, CurveId) tuples) and optionally `UnmirroredSurfaceIds`. Input 1
+ * (optional): the photo, for texture coordinates.
+ *
+ * Output 0 ("Surfaces"): every surface triangulated inside its curves, in the image frame (x, y
+ * the photo's world coordinates, z towards the viewer), and the mirror image of each (unless
+ * unmirrored or across the symmetry plane): point data `Normals` (unit, facing the viewer on the
+ * visible surfaces, outward on their mirrors) and, with a photo, `TextureCoordinates` — a mirrored
+ * (occluded) vertex takes the texture of the visible vertex it mirrors; cell data `SurfaceId` and
+ * `Mirrored` (0/1); field data `SymmetryDirection` (2 components, unit), `DirectionEstimated`,
+ * `DirectionResidual` (degrees), `PlaneAngle` (degrees) and `Correspondences`.
+ * Output 1 ("Edges"): every curve lifted to 3-D, a polyline of its points with depth, and — when
+ * its partner has points without a visible counterpart — a second polyline of their mirror
+ * images (its occluded part); cell data `CurveId`, `Occluded` (0/1), point data `Source` (0
+ * paired, 1 put on its surface, 2 occluded).
+ *
+ * Properties: SymmetryDirection with EstimateSymmetryDirection (default on: estimated from the
+ * pairs), PlaneAngle α (default 45°, the paper's: the model's aspect ratio along/across the
+ * symmetry plane), DepthOffset, FlipDepth (the other, Necker-reversed, interpretation), Samples per
+ * curve. The numeric contract is in Filters/Core/SymmetricSurfaces.h.
+ *
+ * Errors (vtkErrorMacro, failed request, empty outputs): no Label array, no surfaces, a partner or
+ * surface naming a curve that does not exist, a partner not labelled symmetric, and the errors of
+ * the reconstruction (a pair with no correspondence, a surface with fewer than three points of
+ * known depth, a symmetry direction along a pair's edges, …).
+ */
+#ifndef vtkMonocleSymmetricSurfaces_h
+#define vtkMonocleSymmetricSurfaces_h
+
+#include "MonocleFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class MONOCLEFILTERS_EXPORT vtkMonocleSymmetricSurfaces : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMonocleSymmetricSurfaces* New();
+  vtkTypeMacro(vtkMonocleSymmetricSurfaces, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void SetPhotoConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetPhotoData(vtkDataObject* photo) { this->SetInputData(1, photo); }
+
+  ///@{
+  /// The symmetry direction in the image (any length, not zero), used when
+  /// EstimateSymmetryDirection is off (default on).
+  vtkSetVector2Macro(SymmetryDirection, double);
+  vtkGetVector2Macro(SymmetryDirection, double);
+  vtkSetMacro(EstimateSymmetryDirection, bool);
+  vtkGetMacro(EstimateSymmetryDirection, bool);
+  vtkBooleanMacro(EstimateSymmetryDirection, bool);
+  ///@}
+
+  ///@{
+  /// α, the symmetry plane's angle to the image plane in degrees (default 45).
+  vtkSetClampMacro(PlaneAngle, double, 1.0, 89.0);
+  vtkGetMacro(PlaneAngle, double);
+  ///@}
+
+  ///@{
+  vtkSetMacro(DepthOffset, double);
+  vtkGetMacro(DepthOffset, double);
+  vtkSetMacro(FlipDepth, bool);
+  vtkGetMacro(FlipDepth, bool);
+  vtkBooleanMacro(FlipDepth, bool);
+  ///@}
+
+  ///@{
+  /// Points sampled on each curve (default 200).
+  vtkSetClampMacro(Samples, int, 8, 100000);
+  vtkGetMacro(Samples, int);
+  ///@}
+
+protected:
+  vtkMonocleSymmetricSurfaces();
+  ~vtkMonocleSymmetricSurfaces() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double SymmetryDirection[2] = { 1, 0 };
+  bool EstimateSymmetryDirection = true;
+  double PlaneAngle = 45.0;
+  double DepthOffset = 0.0;
+  bool FlipDepth = false;
+  int Samples = 200;
+
+private:
+  vtkMonocleSymmetricSurfaces(const vtkMonocleSymmetricSurfaces&) = delete;
+  void operator=(const vtkMonocleSymmetricSurfaces&) = delete;
+};
+
+#endif

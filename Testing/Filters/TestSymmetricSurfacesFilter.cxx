@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkMonocleSymmetricSurfaces (§4.2) on the ground-truth house of SymmetricTruth.h: polylines →
+// vtkMonocleNurbsFit → the filter, with the labelling contract of Labels.h; outputs, texture,
+// normals, the hidden gable against the truth, and clear errors with empty outputs.
+#include "Labels.h"
+#include "SymmetricTruth.h"
+#include "vtkMonocleNurbsFit.h"
+#include "vtkMonocleSymmetricSurfaces.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+namespace
+{
+struct HousePipeline
+{
+  monocle::testing::ProjectedHouse House;
+  vtkNew<vtkPolyData> Curves;
+  vtkNew<vtkMonocleNurbsFit> Fit;
+  vtkNew<vtkMonocleSymmetricSurfaces> Symmetric;
+  vtkNew<vtkImageData> Photo;
+
+  explicit HousePipeline(double yaw = 35, double pitch = 40)
+    : House(monocle::testing::MakeHouseView(yaw, pitch))
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    vtkNew<vtkIntArray> label, partner, id, surfaces;
+    label->SetName(monocle::LabelArrayName);
+    partner->SetName(monocle::PartnerArrayName);
+    id->SetName(monocle::CurveIdArrayName);
+    surfaces->SetName(monocle::SurfacesArrayName);
+    surfaces->SetNumberOfComponents(2);
+    for (std::size_t k = 0; k < House.Segments.size(); ++k)
+    {
+      lines->InsertNextCell(21);
+      for (int i = 0; i <= 20; ++i)
+      {
+        const auto& a = House.Segments[k][0];
+        const auto& b = House.Segments[k][1];
+        lines->InsertCellPoint(
+          points->InsertNextPoint(a[0] + (b[0] - a[0]) * i / 20, a[1] + (b[1] - a[1]) * i / 20, 0));
+      }
+      label->InsertNextValue(House.Partners[k] >= 0 ? monocle::SymmetricPair : monocle::Surface);
+      partner->InsertNextValue(House.Partners[k] >= 0 ? 100 + House.Partners[k] : -1);
+      id->InsertNextValue(100 + int(k)); // CurveIds need not be cell indices
+    }
+    for (std::size_t f = 0; f < House.Surfaces.size(); ++f)
+    {
+      for (int c : House.Surfaces[f])
+      {
+        const int tuple[2] = { int(f), 100 + c };
+        surfaces->InsertNextTypedTuple(tuple);
+      }
+    }
+    Curves->SetPoints(points);
+    Curves->SetLines(lines);
+    Curves->GetCellData()->AddArray(label);
+    Curves->GetCellData()->AddArray(partner);
+    Curves->GetCellData()->AddArray(id);
+    Curves->GetFieldData()->AddArray(surfaces);
+    Fit->SetInputData(Curves);
+    Fit->SetTolerance(0.01);
+    Symmetric->SetInputConnection(Fit->GetOutputPort(0));
+    Photo->SetDimensions(300, 300, 1);
+    Photo->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    Symmetric->SetPhotoData(Photo);
+  }
+};
+} // namespace
+
+TEST(SymmetricSurfacesFilter, HouseWithHiddenGableNormalsAndTexture)
+{
+  HousePipeline pipeline;
+  monocle::testing::Point2 s;
+  double alpha;
+  pipeline.House.View.Symmetry(s, alpha);
+  pipeline.Symmetric->SetPlaneAngle(alpha);
+  pipeline.Symmetric->EstimateSymmetryDirectionOff();
+  pipeline.Symmetric->SetSymmetryDirection(s[0], s[1]);
+  ASSERT_EQ(pipeline.Symmetric->GetExecutive()->Update(), 1);
+  vtkPolyData* out = pipeline.Symmetric->GetOutput(0);
+  ASSERT_GT(out->GetNumberOfPolys(), 6);
+  auto* surfaceId = out->GetCellData()->GetArray("SurfaceId");
+  auto* mirrored = out->GetCellData()->GetArray("Mirrored");
+  ASSERT_TRUE(surfaceId && mirrored);
+  std::set<std::pair<int, int>> kinds;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    kinds.insert({ int(surfaceId->GetComponent(c, 0)), int(mirrored->GetComponent(c, 0)) });
+  }
+  // the gable, its mirror, and the roof panel (its own mirror image)
+  EXPECT_EQ(kinds, (std::set<std::pair<int, int>>{ { 0, 0 }, { 0, 1 }, { 1, 0 } }));
+
+  auto* tcoords = out->GetPointData()->GetTCoords();
+  auto* normals = out->GetPointData()->GetNormals();
+  ASSERT_TRUE(tcoords && normals);
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    EXPECT_GE(tcoords->GetComponent(p, 0), 0);
+    EXPECT_LE(tcoords->GetComponent(p, 0), 1);
+    const double* n = normals->GetTuple3(p);
+    EXPECT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0, 1e-5);
+  }
+  // the visible gable faces the viewer
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (surfaceId->GetComponent(c, 0) == 0 && mirrored->GetComponent(c, 0) == 0)
+    {
+      EXPECT_GT(normals->GetComponent(out->GetCell(c)->GetPointId(0), 2), 0);
+    }
+  }
+
+  // every hidden corner of the left gable is a vertex of the mirrored gable (depth up to a shift)
+  std::vector<std::array<double, 3>> got, truth;
+  for (int k = 0; k < 5; ++k)
+  {
+    // the mirrored vertex whose texture is the right corner k's pixel
+    double best = 1e9;
+    std::array<double, 3> position{};
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      if (mirrored->GetComponent(c, 0) != 1)
+      {
+        continue;
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        const vtkIdType p = out->GetCell(c)->GetPointId(i);
+        const double u = tcoords->GetComponent(p, 0) * 300 - 0.5;
+        const double v = tcoords->GetComponent(p, 1) * 300 - 0.5;
+        const double d = std::hypot(u - pipeline.House.Right[k][0], v - pipeline.House.Right[k][1]);
+        if (d < best)
+        {
+          best = d;
+          out->GetPoint(p, position.data());
+        }
+      }
+    }
+    EXPECT_LT(best, 0.05);
+    got.push_back(position);
+    truth.push_back(pipeline.House.TrueLeft(k));
+  }
+  double shift = 0;
+  for (int k = 0; k < 5; ++k)
+  {
+    shift += (truth[std::size_t(k)][2] - got[std::size_t(k)][2]) / 5;
+  }
+  for (int k = 0; k < 5; ++k)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      EXPECT_NEAR(got[std::size_t(k)][c], truth[std::size_t(k)][c], 0.05);
+    }
+    EXPECT_NEAR(got[std::size_t(k)][2] + shift, truth[std::size_t(k)][2], 0.05);
+  }
+
+  // the 3-D edges: the hidden part of the left front wall (CurveId 107) is an occluded polyline
+  vtkPolyData* edges = pipeline.Symmetric->GetOutput(1);
+  auto* ids = edges->GetCellData()->GetArray(monocle::CurveIdArrayName);
+  auto* occluded = edges->GetCellData()->GetArray("Occluded");
+  ASSERT_TRUE(ids && occluded);
+  bool hiddenWall = false;
+  for (vtkIdType c = 0; c < edges->GetNumberOfCells(); ++c)
+  {
+    hiddenWall |= ids->GetComponent(c, 0) == 107 && occluded->GetComponent(c, 0) == 1;
+  }
+  EXPECT_TRUE(hiddenWall);
+  EXPECT_NEAR(out->GetFieldData()->GetArray("PlaneAngle")->GetComponent(0, 0), alpha, 1e-9);
+  EXPECT_EQ(out->GetFieldData()->GetArray("DirectionEstimated")->GetComponent(0, 0), 0);
+}
+
+TEST(SymmetricSurfacesFilter, EstimatedDirection)
+{
+  HousePipeline pipeline(-50, 40);
+  ASSERT_EQ(pipeline.Symmetric->GetExecutive()->Update(), 1);
+  vtkFieldData* fd = pipeline.Symmetric->GetOutput()->GetFieldData();
+  EXPECT_EQ(fd->GetArray("DirectionEstimated")->GetComponent(0, 0), 1);
+  EXPECT_LT(fd->GetArray("DirectionResidual")->GetComponent(0, 0), 0.05);
+  EXPECT_GT(fd->GetArray("Correspondences")->GetComponent(0, 0), 100);
+}
+
+TEST(SymmetricSurfacesFilter, ErrorsGiveEmptyOutputs)
+{
+  HousePipeline pipeline;
+  ASSERT_EQ(pipeline.Symmetric->GetExecutive()->Update(), 1);
+  ASSERT_GT(pipeline.Symmetric->GetOutput()->GetNumberOfPolys(), 0);
+  // no surfaces
+  pipeline.Curves->GetFieldData()->RemoveArray(monocle::SurfacesArrayName);
+  pipeline.Curves->Modified();
+  vtkObject::GlobalWarningDisplayOff();
+  EXPECT_EQ(pipeline.Symmetric->GetExecutive()->Update(), 0);
+  vtkObject::GlobalWarningDisplayOn();
+  EXPECT_EQ(pipeline.Symmetric->GetOutput(0)->GetNumberOfPoints(), 0);
+  EXPECT_EQ(pipeline.Symmetric->GetOutput(1)->GetNumberOfPoints(), 0);
+
+  // a partner that does not exist
+  HousePipeline other;
+  vtkDataArray* partner = other.Curves->GetCellData()->GetArray(monocle::PartnerArrayName);
+  partner->SetComponent(0, 0, 999);
+  other.Curves->Modified();
+  vtkObject::GlobalWarningDisplayOff();
+  EXPECT_EQ(other.Symmetric->GetExecutive()->Update(), 0);
+  vtkObject::GlobalWarningDisplayOn();
+  EXPECT_EQ(other.Symmetric->GetOutput(0)->GetNumberOfPoints(), 0);
+}
