@@ -7,6 +7,7 @@
 #include "vtkMonocleGeneralizedCylinder.h"
 #include "vtkMonocleNurbsFit.h"
 #include "vtkMonocleSaliency.h"
+#include "vtkMonocleSymmetricSurfaces.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -383,6 +384,17 @@ int vtkMonocleSceneReader::GetNumberOfSymmetryCurves()
     setter(*(optional));                                                                           \
   }
 
+int vtkMonocleSceneReader::GetNumberOfCylinderCurves()
+{
+  this->UpdateInformation();
+  int n = 0;
+  for (const auto& c : this->Impl->Scene.Curves)
+  {
+    n += (c.Label == monocle::LimbEdge || c.Label == monocle::CrossSection) ? 1 : 0;
+  }
+  return this->Impl->Valid ? n : 0;
+}
+
 bool vtkMonocleSceneReader::ConfigureSaliency(vtkMonocleSaliency* saliency)
 {
   this->UpdateInformation();
@@ -443,6 +455,33 @@ bool vtkMonocleSceneReader::ConfigureGeneralizedCylinder(vtkMonocleGeneralizedCy
   MONOCLE_APPLY(g.Capping, cylinder->SetCapping);
   MONOCLE_APPLY(g.MirrorBackTexture, cylinder->SetMirrorBackTexture);
   return true;
+}
+
+bool vtkMonocleSceneReader::ConfigureSymmetricSurfaces(vtkMonocleSymmetricSurfaces* symmetric)
+{
+  this->UpdateInformation();
+  if (!this->Impl->Valid || !symmetric)
+  {
+    return false;
+  }
+  const auto& s = this->Impl->Scene.Symmetry;
+  if (s.Direction)
+  {
+    // the scene's y runs down, VTK's image frame's up
+    symmetric->SetSymmetryDirection((*s.Direction)[0], -(*s.Direction)[1]);
+    symmetric->EstimateSymmetryDirectionOff();
+  }
+  MONOCLE_APPLY(s.PlaneAngle, symmetric->SetPlaneAngle);
+  MONOCLE_APPLY(s.DepthOffset, symmetric->SetDepthOffset);
+  MONOCLE_APPLY(s.FlipDepth, symmetric->SetFlipDepth);
+  return true;
+}
+
+int vtkMonocleSceneReader::GetNumberOfSurfaces()
+{
+  this->UpdateInformation();
+  const auto& surfaces = this->Impl->Scene.Surfaces;
+  return this->Impl->Valid && surfaces ? int(surfaces->size()) : 0;
 }
 
 //------------------------------------------------------------------------------

@@ -19,8 +19,9 @@
  * vtkMonocleSceneCurves joins the traced edges and the drawn curves into one labelled set.
  *
  * The parameters the scene gives are applied to the pipeline's filters by ConfigureSaliency,
- * ConfigureEdgeTracer, ConfigureNurbsFit and ConfigureGeneralizedCylinder (only what the scene
- * sets; the rest keep their values).
+ * ConfigureEdgeTracer, ConfigureNurbsFit, ConfigureGeneralizedCylinder and
+ * ConfigureSymmetricSurfaces (only what the scene sets; the rest keep their values; a symmetry
+ * direction in the scene turns the direction's estimation off).
  *
  * Errors (vtkErrorMacro, failed request, all outputs empty): no file name, a malformed scene
  * (the message names the field, see Scene.h), a missing or changed photo, a photo VTK cannot read,
@@ -39,6 +40,7 @@ class vtkMonocleEdgeTracer;
 class vtkMonocleGeneralizedCylinder;
 class vtkMonocleNurbsFit;
 class vtkMonocleSaliency;
+class vtkMonocleSymmetricSurfaces;
 class vtkPolyData;
 
 class MONOCLEFILTERS_EXPORT vtkMonocleSceneReader : public vtkAlgorithm
@@ -65,6 +67,8 @@ public:
   int GetNumberOfTracedCurves();
   /// Curves labelled symmetric or surface (§4.2), which vtkMonocleGeneralizedCylinder ignores.
   int GetNumberOfSymmetryCurves();
+  /// Curves labelled limb or cross-section (§4.1).
+  int GetNumberOfCylinderCurves();
   ///@}
 
   ///@{
@@ -73,7 +77,11 @@ public:
   bool ConfigureEdgeTracer(vtkMonocleEdgeTracer* tracer);
   bool ConfigureNurbsFit(vtkMonocleNurbsFit* fit);
   bool ConfigureGeneralizedCylinder(vtkMonocleGeneralizedCylinder* cylinder);
+  bool ConfigureSymmetricSurfaces(vtkMonocleSymmetricSurfaces* symmetric);
   ///@}
+
+  /// The number of the scene's surfaces (§4.2.3); 0 when there are none or no scene.
+  int GetNumberOfSurfaces();
 
   vtkTypeBool ProcessRequest(
     vtkInformation* request, vtkInformationVector** inInfo, vtkInformationVector* outInfo) override;

@@ -5,7 +5,8 @@
 //
 // The main job, headless: the scene file (docs/scene-format.md) drives the whole pipeline —
 // saliency (§2.1) → tracing of the clicks (§2.2–2.3) → NURBS curves (§3) → generalized
-// cylinders (§4.1) — and the textured model is written in every format asked for:
+// cylinders (§4.1) and/or bilaterally symmetric surfaces (§4.2) — and the textured model is
+// written in every format asked for:
 //   .gltf  one self-contained glTF 2.0 file, texture embedded, linear filtering
 //   .obj   OBJ + MTL + PNG (the texture, MODEL-texture.png)
 //   .ply   binary PLY with texture coordinates, the texture MODEL-texture.png named in a header
@@ -25,9 +26,11 @@
 #include "vtkMonocleSaliency.h"
 #include "vtkMonocleSceneCurves.h"
 #include "vtkMonocleSceneReader.h"
+#include "vtkMonocleSymmetricSurfaces.h"
 
 #include "vtkActor.h"
 #include "vtkAlgorithm.h"
+#include "vtkAppendPolyData.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
@@ -389,7 +392,9 @@ int main(int argc, char* argv[])
   vtkNew<vtkMonocleSceneCurves> curves;
   vtkNew<vtkMonocleNurbsFit> fit;
   vtkNew<vtkMonocleGeneralizedCylinder> cylinder;
-  for (vtkObject* o : std::initializer_list<vtkObject*>{ saliency, tracer, curves, fit, cylinder })
+  vtkNew<vtkMonocleSymmetricSurfaces> symmetric;
+  for (vtkObject* o :
+    std::initializer_list<vtkObject*>{ saliency, tracer, curves, fit, cylinder, symmetric })
   {
     monitor.Watch(o);
   }
@@ -407,6 +412,9 @@ int main(int argc, char* argv[])
   cylinder->SetInputConnection(fit->GetOutputPort(0));
   cylinder->SetPhotoConnection(reader->GetOutputPort(0));
   reader->ConfigureGeneralizedCylinder(cylinder);
+  symmetric->SetInputConnection(fit->GetOutputPort(0));
+  symmetric->SetPhotoConnection(reader->GetOutputPort(0));
+  reader->ConfigureSymmetricSurfaces(symmetric);
 
   if (reader->GetNumberOfTracedCurves() > 0)
   {
@@ -430,26 +438,49 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  if (!RunStage(
-        monitor, verbose, "cylinders", [&] { return cylinder->GetExecutive()->Update() == 1; }))
+  // §4.1 for the parts, §4.2 for the surfaces, one model
+  vtkNew<vtkAppendPolyData> append;
+  if (reader->GetNumberOfCylinderCurves() > 0)
   {
+    if (!RunStage(
+          monitor, verbose, "cylinders", [&] { return cylinder->GetExecutive()->Update() == 1; }))
+    {
+      return 1;
+    }
+    append->AddInputData(cylinder->GetOutput());
+  }
+  if (reader->GetNumberOfSurfaces() > 0)
+  {
+    if (!RunStage(
+          monitor, verbose, "symmetry", [&] { return symmetric->GetExecutive()->Update() == 1; }))
+    {
+      return 1;
+    }
+    append->AddInputData(symmetric->GetOutput());
+    if (verbose)
+    {
+      // in the scene's frame (y down)
+      vtkFieldData* fd = symmetric->GetOutput()->GetFieldData();
+      std::fprintf(stderr, "  symmetry direction (%.4f, %.4f), %s, residual %.3f degrees\n",
+        fd->GetArray("SymmetryDirection")->GetComponent(0, 0),
+        -fd->GetArray("SymmetryDirection")->GetComponent(0, 1),
+        fd->GetArray("DirectionEstimated")->GetComponent(0, 0) != 0 ? "estimated" : "given",
+        fd->GetArray("DirectionResidual")->GetComponent(0, 0));
+    }
+  }
+  if (append->GetNumberOfInputConnections(0) == 0)
+  {
+    std::cerr << "monocle-modeler: " << scene
+              << ": nothing to reconstruct: no curve is labelled limb or cross-section (§4.1) "
+                 "and the scene has no surfaces (§4.2)\n";
     return 1;
   }
-  vtkPolyData* model = cylinder->GetOutput();
+  append->Update();
+  vtkPolyData* model = append->GetOutput();
   if (model->GetNumberOfPolys() == 0)
   {
-    std::cerr << "monocle-modeler: " << scene << ": nothing to reconstruct: "
-              << (reader->GetNumberOfSymmetryCurves() > 0
-                     ? "the curves are labelled for bilateral-symmetric surfaces (§4.2), which "
-                       "this version of Monocle does not reconstruct yet"
-                     : "no part has two limb edges and a cross-section")
-              << "\n";
+    std::cerr << "monocle-modeler: " << scene << ": the reconstruction is empty\n";
     return 1;
-  }
-  if (!quiet && reader->GetNumberOfSymmetryCurves() > 0)
-  {
-    std::cerr << "monocle-modeler: warning: " << reader->GetNumberOfSymmetryCurves()
-              << " curves labelled symmetric or surface (§4.2) are not reconstructed yet\n";
   }
 
   for (const std::string& path : exports)
