@@ -1,14 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The synthetic ground-truth harness of §4.2 (exact projections), shared by the Core and filter
-// tests and the benchmark: a house-like prism — a pentagonal gable profile (walls 40 high, 80
-// deep, the ridge at 60) extruded across its symmetry plane X = 0 to ±30 — seen orthographically
-// after a yaw about Y and a pitch about X, shifted to (150, 100) in the image.
-//
-// The visible edges, as a person would trace them. Right gable (X = +30): its 5 edges, curves
-// 0–4. Left gable: the two roof edges (5, 6) and the upper 40 % of the front wall (7: the rest is
-// hidden). Transverse edges along X (parallel to the symmetry direction): the ridge (8) and the
-// front eave (9). Pairs: 0–7, 1–6, 2–5. Surfaces: 0 = the right gable (mirrored: the left one),
-// 1 = the front roof panel (across the plane: its own mirror image).
+// tests and the benchmark: prisms — a polygonal profile extruded across the symmetry plane X = 0
+// (a house, a car) — seen orthographically after a yaw about Y and a pitch about X, shifted to
+// (150, 100) in the image, with the edges a person would trace (some partly hidden).
 #ifndef monocle_SymmetricTruth_h
 #define monocle_SymmetricTruth_h
 
@@ -82,43 +76,112 @@ inline HouseView MakeHouseView(double yawDegrees, double pitchDegrees)
   return v;
 }
 
-struct ProjectedHouse
+/// A prism: a polygonal profile in the object's (Y, Z) plane extruded to X = ±HalfWidth, seen
+/// through `view`. Its visible edges, in this order: the right face's N edges (curve k joins
+/// profile vertices k and k + 1); the left face's edges whose Visible fraction is > 0, by edge
+/// (a fraction f < 1 keeps the part next to vertex k + 1: the rest is hidden); the transverse
+/// edges (along X, parallel to the symmetry direction) at the Transverse vertices. Pairs: right
+/// edge k with left edge k. Surfaces: the right face (mirrored: the left face), then per Panel
+/// edge k the panel between the two copies of edge k and the transverse edges at its ends (its
+/// own mirror image).
+struct ProjectedPrism
 {
-  static constexpr double Profile[5][2] = { { 0, 0 }, { 40, 0 }, { 60, 40 }, { 40, 80 },
-    { 0, 80 } };
-  static constexpr double HalfWidth = 30;
-
   HouseView View;
-  Point2 Right[5], Left[5];                    ///< the corners' images
-  std::vector<std::array<Point2, 2>> Segments; ///< the 10 visible edges (see above)
+  std::vector<Point2> Profile; ///< (Y, Z)
+  double HalfWidth = 30;
+  std::vector<Point2> Right, Left;             ///< the corners' images
+  std::vector<std::array<Point2, 2>> Segments; ///< the visible edges (see above)
   std::vector<int> Partners;                   ///< per edge, −1 for none
-  std::vector<std::vector<int>> Surfaces;      ///< surface 0, surface 1
+  std::vector<std::vector<int>> Surfaces;
 
-  explicit ProjectedHouse(const HouseView& view)
+  ProjectedPrism(const HouseView& view, const std::vector<Point2>& profile, double halfWidth,
+    const std::vector<double>& visible, const std::vector<int>& transverse,
+    const std::vector<int>& panels)
     : View(view)
+    , Profile(profile)
+    , HalfWidth(halfWidth)
   {
-    for (int k = 0; k < 5; ++k)
+    const int n = int(profile.size());
+    for (int k = 0; k < n; ++k)
     {
-      Right[k] = view.Image(HalfWidth, Profile[k][0], Profile[k][1]);
-      Left[k] = view.Image(-HalfWidth, Profile[k][0], Profile[k][1]);
+      Right.push_back(
+        view.Image(halfWidth, profile[std::size_t(k)][0], profile[std::size_t(k)][1]));
+      Left.push_back(
+        view.Image(-halfWidth, profile[std::size_t(k)][0], profile[std::size_t(k)][1]));
     }
-    for (int k = 0; k < 5; ++k)
+    std::vector<int> leftOf(std::size_t(n), -1), transverseAt(std::size_t(n), -1);
+    for (int k = 0; k < n; ++k)
     {
-      Segments.push_back({ Right[k], Right[(k + 1) % 5] });
+      Segments.push_back({ Right[std::size_t(k)], Right[std::size_t((k + 1) % n)] });
+      Partners.push_back(-1);
     }
-    const Point2 hidden{ Left[0][0] + 0.6 * (Left[1][0] - Left[0][0]),
-      Left[0][1] + 0.6 * (Left[1][1] - Left[0][1]) };
-    Segments.push_back({ Left[2], Left[3] });  // 5
-    Segments.push_back({ Left[1], Left[2] });  // 6
-    Segments.push_back({ hidden, Left[1] });   // 7
-    Segments.push_back({ Right[2], Left[2] }); // 8 ridge
-    Segments.push_back({ Right[1], Left[1] }); // 9 front eave
-    Partners = { 7, 6, 5, -1, -1, 2, 1, 0, -1, -1 };
-    Surfaces = { { 0, 1, 2, 3, 4 }, { 1, 8, 6, 9 } };
+    for (int k = 0; k < n; ++k)
+    {
+      const double f = visible[std::size_t(k)];
+      if (f <= 0)
+      {
+        continue;
+      }
+      const Point2& a = Left[std::size_t(k)];
+      const Point2& b = Left[std::size_t((k + 1) % n)];
+      leftOf[std::size_t(k)] = int(Segments.size());
+      Partners[std::size_t(k)] = int(Segments.size());
+      Partners.push_back(k);
+      Segments.push_back({ Point2{ b[0] + f * (a[0] - b[0]), b[1] + f * (a[1] - b[1]) }, b });
+    }
+    for (int v : transverse)
+    {
+      transverseAt[std::size_t(v)] = int(Segments.size());
+      Segments.push_back({ Right[std::size_t(v)], Left[std::size_t(v)] });
+      Partners.push_back(-1);
+    }
+    std::vector<int> face;
+    for (int k = 0; k < n; ++k)
+    {
+      face.push_back(k);
+    }
+    Surfaces.push_back(face);
+    for (int k : panels)
+    {
+      Surfaces.push_back({ k, transverseAt[std::size_t((k + 1) % n)], leftOf[std::size_t(k)],
+        transverseAt[std::size_t(k)] });
+    }
   }
 
-  Point3 TrueRight(int k) const { return View.Camera(HalfWidth, Profile[k][0], Profile[k][1]); }
-  Point3 TrueLeft(int k) const { return View.Camera(-HalfWidth, Profile[k][0], Profile[k][1]); }
+  Point3 TrueRight(int k) const
+  {
+    return View.Camera(HalfWidth, Profile[std::size_t(k)][0], Profile[std::size_t(k)][1]);
+  }
+  Point3 TrueLeft(int k) const
+  {
+    return View.Camera(-HalfWidth, Profile[std::size_t(k)][0], Profile[std::size_t(k)][1]);
+  }
+};
+
+/// The house: walls 40 high, 80 deep, the ridge at 60, 60 wide. Curves 0–4 the right gable, 5 the
+/// upper 40 % of the left front wall, 6 and 7 the left roof edges, 8 the front eave, 9 the ridge.
+/// Surfaces: the right gable, the front roof panel.
+struct ProjectedHouse : ProjectedPrism
+{
+  explicit ProjectedHouse(const HouseView& view)
+    : ProjectedPrism(view, { { 0, 0 }, { 40, 0 }, { 60, 40 }, { 40, 80 }, { 0, 80 } }, 30,
+        { 0.4, 1, 1, 0, 0 }, { 1, 2 }, { 1 })
+  {
+  }
+};
+
+/// A car-like prism, 50 wide and 110 long: bumper, bonnet, windscreen, roof, rear window, boot,
+/// rear, floor. The left side shows everything above the bumpers and half of the front bumper;
+/// transverse edges at the five upper corners; the four upper panels as surfaces. 19 curves.
+struct ProjectedCar : ProjectedPrism
+{
+  explicit ProjectedCar(const HouseView& view)
+    : ProjectedPrism(view,
+        { { 0, 0 }, { 14, 0 }, { 16, 25 }, { 30, 40 }, { 30, 75 }, { 18, 95 }, { 14, 110 },
+          { 0, 110 } },
+        25, { 0.5, 1, 1, 1, 1, 1, 0, 0 }, { 1, 2, 3, 4, 5 }, { 1, 2, 3, 4 })
+  {
+  }
 };
 } // namespace testing
 } // namespace monocle

@@ -34,23 +34,28 @@ double Distance(const P3& a, const P3& b)
 using monocle::testing::MakeHouseView;
 
 // the harness's edges as straight NURBS curves
-struct House : monocle::testing::ProjectedHouse
+template <class Truth>
+struct Labelled : Truth
 {
   std::vector<monocle::SymmetricCurve> Curves;
   std::vector<monocle::SymmetrySurface> Surfaces;
   const monocle::testing::HouseView& Camera = this->View;
 
-  explicit House(const monocle::testing::HouseView& view)
-    : ProjectedHouse(view)
+  explicit Labelled(const monocle::testing::HouseView& view)
+    : Truth(view)
   {
-    for (std::size_t k = 0; k < Segments.size(); ++k)
+    for (std::size_t k = 0; k < this->Segments.size(); ++k)
     {
-      Curves.push_back({ Segment(Segments[k][0], Segments[k][1]), Partners[k] });
+      Curves.push_back({ Segment(this->Segments[k][0], this->Segments[k][1]), this->Partners[k] });
     }
-    Surfaces.push_back({ 0, ProjectedHouse::Surfaces[0], true });
-    Surfaces.push_back({ 1, ProjectedHouse::Surfaces[1], true });
+    for (std::size_t f = 0; f < Truth::Surfaces.size(); ++f)
+    {
+      Surfaces.push_back({ int(f), Truth::Surfaces[f], true });
+    }
   }
 };
+using House = Labelled<monocle::testing::ProjectedHouse>;
+using Car = Labelled<monocle::testing::ProjectedCar>;
 
 // the vertex of `mesh` shown at image position p
 const monocle::SymmetricPoint* VertexAt(const monocle::SymmetricSurfaceMesh& mesh, const P2& p)
@@ -70,21 +75,25 @@ const monocle::SymmetricPoint* VertexAt(const monocle::SymmetricSurfaceMesh& mes
 }
 } // namespace
 
-TEST(SymmetricSurfaces, HouseCornersAndHiddenGableFromExactEdges)
+// Reconstructs `house` with α fixed from the known ratio of its width to the in-plane distance
+// between profile vertices a and b, and compares every corner (the hidden ones included) and the
+// hidden part of the partly visible left edge 0 with the truth.
+template <class Prism>
+void CheckPrism(const Prism& house, int a, int b, const std::array<double, 2>& angles)
 {
-  for (const auto& angles : { std::array<double, 2>{ 35, 40 }, std::array<double, 2>{ -50, 40 },
-         std::array<double, 2>{ 60, 35 } })
   {
-    House house(MakeHouseView(angles[0], angles[1]));
     P2 s;
     double trueAlpha;
     house.Camera.Symmetry(s, trueAlpha);
     // α from one known length ratio: the width (60, across the plane) over the depth of the
     // eaves (80, in the plane): the ridge's mirror ends, and the midpoints of the eaves' ends
-    const P2 m0 = Lerp(house.Right[1], house.Left[1], 0.5);
-    const P2 m1 = Lerp(house.Right[3], house.Left[3], 0.5);
+    const P2 m0 = Lerp(house.Right[std::size_t(a)], house.Left[std::size_t(a)], 0.5);
+    const P2 m1 = Lerp(house.Right[std::size_t(b)], house.Left[std::size_t(b)], 0.5);
+    const double inPlane =
+      std::hypot(house.Profile[std::size_t(a)][0] - house.Profile[std::size_t(b)][0],
+        house.Profile[std::size_t(a)][1] - house.Profile[std::size_t(b)][1]);
     const double alpha = monocle::PlaneAngleFromLengthRatio(
-      s, { house.Right[2], house.Left[2] }, { m0, m1 }, 60.0 / 80.0);
+      s, { house.Right[0], house.Left[0] }, { m0, m1 }, 2 * house.HalfWidth / inPlane);
     EXPECT_NEAR(alpha, trueAlpha, 1e-6) << angles[0] << ", " << angles[1];
 
     monocle::SymmetricParameters parameters;
@@ -100,18 +109,18 @@ TEST(SymmetricSurfaces, HouseCornersAndHiddenGableFromExactEdges)
       parameters.FlipDepth = true;
       result = monocle::ReconstructSymmetricSurfaces(house.Curves, house.Surfaces, parameters);
     }
-    ASSERT_EQ(result.Surfaces.size(), 3u); // the gable, its mirror, the roof panel (its own)
+    ASSERT_EQ(result.Surfaces.size(), house.Surfaces.size() + 1); // the face's mirror added
     const auto& gable = result.Surfaces[0];
     const auto& hidden = result.Surfaces[1];
     ASSERT_TRUE(hidden.Mirrored);
-    EXPECT_FALSE(result.Surfaces[2].Mirrored);
+    EXPECT_FALSE(result.Surfaces.back().Mirrored); // the panels are their own mirror images
 
     // every corner: the visible gable's and (hidden) its mirror's; depth known up to a shift
     std::vector<P3> got, truth;
-    for (int k = 0; k < 5; ++k)
+    for (int k = 0; k < int(house.Profile.size()); ++k)
     {
-      const auto* v = VertexAt(gable, house.Right[k]);
-      const auto* w = VertexAt(hidden, house.Right[k]);
+      const auto* v = VertexAt(gable, house.Right[std::size_t(k)]);
+      const auto* w = VertexAt(hidden, house.Right[std::size_t(k)]);
       ASSERT_TRUE(v && w);
       got.push_back(v->Position);
       truth.push_back(house.TrueRight(k));
@@ -139,8 +148,8 @@ TEST(SymmetricSurfaces, HouseCornersAndHiddenGableFromExactEdges)
     EXPECT_LT(rms, 0.01 * diagonal);
     EXPECT_LT(rms, 1e-6 * diagonal) << "exact edges give the exact corners";
 
-    // the left front wall's hidden lower part: curve 7's occluded points reach the true corner
-    const auto& wall = result.Edges[7];
+    // the hidden part of left edge 0: its occluded points reach the true corner
+    const auto& wall = result.Edges[house.Profile.size()]; // left edge 0, partly hidden
     double nearest = 1e9;
     for (const auto& p : wall.Points)
     {
@@ -160,6 +169,26 @@ TEST(SymmetricSurfaces, HouseCornersAndHiddenGableFromExactEdges)
       const auto& c = gable.Vertices[std::size_t(t[2])].Image;
       EXPECT_GT((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]), 0);
     }
+  }
+}
+
+TEST(SymmetricSurfaces, HouseCornersAndHiddenGableFromExactEdges)
+{
+  // α from the width (60) over the eaves' depth (80, vertices 1 and 3)
+  for (const auto& angles : { std::array<double, 2>{ 35, 40 }, std::array<double, 2>{ -50, 40 },
+         std::array<double, 2>{ 60, 35 } })
+  {
+    CheckPrism(House(MakeHouseView(angles[0], angles[1])), 1, 3, angles);
+  }
+}
+
+TEST(SymmetricSurfaces, CarCornersAndHiddenSideFromExactEdges)
+{
+  // 19 edges; α from the width (50) over the roof's length (35, vertices 3 and 4)
+  for (const auto& angles : { std::array<double, 2>{ 20, 25 }, std::array<double, 2>{ -25, 20 },
+         std::array<double, 2>{ 60, 45 } })
+  {
+    CheckPrism(Car(MakeHouseView(angles[0], angles[1])), 3, 4, angles);
   }
 }
 

@@ -169,7 +169,7 @@ TEST(SymmetricSurfacesFilter, HouseWithHiddenGableNormalsAndTexture)
     EXPECT_NEAR(got[std::size_t(k)][2] + shift, truth[std::size_t(k)][2], 0.05);
   }
 
-  // the 3-D edges: the hidden part of the left front wall (CurveId 107) is an occluded polyline
+  // the 3-D edges: the hidden part of the left front wall (CurveId 105) is an occluded polyline
   vtkPolyData* edges = pipeline.Symmetric->GetOutput(1);
   auto* ids = edges->GetCellData()->GetArray(monocle::CurveIdArrayName);
   auto* occluded = edges->GetCellData()->GetArray("Occluded");
@@ -177,7 +177,7 @@ TEST(SymmetricSurfacesFilter, HouseWithHiddenGableNormalsAndTexture)
   bool hiddenWall = false;
   for (vtkIdType c = 0; c < edges->GetNumberOfCells(); ++c)
   {
-    hiddenWall |= ids->GetComponent(c, 0) == 107 && occluded->GetComponent(c, 0) == 1;
+    hiddenWall |= ids->GetComponent(c, 0) == 105 && occluded->GetComponent(c, 0) == 1;
   }
   EXPECT_TRUE(hiddenWall);
   EXPECT_NEAR(out->GetFieldData()->GetArray("PlaneAngle")->GetComponent(0, 0), alpha, 1e-9);
