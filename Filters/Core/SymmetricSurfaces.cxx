@@ -7,6 +7,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <Eigen/Dense>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -196,14 +197,63 @@ P2 EstimateDirection(const std::vector<SymmetricCurve>& curves, double& residual
   return s;
 }
 
+/// Every parameter where `b` crosses the line through p along s: the sign changes of
+/// s × (B(u) − p) between `bs`'s consecutive samples of b, refined by bisection on the curve to
+/// 1e-9 of the bracket (Samples² cheap tests instead of a root search per sample over all spans).
+std::vector<double> Crossings(const NurbsCurve& b, const Sampled& bs, const P2& p, const P2& s)
+{
+  const auto g = [&](const P2& x) { return (x[0] - p[0]) * s[1] - (x[1] - p[1]) * s[0]; };
+  std::vector<double> roots;
+  const std::size_t m = bs.Points.size();
+  const std::size_t spans = b.IsClosed() ? m : m - 1;
+  double g0 = g(bs.Points[0]);
+  for (std::size_t k = 0; k < spans; ++k)
+  {
+    const std::size_t next = (k + 1) % m;
+    const double g1 = g(bs.Points[next]);
+    if (g0 == 0)
+    {
+      roots.push_back(bs.U[k]);
+    }
+    else if ((g0 < 0) != (g1 < 0) && g1 != 0)
+    {
+      double lo = bs.U[k], hi = next ? bs.U[next] : b.GetLastParameter(), glo = g0;
+      for (int it = 0; it < 60 && hi - lo > 1e-9 * (bs.U.back() - bs.U.front() + 1); ++it)
+      {
+        const double mid = 0.5 * (lo + hi);
+        double c[2];
+        b.Evaluate(mid, 0, c);
+        const double gm = g({ c[0], c[1] });
+        if ((gm < 0) == (glo < 0))
+        {
+          lo = mid;
+          glo = gm;
+        }
+        else
+        {
+          hi = mid;
+        }
+      }
+      roots.push_back(0.5 * (lo + hi));
+    }
+    g0 = g1;
+  }
+  if (!b.IsClosed() && g0 == 0)
+  {
+    roots.push_back(bs.U.back());
+  }
+  return roots;
+}
+
 /// For each sample of `a`, the parameter on `b` of its partner along s, or NaN.
-std::vector<double> Correspond(const Sampled& a, const NurbsCurve& b, const P2& s)
+std::vector<double> Correspond(
+  const Sampled& a, const NurbsCurve& b, const Sampled& bs, const P2& s)
 {
   std::vector<double> partner(a.Points.size(), std::nan(""));
   double previous = std::nan("");
   for (std::size_t i = 0; i < a.Points.size(); ++i)
   {
-    const std::vector<double> roots = b.IntersectLine(a.Points[i].data(), s.data());
+    const std::vector<double> roots = Crossings(b, bs, a.Points[i], s);
     if (roots.empty())
     {
       previous = std::nan("");
@@ -362,6 +412,39 @@ std::vector<P2> ChainPolygon(std::vector<std::vector<P2>> pieces)
   }
   return clean;
 }
+/// The polygon with the points that lie within 0.05 px of its simplified outline dropped
+/// (cv::approxPolyDP): planar surfaces need only their corners, and the texture mapping is
+/// affine on each triangle whatever their number.
+std::vector<P2> Simplify(const std::vector<P2>& polygon)
+{
+  if (polygon.size() < 4)
+  {
+    return polygon;
+  }
+  // approxPolyDP takes floats: it picks the corners, the doubles are kept
+  std::vector<cv::Point2f> in, out;
+  for (const P2& p : polygon)
+  {
+    in.emplace_back(float(p[0]), float(p[1]));
+  }
+  cv::approxPolyDP(in, out, 0.05, true);
+  std::vector<P2> simplified;
+  std::size_t next = 0;
+  for (const auto& p : out)
+  {
+    for (std::size_t k = 0; k < in.size(); ++k)
+    {
+      const std::size_t i = (next + k) % in.size();
+      if (in[i] == p)
+      {
+        simplified.push_back(polygon[i]);
+        next = i + 1;
+        break;
+      }
+    }
+  }
+  return simplified.size() >= 3 ? simplified : polygon;
+}
 } // namespace
 
 std::array<double, 3> MirrorPoint(const std::array<double, 3>& x, const std::array<double, 2>& s,
@@ -452,7 +535,7 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       }
     }
     const std::vector<double> partner =
-      Correspond(samples[std::size_t(i)], curves[std::size_t(j)].Curve, s);
+      Correspond(samples[std::size_t(i)], curves[std::size_t(j)].Curve, samples[std::size_t(j)], s);
     int matched = 0;
     for (std::size_t k = 0; k < partner.size(); ++k)
     {
@@ -470,8 +553,8 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     if (matched == 0 && i < j)
     {
       // the other direction may still match (one curve entirely beyond the other's ends)
-      const std::vector<double> back =
-        Correspond(samples[std::size_t(j)], curves[std::size_t(i)].Curve, s);
+      const std::vector<double> back = Correspond(
+        samples[std::size_t(j)], curves[std::size_t(i)].Curve, samples[std::size_t(i)], s);
       if (std::all_of(back.begin(), back.end(), [](double v) { return std::isnan(v); }))
       {
         throw SymmetryError("curves " + std::to_string(i) + " and " + std::to_string(j) +
@@ -585,7 +668,7 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     {
       pieces.push_back(samples[std::size_t(c)].Points);
     }
-    const std::vector<P2> polygon = ChainPolygon(pieces);
+    const std::vector<P2> polygon = Simplify(ChainPolygon(pieces));
     if (polygon.size() < 3)
     {
       throw SymmetryError(

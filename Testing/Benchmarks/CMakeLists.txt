@@ -60,3 +60,14 @@ add_dependencies(MonocleBenchmarkModeler monocle-modeler)
 add_test(NAME Benchmarks.Modeler.Smoke
   COMMAND MonocleBenchmarkModeler "$<TARGET_FILE:monocle-modeler>" --benchmark_filter=BM_HeadlessRun)
 set_tests_properties(Benchmarks.Modeler.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300)
+
+add_executable(MonocleBenchmarkSymmetricSurfaces BenchmarkSymmetricSurfaces.cxx)
+target_link_libraries(MonocleBenchmarkSymmetricSurfaces PRIVATE Monocle::Core opencv_core
+  benchmark::benchmark)
+target_include_directories(MonocleBenchmarkSymmetricSurfaces PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Core") # the §4.2 ground-truth harness
+monocle_set_warnings(MonocleBenchmarkSymmetricSurfaces)
+add_test(NAME Benchmarks.SymmetricSurfaces.Smoke
+  COMMAND MonocleBenchmarkSymmetricSurfaces --benchmark_min_time=0.01)
+set_tests_properties(Benchmarks.SymmetricSurfaces.Smoke PROPERTIES LABELS "benchmark"
+  TIMEOUT 300)
