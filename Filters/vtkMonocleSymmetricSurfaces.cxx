@@ -35,6 +35,39 @@ vtkMonocleSymmetricSurfaces::vtkMonocleSymmetricSurfaces()
   this->SetNumberOfOutputPorts(2);
 }
 
+vtkMonocleSymmetricSurfaces::~vtkMonocleSymmetricSurfaces() = default;
+
+//------------------------------------------------------------------------------
+void vtkMonocleSymmetricSurfaces::AddSurfaceCurve(int surfaceId, int curveId)
+{
+  this->SurfaceCurves.push_back({ surfaceId, curveId });
+  this->Modified();
+}
+
+void vtkMonocleSymmetricSurfaces::RemoveAllSurfaceCurves()
+{
+  if (!this->SurfaceCurves.empty())
+  {
+    this->SurfaceCurves.clear();
+    this->Modified();
+  }
+}
+
+void vtkMonocleSymmetricSurfaces::AddSymmetricPair(int curveId, int partnerCurveId)
+{
+  this->SymmetricPairs.push_back({ curveId, partnerCurveId });
+  this->Modified();
+}
+
+void vtkMonocleSymmetricSurfaces::RemoveAllSymmetricPairs()
+{
+  if (!this->SymmetricPairs.empty())
+  {
+    this->SymmetricPairs.clear();
+    this->Modified();
+  }
+}
+
 //------------------------------------------------------------------------------
 int vtkMonocleSymmetricSurfaces::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -107,19 +140,28 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   // the surfaces (field data) and the curves taking part
   std::map<int, monocle::SymmetrySurface> surfaces;
   std::set<vtkIdType> used;
+  std::vector<std::array<int, 2>> memberships = this->SurfaceCurves;
   vtkDataArray* surfaceField = input->GetFieldData()->GetArray(monocle::SurfacesArrayName);
-  if (!surfaceField || surfaceField->GetNumberOfComponents() != 2 ||
-    surfaceField->GetNumberOfTuples() == 0)
+  if (surfaceField && surfaceField->GetNumberOfComponents() == 2)
+  {
+    for (vtkIdType t = 0; t < surfaceField->GetNumberOfTuples(); ++t)
+    {
+      memberships.push_back(
+        { int(surfaceField->GetComponent(t, 0)), int(surfaceField->GetComponent(t, 1)) });
+    }
+  }
+  if (memberships.empty())
   {
     vtkErrorMacro("No surfaces: field data '"
       << monocle::SurfacesArrayName
-      << "' ((SurfaceId, CurveId) tuples) must group the curves into surfaces (§4.2.3).");
+      << "' ((SurfaceId, CurveId) tuples) or AddSurfaceCurve must group the curves into "
+         "surfaces (§4.2.3).");
     return 0;
   }
-  for (vtkIdType t = 0; t < surfaceField->GetNumberOfTuples(); ++t)
+  for (const auto& membership : memberships)
   {
-    const int surface = int(surfaceField->GetComponent(t, 0));
-    const int curve = int(surfaceField->GetComponent(t, 1));
+    const int surface = membership[0];
+    const int curve = membership[1];
     if (!cellOfId.count(curve))
     {
       vtkErrorMacro("Surface " << surface << " names curve " << curve << ", which does not exist.");
@@ -141,11 +183,33 @@ int vtkMonocleSymmetricSurfaces::RequestData(
       }
     }
   }
+  // partners: cell data, then the filter's pairs (which label their curves symmetric)
+  std::map<vtkIdType, int> partnerOf;
   for (vtkIdType c = 0; c < cells; ++c)
   {
     if (int(labels->GetComponent(c, 0)) == monocle::SymmetricPair)
     {
       used.insert(c);
+      const int partner = partners ? int(partners->GetComponent(c, 0)) : -1;
+      if (partner >= 0)
+      {
+        partnerOf[c] = partner;
+      }
+    }
+  }
+  for (const auto& pair : this->SymmetricPairs)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      auto it = cellOfId.find(pair[std::size_t(k)]);
+      if (it == cellOfId.end())
+      {
+        vtkErrorMacro("The symmetric pair (" << pair[0] << ", " << pair[1] << ") names curve "
+                                             << pair[std::size_t(k)] << ", which does not exist.");
+        return 0;
+      }
+      used.insert(it->second);
+      partnerOf[it->second] = pair[std::size_t(1 - k)];
     }
   }
   // Core's curves: the used cells, in cell order
@@ -158,24 +222,17 @@ int vtkMonocleSymmetricSurfaces::RequestData(
     cellOf.push_back(c);
     curves.push_back({ nurbs[std::size_t(c)], -1 });
   }
-  for (vtkIdType c : used)
+  for (const auto& entry : partnerOf)
   {
-    const int partner = partners ? int(partners->GetComponent(c, 0)) : -1;
-    if (partner < 0)
+    auto it = cellOfId.find(entry.second);
+    if (it == cellOfId.end() || !used.count(it->second))
     {
-      continue;
-    }
-    auto it = cellOfId.find(partner);
-    if (it == cellOfId.end() ||
-      int(labels->GetComponent(it->second, 0)) != monocle::SymmetricPair ||
-      int(labels->GetComponent(c, 0)) != monocle::SymmetricPair)
-    {
-      vtkErrorMacro("Curve " << idOf(c) << " names partner " << partner
+      vtkErrorMacro("Curve " << idOf(entry.first) << " names partner " << entry.second
                              << ", which does not exist or is not labelled symmetric ("
-                             << monocle::SymmetricPair << "), or is not labelled so itself.");
+                             << monocle::SymmetricPair << ").");
       return 0;
     }
-    curves[std::size_t(index[c])].Partner = index[it->second];
+    curves[std::size_t(index[entry.first])].Partner = index[it->second];
   }
   std::vector<monocle::SymmetrySurface> groups;
   for (auto& entry : surfaces)
@@ -355,4 +412,6 @@ void vtkMonocleSymmetricSurfaces::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DepthOffset: " << this->DepthOffset << "\n";
   os << indent << "FlipDepth: " << this->FlipDepth << "\n";
   os << indent << "Samples: " << this->Samples << "\n";
+  os << indent << "SurfaceCurves: " << this->SurfaceCurves.size() << "\n";
+  os << indent << "SymmetricPairs: " << this->SymmetricPairs.size() << "\n";
 }

@@ -7,7 +7,8 @@
  * Input 0: NURBS curves (output 0 of vtkMonocleNurbsFit or vtkMonocleNurbsReader) labelled by the
  * contract of Filters/Core/Labels.h: cell data `Label` (3 = symmetric, 4 = surface boundary),
  * `Partner` (the partner's `CurveId`), `CurveId` (optional: else the cell index), and field data
- * `Surfaces` ((SurfaceId, CurveId) tuples) and optionally `UnmirroredSurfaceIds`. Input 1
+ * `Surfaces` ((SurfaceId, CurveId) tuples) and optionally `UnmirroredSurfaceIds` — or the same
+ * relations given on the filter (AddSurfaceCurve, AddSymmetricPair). Input 1
  * (optional): the photo, for texture coordinates.
  *
  * Output 0 ("Surfaces"): every surface triangulated inside its curves, in the image frame (x, y
@@ -37,6 +38,9 @@
 
 #include "MonocleFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <array>  // for the relations
+#include <vector> // for the relations
 
 class MONOCLEFILTERS_EXPORT vtkMonocleSymmetricSurfaces : public vtkPolyDataAlgorithm
 {
@@ -73,6 +77,16 @@ public:
   ///@}
 
   ///@{
+  /// Relations given on the filter (ParaView's panel), added to the input's: AddSurfaceCurve puts
+  /// the curve with that CurveId into that surface (field data `Surfaces`); AddSymmetricPair makes
+  /// two curves partners (as cell data `Partner` does, whatever their Label).
+  void AddSurfaceCurve(int surfaceId, int curveId);
+  void RemoveAllSurfaceCurves();
+  void AddSymmetricPair(int curveId, int partnerCurveId);
+  void RemoveAllSymmetricPairs();
+  ///@}
+
+  ///@{
   /// Points sampled on each curve (default 200).
   vtkSetClampMacro(Samples, int, 8, 100000);
   vtkGetMacro(Samples, int);
@@ -80,7 +94,7 @@ public:
 
 protected:
   vtkMonocleSymmetricSurfaces();
-  ~vtkMonocleSymmetricSurfaces() override = default;
+  ~vtkMonocleSymmetricSurfaces() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -91,6 +105,8 @@ protected:
   double DepthOffset = 0.0;
   bool FlipDepth = false;
   int Samples = 200;
+  std::vector<std::array<int, 2>> SurfaceCurves;
+  std::vector<std::array<int, 2>> SymmetricPairs;
 
 private:
   vtkMonocleSymmetricSurfaces(const vtkMonocleSymmetricSurfaces&) = delete;

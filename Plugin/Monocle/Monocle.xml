@@ -291,8 +291,115 @@
         <ShowInMenu category="Monocle"/>
       </Hints>
     </SourceProxy>
+    <!-- §4.2 bilateral symmetry -->
+    <SourceProxy name="MonocleSymmetricSurfaces" class="vtkMonocleSymmetricSurfaces" label="Symmetric Surfaces">
+      <Documentation
+        long_help="Pairs of bilaterally symmetric edges become textured 3-D surfaces, the occluded half mirrored in (§4.2 of François and Medioni)."
+        short_help="Reconstruct a bilaterally symmetric object from labelled NURBS curves.">
+        Input: the NURBS curves of NURBS Fit with cell arrays Label (3 symmetric, 4 surface
+        boundary), Partner and CurveId and field array Surfaces — or the same relations given
+        here (Surface Curves, Symmetric Pairs). Optional Photo: for TextureCoordinates. Outputs:
+        the surfaces (Normals, TextureCoordinates, SurfaceId, Mirrored; field arrays
+        SymmetryDirection, DirectionResidual, PlaneAngle) and the 3-D edges (CurveId, Occluded).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Labelled NURBS curves.</Documentation>
+      </InputProperty>
+      <InputProperty name="Photo" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>The photo, for texture coordinates (optional).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="EstimateSymmetryDirection" command="SetEstimateSymmetryDirection" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Estimate the symmetry direction from the symmetric pairs (on), or use Symmetry Direction (off).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SymmetryDirection" command="SetSymmetryDirection" number_of_elements="2" default_values="1 0">
+        <Documentation>The symmetry direction in the image (world x, y; any length), used when it is not estimated. Its sign chooses between the two depth interpretations.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="EstimateSymmetryDirection" value="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PlaneAngle" command="SetPlaneAngle" number_of_elements="1" default_values="45">
+        <DoubleRangeDomain name="range" min="1" max="89"/>
+        <Documentation>The symmetry plane's angle to the image plane, degrees: the model's aspect ratio along and across the plane (the paper fixes 45).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FlipDepth" command="SetFlipDepth" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>The other depth interpretation (the object turned inside out in depth).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DepthOffset" command="SetDepthOffset" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <Documentation>The symmetry plane's depth at the image origin (free under orthography).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Samples" command="SetSamples" number_of_elements="1" default_values="200" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="8" max="5000"/>
+        <Documentation>Points sampled on each curve for the correspondences.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SurfaceCurves" command="AddSurfaceCurve" clean_command="RemoveAllSurfaceCurves"
+        repeat_command="1" number_of_elements_per_command="2" number_of_elements="0" use_index="0">
+        <Documentation>Pairs (SurfaceId, CurveId): the curves bounding each surface, added to the input's field array Surfaces.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SymmetricPairs" command="AddSymmetricPair" clean_command="RemoveAllSymmetricPairs"
+        repeat_command="1" number_of_elements_per_command="2" number_of_elements="0" use_index="0">
+        <Documentation>Pairs (CurveId, CurveId) of symmetric curves, added to the input's Partner array.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Symmetry">
+        <Property name="EstimateSymmetryDirection"/>
+        <Property name="SymmetryDirection"/>
+        <Property name="PlaneAngle"/>
+        <Property name="FlipDepth"/>
+        <Property name="DepthOffset"/>
+      </PropertyGroup>
+      <PropertyGroup label="Relations">
+        <Property name="SurfaceCurves"/>
+        <Property name="SymmetricPairs"/>
+      </PropertyGroup>
+      <OutputPort name="Surfaces" index="0"/>
+      <OutputPort name="Edges" index="1"/>
+      <Hints>
+        <ShowInMenu category="Monocle"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="sources">
+    <!-- the scene file: File > Open on a .monocle.json -->
+    <SourceProxy name="MonocleSceneReader" class="vtkMonocleSceneReader" label="Monocle Scene Reader">
+      <Documentation short_help="Read a Monocle scene file (photo, labelled clicks and drawn curves)."
+        long_help="Reads a scene file (docs/scene-format.md): the photo, the clicks to trace and the drawn curves with their labels and relations.">
+        Outputs: the photo; the seeds (one vertex per click, for Edge Tracer's Seeds input) and
+        the drawn curves, both with CurveId, Label, PartId and Partner arrays and the scene's
+        relations as field arrays.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The scene file (.json).</Documentation>
+        <Hints>
+          <FileChooser extensions="json" file_description="Monocle scene"/>
+          <ReaderFactory extensions="monocle.json" file_description="Monocle scene"/>
+        </Hints>
+      </StringVectorProperty>
+      <OutputPort name="Photo" index="0"/>
+      <OutputPort name="Seeds" index="1"/>
+      <OutputPort name="DrawnCurves" index="2"/>
+      <Hints>
+        <ReaderFactory extensions="monocle.json" file_description="Monocle scene"/>
+      </Hints>
+    </SourceProxy>
     <!-- NURBS curves from free-form OBJ or JSON -->
     <SourceProxy name="MonocleNurbsReader" class="vtkMonocleNurbsReader" label="Monocle NURBS Reader">
       <Documentation short_help="Read NURBS curves (free-form OBJ or Monocle JSON)."

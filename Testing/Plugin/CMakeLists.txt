@@ -21,10 +21,14 @@ add_test(NAME Plugin.GeneralizedCylinder.pvbatch
   COMMAND "${monocle_pvbatch}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginGeneralizedCylinder.py"
           "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png")
+add_test(NAME Plugin.SymmetricSurfaces.pvbatch
+  COMMAND "${monocle_pvbatch}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSymmetricSurfaces.py"
+          "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/blox.monocle.json")
 # The scripts assert; ctest uses their exit code (no PASS_REGULAR_EXPRESSION, which would
 # ignore it).
 set_tests_properties(Plugin.Saliency.pvbatch Plugin.EdgeTracer.pvbatch Plugin.NurbsFit.pvbatch
-  Plugin.GeneralizedCylinder.pvbatch
+  Plugin.GeneralizedCylinder.pvbatch Plugin.SymmetricSurfaces.pvbatch
   PROPERTIES
   TIMEOUT 300 LABELS "plugin"
   ENVIRONMENT "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")

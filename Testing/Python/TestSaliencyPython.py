@@ -163,3 +163,33 @@ bad.GetExecutive().SetGlobalWarningDisplay(0)
 bad.Update()
 assert bad.GetNumberOfCurves() == 0 and bad.GetPhotoOutput().GetNumberOfPoints() == 0
 print("scene file: 3 curves, glTF written")
+
+# §4.2 from Python: the bundled blox scene through the whole pipeline to symmetric surfaces
+blox = monocle.vtkMonocleSceneReader()
+blox.SetFileName(os.path.join(os.path.dirname(photo), "blox.monocle.json"))
+assert blox.GetNumberOfSurfaces() == 3 and blox.GetNumberOfTracedCurves() == 3
+saliency = monocle.vtkMonocleSaliency()
+saliency.SetInputConnection(blox.GetOutputPort(0))
+blox.ConfigureSaliency(saliency)
+tracer = monocle.vtkMonocleEdgeTracer()
+tracer.SetInputConnection(saliency.GetOutputPort())
+tracer.SetSeedConnection(blox.GetOutputPort(1))
+blox.ConfigureEdgeTracer(tracer)
+joined = monocle.vtkMonocleSceneCurves()
+joined.SetInputConnection(0, tracer.GetOutputPort(0))
+joined.SetSeedConnection(blox.GetOutputPort(1))
+joined.SetDrawnCurvesConnection(blox.GetOutputPort(2))
+fit = monocle.vtkMonocleNurbsFit()
+fit.SetInputConnection(joined.GetOutputPort())
+symmetric = monocle.vtkMonocleSymmetricSurfaces()
+symmetric.SetInputConnection(fit.GetOutputPort(0))
+symmetric.SetPhotoConnection(blox.GetOutputPort(0))
+assert blox.ConfigureSymmetricSurfaces(symmetric)
+assert abs(symmetric.GetPlaneAngle() - 36.5) < 1e-12 and symmetric.GetFlipDepth()
+symmetric.Update()
+model = symmetric.GetOutput()
+mirrored = vtk_to_numpy(model.GetCellData().GetArray("Mirrored"))
+assert model.GetNumberOfPolys() > 4 and mirrored.max() == 1 and mirrored.min() == 0
+tc = vtk_to_numpy(model.GetPointData().GetTCoords())
+assert tc.min() >= 0 and tc.max() <= 1
+print("symmetric surfaces from the blox scene: %d triangles" % model.GetNumberOfPolys())
