@@ -229,6 +229,7 @@ void AddSceneFieldData(const monocle::Scene& scene, const std::string& text, vtk
   auto surfaces = IntArray(monocle::SurfacesArrayName);
   surfaces->SetNumberOfComponents(2);
   auto unmirrored = IntArray(monocle::UnmirroredSurfaceIdsArrayName);
+  auto quadrics = IntArray(monocle::QuadricSurfaceIdsArrayName);
   if (scene.Surfaces)
   {
     for (const monocle::SceneSurface& f : *scene.Surfaces)
@@ -242,10 +243,15 @@ void AddSceneFieldData(const monocle::Scene& scene, const std::string& text, vtk
       {
         unmirrored->InsertNextValue(f.Id);
       }
+      if (f.Quadric.value_or(false))
+      {
+        quadrics->InsertNextValue(f.Id);
+      }
     }
   }
   fd->AddArray(surfaces);
   fd->AddArray(unmirrored);
+  fd->AddArray(quadrics);
   fd->AddArray(attachments);
   fd->AddArray(flipped);
   fd->AddArray(offsets);

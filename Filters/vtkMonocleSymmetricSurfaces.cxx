@@ -53,6 +53,21 @@ void vtkMonocleSymmetricSurfaces::RemoveAllSurfaceCurves()
   }
 }
 
+void vtkMonocleSymmetricSurfaces::AddQuadricSurface(int surfaceId)
+{
+  this->QuadricSurfaces.push_back(surfaceId);
+  this->Modified();
+}
+
+void vtkMonocleSymmetricSurfaces::RemoveAllQuadricSurfaces()
+{
+  if (!this->QuadricSurfaces.empty())
+  {
+    this->QuadricSurfaces.clear();
+    this->Modified();
+  }
+}
+
 void vtkMonocleSymmetricSurfaces::AddSymmetricPair(int curveId, int partnerCurveId)
 {
   this->SymmetricPairs.push_back({ curveId, partnerCurveId });
@@ -170,6 +185,18 @@ int vtkMonocleSymmetricSurfaces::RequestData(
     surfaces[surface].Id = surface;
     surfaces[surface].Curves.push_back(int(cellOfId[curve]));
     used.insert(cellOfId[curve]);
+  }
+  std::set<int> quadrics(this->QuadricSurfaces.begin(), this->QuadricSurfaces.end());
+  if (vtkDataArray* field = input->GetFieldData()->GetArray(monocle::QuadricSurfaceIdsArrayName))
+  {
+    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
+    {
+      quadrics.insert(int(field->GetComponent(t, 0)));
+    }
+  }
+  for (auto& entry : surfaces)
+  {
+    entry.second.Quadric = quadrics.count(entry.first) > 0;
   }
   if (vtkDataArray* unmirrored =
         input->GetFieldData()->GetArray(monocle::UnmirroredSurfaceIdsArrayName))
@@ -291,31 +318,15 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   tcoords->SetNumberOfComponents(2);
   auto surfaceIds = NamedIntArray("SurfaceId");
   auto mirrored = NamedIntArray("Mirrored");
-  const double sa = std::sin(this->PlaneAngle * M_PI / 180),
-               ca = std::cos(this->PlaneAngle * M_PI / 180);
-  const double N[3] = { sa * result.Direction[0], sa * result.Direction[1], ca };
+  auto quadric = NamedIntArray("Quadric");
   for (const auto& mesh : result.Surfaces)
   {
-    // the plane's normal towards the viewer; a mirror image's is reflected through the plane
-    double n[3] = { -mesh.Plane[0], -mesh.Plane[1], 1 };
-    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + 1);
-    for (double& v : n)
-    {
-      v /= length;
-    }
-    if (mesh.Mirrored)
-    {
-      const double d = n[0] * N[0] + n[1] * N[1] + n[2] * N[2];
-      for (int k = 0; k < 3; ++k)
-      {
-        n[k] -= 2 * d * N[k];
-      }
-    }
     const vtkIdType first = points->GetNumberOfPoints();
-    for (const auto& v : mesh.Vertices)
+    for (std::size_t i = 0; i < mesh.Vertices.size(); ++i)
     {
+      const auto& v = mesh.Vertices[i];
       points->InsertNextPoint(v.Position.data());
-      normals->InsertNextTuple(n);
+      normals->InsertNextTuple(mesh.Normals[i].data());
       if (photo)
       {
         tcoords->InsertNextTuple2((v.Image[0] - textureOrigin[0]) / textureSize[0],
@@ -328,6 +339,7 @@ int vtkMonocleSymmetricSurfaces::RequestData(
       triangles->InsertNextCell(3, tri);
       surfaceIds->InsertNextValue(mesh.Id);
       mirrored->InsertNextValue(mesh.Mirrored ? 1 : 0);
+      quadric->InsertNextValue(mesh.Quadric ? 1 : 0);
     }
   }
   output->SetPoints(points);
@@ -339,6 +351,7 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   }
   output->GetCellData()->AddArray(surfaceIds);
   output->GetCellData()->AddArray(mirrored);
+  output->GetCellData()->AddArray(quadric);
   vtkNew<vtkDoubleArray> direction;
   direction->SetName("SymmetryDirection");
   direction->SetNumberOfComponents(2);

@@ -7,7 +7,8 @@
  * Input 0: NURBS curves (output 0 of vtkMonocleNurbsFit or vtkMonocleNurbsReader) labelled by the
  * contract of Filters/Core/Labels.h: cell data `Label` (3 = symmetric, 4 = surface boundary),
  * `Partner` (the partner's `CurveId`), `CurveId` (optional: else the cell index), and field data
- * `Surfaces` ((SurfaceId, CurveId) tuples) and optionally `UnmirroredSurfaceIds` — or the same
+ * `Surfaces` ((SurfaceId, CurveId) tuples) and optionally `UnmirroredSurfaceIds` and
+ * `QuadricSurfaceIds` (curved panels, fitted as quadrics instead of planes) — or the same
  * relations given on the filter (AddSurfaceCurve, AddSymmetricPair). Input 1
  * (optional): the photo, for texture coordinates.
  *
@@ -16,12 +17,12 @@
  * unmirrored or across the symmetry plane): point data `Normals` (unit, facing the viewer on the
  * visible surfaces, outward on their mirrors) and, with a photo, `TextureCoordinates` — a mirrored
  * (occluded) vertex takes the texture of the visible vertex it mirrors; cell data `SurfaceId` and
- * `Mirrored` (0/1); field data `SymmetryDirection` (2 components, unit), `DirectionEstimated`,
- * `DirectionResidual` (degrees), `PlaneAngle` (degrees) and `Correspondences`.
- * Output 1 ("Edges"): every curve lifted to 3-D, a polyline of its points with depth, and — when
- * its partner has points without a visible counterpart — a second polyline of their mirror
- * images (its occluded part); cell data `CurveId`, `Occluded` (0/1), point data `Source` (0
- * paired, 1 put on its surface, 2 occluded).
+ * `Mirrored` (0/1), `Quadric` (0/1); field data `SymmetryDirection` (2 components, unit),
+ * `DirectionEstimated`, `DirectionResidual` (degrees), `PlaneAngle` (degrees) and
+ * `Correspondences`. Output 1 ("Edges"): every curve lifted to 3-D, a polyline of its points with
+ * depth, and — when its partner has points without a visible counterpart — a second polyline of
+ * their mirror images (its occluded part); cell data `CurveId`, `Occluded` (0/1), point data
+ * `Source` (0 paired, 1 put on its surface, 2 occluded).
  *
  * Properties: SymmetryDirection with EstimateSymmetryDirection (default on: estimated from the
  * pairs), PlaneAngle α (default 45°, the paper's: the model's aspect ratio along/across the
@@ -84,6 +85,10 @@ public:
   void RemoveAllSurfaceCurves();
   void AddSymmetricPair(int curveId, int partnerCurveId);
   void RemoveAllSymmetricPairs();
+  /// Beyond the paper: fit that surface as a quadric (a curved panel) instead of a plane, as
+  /// field data `QuadricSurfaceIds` does.
+  void AddQuadricSurface(int surfaceId);
+  void RemoveAllQuadricSurfaces();
   ///@}
 
   ///@{
@@ -107,6 +112,7 @@ protected:
   int Samples = 200;
   std::vector<std::array<int, 2>> SurfaceCurves;
   std::vector<std::array<int, 2>> SymmetricPairs;
+  std::vector<int> QuadricSurfaces;
 
 private:
   vtkMonocleSymmetricSurfaces(const vtkMonocleSymmetricSurfaces&) = delete;

@@ -568,6 +568,14 @@ Scene ParseScene(const std::string& text)
           ids[k], p.Child("curves") + "[" + std::to_string(k) + "]", 0, INT_MAX));
       }
       p.Boolean("mirror", surface.Mirror);
+      if (const json* model = p.Find("model"))
+      {
+        if (*model != "planar" && *model != "quadric")
+        {
+          Fail(p.Child("model"), "expected \"planar\" or \"quadric\", found " + model->dump());
+        }
+        surface.Quadric = *model == "quadric";
+      }
       p.Finish();
       scene.Surfaces->push_back(surface);
     }
@@ -673,6 +681,10 @@ std::string WriteScene(const Scene& scene)
       o["id"] = f.Id;
       o["curves"] = f.Curves;
       Put(o, "mirror", f.Mirror);
+      if (f.Quadric)
+      {
+        o["model"] = *f.Quadric ? "quadric" : "planar";
+      }
       surfaces.push_back(o);
     }
     root["surfaces"] = surfaces;

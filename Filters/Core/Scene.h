@@ -136,8 +136,9 @@ struct SceneCurve
 struct SceneSurface
 {
   int Id = 0;
-  std::vector<int> Curves;    ///< curve ids, each at most once
-  std::optional<bool> Mirror; ///< also build its mirror image (default true)
+  std::vector<int> Curves;     ///< curve ids, each at most once
+  std::optional<bool> Mirror;  ///< also build its mirror image (default true)
+  std::optional<bool> Quadric; ///< "model": "quadric" (a curved panel) or "planar" (default)
 };
 
 struct ScenePart

@@ -294,6 +294,86 @@ std::vector<double> Correspond(
   return partner;
 }
 
+/// z over the image plane: a plane (C[0..2] = 0) or a quadric
+/// z = C0 x² + C1 xy + C2 y² + C3 x + C4 y + C5.
+struct SurfaceFit
+{
+  std::array<double, 6> C{};
+  double Depth(double x, double y) const
+  {
+    return C[0] * x * x + C[1] * x * y + C[2] * y * y + C[3] * x + C[4] * y + C[5];
+  }
+  P3 Normal(double x, double y) const
+  {
+    const double zx = 2 * C[0] * x + C[1] * y + C[3], zy = C[1] * x + 2 * C[2] * y + C[4];
+    const double n = std::sqrt(zx * zx + zy * zy + 1);
+    return { -zx / n, -zy / n, 1 / n }; // towards the viewer
+  }
+};
+
+/// Least squares (Eigen) through `known`, in centred and scaled coordinates for a well
+/// conditioned system; refuses too few points, or points that do not fix the model (on one line
+/// for a plane; a rank-deficient system for a quadric).
+SurfaceFit FitSurface(const std::vector<P3>& known, bool quadric, int id)
+{
+  const int unknowns = quadric ? 6 : 3;
+  double cx = 0, cy = 0, scale = 1;
+  for (const P3& p : known)
+  {
+    cx += p[0] / double(known.size());
+    cy += p[1] / double(known.size());
+  }
+  for (const P3& p : known)
+  {
+    scale = std::max(scale, std::max(std::fabs(p[0] - cx), std::fabs(p[1] - cy)));
+  }
+  Eigen::MatrixXd A(long(known.size()), unknowns);
+  Eigen::VectorXd z(long(known.size()));
+  for (std::size_t k = 0; k < known.size(); ++k)
+  {
+    const double x = (known[k][0] - cx) / scale, y = (known[k][1] - cy) / scale;
+    if (quadric)
+    {
+      A.row(long(k)) << x * x, x * y, y * y, x, y, 1.0;
+    }
+    else
+    {
+      A.row(long(k)) << x, y, 1.0;
+    }
+    z[long(k)] = known[k][2];
+  }
+  bool ok = int(known.size()) >= unknowns;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
+  if (ok)
+  {
+    qr.setThreshold(1e-9);
+    qr.compute(A);
+    ok = qr.rank() == unknowns;
+  }
+  if (!ok)
+  {
+    throw SymmetryError("surface " + std::to_string(id) + " has " + std::to_string(known.size()) +
+      " points of known depth, not " + (quadric ? "six spread out" : "three off one line") +
+      ": it needs symmetric curves whose partners are visible");
+  }
+  const Eigen::VectorXd c = qr.solve(z);
+  // back to image coordinates, x' = (x − cx) / scale
+  SurfaceFit fit;
+  if (quadric)
+  {
+    const double a = c[0] / (scale * scale), b = c[1] / (scale * scale);
+    const double d = c[2] / (scale * scale), e = c[3] / scale, g = c[4] / scale;
+    fit.C = { a, b, d, e - 2 * a * cx - b * cy, g - 2 * d * cy - b * cx,
+      c[5] - e * cx - g * cy + a * cx * cx + b * cx * cy + d * cy * cy };
+  }
+  else
+  {
+    const double e = c[0] / scale, g = c[1] / scale;
+    fit.C = { 0, 0, 0, e, g, c[2] - e * cx - g * cy };
+  }
+  return fit;
+}
+
 // CGAL: constrained Delaunay triangulation with an "inside" flag per face
 struct FaceInfo
 {
@@ -565,11 +645,10 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     result.Correspondences += matched;
   }
 
-  // §4.2.3 surfaces: a plane through the known depths, the rest of their curves onto it
-  std::vector<std::array<double, 3>> planes(surfaces.size());
+  // §4.2.3 surfaces: a plane (or quadric) through the known depths, the rest of their curves
+  // onto it; then, with the occluded points the mirrors add to the partners' edges, refitted
   for (std::size_t f = 0; f < surfaces.size(); ++f)
   {
-    std::vector<std::array<double, 3>> known;
     for (int c : surfaces[f].Curves)
     {
       if (c < 0 || c >= n)
@@ -577,52 +656,52 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
         throw SymmetryError("surface " + std::to_string(surfaces[f].Id) + " names curve " +
           std::to_string(c) + ", which does not exist");
       }
-      for (std::size_t k = 0; k < samples[std::size_t(c)].Points.size(); ++k)
-      {
-        if (source[std::size_t(c)][k] == SymmetricPoint::Paired)
-        {
-          known.push_back({ samples[std::size_t(c)].Points[k][0],
-            samples[std::size_t(c)].Points[k][1], depth[std::size_t(c)][k] });
-        }
-      }
-    }
-    Eigen::MatrixXd A(known.size(), 3);
-    Eigen::VectorXd z(known.size());
-    for (std::size_t k = 0; k < known.size(); ++k)
-    {
-      A.row(long(k)) << known[k][0], known[k][1], 1.0;
-      z[long(k)] = known[k][2];
-    }
-    bool spread = known.size() >= 3;
-    if (spread)
-    {
-      // the points must not lie on one line of the image
-      Eigen::MatrixXd centred = A.leftCols(2).rowwise() - A.leftCols(2).colwise().mean();
-      Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred);
-      spread = svd.singularValues()[1] > 1e-6 * std::max(1.0, svd.singularValues()[0]);
-    }
-    if (!spread)
-    {
-      throw SymmetryError("surface " + std::to_string(surfaces[f].Id) + " has " +
-        std::to_string(known.size()) +
-        " points of known depth, not three off one line: it needs symmetric curves whose "
-        "partners are visible");
-    }
-    const Eigen::Vector3d abc = A.colPivHouseholderQr().solve(z);
-    planes[f] = { abc[0], abc[1], abc[2] };
-    for (int c : surfaces[f].Curves)
-    {
-      for (std::size_t k = 0; k < samples[std::size_t(c)].Points.size(); ++k)
-      {
-        if (source[std::size_t(c)][k] < 0)
-        {
-          const P2& p = samples[std::size_t(c)].Points[k];
-          depth[std::size_t(c)][k] = abc[0] * p[0] + abc[1] * p[1] + abc[2];
-          source[std::size_t(c)][k] = SymmetricPoint::Surface;
-        }
-      }
     }
   }
+  std::vector<SurfaceFit> fits(surfaces.size());
+  const auto fitSurfaces = [&](bool withOccluded)
+  {
+    for (std::size_t f = 0; f < surfaces.size(); ++f)
+    {
+      std::vector<P3> known;
+      for (int c : surfaces[f].Curves)
+      {
+        for (std::size_t k = 0; k < samples[std::size_t(c)].Points.size(); ++k)
+        {
+          if (source[std::size_t(c)][k] == SymmetricPoint::Paired)
+          {
+            known.push_back({ samples[std::size_t(c)].Points[k][0],
+              samples[std::size_t(c)].Points[k][1], depth[std::size_t(c)][k] });
+          }
+        }
+        const int j = curves[std::size_t(c)].Partner;
+        for (std::size_t k = 0; withOccluded && j >= 0 && k < samples[std::size_t(j)].Points.size();
+             ++k)
+        {
+          if (source[std::size_t(j)][k] == SymmetricPoint::Surface)
+          {
+            const P2& q = samples[std::size_t(j)].Points[k];
+            known.push_back(plane.Mirror({ q[0], q[1], depth[std::size_t(j)][k] }));
+          }
+        }
+      }
+      fits[f] = FitSurface(known, surfaces[f].Quadric, surfaces[f].Id);
+      for (int c : surfaces[f].Curves)
+      {
+        for (std::size_t k = 0; k < samples[std::size_t(c)].Points.size(); ++k)
+        {
+          if (source[std::size_t(c)][k] != SymmetricPoint::Paired)
+          {
+            const P2& p = samples[std::size_t(c)].Points[k];
+            depth[std::size_t(c)][k] = fits[f].Depth(p[0], p[1]);
+            source[std::size_t(c)][k] = SymmetricPoint::Surface;
+          }
+        }
+      }
+    }
+  };
+  fitSurfaces(false);
+  fitSurfaces(true);
 
   // the edges, with the occluded mirrors of the partner's unpaired points
   for (int i = 0; i < n; ++i)
@@ -690,16 +769,45 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       }
     }
     MarkNesting(cdt);
+    if (surfaces[f].Quadric)
+    {
+      // a curved surface needs inner vertices: a grid of about 16 × 16 over the polygon
+      std::vector<cv::Point2f> outline;
+      double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+      for (const P2& p : polygon)
+      {
+        outline.emplace_back(float(p[0]), float(p[1]));
+        for (int k = 0; k < 2; ++k)
+        {
+          lo[k] = std::min(lo[k], p[std::size_t(k)]);
+          hi[k] = std::max(hi[k], p[std::size_t(k)]);
+        }
+      }
+      const double step = std::max(hi[0] - lo[0], hi[1] - lo[1]) / 16;
+      for (double y = lo[1] + step / 2; step > 0 && y < hi[1]; y += step)
+      {
+        for (double x = lo[0] + step / 2; x < hi[0]; x += step)
+        {
+          if (cv::pointPolygonTest(outline, cv::Point2f(float(x), float(y)), true) > 0.25 * step)
+          {
+            cdt.insert(CDT::Point(x, y));
+          }
+        }
+      }
+      MarkNesting(cdt);
+    }
     SymmetricSurfaceMesh mesh;
     mesh.Id = surfaces[f].Id;
-    mesh.Plane = planes[f];
+    mesh.Model = fits[f].C;
+    mesh.Quadric = surfaces[f].Quadric;
+    mesh.Plane = { fits[f].C[3], fits[f].C[4], fits[f].C[5] };
     int index = 0;
     for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     {
       v->info() = index++;
       const double x = v->point().x(), y = v->point().y();
-      mesh.Vertices.push_back({ { x, y, planes[f][0] * x + planes[f][1] * y + planes[f][2] },
-        { x, y }, SymmetricPoint::Surface });
+      mesh.Vertices.push_back({ { x, y, fits[f].Depth(x, y) }, { x, y }, SymmetricPoint::Surface });
+      mesh.Normals.push_back(fits[f].Normal(x, y));
     }
     for (auto face = cdt.finite_faces_begin(); face != cdt.finite_faces_end(); ++face)
     {
@@ -714,10 +822,10 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       throw SymmetryError(
         "surface " + std::to_string(surfaces[f].Id) + "'s curves do not enclose a region");
     }
-    // a surface across the symmetry plane (its normal ⟂ n) is its own mirror image
-    const double na = -planes[f][0], nb = -planes[f][1], nn = std::sqrt(na * na + nb * nb + 1);
-    const bool selfSymmetric =
-      std::fabs((na * N[0] + nb * N[1] + N[2]) / nn) < std::sin(1.0 * Degree);
+    // a (planar) surface across the symmetry plane (its normal ⟂ n) is its own mirror image
+    const P3 sn = fits[f].Normal(polygon[0][0], polygon[0][1]);
+    const bool selfSymmetric = !surfaces[f].Quadric &&
+      std::fabs(sn[0] * N[0] + sn[1] * N[1] + sn[2] * N[2]) < std::sin(1.0 * Degree);
     const bool mirror = surfaces[f].Mirror && !selfSymmetric;
     result.Surfaces.push_back(mesh);
     if (mirror)
@@ -728,6 +836,12 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       {
         v.Position = plane.Mirror(v.Position);
         v.Source = SymmetricPoint::Occluded;
+      }
+      for (auto& m : image.Normals)
+      {
+        // a direction reflects through the plane's normal N
+        const double d = m[0] * N[0] + m[1] * N[1] + m[2] * N[2];
+        m = { m[0] - 2 * d * N[0], m[1] - 2 * d * N[1], m[2] - 2 * d * N[2] };
       }
       for (auto& t : image.Triangles)
       {

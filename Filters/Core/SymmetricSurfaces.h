@@ -32,13 +32,18 @@
  * across the plane by 1/sin α — the one free aspect ratio of the model. PlaneAngleFromLengthRatio
  * fixes α from one known ratio of two lengths.
  * 4. Surfaces (§4.2.3): a surface is a group of curves; a plane z = a x + b y + c is fitted (least
- *    squares) to the samples of its curves whose depth is known, the samples without a partner
- *    are put onto it, and the surface is triangulated inside the polygon its curves form when
- *    chained end to end (CGAL constrained Delaunay triangulation of the image-plane polygon,
- *    lifted onto the plane). A surface with Mirror set also yields its mirror image through the
- *    symmetry plane — the occluded half — whose vertices keep the image positions of the visible
- *    vertices they mirror (their texture). Every curve's points without a visible partner are
- *    mirrored too and reported as the partner's occluded points (Edge::Occluded).
+ *    squares, Eigen) to the samples of its curves whose depth is known, and the samples without a
+ *    partner are put onto it; then the plane is refitted with the occluded points the mirrors add
+ *    to its curves (step 5's points) and those samples are put onto the refitted plane. Beyond the
+ *    paper, SymmetrySurface::Quadric fits z = M0 x² + M1 xy + M2 y² + M3 x + M4 y + M5 instead (a
+ *    curved panel; at least six points of known depth). The surface is triangulated inside the
+ *    polygon its curves form when chained end to end, reduced to its corners (cv::approxPolyDP,
+ *    0.05 px): CGAL's constrained Delaunay triangulation of the image-plane polygon (plus a grid
+ *    of about 16 × 16 inner vertices for a quadric) lifted onto the surface, normals per vertex. A
+ * surface with Mirror set also yields its mirror image through the symmetry plane — the occluded
+ * half — whose vertices keep the image positions of the visible vertices they mirror (their
+ * texture). Every curve's points without a visible partner are mirrored too and reported as the
+ * partner's occluded points (Edge::Occluded).
  *
  * Errors (SymmetryError, SmoothLocalSymmetry.h): fewer than one pair when the direction is to be
  * estimated; a partner index out of range or not naming the curve back; a symmetric pair with no
@@ -71,6 +76,7 @@ struct SymmetrySurface
   int Id = 0;
   std::vector<int> Curves; ///< indices into the curves
   bool Mirror = true;      ///< also build its mirror image (the occluded half)
+  bool Quadric = false;    ///< beyond the paper: a curved (quadric) surface instead of a plane
 };
 
 struct SymmetricParameters
@@ -107,8 +113,13 @@ struct SymmetricEdge
 struct SymmetricSurfaceMesh
 {
   int Id = 0;
-  bool Mirrored = false;         ///< the mirror image of surface Id
-  std::array<double, 3> Plane{}; ///< z = Plane[0] x + Plane[1] y + Plane[2] (visible surface)
+  bool Mirrored = false; ///< the mirror image of surface Id
+  bool Quadric = false;  ///< fitted as a quadric
+  /// the visible surface z = M0 x² + M1 xy + M2 y² + M3 x + M4 y + M5 (a plane: M0..M2 = 0)
+  std::array<double, 6> Model{};
+  std::array<double, 3> Plane{}; ///< M3, M4, M5: the plane (or the quadric's linear part)
+  /// per vertex, unit: towards the viewer on the visible surface, reflected on its mirror
+  std::vector<std::array<double, 3>> Normals;
   std::vector<SymmetricPoint> Vertices;
   std::vector<std::array<int, 3>> Triangles; ///< counter-clockwise seen from the viewer
 };

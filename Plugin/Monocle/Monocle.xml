@@ -365,9 +365,14 @@
         <Property name="FlipDepth"/>
         <Property name="DepthOffset"/>
       </PropertyGroup>
+      <IntVectorProperty name="QuadricSurfaces" command="AddQuadricSurface" clean_command="RemoveAllQuadricSurfaces"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="0" use_index="0" panel_visibility="advanced">
+        <Documentation>SurfaceIds of curved panels, fitted as quadrics instead of planes (beyond the paper; at least six points of known depth each).</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Relations">
         <Property name="SurfaceCurves"/>
         <Property name="SymmetricPairs"/>
+        <Property name="QuadricSurfaces"/>
       </PropertyGroup>
       <OutputPort name="Surfaces" index="0"/>
       <OutputPort name="Edges" index="1"/>

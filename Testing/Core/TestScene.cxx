@@ -83,6 +83,7 @@ monocle::Scene FullScene()
   f.Id = 2;
   f.Curves = { 3, 0, 7 };
   f.Mirror = false;
+  f.Quadric = true;
   s.Surfaces->push_back(f);
   return s;
 }
@@ -277,6 +278,9 @@ TEST(Scene, MalformedScenesNameTheirField)
     { "duplicate surface",
       Edited(R"(}]})", R"(}], "surfaces": [{"id": 1, "curves": [0]}, {"id": 1, "curves": [0]}]})"),
       "surfaces[1].id: surface 1 is defined twice" },
+    { "unknown surface model",
+      Edited(R"(}]})", R"(}], "surfaces": [{"id": 1, "curves": [0], "model": "spline"}]})"),
+      "surfaces[0].model: expected \"planar\" or \"quadric\"" },
     { "plane angle of 90°", Edited(R"("curves")", R"("symmetry": {"planeAngle": 90}, "curves")"),
       "symmetry.planeAngle: must be a number in [1.0, 89.0]" },
   };

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 namespace
 {
@@ -279,4 +280,80 @@ TEST(SymmetricSurfaces, ClearErrors)
   EXPECT_THROW(monocle::PlaneAngleFromLengthRatio(
                  s, { P2{ 0, 0 }, P2{ 10, 0 } }, { P2{ 0, 0 }, P2{ 0, 10 } }, 1e-6),
     monocle::SymmetryError);
+}
+
+// Beyond the paper: a curved panel. A barrel roof Y = 40 + c (W² − X²) between Z = 0 and Z = 80,
+// symmetric across X = 0, bounded by its two straight side edges (a pair) and its front and back
+// arcs, each traced as two halves (pairs). A plane cannot hold it; the quadric does, to within
+// 2.5 % of the object's size along the roof's crown (which no curve touches), 8 times closer
+// than the plane.
+TEST(SymmetricSurfaces, CurvedRoofNeedsTheQuadric)
+{
+  const double W = 30, c = 0.01, L = 80;
+  const auto view = MakeHouseView(35, 40);
+  const auto roof = [&](double X, double Z) { return view.Camera(X, 40 + c * (W * W - X * X), Z); };
+  const auto image = [&](double X, double Z)
+  {
+    const auto p = roof(X, Z);
+    return P2{ p[0], p[1] };
+  };
+  // a polyline fitted as a NURBS curve
+  const auto curve = [&](double X0, double Z0, double X1, double Z1)
+  {
+    std::vector<double> xy;
+    for (int i = 0; i <= 40; ++i)
+    {
+      const P2 p = image(X0 + (X1 - X0) * i / 40, Z0 + (Z1 - Z0) * i / 40);
+      xy.push_back(p[0]);
+      xy.push_back(p[1]);
+    }
+    monocle::NurbsFitParameters fit;
+    fit.Tolerance = 0.01;
+    return monocle::FitNurbs(xy.data(), 41, false, fit).Curve;
+  };
+  std::vector<monocle::SymmetricCurve> curves = {
+    { curve(W, 0, W, L), 1 }, { curve(-W, 0, -W, L), 0 }, // the side edges
+    { curve(0, 0, W, 0), 3 }, { curve(0, 0, -W, 0), 2 },  // the front arc's halves
+    { curve(0, L, W, L), 5 }, { curve(0, L, -W, L), 4 },  // the back arc's halves
+  };
+  P2 s;
+  double alpha;
+  view.Symmetry(s, alpha);
+  monocle::SymmetricParameters parameters;
+  parameters.Direction = s;
+  parameters.PlaneAngle = alpha;
+  double errors[2];
+  for (int quadric = 0; quadric < 2; ++quadric)
+  {
+    const auto result = monocle::ReconstructSymmetricSurfaces(
+      curves, { { 0, { 0, 2, 3, 1, 5, 4 }, false, quadric == 1 } }, parameters);
+    ASSERT_EQ(result.Surfaces.size(), 1u);
+    const auto& mesh = result.Surfaces[0];
+    EXPECT_EQ(mesh.Normals.size(), mesh.Vertices.size());
+    const auto depth = [&](double x, double y)
+    {
+      const auto& m = mesh.Model;
+      return m[0] * x * x + m[1] * x * y + m[2] * y * y + m[3] * x + m[4] * y + m[5];
+    };
+    // the depth offset: the first side edge's paired points are exact
+    const P3 corner = roof(W, L / 2);
+    const double shift = corner[2] - depth(corner[0], corner[1]);
+    double worst = 0;
+    for (int i = 0; i <= 20; ++i)
+    {
+      const P3 crown = roof(0, L * i / 20);
+      worst = std::max(worst, std::fabs(depth(crown[0], crown[1]) + shift - crown[2]));
+    }
+    errors[quadric] = worst;
+    if (quadric)
+    {
+      EXPECT_GT(mesh.Vertices.size(), 50u); // inner vertices for the curvature
+    }
+  }
+  const double size = std::hypot(2 * W, L);
+  EXPECT_LT(errors[1], 0.025 * size) << "quadric"; // 1.8 % measured: z(x, y) of a tilted barrel is
+  // not exactly quadratic
+  EXPECT_GT(errors[0], 5 * errors[1]) << "a plane should not hold the barrel roof";
+  std::cout << "crown depth error: plane " << errors[0] << ", quadric " << errors[1] << " (size "
+            << size << ")\n";
 }
