@@ -146,5 +146,28 @@ check(code == 2, "nothing to do: usage error")
 code, err = run(os.path.join(work, "none.json"), "--export", os.path.join(work, "x.vtp"))
 check(code == 1 and "none.json" in err, "a missing scene file is named")
 
+
+# the symmetric example (§4.2): a model, glTF with its texture, identical bytes on a rerun
+blox = os.path.join(os.path.dirname(scene), "blox.monocle.json")
+outputs = []
+for folder in ("c", "d"):
+    os.makedirs(os.path.join(work, folder))
+    outputs.append(os.path.join(work, folder, "blox.gltf"))
+    code, err = run(blox, "--export", outputs[-1], "--export",
+                                 os.path.join(work, folder, "blox.vtp"), "--verbose")
+    check(code == 0 and "symmetry" in err, "the blox scene builds (exit %d: %s)" %
+          (code, err.strip()[-200:]))
+check(digest(outputs[0]) == digest(outputs[1]), "blox rerun: identical glTF bytes")
+check(digest(os.path.join(work, "c", "blox.vtp")) == digest(os.path.join(work, "d", "blox.vtp")),
+      "blox rerun: identical VTP bytes")
+vtp.SetFileName(os.path.join(work, "c", "blox.vtp"))
+vtp.Update()
+symmetric = vtp.GetOutput()
+check(symmetric.GetNumberOfPolys() >= 6, "blox: %d triangles" % symmetric.GetNumberOfPolys())
+with open(outputs[0]) as f:
+    doc = json.load(f)
+check(doc["images"][0]["uri"].startswith("data:image/jpeg;base64,"),
+      "blox glTF embeds the JPEG photo as it is")
+
 print("%d failures" % len(failures))
 sys.exit(1 if failures else 0)
