@@ -183,6 +183,52 @@ struct ProjectedCar : ProjectedPrism
   {
   }
 };
+/// A chair-like frame, 40 wide: front legs to the seat (height 40), back legs running on as the
+/// posts of the backrest (height 90), the seat 40 deep. Curves: 0–1 the right and left front legs,
+/// 2–3 the back legs below the seat, 4–5 the posts above it, 6–7 the seat's sides (pairs: 0–1,
+/// 2–3, 4–5, 6–7), 8 the seat's front, 9 its back, 10 the backrest's top rail (transverse).
+/// Surfaces: the seat (6, 8, 7, 9) and the backrest (4, 10, 5, 9), both across the plane. Every
+/// edge is fully visible; Ends holds each curve's object-space end points.
+struct ProjectedChair
+{
+  HouseView View;
+  std::vector<std::array<Point3, 2>> Ends;
+  std::vector<std::array<Point2, 2>> Segments;
+  std::vector<int> Partners{ 1, 0, 3, 2, 5, 4, 7, 6, -1, -1, -1 };
+  std::vector<std::vector<int>> Surfaces{ { 6, 8, 7, 9 }, { 4, 10, 5, 9 } };
+
+  explicit ProjectedChair(const HouseView& view)
+    : View(view)
+  {
+    const double W = 20, H = 40, D = 40, T = 90;
+    for (const double x : { W, -W })
+    {
+      Ends.push_back({ Point3{ x, 0, 0 }, Point3{ x, H, 0 } }); // 0, 1: front legs
+    }
+    for (const double x : { W, -W })
+    {
+      Ends.push_back({ Point3{ x, 0, D }, Point3{ x, H, D } }); // 2, 3: back legs
+    }
+    for (const double x : { W, -W })
+    {
+      Ends.push_back({ Point3{ x, H, D }, Point3{ x, T, D } }); // 4, 5: posts
+    }
+    for (const double x : { W, -W })
+    {
+      Ends.push_back({ Point3{ x, H, 0 }, Point3{ x, H, D } }); // 6, 7: seat sides
+    }
+    Ends.push_back({ Point3{ W, H, 0 }, Point3{ -W, H, 0 } }); // 8: seat front
+    Ends.push_back({ Point3{ W, H, D }, Point3{ -W, H, D } }); // 9: seat back
+    Ends.push_back({ Point3{ W, T, D }, Point3{ -W, T, D } }); // 10: top rail
+    for (const auto& e : Ends)
+    {
+      Segments.push_back(
+        { view.Image(e[0][0], e[0][1], e[0][2]), view.Image(e[1][0], e[1][1], e[1][2]) });
+    }
+  }
+
+  Point3 True(const Point3& object) const { return View.Camera(object[0], object[1], object[2]); }
+};
 } // namespace testing
 } // namespace monocle
 

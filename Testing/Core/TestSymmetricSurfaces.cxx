@@ -357,3 +357,86 @@ TEST(SymmetricSurfaces, CurvedRoofNeedsTheQuadric)
   std::cout << "crown depth error: plane " << errors[0] << ", quadric " << errors[1] << " (size "
             << size << ")\n";
 }
+
+// A chair-like frame (sticks, not a solid): every paired edge's ends — legs, posts, seat sides —
+// and the seat and backrest surfaces come back exactly, with α fixed from the seat's width over
+// its depth.
+TEST(SymmetricSurfaces, ChairFrameFromExactEdges)
+{
+  for (const auto& angles : { std::array<double, 2>{ 35, 40 }, std::array<double, 2>{ -50, 30 } })
+  {
+    const monocle::testing::ProjectedChair chair(MakeHouseView(angles[0], angles[1]));
+    std::vector<monocle::SymmetricCurve> curves;
+    for (std::size_t k = 0; k < chair.Segments.size(); ++k)
+    {
+      curves.push_back({ Segment(chair.Segments[k][0], chair.Segments[k][1]), chair.Partners[k] });
+    }
+    P2 s;
+    double trueAlpha;
+    chair.View.Symmetry(s, trueAlpha);
+    // width 40 (the seat's front corners) over depth 40 (the seat sides' midpoints' line)
+    const P2 m0 = Lerp(chair.Segments[8][0], chair.Segments[8][1], 0.5);
+    const P2 m1 = Lerp(chair.Segments[9][0], chair.Segments[9][1], 0.5);
+    monocle::SymmetricParameters parameters;
+    parameters.Direction = s;
+    parameters.PlaneAngle = monocle::PlaneAngleFromLengthRatio(
+      s, { chair.Segments[8][0], chair.Segments[8][1] }, { m0, m1 }, 1.0);
+    EXPECT_NEAR(parameters.PlaneAngle, trueAlpha, 1e-6);
+    const auto result = monocle::ReconstructSymmetricSurfaces(
+      curves, { { 0, chair.Surfaces[0], true }, { 1, chair.Surfaces[1], true } }, parameters);
+    ASSERT_EQ(result.Surfaces.size(), 2u); // both across the plane: no mirror images
+    double shift = 0, sum = 0, lo[3] = { 1e9, 1e9, 1e9 }, hi[3] = { -1e9, -1e9, -1e9 };
+    std::vector<std::pair<P3, P3>> pairs; // (got, truth)
+    for (int c = 0; c < 8; ++c)
+    {
+      // every paired point against the true point of the stick it shows
+      const auto& seg = chair.Segments[std::size_t(c)];
+      const auto& ends = chair.Ends[std::size_t(c)];
+      int paired = 0;
+      for (const auto& point : result.Edges[std::size_t(c)].Points)
+      {
+        if (point.Source != monocle::SymmetricPoint::Paired)
+        {
+          continue;
+        }
+        const P2 d{ seg[1][0] - seg[0][0], seg[1][1] - seg[0][1] };
+        const double t =
+          ((point.Image[0] - seg[0][0]) * d[0] + (point.Image[1] - seg[0][1]) * d[1]) /
+          (d[0] * d[0] + d[1] * d[1]);
+        pairs.push_back({ point.Position,
+          chair.True({ ends[0][0] + t * (ends[1][0] - ends[0][0]),
+            ends[0][1] + t * (ends[1][1] - ends[0][1]),
+            ends[0][2] + t * (ends[1][2] - ends[0][2]) }) });
+        ++paired;
+      }
+      EXPECT_GT(paired, 150) << "curve " << c;
+    }
+    for (const auto& p : pairs)
+    {
+      shift += (p.second[2] - p.first[2]) / double(pairs.size());
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(lo[k], p.second[std::size_t(k)]);
+        hi[k] = std::max(hi[k], p.second[std::size_t(k)]);
+      }
+    }
+    for (auto& p : pairs)
+    {
+      p.first[2] += shift;
+      sum += Distance(p.first, p.second) * Distance(p.first, p.second);
+    }
+    const double diagonal = Distance({ lo[0], lo[1], lo[2] }, { hi[0], hi[1], hi[2] });
+    EXPECT_LT(std::sqrt(sum / double(pairs.size())), 1e-6 * diagonal);
+    // the seat is flat and horizontal in the object: its plane holds the true seat corners
+    const auto& seat = result.Surfaces[0];
+    for (int c : { 6, 7 })
+    {
+      for (int end = 0; end < 2; ++end)
+      {
+        const P3 t = chair.True(chair.Ends[std::size_t(c)][std::size_t(end)]);
+        const double z = seat.Plane[0] * t[0] + seat.Plane[1] * t[1] + seat.Plane[2] + shift;
+        EXPECT_NEAR(z, t[2], 1e-6 * diagonal);
+      }
+    }
+  }
+}
