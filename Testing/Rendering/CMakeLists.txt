@@ -35,6 +35,20 @@ monocle_add_rendering_test(TestEdgeTracerRender TestEdgeTracerRender.cxx)
 monocle_add_rendering_test(TestNurbsFitRender TestNurbsFitRender.cxx)
 monocle_add_rendering_test(TestGeneralizedCylinderRender TestGeneralizedCylinderRender.cxx)
 
+# §4.2 end to end from a rendered image: reports its figures and checks them (no baseline).
+add_executable(TestSymmetricEndToEnd TestSymmetricEndToEnd.cxx)
+target_link_libraries(TestSymmetricEndToEnd PRIVATE MonocleImageComparison Monocle::Filters
+  Monocle::Core VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
+  VTK::RenderingOpenGL2)
+target_include_directories(TestSymmetricEndToEnd PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core")
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+target_link_libraries(TestSymmetricEndToEnd PRIVATE opencv_core opencv_imgproc)
+vtk_module_autoinit(TARGETS TestSymmetricEndToEnd
+  MODULES Monocle::Filters VTK::RenderingOpenGL2 VTK::RenderingCore)
+monocle_set_warnings(TestSymmetricEndToEnd)
+add_test(NAME Rendering.SymmetricEndToEnd COMMAND TestSymmetricEndToEnd)
+set_tests_properties(Rendering.SymmetricEndToEnd PROPERTIES LABELS "rendering" TIMEOUT 120)
+
 # The main job's screenshots (monocle-modeler --screenshot) against baselines: for each bundled
 # scene and view, a fixture renders it, the comparison checks it; the orbit rendering compared with
 # the original view's baseline must fail.
