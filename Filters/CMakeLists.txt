@@ -10,6 +10,7 @@ set(classes
   vtkMonocleSaliency
   vtkMonocleSceneCurves
   vtkMonocleSceneReader
+  vtkMonocleSceneReconstruction
   vtkMonocleSceneWriter
   vtkMonocleSymmetricSurfaces)
 

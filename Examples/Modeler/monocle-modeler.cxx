@@ -19,18 +19,12 @@
 // --verbose adds per-stage timings, --quiet prints only errors. Exit status 0 on success, 1 with
 // a message naming the stage on any error, 2 for a wrong command line. The same scene gives
 // byte-identical model files.
-#include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleGLTFWriter.h"
-#include "vtkMonocleGeneralizedCylinder.h"
-#include "vtkMonocleNurbsFit.h"
-#include "vtkMonocleSaliency.h"
-#include "vtkMonocleSceneCurves.h"
 #include "vtkMonocleSceneReader.h"
-#include "vtkMonocleSymmetricSurfaces.h"
+#include "vtkMonocleSceneReconstruction.h"
 
 #include "vtkActor.h"
 #include "vtkAlgorithm.h"
-#include "vtkAppendPolyData.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
@@ -378,110 +372,27 @@ int main(int argc, char* argv[])
   monitor.Bar = !quiet && ::isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
 
-  vtkNew<vtkMonocleSceneReader> reader;
-  reader->SetFileName(scene.c_str());
-  monitor.Watch(reader);
-  if (!RunStage(monitor, verbose, "scene", [&] { return reader->GetExecutive()->Update() == 1; }))
+  // the whole pipeline (Filters/vtkMonocleSceneReconstruction.h), its stages timed
+  vtkNew<vtkMonocleSceneReconstruction> reconstruction;
+  reconstruction->SetFileName(scene.c_str());
+  reconstruction->SetNumberOfThreads(threads);
+  monitor.Watch(reconstruction);
+  if (!RunStage(monitor, false, "reconstruction",
+        [&] { return reconstruction->GetExecutive()->Update() == 1; }))
   {
     return 1;
   }
-  vtkImageData* photo = reader->GetPhotoOutput();
-
-  vtkNew<vtkMonocleSaliency> saliency;
-  vtkNew<vtkMonocleEdgeTracer> tracer;
-  vtkNew<vtkMonocleSceneCurves> curves;
-  vtkNew<vtkMonocleNurbsFit> fit;
-  vtkNew<vtkMonocleGeneralizedCylinder> cylinder;
-  vtkNew<vtkMonocleSymmetricSurfaces> symmetric;
-  for (vtkObject* o :
-    std::initializer_list<vtkObject*>{ saliency, tracer, curves, fit, cylinder, symmetric })
+  if (verbose)
   {
-    monitor.Watch(o);
-  }
-  saliency->SetInputConnection(reader->GetOutputPort(0));
-  saliency->SetNumberOfThreads(threads);
-  reader->ConfigureSaliency(saliency);
-  tracer->SetInputConnection(saliency->GetOutputPort());
-  tracer->SetSeedConnection(reader->GetOutputPort(1));
-  reader->ConfigureEdgeTracer(tracer);
-  curves->SetInputConnection(0, tracer->GetOutputPort(0));
-  curves->SetSeedConnection(reader->GetOutputPort(1));
-  curves->SetDrawnCurvesConnection(reader->GetOutputPort(2));
-  fit->SetInputConnection(curves->GetOutputPort());
-  reader->ConfigureNurbsFit(fit);
-  cylinder->SetInputConnection(fit->GetOutputPort(0));
-  cylinder->SetPhotoConnection(reader->GetOutputPort(0));
-  reader->ConfigureGeneralizedCylinder(cylinder);
-  symmetric->SetInputConnection(fit->GetOutputPort(0));
-  symmetric->SetPhotoConnection(reader->GetOutputPort(0));
-  reader->ConfigureSymmetricSurfaces(symmetric);
-
-  if (reader->GetNumberOfTracedCurves() > 0)
-  {
-    // the saliency is computed once and only when a click needs tracing
-    if (!RunStage(
-          monitor, verbose, "saliency", [&] { return saliency->GetExecutive()->Update() == 1; }) ||
-      !RunStage(monitor, verbose, "tracing", [&] { return tracer->GetExecutive()->Update() == 1; }))
+    for (int i = 0; i < reconstruction->GetNumberOfStages(); ++i)
     {
-      return 1;
+      std::fprintf(stderr, "  %-14s %9.1f ms\n", reconstruction->GetStageName(i),
+        1e3 * reconstruction->GetStageSeconds(i));
     }
   }
-  else
-  {
-    // no clicks to trace: the drawn curves go straight on
-    tracer->SetInputConnection(nullptr);
-    curves->SetInputData(0, vtkNew<vtkPolyData>().Get());
-  }
-  if (!RunStage(
-        monitor, verbose, "curves", [&] { return curves->GetExecutive()->Update() == 1; }) ||
-    !RunStage(monitor, verbose, "NURBS fit", [&] { return fit->GetExecutive()->Update() == 1; }))
-  {
-    return 1;
-  }
-  // §4.1 for the parts, §4.2 for the surfaces, one model
-  vtkNew<vtkAppendPolyData> append;
-  if (reader->GetNumberOfCylinderCurves() > 0)
-  {
-    if (!RunStage(
-          monitor, verbose, "cylinders", [&] { return cylinder->GetExecutive()->Update() == 1; }))
-    {
-      return 1;
-    }
-    append->AddInputData(cylinder->GetOutput());
-  }
-  if (reader->GetNumberOfSurfaces() > 0)
-  {
-    if (!RunStage(
-          monitor, verbose, "symmetry", [&] { return symmetric->GetExecutive()->Update() == 1; }))
-    {
-      return 1;
-    }
-    append->AddInputData(symmetric->GetOutput());
-    if (verbose)
-    {
-      // in the scene's frame (y down)
-      vtkFieldData* fd = symmetric->GetOutput()->GetFieldData();
-      std::fprintf(stderr, "  symmetry direction (%.4f, %.4f), %s, residual %.3f degrees\n",
-        fd->GetArray("SymmetryDirection")->GetComponent(0, 0),
-        -fd->GetArray("SymmetryDirection")->GetComponent(0, 1),
-        fd->GetArray("DirectionEstimated")->GetComponent(0, 0) != 0 ? "estimated" : "given",
-        fd->GetArray("DirectionResidual")->GetComponent(0, 0));
-    }
-  }
-  if (append->GetNumberOfInputConnections(0) == 0)
-  {
-    std::cerr << "monocle-modeler: " << scene
-              << ": nothing to reconstruct: no curve is labelled limb or cross-section (§4.1) "
-                 "and the scene has no surfaces (§4.2)\n";
-    return 1;
-  }
-  append->Update();
-  vtkPolyData* model = append->GetOutput();
-  if (model->GetNumberOfPolys() == 0)
-  {
-    std::cerr << "monocle-modeler: " << scene << ": the reconstruction is empty\n";
-    return 1;
-  }
+  vtkPolyData* model = reconstruction->GetModelOutput();
+  vtkImageData* photo = reconstruction->GetPhotoOutput();
+  vtkMonocleSceneReader* reader = reconstruction->GetSceneReader();
 
   for (const std::string& path : exports)
   {

@@ -4,3 +4,12 @@ add_test(NAME Python.Saliency
           "${MONOCLE_DATA_DIR}/coffee.png")
 set_tests_properties(Python.Saliency PROPERTIES
   LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
+
+# Examples/Python, one per paradigm, run as tests: photo + clicks to an exported model
+foreach (example IN ITEMS cylinder_from_clicks symmetric_from_clicks)
+  add_test(NAME Python.Example.${example}
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/${example}.py"
+            "${CMAKE_CURRENT_BINARY_DIR}/${example}")
+  set_tests_properties(Python.Example.${example} PROPERTIES
+    LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
+endforeach ()

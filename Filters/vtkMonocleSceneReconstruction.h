@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMonocleSceneReconstruction
+ * @brief   a scene file in, the textured model out: the whole pipeline of the paper as one
+ *          algorithm (what monocle-modeler runs, for VTK applications, Python and ParaView).
+ *
+ * Internally: vtkMonocleSceneReader → vtkMonocleSaliency (§2.1, only when a click needs tracing)
+ * → vtkMonocleEdgeTracer (§2.2–2.3) → vtkMonocleSceneCurves → vtkMonocleNurbsFit (§3) →
+ * vtkMonocleGeneralizedCylinder (§4.1, when curves are labelled limb or cross-section) and
+ * vtkMonocleSymmetricSurfaces (§4.2, when the scene has surfaces), appended; every parameter
+ * from the scene (the filters' defaults where it is silent).
+ *
+ * Output 0 ("Model", vtkPolyData): the model — point data `Normals`, `TextureCoordinates` (into
+ * output 1). Output 1 ("Photo", vtkImageData): the photo, the model's texture. After an update,
+ * GetNumberOfStages / GetStageName / GetStageSeconds give the time of each stage that ran
+ * ("scene", "saliency", "tracing", "curves", "NURBS fit", "cylinders", "symmetry", "model").
+ * Progress is reported over the stages (the saliency dominates).
+ *
+ * Errors (vtkErrorMacro naming the stage and repeating the stage's own message, failed request,
+ * empty outputs): any error of the stages (a malformed scene, a changed photo, a click that traces
+ * nothing, an inconsistent labelling, …) and a scene with nothing to reconstruct.
+ */
+#ifndef vtkMonocleSceneReconstruction_h
+#define vtkMonocleSceneReconstruction_h
+
+#include "MonocleFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class vtkImageData;
+class vtkMonocleSceneReader;
+
+class MONOCLEFILTERS_EXPORT vtkMonocleSceneReconstruction : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMonocleSceneReconstruction* New();
+  vtkTypeMacro(vtkMonocleSceneReconstruction, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /// Threads of the saliency (0, the default: all cores).
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  vtkPolyData* GetModelOutput() { return this->GetOutput(0); }
+  vtkImageData* GetPhotoOutput();
+
+  /// The scene's reader (its counts and photo file name; valid after an update).
+  vtkMonocleSceneReader* GetSceneReader();
+
+  ///@{
+  /// The stages of the last update, in order, and their wall-clock times.
+  int GetNumberOfStages();
+  const char* GetStageName(int stage);
+  double GetStageSeconds(int stage);
+  ///@}
+
+protected:
+  vtkMonocleSceneReconstruction();
+  ~vtkMonocleSceneReconstruction() override;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+  int NumberOfThreads = 0;
+
+private:
+  vtkMonocleSceneReconstruction(const vtkMonocleSceneReconstruction&) = delete;
+  void operator=(const vtkMonocleSceneReconstruction&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif
