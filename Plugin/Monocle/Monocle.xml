@@ -382,6 +382,27 @@
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="sources">
+    <!-- the whole pipeline: a scene file to the textured model -->
+    <SourceProxy name="MonocleSceneModel" class="vtkMonocleSceneReconstruction" label="Monocle Scene Model">
+      <Documentation short_help="The textured model of a Monocle scene file (the whole pipeline)."
+        long_help="Runs saliency, tracing, NURBS fitting and the generalized-cylinder and symmetric reconstructions on a scene file, as monocle-modeler does.">
+        Outputs the model (Normals, TextureCoordinates) and the photo, its texture. Every
+        parameter comes from the scene file (docs/scene-format.md).
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The scene file (.monocle.json).</Documentation>
+        <Hints>
+          <FileChooser extensions="json" file_description="Monocle scene"/>
+        </Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Threads of the saliency (0: all cores).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Model" index="0"/>
+      <OutputPort name="Photo" index="1"/>
+    </SourceProxy>
     <!-- the scene file: File > Open on a .monocle.json -->
     <SourceProxy name="MonocleSceneReader" class="vtkMonocleSceneReader" label="Monocle Scene Reader">
       <Documentation short_help="Read a Monocle scene file (photo, labelled clicks and drawn curves)."
