@@ -402,6 +402,9 @@
       </IntVectorProperty>
       <OutputPort name="Model" index="0"/>
       <OutputPort name="Photo" index="1"/>
+      <Hints>
+        <ShowInMenu category="Monocle"/>
+      </Hints>
     </SourceProxy>
     <!-- the scene file: File > Open on a .monocle.json -->
     <SourceProxy name="MonocleSceneReader" class="vtkMonocleSceneReader" label="Monocle Scene Reader">
@@ -424,6 +427,7 @@
       <OutputPort name="DrawnCurves" index="2"/>
       <Hints>
         <ReaderFactory extensions="monocle.json" file_description="Monocle scene"/>
+        <ShowInMenu category="Monocle"/>
       </Hints>
     </SourceProxy>
     <!-- NURBS curves from free-form OBJ or JSON -->
@@ -446,6 +450,9 @@
       </IntVectorProperty>
       <OutputPort name="Curves" index="0"/>
       <OutputPort name="ControlPolygons" index="1"/>
+      <Hints>
+        <ShowInMenu category="Monocle"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="writers">
