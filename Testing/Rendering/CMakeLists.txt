@@ -49,6 +49,16 @@ monocle_set_warnings(TestSymmetricEndToEnd)
 add_test(NAME Rendering.SymmetricEndToEnd COMMAND TestSymmetricEndToEnd)
 set_tests_properties(Rendering.SymmetricEndToEnd PROPERTIES LABELS "rendering" TIMEOUT 120)
 
+add_executable(TestGeneralizedCylinderEndToEnd TestGeneralizedCylinderEndToEnd.cxx)
+target_link_libraries(TestGeneralizedCylinderEndToEnd PRIVATE MonocleImageComparison
+  Monocle::Filters Monocle::Core VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
+  VTK::RenderingOpenGL2 opencv_core opencv_imgproc)
+vtk_module_autoinit(TARGETS TestGeneralizedCylinderEndToEnd
+  MODULES Monocle::Filters VTK::RenderingOpenGL2 VTK::RenderingCore)
+monocle_set_warnings(TestGeneralizedCylinderEndToEnd)
+add_test(NAME Rendering.GeneralizedCylinderEndToEnd COMMAND TestGeneralizedCylinderEndToEnd)
+set_tests_properties(Rendering.GeneralizedCylinderEndToEnd PROPERTIES LABELS "rendering" TIMEOUT 120)
+
 # The main job's screenshots (monocle-modeler --screenshot) against baselines: for each bundled
 # scene and view, a fixture renders it, the comparison checks it; the orbit rendering compared with
 # the original view's baseline must fail.

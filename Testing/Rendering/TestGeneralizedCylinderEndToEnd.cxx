@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// §4.1 end to end from a rendered image (case (b) of the ground-truth harness): a straight
+// cylinder (radius 40, axis 300 long, tilted 30° out of the image plane, its far end capped)
+// rendered by an orthographic camera; the rendering's saliency (§2.1), its limb edges traced from
+// one coarse click each (trimmed to the straight piece clicked, between the corners of the chain's
+// polygonal approximation), its rim from a click on it (the part of the traced outline beyond the
+// limbs: the rim's back half), NURBS curves (§3) and the reconstruction (§4.1). Prints and checks
+// the figures: the tilt, the radius, and the axis RMS error (after the free depth offset) as a
+// fraction of the axis length. Needs an X display (xvfb-run).
+#include "GeneralizedCylinder.h"
+#include "MonocleImageComparison.h"
+#include "NurbsCurve.h"
+#include "vtkMonocleEdgeTracer.h"
+#include "vtkMonocleSaliency.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <vector>
+
+namespace
+{
+const double X0 = 100, Y0 = 200, L = 300, R = 40, E = 30 * M_PI / 180;
+
+std::array<double, 3> Surface(double t, double phi)
+{
+  const double c = std::cos(E), s = std::sin(E);
+  return { X0 + t * L * c - R * std::sin(phi) * s, Y0 + R * std::cos(phi),
+    t * L * s + R * std::sin(phi) * c };
+}
+
+// the traced chain of seed k as points
+std::vector<cv::Point2f> Chain(vtkPolyData* traced, vtkDataArray* seedEdges, int k)
+{
+  std::vector<cv::Point2f> chain;
+  const vtkIdType cell = seedEdges ? vtkIdType(seedEdges->GetComponent(k, 0)) : -1;
+  if (cell < 0)
+  {
+    return chain;
+  }
+  vtkCell* c = traced->GetCell(cell);
+  for (vtkIdType i = 0; i < c->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    traced->GetPoint(c->GetPointId(i), x);
+    chain.emplace_back(float(x[0]), float(x[1]));
+  }
+  return chain;
+}
+
+// the straight piece of `chain` around `click`: between the corners of its approximation
+std::vector<cv::Point2f> Trim(const std::vector<cv::Point2f>& chain, const cv::Point2f& click)
+{
+  std::vector<cv::Point2f> corners;
+  cv::approxPolyDP(chain, corners, 2.0, false);
+  std::vector<std::size_t> at;
+  for (const auto& q : corners)
+  {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < chain.size(); ++i)
+    {
+      best = cv::norm(chain[i] - q) < cv::norm(chain[best] - q) ? i : best;
+    }
+    at.push_back(best);
+  }
+  std::sort(at.begin(), at.end());
+  std::size_t clicked = 0;
+  for (std::size_t i = 0; i < chain.size(); ++i)
+  {
+    clicked = cv::norm(chain[i] - click) < cv::norm(chain[clicked] - click) ? i : clicked;
+  }
+  std::size_t from = 0, to = chain.size() - 1;
+  for (std::size_t v : at)
+  {
+    from = v <= clicked ? v : from;
+    if (v > clicked && to == chain.size() - 1)
+    {
+      to = v;
+    }
+  }
+  return { chain.begin() + long(from), chain.begin() + long(to) + 1 };
+}
+
+monocle::NurbsCurve Fit(const std::vector<cv::Point2f>& chain, bool closed)
+{
+  std::vector<double> xy;
+  for (const auto& p : chain)
+  {
+    xy.push_back(p.x);
+    xy.push_back(p.y);
+  }
+  monocle::NurbsFitParameters fit;
+  fit.Tolerance = 0.5;
+  return monocle::FitNurbs(xy.data(), int(chain.size()), closed, fit).Curve;
+}
+} // namespace
+
+int main(int, char*[])
+{
+  // the cylinder's side (grey, lit) and its far cap (white)
+  const int rings = 60, around = 90;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  for (int i = 0; i <= rings; ++i)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      points->InsertNextPoint(Surface(double(i) / rings, 2 * M_PI * j / around).data());
+    }
+  }
+  for (int i = 0; i < rings; ++i)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      const vtkIdType q[4] = { i * around + j, i * around + (j + 1) % around,
+        (i + 1) * around + (j + 1) % around, (i + 1) * around + j };
+      polys->InsertNextCell(4, q);
+      colours->InsertNextTuple3(150, 150, 150);
+    }
+  }
+  // the far end's centre, on the axis
+  const vtkIdType centre = points->InsertNextPoint(X0 + L * std::cos(E), Y0, L * std::sin(E));
+  for (int j = 0; j < around; ++j)
+  {
+    const vtkIdType t[3] = { centre, rings * around + j, rings * around + (j + 1) % around };
+    polys->InsertNextCell(3, t);
+    colours->InsertNextTuple3(250, 250, 250);
+  }
+  vtkNew<vtkPolyData> cylinder;
+  cylinder->SetPoints(points);
+  cylinder->SetPolys(polys);
+  cylinder->GetCellData()->SetScalars(colours);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(cylinder);
+  mapper->SetColorModeToDirectScalars();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  vtkNew<vtkRenderWindow> window;
+  const int W = 480, H = 400;
+  monocle::testing::FramePhoto(window, renderer, W, H);
+  renderer->SetBackground(0.05, 0.05, 0.05);
+  renderer->GetActiveCamera()->SetPosition(0.5 * (W - 1), 0.5 * (H - 1), 2000);
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+
+  // clicks, 2 px off: the limbs' middles, the rim's top and bottom (far end)
+  const double xEnd = X0 + L * std::cos(E);
+  const std::vector<cv::Point2f> clicks = { { float(X0 + 0.5 * L * std::cos(E)),
+                                              float(Y0 + R + 2) },
+    { float(X0 + 0.5 * L * std::cos(E)), float(Y0 - R - 2) },
+    { float(xEnd + R * std::sin(E) + 2), float(Y0) },
+    { float(xEnd - R * std::sin(E) - 2), float(Y0) } };
+  vtkNew<vtkMonocleSaliency> saliency;
+  saliency->SetInputConnection(grab->GetOutputPort());
+  saliency->SetScale(2);
+  vtkNew<vtkMonocleEdgeTracer> tracer;
+  tracer->SetInputConnection(saliency->GetOutputPort());
+  tracer->SetSearchRadius(6);
+  for (const auto& c : clicks)
+  {
+    tracer->AddSeedPoint(c.x, c.y);
+  }
+  tracer->Update();
+  vtkPolyData* traced = tracer->GetOutput();
+  vtkDataArray* seedEdges = traced->GetFieldData()->GetArray("SeedEdgeIds");
+  std::vector<std::vector<cv::Point2f>> chains;
+  for (int k = 0; k < 4; ++k)
+  {
+    chains.push_back(Chain(traced, seedEdges, k));
+    if (chains.back().size() < 5)
+    {
+      std::cerr << "click " << k << " traced no edge\n";
+      return EXIT_FAILURE;
+    }
+  }
+  const auto limb1 = Trim(chains[0], clicks[0]), limb2 = Trim(chains[1], clicks[1]);
+  if (std::getenv("MONOCLE_DEBUG"))
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      cv::Rect2f box = cv::boundingRect(chains[std::size_t(k)]);
+      std::cout << "chain " << k << " edge " << seedEdges->GetComponent(k, 0) << ": "
+                << chains[std::size_t(k)].size() << " points, box " << box << "\n";
+    }
+    std::cout << "limbs " << limb1.size() << " " << limb2.size() << "\n";
+  }
+  // the rim: the tracer follows the outline round the far end (the limbs meet the rim's back
+  // half tangentially: no corner, no junction), so the rim is what the outline holds beyond the
+  // limbs' far ends — the back half of the ellipse, which fitEllipseDirect completes
+  const float farEnd =
+    std::min(std::max(limb1.front().x, limb1.back().x), std::max(limb2.front().x, limb2.back().x));
+  std::vector<cv::Point2f> rim;
+  const auto& outline = chains[2];
+  std::size_t start = 0;
+  while (start < outline.size() && outline[start].x >= farEnd)
+  {
+    ++start; // begin outside the arc, so that it comes out in one piece
+  }
+  for (std::size_t i = 0; i < outline.size(); ++i)
+  {
+    const auto& q = outline[(start + i) % outline.size()];
+    if (q.x >= farEnd)
+    {
+      rim.push_back(q);
+    }
+  }
+  monocle::GeneralizedCylinderPart part;
+  try
+  {
+    part = monocle::ReconstructGeneralizedCylinder(
+      Fit(limb1, false), Fit(limb2, false), Fit(rim, false));
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "reconstruction: " << e.what() << "\n";
+    return EXIT_FAILURE;
+  }
+  const double tilt = part.Tilt * 180 / M_PI;
+  std::vector<double> radii = part.Radii;
+  std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
+  const double radius = radii[radii.size() / 2];
+  // the axis against the truth (x0 + t L cos e, y0, t L sin e), depth up to an offset
+  double shift = 0;
+  std::vector<std::array<double, 2>> residual; // y, z errors
+  for (const auto& a : part.Axis)
+  {
+    const double t = (a[0] - X0) / (L * std::cos(E));
+    residual.push_back({ a[1] - Y0, a[2] - t * L * std::sin(E) });
+    shift += residual.back()[1] / double(part.Axis.size());
+  }
+  double sum = 0;
+  for (auto& r : residual)
+  {
+    sum += r[0] * r[0] + (r[1] - shift) * (r[1] - shift);
+  }
+  const double axisRms = std::sqrt(sum / double(residual.size()));
+  std::cout << "§4.1 end to end from the rendered image: tilt " << tilt << " degrees (true 60), "
+            << "radius " << radius << " (true " << R << ", " << 100 * std::fabs(radius - R) / R
+            << " %), axis RMS " << axisRms << " px = " << 100 * axisRms / L << " % of its length, "
+            << part.Axis.size() << " axis points\n";
+  const bool ok =
+    std::fabs(tilt - 60) < 5 && std::fabs(radius - R) < 0.05 * R && axisRms < 0.03 * L;
+  if (!ok)
+  {
+    std::cerr << "outside the bounds checked here (tilt ±5°, radius ±5 %, axis 3 %)\n";
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
