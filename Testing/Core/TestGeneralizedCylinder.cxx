@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 using namespace monocle;
@@ -198,4 +201,41 @@ TEST(GeneralizedCylinder, SquareishCrossSectionKeepsItsShape)
   }
   EXPECT_NEAR(radiusOf(0), r, 0.02 * r);
   EXPECT_NEAR(part.Tilt * 180 / M_PI, 60.0, 1.0);
+}
+
+// The harness's bent tube: a planar curved axis (a bump of 20 over 100 in the image's y), tilted
+// 30° out of the image plane. Axis RMS ≤ 0.5 % of the length after the free depth offset, radius
+// ≤ 1 %, tilt ≤ 1°.
+TEST(GeneralizedCylinder, BentTubeFromExactProjection)
+{
+  const double e = 30 * M_PI / 180;
+  const auto tube = monocle::testing::ProjectBentTube(50, 100, e, 100, 20, 6);
+  const GeneralizedCylinderPart part = ReconstructGeneralizedCylinder(
+    Fit(tube.Upper, false), Fit(tube.Lower, false), Fit(tube.Rim, true));
+  ASSERT_GT(part.Axis.size(), 50u);
+  EXPECT_NEAR(part.Tilt * 180 / M_PI, 60.0, 1.0);
+  // each recovered axis point against the true axis point of the same x (the axis is a graph
+  // over x), after the mean depth difference
+  const std::size_t n = tube.Axis.size() / 3;
+  std::vector<std::array<double, 3>> error;
+  double shift = 0;
+  for (const auto& p : part.Axis)
+  {
+    const double t = std::min(1.0, std::max(0.0, (p[0] - 50) / (100 * std::cos(e))));
+    const std::size_t i = std::min(n - 1, std::size_t(t * double(n - 1) + 0.5));
+    error.push_back({ 0, p[1] - tube.Axis[3 * i + 1], p[2] - tube.Axis[3 * i + 2] });
+    shift += error.back()[2] / double(part.Axis.size());
+  }
+  double sum = 0;
+  for (const auto& d : error)
+  {
+    sum += d[1] * d[1] + (d[2] - shift) * (d[2] - shift);
+  }
+  const double rms = std::sqrt(sum / double(error.size()));
+  std::cout << "bent tube: axis RMS " << rms << " (" << rms << " % of the length), tilt "
+            << part.Tilt * 180 / M_PI << "\n";
+  EXPECT_LE(rms, 0.005 * 100);
+  std::vector<double> radii = part.Radii;
+  std::sort(radii.begin(), radii.end());
+  EXPECT_NEAR(radii[radii.size() / 2], 6.0, 0.06);
 }
