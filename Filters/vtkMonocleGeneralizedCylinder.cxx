@@ -190,11 +190,11 @@ int vtkMonocleGeneralizedCylinder::RequestData(
   {
     const int id = entry.first;
     const PartCurves& part = entry.second;
-    if (part.Limbs.size() != 2 || part.CrossSections.size() != 1)
+    if (part.Limbs.size() != 2 || part.CrossSections.empty() || part.CrossSections.size() > 2)
     {
       vtkErrorMacro("Part " << id << " has " << part.Limbs.size() << " limb edges and "
                             << part.CrossSections.size()
-                            << " cross-sections; a generalized cylinder needs 2 and 1.");
+                            << " cross-sections; a generalized cylinder needs 2 and 1 (or 2).");
       return 0;
     }
     monocle::GeneralizedCylinderParameters partParameters = parameters;
@@ -205,8 +205,13 @@ int vtkMonocleGeneralizedCylinder::RequestData(
     }
     try
     {
-      reconstructed.push_back(monocle::ReconstructGeneralizedCylinder(curves[part.Limbs[0]],
-        curves[part.Limbs[1]], curves[part.CrossSections[0]], partParameters));
+      std::vector<monocle::NurbsCurve> sections;
+      for (const vtkIdType c : part.CrossSections)
+      {
+        sections.push_back(curves[std::size_t(c)]);
+      }
+      reconstructed.push_back(monocle::ReconstructGeneralizedCylinder(
+        curves[part.Limbs[0]], curves[part.Limbs[1]], sections, partParameters));
     }
     catch (const std::exception& e)
     {

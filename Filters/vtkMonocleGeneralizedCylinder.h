@@ -7,7 +7,8 @@
  * Input 0: NURBS curves, as output 0 of vtkMonocleNurbsFit or vtkMonocleNurbsReader, labelled by
  * the contract of Filters/Core/Labels.h: cell data `Label` (1 = limb edge, 2 = cross-section;
  * others ignored here) and `PartId`. Every part must have exactly two limb edges and one
- * cross-section. Input 1 (optional): the photo (vtkImageData), for texture coordinates.
+ * cross-section, or two (e.g. a cup's rim and the visible half of its base: the axis plane is
+ * then solved from both). Input 1 (optional): the photo (vtkImageData), for texture coordinates.
  *
  * Output: vtkPolyData of every part's surface in the image frame (x, y in the photo's world
  * coordinates, z towards the viewer; orthographic, each part's depth free up to DepthOffset):

@@ -14,13 +14,81 @@
 namespace monocle
 {
 
+namespace
+{
+/// A cross-section's fitted ellipse (Fitzgibbon's direct fit, OpenCV) and how much of it the
+/// curve covers (its length over the ellipse's perimeter, Ramanujan's approximation).
+struct FittedSection
+{
+  std::vector<cv::Point2f> Samples;
+  double Centre[2] = { 0, 0 };
+  double Major = 0, Minor = 0, Angle = 0, Ratio = 0, Coverage = 0;
+};
+
+FittedSection FitSection(const NurbsCurve& crossSection, int count)
+{
+  if (crossSection.GetDimension() != 2)
+  {
+    throw GeneralizedCylinderError("the cross-section must be a 2-D curve");
+  }
+  FittedSection f;
+  const double a = crossSection.GetFirstParameter(), b = crossSection.GetLastParameter();
+  for (int k = 0; k < count; ++k)
+  {
+    const auto p = crossSection.Point(a + (b - a) * k / (count - 1));
+    f.Samples.emplace_back(float(p[0]), float(p[1]));
+  }
+  {
+    std::vector<cv::Point2f> distinct = f.Samples;
+    std::sort(distinct.begin(), distinct.end(),
+      [](const cv::Point2f& u, const cv::Point2f& v)
+      { return u.x != v.x ? u.x < v.x : u.y < v.y; });
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    if (distinct.size() < 5)
+    {
+      throw GeneralizedCylinderError(
+        "the cross-section has fewer than 5 distinct points: no ellipse");
+    }
+  }
+  const cv::RotatedRect ellipse = cv::fitEllipseDirect(f.Samples);
+  const bool widthMajor = ellipse.size.width >= ellipse.size.height;
+  f.Major = 0.5 * std::max(ellipse.size.width, ellipse.size.height);
+  f.Minor = 0.5 * std::min(ellipse.size.width, ellipse.size.height);
+  f.Angle = (ellipse.angle + (widthMajor ? 0.0 : 90.0)) * M_PI / 180.0;
+  f.Centre[0] = ellipse.center.x;
+  f.Centre[1] = ellipse.center.y;
+  f.Ratio = f.Major > 0 ? f.Minor / f.Major : NAN;
+  if (!(f.Major >= 0.5) || !std::isfinite(f.Ratio))
+  {
+    throw GeneralizedCylinderError("the cross-section is too small or degenerate for an ellipse");
+  }
+  const double h =
+    (f.Major - f.Minor) * (f.Major - f.Minor) / ((f.Major + f.Minor) * (f.Major + f.Minor));
+  const double perimeter = M_PI * (f.Major + f.Minor) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
+  f.Coverage = crossSection.ArcLength() / perimeter;
+  return f;
+}
+} // namespace
+
 GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   const NurbsCurve& limb2, const NurbsCurve& crossSection,
+  const GeneralizedCylinderParameters& parameters)
+{
+  return ReconstructGeneralizedCylinder(
+    limb1, limb2, std::vector<NurbsCurve>{ crossSection }, parameters);
+}
+
+GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
+  const NurbsCurve& limb2, const std::vector<NurbsCurve>& crossSections,
   const GeneralizedCylinderParameters& parameters)
 {
   if (parameters.RingResolution < 3 || parameters.Samples < 8)
   {
     throw GeneralizedCylinderError("RingResolution must be at least 3 and Samples at least 8");
+  }
+  if (crossSections.empty() || crossSections.size() > 2)
+  {
+    throw GeneralizedCylinderError("a part needs one or two cross-sections");
   }
   GeneralizedCylinderPart part;
   // 1. the projected axis and the sweep function from the limbs' symmetry lines (§4.1.1)
@@ -39,51 +107,40 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   {
     throw GeneralizedCylinderError("the limbs give fewer than two symmetry lines: no axis");
   }
-  // 2. the cross-section's ellipse (Fitzgibbon's direct fit, OpenCV)
-  if (crossSection.GetDimension() != 2)
+  // 2. the cross-sections' ellipses; the one seen most completely (a cup's whole rim, not its
+  //    base's visible half) gives the shape and the nearer end
+  std::vector<FittedSection> sections;
+  for (const NurbsCurve& c : crossSections)
   {
-    throw GeneralizedCylinderError("the cross-section must be a 2-D curve");
+    sections.push_back(FitSection(c, parameters.Samples));
   }
-  std::vector<cv::Point2f> samples;
-  const double a = crossSection.GetFirstParameter(), b = crossSection.GetLastParameter();
-  for (int k = 0; k < parameters.Samples; ++k)
+  const std::size_t main =
+    sections.size() == 2 && sections[1].Coverage > sections[0].Coverage ? 1 : 0;
+  const FittedSection& section = sections[main];
+  const std::vector<cv::Point2f>& samples = section.Samples;
+  part.EllipseMajor = section.Major;
+  part.EllipseMinor = section.Minor;
+  part.EllipseAngle = section.Angle;
+  part.EllipseCentre[0] = section.Centre[0];
+  part.EllipseCentre[1] = section.Centre[1];
+  const double ratio = section.Ratio;
+  // one cross-section: γ from its ratio; two: the axis plane's slope cot γ solved from both (their
+  // estimates averaged, weighted by the ellipses' sizes: a larger ellipse is measured better)
+  double cotangent = 0, weights = 0;
+  for (const FittedSection& f : sections)
   {
-    const auto p = crossSection.Point(a + (b - a) * k / (parameters.Samples - 1));
-    samples.emplace_back(float(p[0]), float(p[1]));
-  }
-  {
-    std::vector<cv::Point2f> distinct = samples;
-    std::sort(distinct.begin(), distinct.end(),
-      [](const cv::Point2f& u, const cv::Point2f& v)
-      { return u.x != v.x ? u.x < v.x : u.y < v.y; });
-    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    if (distinct.size() < 5)
+    const double g = std::acos(std::min(1.0, f.Ratio));
+    if (std::sin(g) < 0.1) // γ < 5.7°: cot γ > 10 turns ellipse-fit noise into depth
     {
       throw GeneralizedCylinderError(
-        "the cross-section has fewer than 5 distinct points: no ellipse");
+        "the cross-section is a circle: the axis points at the viewer and its depth cannot be "
+        "inferred from it");
     }
+    cotangent += f.Major * std::cos(g) / std::sin(g);
+    weights += f.Major;
   }
-  const cv::RotatedRect ellipse = cv::fitEllipseDirect(samples);
-  const bool widthMajor = ellipse.size.width >= ellipse.size.height;
-  part.EllipseMajor = 0.5 * std::max(ellipse.size.width, ellipse.size.height);
-  part.EllipseMinor = 0.5 * std::min(ellipse.size.width, ellipse.size.height);
-  part.EllipseAngle = (ellipse.angle + (widthMajor ? 0.0 : 90.0)) * M_PI / 180.0;
-  part.EllipseCentre[0] = ellipse.center.x;
-  part.EllipseCentre[1] = ellipse.center.y;
-  const double ratio = part.EllipseMajor > 0 ? part.EllipseMinor / part.EllipseMajor : NAN;
-  if (!(part.EllipseMajor >= 0.5) || !std::isfinite(ratio))
-  {
-    throw GeneralizedCylinderError("the cross-section is too small or degenerate for an ellipse");
-  }
-  part.Tilt = std::acos(std::min(1.0, ratio));
-  const double sine = std::sin(part.Tilt);
-  if (sine < 0.1) // γ < 5.7°: cot γ > 10 turns ellipse-fit noise into depth
-  {
-    throw GeneralizedCylinderError(
-      "the cross-section is a circle: the axis points at the viewer and its depth cannot be "
-      "inferred from it");
-  }
-  const double cotangent = std::cos(part.Tilt) / sine;
+  cotangent /= weights;
+  part.Tilt = std::atan2(1.0, cotangent);
   // 3. the planar axis sloping along the projected chord, the cross-section end nearer
   const SymmetryLine& first = symmetry.Lines.front();
   const SymmetryLine& last = symmetry.Lines.back();

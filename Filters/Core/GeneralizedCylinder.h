@@ -12,6 +12,9 @@
  *    axis, their half-lengths the radius at each axis point (the sweep function).
  * 2. The cross-section is fitted with cv::fitEllipseDirect (Fitzgibbon's direct least squares).
  *    Its minor/major ratio is |cos γ|, γ the angle between the 3-D axis and the viewing direction.
+ *    With two cross-sections the slope cot γ is solved from both (their estimates averaged,
+ *    weighted by their major half-axes), and the one whose curve covers more of its ellipse is
+ *    the main one (shape, nearer end).
  * 3. The axis is planar and its plane slopes along the projected axis chord d (first centre to
  *    last): axis point i gets z_i = DepthOffset + s · ((c_i − c_0)·d) · cot γ, s = ±1. The sign —
  *    whether the axis runs towards the viewer or away — is the one under which the cross-section
@@ -75,6 +78,13 @@ struct GeneralizedCylinderPart
 /// §4.1.2 for one part. Throws GeneralizedCylinderError.
 GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   const NurbsCurve& limb2, const NurbsCurve& crossSection,
+  const GeneralizedCylinderParameters& parameters = {});
+/// The same with one or two cross-sections (e.g. a cup's rim and the visible half of its base):
+/// the axis plane's slope cot γ is the mean of both ellipses' estimates weighted by their major
+/// half-axes; the cross-section whose curve covers more of its ellipse gives the shape and the
+/// nearer end.
+GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
+  const NurbsCurve& limb2, const std::vector<NurbsCurve>& crossSections,
   const GeneralizedCylinderParameters& parameters = {});
 
 /// One relation of a part graph (a mug's handle attached to its body): indices into the parts.

@@ -239,3 +239,40 @@ TEST(GeneralizedCylinder, BentTubeFromExactProjection)
   std::sort(radii.begin(), radii.end());
   EXPECT_NEAR(radii[radii.size() / 2], 6.0, 0.06);
 }
+
+// Two labelled cross-sections: a cylinder's near rim, drawn a little too round (its minor axis
+// 6 % too long, as a hurried person would), and the visible half of its far base (exact). Solved
+// from both, the tilt is closer to the truth than from the rim alone; the rim, seen whole, stays
+// the main section (the nearer end).
+TEST(GeneralizedCylinder, TwoCrossSectionsSolveTheAxisPlaneTogether)
+{
+  const double e = 30 * M_PI / 180, c = std::cos(e), s = std::sin(e);
+  const auto gc = monocle::testing::ProjectStraightGeneralizedCylinder(
+    50, 100, e, 100, [](double) { return 10.0; }, 200, 180);
+  std::vector<double> rim, base;
+  for (int k = 0; k < 180; ++k)
+  {
+    const double phi = 2 * M_PI * k / 180;
+    rim.insert(
+      rim.end(), { 50 + 100 * c - 1.06 * 10 * std::sin(phi) * s, 100 + 10 * std::cos(phi) });
+    if (std::sin(phi) >= 0) // the base's half away from the body: x ≤ x0
+    {
+      base.insert(base.end(), { 50 - 10 * std::sin(phi) * s, 100 + 10 * std::cos(phi) });
+    }
+  }
+  const NurbsCurve limb1 = Fit(gc.Upper, false), limb2 = Fit(gc.Lower, false);
+  const NurbsCurve rimCurve = Fit(rim, true), baseCurve = Fit(base, false);
+  const auto alone = ReconstructGeneralizedCylinder(limb1, limb2, rimCurve);
+  const auto both =
+    ReconstructGeneralizedCylinder(limb1, limb2, std::vector<NurbsCurve>{ baseCurve, rimCurve });
+  const double errorAlone = std::fabs(alone.Tilt * 180 / M_PI - 60);
+  const double errorBoth = std::fabs(both.Tilt * 180 / M_PI - 60);
+  std::cout << "tilt error: rim alone " << errorAlone << "°, rim and base " << errorBoth << "°\n";
+  EXPECT_GT(errorAlone, 1.0);
+  EXPECT_LT(errorBoth, 0.6 * errorAlone);
+  // the rim is the main section: its end is the nearer one, as with the rim alone
+  EXPECT_NEAR(both.EllipseCentre[0], 50 + 100 * c, 0.5);
+  EXPECT_GT(both.Axis.back()[2], both.Axis.front()[2]);
+  EXPECT_THROW(ReconstructGeneralizedCylinder(limb1, limb2, std::vector<NurbsCurve>{}),
+    GeneralizedCylinderError);
+}
