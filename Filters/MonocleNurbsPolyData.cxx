@@ -3,6 +3,7 @@
 
 #include "FileIO.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -10,6 +11,7 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
@@ -185,6 +187,20 @@ bool IsJSONFileName(const std::string& fileName)
 }
 
 //------------------------------------------------------------------------------
+int FillPolyDataAndOptionalImagePorts(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
 bool PhotoTextureFrame(vtkImageData* photo, double textureOrigin[2], double textureSize[2])
 {
   int dims[3];

@@ -11,6 +11,7 @@
 #include <vector>
 
 class vtkImageData;
+class vtkInformation;
 class vtkObject;
 class vtkPolyData;
 
@@ -31,6 +32,9 @@ std::vector<NurbsCurve> PolyDataToNurbs(vtkPolyData* curves0);
 bool WriteTextFile(vtkObject* self, const char* fileName, const std::string& text);
 /// The curve files' format by name: true for `.json` (Monocle's JSON), false for OBJ.
 bool IsJSONFileName(const std::string& fileName);
+/// Input ports 0, a vtkPolyData (the curves of a reconstruction, the model of a writer), and 1, an
+/// optional vtkImageData (the photo, the texture): for FillInputPortInformation.
+int FillPolyDataAndOptionalImagePorts(int port, vtkInformation* info);
 /// The photo's texture space in world coordinates: a world point (x, y) has texture coordinates
 /// ((x − origin[0]) / size[0], (y − origin[1]) / size[1]). Pixels as points (VTK's readers): the
 /// texture spans half a pixel beyond the first and last point; pixels as cells (ParaView's GDAL

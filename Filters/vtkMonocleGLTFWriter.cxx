@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleGLTFWriter.h"
 
+#include "MonocleNurbsPolyData.h"
+
 #include "FileIO.h"
 #include "Gltf.h"
 
@@ -35,16 +37,7 @@ vtkMonocleGLTFWriter::~vtkMonocleGLTFWriter()
 //------------------------------------------------------------------------------
 int vtkMonocleGLTFWriter::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 0)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  }
-  else
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
+  return monocle::FillPolyDataAndOptionalImagePorts(port, info);
 }
 
 //------------------------------------------------------------------------------

@@ -39,16 +39,7 @@ vtkMonocleGeneralizedCylinder::vtkMonocleGeneralizedCylinder()
 //------------------------------------------------------------------------------
 int vtkMonocleGeneralizedCylinder::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 0)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  }
-  else
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
+  return monocle::FillPolyDataAndOptionalImagePorts(port, info);
 }
 
 namespace

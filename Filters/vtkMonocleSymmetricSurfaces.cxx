@@ -86,16 +86,7 @@ void vtkMonocleSymmetricSurfaces::RemoveAllSymmetricPairs()
 //------------------------------------------------------------------------------
 int vtkMonocleSymmetricSurfaces::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 0)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  }
-  else
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  }
-  return 1;
+  return monocle::FillPolyDataAndOptionalImagePorts(port, info);
 }
 
 namespace

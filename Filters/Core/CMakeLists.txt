@@ -29,6 +29,7 @@ set(monocle_core_headers
   LargeBuffer.h
   NurbsCurve.h
   NurbsIO.h
+  Roots.h
   Saliency.h
   Scene.h
   SmoothLocalSymmetry.h

@@ -2,6 +2,8 @@
 // §3 — NURBS curves and their fitting. The contract is in NurbsCurve.h.
 #include "NurbsCurve.h"
 
+#include "Roots.h"
+
 #include <Eigen/Sparse>
 #include <opencv2/imgproc.hpp>
 
@@ -440,21 +442,7 @@ std::vector<double> NurbsCurve::IntersectLine(
     }
     else if (g0 != 0 && (g0 < 0) != (g1 < 0))
     {
-      double lo = u0, hi = u1, glo = g0;
-      for (int k = 0; k < 60 && hi - lo > 1e-12 * (b - a); ++k)
-      {
-        const double mid = 0.5 * (lo + hi), gm = g(mid);
-        if ((gm < 0) == (glo < 0))
-        {
-          lo = mid;
-          glo = gm;
-        }
-        else
-        {
-          hi = mid;
-        }
-      }
-      roots.push_back(0.5 * (lo + hi));
+      roots.push_back(BisectRoot(g, u0, u1, g0, 1e-12 * (b - a)));
     }
     u0 = u1;
     g0 = g1;

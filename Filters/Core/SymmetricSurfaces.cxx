@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SymmetricSurfaces.h"
 
+#include "Roots.h"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -217,24 +219,14 @@ std::vector<double> Crossings(const NurbsCurve& b, const Sampled& bs, const P2& 
     }
     else if ((g0 < 0) != (g1 < 0) && g1 != 0)
     {
-      double lo = bs.U[k], hi = next ? bs.U[next] : b.GetLastParameter(), glo = g0;
-      for (int it = 0; it < 60 && hi - lo > 1e-9 * (bs.U.back() - bs.U.front() + 1); ++it)
+      const auto onCurve = [&](double u)
       {
-        const double mid = 0.5 * (lo + hi);
         double c[2];
-        b.Evaluate(mid, 0, c);
-        const double gm = g({ c[0], c[1] });
-        if ((gm < 0) == (glo < 0))
-        {
-          lo = mid;
-          glo = gm;
-        }
-        else
-        {
-          hi = mid;
-        }
-      }
-      roots.push_back(0.5 * (lo + hi));
+        b.Evaluate(u, 0, c);
+        return g({ c[0], c[1] });
+      };
+      roots.push_back(BisectRoot(onCurve, bs.U[k], next ? bs.U[next] : b.GetLastParameter(), g0,
+        1e-9 * (bs.U.back() - bs.U.front() + 1)));
     }
     g0 = g1;
   }
