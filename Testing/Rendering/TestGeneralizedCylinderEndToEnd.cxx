@@ -8,7 +8,7 @@
 // the figures: the tilt, the radius, and the axis RMS error (after the free depth offset) as a
 // fraction of the axis length. Needs an X display (xvfb-run).
 #include "GeneralizedCylinder.h"
-#include "MonocleImageComparison.h"
+#include "MonocleEndToEnd.h"
 #include "NurbsCurve.h"
 #include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleSaliency.h"
@@ -68,39 +68,6 @@ std::vector<cv::Point2f> Chain(vtkPolyData* traced, vtkDataArray* seedEdges, int
   return chain;
 }
 
-// the straight piece of `chain` around `click`: between the corners of its approximation
-std::vector<cv::Point2f> Trim(const std::vector<cv::Point2f>& chain, const cv::Point2f& click)
-{
-  std::vector<cv::Point2f> corners;
-  cv::approxPolyDP(chain, corners, 2.0, false);
-  std::vector<std::size_t> at;
-  for (const auto& q : corners)
-  {
-    std::size_t best = 0;
-    for (std::size_t i = 0; i < chain.size(); ++i)
-    {
-      best = cv::norm(chain[i] - q) < cv::norm(chain[best] - q) ? i : best;
-    }
-    at.push_back(best);
-  }
-  std::sort(at.begin(), at.end());
-  std::size_t clicked = 0;
-  for (std::size_t i = 0; i < chain.size(); ++i)
-  {
-    clicked = cv::norm(chain[i] - click) < cv::norm(chain[clicked] - click) ? i : clicked;
-  }
-  std::size_t from = 0, to = chain.size() - 1;
-  for (std::size_t v : at)
-  {
-    from = v <= clicked ? v : from;
-    if (v > clicked && to == chain.size() - 1)
-    {
-      to = v;
-    }
-  }
-  return { chain.begin() + long(from), chain.begin() + long(to) + 1 };
-}
-
 monocle::NurbsCurve Fit(const std::vector<cv::Point2f>& chain, bool closed)
 {
   std::vector<double> xy;
@@ -152,25 +119,8 @@ int main(int, char*[])
   cylinder->SetPoints(points);
   cylinder->SetPolys(polys);
   cylinder->GetCellData()->SetScalars(colours);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(cylinder);
-  mapper->SetColorModeToDirectScalars();
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->GetProperty()->LightingOff();
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(actor);
-  vtkNew<vtkRenderWindow> window;
   const int W = 480, H = 400;
-  monocle::testing::FramePhoto(window, renderer, W, H);
-  renderer->SetBackground(0.05, 0.05, 0.05);
-  renderer->GetActiveCamera()->SetPosition(0.5 * (W - 1), 0.5 * (H - 1), 2000);
-  renderer->ResetCameraClippingRange();
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->Update();
+  vtkSmartPointer<vtkImageData> image = monocle::testing::RenderFlat(cylinder, W, H);
 
   // clicks, 2 px off: the limbs' middles, the rim's top and bottom (far end)
   const double xEnd = X0 + L * std::cos(E);
@@ -180,7 +130,7 @@ int main(int, char*[])
     { float(xEnd + R * std::sin(E) + 2), float(Y0) },
     { float(xEnd - R * std::sin(E) - 2), float(Y0) } };
   vtkNew<vtkMonocleSaliency> saliency;
-  saliency->SetInputConnection(grab->GetOutputPort());
+  saliency->SetInputData(image);
   saliency->SetScale(2);
   vtkNew<vtkMonocleEdgeTracer> tracer;
   tracer->SetInputConnection(saliency->GetOutputPort());
@@ -202,7 +152,8 @@ int main(int, char*[])
       return EXIT_FAILURE;
     }
   }
-  const auto limb1 = Trim(chains[0], clicks[0]), limb2 = Trim(chains[1], clicks[1]);
+  const auto limb1 = monocle::testing::TrimAtCorners(chains[0], clicks[0]),
+             limb2 = monocle::testing::TrimAtCorners(chains[1], clicks[1]);
   if (std::getenv("MONOCLE_DEBUG"))
   {
     for (int k = 0; k < 4; ++k)

@@ -6,7 +6,7 @@
 // α fixed from the width/depth ratio of the traced corners. Prints and checks the figures: the
 // RMS distance of the reconstructed corners — the hidden gable's included — to the truth, as a
 // fraction of the house's diagonal. Needs an X display (xvfb-run).
-#include "MonocleImageComparison.h"
+#include "MonocleEndToEnd.h"
 #include "NurbsCurve.h"
 #include "SymmetricSurfaces.h"
 #include "SymmetricTruth.h"
@@ -88,31 +88,13 @@ int main(int, char*[])
   house->SetPoints(points);
   house->SetPolys(polys);
   house->GetCellData()->SetScalars(colours);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(house);
-  mapper->SetColorModeToDirectScalars();
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->GetProperty()->LightingOff();
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(actor);
-  vtkNew<vtkRenderWindow> window;
   const int W = 640, H = 560;
-  monocle::testing::FramePhoto(window, renderer, W, H);
-  renderer->SetBackground(0.05, 0.05, 0.05);
-  // the house lies around z = 0 ± 300: move the camera out of it
-  renderer->GetActiveCamera()->SetPosition(0.5 * (W - 1), 0.5 * (H - 1), 2000);
-  renderer->ResetCameraClippingRange();
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->Update();
+  vtkSmartPointer<vtkImageData> image = monocle::testing::RenderFlat(house, W, H);
   if (const char* keep = std::getenv("MONOCLE_KEEP_RENDERING"))
   {
     vtkNew<vtkPNGWriter> png;
     png->SetFileName(keep);
-    png->SetInputConnection(grab->GetOutputPort());
+    png->SetInputData(image);
     png->Write();
   }
 
@@ -134,7 +116,7 @@ int main(int, char*[])
     { 1, { 1, 9, 5, 8 }, true }, { 2, { 2, 10, 6, 9 }, true }, { 3, { 3, 11, 7, 10 }, true } };
 
   vtkNew<vtkMonocleSaliency> saliency;
-  saliency->SetInputConnection(grab->GetOutputPort());
+  saliency->SetInputData(image);
   saliency->SetScale(2);
   vtkNew<vtkMonocleEdgeTracer> tracer;
   tracer->SetInputConnection(saliency->GetOutputPort());
@@ -158,9 +140,7 @@ int main(int, char*[])
       std::cerr << "click " << k << " traced no edge\n";
       return EXIT_FAILURE;
     }
-    // the tracer stops at junctions, not at the silhouette's L corners (the voting rounds them
-    // off): the person trims the edge to the straight piece they clicked, i.e. between the
-    // corners of its polygonal approximation (cv::approxPolyDP, 2 px) around the click
+    // trimmed to the straight piece clicked (MonocleEndToEnd.h)
     vtkCell* c = traced->GetCell(cell);
     std::vector<cv::Point2f> chain;
     for (vtkIdType i = 0; i < c->GetNumberOfPoints(); ++i)
@@ -169,50 +149,14 @@ int main(int, char*[])
       traced->GetPoint(c->GetPointId(i), x);
       chain.emplace_back(float(x[0]), float(x[1]));
     }
-    std::vector<cv::Point2f> corners;
-    cv::approxPolyDP(chain, corners, 2.0, false);
-    std::vector<std::size_t> cornerIndex;
-    for (const auto& q : corners)
-    {
-      std::size_t best = 0;
-      for (std::size_t i = 0; i < chain.size(); ++i)
-      {
-        if (cv::norm(chain[i] - q) < cv::norm(chain[best] - q))
-        {
-          best = i;
-        }
-      }
-      cornerIndex.push_back(best);
-    }
-    std::sort(cornerIndex.begin(), cornerIndex.end());
-    const double mx = 0.5 * (edges[k].A[0] + edges[k].B[0]),
-                 my = 0.5 * (edges[k].A[1] + edges[k].B[1]);
-    std::size_t clicked = 0;
-    for (std::size_t i = 0; i < chain.size(); ++i)
-    {
-      if (std::hypot(chain[i].x - mx, chain[i].y - my) <
-        std::hypot(chain[clicked].x - mx, chain[clicked].y - my))
-      {
-        clicked = i;
-      }
-    }
-    std::size_t from = 0, to = chain.size() - 1;
-    for (std::size_t v : cornerIndex)
-    {
-      if (v <= clicked)
-      {
-        from = v;
-      }
-      if (v > clicked && to == chain.size() - 1)
-      {
-        to = v;
-      }
-    }
+    const auto piece = monocle::testing::TrimAtCorners(chain,
+      cv::Point2f(float(0.5 * (edges[k].A[0] + edges[k].B[0])),
+        float(0.5 * (edges[k].A[1] + edges[k].B[1]))));
     std::vector<double> xy;
-    for (std::size_t i = from; i <= to; ++i)
+    for (const auto& q : piece)
     {
-      xy.push_back(chain[i].x);
-      xy.push_back(chain[i].y);
+      xy.push_back(q.x);
+      xy.push_back(q.y);
     }
     if (std::getenv("MONOCLE_DEBUG"))
     {
