@@ -37,25 +37,9 @@ struct vtkMonocleSceneReconstruction::Internals
   double ProgressBase = 0, ProgressSpan = 0;
   vtkMonocleSceneReconstruction* Self = nullptr;
 
-  // "vtkClass (0x…): message" without the address, or the message as it is
   static std::string Message(void* data)
   {
-    std::string text = static_cast<const char*>(data);
-    if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0)
-    {
-      const auto eol = text.find('\n');
-      text = eol == std::string::npos ? text : text.substr(eol + 1);
-    }
-    const auto at = text.find("): ");
-    if (text.rfind("vtk", 0) == 0 && at != std::string::npos && text.find(" (0x") < at)
-    {
-      text = text.substr(0, text.find(" (0x")) + ": " + text.substr(at + 3);
-    }
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-    {
-      text.pop_back();
-    }
-    return text;
+    return vtkMonocleSceneReconstruction::ReadableMessage(static_cast<const char*>(data));
   }
 
   static void OnEvent(vtkObject*, unsigned long event, void* client, void* data)
@@ -107,6 +91,27 @@ struct vtkMonocleSceneReconstruction::Internals
     return ok;
   }
 };
+
+//------------------------------------------------------------------------------
+std::string vtkMonocleSceneReconstruction::ReadableMessage(const char* vtkMessage)
+{
+  std::string text = vtkMessage ? vtkMessage : "";
+  if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0)
+  {
+    const auto eol = text.find('\n');
+    text = eol == std::string::npos ? text : text.substr(eol + 1);
+  }
+  const auto at = text.find("): ");
+  if (text.rfind("vtk", 0) == 0 && at != std::string::npos && text.find(" (0x") < at)
+  {
+    text = text.substr(0, text.find(" (0x")) + ": " + text.substr(at + 3);
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+  {
+    text.pop_back();
+  }
+  return text;
+}
 
 //------------------------------------------------------------------------------
 vtkMonocleSceneReconstruction::vtkMonocleSceneReconstruction()

@@ -27,6 +27,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for ReadableMessage
 
 class vtkImageData;
 class vtkMonocleSceneReader;
@@ -54,6 +55,10 @@ public:
 
   /// The scene's reader (its counts and photo file name; valid after an update).
   vtkMonocleSceneReader* GetSceneReader();
+
+  /// A VTK error or warning text ("ERROR: In file, line N\nvtkClass (0x…): message") as one
+  /// readable line "vtkClass: message" (what monocle-modeler and Python's monocle print).
+  static std::string ReadableMessage(const char* vtkMessage);
 
   ///@{
   /// The stages of the last update, in order, and their wall-clock times.

@@ -123,26 +123,9 @@ struct Monitor
     }
   }
 
-  // VTK's "vtkClass (0x…): message" without the object's address
   static std::string Message(void* data)
   {
-    std::string text = static_cast<const char*>(data);
-    // "ERROR: In file.cxx, line N\n" / "Warning: In …\n" locate the source, not the problem
-    if ((text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0) &&
-      text.find('\n') != std::string::npos)
-    {
-      text = text.substr(text.find('\n') + 1);
-    }
-    const auto at = text.find("): ");
-    if (text.rfind("vtk", 0) == 0 && at != std::string::npos && text.find(" (0x") < at)
-    {
-      text = text.substr(0, text.find(" (0x")) + ": " + text.substr(at + 3);
-    }
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-    {
-      text.pop_back();
-    }
-    return text;
+    return vtkMonocleSceneReconstruction::ReadableMessage(static_cast<const char*>(data));
   }
 
   void Draw(double fraction)
