@@ -220,6 +220,15 @@
         <IntRangeDomain name="range" min="1" max="200"/>
         <Documentation>Points per knot span of the sampled curves of output 0.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Fit">
+        <Property name="Order"/>
+        <Property name="Tolerance"/>
+        <Property name="FitMode"/>
+        <Property name="Parameterization"/>
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="SamplesPerSpan"/>
+      </PropertyGroup>
       <OutputPort name="Curves" index="0"/>
       <OutputPort name="ControlPolygons" index="1"/>
       <Hints>
@@ -287,6 +296,19 @@
         repeat_command="1" number_of_elements_per_command="2" number_of_elements="0" use_index="0">
         <Documentation>The part graph: pairs (child PartId, parent PartId), e.g. a mug's handle attached to its body; each attached part is moved in depth so that its joint lies on its parent. Added to the curves' field data Attachments.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Mesh">
+        <Property name="RingResolution"/>
+        <Property name="Samples"/>
+        <Property name="Capping"/>
+      </PropertyGroup>
+      <PropertyGroup label="Depth and texture">
+        <Property name="FlipDepth"/>
+        <Property name="DepthOffset"/>
+        <Property name="MirrorBackTexture"/>
+      </PropertyGroup>
+      <PropertyGroup label="Parts">
+        <Property name="Attachments"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Monocle"/>
       </Hints>
