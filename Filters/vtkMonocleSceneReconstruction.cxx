@@ -13,6 +13,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -285,6 +286,18 @@ int vtkMonocleSceneReconstruction::RequestData(
     return 0;
   }
   model->ShallowCopy(append->GetOutput());
+  // vtkAppendPolyData drops field data: keep each reconstruction's (Axis, Radii, Tilt, …;
+  // SymmetryDirection, PlaneAngle, …; their names do not clash)
+  vtkNew<vtkFieldData> fields;
+  for (int i = 0; i < append->GetNumberOfInputConnections(0); ++i)
+  {
+    vtkFieldData* fd = append->GetInput(i)->GetFieldData();
+    for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+    {
+      fields->AddArray(fd->GetAbstractArray(a));
+    }
+  }
+  model->SetFieldData(fields);
   photo->ShallowCopy(reader->GetPhotoOutput());
   this->UpdateProgress(1.0);
   return 1;

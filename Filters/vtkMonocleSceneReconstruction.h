@@ -11,8 +11,10 @@
  * from the scene (the filters' defaults where it is silent).
  *
  * Output 0 ("Model", vtkPolyData): the model — point data `Normals`, `TextureCoordinates` (into
- * output 1). Output 1 ("Photo", vtkImageData): the photo, the model's texture. After an update,
- * GetNumberOfStages / GetStageName / GetStageSeconds give the time of each stage that ran
+ * output 1), and the field data of both reconstructions (§4.1's `Axis`, `Radii`, `AxisPartId`,
+ * `Tilt`; §4.2's `SymmetryDirection`, `DirectionEstimated`, `DirectionResidual`, `PlaneAngle`,
+ * `Correspondences`). Output 1 ("Photo", vtkImageData): the photo, the model's texture. After an
+ * update, GetNumberOfStages / GetStageName / GetStageSeconds give the time of each stage that ran
  * ("scene", "saliency", "tracing", "curves", "NURBS fit", "cylinders", "symmetry", "model").
  * Progress is reported over the stages (the saliency dominates).
  *

@@ -204,7 +204,13 @@ P2 EstimateDirection(const std::vector<SymmetricCurve>& curves, double& residual
 /// 1e-9 of the bracket (Samples² cheap tests instead of a root search per sample over all spans).
 std::vector<double> Crossings(const NurbsCurve& b, const Sampled& bs, const P2& p, const P2& s)
 {
-  const auto g = [&](const P2& x) { return (x[0] - p[0]) * s[1] - (x[1] - p[1]) * s[0]; };
+  // a crossing at a sample within rounding of zero counts as exact: the line through a point's
+  // mirror image along s meets the partner's end sample there
+  const auto g = [&](const P2& x)
+  {
+    const double v = (x[0] - p[0]) * s[1] - (x[1] - p[1]) * s[0];
+    return std::fabs(v) < 1e-9 * (1 + std::fabs(x[0]) + std::fabs(x[1])) ? 0.0 : v;
+  };
   std::vector<double> roots;
   const std::size_t m = bs.Points.size();
   const std::size_t spans = b.IsClosed() ? m : m - 1;

@@ -239,6 +239,7 @@ import re  # noqa: E402
 assert re.match(r"^\d+\.\d+\.\d+$", monocle.__version__), monocle.__version__
 model, texture = monocle.reconstruct(os.path.join(os.path.dirname(photo), "coffee.monocle.json"))
 assert model.GetNumberOfPolys() > 1000 and texture.GetDimensions()[:2] == (600, 400)
+assert abs(monocle.array(model, "Tilt")[0] - 38.8) < 1  # the §4.1 field data survive the pipeline
 assert monocle.points(model).shape == (model.GetNumberOfPoints(), 3)
 assert monocle.array(model, "TextureCoordinates").shape == (model.GetNumberOfPoints(), 2)
 for name in ("cup.vtp", "cup.ply", "cup.obj", "cup.gltf"):
