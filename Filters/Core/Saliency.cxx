@@ -122,10 +122,6 @@ inline cfloat Mul(cfloat a, cfloat b)
 {
   return { a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real() };
 }
-inline cfloat MulConj(cfloat a, cfloat b) // a · conj(b)
-{
-  return { a.real() * b.real() + a.imag() * b.imag(), a.imag() * b.real() - a.real() * b.imag() };
-}
 
 // Tokens whose votes can reach `region`: inside region ⊕ R. `tokens` is sorted by (Y, X).
 std::vector<SaliencyToken> TokensNear(

@@ -434,12 +434,13 @@ Scene ParseScene(const std::string& text)
   {
     root = json::parse(text);
   }
-  catch (const json::parse_error& e)
+  catch (const json::exception& e)
   {
-    // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: …"
+    // "[json.exception.parse_error.101] parse error at line 3, column 5: …", or an out_of_range
+    // for a number too large for a double (found by FuzzScene)
     const std::string what = e.what();
-    const auto at = what.find("parse error");
-    Fail("(file)", "not JSON: " + (at == std::string::npos ? what : what.substr(at)));
+    const auto at = what.find("] ");
+    Fail("(file)", "not JSON: " + (at == std::string::npos ? what : what.substr(at + 2)));
   }
   ObjectReader r(root, "");
   const json& format = r.Require("format");

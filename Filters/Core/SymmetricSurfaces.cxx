@@ -161,6 +161,15 @@ P2 EstimateDirection(const std::vector<SymmetricCurve>& curves, double& residual
   // consensus: a pair partly hidden joins a visible end to a point that is not its mirror, so
   // the axis is the candidate join that most others agree with (within 2°), refined over them
   const double agree = std::cos(2.0 * Degree);
+  // ends that coincide join nothing (found by FuzzSymmetricSurfaces)
+  joins.erase(std::remove_if(joins.begin(), joins.end(),
+                [](const P2& v) { return !(std::hypot(v[0], v[1]) > 0.5); }),
+    joins.end());
+  if (joins.empty())
+  {
+    throw SymmetryError("the symmetric pairs' ends coincide: no symmetry direction can be "
+                        "estimated from them; give the direction");
+  }
   std::vector<P2> inliers;
   for (const P2& candidate : joins)
   {

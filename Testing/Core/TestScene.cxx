@@ -191,6 +191,8 @@ TEST(Scene, MalformedScenesNameTheirField)
     { "empty file", "", "(file): not JSON" },
     { "truncated", std::string(Minimal).substr(0, 80), "(file): not JSON" },
     { "top level not an object", "[1, 2]", ": expected an object" },
+    { "number too large (FuzzScene)", Edited(R"("width": 100)", R"("width": 1e71792)"),
+      "(file): not JSON: number overflow" },
     { "wrong format", Edited("monocle-scene", "monocle-nurbs"), "format: expected" },
     { "missing format", Edited(R"("format": "monocle-scene", )", ""), "format: missing" },
     { "unknown version", Edited(R"("version": 1)", R"("version": 2)"), "version: this Monocle" },

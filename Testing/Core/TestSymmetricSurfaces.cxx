@@ -277,6 +277,17 @@ TEST(SymmetricSurfaces, ClearErrors)
   p.PlaneAngle = 45;
   // a curve with no depth at all: not paired and in no surface
   fails(house.Curves, {}, p, "curve 3 has no depth");
+  // a pair of closed curves around the same centre: no direction to estimate (found by
+  // FuzzSymmetricSurfaces, which read past an empty vector here)
+  std::vector<double> ring;
+  for (int k = 0; k < 40; ++k)
+  {
+    ring.push_back(50 + 10 * std::cos(2 * M_PI * k / 40));
+    ring.push_back(50 + 10 * std::sin(2 * M_PI * k / 40));
+  }
+  monocle::NurbsFitParameters fit;
+  const auto circle = monocle::FitNurbs(ring.data(), 40, true, fit).Curve;
+  fails({ { circle, 1 }, { circle, 0 } }, {}, p, "ends coincide");
   EXPECT_THROW(monocle::PlaneAngleFromLengthRatio(
                  s, { P2{ 0, 0 }, P2{ 10, 0 } }, { P2{ 0, 0 }, P2{ 0, 10 } }, 1e-6),
     monocle::SymmetryError);
