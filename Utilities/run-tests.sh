@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The whole test suite, from a fresh Debian 12 machine: installs what is missing (as root),
 # builds Monocle against the system VTK and, as the ParaView plug-in, against ParaView's VTK,
-# and runs every test of both (rendering tests under xvfb-run). Exit status 0 only if all pass.
+# and runs every test of both (rendering tests under xvfb-run), then a one-minute libFuzzer smoke
+# run of each fuzz target (clang, ASan + UBSan; MONOCLE_FUZZ_SECONDS to change). Exit status 0
+# only if all pass.
 #
 #   bash Utilities/run-tests.sh          (MONOCLE_JOBS=N to change the build's parallelism)
 set -euo pipefail
@@ -9,6 +11,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=${MONOCLE_JOBS:-2}
 build=$root/build
 pvbuild=$root/build-paraview
+fuzzbuild=$root/build-fuzz
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 
@@ -25,6 +28,11 @@ cmake -S "$root" -B "$pvbuild" -DCMAKE_BUILD_TYPE=Release -DMONOCLE_USE_PARAVIEW
   -DParaView_DIR="$pvdir" -DPython3_EXECUTABLE=/usr/bin/python3 -DMONOCLE_WARNINGS_AS_ERRORS=ON
 cmake --build "$pvbuild" -j "$jobs"
 
+echo "== configure and build the fuzz targets (clang, ASan + UBSan, $fuzzbuild)"
+CC=clang CXX=clang++ cmake -S "$root/Testing/Fuzz" -B "$fuzzbuild" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DMONOCLE_FUZZ_SECONDS="${MONOCLE_FUZZ_SECONDS:-60}"
+cmake --build "$fuzzbuild" -j "$jobs"
+
 # Rendering needs an X server; both Debian VTK builds are X-only, so use a virtual one.
 xvfb=(xvfb-run -a -s "-screen 0 1024x768x24")
 status=0
@@ -32,6 +40,8 @@ echo "== tests of the system-VTK build"
 (cd "$build" && "${xvfb[@]}" ctest --output-on-failure -j "$jobs" --timeout 900) 2>&1 | tee -a "$log" || status=1
 echo "== tests of the ParaView plug-in build"
 (cd "$pvbuild" && "${xvfb[@]}" ctest --output-on-failure --timeout 900) 2>&1 | tee -a "$log" || status=1
+echo "== fuzz smoke runs (${MONOCLE_FUZZ_SECONDS:-60} s per target)"
+(cd "$fuzzbuild" && ctest --output-on-failure -j "$jobs" --timeout 900) 2>&1 | tee -a "$log" || status=1
 
 # One closing line for both ctest runs.
 passed=0

@@ -329,7 +329,6 @@ double NurbsCurve::ArcLength(double u0, double u1) const
 double NurbsCurve::ClosestParameter(const double* point, double* distance) const
 {
   const double a = this->GetFirstParameter(), b = this->GetLastParameter();
-  const int samples = 16 * (this->GetNumberOfControlPoints() + 1);
   const int dim = this->Dimension;
   double d[9];
   const auto squared = [&](double u)
@@ -342,10 +341,43 @@ double NurbsCurve::ClosestParameter(const double* point, double* distance) const
     }
     return d2;
   };
-  std::vector<double> grid(samples + 1), distances(samples + 1);
-  for (int i = 0; i <= samples; ++i)
+  // samples per knot span: 16, and more where the span's control polygon is long (one per unit
+  // of its length, up to 4096), so that a span sweeping far between its ends is not stepped over
+  // (FuzzNurbsFit found a fitted curve whose closest point fell between 16 samples)
+  std::vector<double> grid;
+  const int spans = this->GetNumberOfControlPoints() - this->Order + 1;
+  const auto& knots = this->Knots;
+  for (int s = 0; s < spans; ++s)
   {
-    grid[i] = a + (b - a) * i / samples;
+    const double u0 = knots[std::size_t(this->Order - 1 + s)];
+    const double u1 = knots[std::size_t(this->Order + s)];
+    if (!(u1 > u0))
+    {
+      continue;
+    }
+    double polygon = 0;
+    for (int j = s; j < s + this->Order - 1; ++j)
+    {
+      double e2 = 0;
+      for (int c = 0; c < dim; ++c)
+      {
+        const double diff = this->ControlPoints[std::size_t(dim * (j + 1) + c)] -
+          this->ControlPoints[std::size_t(dim * j + c)];
+        e2 += diff * diff;
+      }
+      polygon += std::sqrt(e2);
+    }
+    const int k = int(std::min(4096.0, 16.0 + std::ceil(polygon)));
+    for (int i = 0; i < k; ++i)
+    {
+      grid.push_back(u0 + (u1 - u0) * i / k);
+    }
+  }
+  grid.push_back(b);
+  const int samples = int(grid.size()) - 1;
+  std::vector<double> distances(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i)
+  {
     distances[i] = squared(grid[i]);
   }
   // Newton on f(u) = C'(u)·(C(u) − P) from every local minimum of the sampled distance: the

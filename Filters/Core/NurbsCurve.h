@@ -93,9 +93,10 @@ public:
     return this->ArcLength(this->GetFirstParameter(), this->GetLastParameter());
   }
 
-  /// The parameter of the curve point nearest to `point` (Dimension values): 16 samples per
-  /// control point, then Newton steps from every local minimum of the sampled distance (kept
-  /// within its neighbouring samples); *distance receives that distance.
+  /// The parameter of the curve point nearest to `point` (Dimension values): samples in every
+  /// knot span (16, plus one per unit of the span's control-polygon length, at most 4096), then
+  /// Newton steps from every local minimum of the sampled distance (kept within its neighbouring
+  /// samples); *distance receives that distance.
   double ClosestParameter(const double* point, double* distance = nullptr) const;
 
   /// 2-D curves: every parameter where the curve crosses the line through `point` with

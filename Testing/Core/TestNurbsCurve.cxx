@@ -392,3 +392,30 @@ TEST(NurbsCurve, RandomChainsNeverBreakTheFit)
   EXPECT_GT(fitted, 200);
   std::cout << fitted << " random chains fitted, " << refused << " refused\n";
 }
+
+// Found by FuzzNurbsFit: a closed six-point zigzag fitted at order 2 gives a curve sweeping far
+// between its points; ClosestParameter's 16 samples per control point stepped over the branch
+// through the last point and reported 4.3 px for a point on the curve. Now spans are sampled by
+// their control polygon's length, and the answer matches a brute-force search.
+TEST(NurbsCurve, ClosestPointOnAFarSweepingSpan)
+{
+  const double xy[] = { -1, -1, -2, -2, -3, -3, -4, -7, -6, -11, -8, -15 };
+  NurbsFitParameters p;
+  p.Order = 2;
+  p.Tolerance = 0.23;
+  const auto fit = FitNurbs(xy, 6, true, p);
+  for (int k = 0; k < 6; ++k)
+  {
+    double d = 0;
+    fit.Curve.ClosestParameter(&xy[2 * k], &d);
+    double brute = 1e9;
+    const double a = fit.Curve.GetFirstParameter(), b = fit.Curve.GetLastParameter();
+    for (int s = 0; s <= 100000; ++s)
+    {
+      const auto q = fit.Curve.Point(a + (b - a) * s / 100000);
+      brute = std::min(brute, std::hypot(q[0] - xy[2 * k], q[1] - xy[2 * k + 1]));
+    }
+    EXPECT_LE(d, brute + 1e-6) << "point " << k;
+    EXPECT_LE(d, p.Tolerance + 1e-6) << "point " << k;
+  }
+}

@@ -18,3 +18,22 @@ foreach (target IN ITEMS Scene NurbsFit SymmetricSurfaces)
   target_link_libraries(MonocleFuzz${target} PRIVATE Monocle::Core)
   target_link_options(MonocleFuzz${target} PRIVATE -fsanitize=fuzzer)
 endforeach ()
+
+# Smoke runs for the test command: each target for MONOCLE_FUZZ_SECONDS (default 60) from the
+# committed seed corpus (Testing/Fuzz/corpus/<name>), new inputs kept in the build tree. A crash,
+# a sanitizer report or a leak fails the test and leaves the input as crash-* in the build tree.
+include(CTest)
+set(MONOCLE_FUZZ_SECONDS 60 CACHE STRING "Seconds of each fuzz smoke run")
+set(corpus_NurbsFit nurbs)
+set(corpus_SymmetricSurfaces symmetric)
+set(corpus_Scene scene)
+foreach (target IN ITEMS Scene NurbsFit SymmetricSurfaces)
+  set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus-${target}")
+  file(MAKE_DIRECTORY "${work}")
+  add_test(NAME Fuzz.${target}
+    COMMAND MonocleFuzz${target} -max_total_time=${MONOCLE_FUZZ_SECONDS} -rss_limit_mb=4096
+            -timeout=10 -print_final_stats=1 "${work}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus_${target}}"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(Fuzz.${target} PROPERTIES LABELS "fuzz" TIMEOUT 600)
+endforeach ()
