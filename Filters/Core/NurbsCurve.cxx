@@ -396,35 +396,47 @@ double NurbsCurve::ClosestParameter(const double* point, double* distance) const
       bestD2 = distances[i];
       best = grid[i];
     }
-    const double lo = grid[std::max(0, i - 1)], hi = grid[std::min(samples, i + 1)];
-    double u = grid[i];
-    for (int iteration = 0; iteration < 12; ++iteration)
+    // each side of the sample on its own: a sample on a knot of a low-order curve has a
+    // different derivative either side (FuzzNurbsFit: a polyline's nearest point just before a
+    // vertex was missed by Newton steps taken with the next segment's direction)
+    const double brackets[2][2] = { { grid[std::max(0, i - 1)], grid[i] },
+      { grid[i], grid[std::min(samples, i + 1)] } };
+    for (const auto& bracket : brackets)
     {
-      this->Evaluate(u, 2, d);
-      double f = 0, df = 0;
-      for (int c = 0; c < dim; ++c)
+      const double lo = bracket[0], hi = bracket[1];
+      if (!(hi > lo))
       {
-        const double r = d[c] - point[c];
-        f += d[dim + c] * r;
-        df += d[2 * dim + c] * r + d[dim + c] * d[dim + c];
+        continue;
       }
-      if (!(std::fabs(df) > 1e-300))
+      double u = 0.5 * (lo + hi);
+      for (int iteration = 0; iteration < 12; ++iteration)
       {
-        break;
-      }
-      const double next = std::min(std::max(u - f / df, lo), hi); // stay in this bracket
-      if (std::fabs(next - u) < 1e-14 * (b - a))
-      {
+        this->Evaluate(u, 2, d);
+        double f = 0, df = 0;
+        for (int c = 0; c < dim; ++c)
+        {
+          const double r = d[c] - point[c];
+          f += d[dim + c] * r;
+          df += d[2 * dim + c] * r + d[dim + c] * d[dim + c];
+        }
+        if (!(std::fabs(df) > 1e-300))
+        {
+          break;
+        }
+        const double next = std::min(std::max(u - f / df, lo), hi); // stay in this bracket
+        if (std::fabs(next - u) < 1e-14 * (b - a))
+        {
+          u = next;
+          break;
+        }
         u = next;
-        break;
       }
-      u = next;
-    }
-    const double d2 = squared(u);
-    if (d2 < bestD2)
-    {
-      bestD2 = d2;
-      best = u;
+      const double d2 = squared(u);
+      if (d2 < bestD2)
+      {
+        bestD2 = d2;
+        best = u;
+      }
     }
   }
   if (distance)

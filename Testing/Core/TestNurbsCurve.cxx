@@ -397,14 +397,16 @@ TEST(NurbsCurve, RandomChainsNeverBreakTheFit)
 // between its points; ClosestParameter's 16 samples per control point stepped over the branch
 // through the last point and reported 4.3 px for a point on the curve. Now spans are sampled by
 // their control polygon's length, and the answer matches a brute-force search.
-TEST(NurbsCurve, ClosestPointOnAFarSweepingSpan)
+// Also found by FuzzNurbsFit: on an order-2 fit, the nearest point just before a vertex (a knot
+// where the derivative jumps) was missed by Newton steps taken with the next segment's direction;
+// now each side of a sampled minimum gets its own bracket.
+void ExpectClosestMatchesBruteForce(const double* xy, int n, bool closed, double tolerance)
 {
-  const double xy[] = { -1, -1, -2, -2, -3, -3, -4, -7, -6, -11, -8, -15 };
   NurbsFitParameters p;
   p.Order = 2;
-  p.Tolerance = 0.23;
-  const auto fit = FitNurbs(xy, 6, true, p);
-  for (int k = 0; k < 6; ++k)
+  p.Tolerance = tolerance;
+  const auto fit = FitNurbs(xy, n, closed, p);
+  for (int k = 0; k < n; ++k)
   {
     double d = 0;
     fit.Curve.ClosestParameter(&xy[2 * k], &d);
@@ -418,4 +420,12 @@ TEST(NurbsCurve, ClosestPointOnAFarSweepingSpan)
     EXPECT_LE(d, brute + 1e-6) << "point " << k;
     EXPECT_LE(d, p.Tolerance + 1e-6) << "point " << k;
   }
+}
+
+TEST(NurbsCurve, ClosestPointOnAFarSweepingSpan)
+{
+  const double zigzag[] = { -1, -1, -2, -2, -3, -3, -4, -7, -6, -11, -8, -15 };
+  ExpectClosestMatchesBruteForce(zigzag, 6, true, 0.23);
+  const double hooks[] = { 0, -1, -3, -2, -5, -4, -9, -4, -9, -6, -5, -6, -9, -8 };
+  ExpectClosestMatchesBruteForce(hooks, 7, false, 0.05);
 }
