@@ -22,7 +22,7 @@ endforeach ()
 # Smoke runs for the test command: each target for MONOCLE_FUZZ_SECONDS (default 60) from the
 # committed seed corpus (Testing/Fuzz/corpus/<name>), new inputs kept in the build tree. A crash,
 # a sanitizer report or a leak fails the test and leaves the input as crash-* in the build tree.
-include(CTest)
+enable_testing() # not include(CTest): a dependency caches BUILD_TESTING=OFF
 set(MONOCLE_FUZZ_SECONDS 60 CACHE STRING "Seconds of each fuzz smoke run")
 set(corpus_NurbsFit nurbs)
 set(corpus_SymmetricSurfaces symmetric)
