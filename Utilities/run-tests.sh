@@ -37,11 +37,11 @@ cmake --build "$fuzzbuild" -j "$jobs"
 xvfb=(xvfb-run -a -s "-screen 0 1024x768x24")
 status=0
 echo "== tests of the system-VTK build"
-(cd "$build" && "${xvfb[@]}" ctest --output-on-failure -j "$jobs" --timeout 900) 2>&1 | tee -a "$log" || status=1
+(cd "$build" && "${xvfb[@]}" ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 900) 2>&1 | tee -a "$log" || status=1
 echo "== tests of the ParaView plug-in build"
-(cd "$pvbuild" && "${xvfb[@]}" ctest --output-on-failure --timeout 900) 2>&1 | tee -a "$log" || status=1
+(cd "$pvbuild" && "${xvfb[@]}" ctest --output-on-failure --no-tests=error --timeout 900) 2>&1 | tee -a "$log" || status=1
 echo "== fuzz smoke runs (${MONOCLE_FUZZ_SECONDS:-60} s per target)"
-(cd "$fuzzbuild" && ctest --output-on-failure -j "$jobs" --timeout 900) 2>&1 | tee -a "$log" || status=1
+(cd "$fuzzbuild" && ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 900) 2>&1 | tee -a "$log" || status=1
 
 # One closing line for both ctest runs.
 passed=0
