@@ -4,6 +4,7 @@ set(classes
   vtkMonocleEdgeTracer
   vtkMonocleGeneralizedCylinder
   vtkMonocleGLTFWriter
+  vtkMonocleModelWriter
   vtkMonocleNurbsFit
   vtkMonocleNurbsReader
   vtkMonocleNurbsWriter

@@ -19,7 +19,7 @@
 // --verbose adds per-stage timings, --quiet prints only errors. Exit status 0 on success, 1 with
 // a message naming the stage on any error, 2 for a wrong command line. The same scene gives
 // byte-identical model files.
-#include "vtkMonocleGLTFWriter.h"
+#include "vtkMonocleModelWriter.h"
 #include "vtkMonocleSceneReader.h"
 #include "vtkMonocleSceneReconstruction.h"
 
@@ -29,14 +29,11 @@
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
-#include "vtkFieldData.h"
 #include "vtkImageActor.h"
 #include "vtkImageData.h"
 #include "vtkImageMapper3D.h"
 #include "vtkImageProperty.h"
 #include "vtkNew.h"
-#include "vtkOBJWriter.h"
-#include "vtkPLYWriter.h"
 #include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -44,10 +41,8 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
-#include "vtkStringArray.h"
 #include "vtkTexture.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLPolyDataWriter.h"
 
 #include <chrono>
 #include <cstdio>
@@ -83,12 +78,6 @@ std::string Extension(const std::string& path)
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
   return e;
-}
-
-std::string Stem(const std::string& path)
-{
-  const auto dot = path.find_last_of('.');
-  return path.substr(0, dot);
 }
 
 std::string BaseName(const std::string& path)
@@ -337,8 +326,7 @@ int main(int argc, char* argv[])
   }
   for (const auto& e : exports)
   {
-    const std::string ext = Extension(e);
-    if (ext != "gltf" && ext != "obj" && ext != "ply" && ext != "vtp")
+    if (!vtkMonocleModelWriter::CanWriteFile(e.c_str()))
     {
       return Usage("cannot export '" + e + "': the formats are .gltf, .obj, .ply and .vtp");
     }
@@ -380,54 +368,15 @@ int main(int argc, char* argv[])
   for (const std::string& path : exports)
   {
     const std::string ext = Extension(path);
-    const std::string texture = Stem(path) + "-texture.png"; // never the photo itself
     const auto write = [&]() -> bool
     {
-      if (ext == "gltf")
-      {
-        vtkNew<vtkMonocleGLTFWriter> writer;
-        monitor.Watch(writer);
-        writer->SetFileName(path.c_str());
-        writer->SetInputData(model);
-        writer->SetTextureData(photo);
-        writer->SetTextureFileName(reader->GetPhotoFileName()); // the photo's own bytes
-        return writer->Write() == 1;
-      }
-      if (!WritePNG(photo, texture))
-      {
-        monitor.Errors = "cannot write the texture '" + texture + "'";
-        return false;
-      }
-      if (ext == "obj")
-      {
-        vtkNew<vtkOBJWriter> writer;
-        monitor.Watch(writer);
-        writer->SetFileName(path.c_str());
-        writer->SetInputData(0, model);
-        writer->SetTextureFileName(BaseName(texture).c_str());
-        return writer->Write() == 1;
-      }
-      if (ext == "ply")
-      {
-        vtkNew<vtkPLYWriter> writer;
-        monitor.Watch(writer);
-        writer->SetFileName(path.c_str());
-        writer->SetInputData(model);
-        writer->SetFileTypeToBinary();
-        writer->AddComment("TextureFile " + BaseName(texture));
-        writer->AddComment("made by Monocle from " + BaseName(scene));
-        return writer->Write() == 1;
-      }
-      vtkNew<vtkPolyData> withTexture;
-      withTexture->ShallowCopy(model);
-      vtkNew<vtkStringArray> name;
-      name->SetName("TextureFileName");
-      name->InsertNextValue(BaseName(texture));
-      withTexture->GetFieldData()->AddArray(name);
-      vtkNew<vtkXMLPolyDataWriter> writer;
+      vtkNew<vtkMonocleModelWriter> writer; // Filters/vtkMonocleModelWriter.h: the formats
       monitor.Watch(writer);
       writer->SetFileName(path.c_str());
-      writer->SetInputData(withTexture);
+      writer->SetInputData(model);
+      writer->SetTextureData(photo);
+      writer->SetTextureFileName(reader->GetPhotoFileName()); // a glTF embeds the photo's bytes
+      writer->SetComment(("made by Monocle from " + BaseName(scene)).c_str());
       return writer->Write() == 1;
     };
     if (!RunStage(monitor, verbose, ("export ." + ext).c_str(), write))
