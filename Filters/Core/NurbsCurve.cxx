@@ -341,12 +341,45 @@ double NurbsCurve::ClosestParameter(const double* point, double* distance) const
     }
     return d2;
   };
-  // samples per knot span: 16, and more where the span's control polygon is long (one per unit
-  // of its length, up to 4096), so that a span sweeping far between its ends is not stepped over
-  // (FuzzNurbsFit found a fitted curve whose closest point fell between 16 samples)
-  std::vector<double> grid;
+  // Newton on f(u) = C'(u)·(C(u) − P) inside [lo, hi]; returns the squared distance reached.
+  const auto newton = [&](double lo, double hi, double* u)
+  {
+    *u = 0.5 * (lo + hi);
+    for (int iteration = 0; iteration < 12; ++iteration)
+    {
+      this->Evaluate(*u, 2, d);
+      double f = 0, df = 0;
+      for (int c = 0; c < dim; ++c)
+      {
+        const double r = d[c] - point[c];
+        f += d[dim + c] * r;
+        df += d[2 * dim + c] * r + d[dim + c] * d[dim + c];
+      }
+      if (!(std::fabs(df) > 1e-300))
+      {
+        break;
+      }
+      const double next = std::min(std::max(*u - f / df, lo), hi); // stay in this bracket
+      const bool converged = std::fabs(next - *u) < 1e-14 * (b - a);
+      *u = next;
+      if (converged)
+      {
+        break;
+      }
+    }
+    return squared(*u);
+  };
+  // Span by span: the distance is smooth inside a knot span but may have a corner at a knot (an
+  // order-2 curve's vertex), where its minimum can lie between the last sample of one span and
+  // the knot, with the samples still falling across the knot (FuzzNurbsFit found that case, as
+  // it did a span sweeping far between 16 samples). So each span is sampled on its own, both
+  // ends included — 16 samples and one more per unit of the span's control-polygon length, at
+  // most 4096 — and every local minimum of a span's samples, an end included, starts Newton on
+  // either side of it.
+  double best = a, bestD2 = std::numeric_limits<double>::max();
   const int spans = this->GetNumberOfControlPoints() - this->Order + 1;
   const auto& knots = this->Knots;
+  std::vector<double> grid, distances;
   for (int s = 0; s < spans; ++s)
   {
     const double u0 = knots[std::size_t(this->Order - 1 + s)];
@@ -368,74 +401,41 @@ double NurbsCurve::ClosestParameter(const double* point, double* distance) const
       polygon += std::sqrt(e2);
     }
     const int k = int(std::min(4096.0, 16.0 + std::ceil(polygon)));
-    for (int i = 0; i < k; ++i)
+    grid.resize(std::size_t(k) + 1);
+    distances.resize(grid.size());
+    for (int i = 0; i <= k; ++i)
     {
-      grid.push_back(u0 + (u1 - u0) * i / k);
+      grid[i] = i == k ? u1 : u0 + (u1 - u0) * i / k;
+      distances[i] = squared(grid[i]);
     }
-  }
-  grid.push_back(b);
-  const int samples = int(grid.size()) - 1;
-  std::vector<double> distances(grid.size());
-  for (std::size_t i = 0; i < grid.size(); ++i)
-  {
-    distances[i] = squared(grid[i]);
-  }
-  // Newton on f(u) = C'(u)·(C(u) − P) from every local minimum of the sampled distance: the
-  // nearest sample alone can sit on the wrong branch of a curve that passes near twice.
-  double best = a, bestD2 = std::numeric_limits<double>::max();
-  for (int i = 0; i <= samples; ++i)
-  {
-    const bool minimum = (i == 0 || distances[i] <= distances[i - 1]) &&
-      (i == samples || distances[i] <= distances[i + 1]);
-    if (!minimum)
+    for (int i = 0; i <= k; ++i)
     {
-      continue;
-    }
-    if (distances[i] < bestD2)
-    {
-      bestD2 = distances[i];
-      best = grid[i];
-    }
-    // each side of the sample on its own: a sample on a knot of a low-order curve has a
-    // different derivative either side (FuzzNurbsFit: a polyline's nearest point just before a
-    // vertex was missed by Newton steps taken with the next segment's direction)
-    const double brackets[2][2] = { { grid[std::max(0, i - 1)], grid[i] },
-      { grid[i], grid[std::min(samples, i + 1)] } };
-    for (const auto& bracket : brackets)
-    {
-      const double lo = bracket[0], hi = bracket[1];
-      if (!(hi > lo))
+      const bool minimum = (i == 0 || distances[i] <= distances[i - 1]) &&
+        (i == k || distances[i] <= distances[i + 1]);
+      if (!minimum)
       {
         continue;
       }
-      double u = 0.5 * (lo + hi);
-      for (int iteration = 0; iteration < 12; ++iteration)
+      if (distances[i] < bestD2)
       {
-        this->Evaluate(u, 2, d);
-        double f = 0, df = 0;
-        for (int c = 0; c < dim; ++c)
-        {
-          const double r = d[c] - point[c];
-          f += d[dim + c] * r;
-          df += d[2 * dim + c] * r + d[dim + c] * d[dim + c];
-        }
-        if (!(std::fabs(df) > 1e-300))
-        {
-          break;
-        }
-        const double next = std::min(std::max(u - f / df, lo), hi); // stay in this bracket
-        if (std::fabs(next - u) < 1e-14 * (b - a))
-        {
-          u = next;
-          break;
-        }
-        u = next;
+        bestD2 = distances[i];
+        best = grid[i];
       }
-      const double d2 = squared(u);
-      if (d2 < bestD2)
+      // each side of the sample on its own: the derivative may differ either side of a knot
+      for (const int side : { -1, 1 })
       {
-        bestD2 = d2;
-        best = u;
+        const int j = i + side;
+        if (j < 0 || j > k)
+        {
+          continue;
+        }
+        double u = 0;
+        const double d2 = newton(std::min(grid[i], grid[j]), std::max(grid[i], grid[j]), &u);
+        if (d2 < bestD2)
+        {
+          bestD2 = d2;
+          best = u;
+        }
       }
     }
   }

@@ -93,10 +93,11 @@ public:
     return this->ArcLength(this->GetFirstParameter(), this->GetLastParameter());
   }
 
-  /// The parameter of the curve point nearest to `point` (Dimension values): samples in every
-  /// knot span (16, plus one per unit of the span's control-polygon length, at most 4096), then
-  /// Newton steps from every local minimum of the sampled distance (kept within its neighbouring
-  /// samples); *distance receives that distance.
+  /// The parameter of the curve point nearest to `point` (Dimension values): every knot span is
+  /// sampled on its own, both ends included (16 samples, plus one per unit of the span's
+  /// control-polygon length, at most 4096), then Newton steps run on each side of every local
+  /// minimum of a span's samples (kept between that sample and its neighbour), so a minimum at a
+  /// knot where the curve has a corner is found too; *distance receives that distance.
   double ClosestParameter(const double* point, double* distance = nullptr) const;
 
   /// 2-D curves: every parameter where the curve crosses the line through `point` with

@@ -400,11 +400,17 @@ TEST(NurbsCurve, RandomChainsNeverBreakTheFit)
 // Also found by FuzzNurbsFit: on an order-2 fit, the nearest point just before a vertex (a knot
 // where the derivative jumps) was missed by Newton steps taken with the next segment's direction;
 // now each side of a sampled minimum gets its own bracket.
-void ExpectClosestMatchesBruteForce(const double* xy, int n, bool closed, double tolerance)
+// And again: on an order-2 fit with centripetal parameters, a chain point 0.1 % of a segment
+// before a vertex lay between the segment's last sample and the knot while the samples kept
+// falling past the knot, so no sampled minimum was near it (0.09 px reported for a point on the
+// curve). Now every span is sampled with both its ends, and a minimum at the end counts.
+void ExpectClosestMatchesBruteForce(const double* xy, int n, bool closed, double tolerance,
+  NurbsParameterization parameterization = NurbsParameterization::ChordLength)
 {
   NurbsFitParameters p;
   p.Order = 2;
   p.Tolerance = tolerance;
+  p.Parameterization = parameterization;
   const auto fit = FitNurbs(xy, n, closed, p);
   for (int k = 0; k < n; ++k)
   {
@@ -428,4 +434,6 @@ TEST(NurbsCurve, ClosestPointOnAFarSweepingSpan)
   ExpectClosestMatchesBruteForce(zigzag, 6, true, 0.23);
   const double hooks[] = { 0, -1, -3, -2, -5, -4, -9, -4, -9, -6, -5, -6, -9, -8 };
   ExpectClosestMatchesBruteForce(hooks, 7, false, 0.05);
+  const double corner[] = { -1, -2, 3, -6, 7, -2, 4, -5, 1, -6, 0, -6, 0, -6 };
+  ExpectClosestMatchesBruteForce(corner, 7, false, 0.05, NurbsParameterization::Centripetal);
 }
