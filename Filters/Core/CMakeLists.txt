@@ -17,6 +17,7 @@ set(monocle_core_sources
   NurbsIO.cxx
   Saliency.cxx
   Scene.cxx
+  SceneEditor.cxx
   SmoothLocalSymmetry.cxx
   SymmetricSurfaces.cxx
   WorkQueue.cxx)
@@ -32,6 +33,7 @@ set(monocle_core_headers
   Roots.h
   Saliency.h
   Scene.h
+  SceneEditor.h
   SmoothLocalSymmetry.h
   SymmetricSurfaces.h
   WorkQueue.h)
