@@ -60,7 +60,7 @@ set(monocle_vtk_components
   CommonCore CommonDataModel CommonExecutionModel
   # examples and tests
   IOImage IOGeometry IOPLY IOXML FiltersCore ImagingCore ImagingColor ImagingSources ImagingGeneral RenderingCore
-  RenderingOpenGL2 InteractionStyle TestingRendering FiltersModeling Python WrappingPythonCore)
+  RenderingOpenGL2 RenderingFreeType InteractionStyle InteractionWidgets TestingRendering FiltersModeling Python WrappingPythonCore)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${monocle_vtk_components})
 message(STATUS "Monocle: VTK ${VTK_VERSION} (${VTK_DIR})")
 
@@ -68,7 +68,8 @@ add_subdirectory(Filters/Core)
 
 vtk_module_scan(
   MODULE_FILES        "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-  REQUEST_MODULES     Monocle::Filters
+                      "${CMAKE_CURRENT_SOURCE_DIR}/Widgets/vtk.module"
+  REQUEST_MODULES     Monocle::Filters Monocle::Widgets
   PROVIDES_MODULES    monocle_modules
   ENABLE_TESTS        OFF
   HIDE_MODULES_FROM_CACHE ON)

@@ -260,6 +260,29 @@ void AddSceneFieldData(const monocle::Scene& scene, const std::string& text, vtk
 } // namespace
 
 //------------------------------------------------------------------------------
+bool vtkMonocleSceneReader::AddSceneFieldData(
+  const std::string& sceneJSON, vtkFieldData* fieldData, std::string* error)
+{
+  try
+  {
+    const monocle::Scene scene = monocle::ParseScene(sceneJSON);
+    if (fieldData)
+    {
+      ::AddSceneFieldData(scene, sceneJSON, fieldData);
+    }
+    return true;
+  }
+  catch (const monocle::SceneError& e)
+  {
+    if (error)
+    {
+      *error = e.what();
+    }
+    return false;
+  }
+}
+
+//------------------------------------------------------------------------------
 int vtkMonocleSceneReader::RequestData(vtkInformationVector* outputVector)
 {
   vtkImageData* photo = vtkImageData::GetData(outputVector, 0);
@@ -342,8 +365,8 @@ int vtkMonocleSceneReader::RequestData(vtkInformationVector* outputVector)
   seeds->SetVerts(seedVerts);
   drawn->SetPoints(drawnPoints);
   drawn->SetLines(drawnLines);
-  AddSceneFieldData(impl.Scene, impl.Text, seeds->GetFieldData());
-  AddSceneFieldData(impl.Scene, impl.Text, drawn->GetFieldData());
+  ::AddSceneFieldData(impl.Scene, impl.Text, seeds->GetFieldData());
+  ::AddSceneFieldData(impl.Scene, impl.Text, drawn->GetFieldData());
   return 1;
 }
 

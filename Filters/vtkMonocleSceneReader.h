@@ -34,6 +34,7 @@
 #include "vtkAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
+#include <string> // for AddSceneFieldData
 
 class vtkImageData;
 class vtkMonocleEdgeTracer;
@@ -42,6 +43,7 @@ class vtkMonocleNurbsFit;
 class vtkMonocleSaliency;
 class vtkMonocleSymmetricSurfaces;
 class vtkPolyData;
+class vtkFieldData;
 
 class MONOCLEFILTERS_EXPORT vtkMonocleSceneReader : public vtkAlgorithm
 {
@@ -54,6 +56,13 @@ public:
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
   ///@}
+
+  /// The relations of a scene (its JSON text) as the field data of the labelling contract
+  /// (Labels.h: Attachments, FlipDepthPartIds, PartDepthOffsets, Surfaces,
+  /// UnmirroredSurfaceIds, QuadricSurfaceIds) plus `SceneJSON`, the text: what outputs 1 and 2
+  /// carry. False (and nothing added) when the text is not a valid scene; *error says why.
+  static bool AddSceneFieldData(
+    const std::string& sceneJSON, vtkFieldData* fieldData, std::string* error = nullptr);
 
   vtkImageData* GetPhotoOutput();
   vtkPolyData* GetSeedsOutput();

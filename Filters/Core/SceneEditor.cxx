@@ -297,25 +297,29 @@ void SceneEditor::AttachPart(int child, std::optional<int> parent)
   this->Commit(std::move(next));
 }
 
-void SceneEditor::FlipPartDepth(int part)
+void SceneEditor::FlipPartDepth(const std::vector<int>& ids)
 {
   Scene next = this->Current;
   auto& parts = Parts(next);
-  auto it = std::find_if(parts.begin(), parts.end(), [&](const ScenePart& p) { return p.Id == part; });
-  if (it == parts.end())
+  for (int part : ids)
   {
-    ScenePart p;
-    p.Id = part;
-    parts.push_back(p);
-    it = parts.end() - 1;
-  }
-  if (it->FlipDepth.value_or(false))
-  {
-    it->FlipDepth.reset();
-  }
-  else
-  {
-    it->FlipDepth = true;
+    auto it =
+      std::find_if(parts.begin(), parts.end(), [&](const ScenePart& p) { return p.Id == part; });
+    if (it == parts.end())
+    {
+      ScenePart p;
+      p.Id = part;
+      parts.push_back(p);
+      it = parts.end() - 1;
+    }
+    if (it->FlipDepth.value_or(false))
+    {
+      it->FlipDepth.reset();
+    }
+    else
+    {
+      it->FlipDepth = true;
+    }
   }
   this->Commit(std::move(next));
 }

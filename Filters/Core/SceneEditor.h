@@ -41,7 +41,10 @@ class SceneEditor
 public:
   static constexpr std::size_t HistoryLimit = 1000;
 
-  explicit SceneEditor(Scene scene = {});
+  /// No scene yet (no photo): every edit is refused until Reset.
+  SceneEditor() = default;
+  /// Edits `scene` (validated: SceneError if invalid).
+  explicit SceneEditor(Scene scene);
 
   const Scene& GetScene() const { return this->Current; }
   /// Replaces the scene (opening a file): validated; clears the history.
@@ -64,12 +67,13 @@ public:
 
   ///@{
   /// Parts (§4.1): NewPart starts a part and makes it current; AttachPart gives `child` the
-  /// parent `parent` (std::nullopt detaches); FlipPartDepth toggles the part's flipDepth.
+  /// parent `parent` (std::nullopt detaches); FlipPartDepth toggles the parts' flipDepth (one
+  /// undo step for all).
   int NewPart();
   int GetCurrentPart() const { return this->CurrentPart; }
   void SetCurrentPart(int part) { this->CurrentPart = part; }
   void AttachPart(int child, std::optional<int> parent);
-  void FlipPartDepth(int part);
+  void FlipPartDepth(const std::vector<int>& parts);
   ///@}
 
   ///@{

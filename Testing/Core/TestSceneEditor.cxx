@@ -125,12 +125,12 @@ TEST(SceneEditor, PairsSurfacesAndPartsStayConsistent)
   const int handle = p.AddTracedCurve({ 50, 50 });
   EXPECT_EQ(p.FindCurve(handle)->Part, 1);
   p.AttachPart(1, 0);
-  p.FlipPartDepth(1);
+  p.FlipPartDepth({ 1 });
   ASSERT_TRUE(p.GetScene().Parts.has_value());
   ASSERT_EQ(p.GetScene().Parts->size(), 2u);
   EXPECT_EQ(p.GetScene().Parts->at(1).Parent, 0);
   EXPECT_TRUE(p.GetScene().Parts->at(1).FlipDepth.value_or(false));
-  p.FlipPartDepth(1);
+  p.FlipPartDepth({ 1 });
   EXPECT_FALSE(p.GetScene().Parts->at(1).FlipDepth.has_value());
   EXPECT_EQ(p.NewPart(), 2); // listed now: the new part is listed too
   EXPECT_EQ(p.GetScene().Parts->size(), 3u);

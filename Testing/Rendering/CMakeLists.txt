@@ -88,3 +88,18 @@ foreach (example IN ITEMS coffee blox)
   set_tests_properties(Rendering.Modeler-${example}.OrbitIsNotOriginal PROPERTIES
     FIXTURES_REQUIRED "Modeler-${example}-orbit;Modeler-${example}-original" LABELS "rendering")
 endforeach ()
+
+# vtkMonocleTraceWidget from a recorded event log (Testing/Data/TraceWidget-coffee.log).
+add_executable(TestTraceWidget TestTraceWidget.cxx)
+target_link_libraries(TestTraceWidget PRIVATE MonocleImageComparison Monocle::Filters
+  Monocle::Widgets VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::InteractionWidgets)
+target_compile_definitions(TestTraceWidget PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\""
+  "TEMPORARY_DIR=\"${monocle_rendering_tmp}\"")
+vtk_module_autoinit(TARGETS TestTraceWidget MODULES Monocle::Filters Monocle::Widgets
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
+monocle_set_warnings(TestTraceWidget)
+add_test(NAME Rendering.TraceWidget
+  COMMAND TestTraceWidget "${CMAKE_SOURCE_DIR}/Testing/Data/TraceWidget-coffee.log"
+    -V "${MONOCLE_BASELINE_DIR}/TestTraceWidget.png" -T "${monocle_rendering_tmp}")
+set_tests_properties(Rendering.TraceWidget PROPERTIES LABELS "rendering" TIMEOUT 120)

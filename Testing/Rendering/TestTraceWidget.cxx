@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkMonocleTraceWidget driven by a recorded event log (vtkInteractorEventRecorder), replayed
+// offscreen: trace three edges of the coffee photo with three clicks, select the two sides
+// (click, shift-click) and label them limb, label the rim cross-section, undo, redo, show the
+// help. Asserts the curves, their labels, the events, the scene the widget saves and reloads,
+// and the rendered window against a baseline.
+//
+//   TestTraceWidget LOG -V BASELINE.png -T TMPDIR   replay LOG and check
+//   TestTraceWidget --record LOG                    write LOG from the scripted session
+#include "MonocleImageComparison.h"
+
+#include "vtkMonocleSaliency.h"
+#include "vtkMonocleTraceRepresentation.h"
+#include "vtkMonocleTraceWidget.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageActor.h"
+#include "vtkImageData.h"
+#include "vtkImageMapper3D.h"
+#include "vtkInteractorEventRecorder.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace
+{
+int Failures = 0;
+#define CHECK(condition)                                                                        \
+  do                                                                                            \
+  {                                                                                             \
+    if (!(condition))                                                                           \
+    {                                                                                           \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": failed: " #condition "\n";                \
+      ++Failures;                                                                               \
+    }                                                                                           \
+  } while (false)
+
+int Edits = 0, Changes = 0;
+void Count(vtkObject*, unsigned long event, void*, void*)
+{
+  (event == vtkCommand::EndInteractionEvent ? Edits : Changes)++;
+}
+
+// display position of photo pixel (x, y down) — FramePhoto maps one pixel to one pixel
+void Display(vtkRenderer* renderer, double x, double yDown, int height, int* X, int* Y)
+{
+  renderer->SetWorldPoint(x, (height - 1) - yDown, 0, 1);
+  renderer->WorldToDisplay();
+  double d[3];
+  renderer->GetDisplayPoint(d);
+  *X = int(std::lround(d[0]));
+  *Y = int(std::lround(d[1]));
+}
+
+// a point of curve `index` of the widget's curves (its middle point)
+void OnCurve(vtkMonocleTraceRepresentation* rep, int index, double* x, double* y)
+{
+  vtkNew<vtkPolyData> curves;
+  rep->GetCurves(curves);
+  vtkNew<vtkIdList> ids;
+  curves->GetCellPoints(index, ids);
+  double p[3];
+  curves->GetPoint(ids->GetId(ids->GetNumberOfIds() / 2), p);
+  *x = p[0];
+  *y = p[1];
+}
+
+void Click(vtkRenderWindowInteractor* iren, int X, int Y, bool shift = false)
+{
+  iren->SetEventInformation(X, Y, 0, shift ? 1 : 0);
+  iren->InvokeEvent(vtkCommand::MouseMoveEvent);
+  iren->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+  iren->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+}
+
+void Key(vtkRenderWindowInteractor* iren, char code, const char* sym, bool control = false)
+{
+  const int* p = iren->GetEventPosition();
+  iren->SetEventInformation(p[0], p[1], control ? 1 : 0, 0, code, 1, sym);
+  iren->InvokeEvent(vtkCommand::KeyPressEvent);
+  iren->InvokeEvent(vtkCommand::CharEvent);
+  iren->InvokeEvent(vtkCommand::KeyReleaseEvent);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const bool record = argc > 2 && std::strcmp(argv[1], "--record") == 0;
+  const char* log = record ? argv[2] : (argc > 1 ? argv[1] : nullptr);
+  if (!log)
+  {
+    std::cerr << "usage: TestTraceWidget LOG -V BASELINE -T TMP | --record LOG\n";
+    return 2;
+  }
+  vtkNew<vtkPNGReader> photo;
+  photo->SetFileName(MONOCLE_DATA_DIR "/coffee.png");
+  vtkNew<vtkMonocleSaliency> saliency;
+  saliency->SetInputConnection(photo->GetOutputPort());
+  saliency->Update();
+  const int width = 600, height = 400;
+
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  monocle::testing::FramePhoto(window, renderer, width, height);
+  vtkNew<vtkImageActor> image;
+  image->GetMapper()->SetInputConnection(photo->GetOutputPort());
+  renderer->AddActor(image);
+  vtkNew<vtkRenderWindowInteractor> iren;
+  iren->SetRenderWindow(window);
+  iren->Initialize();
+
+  vtkNew<vtkMonocleTraceRepresentation> rep;
+  rep->SetSaliency(saliency->GetOutput());
+  const std::string scene = std::string(TEMPORARY_DIR) + "/TraceWidget.monocle.json";
+  CHECK(rep->NewScene(MONOCLE_DATA_DIR "/coffee.png", scene.c_str()) == 1);
+  vtkNew<vtkMonocleTraceWidget> widget;
+  widget->SetInteractor(iren);
+  widget->SetDefaultRenderer(renderer);
+  widget->SetRepresentation(rep);
+  widget->On();
+  vtkNew<vtkCallbackCommand> count;
+  count->SetCallback(Count);
+  widget->AddObserver(vtkCommand::InteractionEvent, count);
+  widget->AddObserver(vtkCommand::EndInteractionEvent, count);
+  window->Render();
+
+  vtkNew<vtkInteractorEventRecorder> recorder;
+  recorder->SetInteractor(iren);
+  recorder->SetFileName(log);
+  if (record)
+  {
+    recorder->On();
+    recorder->Record();
+    int X, Y;
+    // the cup's left side, its right side, its rim (photo pixels, y down)
+    const double clicks[3][2] = { { 183, 150 }, { 400, 150 }, { 291, 14 } };
+    for (const auto& c : clicks)
+    {
+      Display(renderer, c[0], c[1], height, &X, &Y);
+      Click(iren, X, Y);
+    }
+    double x, y;
+    OnCurve(rep, 0, &x, &y);
+    Click(iren, int(std::lround(x)), int(std::lround(y)));
+    OnCurve(rep, 1, &x, &y);
+    Click(iren, int(std::lround(x)), int(std::lround(y)), true);
+    Key(iren, 'l', "l");
+    OnCurve(rep, 2, &x, &y);
+    Click(iren, int(std::lround(x)), int(std::lround(y)));
+    Key(iren, 'c', "c");
+    Key(iren, 'z', "z");
+    Key(iren, 25, "y", true); // Ctrl+Y
+    Key(iren, 'h', "h");
+    recorder->Stop();
+    recorder->Off();
+    std::cout << "recorded " << log << "\n";
+    return Failures ? 1 : 0;
+  }
+
+  recorder->Play();
+  std::cout << "status: " << rep->GetStatusText() << "\n";
+  // three clicks, three curves; labels as keyed after the undo and redo
+  CHECK(rep->GetNumberOfCurves() == 3);
+  vtkNew<vtkPolyData> curves;
+  rep->GetCurves(curves);
+  CHECK(curves->GetNumberOfCells() == 3);
+  vtkDataArray* labels = curves->GetCellData()->GetArray("Label");
+  vtkDataArray* ids = curves->GetCellData()->GetArray("CurveId");
+  vtkDataArray* parts = curves->GetCellData()->GetArray("PartId");
+  CHECK(labels && ids && parts && curves->GetCellData()->GetArray("Partner"));
+  if (labels && ids && parts)
+  {
+    const int expected[3] = { 1, 1, 2 }; // limb, limb, cross-section
+    for (int k = 0; k < 3; ++k)
+    {
+      CHECK(int(labels->GetComponent(k, 0)) == expected[k]);
+      CHECK(int(ids->GetComponent(k, 0)) == k);
+      CHECK(int(parts->GetComponent(k, 0)) == 0);
+    }
+  }
+  for (vtkIdType k = 0; k < curves->GetNumberOfCells(); ++k)
+  {
+    CHECK(curves->GetCell(k)->GetNumberOfPoints() >= 20); // traced edges, not stubs
+  }
+  CHECK(curves->GetFieldData()->GetAbstractArray("SceneJSON") != nullptr);
+  // 3 adds + 2 labels + undo + redo; every move, click and key changed something
+  std::cout << "edits " << Edits << ", changes " << Changes << "\n";
+  CHECK(Edits == 7);
+  CHECK(Changes >= 14);
+  CHECK(rep->GetHelpVisibility() == 1);
+  CHECK(rep->CanUndo() == 1 && rep->CanRedo() == 0);
+  // the scene saves, and reloads into a new representation as the same curves
+  CHECK(rep->SaveScene(scene.c_str()) == 1);
+  vtkNew<vtkMonocleTraceRepresentation> reloaded;
+  reloaded->SetSaliency(saliency->GetOutput());
+  CHECK(reloaded->LoadScene(scene.c_str()) == 1);
+  CHECK(reloaded->GetSceneJSON() == rep->GetSceneJSON());
+  vtkNew<vtkPolyData> again;
+  reloaded->GetCurves(again);
+  CHECK(again->GetNumberOfPoints() == curves->GetNumberOfPoints());
+  // a click far from any edge adds nothing and says why
+  rep->Preview(5, 395);
+  CHECK(rep->AcceptPreview() == 0);
+  CHECK(std::string(rep->GetStatusText()).find("No edge") != std::string::npos);
+  CHECK(rep->GetNumberOfCurves() == 3);
+  rep->ClearPreview();
+  rep->SetStatusText("3 curves: limb, limb, cross-section");
+  if (Failures)
+  {
+    std::cerr << Failures << " check(s) failed\n";
+    return 1;
+  }
+  return monocle::testing::CompareWithBaseline(window, argc - 1, argv + 1);
+}

@@ -1,0 +1,10 @@
+# Monocle::Widgets — vtkMonocleTraceWidget and its representation (issue: the interactive widget).
+# Built with the system VTK only (the ParaView plug-in has no use for a render-window widget).
+vtk_module_add_module(Monocle::Widgets
+  CLASSES vtkMonocleTraceRepresentation vtkMonocleTraceWidget)
+vtk_module_link(Monocle::Widgets PRIVATE $<BUILD_INTERFACE:Monocle::Core>)
+set(_monocle_warnings -Wall -Wextra)
+if (MONOCLE_WARNINGS_AS_ERRORS)
+  list(APPEND _monocle_warnings -Werror)
+endif ()
+vtk_module_compile_options(Monocle::Widgets PRIVATE ${_monocle_warnings})

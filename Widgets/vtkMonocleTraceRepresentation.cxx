@@ -1,0 +1,1220 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkMonocleTraceRepresentation.h"
+
+#include "vtkMonocleEdgeTracer.h"
+#include "vtkMonocleNurbsFit.h"
+#include "vtkMonocleSceneReader.h"
+
+#include "EdgeTracer.h"
+#include "FileIO.h"
+#include "NurbsCurve.h"
+#include "Scene.h"
+#include "SceneEditor.h"
+
+#include "vtkActor2D.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCoordinate.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper2D.h"
+#include "vtkPropCollection.h"
+#include "vtkProperty2D.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkViewport.h"
+#include "vtkWindow.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkMonocleTraceRepresentation);
+
+namespace
+{
+using Point2 = std::array<double, 2>;
+
+// what was drawn for one curve of the scene (world frame)
+struct CurveGeometry
+{
+  std::optional<Point2> Seed;  // the scene's seed or
+  std::vector<Point2> Drawn;   // drawn points this geometry was made from (scene frame)
+  std::vector<Point2> Chain;   // traced edge or drawn points, world frame
+  std::vector<Point2> Fitted;  // its NURBS fit (§3), sampled, world frame
+  bool Closed = false;
+  bool Traced = false;         // false: the seed traced nothing (Reason says why)
+  std::string Reason;
+  std::array<int, 3> Edge = { -1, -1, 0 }; // first pixel and length: equal edges, equal keys
+};
+
+vtkSmartPointer<vtkActor2D> OverlayActor(vtkPolyData* data, const double rgb[3], double width)
+{
+  vtkNew<vtkCoordinate> world;
+  world->SetCoordinateSystemToWorld();
+  vtkNew<vtkPolyDataMapper2D> mapper;
+  mapper->SetInputData(data);
+  mapper->SetTransformCoordinate(world);
+  mapper->SetColorModeToDirectScalars();
+  auto actor = vtkSmartPointer<vtkActor2D>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  actor->GetProperty()->SetLineWidth(float(width));
+  actor->GetProperty()->SetPointSize(float(2 * width + 3));
+  return actor;
+}
+
+const unsigned char LabelColours[monocle::CurveLabelCount][3] = {
+  { 255, 255, 255 }, // unlabelled
+  { 60, 220, 60 },   // limb
+  { 40, 220, 255 },  // cross-section
+  { 255, 60, 255 },  // symmetric
+  { 255, 150, 30 },  // surface
+};
+} // namespace
+
+struct vtkMonocleTraceRepresentation::Internals
+{
+  vtkSmartPointer<vtkImageData> Saliency;
+  vtkSmartPointer<vtkFloatArray> Maps[4];
+  monocle::SaliencyView View;
+  double Origin[3] = { 0, 0, 0 }, Spacing[3] = { 1, 1, 1 };
+  vtkNew<vtkMonocleEdgeTracer> TracerParameters;
+  vtkNew<vtkMonocleNurbsFit> FitParameters;
+  vtkMTimeType GeometryTime = 0; // parameters' time the geometry was made with
+
+  monocle::SceneEditor Editor;
+  std::map<int, CurveGeometry> Geometry;
+  std::vector<int> Selected;
+
+  monocle::TracedEdge PreviewEdge;
+  std::vector<Point2> PreviewJunctions;
+  bool HasPreview = false;
+  Point2 PreviewClick = { 0, 0 };
+  std::string Status;
+
+  vtkNew<vtkPolyData> CurvesData, SelectionData, PreviewData, JunctionData;
+  vtkSmartPointer<vtkActor2D> CurvesActor, SelectionActor, PreviewActor, JunctionActor;
+  vtkNew<vtkTextActor> StatusActor, HelpActor;
+
+  // ---------------------------------------------------------------- frames
+  int Height() const { return this->View.Height; }
+  Point2 PixelToWorld(double i, double j) const
+  {
+    return { this->Origin[0] + i * this->Spacing[0], this->Origin[1] + j * this->Spacing[1] };
+  }
+  Point2 WorldToPixel(double x, double y) const
+  {
+    return { (x - this->Origin[0]) / this->Spacing[0], (y - this->Origin[1]) / this->Spacing[1] };
+  }
+  Point2 SceneToWorld(const Point2& p) const
+  {
+    const Point2 ij = monocle::SceneToImageFrame(p, this->Height());
+    return this->PixelToWorld(ij[0], ij[1]);
+  }
+  Point2 WorldToScene(double x, double y) const
+  {
+    return monocle::ImageFrameToScene(this->WorldToPixel(x, y), this->Height());
+  }
+
+  // ---------------------------------------------------------------- parameters
+  monocle::EdgeTracerParameters TracingParameters() const
+  {
+    monocle::EdgeTracerParameters p;
+    vtkMonocleEdgeTracer* t = this->TracerParameters;
+    p.SearchRadius = t->GetSearchRadius();
+    p.MinimumSaliency = t->GetMinimumSaliency();
+    p.JunctionThreshold = t->GetJunctionThreshold();
+    p.JunctionMinimumLambda2 = t->GetJunctionMinimumLambda2();
+    p.JunctionRadius = t->GetJunctionRadius();
+    p.MaximumLength = t->GetMaximumLength();
+    return p;
+  }
+
+  // the scene's tracing and fitting onto the holders (absent: the filters' defaults)
+  void ApplySceneParameters(const monocle::Scene& s)
+  {
+    vtkNew<vtkMonocleEdgeTracer> d;
+    vtkNew<vtkMonocleNurbsFit> f;
+    vtkMonocleEdgeTracer* t = this->TracerParameters;
+    t->SetSearchRadius(s.Tracing.SearchRadius.value_or(d->GetSearchRadius()));
+    t->SetMinimumSaliency(s.Tracing.MinimumSaliency.value_or(d->GetMinimumSaliency()));
+    t->SetJunctionThreshold(s.Tracing.JunctionThreshold.value_or(d->GetJunctionThreshold()));
+    t->SetJunctionMinimumLambda2(
+      s.Tracing.JunctionMinimumLambda2.value_or(d->GetJunctionMinimumLambda2()));
+    t->SetJunctionRadius(s.Tracing.JunctionRadius.value_or(d->GetJunctionRadius()));
+    t->SetMaximumLength(s.Tracing.MaximumLength.value_or(d->GetMaximumLength()));
+    this->FitParameters->SetOrder(s.Fitting.Order.value_or(f->GetOrder()));
+    this->FitParameters->SetTolerance(s.Fitting.Tolerance.value_or(f->GetTolerance()));
+  }
+
+  // the holders' values into a copy of the scene: kept as written when equal, absent when the
+  // default, written otherwise — what the reconstruction must trace and fit with
+  template <typename T>
+  static void Record(std::optional<T>& field, T value, T defaultValue)
+  {
+    if (field && *field == value)
+    {
+      return;
+    }
+    if (value == defaultValue)
+    {
+      field.reset();
+    }
+    else
+    {
+      field = value;
+    }
+  }
+  monocle::Scene SceneWithParameters() const
+  {
+    monocle::Scene s = this->Editor.GetScene();
+    vtkNew<vtkMonocleEdgeTracer> d;
+    vtkNew<vtkMonocleNurbsFit> f;
+    vtkMonocleEdgeTracer* t = this->TracerParameters;
+    Record(s.Tracing.SearchRadius, t->GetSearchRadius(), d->GetSearchRadius());
+    Record(s.Tracing.MinimumSaliency, t->GetMinimumSaliency(), d->GetMinimumSaliency());
+    Record(s.Tracing.JunctionThreshold, t->GetJunctionThreshold(), d->GetJunctionThreshold());
+    Record(s.Tracing.JunctionMinimumLambda2, t->GetJunctionMinimumLambda2(),
+      d->GetJunctionMinimumLambda2());
+    Record(s.Tracing.JunctionRadius, t->GetJunctionRadius(), d->GetJunctionRadius());
+    Record(s.Tracing.MaximumLength, t->GetMaximumLength(), d->GetMaximumLength());
+    Record(s.Fitting.Order, this->FitParameters->GetOrder(), f->GetOrder());
+    Record(s.Fitting.Tolerance, this->FitParameters->GetTolerance(), f->GetTolerance());
+    return s;
+  }
+
+  // ---------------------------------------------------------------- tracing
+  /// §2.2–2.3 from the world point (x, y): the traced edge and its junctions, or the reason.
+  bool Trace(double x, double y, monocle::TracedEdge* edge, std::vector<Point2>* junctions,
+    std::string* reason) const
+  {
+    if (!this->Saliency)
+    {
+      *reason = "no saliency yet: set the photo's saliency (SetSaliency)";
+      return false;
+    }
+    const Point2 ij = this->WorldToPixel(x, y);
+    try
+    {
+      const monocle::EdgeTracer tracer(this->View, this->TracingParameters());
+      const monocle::TraceResult r = tracer.TraceSeeds({ ij[0], ij[1] });
+      const monocle::SeedResult& seed = r.Seeds.at(0);
+      if (seed.Status != monocle::SeedStatus::Traced)
+      {
+        *reason = seed.Reason;
+        return false;
+      }
+      *edge = r.Edges.at(std::size_t(seed.Edge));
+      if (junctions)
+      {
+        junctions->clear();
+        for (int end : { edge->StartJunction, edge->EndJunction })
+        {
+          if (end >= 0)
+          {
+            const auto& j = r.Junctions.at(std::size_t(end));
+            junctions->push_back(this->PixelToWorld(j.X, j.Y));
+          }
+        }
+      }
+      return true;
+    }
+    catch (const std::exception& e)
+    {
+      *reason = e.what();
+      return false;
+    }
+  }
+
+  std::vector<Point2> EdgeWorldPoints(const monocle::TracedEdge& edge) const
+  {
+    std::vector<Point2> points;
+    for (const auto& q : edge.Points)
+    {
+      points.push_back(this->PixelToWorld(q.SubX, q.SubY));
+    }
+    return points;
+  }
+
+  static std::array<int, 3> EdgeKey(const monocle::TracedEdge& edge)
+  {
+    if (edge.Points.empty())
+    {
+      return { -1, -1, 0 };
+    }
+    return { edge.Points.front().X, edge.Points.front().Y, int(edge.Points.size()) };
+  }
+
+  /// §3: the NURBS fit of a chain, sampled (the chain itself when it cannot be fitted).
+  std::vector<Point2> Fit(const std::vector<Point2>& chain, bool closed) const
+  {
+    if (chain.size() < 2)
+    {
+      return chain;
+    }
+    std::vector<double> xy;
+    for (const auto& p : chain)
+    {
+      const Point2 ij = this->WorldToPixel(p[0], p[1]);
+      xy.push_back(ij[0]);
+      xy.push_back(ij[1]);
+    }
+    try
+    {
+      monocle::NurbsFitParameters parameters;
+      parameters.Order = this->FitParameters->GetOrder();
+      parameters.Tolerance = this->FitParameters->GetTolerance();
+      const auto fit = monocle::FitNurbs(xy.data(), int(chain.size()), closed, parameters);
+      const double a = fit.Curve.GetFirstParameter(), b = fit.Curve.GetLastParameter();
+      const int samples = int(std::min<std::size_t>(2000, 2 * chain.size() + 8));
+      std::vector<Point2> sampled;
+      for (int i = 0; i <= samples; ++i)
+      {
+        const auto q = fit.Curve.Point(a + (b - a) * i / samples);
+        sampled.push_back(this->PixelToWorld(q[0], q[1]));
+      }
+      return sampled;
+    }
+    catch (const std::exception&)
+    {
+      return chain;
+    }
+  }
+
+  /// Brings the drawn geometry up to date with the scene (only changed curves are traced again).
+  void UpdateGeometry()
+  {
+    const vtkMTimeType parameters =
+      std::max(this->TracerParameters->GetMTime(), this->FitParameters->GetMTime());
+    if (parameters != this->GeometryTime)
+    {
+      this->Geometry.clear();
+      this->GeometryTime = parameters;
+    }
+    std::map<int, CurveGeometry> next;
+    for (const monocle::SceneCurve& c : this->Editor.GetScene().Curves)
+    {
+      const auto old = this->Geometry.find(c.Id);
+      const bool closed = c.Closed.value_or(false);
+      if (old != this->Geometry.end() && old->second.Seed == c.Seed &&
+        old->second.Drawn == c.Points && (c.Seed || old->second.Closed == closed))
+      {
+        next[c.Id] = old->second;
+        continue;
+      }
+      CurveGeometry g;
+      g.Seed = c.Seed;
+      g.Drawn = c.Points;
+      if (c.Seed)
+      {
+        const Point2 w = this->SceneToWorld(*c.Seed);
+        monocle::TracedEdge edge;
+        g.Traced = this->Trace(w[0], w[1], &edge, nullptr, &g.Reason);
+        if (g.Traced)
+        {
+          g.Chain = this->EdgeWorldPoints(edge);
+          g.Closed = edge.Closed;
+          g.Edge = EdgeKey(edge);
+        }
+      }
+      else
+      {
+        g.Traced = true;
+        g.Closed = closed;
+        for (const auto& p : c.Points)
+        {
+          g.Chain.push_back(this->SceneToWorld(p));
+        }
+      }
+      g.Fitted = this->Fit(g.Chain, g.Closed);
+      next[c.Id] = g;
+    }
+    this->Geometry.swap(next);
+    // a selection of deleted curves (after an undo, say) is dropped
+    this->Selected.erase(std::remove_if(this->Selected.begin(), this->Selected.end(),
+                           [&](int id) { return !this->Geometry.count(id); }),
+      this->Selected.end());
+  }
+
+  // ---------------------------------------------------------------- drawing
+  void Polylines(const std::vector<const std::vector<Point2>*>& lines,
+    const std::vector<bool>& closed, vtkPolyData* data) const
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> cells;
+    const double z = this->Origin[2];
+    for (std::size_t k = 0; k < lines.size(); ++k)
+    {
+      const auto& line = *lines[k];
+      if (line.empty())
+      {
+        continue;
+      }
+      const vtkIdType first = points->GetNumberOfPoints();
+      cells->InsertNextCell(vtkIdType(line.size() + (closed[k] ? 1 : 0)));
+      for (const auto& p : line)
+      {
+        cells->InsertCellPoint(points->InsertNextPoint(p[0], p[1], z));
+      }
+      if (closed[k])
+      {
+        cells->InsertCellPoint(first);
+      }
+    }
+    data->Initialize();
+    data->SetPoints(points);
+    data->SetLines(cells);
+  }
+
+  void Rebuild()
+  {
+    this->UpdateGeometry();
+    std::vector<const std::vector<Point2>*> lines, selected;
+    std::vector<bool> closed, selectedClosed;
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    for (const monocle::SceneCurve& c : this->Editor.GetScene().Curves)
+    {
+      const CurveGeometry& g = this->Geometry[c.Id];
+      if (g.Fitted.empty())
+      {
+        continue;
+      }
+      lines.push_back(&g.Fitted);
+      closed.push_back(false); // the samples of a closed fit already come back to the start
+      colours->InsertNextTypedTuple(LabelColours[int(c.Label) % monocle::CurveLabelCount]);
+      if (std::find(this->Selected.begin(), this->Selected.end(), c.Id) != this->Selected.end())
+      {
+        selected.push_back(&g.Fitted);
+        selectedClosed.push_back(false);
+      }
+    }
+    this->Polylines(selected, selectedClosed, this->SelectionData);
+    this->Polylines(lines, closed, this->CurvesData);
+    this->CurvesData->GetCellData()->SetScalars(colours);
+    const std::vector<Point2> preview = this->HasPreview
+      ? this->EdgeWorldPoints(this->PreviewEdge)
+      : std::vector<Point2>{};
+    this->Polylines({ &preview }, { this->HasPreview && this->PreviewEdge.Closed },
+      this->PreviewData);
+    vtkNew<vtkPoints> junctions;
+    vtkNew<vtkCellArray> verts;
+    for (const auto& j : this->PreviewJunctions)
+    {
+      verts->InsertNextCell(1);
+      verts->InsertCellPoint(junctions->InsertNextPoint(j[0], j[1], this->Origin[2]));
+    }
+    this->JunctionData->Initialize();
+    this->JunctionData->SetPoints(junctions);
+    this->JunctionData->SetVerts(verts);
+  }
+
+  static double SegmentDistance(const Point2& p, const Point2& a, const Point2& b)
+  {
+    const double dx = b[0] - a[0], dy = b[1] - a[1];
+    const double l2 = dx * dx + dy * dy;
+    double t = l2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2 : 0.0;
+    t = std::min(1.0, std::max(0.0, t));
+    return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+  }
+
+  /// The curve nearest to world (x, y) within `tolerance` pixels, or −1.
+  int CurveAt(double x, double y, double tolerance) const
+  {
+    int best = -1;
+    double bestDistance = tolerance * std::min(this->Spacing[0], this->Spacing[1]);
+    for (const auto& entry : this->Geometry)
+    {
+      const auto& line = entry.second.Fitted;
+      for (std::size_t i = 0; i + 1 < line.size() || (line.size() == 1 && i == 0); ++i)
+      {
+        const double d =
+          SegmentDistance({ x, y }, line[i], line.size() == 1 ? line[i] : line[i + 1]);
+        if (d <= bestDistance)
+        {
+          bestDistance = d;
+          best = entry.first;
+        }
+      }
+    }
+    return best;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkMonocleTraceRepresentation::vtkMonocleTraceRepresentation()
+  : Impl(new Internals)
+{
+  Internals& impl = *this->Impl;
+  const double white[3] = { 1, 1, 1 }, yellow[3] = { 1, 0.9, 0.1 }, red[3] = { 1, 0.15, 0.1 };
+  impl.SelectionActor = OverlayActor(impl.SelectionData, yellow, 6);
+  impl.CurvesActor = OverlayActor(impl.CurvesData, white, 2.5);
+  impl.PreviewActor = OverlayActor(impl.PreviewData, yellow, 2.5);
+  impl.JunctionActor = OverlayActor(impl.JunctionData, red, 3);
+  for (vtkTextActor* text : { impl.StatusActor.Get(), impl.HelpActor.Get() })
+  {
+    text->GetTextProperty()->SetFontSize(14);
+    text->GetTextProperty()->SetColor(1, 1, 1);
+    text->GetTextProperty()->SetBackgroundColor(0, 0, 0);
+    text->GetTextProperty()->SetBackgroundOpacity(0.6);
+    text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  }
+  impl.StatusActor->SetPosition(0.01, 0.01);
+  impl.HelpActor->SetPosition(0.01, 0.99);
+  impl.HelpActor->GetTextProperty()->SetVerticalJustificationToTop();
+  impl.HelpActor->GetTextProperty()->SetFontFamilyToCourier();
+  impl.HelpActor->SetInput(GetHelpText());
+  this->SetStatusText("Point at an edge; press h for help.");
+  this->Impl->Rebuild();
+}
+
+vtkMonocleTraceRepresentation::~vtkMonocleTraceRepresentation() = default;
+
+//------------------------------------------------------------------------------
+const char* vtkMonocleTraceRepresentation::GetHelpText()
+{
+  return "Monocle: point at an edge, click to add it (click a curve: select;\n"
+         "shift-click: add to the selection)\n"
+         "  l  limb edge            c  cross-section (4.1)\n"
+         "  p  symmetric pair (2)   s  surface     v  curved surface (4.2)\n"
+         "  u  unlabel              x  delete (also Delete, BackSpace)\n"
+         "  n  new part             a  attach: last selected's part to first's\n"
+         "  f  flip depth of the selected parts\n"
+         "  d  symmetry direction: press at two points along it   D  estimate it\n"
+         "  [ ]  plane angle -/+ 1 degree\n"
+         "  z  undo (Ctrl+Z)        y  redo (Ctrl+Y, Z)\n"
+         "  Esc  clear selection    h  this help";
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleTraceRepresentation::SetSaliency(vtkImageData* saliency)
+{
+  Internals& impl = *this->Impl;
+  impl.Saliency = nullptr;
+  impl.View = monocle::SaliencyView();
+  impl.Geometry.clear();
+  if (saliency)
+  {
+    const char* names[] = { "CurveSaliency", "Lambda1", "Orientation", "JunctionSaliency" };
+    int dims[3];
+    saliency->GetDimensions(dims);
+    for (int i = 0; i < 4; ++i)
+    {
+      vtkDataArray* a = saliency->GetPointData()->GetArray(names[i]);
+      if (!a || a->GetNumberOfComponents() != 1 ||
+        a->GetNumberOfTuples() != vtkIdType(dims[0]) * dims[1])
+      {
+        vtkErrorMacro("The saliency has no point data '"
+          << names[i] << "' of one value per pixel: give the output of vtkMonocleSaliency.");
+        this->SetStatusText(std::string("No saliency: its array ") + names[i] + " is missing.");
+        this->Impl->Rebuild();
+        this->Modified();
+        return;
+      }
+      impl.Maps[i] = vtkFloatArray::SafeDownCast(a);
+      if (!impl.Maps[i])
+      {
+        impl.Maps[i] = vtkSmartPointer<vtkFloatArray>::New();
+        impl.Maps[i]->DeepCopy(a);
+      }
+    }
+    impl.Saliency = saliency;
+    impl.View.Width = dims[0];
+    impl.View.Height = dims[1];
+    impl.View.CurveSaliency = impl.Maps[0]->GetPointer(0);
+    impl.View.Lambda1 = impl.Maps[1]->GetPointer(0);
+    impl.View.Orientation = impl.Maps[2]->GetPointer(0);
+    impl.View.JunctionSaliency = impl.Maps[3]->GetPointer(0);
+    int extent[6];
+    saliency->GetExtent(extent);
+    saliency->GetSpacing(impl.Spacing);
+    saliency->GetOrigin(impl.Origin);
+    for (int k = 0; k < 3; ++k)
+    {
+      impl.Origin[k] += extent[2 * k] * impl.Spacing[k];
+    }
+  }
+  impl.Rebuild();
+  this->Modified();
+}
+
+vtkImageData* vtkMonocleTraceRepresentation::GetSaliency()
+{
+  return this->Impl->Saliency;
+}
+
+vtkMonocleEdgeTracer* vtkMonocleTraceRepresentation::GetEdgeTracer()
+{
+  return this->Impl->TracerParameters;
+}
+
+vtkMonocleNurbsFit* vtkMonocleTraceRepresentation::GetNurbsFit()
+{
+  return this->Impl->FitParameters;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMonocleTraceRepresentation::GetStatusText()
+{
+  return this->Impl->Status.c_str();
+}
+
+void vtkMonocleTraceRepresentation::SetStatusText(const std::string& text)
+{
+  this->Impl->Status = text;
+  this->Impl->StatusActor->SetInput(text.c_str());
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleTraceRepresentation::NewScene(const char* photoFileName, const char* sceneFileName)
+{
+  if (!photoFileName || !sceneFileName)
+  {
+    this->SetStatusText("NewScene needs a photo and a scene file name.");
+    return 0;
+  }
+  monocle::Scene scene;
+  try
+  {
+    // Scene.h: the photo's path is relative to the scene file's folder
+    namespace fs = std::filesystem;
+    const fs::path photo = fs::absolute(photoFileName);
+    const fs::path folder = fs::absolute(sceneFileName).parent_path();
+    scene.Photo.Path = photo.lexically_relative(folder).generic_string();
+    scene.Photo.Sha256 = monocle::Sha256Hex(monocle::ReadFile(photo.string()));
+    if (this->Impl->Saliency)
+    {
+      scene.Photo.Width = this->Impl->View.Width;
+      scene.Photo.Height = this->Impl->View.Height;
+    }
+    this->Impl->Editor.Reset(scene);
+  }
+  catch (const std::exception& e)
+  {
+    this->SetStatusText(std::string("New scene refused: ") + e.what());
+    return 0;
+  }
+  this->Impl->Selected.clear();
+  this->Impl->Rebuild();
+  this->SetStatusText("New scene for " + scene.Photo.Path + ".");
+  return 1;
+}
+
+int vtkMonocleTraceRepresentation::LoadScene(const char* sceneFileName)
+{
+  try
+  {
+    const monocle::Scene scene = monocle::ReadSceneFile(sceneFileName ? sceneFileName : "");
+    this->Impl->Editor.Reset(scene);
+    this->Impl->ApplySceneParameters(scene);
+  }
+  catch (const std::exception& e)
+  {
+    this->SetStatusText(std::string("Cannot open the scene: ") + e.what());
+    return 0;
+  }
+  this->Impl->Selected.clear();
+  this->Impl->Rebuild();
+  this->SetStatusText(std::string("Opened ") + sceneFileName + ".");
+  return 1;
+}
+
+int vtkMonocleTraceRepresentation::SaveScene(const char* sceneFileName)
+{
+  try
+  {
+    monocle::WriteSceneFile(this->Impl->SceneWithParameters(), sceneFileName ? sceneFileName : "");
+  }
+  catch (const std::exception& e)
+  {
+    this->SetStatusText(std::string("Cannot save the scene: ") + e.what());
+    return 0;
+  }
+  return 1;
+}
+
+std::string vtkMonocleTraceRepresentation::GetSceneJSON()
+{
+  return monocle::WriteScene(this->Impl->SceneWithParameters());
+}
+
+int vtkMonocleTraceRepresentation::SetSceneJSON(const std::string& json)
+{
+  try
+  {
+    const monocle::Scene scene = monocle::ParseScene(json);
+    this->Impl->Editor.Reset(scene);
+    this->Impl->ApplySceneParameters(scene);
+  }
+  catch (const std::exception& e)
+  {
+    this->SetStatusText(std::string("Scene refused: ") + e.what());
+    return 0;
+  }
+  this->Impl->Selected.clear();
+  this->Impl->Rebuild();
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleTraceRepresentation::Preview(double x, double y)
+{
+  Internals& impl = *this->Impl;
+  std::string reason;
+  impl.HasPreview = impl.Trace(x, y, &impl.PreviewEdge, &impl.PreviewJunctions, &reason);
+  impl.PreviewClick = { x, y };
+  if (!impl.HasPreview)
+  {
+    impl.PreviewJunctions.clear();
+    impl.Status = reason;
+  }
+  else
+  {
+    impl.Status = std::to_string(impl.PreviewEdge.Points.size()) + "-point edge" +
+      (impl.PreviewEdge.Closed ? " (closed)" : "") + ", " +
+      std::to_string(impl.PreviewJunctions.size()) + " junction(s): click to add it.";
+  }
+  impl.StatusActor->SetInput(impl.Status.c_str());
+  impl.Rebuild();
+  this->Modified();
+  return impl.HasPreview ? 1 : 0;
+}
+
+void vtkMonocleTraceRepresentation::ClearPreview()
+{
+  this->Impl->HasPreview = false;
+  this->Impl->PreviewJunctions.clear();
+  this->Impl->Rebuild();
+  this->Modified();
+}
+
+vtkPolyData* vtkMonocleTraceRepresentation::GetPreviewPolyData()
+{
+  return this->Impl->PreviewData;
+}
+
+int vtkMonocleTraceRepresentation::GetNumberOfPreviewJunctions()
+{
+  return int(this->Impl->PreviewJunctions.size());
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+template <typename Edit>
+int Apply(vtkMonocleTraceRepresentation* self, const std::string& done, Edit&& edit)
+{
+  try
+  {
+    edit();
+  }
+  catch (const std::exception& e)
+  {
+    self->SetStatusText(std::string("Refused: ") + e.what());
+    return 0;
+  }
+  self->SetStatusText(done);
+  return 1;
+}
+} // namespace
+
+int vtkMonocleTraceRepresentation::AcceptPreview()
+{
+  Internals& impl = *this->Impl;
+  if (!impl.HasPreview || impl.PreviewEdge.Points.empty())
+  {
+    this->SetStatusText("No edge here to add" + (impl.Status.empty() ? "" : ": " + impl.Status));
+    return 0;
+  }
+  const auto key = Internals::EdgeKey(impl.PreviewEdge);
+  for (const auto& entry : impl.Geometry)
+  {
+    if (entry.second.Seed && entry.second.Edge == key)
+    {
+      // the reconstruction refuses two clicks on one edge: select the curve instead
+      impl.Selected = { entry.first };
+      impl.Rebuild();
+      this->SetStatusText(
+        "That edge is curve " + std::to_string(entry.first) + " already: selected it.");
+      return 0;
+    }
+  }
+  // the scene keeps the click itself, what the person did (the pipeline snaps it again)
+  const Point2 seed = impl.WorldToScene(impl.PreviewClick[0], impl.PreviewClick[1]);
+  int id = -1;
+  const int ok = Apply(this, "", [&] { id = impl.Editor.AddTracedCurve(seed); });
+  if (ok)
+  {
+    impl.Selected = { id };
+    impl.HasPreview = false;
+    impl.PreviewJunctions.clear();
+    impl.Rebuild();
+    const auto& g = impl.Geometry[id];
+    if (!g.Traced || g.Edge != key)
+    {
+      // cannot happen when the tracer is deterministic (EdgeTracer.h); refuse rather than guess
+      impl.Editor.Undo();
+      impl.Rebuild();
+      this->SetStatusText("Refused: the edge did not trace again from its own pixel.");
+      return 0;
+    }
+    this->SetStatusText("Added curve " + std::to_string(id) + " (part " +
+      std::to_string(impl.Editor.GetCurrentPart()) + "); label it: l, c, p, s, v.");
+  }
+  return ok;
+}
+
+int vtkMonocleTraceRepresentation::SelectCurveAt(double x, double y, bool extend)
+{
+  const int id = this->Impl->CurveAt(x, y, this->SelectionTolerance);
+  if (id < 0)
+  {
+    return 0;
+  }
+  return this->SelectCurve(id, extend);
+}
+
+int vtkMonocleTraceRepresentation::SelectCurve(int curveId, bool extend)
+{
+  Internals& impl = *this->Impl;
+  const monocle::SceneCurve* c = impl.Editor.FindCurve(curveId);
+  if (!c)
+  {
+    return 0;
+  }
+  auto& s = impl.Selected;
+  const auto at = std::find(s.begin(), s.end(), curveId);
+  if (!extend)
+  {
+    s = { curveId };
+  }
+  else if (at != s.end())
+  {
+    s.erase(at);
+  }
+  else
+  {
+    s.push_back(curveId);
+  }
+  impl.Editor.SetCurrentPart(c->Part);
+  impl.Rebuild();
+  const char* label = monocle::SceneLabelName(c->Label);
+  this->SetStatusText("Curve " + std::to_string(curveId) + ": " + label + ", part " +
+    std::to_string(c->Part) + " (" + std::to_string(s.size()) + " selected).");
+  return 1;
+}
+
+void vtkMonocleTraceRepresentation::ClearSelection()
+{
+  this->Impl->Selected.clear();
+  this->Impl->Rebuild();
+  this->Modified();
+}
+
+int vtkMonocleTraceRepresentation::GetNumberOfSelectedCurves()
+{
+  return int(this->Impl->Selected.size());
+}
+
+int vtkMonocleTraceRepresentation::GetSelectedCurveId(int i)
+{
+  return i >= 0 && i < this->GetNumberOfSelectedCurves() ? this->Impl->Selected[std::size_t(i)]
+                                                         : -1;
+}
+
+namespace
+{
+std::string List(const std::vector<int>& ids)
+{
+  std::string text;
+  for (int id : ids)
+  {
+    text += (text.empty() ? "" : ", ") + std::to_string(id);
+  }
+  return text;
+}
+} // namespace
+
+int vtkMonocleTraceRepresentation::LabelSelection(int label)
+{
+  Internals& impl = *this->Impl;
+  if (impl.Selected.empty())
+  {
+    this->SetStatusText("Select a curve first (click it).");
+    return 0;
+  }
+  if (label < 0 || label >= monocle::CurveLabelCount)
+  {
+    this->SetStatusText("Refused: " + std::to_string(label) + " is not a curve label.");
+    return 0;
+  }
+  const int ok = Apply(this,
+    "Curve(s) " + List(impl.Selected) + " labelled " +
+      monocle::SceneLabelName(monocle::CurveLabel(label)) + ".",
+    [&] { impl.Editor.SetLabel(impl.Selected, monocle::CurveLabel(label)); });
+  impl.Rebuild();
+  return ok;
+}
+
+int vtkMonocleTraceRepresentation::PairSelection()
+{
+  Internals& impl = *this->Impl;
+  if (impl.Selected.size() != 2)
+  {
+    this->SetStatusText("A symmetric pair needs exactly two selected curves (shift-click).");
+    return 0;
+  }
+  const int ok = Apply(this, "Curves " + List(impl.Selected) + " are a symmetric pair.",
+    [&] { impl.Editor.MakeSymmetricPair(impl.Selected[0], impl.Selected[1]); });
+  impl.Rebuild();
+  return ok;
+}
+
+int vtkMonocleTraceRepresentation::SurfaceFromSelection(bool quadric)
+{
+  Internals& impl = *this->Impl;
+  if (impl.Selected.empty())
+  {
+    this->SetStatusText("Select the curves bounding the surface first.");
+    return 0;
+  }
+  int id = -1;
+  const int ok = Apply(this, "", [&] { id = impl.Editor.AddSurface(impl.Selected, quadric); });
+  if (ok)
+  {
+    this->SetStatusText(std::string(quadric ? "Curved surface " : "Surface ") +
+      std::to_string(id) + " from curve(s) " + List(impl.Selected) + ".");
+  }
+  impl.Rebuild();
+  return ok;
+}
+
+int vtkMonocleTraceRepresentation::NewPart()
+{
+  Internals& impl = *this->Impl;
+  int id = -1;
+  const int ok = Apply(this, "", [&] { id = impl.Editor.NewPart(); });
+  if (ok)
+  {
+    impl.Selected.clear();
+    impl.Rebuild();
+    this->SetStatusText("New part " + std::to_string(id) + ": the next curves go into it.");
+  }
+  return ok;
+}
+
+int vtkMonocleTraceRepresentation::GetCurrentPart()
+{
+  return this->Impl->Editor.GetCurrentPart();
+}
+
+int vtkMonocleTraceRepresentation::AttachSelection()
+{
+  Internals& impl = *this->Impl;
+  if (impl.Selected.size() < 2)
+  {
+    this->SetStatusText("Attach: select a curve of the parent part, then shift-click one of the "
+                        "part to attach.");
+    return 0;
+  }
+  const int parent = impl.Editor.FindCurve(impl.Selected.front())->Part;
+  const int child = impl.Editor.FindCurve(impl.Selected.back())->Part;
+  if (parent == child)
+  {
+    this->SetStatusText("Refused: both curves are in part " + std::to_string(parent) + ".");
+    return 0;
+  }
+  const int ok = Apply(this,
+    "Part " + std::to_string(child) + " is attached to part " + std::to_string(parent) + ".",
+    [&] { impl.Editor.AttachPart(child, parent); });
+  impl.Rebuild();
+  return ok;
+}
+
+int vtkMonocleTraceRepresentation::FlipSelectedParts()
+{
+  Internals& impl = *this->Impl;
+  std::vector<int> parts;
+  for (int id : impl.Selected)
+  {
+    const int part = impl.Editor.FindCurve(id)->Part;
+    if (std::find(parts.begin(), parts.end(), part) == parts.end())
+    {
+      parts.push_back(part);
+    }
+  }
+  if (parts.empty())
+  {
+    parts.push_back(impl.Editor.GetCurrentPart());
+  }
+  const int ok = Apply(this, "Depth flipped (the other ellipse sign, §4.1.2) for part(s) " +
+      List(parts) + ".",
+    [&] { impl.Editor.FlipPartDepth(parts); });
+  impl.Rebuild();
+  return ok;
+}
+
+int vtkMonocleTraceRepresentation::SetSymmetryDirection(double x0, double y0, double x1, double y1)
+{
+  Internals& impl = *this->Impl;
+  const Point2 a = impl.WorldToScene(x0, y0), b = impl.WorldToScene(x1, y1);
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double norm = std::hypot(dx, dy);
+  if (!(norm > 1e-9))
+  {
+    this->SetStatusText("Refused: the two points of the symmetry direction coincide.");
+    return 0;
+  }
+  const int ok = Apply(this, "Symmetry direction set.",
+    [&] { impl.Editor.SetSymmetryDirection(Point2{ dx / norm, dy / norm }); });
+  return ok;
+}
+
+int vtkMonocleTraceRepresentation::ClearSymmetryDirection()
+{
+  return Apply(this, "Symmetry direction: estimated from the symmetric pairs.",
+    [&] { this->Impl->Editor.SetSymmetryDirection(std::nullopt); });
+}
+
+int vtkMonocleTraceRepresentation::SetPlaneAngle(double degrees)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "Plane angle %.1f degrees.", degrees);
+  return Apply(this, text, [&] { this->Impl->Editor.SetPlaneAngle(degrees); });
+}
+
+double vtkMonocleTraceRepresentation::GetPlaneAngle()
+{
+  return this->Impl->Editor.GetScene().Symmetry.PlaneAngle.value_or(0.0);
+}
+
+int vtkMonocleTraceRepresentation::DeleteSelection()
+{
+  Internals& impl = *this->Impl;
+  if (impl.Selected.empty())
+  {
+    this->SetStatusText("Select the curves to delete first.");
+    return 0;
+  }
+  const int ok = Apply(this, "Deleted curve(s) " + List(impl.Selected) + ".",
+    [&] { impl.Editor.DeleteCurves(impl.Selected); });
+  impl.Rebuild();
+  return ok;
+}
+
+int vtkMonocleTraceRepresentation::Undo()
+{
+  const bool ok = this->Impl->Editor.Undo();
+  this->Impl->Rebuild();
+  this->SetStatusText(ok ? "Undone." : "Nothing to undo.");
+  return ok ? 1 : 0;
+}
+
+int vtkMonocleTraceRepresentation::Redo()
+{
+  const bool ok = this->Impl->Editor.Redo();
+  this->Impl->Rebuild();
+  this->SetStatusText(ok ? "Redone." : "Nothing to redo.");
+  return ok ? 1 : 0;
+}
+
+int vtkMonocleTraceRepresentation::CanUndo()
+{
+  return this->Impl->Editor.CanUndo() ? 1 : 0;
+}
+
+int vtkMonocleTraceRepresentation::CanRedo()
+{
+  return this->Impl->Editor.CanRedo() ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleTraceRepresentation::GetNumberOfCurves()
+{
+  return int(this->Impl->Editor.GetScene().Curves.size());
+}
+
+void vtkMonocleTraceRepresentation::GetCurves(vtkPolyData* curves)
+{
+  if (!curves)
+  {
+    return;
+  }
+  Internals& impl = *this->Impl;
+  impl.UpdateGeometry();
+  curves->Initialize();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  const char* names[] = { monocle::CurveIdArrayName, monocle::LabelArrayName,
+    monocle::PartIdArrayName, monocle::PartnerArrayName, "Closed" };
+  vtkSmartPointer<vtkIntArray> arrays[5];
+  for (int k = 0; k < 5; ++k)
+  {
+    arrays[k] = vtkSmartPointer<vtkIntArray>::New();
+    arrays[k]->SetName(names[k]);
+  }
+  std::vector<const monocle::SceneCurve*> ordered;
+  for (const auto& c : impl.Editor.GetScene().Curves)
+  {
+    ordered.push_back(&c);
+  }
+  std::sort(ordered.begin(), ordered.end(),
+    [](const monocle::SceneCurve* a, const monocle::SceneCurve* b) { return a->Id < b->Id; });
+  for (const monocle::SceneCurve* c : ordered)
+  {
+    const CurveGeometry& g = impl.Geometry[c->Id];
+    if (!g.Traced || g.Chain.empty())
+    {
+      continue; // a seed that traces nothing has no curve (GetStatusText after a load says so)
+    }
+    const vtkIdType first = points->GetNumberOfPoints();
+    lines->InsertNextCell(vtkIdType(g.Chain.size() + (g.Closed ? 1 : 0)));
+    for (const auto& p : g.Chain)
+    {
+      lines->InsertCellPoint(points->InsertNextPoint(p[0], p[1], impl.Origin[2]));
+    }
+    if (g.Closed)
+    {
+      lines->InsertCellPoint(first);
+    }
+    const int values[5] = { c->Id, int(c->Label), c->Part, c->Partner.value_or(-1),
+      g.Closed ? 1 : 0 };
+    for (int k = 0; k < 5; ++k)
+    {
+      arrays[k]->InsertNextValue(values[k]);
+    }
+  }
+  curves->SetPoints(points);
+  curves->SetLines(lines);
+  for (auto& a : arrays)
+  {
+    curves->GetCellData()->AddArray(a);
+  }
+  vtkMonocleSceneReader::AddSceneFieldData(this->GetSceneJSON(), curves->GetFieldData());
+}
+
+//------------------------------------------------------------------------------
+bool vtkMonocleTraceRepresentation::DisplayToImage(double X, double Y, double xy[2])
+{
+  vtkRenderer* renderer = this->Renderer;
+  if (!renderer)
+  {
+    return false;
+  }
+  double near[4], far[4];
+  renderer->SetDisplayPoint(X, Y, 0.0);
+  renderer->DisplayToWorld();
+  renderer->GetWorldPoint(near);
+  renderer->SetDisplayPoint(X, Y, 1.0);
+  renderer->DisplayToWorld();
+  renderer->GetWorldPoint(far);
+  if (near[3] == 0 || far[3] == 0)
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    near[k] /= near[3];
+    far[k] /= far[3];
+  }
+  const double z = this->Impl->Origin[2];
+  const double dz = far[2] - near[2];
+  const double t = std::fabs(dz) > 1e-12 ? (z - near[2]) / dz : 0.0;
+  xy[0] = near[0] + t * (far[0] - near[0]);
+  xy[1] = near[1] + t * (far[1] - near[1]);
+  return std::isfinite(xy[0]) && std::isfinite(xy[1]);
+}
+
+int vtkMonocleTraceRepresentation::ComputeInteractionState(int X, int Y, int)
+{
+  double xy[2];
+  if (!this->DisplayToImage(X, Y, xy))
+  {
+    this->InteractionState = Outside;
+    return this->InteractionState;
+  }
+  if (this->Impl->CurveAt(xy[0], xy[1], this->SelectionTolerance) >= 0)
+  {
+    this->ClearPreview();
+    this->InteractionState = OverCurve;
+  }
+  else
+  {
+    this->InteractionState = this->Preview(xy[0], xy[1]) ? OverEdge : Outside;
+  }
+  return this->InteractionState;
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleTraceRepresentation::BuildRepresentation()
+{
+  this->Impl->HelpActor->SetVisibility(this->HelpVisibility);
+  this->BuildTime.Modified();
+}
+
+void vtkMonocleTraceRepresentation::GetActors2D(vtkPropCollection* props)
+{
+  Internals& impl = *this->Impl;
+  for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
+         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor })
+  {
+    props->AddItem(p);
+  }
+}
+
+void vtkMonocleTraceRepresentation::ReleaseGraphicsResources(vtkWindow* window)
+{
+  Internals& impl = *this->Impl;
+  for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
+         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor })
+  {
+    p->ReleaseGraphicsResources(window);
+  }
+}
+
+int vtkMonocleTraceRepresentation::RenderOverlay(vtkViewport* viewport)
+{
+  this->BuildRepresentation();
+  Internals& impl = *this->Impl;
+  int count = 0;
+  for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
+         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor })
+  {
+    if (p->GetVisibility())
+    {
+      count += p->RenderOverlay(viewport);
+    }
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleTraceRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Curves: " << this->Impl->Editor.GetScene().Curves.size() << "\n";
+  os << indent << "Selected: " << this->Impl->Selected.size() << "\n";
+  os << indent << "SelectionTolerance: " << this->SelectionTolerance << "\n";
+  os << indent << "HelpVisibility: " << this->HelpVisibility << "\n";
+  os << indent << "Status: " << this->Impl->Status << "\n";
+}

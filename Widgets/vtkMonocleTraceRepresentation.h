@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkMonocleTraceRepresentation
+ * @brief   the state and the drawing of vtkMonocleTraceWidget: the scene being edited, the live
+ *          preview of the edge a click would give (§2.2–2.3), the accepted curves coloured by
+ *          label, the selection, a status line and the key help.
+ *
+ * Inputs: the saliency of the photo (SetSaliency: the output of vtkMonocleSaliency, point data
+ * `CurveSaliency`, `Lambda1`, `Orientation`, `JunctionSaliency`), shown under the widget by the
+ * application's vtkImageActor of the photo (same origin and spacing). The tracing and fitting
+ * parameters are those of GetEdgeTracer() and GetNurbsFit() (the filters' defaults, replaced by
+ * a loaded scene's `tracing` and `fitting`), so a preview is exactly the edge that
+ * vtkMonocleSceneReconstruction traces from the saved scene.
+ *
+ * Coordinates: methods taking (x, y) use the image's world frame (VTK: y up, the frame of the
+ * image actor); the scene file stores them y down (Scene.h), converted on the way.
+ *
+ * Edits (each one undoable, through monocle::SceneEditor; a refused edit returns 0 and leaves
+ * GetStatusText() saying why): AcceptPreview (a new traced curve in the current part),
+ * SelectCurveAt, LabelSelection, PairSelection, SurfaceFromSelection, NewPart, AttachSelection,
+ * FlipSelectedParts, SetSymmetryDirection, DeleteSelection, Undo, Redo.
+ *
+ * Output: GetCurves fills a vtkPolyData in the labelling contract (Labels.h) — one polyline per
+ * curve (the traced edge, or the drawn points), cell data `CurveId`, `Label`, `PartId`,
+ * `Partner`, `Closed`, field data of vtkMonocleSceneReader::AddSceneFieldData — the output of
+ * vtkMonocleSceneCurves for the same scene, the input of vtkMonocleNurbsFit.
+ *
+ * Drawing (overlay, over the photo): the preview edge (yellow) and its junctions (red), curves
+ * coloured by label (unlabelled white, limb green, cross-section cyan, symmetric magenta, surface
+ * orange) as their NURBS fits (§3), the selection wider in yellow, the status line at the bottom
+ * and the help (toggled by SetHelpVisibility, `h` in the widget) at the top left.
+ */
+#ifndef vtkMonocleTraceRepresentation_h
+#define vtkMonocleTraceRepresentation_h
+
+#include "MonocleWidgetsModule.h" // for export macro
+#include "vtkWidgetRepresentation.h"
+
+#include <memory> // for std::unique_ptr
+#include <string> // for the scene's text
+
+class vtkImageData;
+class vtkMonocleEdgeTracer;
+class vtkMonocleNurbsFit;
+class vtkPolyData;
+
+class MONOCLEWIDGETS_EXPORT vtkMonocleTraceRepresentation : public vtkWidgetRepresentation
+{
+public:
+  static vtkMonocleTraceRepresentation* New();
+  vtkTypeMacro(vtkMonocleTraceRepresentation, vtkWidgetRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Interaction states (ComputeInteractionState): over nothing, over the preview, over a curve.
+  enum InteractionStateType
+  {
+    Outside = 0,
+    OverEdge,
+    OverCurve
+  };
+
+  ///@{
+  /// The photo's saliency (vtkMonocleSaliency's output), computed once.
+  void SetSaliency(vtkImageData* saliency);
+  vtkImageData* GetSaliency();
+  ///@}
+
+  /// Holders of the tracing (§2.2–2.3) and fitting (§3) parameters.
+  vtkMonocleEdgeTracer* GetEdgeTracer();
+  vtkMonocleNurbsFit* GetNurbsFit();
+
+  ///@{
+  /// The scene. NewScene starts one for a photo file (its path written relative to the scene
+  /// file's folder, its size and SHA-256 recorded); LoadScene / SaveScene read and write a
+  /// scene file (atomically; the photo is checked against its SHA-256 on load);
+  /// Get/SetSceneJSON the scene as text. Each returns 1 on success, 0 with GetStatusText()
+  /// saying why (and the scene unchanged).
+  int NewScene(const char* photoFileName, const char* sceneFileName);
+  int LoadScene(const char* sceneFileName);
+  int SaveScene(const char* sceneFileName);
+  std::string GetSceneJSON();
+  int SetSceneJSON(const std::string& json);
+  ///@}
+
+  ///@{
+  /// Live preview (§2.2–2.3): snap and trace from (x, y); 1 when an edge is previewed. The
+  /// preview's points and junctions (world frame) and why there is none.
+  int Preview(double x, double y);
+  void ClearPreview();
+  vtkPolyData* GetPreviewPolyData();
+  int GetNumberOfPreviewJunctions();
+  ///@}
+
+  ///@{
+  /// Edits; 1 when done.
+  int AcceptPreview();
+  /// Selects the curve within SelectionTolerance pixels of (x, y); `extend` toggles it in the
+  /// selection instead of replacing the selection. 0 when no curve is there.
+  int SelectCurveAt(double x, double y, bool extend = false);
+  void ClearSelection();
+  int GetNumberOfSelectedCurves();
+  int GetSelectedCurveId(int i);
+  int SelectCurve(int curveId, bool extend = false);
+  int LabelSelection(int label); ///< a monocle::CurveLabel value (Labels.h)
+  int PairSelection();           ///< two selected curves become a symmetric pair (§4.2)
+  int SurfaceFromSelection(bool quadric);
+  int NewPart();
+  int GetCurrentPart();
+  /// The part of the last selected curve is attached to the part of the first (§4.1).
+  int AttachSelection();
+  int FlipSelectedParts();
+  /// §4.2: the symmetry direction from (x0, y0) to (x1, y1); ClearSymmetryDirection: estimated.
+  int SetSymmetryDirection(double x0, double y0, double x1, double y1);
+  int ClearSymmetryDirection();
+  int SetPlaneAngle(double degrees);
+  double GetPlaneAngle(); ///< the scene's, or 0 when it has none (the filter's default)
+  int DeleteSelection();
+  int Undo();
+  int Redo();
+  int CanUndo();
+  int CanRedo();
+  ///@}
+
+  /// The labelled curves (see above).
+  void GetCurves(vtkPolyData* curves);
+  int GetNumberOfCurves();
+
+  ///@{
+  /// Pixels between a click and a curve that selects it.
+  vtkSetClampMacro(SelectionTolerance, double, 0.5, 100.0);
+  vtkGetMacro(SelectionTolerance, double);
+  ///@}
+
+  ///@{
+  vtkSetMacro(HelpVisibility, vtkTypeBool);
+  vtkGetMacro(HelpVisibility, vtkTypeBool);
+  vtkBooleanMacro(HelpVisibility, vtkTypeBool);
+  ///@}
+  static const char* GetHelpText();
+
+  /// The last message: what an edit did or why it was refused, or why nothing is previewed.
+  const char* GetStatusText();
+  void SetStatusText(const std::string& text);
+
+  /// World (x, y) on the image plane under display position (X, Y); false when off the plane.
+  bool DisplayToImage(double X, double Y, double xy[2]);
+
+  ///@{
+  /// vtkWidgetRepresentation
+  void BuildRepresentation() override;
+  int ComputeInteractionState(int X, int Y, int modify = 0) override;
+  void GetActors2D(vtkPropCollection* props) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+  int RenderOverlay(vtkViewport* viewport) override;
+  ///@}
+
+protected:
+  vtkMonocleTraceRepresentation();
+  ~vtkMonocleTraceRepresentation() override;
+
+  double SelectionTolerance = 5.0;
+  vtkTypeBool HelpVisibility = 0;
+
+private:
+  vtkMonocleTraceRepresentation(const vtkMonocleTraceRepresentation&) = delete;
+  void operator=(const vtkMonocleTraceRepresentation&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif
