@@ -1192,6 +1192,23 @@ void vtkMonocleTraceRepresentation::ReleaseGraphicsResources(vtkWindow* window)
   }
 }
 
+int vtkMonocleTraceRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
+{
+  // vtkTextActor makes its texture here (and 2-D actors draw nothing in this pass)
+  this->BuildRepresentation();
+  Internals& impl = *this->Impl;
+  int count = 0;
+  for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
+         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor })
+  {
+    if (p->GetVisibility())
+    {
+      count += p->RenderOpaqueGeometry(viewport);
+    }
+  }
+  return count;
+}
+
 int vtkMonocleTraceRepresentation::RenderOverlay(vtkViewport* viewport)
 {
   this->BuildRepresentation();

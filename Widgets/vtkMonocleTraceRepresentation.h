@@ -151,6 +151,7 @@ public:
   int ComputeInteractionState(int X, int Y, int modify = 0) override;
   void GetActors2D(vtkPropCollection* props) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
+  int RenderOpaqueGeometry(vtkViewport* viewport) override;
   int RenderOverlay(vtkViewport* viewport) override;
   ///@}
 

@@ -217,6 +217,7 @@ int main(int argc, char* argv[])
   CHECK(rep->GetNumberOfCurves() == 3);
   rep->ClearPreview();
   rep->SetStatusText("3 curves: limb, limb, cross-section");
+  rep->SetHelpVisibility(0); // the baseline shows the curves, not the help over them
   if (Failures)
   {
     std::cerr << Failures << " check(s) failed\n";
