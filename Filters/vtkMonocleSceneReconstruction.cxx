@@ -24,6 +24,8 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <chrono>
+#include <sstream>
+#include <sys/stat.h>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +36,9 @@ struct vtkMonocleSceneReconstruction::Internals
 {
   vtkNew<vtkMonocleSceneReader> Reader;
   std::vector<std::pair<std::string, double>> Stages;
+  // the last saliency and what it was computed from (photo file, its size and time, parameters)
+  vtkSmartPointer<vtkImageData> SaliencyCache;
+  std::string SaliencyKey;
   std::string Errors; // of the stage running
   double ProgressBase = 0, ProgressSpan = 0;
   vtkMonocleSceneReconstruction* Self = nullptr;
@@ -227,9 +232,44 @@ int vtkMonocleSceneReconstruction::RequestData(
   curves->SetDrawnCurvesConnection(reader->GetOutputPort(2));
   if (reader->GetNumberOfTracedCurves() > 0)
   {
-    // the saliency is computed once, and only when a click needs tracing
+    // the saliency is computed only when a click needs tracing, and again only when the photo
+    // file or the saliency parameters changed (an editing session re-runs this after each edit)
     curves->SetInputConnection(0, tracer->GetOutputPort(0));
-    if (!impl.Run("saliency", saliency, 0.7) || !impl.Run("tracing", tracer, 0.05))
+    std::string key;
+    {
+      struct stat info;
+      const char* photoFile = reader->GetPhotoFileName();
+      std::ostringstream k;
+      k.precision(17);
+      k << (photoFile ? photoFile : "") << '\n';
+      if (photoFile && ::stat(photoFile, &info) == 0)
+      {
+        k << info.st_size << ' ' << info.st_mtim.tv_sec << '.' << info.st_mtim.tv_nsec;
+      }
+      k << ' ' << saliency->GetScale() << ' ' << saliency->GetLowThreshold() << ' '
+        << saliency->GetHighThreshold() << ' ' << saliency->GetAngularExponent() << ' '
+        << saliency->GetVotingMethod() << ' ' << saliency->GetMaximumNumberOfPixels();
+      key = k.str();
+    }
+    if (impl.SaliencyCache && key == impl.SaliencyKey)
+    {
+      tracer->SetInputData(impl.SaliencyCache);
+      impl.Stages.emplace_back("saliency (cached)", 0.0);
+      impl.ProgressBase += 0.7;
+    }
+    else
+    {
+      impl.SaliencyCache = nullptr;
+      if (!impl.Run("saliency", saliency, 0.7))
+      {
+        return 0;
+      }
+      impl.SaliencyCache = vtkSmartPointer<vtkImageData>::New();
+      impl.SaliencyCache->ShallowCopy(saliency->GetOutput());
+      impl.SaliencyKey = key;
+      tracer->SetInputData(impl.SaliencyCache);
+    }
+    if (!impl.Run("tracing", tracer, 0.05))
     {
       return 0;
     }

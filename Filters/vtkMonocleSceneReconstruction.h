@@ -18,6 +18,10 @@
  * ("scene", "saliency", "tracing", "curves", "NURBS fit", "cylinders", "symmetry", "model").
  * Progress is reported over the stages (the saliency dominates).
  *
+ * The saliency is kept between updates: an update whose photo file (path, size, modification
+ * time) and saliency parameters are those of the last one reuses it (stage "saliency (cached)",
+ * 0 s) — an editing session reconstructs after every edit without voting again.
+ *
  * Errors (vtkErrorMacro naming the stage and repeating the stage's own message, failed request,
  * empty outputs): any error of the stages (a malformed scene, a changed photo, a click that traces
  * nothing, an inconsistent labelling, …) and a scene with nothing to reconstruct.

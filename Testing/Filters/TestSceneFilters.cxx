@@ -8,6 +8,7 @@
 #include "vtkMonocleSaliency.h"
 #include "vtkMonocleSceneCurves.h"
 #include "vtkMonocleSceneReader.h"
+#include "vtkMonocleSceneReconstruction.h"
 #include "vtkMonocleSceneWriter.h"
 
 #include "vtkCellData.h"
@@ -186,4 +187,50 @@ TEST(SceneCurves, RefusedAndSharedClicksAreErrors)
   result = run(R"({"id": 0, "label": "limb", "seed": [300, 383]},
     {"id": 1, "label": "limb", "seed": [300.5, 383]})");
   EXPECT_EQ(result.first, 0);
+}
+
+// An editing session reconstructs after every edit: the saliency is voted once per photo and
+// parameters, reused while they are unchanged, and voted again when the photo file changes.
+TEST(SceneReconstruction, SaliencyIsReusedUntilThePhotoChanges)
+{
+  const std::string folder = Folder();
+  monocle::WriteFileAtomically(
+    folder + "/blox.jpg", monocle::ReadFile(MONOCLE_DATA_DIR "/blox.jpg"));
+  const std::string scene = folder + "/blox.monocle.json";
+  monocle::WriteFileAtomically(scene, monocle::ReadFile(MONOCLE_DATA_DIR "/blox.monocle.json"));
+  vtkNew<vtkMonocleSceneReconstruction> r;
+  r->SetFileName(scene.c_str());
+  const auto stages = [&]()
+  {
+    std::string names;
+    for (int i = 0; i < r->GetNumberOfStages(); ++i)
+    {
+      names += std::string(r->GetStageName(i)) + ";";
+    }
+    return names;
+  };
+  r->Update();
+  ASSERT_GT(r->GetModelOutput()->GetNumberOfPolys(), 0);
+  EXPECT_NE(stages().find("saliency;"), std::string::npos) << stages();
+  vtkNew<vtkPolyData> first;
+  first->DeepCopy(r->GetModelOutput());
+  r->Modified();
+  r->Update();
+  EXPECT_NE(stages().find("saliency (cached);"), std::string::npos) << stages();
+  ASSERT_EQ(r->GetModelOutput()->GetNumberOfPoints(), first->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < first->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    first->GetPoint(i, a);
+    r->GetModelOutput()->GetPoint(i, b);
+    ASSERT_TRUE(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) << "point " << i;
+  }
+  // the same bytes written again: a new modification time, voted again
+  ::usleep(20000);
+  monocle::WriteFileAtomically(
+    folder + "/blox.jpg", monocle::ReadFile(MONOCLE_DATA_DIR "/blox.jpg"));
+  r->Modified();
+  r->Update();
+  EXPECT_NE(stages().find("saliency;"), std::string::npos) << stages();
+  EXPECT_EQ(r->GetModelOutput()->GetNumberOfPoints(), first->GetNumberOfPoints());
 }
