@@ -2,6 +2,13 @@
 // monocle-modeler SCENE.json --export MODEL.gltf|.obj|.ply|.vtp [--export …]
 //                 [--screenshot VIEW.png] [--view original|orbit] [--size WxH]
 //                 [--threads N] [--quiet] [--verbose]
+// monocle-modeler PHOTO_OR_SCENE [--size WxH] [--threads N]
+//                 [--play LOG] [--record LOG] [--window-screenshot WINDOW.png]
+//
+// Without --export and --screenshot: the Modeler window (ModelerWindow.cxx) — the photo with
+// the tracing widget beside the model, rebuilt after every edit, autosaved. --play replays an
+// event log (vtkInteractorEventRecorder) after loading, --record writes one of the session,
+// --window-screenshot saves the window (offscreen) and exits: for tests and documentation.
 //
 // The main job, headless: the scene file (docs/scene-format.md) drives the whole pipeline —
 // saliency (§2.1) → tracing of the clicks (§2.2–2.3) → NURBS curves (§3) → generalized
@@ -19,6 +26,8 @@
 // --verbose adds per-stage timings, --quiet prints only errors. Exit status 0 on success, 1 with
 // a message naming the stage on any error, 2 for a wrong command line. The same scene gives
 // byte-identical model files.
+#include "ModelerWindow.h"
+
 #include "vtkMonocleModelWriter.h"
 #include "vtkMonocleSceneReader.h"
 #include "vtkMonocleSceneReconstruction.h"
@@ -60,7 +69,10 @@ int Usage(const std::string& why)
   std::cerr << "monocle-modeler: " << why << "\n"
             << "usage: monocle-modeler SCENE.json --export MODEL.gltf|.obj|.ply|.vtp [--export …]\n"
                "       [--screenshot VIEW.png] [--view original|orbit] [--size WxH]\n"
-               "       [--threads N] [--quiet] [--verbose]\n";
+               "       [--threads N] [--quiet] [--verbose]\n"
+               "   or: monocle-modeler PHOTO_OR_SCENE [--size WxH] [--threads N]\n"
+               "       [--play LOG] [--record LOG] [--window-screenshot WINDOW.png]\n"
+               "       (the Modeler window: press h in it for the keys)\n";
   return 2;
 }
 
@@ -259,6 +271,7 @@ bool Screenshot(vtkPolyData* model, vtkImageData* photo, const std::string& view
 int main(int argc, char* argv[])
 {
   std::string scene, screenshot, view = "original";
+  ModelerWindowOptions window;
   std::vector<std::string> exports;
   bool quiet = false, verbose = false;
   int width = 0, height = 0, threads = 0;
@@ -269,6 +282,18 @@ int main(int argc, char* argv[])
     if (a == "--export" && hasValue)
     {
       exports.emplace_back(argv[++i]);
+    }
+    else if (a == "--play" && hasValue)
+    {
+      window.Play = argv[++i];
+    }
+    else if (a == "--record" && hasValue)
+    {
+      window.Record = argv[++i];
+    }
+    else if (a == "--window-screenshot" && hasValue)
+    {
+      window.Screenshot = argv[++i];
     }
     else if (a == "--screenshot" && hasValue)
     {
@@ -318,11 +343,30 @@ int main(int argc, char* argv[])
   }
   if (scene.empty())
   {
-    return Usage("no scene file");
+    return Usage("no scene file or photo");
   }
   if (exports.empty() && screenshot.empty())
   {
-    return Usage("nothing to do: give --export and/or --screenshot");
+    // the Modeler window
+    if (!std::getenv("DISPLAY"))
+    {
+      std::cerr << "monocle-modeler: the Modeler window needs an X display (on a server: "
+                   "xvfb-run); without one, give --export\n";
+      return 1;
+    }
+    window.Input = scene;
+    window.Threads = threads;
+    if (width)
+    {
+      window.Width = width;
+      window.Height = height;
+    }
+    return RunModelerWindow(window);
+  }
+  if (!window.Play.empty() || !window.Record.empty() || !window.Screenshot.empty())
+  {
+    return Usage("--play, --record and --window-screenshot are for the Modeler window, not "
+                 "with --export or --screenshot");
   }
   for (const auto& e : exports)
   {

@@ -4,11 +4,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
+
+namespace
+{
+// a coordinate as a person reads it: 469.5, not 469.500000
+std::string Short(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6g", v);
+  return text;
+}
+} // namespace
 
 namespace monocle
 {
@@ -172,8 +184,7 @@ bool EdgeTracer::FindEdge(double x, double y, int* crestX, int* crestY, std::str
   if (!std::isfinite(x) || !std::isfinite(y) || x < -0.5 || y < -0.5 ||
     x >= this->View.Width - 0.5 || y >= this->View.Height - 0.5)
   {
-    return refuse(
-      "the click (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the image");
+    return refuse("the click (" + Short(x) + ", " + Short(y) + ") is outside the image");
   }
   // §2.2: the crest pixel nearest to the click within SearchRadius (the most salient on ties).
   // The paper's steepest ascent on λ1 was tried first: on photos it can climb past a near edge
@@ -209,8 +220,8 @@ bool EdgeTracer::FindEdge(double x, double y, int* crestX, int* crestY, std::str
   }
   if (cx < 0)
   {
-    return refuse("no salient edge within " + std::to_string(radius) + " px of the click (" +
-      std::to_string(x) + ", " + std::to_string(y) + ")");
+    return refuse("no salient edge within " + Short(radius) + " px of the click (" + Short(x) +
+      ", " + Short(y) + ")");
   }
   *crestX = cx;
   *crestY = cy;

@@ -4,3 +4,11 @@ add_test(NAME Modeler.ExportsAndErrors
           "$<TARGET_FILE:monocle-modeler>" "${MONOCLE_DATA_DIR}/coffee.monocle.json"
           "${CMAKE_CURRENT_BINARY_DIR}/Work")
 set_tests_properties(Modeler.ExportsAndErrors PROPERTIES LABELS "modeler" TIMEOUT 300)
+
+# The Modeler window (needs an X server: run ctest under xvfb-run).
+add_test(NAME Modeler.Window
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestModelerWindow.py"
+          "$<TARGET_FILE:monocle-modeler>" "$<TARGET_FILE:MonocleCompareImage>"
+          "${MONOCLE_DATA_DIR}" "${CMAKE_SOURCE_DIR}/Testing/Data" "${MONOCLE_BASELINE_DIR}"
+          "${CMAKE_CURRENT_BINARY_DIR}/WindowWork")
+set_tests_properties(Modeler.Window PROPERTIES LABELS "modeler;rendering" TIMEOUT 600)
