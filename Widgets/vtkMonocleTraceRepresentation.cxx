@@ -410,6 +410,12 @@ struct vtkMonocleTraceRepresentation::Internals
     this->Polylines(selected, selectedClosed, this->SelectionData);
     this->Polylines(lines, closed, this->CurvesData);
     this->CurvesData->GetCellData()->SetScalars(colours);
+    this->RebuildPreview();
+  }
+
+  /// Only the preview (what a mouse move changes): the curves stay as they are.
+  void RebuildPreview()
+  {
     const std::vector<Point2> preview = this->HasPreview
       ? this->EdgeWorldPoints(this->PreviewEdge)
       : std::vector<Point2>{};
@@ -694,7 +700,7 @@ int vtkMonocleTraceRepresentation::Preview(double x, double y)
       std::to_string(impl.PreviewJunctions.size()) + " junction(s): click to add it.";
   }
   impl.StatusActor->SetInput(impl.Status.c_str());
-  impl.Rebuild();
+  impl.RebuildPreview();
   this->Modified();
   return impl.HasPreview ? 1 : 0;
 }
@@ -703,7 +709,7 @@ void vtkMonocleTraceRepresentation::ClearPreview()
 {
   this->Impl->HasPreview = false;
   this->Impl->PreviewJunctions.clear();
-  this->Impl->Rebuild();
+  this->Impl->RebuildPreview();
   this->Modified();
 }
 

@@ -71,3 +71,15 @@ add_test(NAME Benchmarks.SymmetricSurfaces.Smoke
   COMMAND MonocleBenchmarkSymmetricSurfaces --benchmark_min_time=0.01)
 set_tests_properties(Benchmarks.SymmetricSurfaces.Smoke PROPERTIES LABELS "benchmark"
   TIMEOUT 300)
+
+# One hover update of the trace widget on a 1 MP photo (goal ≤ 16 ms); needs an X server.
+add_executable(MonocleBenchmarkHover BenchmarkHover.cxx)
+target_link_libraries(MonocleBenchmarkHover PRIVATE Monocle::Filters Monocle::Widgets
+  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::ImagingCore VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle benchmark::benchmark)
+target_compile_definitions(MonocleBenchmarkHover PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\"")
+vtk_module_autoinit(TARGETS MonocleBenchmarkHover MODULES Monocle::Filters Monocle::Widgets
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+monocle_set_warnings(MonocleBenchmarkHover)
+add_test(NAME Benchmarks.Hover.Smoke COMMAND MonocleBenchmarkHover --benchmark_min_time=0.01)
+set_tests_properties(Benchmarks.Hover.Smoke PROPERTIES LABELS "benchmark;rendering" TIMEOUT 300)

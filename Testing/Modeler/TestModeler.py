@@ -141,8 +141,13 @@ for name, edit, expected in cases:
     check(not os.path.exists(os.path.join(work, "bad.vtp")), "%s: no model written" % name)
 code, err = run(scene, "--export", os.path.join(work, "model.stl"))
 check(code == 2 and ".gltf, .obj, .ply and .vtp" in err, "unknown export format: usage error")
-code, err = run(scene)
-check(code == 2, "nothing to do: usage error")
+# without --export/--screenshot it is the Modeler window (TestModelerWindow.py): without a display
+# that is a clear error, not a hang
+headless = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+p = subprocess.run([modeler, scene], capture_output=True, text=True, timeout=60, env=headless)
+check(p.returncode == 1 and "needs an X display" in p.stderr, "the window without a display: exit 1")
+code, err = run(scene, "--export", os.path.join(work, "x.vtp"), "--play", "x.log")
+check(code == 2 and "Modeler window" in err, "window options with --export: usage error")
 code, err = run(os.path.join(work, "none.json"), "--export", os.path.join(work, "x.vtp"))
 check(code == 1 and "none.json" in err, "a missing scene file is named")
 
