@@ -24,6 +24,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <chrono>
 #include <vector>
 
 namespace
@@ -68,21 +69,20 @@ struct Session
     this->Widget->SetDefaultRenderer(this->Renderer);
     this->Widget->SetRepresentation(this->Trace);
     this->Widget->On();
-    // a cursor path over the photo: along rows and columns every 13 px, edges and no edges
-    for (int k = 0; k < 400; ++k)
+    // the cursor's positions: grid points (17 × 23 px) where a click gives an edge — the costly
+    // case, an edge traced to its junctions on every move; the first 40 edges are accepted
+    for (int y = 20; y < 800; y += 23)
     {
-      this->Cursor.push_back({ double(40 + (k * 37) % 1150), double(40 + (k * 13) % 740) });
-    }
-    // 40 accepted curves: the first clicks that give an edge of a new crest
-    for (const auto& c : this->Cursor)
-    {
-      if (this->Trace->GetNumberOfCurves() >= 40)
+      for (int x = 20; x < 1210; x += 17)
       {
-        break;
-      }
-      if (this->Trace->Preview(c[0], c[1]))
-      {
-        this->Trace->AcceptPreview();
+        if (this->Trace->Preview(x, y))
+        {
+          this->Cursor.push_back({ double(x), double(y) });
+          if (this->Trace->GetNumberOfCurves() < 40)
+          {
+            this->Trace->AcceptPreview();
+          }
+        }
       }
     }
     this->Trace->ClearSelection();
@@ -118,6 +118,7 @@ void BM_SnapAndTrace(benchmark::State& state)
     traced += std::size_t(s.Trace->Preview(c[0], c[1]));
   }
   state.counters["traced"] = benchmark::Counter(double(traced) / double(k));
+  state.counters["positions"] = double(s.Cursor.size());
 }
 BENCHMARK(BM_SnapAndTrace)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -131,6 +132,31 @@ void BM_HoverUpdate(benchmark::State& state)
     s.Trace->Preview(c[0], c[1]);
     s.Window->Render();
   }
+  // the ratio to the reference, measured here too: hover updates per plain frame, and the goal
+  const auto time = [&](bool hover)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 30; ++i)
+    {
+      const auto& c = s.Cursor[std::size_t(i) % s.Cursor.size()];
+      if (hover)
+      {
+        s.Trace->Preview(c[0], c[1]);
+      }
+      else
+      {
+        s.Renderer->GetActiveCamera()->Modified();
+      }
+      s.Window->Render();
+    }
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+             .count() /
+      30;
+  };
+  const double render = time(false), hover = time(true);
+  state.counters["hover_ms"] = hover;
+  state.counters["ratio_to_render"] = hover / render;
+  state.counters["ratio_to_16ms"] = hover / 16.0;
 }
 BENCHMARK(BM_HoverUpdate)->Unit(benchmark::kMillisecond)->UseRealTime();
 } // namespace
