@@ -13,3 +13,9 @@ foreach (example IN ITEMS cylinder_from_clicks symmetric_from_clicks)
   set_tests_properties(Python.Example.${example} PROPERTIES
     LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
 endforeach ()
+
+add_test(NAME Python.Widget
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestWidgetPython.py"
+          "${MONOCLE_DATA_DIR}/coffee.png" "${CMAKE_CURRENT_BINARY_DIR}/widget")
+set_tests_properties(Python.Widget PROPERTIES
+  LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")

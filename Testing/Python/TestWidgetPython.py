@@ -1,0 +1,74 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""vtkMonocleTraceRepresentation from Python, without a window: the widget's model of a session
+(preview, accept, select, label, pair, undo, redo, save, curves) as a script would drive it.
+
+    python3 TestWidgetPython.py COFFEE.png WORKDIR
+"""
+import json
+import os
+import sys
+
+import monocle
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+photo, work = sys.argv[1:3]
+os.makedirs(work, exist_ok=True)
+failures = []
+
+
+def check(condition, what):
+    print(("ok   " if condition else "FAIL ") + what)
+    if not condition:
+        failures.append(what)
+
+
+check(hasattr(monocle, "vtkMonocleTraceWidget"), "monocle exports the widget")
+reader = vtkPNGReader()
+reader.SetFileName(photo)
+saliency = monocle.vtkMonocleSaliency()
+saliency.SetInputConnection(reader.GetOutputPort())
+saliency.Update()
+rep = monocle.vtkMonocleTraceRepresentation()
+rep.SetSaliency(saliency.GetOutput())
+scene = os.path.join(work, "session.monocle.json")
+check(rep.NewScene(photo, scene) == 1, "a new scene for the photo")
+
+# the cup's two sides and its rim (image frame, y up: 399 - y of the photo)
+ids = []
+for x, y in ((183, 150), (400, 150), (291, 14)):
+    check(rep.Preview(x, 399 - y) == 1, f"an edge under ({x}, {y}): {rep.GetStatusText()}")
+    check(rep.AcceptPreview() == 1, "accepted")
+    ids.append(rep.GetSelectedCurveId(0))
+check(ids == [0, 1, 2], "curve ids 0, 1, 2")
+check(rep.Preview(183, 249) == 1 and rep.AcceptPreview() == 0, "the same edge twice is refused")
+check("already" in rep.GetStatusText(), "… and the status says it is a curve already")
+rep.SelectCurve(0)
+rep.SelectCurve(1, True)
+check(rep.LabelSelection(1) == 1, "two limb edges")
+check(rep.PairSelection() == 1, "then a symmetric pair (the pair replaces the limb label)")
+check(rep.Undo() == 1, "undo the pair")
+rep.SelectCurve(2)
+check(rep.LabelSelection(2) == 1, "the rim is a cross-section")
+check(rep.LabelSelection(9) == 0 and "not a curve label" in rep.GetStatusText(),
+      "label 9 is refused with a reason")
+check(rep.SaveScene(scene) == 1, "saved")
+with open(scene) as f:
+    saved = json.load(f)
+check([c["label"] for c in saved["curves"]] == ["limb", "limb", "cross-section"],
+      "the saved labels")
+check(all("seed" in c for c in saved["curves"]), "the curves are saved as the person's clicks")
+curves = vtkPolyData()
+rep.GetCurves(curves)
+labels = curves.GetCellData().GetArray("Label")
+check(curves.GetNumberOfCells() == 3 and [int(labels.GetValue(i)) for i in range(3)] == [1, 1, 2],
+      "GetCurves: three labelled polylines")
+check(curves.GetFieldData().GetAbstractArray("SceneJSON") is not None, "… with the scene")
+# the saved scene reconstructs: monocle.reconstruct runs the same pipeline on it
+try:
+    model, texture = monocle.reconstruct(scene)
+    check(model.GetNumberOfPolys() > 0, f"the session's scene reconstructs ({model.GetNumberOfPolys()} polygons)")
+except monocle.MonocleError as e:
+    check(False, f"the session's scene reconstructs: {e}")
+print(f"{len(failures)} failure(s)")
+sys.exit(1 if failures else 0)
