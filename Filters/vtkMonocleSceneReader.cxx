@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleSceneReader.h"
 
+#include "FileIO.h"
+
 #include "Labels.h"
 #include "Scene.h"
 #include "vtkMonocleEdgeTracer.h"
@@ -123,6 +125,12 @@ int vtkMonocleSceneReader::RequestInformation(vtkInformationVector* outputVector
   }
   impl.Text = monocle::WriteScene(impl.Scene);
   impl.PhotoPath = monocle::ResolveScenePhotoPath(impl.Scene, this->FileName);
+  const std::string problem = vtkMonocleSceneReader::CheckPhotoFile(impl.PhotoPath);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< this->FileName << ": photo.path: '" << impl.PhotoPath << "': " << problem);
+    return 0;
+  }
   vtkNew<vtkImageReader2Factory> factory;
   impl.PhotoReader.TakeReference(factory->CreateImageReader2(impl.PhotoPath.c_str()));
   if (!impl.PhotoReader)
@@ -258,6 +266,19 @@ void AddSceneFieldData(const monocle::Scene& scene, const std::string& text, vtk
   fd->AddArray(json);
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+std::string vtkMonocleSceneReader::CheckPhotoFile(const std::string& fileName)
+{
+  try
+  {
+    return monocle::ImageFileProblem(monocle::ReadFile(fileName));
+  }
+  catch (const std::exception& e)
+  {
+    return e.what();
+  }
+}
 
 //------------------------------------------------------------------------------
 bool vtkMonocleSceneReader::AddSceneFieldData(

@@ -64,6 +64,11 @@ public:
   static bool AddSceneFieldData(
     const std::string& sceneJSON, vtkFieldData* fieldData, std::string* error = nullptr);
 
+  /// Why a photo file cannot be read safely ("" when it looks whole): it cannot be read, is
+  /// empty, or is a PNG or JPEG cut short (VTK 9.1's readers crash on those). The reader checks
+  /// its photo with it; applications loading photos with VTK's readers can too.
+  static std::string CheckPhotoFile(const std::string& fileName);
+
   vtkImageData* GetPhotoOutput();
   vtkPolyData* GetSeedsOutput();
   vtkPolyData* GetDrawnCurvesOutput();

@@ -39,7 +39,8 @@ struct vtkMonocleSceneReconstruction::Internals
   // the last saliency and what it was computed from (photo file, its size and time, parameters)
   vtkSmartPointer<vtkImageData> SaliencyCache;
   std::string SaliencyKey;
-  std::string Errors; // of the stage running
+  std::string Errors;      // of the stage running
+  std::string LastWarning; // of any stage
   double ProgressBase = 0, ProgressSpan = 0;
   vtkMonocleSceneReconstruction* Self = nullptr;
 
@@ -57,7 +58,8 @@ struct vtkMonocleSceneReconstruction::Internals
     }
     else if (event == vtkCommand::WarningEvent)
     {
-      vtkWarningWithObjectMacro(impl->Self, << Message(data));
+      impl->LastWarning = Message(data);
+      vtkWarningWithObjectMacro(impl->Self, << impl->LastWarning);
     }
     else if (event == vtkCommand::ProgressEvent)
     {
@@ -284,6 +286,14 @@ int vtkMonocleSceneReconstruction::RequestData(
   reader->ConfigureNurbsFit(fit);
   if (!impl.Run("curves", curves, 0.02) || !impl.Run("NURBS fit", fit, 0.03))
   {
+    return 0;
+  }
+  if (fit->GetOutput()->GetNumberOfCells() < curves->GetOutput()->GetNumberOfCells())
+  {
+    // the fit skips (with a warning) a curve it cannot fit: the model would silently miss it
+    vtkErrorMacro(<< "NURBS fit failed: "
+                  << (impl.LastWarning.empty() ? std::string("a curve could not be fitted")
+                                               : impl.LastWarning));
     return 0;
   }
   vtkNew<vtkAppendPolyData> append;

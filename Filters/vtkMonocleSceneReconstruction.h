@@ -24,7 +24,9 @@
  *
  * Errors (vtkErrorMacro naming the stage and repeating the stage's own message, failed request,
  * empty outputs): any error of the stages (a malformed scene, a changed photo, a click that traces
- * nothing, an inconsistent labelling, …) and a scene with nothing to reconstruct.
+ * nothing, an inconsistent labelling, …), a curve the NURBS fit cannot fit (the fit alone skips it
+ * with a warning; a model missing a curve is worse than no model), and a scene with nothing to
+ * reconstruct.
  */
 #ifndef vtkMonocleSceneReconstruction_h
 #define vtkMonocleSceneReconstruction_h

@@ -310,6 +310,12 @@ private:
     }
     else
     {
+      const std::string problem = vtkMonocleSceneReader::CheckPhotoFile(photo);
+      if (!problem.empty()) // VTK's readers crash on a PNG cut short
+      {
+        this->Trace->SetStatusText("Cannot open " + photo + ": " + problem);
+        return false;
+      }
       vtkNew<vtkImageReader2Factory> factory;
       vtkSmartPointer<vtkImageReader2> png;
       png.TakeReference(factory->CreateImageReader2(photo.c_str()));

@@ -194,4 +194,52 @@ std::string Sha256Hex(const std::string& bytes)
   }
   return hex;
 }
+std::string ImageFileProblem(const std::string& bytes)
+{
+  if (bytes.empty())
+  {
+    return "the file is empty";
+  }
+  static const char pngSignature[] = "\x89PNG\r\n\x1a\n";
+  if (bytes.size() >= 8 && bytes.compare(0, 8, pngSignature, 8) == 0)
+  {
+    std::size_t at = 8;
+    bool first = true;
+    while (at + 8 <= bytes.size())
+    {
+      const auto byte = [&](std::size_t k) { return std::uint32_t(std::uint8_t(bytes[at + k])); };
+      const std::uint32_t length = (byte(0) << 24) | (byte(1) << 16) | (byte(2) << 8) | byte(3);
+      const std::string type = bytes.substr(at + 4, 4);
+      if (first && type != "IHDR")
+      {
+        return "the PNG file does not start with its header chunk (IHDR)";
+      }
+      first = false;
+      if (length > 0x7fffffffu || at + 12 + std::size_t(length) > bytes.size())
+      {
+        return "the PNG file is truncated (its " + type + " chunk runs past the end of the file)";
+      }
+      if (type == "IEND")
+      {
+        return "";
+      }
+      at += 12 + std::size_t(length);
+    }
+    return "the PNG file is truncated (no IEND chunk)";
+  }
+  if (bytes.size() >= 3 && std::uint8_t(bytes[0]) == 0xFF && std::uint8_t(bytes[1]) == 0xD8 &&
+    std::uint8_t(bytes[2]) == 0xFF)
+  {
+    const std::size_t from = bytes.size() > 64 ? bytes.size() - 64 : 2;
+    for (std::size_t k = bytes.size() - 1; k > from; --k)
+    {
+      if (std::uint8_t(bytes[k - 1]) == 0xFF && std::uint8_t(bytes[k]) == 0xD9)
+      {
+        return "";
+      }
+    }
+    return "the JPEG file is truncated (no end-of-image marker)";
+  }
+  return "";
+}
 } // namespace monocle

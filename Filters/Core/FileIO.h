@@ -18,6 +18,13 @@
  *
  * Sha256Hex(bytes): the SHA-256 digest (FIPS 180-4) as 64 lower-case hex digits; it identifies
  * a photo's content in a scene file.
+ *
+ * ImageFileProblem(bytes): why a photo file cannot be decoded safely, or "" when nothing is known
+ * to be wrong. The decoders of Debian's VTK 9.1 crash (SIGSEGV in vtkPNGReader, found by the
+ * bad-input matrix) on a PNG cut short, so a photo is checked first: an empty file; a PNG whose
+ * chunks (length, type, data, CRC) do not reach an IEND chunk inside the file, or that has no
+ * IHDR first; a JPEG without an end-of-image marker (FF D9) in its last 64 bytes. Other formats
+ * are left to their readers. The check walks chunk headers only (no decoding, no CRC).
  */
 #ifndef monocle_FileIO_h
 #define monocle_FileIO_h
@@ -37,6 +44,7 @@ public:
 void WriteFileAtomically(const std::string& path, const std::string& bytes, bool durable = true);
 std::string ReadFile(const std::string& path, std::size_t maximumBytes = std::size_t(1) << 30);
 std::string Sha256Hex(const std::string& bytes);
+std::string ImageFileProblem(const std::string& bytes);
 } // namespace monocle
 
 #endif

@@ -394,3 +394,25 @@ TEST(Scene, InterruptedSaveKeepsThePreviousScene)
   }
   EXPECT_GT(interruptedMidWrite, 0) << "no kill landed during a write: the test proved nothing";
 }
+
+// Found by the bad-input matrix: Debian's VTK 9.1 crashes (SIGSEGV) reading a PNG cut short, so
+// photos are checked before VTK decodes them (FileIO.h, ImageFileProblem).
+TEST(FileIO, ImageFileProblemFindsTruncatedPhotos)
+{
+  const std::string png = monocle::ReadFile(MONOCLE_DATA_DIR "/coffee.png");
+  const std::string jpeg = monocle::ReadFile(MONOCLE_DATA_DIR "/blox.jpg");
+  EXPECT_EQ(monocle::ImageFileProblem(png), "");
+  EXPECT_EQ(monocle::ImageFileProblem(jpeg), "");
+  EXPECT_EQ(monocle::ImageFileProblem(""), "the file is empty");
+  for (std::size_t cut : { std::size_t(9), std::size_t(33), png.size() / 2, png.size() - 1 })
+  {
+    EXPECT_NE(monocle::ImageFileProblem(png.substr(0, cut)).find("PNG file"), std::string::npos)
+      << cut;
+  }
+  EXPECT_NE(monocle::ImageFileProblem(jpeg.substr(0, jpeg.size() / 2)).find("JPEG file is truncated"),
+    std::string::npos);
+  std::string noHeader = png;
+  noHeader[12] = 'X'; // the first chunk is not IHDR
+  EXPECT_NE(monocle::ImageFileProblem(noHeader).find("IHDR"), std::string::npos);
+  EXPECT_EQ(monocle::ImageFileProblem("GIF89a..."), ""); // other formats: their readers decide
+}
