@@ -179,6 +179,13 @@ SymmetryAxis ComputeSmoothLocalSymmetry(
     }
   }
   axis.LocalSymmetries = int(candidates.size());
+  if (candidates.size() > std::size_t(16) * std::size_t(K + 1))
+  {
+    throw SymmetryError("the limb edges are degenerate — a limb shrunk to a point, or both "
+                        "running along each other — " +
+      std::to_string(candidates.size()) + " local symmetries for " + std::to_string(K + 1) +
+      " samples: they are not the two sides of one part");
+  }
   if (candidates.empty())
   {
     throw SymmetryError("the two limb edges have no symmetry line: they do not overlap along any "

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 using namespace monocle;
@@ -110,5 +111,25 @@ TEST(SmoothLocalSymmetry, BentTube)
   {
     EXPECT_NEAR(std::hypot(l.Centre[0], l.Centre[1]), 50.0, 0.02);
     EXPECT_NEAR(l.Length, 20.0, 0.02);
+  }
+}
+
+// Found by FuzzGeneralizedCylinder: two limbs shrunk to points make the symmetry function vanish
+// everywhere, every sample pairs with every other (~10⁵ local symmetries) and the chain's dynamic
+// programme ran for minutes. Now that is refused at once, with the reason.
+TEST(SmoothLocalSymmetry, PointLikeLimbsAreRefusedQuickly)
+{
+  const NurbsCurve a(2, 2, { 0, 0, 1, 2, 2 }, { 160, 128, 160, 128, 160, 128 });
+  const NurbsCurve b(2, 2, { 0, 0, 1, 2, 3, 3 }, { 128, 128, 128, 128, 128, 128, 128, 128 });
+  SymmetryParameters p;
+  p.Samples = 300;
+  try
+  {
+    ComputeSmoothLocalSymmetry(a, b, p);
+    FAIL() << "point-like limbs were accepted";
+  }
+  catch (const SymmetryError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
   }
 }
