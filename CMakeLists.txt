@@ -26,6 +26,14 @@ option(BUILD_TESTING "Build the tests" ON)
 option(MONOCLE_USE_PARAVIEW "Build the ParaView plug-in against ParaView's VTK" OFF)
 option(MONOCLE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 option(MONOCLE_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+# The test command builds Core, Filters, Widgets and their tests once more with these on
+# (build-asan, docs/RELIABILITY.md): any report fails the run.
+option(MONOCLE_SANITIZE "Build with AddressSanitizer (and LeakSanitizer) + UndefinedBehaviorSanitizer" OFF)
+if (MONOCLE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 
 function (monocle_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -436,4 +437,33 @@ TEST(NurbsCurve, ClosestPointOnAFarSweepingSpan)
   ExpectClosestMatchesBruteForce(hooks, 7, false, 0.05);
   const double corner[] = { -1, -2, 3, -6, 7, -2, 4, -5, 1, -6, 0, -6, 0, -6 };
   ExpectClosestMatchesBruteForce(corner, 7, false, 0.05, NurbsParameterization::Centripetal);
+}
+
+// Resource limits (docs/RELIABILITY.md): a chain at the scene's cap of 10⁶ points — a wavy closed
+// outline — goes through the polygonal approximation (§3.1.1, cv::approxPolyDP: iterative, no
+// recursion) and the fit in bounded memory and time, and meets its tolerance.
+TEST(NurbsCurve, AMillionPointChainIsFitted)
+{
+  const int n = 1000000;
+  std::vector<double> xy(2 * std::size_t(n));
+  for (int i = 0; i < n; ++i)
+  {
+    const double t = 2 * 3.14159265358979 * i / n;
+    const double r = 2000 + 40 * std::sin(7 * t) + 0.3 * std::sin(1013 * t);
+    xy[2 * std::size_t(i)] = 2500 + r * std::cos(t);
+    xy[2 * std::size_t(i) + 1] = 2500 + r * std::sin(t);
+  }
+  NurbsFitParameters p;
+  p.Tolerance = 0.5;
+  for (bool closed : { false, true })
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const auto fit = FitNurbs(xy.data(), n, closed, p);
+    const double s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << (closed ? "closed" : "open") << ": " << fit.Curve.GetNumberOfControlPoints()
+              << " control points, max error " << fit.MaxError << " px, " << s << " s\n";
+    EXPECT_LE(fit.MaxError, p.Tolerance);
+    EXPECT_GT(fit.Curve.GetNumberOfControlPoints(), 10);
+  }
 }

@@ -16,3 +16,14 @@ vtk_module_autoinit(TARGETS MonocleFilterTests MODULES Monocle::Filters VTK::IOI
 monocle_set_warnings(MonocleFilterTests)
 gtest_discover_tests(MonocleFilterTests DISCOVERY_TIMEOUT 60 TEST_PREFIX "Filters."
   PROPERTIES LABELS "filters")
+
+# Resource limits: the saliency filter on the largest image it accepts (2^26 pixels) and its peak
+# memory against the documented bound (docs/RELIABILITY.md).
+add_executable(TestSaliencyMemory TestSaliencyMemory.cxx)
+target_link_libraries(TestSaliencyMemory PRIVATE Monocle::Filters VTK::CommonCore
+  VTK::CommonDataModel VTK::CommonExecutionModel)
+vtk_module_autoinit(TARGETS TestSaliencyMemory MODULES Monocle::Filters)
+monocle_set_warnings(TestSaliencyMemory)
+add_test(NAME Filters.SaliencyMemoryAtThePixelCap COMMAND TestSaliencyMemory)
+set_tests_properties(Filters.SaliencyMemoryAtThePixelCap PROPERTIES LABELS "filters" TIMEOUT 600
+  RUN_SERIAL ON)

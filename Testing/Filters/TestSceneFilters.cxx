@@ -19,6 +19,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
 
@@ -233,4 +234,46 @@ TEST(SceneReconstruction, SaliencyIsReusedUntilThePhotoChanges)
   r->Update();
   EXPECT_NE(stages().find("saliency;"), std::string::npos) << stages();
   EXPECT_EQ(r->GetModelOutput()->GetNumberOfPoints(), first->GetNumberOfPoints());
+}
+
+// Determinism (docs/RELIABILITY.md): the whole pipeline — saliency, tracing, fit, both
+// reconstructions — gives bit-identical models with 1 and 2 threads, on both bundled scenes.
+TEST(SceneReconstruction, ThreadCountDoesNotChangeTheModel)
+{
+  for (const char* scene : { MONOCLE_DATA_DIR "/blox.monocle.json", MONOCLE_DATA_DIR "/coffee.monocle.json" })
+  {
+    SCOPED_TRACE(scene);
+    vtkSmartPointer<vtkPolyData> models[2];
+    for (int threads = 1; threads <= 2; ++threads)
+    {
+      vtkNew<vtkMonocleSceneReconstruction> r;
+      r->SetFileName(scene);
+      r->SetNumberOfThreads(threads);
+      r->Update();
+      models[threads - 1] = vtkSmartPointer<vtkPolyData>::New();
+      models[threads - 1]->DeepCopy(r->GetModelOutput());
+    }
+    ASSERT_GT(models[0]->GetNumberOfPoints(), 0);
+    ASSERT_EQ(models[0]->GetNumberOfPoints(), models[1]->GetNumberOfPoints());
+    ASSERT_EQ(models[0]->GetNumberOfPolys(), models[1]->GetNumberOfPolys());
+    for (const char* name : { "Normals", "TextureCoordinates" })
+    {
+      vtkDataArray* a = models[0]->GetPointData()->GetArray(name);
+      vtkDataArray* b = models[1]->GetPointData()->GetArray(name);
+      ASSERT_TRUE(a && b) << name;
+      for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+      {
+        ASSERT_EQ(a->GetComponent(i / a->GetNumberOfComponents(), int(i % a->GetNumberOfComponents())),
+          b->GetComponent(i / b->GetNumberOfComponents(), int(i % b->GetNumberOfComponents())))
+          << name << " value " << i;
+      }
+    }
+    for (vtkIdType i = 0; i < models[0]->GetNumberOfPoints(); ++i)
+    {
+      double p[3], q[3];
+      models[0]->GetPoint(i, p);
+      models[1]->GetPoint(i, q);
+      ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << "point " << i;
+    }
+  }
 }
