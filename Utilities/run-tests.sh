@@ -2,8 +2,9 @@
 # The whole test suite, from a fresh Debian 12 machine: installs what is missing (as root),
 # builds Monocle against the system VTK and, as the ParaView plug-in, against ParaView's VTK,
 # and runs every test of both (rendering tests under xvfb-run), then a one-minute libFuzzer smoke
-# run of each fuzz target (clang, ASan + UBSan; MONOCLE_FUZZ_SECONDS to change). Exit status 0
-# only if all pass.
+# run of each fuzz target (clang, ASan + UBSan; MONOCLE_FUZZ_SECONDS to change), and Core,
+# Filters, Widgets and their tests once more under AddressSanitizer (with LeakSanitizer) and
+# UndefinedBehaviorSanitizer, where any report fails the run. Exit status 0 only if all pass.
 #
 #   bash Utilities/run-tests.sh          (MONOCLE_JOBS=N to change the build's parallelism)
 set -euo pipefail
@@ -12,6 +13,7 @@ jobs=${MONOCLE_JOBS:-2}
 build=$root/build
 pvbuild=$root/build-paraview
 fuzzbuild=$root/build-fuzz
+asanbuild=$root/build-asan
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 
@@ -33,13 +35,26 @@ CC=clang CXX=clang++ cmake -S "$root/Testing/Fuzz" -B "$fuzzbuild" -DCMAKE_BUILD
   -DMONOCLE_FUZZ_SECONDS="${MONOCLE_FUZZ_SECONDS:-60}"
 cmake --build "$fuzzbuild" -j "$jobs"
 
+echo "== configure and build Core, Filters, Widgets and their tests with ASan + UBSan ($asanbuild)"
+cmake -S "$root" -B "$asanbuild" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+  -DMONOCLE_SANITIZE=ON -DMONOCLE_BUILD_BENCHMARKS=OFF -DPython3_EXECUTABLE=/usr/bin/python3 \
+  -DMONOCLE_WARNINGS_AS_ERRORS=ON
+cmake --build "$asanbuild" -j "$jobs" --target MonocleCoreTests MonocleFilterTests TestTraceWidget
+
 # Rendering needs an X server; both Debian VTK builds are X-only, so use a virtual one.
-xvfb=(xvfb-run -a -s "-screen 0 1024x768x24")
+xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
 status=0
 echo "== tests of the system-VTK build"
 (cd "$build" && "${xvfb[@]}" ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 900) 2>&1 | tee -a "$log" || status=1
 echo "== tests of the ParaView plug-in build"
 (cd "$pvbuild" && "${xvfb[@]}" ctest --output-on-failure --no-tests=error --timeout 900) 2>&1 | tee -a "$log" || status=1
+echo "== Core, Filters and Widgets tests under ASan + LSan + UBSan"
+# leaks inside Mesa, X and fontconfig (outside Monocle and VTK) are suppressed by name
+(cd "$asanbuild" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1 \
+  LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0" \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 "${xvfb[@]}" \
+  ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 900 \
+    -R '^(Core|Filters)[.]|^Rendering[.]TraceWidget$' -E 'SaliencyMemoryAtThePixelCap') 2>&1 | tee -a "$log" || status=1
 echo "== fuzz smoke runs (${MONOCLE_FUZZ_SECONDS:-60} s per target)"
 (cd "$fuzzbuild" && ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 900) 2>&1 | tee -a "$log" || status=1
 

@@ -146,9 +146,12 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   const SymmetryLine& last = symmetry.Lines.back();
   double d[2] = { last.Centre[0] - first.Centre[0], last.Centre[1] - first.Centre[1] };
   const double chord = std::hypot(d[0], d[1]);
-  if (!(chord > 0))
+  if (!(chord >= 0.5))
   {
-    throw GeneralizedCylinderError("the projected axis has no length");
+    // (FuzzGeneralizedCylinder: a limb shrunk to a point gave an axis of coincident points and
+    // NaN vertices)
+    throw GeneralizedCylinderError("the projected axis is shorter than half a pixel: the limb "
+                                   "edges do not outline a part");
   }
   d[0] /= chord;
   d[1] /= chord;
@@ -207,6 +210,16 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   }
   // the sweep: rings orthogonal to the 3-D axis, the shape's major direction across the axis
   const int n = int(part.Axis.size());
+  double axisDirection[3] = { part.Axis.back()[0] - part.Axis.front()[0],
+    part.Axis.back()[1] - part.Axis.front()[1], part.Axis.back()[2] - part.Axis.front()[2] };
+  {
+    const double norm = std::sqrt(axisDirection[0] * axisDirection[0] +
+      axisDirection[1] * axisDirection[1] + axisDirection[2] * axisDirection[2]);
+    for (double& c : axisDirection)
+    {
+      c /= norm; // the chord is at least half a pixel (checked above)
+    }
+  }
   part.Vertices.reserve(size_t(n) * R);
   part.ImagePositions.reserve(size_t(n) * R);
   for (int i = 0; i < n; ++i)
@@ -215,14 +228,28 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
     const auto& before = part.Axis[std::max(0, i - 1)];
     const auto& after = part.Axis[std::min(n - 1, i + 1)];
     double t[3] = { after[0] - before[0], after[1] - before[1], after[2] - before[2] };
-    const double tn = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    double tn = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    if (!(tn > 1e-9))
+    {
+      // neighbours at one point (symmetry lines sharing a centre): the axis's own direction
+      t[0] = axisDirection[0];
+      t[1] = axisDirection[1];
+      t[2] = axisDirection[2];
+      tn = 1;
+    }
     for (double& c : t)
     {
       c /= tn;
     }
     // e1 = t × z (in the image plane, across the axis), towards the ellipse's major direction
     double e1[3] = { t[1], -t[0], 0.0 };
-    const double e1n = std::hypot(e1[0], e1[1]);
+    double e1n = std::hypot(e1[0], e1[1]);
+    if (!(e1n > 1e-9))
+    {
+      e1[0] = axisDirection[1]; // t along the view: across the projected chord instead
+      e1[1] = -axisDirection[0];
+      e1n = std::hypot(e1[0], e1[1]);
+    }
     e1[0] /= e1n;
     e1[1] /= e1n;
     if (e1[0] * ux + e1[1] * uy < 0)

@@ -276,3 +276,33 @@ TEST(GeneralizedCylinder, TwoCrossSectionsSolveTheAxisPlaneTogether)
   EXPECT_THROW(ReconstructGeneralizedCylinder(limb1, limb2, std::vector<NurbsCurve>{}),
     GeneralizedCylinderError);
 }
+
+// Found by FuzzGeneralizedCylinder: a limb shrunk to a point gave symmetry lines sharing one
+// centre, an axis of coincident points and NaN vertices. Now an axis shorter than half a pixel
+// is refused with the reason.
+TEST(GeneralizedCylinder, PointLikeLimbGivesNoAxis)
+{
+  const NurbsCurve limb1(2, 2, { 0, 0, 1, 2, 2 }, { 138, 127, 121.499, 126.532, 105, 126 });
+  const NurbsCurve limb2(2, 2, { 0, 0, 1, 2, 2 }, { 127, 127, 127, 127, 127, 127 });
+  const NurbsCurve section(2, 2, { 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 9 },
+    { 0.5, 0, 0.499375, 0.262391, 0.497502, 0.524125, 0.494386, 0.78455, 0.490033, 1.04301,
+      0.484456, 1.29887, 0.477668, 1.55148, 0.469686, 1.80021, 0.46053, 2.04445, 0.450224,
+      2.28357 });
+  GeneralizedCylinderParameters p;
+  p.RingResolution = 3;
+  p.Samples = 23;
+  p.FlipDepth = true;
+  p.DepthOffset = -128;
+  try
+  {
+    const auto part = ReconstructGeneralizedCylinder(limb1, limb2, { section }, p);
+    for (const auto& v : part.Vertices)
+    {
+      ASSERT_TRUE(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]));
+    }
+  }
+  catch (const GeneralizedCylinderError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("half a pixel"), std::string::npos) << e.what();
+  }
+}

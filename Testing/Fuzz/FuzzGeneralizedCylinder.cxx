@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <vector>
 
@@ -101,6 +102,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!Finite(result.Vertices[i]) || !Finite(n) ||
           std::fabs(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) - 1) > 1e-6)
         {
+          std::fprintf(stderr, "vertex %zu of %zu: (%g, %g, %g), normal (%g, %g, %g)\n", i,
+            result.Vertices.size(), result.Vertices[i][0], result.Vertices[i][1],
+            result.Vertices[i][2], n[0], n[1], n[2]);
           std::abort();
         }
       }
