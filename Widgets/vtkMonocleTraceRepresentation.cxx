@@ -112,7 +112,7 @@ struct vtkMonocleTraceRepresentation::Internals
 
   vtkNew<vtkPolyData> CurvesData, SelectionData, PreviewData, JunctionData;
   vtkSmartPointer<vtkActor2D> CurvesActor, SelectionActor, PreviewActor, JunctionActor;
-  vtkNew<vtkTextActor> StatusActor, HelpActor;
+  vtkNew<vtkTextActor> StatusActor, HelpActor, CursorActor;
 
   // ---------------------------------------------------------------- frames
   int Height() const { return this->View.Height; }
@@ -488,6 +488,14 @@ vtkMonocleTraceRepresentation::vtkMonocleTraceRepresentation()
   impl.HelpActor->GetTextProperty()->SetVerticalJustificationToTop();
   impl.HelpActor->GetTextProperty()->SetFontFamilyToCourier();
   impl.HelpActor->SetInput(GetHelpText());
+  // beside the pointer: why a click here would add nothing
+  impl.CursorActor->GetTextProperty()->SetFontSize(13);
+  impl.CursorActor->GetTextProperty()->SetColor(1, 0.85, 0.3);
+  impl.CursorActor->GetTextProperty()->SetBackgroundColor(0, 0, 0);
+  impl.CursorActor->GetTextProperty()->SetBackgroundOpacity(0.6);
+  impl.CursorActor->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  impl.CursorActor->SetInput("no edge here");
+  impl.CursorActor->VisibilityOff();
   this->SetStatusText("Point at an edge; press h for help.");
   this->Impl->Rebuild();
 }
@@ -1159,15 +1167,22 @@ int vtkMonocleTraceRepresentation::ComputeInteractionState(int X, int Y, int)
     this->InteractionState = Outside;
     return this->InteractionState;
   }
-  if (this->Impl->CurveAt(xy[0], xy[1], this->SelectionTolerance) >= 0)
+  const int curve = this->Impl->CurveAt(xy[0], xy[1], this->SelectionTolerance);
+  if (curve >= 0)
   {
     this->ClearPreview();
+    const monocle::SceneCurve* c = this->Impl->Editor.FindCurve(curve);
+    this->SetStatusText("Curve " + std::to_string(curve) + " (" +
+      monocle::SceneLabelName(c ? c->Label : monocle::Unlabelled) + "): click to select it.");
     this->InteractionState = OverCurve;
   }
   else
   {
     this->InteractionState = this->Preview(xy[0], xy[1]) ? OverEdge : Outside;
   }
+  // the cursor says so where no edge is near
+  this->Impl->CursorActor->SetVisibility(this->InteractionState == Outside ? 1 : 0);
+  this->Impl->CursorActor->SetPosition(X + 14, Y - 20);
   return this->InteractionState;
 }
 
@@ -1182,7 +1197,7 @@ void vtkMonocleTraceRepresentation::GetActors2D(vtkPropCollection* props)
 {
   Internals& impl = *this->Impl;
   for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
-         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor })
+         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor, impl.CursorActor })
   {
     props->AddItem(p);
   }
@@ -1192,7 +1207,7 @@ void vtkMonocleTraceRepresentation::ReleaseGraphicsResources(vtkWindow* window)
 {
   Internals& impl = *this->Impl;
   for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
-         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor })
+         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor, impl.CursorActor })
   {
     p->ReleaseGraphicsResources(window);
   }
@@ -1205,7 +1220,7 @@ int vtkMonocleTraceRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
   Internals& impl = *this->Impl;
   int count = 0;
   for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
-         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor })
+         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor, impl.CursorActor })
   {
     if (p->GetVisibility())
     {
@@ -1221,7 +1236,7 @@ int vtkMonocleTraceRepresentation::RenderOverlay(vtkViewport* viewport)
   Internals& impl = *this->Impl;
   int count = 0;
   for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
-         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor })
+         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor, impl.CursorActor })
   {
     if (p->GetVisibility())
     {

@@ -27,7 +27,8 @@
  *
  * Drawing (overlay, over the photo): the preview edge (yellow) and its junctions (red), curves
  * coloured by label (unlabelled white, limb green, cross-section cyan, symmetric magenta, surface
- * orange) as their NURBS fits (§3), the selection wider in yellow, the status line at the bottom
+ * orange) as their NURBS fits (§3), the selection wider in yellow, the status line at the bottom,
+ * "no edge here" beside the pointer where a click would add nothing (ComputeInteractionState),
  * and the help (toggled by SetHelpVisibility, `h` in the widget) at the top left.
  */
 #ifndef vtkMonocleTraceRepresentation_h

@@ -2,7 +2,8 @@
 // Resource limits (docs/RELIABILITY.md): vtkMonocleSaliency on the largest image it accepts —
 // MaximumNumberOfPixels = 2^26, an 8192 × 8192 grey photo — with its default parameters, and the
 // process's peak resident memory, which must stay within the bound documented in
-// docs/RELIABILITY.md: 64 bytes per pixel of the image on top of the input (4.3 GB here). One
+// docs/RELIABILITY.md: 32 bytes per pixel of the image on top of the input (2.1 GB here; 22 were
+// measured: the five float maps of the output are 20 of them). One
 // more pixel is refused.
 //
 //   TestSaliencyMemory [SIDE]     (SIDE = 8192 by default; a smaller side for a quick look)
@@ -77,9 +78,9 @@ int main(int argc, char* argv[])
     std::cerr << "no saliency computed\n";
     ++failures;
   }
-  if (!(perPixel <= 64))
+  if (!(perPixel <= 32))
   {
-    std::cerr << "peak memory above the documented 64 bytes per pixel\n";
+    std::cerr << "peak memory above the documented 32 bytes per pixel\n";
     ++failures;
   }
   if (side == 8192)
