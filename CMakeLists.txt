@@ -35,6 +35,15 @@ if (MONOCLE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 
+# the same for a VTK module (vtk_module_compile_options): Filters, Widgets
+function (monocle_module_warnings module)
+  set(flags -Wall -Wextra)
+  if (MONOCLE_WARNINGS_AS_ERRORS)
+    list(APPEND flags -Werror)
+  endif ()
+  vtk_module_compile_options(${module} PRIVATE ${flags})
+endfunction ()
+
 function (monocle_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   if (MONOCLE_WARNINGS_AS_ERRORS)

@@ -22,8 +22,4 @@ vtk_module_add_module(Monocle::Filters
 
 # Core is static and private: consumers of the module never see OpenCV or Core.
 vtk_module_link(Monocle::Filters PRIVATE $<BUILD_INTERFACE:Monocle::Core>)
-set(_monocle_warnings -Wall -Wextra)
-if (MONOCLE_WARNINGS_AS_ERRORS)
-  list(APPEND _monocle_warnings -Werror)
-endif ()
-vtk_module_compile_options(Monocle::Filters PRIVATE ${_monocle_warnings})
+monocle_module_warnings(Monocle::Filters)

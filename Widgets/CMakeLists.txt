@@ -3,8 +3,4 @@
 vtk_module_add_module(Monocle::Widgets
   CLASSES vtkMonocleTraceRepresentation vtkMonocleTraceWidget)
 vtk_module_link(Monocle::Widgets PRIVATE $<BUILD_INTERFACE:Monocle::Core>)
-set(_monocle_warnings -Wall -Wextra)
-if (MONOCLE_WARNINGS_AS_ERRORS)
-  list(APPEND _monocle_warnings -Werror)
-endif ()
-vtk_module_compile_options(Monocle::Widgets PRIVATE ${_monocle_warnings})
+monocle_module_warnings(Monocle::Widgets)

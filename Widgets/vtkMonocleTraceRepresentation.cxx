@@ -114,6 +114,13 @@ struct vtkMonocleTraceRepresentation::Internals
   vtkSmartPointer<vtkActor2D> CurvesActor, SelectionActor, PreviewActor, JunctionActor;
   vtkNew<vtkTextActor> StatusActor, HelpActor, CursorActor;
 
+  /// Everything drawn, in drawing order (the selection under the curves, text on top).
+  std::array<vtkProp*, 7> Props()
+  {
+    return { this->SelectionActor, this->CurvesActor, this->PreviewActor, this->JunctionActor,
+      this->StatusActor, this->HelpActor, this->CursorActor };
+  }
+
   // ---------------------------------------------------------------- frames
   int Height() const { return this->View.Height; }
   Point2 PixelToWorld(double i, double j) const
@@ -1195,9 +1202,7 @@ void vtkMonocleTraceRepresentation::BuildRepresentation()
 
 void vtkMonocleTraceRepresentation::GetActors2D(vtkPropCollection* props)
 {
-  Internals& impl = *this->Impl;
-  for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
-         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor, impl.CursorActor })
+  for (vtkProp* p : this->Impl->Props())
   {
     props->AddItem(p);
   }
@@ -1205,9 +1210,7 @@ void vtkMonocleTraceRepresentation::GetActors2D(vtkPropCollection* props)
 
 void vtkMonocleTraceRepresentation::ReleaseGraphicsResources(vtkWindow* window)
 {
-  Internals& impl = *this->Impl;
-  for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
-         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor, impl.CursorActor })
+  for (vtkProp* p : this->Impl->Props())
   {
     p->ReleaseGraphicsResources(window);
   }
@@ -1217,15 +1220,10 @@ int vtkMonocleTraceRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
 {
   // vtkTextActor makes its texture here (and 2-D actors draw nothing in this pass)
   this->BuildRepresentation();
-  Internals& impl = *this->Impl;
   int count = 0;
-  for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
-         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor, impl.CursorActor })
+  for (vtkProp* p : this->Impl->Props())
   {
-    if (p->GetVisibility())
-    {
-      count += p->RenderOpaqueGeometry(viewport);
-    }
+    count += p->GetVisibility() ? p->RenderOpaqueGeometry(viewport) : 0;
   }
   return count;
 }
@@ -1233,15 +1231,10 @@ int vtkMonocleTraceRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
 int vtkMonocleTraceRepresentation::RenderOverlay(vtkViewport* viewport)
 {
   this->BuildRepresentation();
-  Internals& impl = *this->Impl;
   int count = 0;
-  for (vtkProp* p : std::initializer_list<vtkProp*>{ impl.SelectionActor, impl.CurvesActor,
-         impl.PreviewActor, impl.JunctionActor, impl.StatusActor, impl.HelpActor, impl.CursorActor })
+  for (vtkProp* p : this->Impl->Props())
   {
-    if (p->GetVisibility())
-    {
-      count += p->RenderOverlay(viewport);
-    }
+    count += p->GetVisibility() ? p->RenderOverlay(viewport) : 0;
   }
   return count;
 }

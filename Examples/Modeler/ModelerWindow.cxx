@@ -280,6 +280,11 @@ private:
       load = autosave; // the last session's unsaved edits
       this->Restored = true;
     }
+    if (load.empty() && photo.empty())
+    {
+      this->Trace->SetStatusText("Cannot open " + scene + ": no such scene file");
+      return false;
+    }
     // the photo, and the saliency parameters of the scene (its reader checks the photo)
     vtkSmartPointer<vtkImageData> image;
     vtkNew<vtkMonocleSaliency> saliency;
