@@ -49,9 +49,8 @@ echo "== tests of the system-VTK build"
 echo "== tests of the ParaView plug-in build"
 (cd "$pvbuild" && "${xvfb[@]}" ctest --output-on-failure --no-tests=error --timeout 900) 2>&1 | tee -a "$log" || status=1
 echo "== Core, Filters and Widgets tests under ASan + LSan + UBSan"
-# leaks inside Mesa, X and fontconfig (outside Monocle and VTK) are suppressed by name
+# no suppressions: a leak anywhere (Monocle, VTK, the OpenGL context) fails its test
 (cd "$asanbuild" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1 \
-  LSAN_OPTIONS="suppressions=$root/Testing/Sanitizers/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 "${xvfb[@]}" \
   ctest --output-on-failure --no-tests=error -j "$jobs" --timeout 900 \
     -R '^(Core|Filters)[.]|^Rendering[.]TraceWidget$' -E 'SaliencyMemoryAtThePixelCap') 2>&1 | tee -a "$log" || status=1
