@@ -160,7 +160,9 @@ SymmetryAxis ComputeSmoothLocalSymmetry(
       for (int j = 1; j <= K; ++j)
       {
         const double value = pass == 0 ? Symmetry(fixed, other[j]) : Symmetry(other[j], fixed);
-        if (previous == 0 || (previous < 0) != (value < 0))
+        // a sign change brackets a root; an exact zero is one, but a run of zeros (a limb
+        // shrunk to a point: no tangent) is no symmetry at all and gives none
+        if ((previous == 0 && value != 0) || (previous != 0 && (previous < 0) != (value < 0)))
         {
           const double x = previous == 0
             ? grid[j - 1]
@@ -179,7 +181,7 @@ SymmetryAxis ComputeSmoothLocalSymmetry(
     }
   }
   axis.LocalSymmetries = int(candidates.size());
-  if (candidates.size() > std::size_t(16) * std::size_t(K + 1))
+  if (candidates.size() > std::size_t(128) * std::size_t(K + 1))
   {
     throw SymmetryError("the limb edges are degenerate — a limb shrunk to a point, or both "
                         "running along each other — " +

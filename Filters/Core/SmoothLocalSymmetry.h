@@ -27,11 +27,11 @@
  *    point of the projected axis — and the length), ordered along c1.
  *
  * Errors: SymmetryError when the curves are not 2-D or no symmetry line exists (the limbs do not
- * overlap along any common axis), and when there are more than 8 local symmetries per sample on
- * average: degenerate limbs (shrunk to a point, or running along each other), where the function
- * vanishes on whole intervals and every sample pairs with every other (FuzzGeneralizedCylinder:
- * two point-like limbs gave ~10⁵ pairs and a dynamic programme of minutes; real limbs give one
- * or two per sample).
+ * overlap along any common axis), and when there are more than 64 local symmetries per sample
+ * on average (a safety net against a dynamic programme of minutes: FuzzGeneralizedCylinder found
+ * two point-like limbs, where the function vanishes everywhere and every sample paired with every
+ * other, ~10⁵ pairs; a run of exact zeros now gives no pair at all). Smooth limbs give one or two
+ * per sample, wiggly ones traced from pixels up to ~24 (measured on ETH-80 cups).
  */
 #ifndef monocle_SmoothLocalSymmetry_h
 #define monocle_SmoothLocalSymmetry_h

@@ -7,10 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 #include <vector>
 
 using namespace monocle;
@@ -305,4 +310,136 @@ TEST(GeneralizedCylinder, PointLikeLimbGivesNoAxis)
   {
     EXPECT_NE(std::string(e.what()).find("half a pixel"), std::string::npos) << e.what();
   }
+}
+
+// §4.1.2 on real photos: ETH-80 cups (research use, read from ../shared/data; the test skips
+// without it) seen from a known polar angle θ (0 = from the top). The curves are what a person
+// would trace, taken from the object mask here: the rim's far half (the silhouette's top, down
+// to the row where the rim is widest) and the two sides below it (rows where a handle joins the
+// body left out). The part's tilt γ — the angle between its axis and the view — is compared with
+// θ. The camera is not orthographic: the rim, above the cup's centre, is seen a little more from
+// the side than θ, so γ comes out larger (by 0.5–5.4° here); the test requires 6°, and 3° on
+// average.
+TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
+{
+  const std::string dir = std::string(MONOCLE_SHARED_DATA_DIR) + "/eth80/";
+  const char* cups[] = { "cup2-035-045", "cup2-045-000", "cup2-066-027", "cup3-035-045",
+    "cup3-045-000", "cup3-066-027" };
+  int measured = 0;
+  double worst = 0, sum = 0;
+  for (const char* name : cups)
+  {
+    const cv::Mat map = cv::imread(dir + name + "-map.png", cv::IMREAD_GRAYSCALE);
+    if (map.empty())
+    {
+      continue;
+    }
+    SCOPED_TRACE(name);
+    const double theta = std::atof(std::string(name).substr(5, 3).c_str());
+    const cv::Mat mask = map > 128;
+    const int h = mask.rows;
+    // per row: the first run of object pixels from the left (the body; a handle on the right is
+    // separated from it by its hole, or makes the run too long)
+    std::vector<int> left(h, -1), right(h, -1);
+    for (int y = 0; y < h; ++y)
+    {
+      const unsigned char* row = mask.ptr<unsigned char>(y);
+      int x = 0;
+      while (x < mask.cols && !row[x])
+      {
+        ++x;
+      }
+      if (x == mask.cols)
+      {
+        continue;
+      }
+      left[y] = x;
+      while (x < mask.cols && row[x])
+      {
+        ++x;
+      }
+      right[y] = x - 1;
+    }
+    int top = 0, bottom = h - 1;
+    while (top < h && left[top] < 0)
+    {
+      ++top;
+    }
+    while (bottom > top && left[bottom] < 0)
+    {
+      --bottom;
+    }
+    // the rim is widest where the left side first reaches its leftmost column (upper 60 %)
+    const int upper = top + int(0.6 * (bottom - top));
+    int leftmost = mask.cols;
+    for (int y = top; y <= upper; ++y)
+    {
+      leftmost = std::min(leftmost, left[y]);
+    }
+    int widest = top;
+    while (widest < upper && left[widest] > leftmost)
+    {
+      ++widest;
+    }
+    // the rim's far half: the silhouette's top boundary down to that row (image frame: y up)
+    std::vector<double> rim;
+    for (int x = left[widest]; x <= mask.cols - 1; ++x)
+    {
+      int y = top;
+      while (y <= widest && !mask.at<unsigned char>(y, x))
+      {
+        ++y;
+      }
+      if (y <= widest)
+      {
+        rim.push_back(x);
+        rim.push_back(h - 1 - y);
+      }
+      else if (!rim.empty())
+      {
+        break;
+      }
+    }
+    // the sides below the rim, rows of the usual width only (not where a handle joins)
+    std::vector<int> widths;
+    for (int y = widest; y <= bottom; ++y)
+    {
+      widths.push_back(right[y] - left[y]);
+    }
+    std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+    const double median = widths[widths.size() / 2];
+    std::vector<double> limb1, limb2;
+    const int base = bottom - int(0.5 * (widest - top)); // above the base's near half
+    for (int y = widest + 2; y <= base; ++y)
+    {
+      if (std::fabs((right[y] - left[y]) - median) <= 0.08 * median)
+      {
+        limb1.push_back(left[y]);
+        limb1.push_back(h - 1 - y);
+        limb2.push_back(right[y]);
+        limb2.push_back(h - 1 - y);
+      }
+    }
+    ASSERT_GE(rim.size(), 20u);
+    ASSERT_GE(limb1.size(), 20u);
+    GeneralizedCylinderParameters p;
+    const auto part = ReconstructGeneralizedCylinder(Fit(limb1, false), Fit(limb2, false),
+      std::vector<NurbsCurve>{ Fit(rim, false) }, p);
+    const double tilt = part.Tilt * 180 / M_PI;
+    std::cout << name << ": θ = " << theta << "°, tilt " << tilt << "°, rim ratio "
+              << part.EllipseMinor / part.EllipseMajor << " (cos θ = "
+              << std::cos(theta * M_PI / 180) << "), " << part.Rings << " rings\n";
+    EXPECT_NEAR(tilt, theta, 6.0);
+    EXPECT_GT(part.Rings, 20);
+    worst = std::max(worst, std::fabs(tilt - theta));
+    sum += std::fabs(tilt - theta);
+    ++measured;
+  }
+  if (measured == 0)
+  {
+    GTEST_SKIP() << "ETH-80 not found in " << dir;
+  }
+  EXPECT_LE(sum / measured, 3.0);
+  std::cout << measured << " cups, tilt error mean " << sum / measured << "°, worst " << worst
+            << "°\n";
 }

@@ -130,6 +130,9 @@ TEST(SmoothLocalSymmetry, PointLikeLimbsAreRefusedQuickly)
   }
   catch (const SymmetryError& e)
   {
-    EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
+    const std::string what = e.what(); // no pairs (the zeros give none), or too many
+    EXPECT_TRUE(what.find("no symmetry line") != std::string::npos ||
+      what.find("degenerate") != std::string::npos)
+      << what;
   }
 }
