@@ -20,7 +20,9 @@ foreach (target IN ITEMS Scene NurbsFit SymmetricSurfaces EdgeTracer Generalized
 endforeach ()
 
 # Smoke runs for the test command: each target for MONOCLE_FUZZ_SECONDS (default 60) from the
-# committed seed corpus (Testing/Fuzz/corpus/<name>), new inputs kept in the build tree. A crash,
+# committed seed corpus (Testing/Fuzz/corpus/<name>), new inputs kept in the build tree, with a
+# fixed seed: a CI run mutates the same way every time (exploring is for the long local runs,
+# whose finds join the corpus), so it fails for a regression, not for the luck of the draw. A crash,
 # a sanitizer report or a leak fails the test and leaves the input as crash-* in the build tree.
 enable_testing() # not include(CTest): a dependency caches BUILD_TESTING=OFF
 set(MONOCLE_FUZZ_SECONDS 60 CACHE STRING "Seconds of each fuzz smoke run")
@@ -33,7 +35,7 @@ foreach (target IN ITEMS Scene NurbsFit SymmetricSurfaces EdgeTracer Generalized
   set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus-${target}")
   file(MAKE_DIRECTORY "${work}")
   add_test(NAME Fuzz.${target}
-    COMMAND MonocleFuzz${target} -max_total_time=${MONOCLE_FUZZ_SECONDS} -rss_limit_mb=4096
+    COMMAND MonocleFuzz${target} -seed=1 -max_total_time=${MONOCLE_FUZZ_SECONDS} -rss_limit_mb=4096
             -timeout=10 -print_final_stats=1 "${work}"
             "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus_${target}}"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
