@@ -108,6 +108,10 @@ struct vtkMonocleTraceRepresentation::Internals
   std::vector<Point2> PreviewJunctions;
   bool HasPreview = false;
   Point2 PreviewClick = { 0, 0 };
+  // a curve being drawn point by point (the fallback where an edge is too weak to trace)
+  bool Drawing = false;
+  std::vector<Point2> Drawn; // world frame
+  Point2 Pointer = { 0, 0 }; // the last previewed position (the drawing's rubber band)
   std::string Status;
 
   vtkNew<vtkPolyData> CurvesData, SelectionData, PreviewData, JunctionData;
@@ -423,14 +427,19 @@ struct vtkMonocleTraceRepresentation::Internals
   /// Only the preview (what a mouse move changes): the curves stay as they are.
   void RebuildPreview()
   {
-    const std::vector<Point2> preview = this->HasPreview
+    std::vector<Point2> preview = this->HasPreview
       ? this->EdgeWorldPoints(this->PreviewEdge)
       : std::vector<Point2>{};
+    if (this->Drawing)
+    {
+      preview = this->Drawn; // the points so far and the rubber band to the pointer
+      preview.push_back(this->Pointer);
+    }
     this->Polylines({ &preview }, { this->HasPreview && this->PreviewEdge.Closed },
       this->PreviewData);
     vtkNew<vtkPoints> junctions;
     vtkNew<vtkCellArray> verts;
-    for (const auto& j : this->PreviewJunctions)
+    for (const auto& j : this->Drawing ? this->Drawn : this->PreviewJunctions)
     {
       verts->InsertNextCell(1);
       verts->InsertCellPoint(junctions->InsertNextPoint(j[0], j[1], this->Origin[2]));
@@ -522,6 +531,7 @@ const char* vtkMonocleTraceRepresentation::GetHelpText()
          "  d  symmetry direction: press at two points along it   D  estimate it\n"
          "  [ ]  plane angle -/+ 1 degree\n"
          "  z  undo (Ctrl+Z)        y  redo (Ctrl+Y, Z)\n"
+         "  w  draw a curve point by point (Return ends, Shift+Return closes)\n"
          "  Esc  clear selection    h  this help";
 }
 
@@ -700,6 +710,14 @@ int vtkMonocleTraceRepresentation::SetSceneJSON(const std::string& json)
 int vtkMonocleTraceRepresentation::Preview(double x, double y)
 {
   Internals& impl = *this->Impl;
+  impl.Pointer = { x, y };
+  if (impl.Drawing)
+  {
+    impl.HasPreview = false;
+    impl.RebuildPreview();
+    this->Modified();
+    return 0;
+  }
   std::string reason;
   impl.HasPreview = impl.Trace(x, y, &impl.PreviewEdge, &impl.PreviewJunctions, &reason);
   impl.PreviewClick = { x, y };
@@ -1069,6 +1087,92 @@ int vtkMonocleTraceRepresentation::CanRedo()
 }
 
 //------------------------------------------------------------------------------
+int vtkMonocleTraceRepresentation::BeginDrawing()
+{
+  Internals& impl = *this->Impl;
+  impl.Drawing = true;
+  impl.Drawn.clear();
+  impl.HasPreview = false;
+  impl.PreviewJunctions.clear();
+  impl.RebuildPreview();
+  this->SetStatusText("Drawing a curve: click its points; Return ends it, Shift+Return (or k) "
+                      "closes it, BackSpace removes the last point, Esc cancels.");
+  return 1;
+}
+
+int vtkMonocleTraceRepresentation::AddDrawnPoint(double x, double y)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Drawing || !std::isfinite(x) || !std::isfinite(y))
+  {
+    return 0;
+  }
+  impl.Drawn.push_back({ x, y });
+  impl.Pointer = { x, y };
+  impl.RebuildPreview();
+  this->SetStatusText(std::to_string(impl.Drawn.size()) +
+    " point(s) drawn; Return ends the curve, Shift+Return closes it.");
+  return 1;
+}
+
+int vtkMonocleTraceRepresentation::RemoveLastDrawnPoint()
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Drawing || impl.Drawn.empty())
+  {
+    return 0;
+  }
+  impl.Drawn.pop_back();
+  impl.RebuildPreview();
+  this->Modified();
+  return 1;
+}
+
+int vtkMonocleTraceRepresentation::EndDrawing(bool closed)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Drawing)
+  {
+    return 0;
+  }
+  std::vector<Point2> points;
+  for (const auto& p : impl.Drawn)
+  {
+    points.push_back(impl.WorldToScene(p[0], p[1]));
+  }
+  int id = -1;
+  const int ok = Apply(this, "", [&] { id = impl.Editor.AddDrawnCurve(points, closed); });
+  if (ok) // a refused curve (fewer than two points, outside the photo) stays being drawn
+  {
+    impl.Drawing = false;
+    impl.Drawn.clear();
+    impl.Selected = { id };
+    this->SetStatusText("Added drawn curve " + std::to_string(id) + (closed ? " (closed)" : "") +
+      "; label it: l, c, p, s, v.");
+  }
+  impl.Rebuild();
+  return ok;
+}
+
+void vtkMonocleTraceRepresentation::CancelDrawing()
+{
+  this->Impl->Drawing = false;
+  this->Impl->Drawn.clear();
+  this->Impl->RebuildPreview();
+  this->SetStatusText("Drawing cancelled.");
+}
+
+int vtkMonocleTraceRepresentation::GetDrawing()
+{
+  return this->Impl->Drawing ? 1 : 0;
+}
+
+int vtkMonocleTraceRepresentation::GetNumberOfDrawnPoints()
+{
+  return int(this->Impl->Drawn.size());
+}
+
+//------------------------------------------------------------------------------
 int vtkMonocleTraceRepresentation::GetNumberOfCurves()
 {
   return int(this->Impl->Editor.GetScene().Curves.size());
@@ -1171,6 +1275,13 @@ int vtkMonocleTraceRepresentation::ComputeInteractionState(int X, int Y, int)
   double xy[2];
   if (!this->DisplayToImage(X, Y, xy))
   {
+    this->InteractionState = Outside;
+    return this->InteractionState;
+  }
+  if (this->Impl->Drawing)
+  {
+    this->Preview(xy[0], xy[1]); // the rubber band follows the pointer
+    this->Impl->CursorActor->VisibilityOff();
     this->InteractionState = Outside;
     return this->InteractionState;
   }

@@ -16,7 +16,8 @@
  * image actor); the scene file stores them y down (Scene.h), converted on the way.
  *
  * Edits (each one undoable, through monocle::SceneEditor; a refused edit returns 0 and leaves
- * GetStatusText() saying why): AcceptPreview (a new traced curve in the current part),
+ * GetStatusText() saying why): AcceptPreview (a new traced curve in the current part), a drawn
+ * curve (BeginDrawing … EndDrawing),
  * SelectCurveAt, LabelSelection, PairSelection, SurfaceFromSelection, NewPart, AttachSelection,
  * FlipSelectedParts, SetSymmetryDirection, DeleteSelection, Undo, Redo.
  *
@@ -120,6 +121,21 @@ public:
   int Redo();
   int CanUndo();
   int CanRedo();
+  ///@}
+
+  ///@{
+  /// Drawing a curve point by point, the fallback where an edge is too weak to trace (the
+  /// scene's drawn curves): BeginDrawing, AddDrawnPoint(x, y) per click (the preview shows the
+  /// points and a rubber band to the pointer), RemoveLastDrawnPoint, EndDrawing(closed) adds
+  /// the curve (one undoable edit; refused with fewer than two points or outside the photo, and
+  /// the drawing goes on), CancelDrawing.
+  int BeginDrawing();
+  int AddDrawnPoint(double x, double y);
+  int RemoveLastDrawnPoint();
+  int EndDrawing(bool closed);
+  void CancelDrawing();
+  int GetDrawing();
+  int GetNumberOfDrawnPoints();
   ///@}
 
   /// The labelled curves (see above).

@@ -89,6 +89,12 @@ void vtkMonocleTraceWidget::SelectAction(vtkAbstractWidget* w)
     return;
   }
   self->EventCallbackCommand->SetAbortFlag(1); // the click is ours, not the style's
+  if (rep->GetDrawing())
+  {
+    rep->AddDrawnPoint(xy[0], xy[1]);
+    self->Changed(false);
+    return;
+  }
   const bool extend = self->Interactor->GetShiftKey() != 0;
   if (rep->SelectCurveAt(xy[0], xy[1], extend))
   {
@@ -119,6 +125,36 @@ int vtkMonocleTraceWidget::ProcessKey(const char* keySym, bool control)
   }
   const std::string key = keySym;
   int edited = -1; // −1: not ours; 0: handled, nothing edited; 1: the scene changed
+  if (rep->GetDrawing() && !control)
+  {
+    // while drawing: the drawing's keys, and nothing else edits the scene
+    if (key == "Return" || key == "KP_Enter" || key == "k")
+    {
+      const bool closed = key == "k" || (this->Interactor && this->Interactor->GetShiftKey());
+      edited = rep->EndDrawing(closed);
+    }
+    else if (key == "BackSpace" || key == "Delete")
+    {
+      rep->RemoveLastDrawnPoint();
+      edited = 0;
+    }
+    else if (key == "Escape" || key == "w")
+    {
+      rep->CancelDrawing();
+      edited = 0;
+    }
+    else if (key == "h")
+    {
+      rep->SetHelpVisibility(!rep->GetHelpVisibility());
+      edited = 0;
+    }
+    else
+    {
+      return 0;
+    }
+    this->Changed(edited > 0);
+    return 1;
+  }
   if (control)
   {
     if (key == "z" || key == "Z")
@@ -134,6 +170,10 @@ int vtkMonocleTraceWidget::ProcessKey(const char* keySym, bool control)
   {
     rep->SetHelpVisibility(!rep->GetHelpVisibility());
     edited = 0;
+  }
+  else if (key == "w")
+  {
+    edited = rep->BeginDrawing() ? 0 : -1;
   }
   else if (key == "l" || key == "c" || key == "u")
   {

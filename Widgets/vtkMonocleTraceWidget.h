@@ -15,6 +15,8 @@
  *   near, the status line says why; over a curve, the preview is hidden;
  * - left click: on a curve (within SelectionTolerance px), select it (shift: toggle it in the
  *   selection); elsewhere, add the previewed edge as a new curve (fitted to NURBS, §3);
+ * - `w`: draw a curve point by point instead (each click a point; Return ends it, Shift+Return
+ *   or `k` closes it, BackSpace removes the last point, Esc or `w` cancels);
  * - keys: see vtkMonocleTraceRepresentation::GetHelpText() (shown with `h`): l limb, c
  *   cross-section, p symmetric pair, s surface, v curved surface, u unlabel, n new part, a attach,
  *   f flip depth, d direction (two presses), D estimated direction, [ ] plane angle, x / Delete /

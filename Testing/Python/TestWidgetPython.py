@@ -64,6 +64,19 @@ labels = curves.GetCellData().GetArray("Label")
 check(curves.GetNumberOfCells() == 3 and [int(labels.GetValue(i)) for i in range(3)] == [1, 1, 2],
       "GetCurves: three labelled polylines")
 check(curves.GetFieldData().GetAbstractArray("SceneJSON") is not None, "… with the scene")
+# drawing a curve point by point (the fallback where an edge is too weak to trace)
+check(rep.BeginDrawing() == 1 and rep.GetDrawing() == 1, "drawing begins")
+check(rep.EndDrawing(False) == 0 and rep.GetDrawing() == 1,
+      "a curve of no point is refused and the drawing goes on")
+for x, y in ((40, 40), (60, 45), (80, 41), (95, 60)):
+    rep.AddDrawnPoint(x, y)
+check(rep.RemoveLastDrawnPoint() == 1 and rep.GetNumberOfDrawnPoints() == 3, "the last point removed")
+check(rep.EndDrawing(True) == 1 and rep.GetDrawing() == 0, "a closed drawn curve added")
+check(rep.GetNumberOfCurves() == 4 and rep.GetSelectedCurveId(0) == 3, "it is curve 3, selected")
+drawn = json.loads(rep.GetSceneJSON())["curves"][3]
+check(drawn.get("closed") is True and drawn["points"][0] == [40.0, 359.0],
+      "saved as a closed drawn curve, y down in the scene frame")
+check(rep.Undo() == 1 and rep.GetNumberOfCurves() == 3, "one undo removes the drawn curve")
 # the saved scene reconstructs: monocle.reconstruct runs the same pipeline on it
 try:
     model, texture = monocle.reconstruct(scene)

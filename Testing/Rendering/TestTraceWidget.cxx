@@ -28,6 +28,7 @@
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -215,6 +216,17 @@ int main(int argc, char* argv[])
   CHECK(rep->AcceptPreview() == 0);
   CHECK(std::string(rep->GetStatusText()).find("No edge") != std::string::npos);
   CHECK(rep->GetNumberOfCurves() == 3);
+  // drawing a curve through the widget: w, three clicks, Return; then undone
+  CHECK(widget->ProcessKey("w") == 1 && rep->GetDrawing() == 1);
+  for (const auto& p : { std::array<int, 2>{ 40, 40 }, { 80, 60 }, { 120, 45 } })
+  {
+    Click(iren, p[0], p[1]);
+  }
+  CHECK(rep->GetNumberOfDrawnPoints() == 3);
+  CHECK(widget->ProcessKey("Return") == 1 && rep->GetDrawing() == 0);
+  CHECK(rep->GetNumberOfCurves() == 4);
+  CHECK(widget->ProcessKey("z") == 1 && rep->GetNumberOfCurves() == 3);
+  rep->SelectCurve(2);
   rep->ClearPreview();
   rep->SetStatusText("3 curves: limb, limb, cross-section");
   rep->SetHelpVisibility(0); // the baseline shows the curves, not the help over them
