@@ -742,6 +742,7 @@ void vtkMonocleTraceRepresentation::ClearPreview()
 {
   this->Impl->HasPreview = false;
   this->Impl->PreviewJunctions.clear();
+  this->Impl->CursorActor->VisibilityOff();
   this->Impl->RebuildPreview();
   this->Modified();
 }

@@ -70,8 +70,15 @@ void vtkMonocleTraceWidget::MoveAction(vtkAbstractWidget* w)
   const int Y = self->Interactor->GetEventPosition()[1];
   if (!rep || !self->InWidgetRenderer(X, Y))
   {
+    if (rep && self->PointerInside) // the pointer left the photo: no preview, no cursor note
+    {
+      self->PointerInside = false;
+      rep->ClearPreview();
+      self->Render();
+    }
     return;
   }
+  self->PointerInside = true;
   rep->DisplayToImage(X, Y, self->LastPointer);
   rep->ComputeInteractionState(X, Y);
   self->Changed(false);

@@ -62,6 +62,7 @@ protected:
   void Changed(bool edited);
 
   bool DirectionPending = false;
+  bool PointerInside = false;
   double DirectionStart[2] = { 0, 0 };
   double LastPointer[2] = { 0, 0 };
 
