@@ -444,3 +444,163 @@ TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
   std::cout << measured << " cups, tilt error mean " << sum / measured << "°, worst " << worst
             << "°\n";
 }
+
+// A mug with its handle as a second part (§4.1's part graph) on a real photo: ETH-80 cup2 seen
+// from θ = 45° (research use, skipped without ../shared/data). The body as above; the handle's
+// two limbs are the inner and outer sides of its C where the mask shows the hole between handle
+// and body, and its cross-section is what a person would draw there: an ellipse as wide as the
+// handle with the rim's proportions (the handle's axis runs along the body's). Attached to the
+// body, its joint takes the body's axis depth.
+TEST(GeneralizedCylinder, Eth80MugHandleIsASecondPart)
+{
+  const cv::Mat map =
+    cv::imread(std::string(MONOCLE_SHARED_DATA_DIR) + "/eth80/cup2-045-000-map.png",
+      cv::IMREAD_GRAYSCALE);
+  if (map.empty())
+  {
+    GTEST_SKIP() << "ETH-80 not found in " << MONOCLE_SHARED_DATA_DIR;
+  }
+  const cv::Mat mask = map > 128;
+  const int h = mask.rows;
+  // runs of object pixels per row
+  std::vector<std::vector<std::pair<int, int>>> runs(h);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < mask.cols;)
+    {
+      if (!mask.at<unsigned char>(y, x))
+      {
+        ++x;
+        continue;
+      }
+      const int start = x;
+      while (x < mask.cols && mask.at<unsigned char>(y, x))
+      {
+        ++x;
+      }
+      runs[y].push_back({ start, x - 1 });
+    }
+  }
+  int top = 0, bottom = h - 1;
+  while (top < h && runs[top].empty())
+  {
+    ++top;
+  }
+  while (bottom > top && runs[bottom].empty())
+  {
+    --bottom;
+  }
+  // the body: the rim's far half and the sides, as in the test above (rows with one run only)
+  const int upper = top + int(0.6 * (bottom - top));
+  int leftmost = mask.cols;
+  for (int y = top; y <= upper; ++y)
+  {
+    leftmost = std::min(leftmost, runs[y].front().first);
+  }
+  int widest = top;
+  while (widest < upper && runs[widest].front().first > leftmost)
+  {
+    ++widest;
+  }
+  std::vector<double> rim, body1, body2, inner, outer;
+  for (int x = runs[widest].front().first; x < mask.cols; ++x)
+  {
+    int y = top;
+    while (y <= widest && !mask.at<unsigned char>(y, x))
+    {
+      ++y;
+    }
+    if (y <= widest)
+    {
+      rim.insert(rim.end(), { double(x), double(h - 1 - y) });
+    }
+    else if (!rim.empty())
+    {
+      break;
+    }
+  }
+  const int base = bottom - int(0.5 * (widest - top));
+  int holeTop = -1;
+  for (int y = widest + 2; y <= base; ++y)
+  {
+    const auto& r = runs[y];
+    if (r.size() >= 2) // body, hole, handle
+    {
+      body1.insert(body1.end(), { double(r.front().first), double(h - 1 - y) });
+      body2.insert(body2.end(), { double(r.front().second), double(h - 1 - y) });
+      inner.insert(inner.end(), { double(r.back().first), double(h - 1 - y) });
+      outer.insert(outer.end(), { double(r.back().second), double(h - 1 - y) });
+      holeTop = holeTop < 0 ? y : holeTop;
+    }
+  }
+  ASSERT_GE(inner.size(), 20u) << "no hole between the handle and the body in the mask";
+  GeneralizedCylinderParameters p;
+  std::vector<GeneralizedCylinderPart> parts;
+  parts.push_back(ReconstructGeneralizedCylinder(
+    Fit(body1, false), Fit(body2, false), std::vector<NurbsCurve>{ Fit(rim, false) }, p));
+  const double ratio = parts[0].EllipseMinor / parts[0].EllipseMajor;
+  // the handle's cross-section, drawn at the top of the hole, as wide as the handle is
+  // typically: the median of half the distance from each inner point to the outer side
+  std::vector<double> halfWidths;
+  for (std::size_t k = 0; k < inner.size(); k += 2)
+  {
+    double d = 1e300;
+    for (std::size_t j = 0; j < outer.size(); j += 2)
+    {
+      d = std::min(d, std::hypot(outer[j] - inner[k], outer[j + 1] - inner[k + 1]));
+    }
+    halfWidths.push_back(0.5 * d);
+  }
+  std::nth_element(halfWidths.begin(), halfWidths.begin() + halfWidths.size() / 2, halfWidths.end());
+  const double a = halfWidths[halfWidths.size() / 2];
+  const auto& r = runs[holeTop];
+  const double cx = 0.5 * (r.back().first + r.back().second), cy = h - 1 - holeTop;
+  std::vector<double> section;
+  for (int i = 0; i < 24; ++i)
+  {
+    const double t = 2 * M_PI * i / 24;
+    section.insert(section.end(), { cx + a * std::cos(t), cy + a * ratio * std::sin(t) });
+  }
+  parts.push_back(ReconstructGeneralizedCylinder(
+    Fit(inner, false), Fit(outer, false), std::vector<NurbsCurve>{ Fit(section, true) }, p));
+  const GeneralizedCylinderPart& handle = parts[1];
+  double meanRadius = 0;
+  for (double radius : handle.Radii)
+  {
+    meanRadius += radius / double(handle.Radii.size());
+  }
+  std::cout << "body: " << parts[0].Rings << " rings, tilt " << parts[0].Tilt * 180 / M_PI
+            << "°; handle: " << handle.Rings << " rings, tilt " << handle.Tilt * 180 / M_PI
+            << "°, mean radius " << meanRadius << " px (median half thickness in the mask " << a
+            << ")\n";
+  EXPECT_GT(handle.Rings, 10);
+  EXPECT_NEAR(handle.Tilt, parts[0].Tilt, 1.0 * M_PI / 180); // the handle runs along the body
+  EXPECT_NEAR(meanRadius, a, 0.25 * a);
+  EXPECT_GT(handle.Axis.front()[0], parts[0].Axis.front()[0] + parts[0].Radii.front());
+  // attached: the handle's joint (its axis end nearest the body's axis in the image) takes the
+  // body's axis depth there; only z moves
+  const auto before = handle.Vertices;
+  AttachParts(parts, { PartAttachment{ 1, 0 } });
+  const auto& joined = parts[1];
+  const bool firstNearer =
+    std::fabs(joined.Axis.front()[0] - parts[0].Axis.front()[0]) <=
+    std::fabs(joined.Axis.back()[0] - parts[0].Axis.front()[0]);
+  const auto& joint = firstNearer ? joined.Axis.front() : joined.Axis.back();
+  double nearest = 1e300, depth = 0;
+  for (const auto& q : parts[0].Axis)
+  {
+    const double d = std::hypot(q[0] - joint[0], q[1] - joint[1]);
+    if (d < nearest)
+    {
+      nearest = d;
+      depth = q[2];
+    }
+  }
+  std::cout << "joint depth " << joint[2] << ", body axis depth there " << depth << "\n";
+  EXPECT_NEAR(joint[2], depth, 0.05 * parts[0].Radii.front());
+  for (std::size_t i = 0; i < before.size(); ++i)
+  {
+    ASSERT_EQ(joined.Vertices[i][0], before[i][0]);
+    ASSERT_EQ(joined.Vertices[i][1], before[i][1]);
+  }
+}
