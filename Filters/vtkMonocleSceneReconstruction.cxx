@@ -25,8 +25,8 @@
 
 #include <chrono>
 #include <sstream>
-#include <sys/stat.h>
 #include <string>
+#include <sys/stat.h>
 #include <utility>
 #include <vector>
 

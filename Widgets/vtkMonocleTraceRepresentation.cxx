@@ -55,12 +55,12 @@ using Point2 = std::array<double, 2>;
 // what was drawn for one curve of the scene (world frame)
 struct CurveGeometry
 {
-  std::optional<Point2> Seed;  // the scene's seed or
-  std::vector<Point2> Drawn;   // drawn points this geometry was made from (scene frame)
-  std::vector<Point2> Chain;   // traced edge or drawn points, world frame
-  std::vector<Point2> Fitted;  // its NURBS fit (§3), sampled, world frame
+  std::optional<Point2> Seed; // the scene's seed or
+  std::vector<Point2> Drawn;  // drawn points this geometry was made from (scene frame)
+  std::vector<Point2> Chain;  // traced edge or drawn points, world frame
+  std::vector<Point2> Fitted; // its NURBS fit (§3), sampled, world frame
   bool Closed = false;
-  bool Traced = false;         // false: the seed traced nothing (Reason says why)
+  bool Traced = false; // false: the seed traced nothing (Reason says why)
   std::string Reason;
   std::array<int, 3> Edge = { -1, -1, 0 }; // first pixel and length: equal edges, equal keys
 };
@@ -427,16 +427,15 @@ struct vtkMonocleTraceRepresentation::Internals
   /// Only the preview (what a mouse move changes): the curves stay as they are.
   void RebuildPreview()
   {
-    std::vector<Point2> preview = this->HasPreview
-      ? this->EdgeWorldPoints(this->PreviewEdge)
-      : std::vector<Point2>{};
+    std::vector<Point2> preview =
+      this->HasPreview ? this->EdgeWorldPoints(this->PreviewEdge) : std::vector<Point2>{};
     if (this->Drawing)
     {
       preview = this->Drawn; // the points so far and the rubber band to the pointer
       preview.push_back(this->Pointer);
     }
-    this->Polylines({ &preview }, { this->HasPreview && this->PreviewEdge.Closed },
-      this->PreviewData);
+    this->Polylines(
+      { &preview }, { this->HasPreview && this->PreviewEdge.Closed }, this->PreviewData);
     vtkNew<vtkPoints> junctions;
     vtkNew<vtkCellArray> verts;
     for (const auto& j : this->Drawing ? this->Drawn : this->PreviewJunctions)
@@ -941,8 +940,8 @@ int vtkMonocleTraceRepresentation::SurfaceFromSelection(bool quadric)
   const int ok = Apply(this, "", [&] { id = impl.Editor.AddSurface(impl.Selected, quadric); });
   if (ok)
   {
-    this->SetStatusText(std::string(quadric ? "Curved surface " : "Surface ") +
-      std::to_string(id) + " from curve(s) " + List(impl.Selected) + ".");
+    this->SetStatusText(std::string(quadric ? "Curved surface " : "Surface ") + std::to_string(id) +
+      " from curve(s) " + List(impl.Selected) + ".");
   }
   impl.Rebuild();
   return ok;
@@ -1006,9 +1005,9 @@ int vtkMonocleTraceRepresentation::FlipSelectedParts()
   {
     parts.push_back(impl.Editor.GetCurrentPart());
   }
-  const int ok = Apply(this, "Depth flipped (the other ellipse sign, §4.1.2) for part(s) " +
-      List(parts) + ".",
-    [&] { impl.Editor.FlipPartDepth(parts); });
+  const int ok =
+    Apply(this, "Depth flipped (the other ellipse sign, §4.1.2) for part(s) " + List(parts) + ".",
+      [&] { impl.Editor.FlipPartDepth(parts); });
   impl.Rebuild();
   return ok;
 }
@@ -1025,7 +1024,9 @@ int vtkMonocleTraceRepresentation::SetSymmetryDirection(double x0, double y0, do
     return 0;
   }
   const int ok = Apply(this, "Symmetry direction set.",
-    [&] { impl.Editor.SetSymmetryDirection(Point2{ dx / norm, dy / norm }); });
+    [&] {
+      impl.Editor.SetSymmetryDirection(Point2{ dx / norm, dy / norm });
+    });
   return ok;
 }
 

@@ -22,8 +22,8 @@ vtkMonocleTraceWidget::vtkMonocleTraceWidget()
   this->ManagesCursor = 0;
   this->CallbackMapper->SetCallbackMethod(
     vtkCommand::MouseMoveEvent, vtkWidgetEvent::Move, this, vtkMonocleTraceWidget::MoveAction);
-  this->CallbackMapper->SetCallbackMethod(vtkCommand::LeftButtonPressEvent,
-    vtkWidgetEvent::Select, this, vtkMonocleTraceWidget::SelectAction);
+  this->CallbackMapper->SetCallbackMethod(vtkCommand::LeftButtonPressEvent, vtkWidgetEvent::Select,
+    this, vtkMonocleTraceWidget::SelectAction);
   this->CallbackMapper->SetCallbackMethod(
     vtkCommand::CharEvent, vtkWidgetEvent::ModifyEvent, this, vtkMonocleTraceWidget::KeyAction);
 }
@@ -218,8 +218,8 @@ int vtkMonocleTraceWidget::ProcessKey(const char* keySym, bool control)
     else
     {
       this->DirectionPending = false;
-      edited = rep->SetSymmetryDirection(
-        this->DirectionStart[0], this->DirectionStart[1], this->LastPointer[0], this->LastPointer[1]);
+      edited = rep->SetSymmetryDirection(this->DirectionStart[0], this->DirectionStart[1],
+        this->LastPointer[0], this->LastPointer[1]);
     }
   }
   else if (key == "D")

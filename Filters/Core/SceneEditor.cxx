@@ -128,8 +128,9 @@ int SceneEditor::AddCurve(SceneCurve c)
   }
   c.Part = this->CurrentPart;
   next.Curves.push_back(c);
-  if (next.Parts && std::none_of(next.Parts->begin(), next.Parts->end(),
-                      [&](const ScenePart& p) { return p.Id == c.Part; }))
+  if (next.Parts &&
+    std::none_of(
+      next.Parts->begin(), next.Parts->end(), [&](const ScenePart& p) { return p.Id == c.Part; }))
   {
     ScenePart part; // a listed scene lists the current part too
     part.Id = c.Part;

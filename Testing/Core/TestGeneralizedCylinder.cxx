@@ -312,15 +312,102 @@ TEST(GeneralizedCylinder, PointLikeLimbGivesNoAxis)
   }
 }
 
+namespace
+{
+// What a person would trace on an ETH-80 cup, taken from its object mask (threshold 128): per
+// row, the runs of object pixels; the rim's far half (the silhouette's top boundary down to the
+// row where the rim is widest: where the left side first reaches its leftmost column in the
+// upper 60 %); the rows between that row and the base's near half. Image frame, y up.
+struct CupMask
+{
+  int Height = 0, Top = 0, Bottom = 0, Widest = 0, Base = 0;
+  std::vector<std::vector<std::pair<int, int>>> Runs;
+  std::vector<double> Rim;
+  bool Read(const std::string& file)
+  {
+    const cv::Mat map = cv::imread(file, cv::IMREAD_GRAYSCALE);
+    if (map.empty())
+    {
+      return false;
+    }
+    const cv::Mat mask = map > 128;
+    this->Height = mask.rows;
+    this->Runs.assign(std::size_t(mask.rows), {});
+    for (int y = 0; y < mask.rows; ++y)
+    {
+      for (int x = 0; x < mask.cols;)
+      {
+        if (!mask.at<unsigned char>(y, x))
+        {
+          ++x;
+          continue;
+        }
+        const int start = x;
+        while (x < mask.cols && mask.at<unsigned char>(y, x))
+        {
+          ++x;
+        }
+        this->Runs[std::size_t(y)].push_back({ start, x - 1 });
+      }
+    }
+    int& top = this->Top;
+    int& bottom = this->Bottom;
+    top = 0;
+    bottom = mask.rows - 1;
+    while (top < mask.rows && this->Runs[std::size_t(top)].empty())
+    {
+      ++top;
+    }
+    while (bottom > top && this->Runs[std::size_t(bottom)].empty())
+    {
+      --bottom;
+    }
+    const int upper = top + int(0.6 * (bottom - top));
+    int leftmost = mask.cols;
+    for (int y = top; y <= upper; ++y)
+    {
+      if (!this->Runs[std::size_t(y)].empty())
+      {
+        leftmost = std::min(leftmost, this->Runs[std::size_t(y)].front().first);
+      }
+    }
+    this->Widest = top;
+    while (this->Widest<upper&& this->Runs[std::size_t(this->Widest)].front().first> leftmost)
+    {
+      ++this->Widest;
+    }
+    for (int x = this->Runs[std::size_t(this->Widest)].front().first; x < mask.cols; ++x)
+    {
+      int y = top;
+      while (y <= this->Widest && !mask.at<unsigned char>(y, x))
+      {
+        ++y;
+      }
+      if (y <= this->Widest)
+      {
+        this->Rim.insert(this->Rim.end(), { double(x), double(this->Height - 1 - y) });
+      }
+      else if (!this->Rim.empty())
+      {
+        break;
+      }
+    }
+    this->Base = bottom - int(0.5 * (this->Widest - top)); // above the base's near half
+    return true;
+  }
+  double Y(int row) const { return double(this->Height - 1 - row); }
+};
+} // namespace
+
 // §4.1.2 on real photos: ETH-80 cups (research use, read from ../shared/data; the test skips
-// without it) seen from a known polar angle θ (0 = from the top). The curves are what a person
-// would trace, taken from the object mask here: the rim's far half (the silhouette's top, down
-// to the row where the rim is widest) and the two sides below it (rows where a handle joins the
-// body left out). The part's tilt γ — the angle between its axis and the view — is compared with
-// θ. The camera is not orthographic: the rim, above the cup's centre, is seen a little more from
-// the side than θ, so γ comes out larger (measured: +0.5 to +5.4°, mean 3.0°). The goal
-// is 5° for every cup — met by five of the six; the 66° view of cup2 is 5.4° off. This test keeps
-// what is reached from regressing: 6° for each cup, 3.5° on average.
+// without it) seen from a known polar angle θ (0 = from the top). The curves come from the
+// object masks (CupMask): the rim's far half and the two sides below it (rows where a handle
+// joins the body, which make the first run too long, left out). The part's tilt γ — the angle
+// between its axis and the view — is compared with θ. The camera is not orthographic: the rim,
+// above the cup's centre, is seen a little more from the side than θ, so γ comes out larger
+// (measured: +0.5 to +5.4°, mean 3.0°, the same with mask thresholds of 64 and 192). The issue's
+// goal is 5° for every cup — met by five of the six; the 66° view of cup2 is 5.4° off. This test
+// keeps what is reached from regressing: 6° for each cup, 3.5° on average.
 TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
 {
   const std::string dir = std::string(MONOCLE_SHARED_DATA_DIR) + "/eth80/";
@@ -330,106 +417,41 @@ TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
   double worst = 0, sum = 0;
   for (const char* name : cups)
   {
-    const cv::Mat map = cv::imread(dir + name + "-map.png", cv::IMREAD_GRAYSCALE);
-    if (map.empty())
+    CupMask cup;
+    if (!cup.Read(dir + name + "-map.png"))
     {
       continue;
     }
     SCOPED_TRACE(name);
     const double theta = std::atof(std::string(name).substr(5, 3).c_str());
-    const cv::Mat mask = map > 128;
-    const int h = mask.rows;
-    // per row: the first run of object pixels from the left (the body; a handle on the right is
-    // separated from it by its hole, or makes the run too long)
-    std::vector<int> left(h, -1), right(h, -1);
-    for (int y = 0; y < h; ++y)
-    {
-      const unsigned char* row = mask.ptr<unsigned char>(y);
-      int x = 0;
-      while (x < mask.cols && !row[x])
-      {
-        ++x;
-      }
-      if (x == mask.cols)
-      {
-        continue;
-      }
-      left[y] = x;
-      while (x < mask.cols && row[x])
-      {
-        ++x;
-      }
-      right[y] = x - 1;
-    }
-    int top = 0, bottom = h - 1;
-    while (top < h && left[top] < 0)
-    {
-      ++top;
-    }
-    while (bottom > top && left[bottom] < 0)
-    {
-      --bottom;
-    }
-    // the rim is widest where the left side first reaches its leftmost column (upper 60 %)
-    const int upper = top + int(0.6 * (bottom - top));
-    int leftmost = mask.cols;
-    for (int y = top; y <= upper; ++y)
-    {
-      leftmost = std::min(leftmost, left[y]);
-    }
-    int widest = top;
-    while (widest < upper && left[widest] > leftmost)
-    {
-      ++widest;
-    }
-    // the rim's far half: the silhouette's top boundary down to that row (image frame: y up)
-    std::vector<double> rim;
-    for (int x = left[widest]; x <= mask.cols - 1; ++x)
-    {
-      int y = top;
-      while (y <= widest && !mask.at<unsigned char>(y, x))
-      {
-        ++y;
-      }
-      if (y <= widest)
-      {
-        rim.push_back(x);
-        rim.push_back(h - 1 - y);
-      }
-      else if (!rim.empty())
-      {
-        break;
-      }
-    }
-    // the sides below the rim, rows of the usual width only (not where a handle joins)
+    // the sides: the first run of each row, rows of the usual width only
     std::vector<int> widths;
-    for (int y = widest; y <= bottom; ++y)
+    for (int y = cup.Widest; y <= cup.Bottom; ++y)
     {
-      widths.push_back(right[y] - left[y]);
+      const auto& run = cup.Runs[std::size_t(y)].front();
+      widths.push_back(run.second - run.first);
     }
     std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
     const double median = widths[widths.size() / 2];
     std::vector<double> limb1, limb2;
-    const int base = bottom - int(0.5 * (widest - top)); // above the base's near half
-    for (int y = widest + 2; y <= base; ++y)
+    for (int y = cup.Widest + 2; y <= cup.Base; ++y)
     {
-      if (std::fabs((right[y] - left[y]) - median) <= 0.08 * median)
+      const auto& run = cup.Runs[std::size_t(y)].front();
+      if (std::fabs((run.second - run.first) - median) <= 0.08 * median)
       {
-        limb1.push_back(left[y]);
-        limb1.push_back(h - 1 - y);
-        limb2.push_back(right[y]);
-        limb2.push_back(h - 1 - y);
+        limb1.insert(limb1.end(), { double(run.first), cup.Y(y) });
+        limb2.insert(limb2.end(), { double(run.second), cup.Y(y) });
       }
     }
-    ASSERT_GE(rim.size(), 20u);
+    ASSERT_GE(cup.Rim.size(), 20u);
     ASSERT_GE(limb1.size(), 20u);
     GeneralizedCylinderParameters p;
-    const auto part = ReconstructGeneralizedCylinder(Fit(limb1, false), Fit(limb2, false),
-      std::vector<NurbsCurve>{ Fit(rim, false) }, p);
+    const auto part = ReconstructGeneralizedCylinder(
+      Fit(limb1, false), Fit(limb2, false), std::vector<NurbsCurve>{ Fit(cup.Rim, false) }, p);
     const double tilt = part.Tilt * 180 / M_PI;
     std::cout << name << ": θ = " << theta << "°, tilt " << tilt << "°, rim ratio "
-              << part.EllipseMinor / part.EllipseMajor << " (cos θ = "
-              << std::cos(theta * M_PI / 180) << "), " << part.Rings << " rings\n";
+              << part.EllipseMinor / part.EllipseMajor
+              << " (cos θ = " << std::cos(theta * M_PI / 180) << "), " << part.Rings << " rings\n";
     EXPECT_NEAR(tilt, theta, 6.0);
     EXPECT_GT(part.Rings, 20);
     worst = std::max(worst, std::fabs(tilt - theta));
@@ -446,90 +468,29 @@ TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
 }
 
 // A mug with its handle as a second part (§4.1's part graph) on a real photo: ETH-80 cup2 seen
-// from θ = 45° (research use, skipped without ../shared/data). The body as above; the handle's
-// two limbs are the inner and outer sides of its C where the mask shows the hole between handle
-// and body, and its cross-section is what a person would draw there: an ellipse as wide as the
-// handle with the rim's proportions (the handle's axis runs along the body's). Attached to the
-// body, its joint takes the body's axis depth.
+// from θ = 45° (research use, skipped without ../shared/data). The body as above, from the rows
+// where the mask shows the hole between handle and body; the handle's two limbs are the inner
+// and outer sides of its C there, and its cross-section is what a person would draw: an ellipse
+// as thick as the handle with the rim's proportions (the handle's axis runs along the body's).
+// Attached to the body, its joint takes the body's axis depth.
 TEST(GeneralizedCylinder, Eth80MugHandleIsASecondPart)
 {
-  const cv::Mat map =
-    cv::imread(std::string(MONOCLE_SHARED_DATA_DIR) + "/eth80/cup2-045-000-map.png",
-      cv::IMREAD_GRAYSCALE);
-  if (map.empty())
+  CupMask cup;
+  if (!cup.Read(std::string(MONOCLE_SHARED_DATA_DIR) + "/eth80/cup2-045-000-map.png"))
   {
     GTEST_SKIP() << "ETH-80 not found in " << MONOCLE_SHARED_DATA_DIR;
   }
-  const cv::Mat mask = map > 128;
-  const int h = mask.rows;
-  // runs of object pixels per row
-  std::vector<std::vector<std::pair<int, int>>> runs(h);
-  for (int y = 0; y < h; ++y)
-  {
-    for (int x = 0; x < mask.cols;)
-    {
-      if (!mask.at<unsigned char>(y, x))
-      {
-        ++x;
-        continue;
-      }
-      const int start = x;
-      while (x < mask.cols && mask.at<unsigned char>(y, x))
-      {
-        ++x;
-      }
-      runs[y].push_back({ start, x - 1 });
-    }
-  }
-  int top = 0, bottom = h - 1;
-  while (top < h && runs[top].empty())
-  {
-    ++top;
-  }
-  while (bottom > top && runs[bottom].empty())
-  {
-    --bottom;
-  }
-  // the body: the rim's far half and the sides, as in the test above (rows with one run only)
-  const int upper = top + int(0.6 * (bottom - top));
-  int leftmost = mask.cols;
-  for (int y = top; y <= upper; ++y)
-  {
-    leftmost = std::min(leftmost, runs[y].front().first);
-  }
-  int widest = top;
-  while (widest < upper && runs[widest].front().first > leftmost)
-  {
-    ++widest;
-  }
-  std::vector<double> rim, body1, body2, inner, outer;
-  for (int x = runs[widest].front().first; x < mask.cols; ++x)
-  {
-    int y = top;
-    while (y <= widest && !mask.at<unsigned char>(y, x))
-    {
-      ++y;
-    }
-    if (y <= widest)
-    {
-      rim.insert(rim.end(), { double(x), double(h - 1 - y) });
-    }
-    else if (!rim.empty())
-    {
-      break;
-    }
-  }
-  const int base = bottom - int(0.5 * (widest - top));
+  std::vector<double> body1, body2, inner, outer;
   int holeTop = -1;
-  for (int y = widest + 2; y <= base; ++y)
+  for (int y = cup.Widest + 2; y <= cup.Base; ++y)
   {
-    const auto& r = runs[y];
+    const auto& r = cup.Runs[std::size_t(y)];
     if (r.size() >= 2) // body, hole, handle
     {
-      body1.insert(body1.end(), { double(r.front().first), double(h - 1 - y) });
-      body2.insert(body2.end(), { double(r.front().second), double(h - 1 - y) });
-      inner.insert(inner.end(), { double(r.back().first), double(h - 1 - y) });
-      outer.insert(outer.end(), { double(r.back().second), double(h - 1 - y) });
+      body1.insert(body1.end(), { double(r.front().first), cup.Y(y) });
+      body2.insert(body2.end(), { double(r.front().second), cup.Y(y) });
+      inner.insert(inner.end(), { double(r.back().first), cup.Y(y) });
+      outer.insert(outer.end(), { double(r.back().second), cup.Y(y) });
       holeTop = holeTop < 0 ? y : holeTop;
     }
   }
@@ -537,9 +498,9 @@ TEST(GeneralizedCylinder, Eth80MugHandleIsASecondPart)
   GeneralizedCylinderParameters p;
   std::vector<GeneralizedCylinderPart> parts;
   parts.push_back(ReconstructGeneralizedCylinder(
-    Fit(body1, false), Fit(body2, false), std::vector<NurbsCurve>{ Fit(rim, false) }, p));
+    Fit(body1, false), Fit(body2, false), std::vector<NurbsCurve>{ Fit(cup.Rim, false) }, p));
   const double ratio = parts[0].EllipseMinor / parts[0].EllipseMajor;
-  // the handle's cross-section, drawn at the top of the hole, as wide as the handle is
+  // the handle's cross-section, drawn at the top of the hole, as thick as the handle is
   // typically: the median of half the distance from each inner point to the outer side
   std::vector<double> halfWidths;
   for (std::size_t k = 0; k < inner.size(); k += 2)
@@ -551,10 +512,11 @@ TEST(GeneralizedCylinder, Eth80MugHandleIsASecondPart)
     }
     halfWidths.push_back(0.5 * d);
   }
-  std::nth_element(halfWidths.begin(), halfWidths.begin() + halfWidths.size() / 2, halfWidths.end());
+  std::nth_element(
+    halfWidths.begin(), halfWidths.begin() + halfWidths.size() / 2, halfWidths.end());
   const double a = halfWidths[halfWidths.size() / 2];
-  const auto& r = runs[holeTop];
-  const double cx = 0.5 * (r.back().first + r.back().second), cy = h - 1 - holeTop;
+  const auto& r = cup.Runs[std::size_t(holeTop)];
+  const double cx = 0.5 * (r.back().first + r.back().second), cy = cup.Y(holeTop);
   std::vector<double> section;
   for (int i = 0; i < 24; ++i)
   {
@@ -582,8 +544,7 @@ TEST(GeneralizedCylinder, Eth80MugHandleIsASecondPart)
   const auto before = handle.Vertices;
   AttachParts(parts, { PartAttachment{ 1, 0 } });
   const auto& joined = parts[1];
-  const bool firstNearer =
-    std::fabs(joined.Axis.front()[0] - parts[0].Axis.front()[0]) <=
+  const bool firstNearer = std::fabs(joined.Axis.front()[0] - parts[0].Axis.front()[0]) <=
     std::fabs(joined.Axis.back()[0] - parts[0].Axis.front()[0]);
   const auto& joint = firstNearer ? joined.Axis.front() : joined.Axis.back();
   double nearest = 1e300, depth = 0;

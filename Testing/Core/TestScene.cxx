@@ -409,7 +409,8 @@ TEST(FileIO, ImageFileProblemFindsTruncatedPhotos)
     EXPECT_NE(monocle::ImageFileProblem(png.substr(0, cut)).find("PNG file"), std::string::npos)
       << cut;
   }
-  EXPECT_NE(monocle::ImageFileProblem(jpeg.substr(0, jpeg.size() / 2)).find("JPEG file is truncated"),
+  EXPECT_NE(
+    monocle::ImageFileProblem(jpeg.substr(0, jpeg.size() / 2)).find("JPEG file is truncated"),
     std::string::npos);
   std::string noHeader = png;
   noHeader[12] = 'X'; // the first chunk is not IHDR

@@ -13,6 +13,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
@@ -22,7 +23,6 @@
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
-#include "vtkCellData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -125,8 +125,8 @@ vtkSmartPointer<vtkImageData> Image(int w, int h, int components, int type)
       const double r = std::hypot(x - 0.5 * w, y - 0.5 * h);
       for (int c = 0; c < components; ++c)
       {
-        image->SetScalarComponentFromDouble(x, y, 0, c,
-          r < 0.3 * std::min(w, h) ? (type == VTK_UNSIGNED_SHORT ? 60000 : 230) : 20);
+        image->SetScalarComponentFromDouble(
+          x, y, 0, c, r < 0.3 * std::min(w, h) ? (type == VTK_UNSIGNED_SHORT ? 60000 : 230) : 20);
       }
     }
   }
@@ -181,12 +181,15 @@ std::string Write(const std::string& folder, const std::string& name, const std:
 }
 
 // a scene on photo.png (the disc photo) with these curves
-std::function<Outcome(const std::string&, const std::string&)> SceneCase(
-  const std::string& curves, const std::string& extra = "", const std::string& photo = "photo.png",
+std::function<Outcome(const std::string&, const std::string&)> SceneCase(const std::string& curves,
+  const std::string& extra = "", const std::string& photo = "photo.png",
   const std::string& size = R"(, "width": 200, "height": 160)")
 {
   return [=](const std::string& folder, const std::string& good)
-  { return Reconstruct(good, Write(folder, "case.monocle.json", SceneText(photo, curves, extra, size))); };
+  {
+    return Reconstruct(
+      good, Write(folder, "case.monocle.json", SceneText(photo, curves, extra, size)));
+  };
 }
 
 std::function<Outcome(const std::string&, const std::string&)> FileCase(const std::string& text)
@@ -265,8 +268,7 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
         Write(f, "text.png", "this is not a PNG file\n");
         return SceneCase(CylinderCurves(), "", "text.png")(f, g);
       } },
-    { "photo: missing file", "photo.path",
-      SceneCase(CylinderCurves(), "", "absent.png") },
+    { "photo: missing file", "photo.path", SceneCase(CylinderCurves(), "", "absent.png") },
     { "photo: changed since the scene (SHA-256)", "photo.sha256",
       SceneCase(CylinderCurves(), "", "photo.png",
         R"(, "sha256": "0000000000000000000000000000000000000000000000000000000000000000")") },
@@ -289,13 +291,15 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
       [&](const std::string& f, const std::string& g)
       {
         WritePNG(Image(200, 160, 1, VTK_UNSIGNED_SHORT), f + "/deep.png");
-        return SceneCase(CylinderCurves() + R"(, {"id": 3, "seed": [100, 32]})", "", "deep.png")(f, g);
+        return SceneCase(CylinderCurves() + R"(, {"id": 3, "seed": [100, 32]})", "", "deep.png")(
+          f, g);
       } },
     { "photo: RGBA PNG (alpha ignored)", "",
       [&](const std::string& f, const std::string& g)
       {
         WritePNG(Image(200, 160, 4, VTK_UNSIGNED_CHAR), f + "/rgba.png");
-        return SceneCase(CylinderCurves() + R"(, {"id": 3, "seed": [100, 32]})", "", "rgba.png")(f, g);
+        return SceneCase(CylinderCurves() + R"(, {"id": 3, "seed": [100, 32]})", "", "rgba.png")(
+          f, g);
       } },
     { "saliency: NaN and Inf pixels (float image)", "warning:2 NaN/Inf pixels were replaced by 0",
       [&](const std::string&, const std::string&)
@@ -316,9 +320,9 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
         return Filter(s);
       } },
     // ---------------------------------------------------------------- clicks
-    { "click: outside the photo", "curves[0].seed",
-      SceneCase(R"({"id": 0, "seed": [500, 20]})") },
-    { "click: far from any edge", "no salient edge within", SceneCase(R"({"id": 0, "seed": [8, 8]})") },
+    { "click: outside the photo", "curves[0].seed", SceneCase(R"({"id": 0, "seed": [500, 20]})") },
+    { "click: far from any edge", "no salient edge within",
+      SceneCase(R"({"id": 0, "seed": [8, 8]})") },
     { "click: two clicks on one edge", "were clicked on the same edge",
       SceneCase(R"({"id": 0, "seed": [100, 32]}, {"id": 1, "seed": [100, 128]})") },
     // ---------------------------------------------------------------- curves
@@ -371,12 +375,14 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
       SceneCase(R"({"id": 0, "label": "limb", "points": [[60, 40], [60, 140]]},
         {"id": 2, "label": "cross-section", "closed": true, "points": [[60, 40], [100, 28], [140, 40], [100, 52]]})") },
     { "cylinder: three limb edges in a part", "limb",
-      SceneCase(CylinderCurves() + R"(, {"id": 3, "label": "limb", "points": [[100, 40], [100, 140]]})") },
+      SceneCase(
+        CylinderCurves() + R"(, {"id": 3, "label": "limb", "points": [[100, 40], [100, 140]]})") },
     { "cylinder: cyclic part graph", "cycle",
-      SceneCase(CylinderCurves(),
-        R"(, "parts": [{"id": 0, "parent": 1}, {"id": 1, "parent": 0}])") },
+      SceneCase(
+        CylinderCurves(), R"(, "parts": [{"id": 0, "parent": 1}, {"id": 1, "parent": 0}])") },
     // ---------------------------------------------------------------- §4.2 labels
-    { "symmetry: a pair with no correspondences (parallel to the direction)", "do not cross its partner",
+    { "symmetry: a pair with no correspondences (parallel to the direction)",
+      "do not cross its partner",
       SceneCase(R"({"id": 0, "label": "symmetric", "partner": 1, "points": [[20, 20], [60, 20]]},
         {"id": 1, "label": "symmetric", "partner": 0, "points": [[120, 100], [160, 100]]})",
         R"(, "symmetry": {"direction": [1, 0]}, "surfaces": [{"id": 0, "curves": [0, 1]}])") },
@@ -398,11 +404,14 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
       } },
     { "scene: empty file", "not JSON", FileCase("") },
     { "scene: wrong version", "version",
-      FileCase(R"({"format": "monocle-scene", "version": 2, "photo": {"path": "photo.png"}, "curves": []})") },
+      FileCase(
+        R"({"format": "monocle-scene", "version": 2, "photo": {"path": "photo.png"}, "curves": []})") },
     { "scene: wrong format", "format",
-      FileCase(R"({"format": "other", "version": 1, "photo": {"path": "photo.png"}, "curves": []})") },
+      FileCase(
+        R"({"format": "other", "version": 1, "photo": {"path": "photo.png"}, "curves": []})") },
     { "scene: unknown key (a typo)", "curvse",
-      FileCase(R"({"format": "monocle-scene", "version": 1, "photo": {"path": "photo.png"}, "curves": [], "curvse": []})") },
+      FileCase(
+        R"({"format": "monocle-scene", "version": 1, "photo": {"path": "photo.png"}, "curves": [], "curvse": []})") },
     { "scene: number too large for a double", "number",
       SceneCase(R"({"id": 0, "seed": [1e999, 5]})") },
     { "scene: over 64 MiB", "is larger than 67108864 bytes",

@@ -35,8 +35,8 @@ double PeakResidentBytes()
 bool Refused = false;
 void OnError(vtkObject*, unsigned long, void*, void* data)
 {
-  Refused = std::string(static_cast<const char*>(data)).find("MaximumNumberOfPixels") !=
-    std::string::npos;
+  Refused =
+    std::string(static_cast<const char*>(data)).find("MaximumNumberOfPixels") != std::string::npos;
 }
 } // namespace
 

@@ -240,7 +240,8 @@ TEST(SceneReconstruction, SaliencyIsReusedUntilThePhotoChanges)
 // reconstructions — gives bit-identical models with 1 and 2 threads, on both bundled scenes.
 TEST(SceneReconstruction, ThreadCountDoesNotChangeTheModel)
 {
-  for (const char* scene : { MONOCLE_DATA_DIR "/blox.monocle.json", MONOCLE_DATA_DIR "/coffee.monocle.json" })
+  for (const char* scene :
+    { MONOCLE_DATA_DIR "/blox.monocle.json", MONOCLE_DATA_DIR "/coffee.monocle.json" })
   {
     SCOPED_TRACE(scene);
     vtkSmartPointer<vtkPolyData> models[2];
@@ -263,7 +264,8 @@ TEST(SceneReconstruction, ThreadCountDoesNotChangeTheModel)
       ASSERT_TRUE(a && b) << name;
       for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
       {
-        ASSERT_EQ(a->GetComponent(i / a->GetNumberOfComponents(), int(i % a->GetNumberOfComponents())),
+        ASSERT_EQ(
+          a->GetComponent(i / a->GetNumberOfComponents(), int(i % a->GetNumberOfComponents())),
           b->GetComponent(i / b->GetNumberOfComponents(), int(i % b->GetNumberOfComponents())))
           << name << " value " << i;
       }

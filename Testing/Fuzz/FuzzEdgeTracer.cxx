@@ -67,7 +67,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const int lines = 1 + next() % 4;
     for (int l = 0; l < lines; ++l)
     {
-      const double angle = next() * 3.14159265 / 128, offset = next() % 48, width = 0.5 + next() % 4;
+      const double angle = next() * 3.14159265 / 128, offset = next() % 48,
+                   width = 0.5 + next() % 4;
       const double ca = std::cos(angle), sa = std::sin(angle);
       for (int y = 0; y < view.Height; ++y)
       {
@@ -142,8 +143,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       {
         std::abort();
       }
-      if (i > 0 &&
-        (std::abs(q.X - e.Points[i - 1].X) > 1 || std::abs(q.Y - e.Points[i - 1].Y) > 1))
+      if (i > 0 && (std::abs(q.X - e.Points[i - 1].X) > 1 || std::abs(q.Y - e.Points[i - 1].Y) > 1))
       {
         std::abort();
       }

@@ -87,8 +87,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     p.Samples = 2 + next() % 300;
     try
     {
-      const auto result =
-        monocle::ReconstructGeneralizedCylinder(Polyline(limbs[0]), Polyline(limbs[1]), sections, p);
+      const auto result = monocle::ReconstructGeneralizedCylinder(
+        Polyline(limbs[0]), Polyline(limbs[1]), sections, p);
       if (result.Vertices.size() != std::size_t(result.Rings) * std::size_t(p.RingResolution) ||
         result.Normals.size() != result.Vertices.size() ||
         result.ImagePositions.size() != result.Vertices.size() ||

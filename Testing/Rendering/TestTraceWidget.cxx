@@ -38,14 +38,14 @@
 namespace
 {
 int Failures = 0;
-#define CHECK(condition)                                                                        \
-  do                                                                                            \
-  {                                                                                             \
-    if (!(condition))                                                                           \
-    {                                                                                           \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": failed: " #condition "\n";                \
-      ++Failures;                                                                               \
-    }                                                                                           \
+#define CHECK(condition)                                                                           \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(condition))                                                                              \
+    {                                                                                              \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": failed: " #condition "\n";                    \
+      ++Failures;                                                                                  \
+    }                                                                                              \
   } while (false)
 
 int Edits = 0, Changes = 0;
