@@ -27,20 +27,6 @@ vtkStandardNewMacro(vtkMonocleModelWriter);
 
 namespace
 {
-std::string Extension(const std::string& path)
-{
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-  {
-    return "";
-  }
-  std::string e = path.substr(dot + 1);
-  std::transform(e.begin(), e.end(), e.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return e;
-}
-
 std::string BaseName(const std::string& path)
 {
   const auto slash = path.find_last_of('/');
@@ -66,9 +52,23 @@ int vtkMonocleModelWriter::FillInputPortInformation(int port, vtkInformation* in
   return monocle::FillPolyDataAndOptionalImagePorts(port, info);
 }
 
+std::string vtkMonocleModelWriter::GetFileFormat(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return "";
+  }
+  std::string e = path.substr(dot + 1);
+  std::transform(e.begin(), e.end(), e.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
+}
+
 bool vtkMonocleModelWriter::CanWriteFile(const char* fileName)
 {
-  const std::string e = Extension(fileName ? fileName : "");
+  const std::string e = GetFileFormat(fileName ? fileName : "");
   return e == "gltf" || e == "obj" || e == "ply" || e == "vtp";
 }
 
@@ -109,7 +109,7 @@ void vtkMonocleModelWriter::WriteData()
       vtkErrorWithObjectMacro(writer, << static_cast<const char*>(data));
       writer->SetErrorCode(vtkErrorCode::UserError);
     });
-  const std::string ext = Extension(path);
+  const std::string ext = GetFileFormat(path);
   const std::string dot = path.substr(0, path.find_last_of('.'));
   const std::string texture = dot + "-texture.png"; // never the photo itself
   vtkSmartPointer<vtkAlgorithm> writer; // vtkXMLWriter is no vtkWriter: run it as an algorithm

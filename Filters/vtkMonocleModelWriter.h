@@ -21,6 +21,8 @@
 #include "MonocleFiltersModule.h" // for export macro
 #include "vtkWriter.h"
 
+#include <string> // for GetFileFormat
+
 class MONOCLEFILTERS_EXPORT vtkMonocleModelWriter : public vtkWriter
 {
 public:
@@ -44,6 +46,8 @@ public:
 
   /// True for the file names this writer can write (.gltf, .obj, .ply, .vtp, any case).
   static bool CanWriteFile(const char* fileName);
+  /// The format a file name asks for: its extension after the last dot, lower case ("" if none).
+  static std::string GetFileFormat(const std::string& fileName);
 
 protected:
   vtkMonocleModelWriter();

@@ -291,23 +291,15 @@ private:
     vtkNew<vtkMonocleSceneReader> reader;
     if (!load.empty())
     {
-      std::string error;
-      vtkNew<vtkCallbackCommand> collect;
-      collect->SetClientData(&error);
-      collect->SetCallback(
-        [](vtkObject*, unsigned long, void* client, void* data)
-        {
-          *static_cast<std::string*>(client) +=
-            vtkMonocleSceneReconstruction::ReadableMessage(static_cast<const char*>(data));
-        });
-      reader->AddObserver(vtkCommand::ErrorEvent, collect);
+      this->Errors.clear();
+      this->Observe(reader, vtkCommand::ErrorEvent, &ModelerWindow::OnError);
       vtkNew<vtkCallbackCommand> ignore;
       reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, ignore);
       reader->SetFileName(load.c_str());
       reader->Update();
-      if (!error.empty())
+      if (!this->Errors.empty())
       {
-        this->Trace->SetStatusText("Cannot open " + load + ": " + error);
+        this->Trace->SetStatusText("Cannot open " + load + ": " + this->Errors);
         return false;
       }
       image = reader->GetPhotoOutput();

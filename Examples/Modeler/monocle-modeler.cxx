@@ -76,22 +76,6 @@ int Usage(const std::string& why)
   return 2;
 }
 
-std::string Extension(const std::string& path)
-{
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-  {
-    return "";
-  }
-  std::string e = path.substr(dot + 1);
-  for (char& c : e)
-  {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return e;
-}
-
 std::string BaseName(const std::string& path)
 {
   const auto slash = path.find_last_of('/');
@@ -411,7 +395,7 @@ int main(int argc, char* argv[])
 
   for (const std::string& path : exports)
   {
-    const std::string ext = Extension(path);
+    const std::string ext = vtkMonocleModelWriter::GetFileFormat(path);
     const auto write = [&]() -> bool
     {
       vtkNew<vtkMonocleModelWriter> writer; // Filters/vtkMonocleModelWriter.h: the formats

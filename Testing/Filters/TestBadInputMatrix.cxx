@@ -62,26 +62,18 @@ struct Errors
   std::string Text, Warnings;
   explicit Errors(vtkAlgorithm* algorithm)
   {
-    vtkNew<vtkCallbackCommand> warn;
-    warn->SetClientData(this);
-    warn->SetCallback(
-      [](vtkObject*, unsigned long, void* self, void* data)
-      {
-        auto* e = static_cast<Errors*>(self);
-        e->Warnings += (e->Warnings.empty() ? "" : "\n") +
-          vtkMonocleSceneReconstruction::ReadableMessage(static_cast<const char*>(data));
-      });
-    algorithm->AddObserver(vtkCommand::WarningEvent, warn);
-    vtkNew<vtkCallbackCommand> collect;
+    vtkNew<vtkCallbackCommand> collect; // errors to Text, warnings to Warnings, one per line
     collect->SetClientData(this);
     collect->SetCallback(
-      [](vtkObject*, unsigned long, void* self, void* data)
+      [](vtkObject*, unsigned long event, void* self, void* data)
       {
         auto* e = static_cast<Errors*>(self);
-        e->Text += (e->Text.empty() ? "" : "\n") +
+        std::string& text = event == vtkCommand::ErrorEvent ? e->Text : e->Warnings;
+        text += (text.empty() ? "" : "\n") +
           vtkMonocleSceneReconstruction::ReadableMessage(static_cast<const char*>(data));
       });
     algorithm->AddObserver(vtkCommand::ErrorEvent, collect);
+    algorithm->AddObserver(vtkCommand::WarningEvent, collect);
     vtkNew<vtkCallbackCommand> ignore;
     algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, ignore);
   }

@@ -193,7 +193,7 @@ int main(int argc, char* argv[])
   }
   for (vtkIdType k = 0; k < curves->GetNumberOfCells(); ++k)
   {
-    CHECK(curves->GetCell(k)->GetNumberOfPoints() >= 20); // traced edges, not stubs
+    CHECK(curves->GetCell(k)->GetNumberOfPoints() >= 20); // whole traced edges, not fragments
   }
   CHECK(curves->GetFieldData()->GetAbstractArray("SceneJSON") != nullptr);
   // 3 adds + 2 labels + undo + redo; every move, click and key changed something
