@@ -38,6 +38,38 @@ vtkMonocleSymmetricSurfaces::vtkMonocleSymmetricSurfaces()
 vtkMonocleSymmetricSurfaces::~vtkMonocleSymmetricSurfaces() = default;
 
 //------------------------------------------------------------------------------
+double vtkMonocleSymmetricSurfaces::PlaneAngleFromCameraPolarAngle(
+  double sx, double sy, double polarAngle)
+{
+  try
+  {
+    return monocle::PlaneAngleFromCameraPolarAngle({ sx, sy }, polarAngle);
+  }
+  catch (const std::exception& e)
+  {
+    vtkGenericWarningMacro(
+      "vtkMonocleSymmetricSurfaces::PlaneAngleFromCameraPolarAngle: " << e.what());
+    return -1.0;
+  }
+}
+
+double vtkMonocleSymmetricSurfaces::PlaneAngleFromLengthRatio(const double s[2],
+  const double across0[2], const double across1[2], const double inPlane0[2],
+  const double inPlane1[2], double ratio)
+{
+  try
+  {
+    return monocle::PlaneAngleFromLengthRatio({ s[0], s[1] },
+      { { { across0[0], across0[1] }, { across1[0], across1[1] } } },
+      { { { inPlane0[0], inPlane0[1] }, { inPlane1[0], inPlane1[1] } } }, ratio);
+  }
+  catch (const std::exception& e)
+  {
+    vtkGenericWarningMacro("vtkMonocleSymmetricSurfaces::PlaneAngleFromLengthRatio: " << e.what());
+    return -1.0;
+  }
+}
+
 void vtkMonocleSymmetricSurfaces::AddSurfaceCurve(int surfaceId, int curveId)
 {
   this->SurfaceCurves.push_back({ surfaceId, curveId });

@@ -892,4 +892,29 @@ double PlaneAngleFromLengthRatio(const std::array<double, 2>& s,
   }
   return 0.5 * (lo + hi);
 }
+
+double PlaneAngleFromCameraPolarAngle(const std::array<double, 2>& s, double polarAngleDegrees)
+{
+  const double norm = std::hypot(s[0], s[1]);
+  if (!(norm > 0) || !std::isfinite(norm))
+  {
+    throw SymmetryError("PlaneAngleFromCameraPolarAngle needs a symmetry direction");
+  }
+  if (!(polarAngleDegrees > 0 && polarAngleDegrees <= 90))
+  {
+    throw SymmetryError("the camera's polar angle must be in (0°, 90°], not " +
+      std::to_string(polarAngleDegrees) + "°");
+  }
+  const double theta = polarAngleDegrees * Degree;
+  // the level normal's azimuth: s ∝ (cos ψ, sin ψ cos θ)
+  const double psi = std::atan2(std::fabs(s[1]) / norm, std::fabs(s[0]) / norm * std::cos(theta));
+  const double alpha =
+    std::acos(std::min(1.0, std::sin(theta) * std::fabs(std::sin(psi)))) / Degree;
+  if (!(alpha >= 0.5 && alpha <= 89.5))
+  {
+    throw SymmetryError("the view is accidental: the symmetry plane is seen " +
+      std::string(alpha < 0.5 ? "face-on" : "edge-on") + " (α = " + std::to_string(alpha) + "°)");
+  }
+  return alpha;
+}
 } // namespace monocle

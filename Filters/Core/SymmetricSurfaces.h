@@ -30,7 +30,8 @@
  * in the plane across the axis, h along n) a point is (a·p, (s·m)/cos α, (t/2)/sin α): changing α
  * keeps lengths along the axis, scales lengths in the plane across the axis by 1/cos α and lengths
  * across the plane by 1/sin α — the one free aspect ratio of the model. PlaneAngleFromLengthRatio
- * fixes α from one known ratio of two lengths.
+ * fixes α from one known ratio of two lengths, PlaneAngleFromCameraPolarAngle from the camera's
+ * tilt over level ground.
  * 4. Surfaces (§4.2.3): a surface is a group of curves; a plane z = a x + b y + c is fitted (least
  *    squares, Eigen) to the samples of its curves whose depth is known, and the samples without a
  *    partner are put onto it; then the plane is refitted with the occluded points the mirrors add
@@ -151,6 +152,17 @@ std::array<double, 3> MirrorPoint(const std::array<double, 3>& x, const std::arr
 double PlaneAngleFromLengthRatio(const std::array<double, 2>& s,
   const std::array<std::array<double, 2>, 2>& acrossPair,
   const std::array<std::array<double, 2>, 2>& inPlaneSegment, double ratio);
+
+/// α from the camera's tilt, for an object standing on level ground whose symmetry plane is
+/// vertical (a car, a house, a chair), photographed by a camera without roll whose viewing
+/// direction makes `polarAngleDegrees` θ with the vertical (0: looking straight down, 90: level;
+/// e.g. ETH-80's θ). Under orthography a level direction at azimuth ψ from the image's x axis
+/// projects to (cos ψ, sin ψ cos θ), so the image symmetry direction s gives the plane normal's
+/// azimuth, tan ψ = |s_y| / (|s_x| cos θ), and the normal's component along the viewing
+/// direction, cos α = sin θ |sin ψ|. Either orientation of s, and either image y convention,
+/// give the same α. Throws SymmetryError when s is zero, θ is outside (0°, 90°], or the view is
+/// accidental (α outside [0.5°, 89.5°]: the plane seen edge-on or face-on).
+double PlaneAngleFromCameraPolarAngle(const std::array<double, 2>& s, double polarAngleDegrees);
 } // namespace monocle
 
 #endif

@@ -96,6 +96,11 @@ void CheckPrism(const Prism& house, int a, int b, const std::array<double, 2>& a
     const double alpha = monocle::PlaneAngleFromLengthRatio(
       s, { house.Right[0], house.Left[0] }, { m0, m1 }, 2 * house.HalfWidth / inPlane);
     EXPECT_NEAR(alpha, trueAlpha, 1e-6) << angles[0] << ", " << angles[1];
+    // the same α from the camera's tilt: the prism stands on level ground (its Y is up), the
+    // camera pitched by angles[1], so its viewing direction is 90° − pitch from the vertical
+    EXPECT_NEAR(monocle::PlaneAngleFromCameraPolarAngle(s, 90 - angles[1]), trueAlpha, 1e-9);
+    EXPECT_NEAR(monocle::PlaneAngleFromCameraPolarAngle({ -s[0], s[1] }, 90 - angles[1]), trueAlpha,
+      1e-9); // the image's y convention does not matter
 
     monocle::SymmetricParameters parameters;
     parameters.PlaneAngle = alpha;
@@ -291,6 +296,14 @@ TEST(SymmetricSurfaces, ClearErrors)
   EXPECT_THROW(monocle::PlaneAngleFromLengthRatio(
                  s, { P2{ 0, 0 }, P2{ 10, 0 } }, { P2{ 0, 0 }, P2{ 0, 10 } }, 1e-6),
     monocle::SymmetryError);
+  EXPECT_THROW(monocle::PlaneAngleFromCameraPolarAngle({ 0, 0 }, 35), monocle::SymmetryError);
+  EXPECT_THROW(monocle::PlaneAngleFromCameraPolarAngle(s, 0), monocle::SymmetryError);
+  EXPECT_THROW(monocle::PlaneAngleFromCameraPolarAngle(s, 91), monocle::SymmetryError);
+  EXPECT_THROW(monocle::PlaneAngleFromCameraPolarAngle(s, std::nan("")), monocle::SymmetryError);
+  // a level camera: a level normal shown along the image's y would point at the viewer (the
+  // plane face-on); one along its x lies in the image (the plane edge-on)
+  EXPECT_THROW(monocle::PlaneAngleFromCameraPolarAngle({ 0, 1 }, 90), monocle::SymmetryError);
+  EXPECT_THROW(monocle::PlaneAngleFromCameraPolarAngle({ 1, 0 }, 90), monocle::SymmetryError);
 }
 
 // Beyond the paper: a curved panel. A barrel roof Y = 40 + c (W² − X²) between Z = 0 and Z = 80,
