@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // monocle-modeler SCENE.json --export MODEL.gltf|.obj|.ply|.vtp [--export …]
-//                 [--screenshot VIEW.png] [--view original|orbit] [--size WxH]
-//                 [--threads N] [--quiet] [--verbose]
+//                 [--screenshot VIEW.png] [--view original|orbit] [--look textured|clay]
+//                 [--size WxH] [--threads N] [--quiet] [--verbose]
 // monocle-modeler PHOTO_OR_SCENE [--size WxH] [--threads N]
 //                 [--play LOG] [--record LOG] [--window-screenshot WINDOW.png]
 //
@@ -22,7 +22,9 @@
 //   .vtp   VTK XML polydata (all arrays), the texture MODEL-texture.png beside it
 // --screenshot renders the model (original: from the photo's viewpoint, over the dimmed photo;
 // orbit: turned 35° about the vertical and 20° about the horizontal axis) at the photo's size or
-// --size; it needs an X display (on a server: xvfb-run). A progress bar is drawn on a terminal,
+// --size; --look clay draws the bare shape instead (lit, untextured, no photo behind it: the
+// geometry alone, also for photos whose pixels may not be published); it needs an X display (on
+// a server: xvfb-run). A progress bar is drawn on a terminal,
 // --verbose adds per-stage timings, --quiet prints only errors. Exit status 0 on success, 1 with
 // a message naming the stage on any error, 2 for a wrong command line. The same scene gives
 // byte-identical model files.
@@ -68,8 +70,8 @@ int Usage(const std::string& why)
 {
   std::cerr << "monocle-modeler: " << why << "\n"
             << "usage: monocle-modeler SCENE.json --export MODEL.gltf|.obj|.ply|.vtp [--export …]\n"
-               "       [--screenshot VIEW.png] [--view original|orbit] [--size WxH]\n"
-               "       [--threads N] [--quiet] [--verbose]\n"
+               "       [--screenshot VIEW.png] [--view original|orbit] [--look textured|clay]\n"
+               "       [--size WxH] [--threads N] [--quiet] [--verbose]\n"
                "   or: monocle-modeler PHOTO_OR_SCENE [--size WxH] [--threads N]\n"
                "       [--play LOG] [--record LOG] [--window-screenshot WINDOW.png]\n"
                "       (the Modeler window: press h in it for the keys)\n";
@@ -188,8 +190,8 @@ bool WritePNG(vtkImageData* image, const std::string& path)
   return writer->GetErrorCode() == 0;
 }
 
-bool Screenshot(vtkPolyData* model, vtkImageData* photo, const std::string& view, int width,
-  int height, const std::string& path)
+bool Screenshot(vtkPolyData* model, vtkImageData* photo, const std::string& view, bool clay,
+  int width, int height, const std::string& path)
 {
   vtkNew<vtkTexture> texture;
   texture->SetInputData(photo);
@@ -199,7 +201,16 @@ bool Screenshot(vtkPolyData* model, vtkImageData* photo, const std::string& view
   mapper->ScalarVisibilityOff();
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
-  actor->SetTexture(texture);
+  if (clay)
+  {
+    actor->GetProperty()->SetColor(0.85, 0.82, 0.76);
+    actor->GetProperty()->SetAmbient(0.25);
+    actor->GetProperty()->SetDiffuse(0.75);
+  }
+  else
+  {
+    actor->SetTexture(texture);
+  }
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
   renderer->SetBackground(0.12, 0.12, 0.15);
@@ -212,13 +223,16 @@ bool Screenshot(vtkPolyData* model, vtkImageData* photo, const std::string& view
   if (view == "original")
   {
     // the photo's own viewpoint (orthographic, §4), the photo dimmed to 40 % behind the model
-    vtkNew<vtkImageActor> background;
-    background->GetMapper()->SetInputData(photo);
-    background->GetProperty()->SetColorWindow(255 / 0.4);
-    background->GetProperty()->SetColorLevel(255 / 0.8);
-    background->SetPosition(0, 0, bounds[4] - 10);
-    renderer->AddViewProp(background);
-    actor->GetProperty()->LightingOff(); // the photo's own shading, as the camera saw it
+    if (!clay)
+    {
+      vtkNew<vtkImageActor> background;
+      background->GetMapper()->SetInputData(photo);
+      background->GetProperty()->SetColorWindow(255 / 0.4);
+      background->GetProperty()->SetColorLevel(255 / 0.8);
+      background->SetPosition(0, 0, bounds[4] - 10);
+      renderer->AddViewProp(background);
+      actor->GetProperty()->LightingOff(); // the photo's own shading, as the camera saw it
+    }
     const double cx = 0.5 * (dims[0] - 1), cy = 0.5 * (dims[1] - 1);
     camera->SetFocalPoint(cx, cy, 0);
     camera->SetPosition(cx, cy, bounds[5] + 1000);
@@ -228,8 +242,11 @@ bool Screenshot(vtkPolyData* model, vtkImageData* photo, const std::string& view
   }
   else
   {
-    actor->GetProperty()->SetAmbient(0.35); // the texture carries the shading; light it softly
-    actor->GetProperty()->SetDiffuse(0.75);
+    if (!clay)
+    {
+      actor->GetProperty()->SetAmbient(0.35); // the texture carries the shading; light it softly
+      actor->GetProperty()->SetDiffuse(0.75);
+    }
     renderer->ResetCamera(bounds);
     camera->Azimuth(35);
     camera->Elevation(20);
@@ -254,7 +271,7 @@ bool Screenshot(vtkPolyData* model, vtkImageData* photo, const std::string& view
 
 int main(int argc, char* argv[])
 {
-  std::string scene, screenshot, view = "original";
+  std::string scene, screenshot, view = "original", look = "textured";
   ModelerWindowOptions window;
   std::vector<std::string> exports;
   bool quiet = false, verbose = false;
@@ -289,6 +306,14 @@ int main(int argc, char* argv[])
       if (view != "original" && view != "orbit")
       {
         return Usage("--view is original or orbit, not '" + view + "'");
+      }
+    }
+    else if (a == "--look" && hasValue)
+    {
+      look = argv[++i];
+      if (look != "textured" && look != "clay")
+      {
+        return Usage("--look is textured or clay, not '" + look + "'");
       }
     }
     else if (a == "--size" && hasValue)
@@ -419,8 +444,8 @@ int main(int argc, char* argv[])
     const bool ok = RunStage(monitor, verbose, "screenshot",
       [&]
       {
-        return Screenshot(
-          model, photo, view, width ? width : dims[0], height ? height : dims[1], screenshot);
+        return Screenshot(model, photo, view, look == "clay", width ? width : dims[0],
+          height ? height : dims[1], screenshot);
       });
     if (!ok)
     {

@@ -141,6 +141,8 @@ for name, edit, expected in cases:
     check(not os.path.exists(os.path.join(work, "bad.vtp")), "%s: no model written" % name)
 code, err = run(scene, "--export", os.path.join(work, "model.stl"))
 check(code == 2 and ".gltf, .obj, .ply and .vtp" in err, "unknown export format: usage error")
+code, err = run(scene, "--screenshot", os.path.join(work, "x.png"), "--look", "shiny")
+check(code == 2 and "--look is textured or clay" in err, "unknown --look: usage error")
 # without --export/--screenshot it is the Modeler window (TestModelerWindow.py): without a display
 # that is a clear error, not a hang
 headless = {k: v for k, v in os.environ.items() if k != "DISPLAY"}

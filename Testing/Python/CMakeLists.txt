@@ -19,3 +19,11 @@ add_test(NAME Python.Widget
           "${MONOCLE_DATA_DIR}/coffee.png" "${CMAKE_CURRENT_BINARY_DIR}/widget")
 set_tests_properties(Python.Widget PROPERTIES
   LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
+
+# §4.2 on ETH-80's toy car (research data: read from MONOCLE_SHARED_DATA_DIR, skipped without it)
+add_test(NAME Python.Eth80Car
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestEth80Car.py" numbers
+          "${PROJECT_SOURCE_DIR}/Testing/Data/eth80-car2-035-045.monocle.json"
+          "${MONOCLE_SHARED_DATA_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/eth80-car")
+set_tests_properties(Python.Eth80Car PROPERTIES LABELS "python" TIMEOUT 120
+  SKIP_RETURN_CODE 77 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")

@@ -81,6 +81,15 @@ foreach (example IN ITEMS coffee blox)
     set_tests_properties(Rendering.${name} PROPERTIES
       FIXTURES_REQUIRED ${name} LABELS "rendering" TIMEOUT 120)
   endforeach ()
+  # the bare shape (--look clay): lit, untextured, no photo behind it
+  set(name Modeler-${example}-clay)
+  add_test(NAME Rendering.${name}
+    COMMAND "${CMAKE_COMMAND}" -DMODELER=$<TARGET_FILE:monocle-modeler>
+      -DCOMPARE=$<TARGET_FILE:MonocleCompareImage> -DSCENE=${MONOCLE_DATA_DIR}/${example}.monocle.json
+      -DSHOT=${monocle_rendering_tmp}/${name}-screenshot.png -DBASELINE=${MONOCLE_BASELINE_DIR}/${name}.png
+      -DTEXTURED=${MONOCLE_BASELINE_DIR}/Modeler-${example}-orbit.png
+      -DTEMPORARY=${monocle_rendering_tmp} -P "${CMAKE_CURRENT_SOURCE_DIR}/ClayScreenshot.cmake")
+  set_tests_properties(Rendering.${name} PROPERTIES LABELS "rendering" TIMEOUT 120)
   add_test(NAME Rendering.Modeler-${example}.OrbitIsNotOriginal
     COMMAND MonocleCompareImage "${monocle_rendering_tmp}/Modeler-${example}-orbit-screenshot.png"
       --expect-mismatch -V "${MONOCLE_BASELINE_DIR}/Modeler-${example}-original.png"
@@ -88,6 +97,17 @@ foreach (example IN ITEMS coffee blox)
   set_tests_properties(Rendering.Modeler-${example}.OrbitIsNotOriginal PROPERTIES
     FIXTURES_REQUIRED "Modeler-${example}-orbit;Modeler-${example}-original" LABELS "rendering")
 endforeach ()
+
+# §4.2 on ETH-80's toy car: the clay model (no photo pixels: ETH-80 may not be redistributed)
+# from the photo's view and turned, against baselines; skipped without ../shared/data.
+add_test(NAME Rendering.Eth80Car
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/Python/TestEth80Car.py" render
+          "${PROJECT_SOURCE_DIR}/Testing/Data/eth80-car2-035-045.monocle.json"
+          "${MONOCLE_SHARED_DATA_DIR}" "${monocle_rendering_tmp}/eth80-car"
+          "$<TARGET_FILE:monocle-modeler>" "$<TARGET_FILE:MonocleCompareImage>"
+          "${MONOCLE_BASELINE_DIR}")
+set_tests_properties(Rendering.Eth80Car PROPERTIES LABELS "rendering" TIMEOUT 120
+  SKIP_RETURN_CODE 77 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
 
 # vtkMonocleTraceWidget from a recorded event log (Testing/Data/TraceWidget-coffee.log).
 add_executable(TestTraceWidget TestTraceWidget.cxx)

@@ -1,0 +1,166 @@
+"""§4.2 on a real photo of a toy car: ETH-80's car2 (a Porsche Boxster) seen from a known viewpoint,
+θ = 35° off the vertical, modelled by Testing/Data/eth80-car2-035-045.monocle.json (how it was
+drawn: MakeEth80CarScene.py). ETH-80 may not be redistributed, so the photo is read from
+../shared/data and the test is skipped (exit 77) without it; for the same reason the rendered
+baselines show the bare shape (monocle-modeler --look clay), never the photo's pixels.
+
+    TestEth80Car.py numbers SCENE SHARED_DATA_DIR WORK_DIR
+    TestEth80Car.py render SCENE SHARED_DATA_DIR WORK_DIR MODELER COMPARE BASELINE_DIR
+
+(the scene is copied into WORK_DIR with its photo taken from SHARED_DATA_DIR/eth80)
+
+numbers: the model from the original view reprojects onto edges traced from eight clicks of their
+own (RMS ≤ 1.5 px, the issue's bound); and against what is known of the scene: the plane angle
+is the one the camera's tilt gives, the symmetry plane comes out vertical, the top level, the
+sides vertical, and the width over the length that of the real car (a Boxster 986 is 4315 mm
+long and 1780 mm wide: 0.4125) — while the other (Necker-reversed) depth interpretation is none
+of these. render: the clay model from the photo's view and turned, against baselines.
+"""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import monocle
+
+mode, scene, shared, work = sys.argv[1:5]
+with open(scene) as f:
+    description = json.load(f)
+photo = os.path.abspath(os.path.join(shared, "eth80", os.path.basename(description["photo"]["path"])))
+if not os.path.exists(photo):
+    print("skipped: %s is absent (ETH-80 is read from ../shared/data, never committed)" % photo)
+    sys.exit(77)
+os.makedirs(work, exist_ok=True)
+
+
+def write_scene(name, symmetry):
+    copy = dict(description, photo=dict(description["photo"], path=photo), symmetry=symmetry)
+    path = os.path.join(work, name)
+    with open(path, "w") as f:
+        json.dump(copy, f)
+    return path
+
+
+scene = write_scene("eth80-car.monocle.json", description["symmetry"])
+
+if mode == "render":
+    modeler, compare, baselines = sys.argv[5:8]
+    shots = {}
+    for view in ("original", "orbit"):
+        shots[view] = os.path.join(work, "Eth80Car-%s.png" % view)
+        subprocess.run([modeler, scene, "--screenshot", shots[view], "--view", view,
+                        "--look", "clay", "--size", "384x384", "--quiet"], check=True)
+        subprocess.run([compare, shots[view], "-V", os.path.join(baselines, "Eth80Car-%s.png" % view),
+                        "-T", work], check=True)
+    # the comparison can fail: the turned view is not the original one
+    subprocess.run([compare, shots["orbit"], "--expect-mismatch", "-V",
+                    os.path.join(baselines, "Eth80Car-original.png"), "-T", work], check=True)
+    print("clay renderings match their baselines")
+    sys.exit(0)
+
+THETA = np.radians(35.0)  # ETH-80's polar angle of this view
+UP = np.array([0, np.sin(THETA), np.cos(THETA)])  # the vertical, in the image frame (z to the viewer)
+BOXSTER_WIDTH_OVER_LENGTH = 1780.0 / 4315.0
+
+
+def measure(model):
+    field = model.GetFieldData()
+    s = np.array([field.GetArray("SymmetryDirection").GetValue(i) for i in range(2)])
+    alpha = np.radians(field.GetArray("PlaneAngle").GetValue(0))
+    normal = np.r_[np.sin(alpha) * s, np.cos(alpha)]  # the symmetry plane's (SymmetricSurfaces.h)
+    points = vtk_to_numpy(model.GetPoints().GetData())
+    surface = vtk_to_numpy(model.GetCellData().GetArray("SurfaceId"))
+    mirrored = vtk_to_numpy(model.GetCellData().GetArray("Mirrored"))
+    cells = vtk_to_numpy(model.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+
+    def plane(surface_id, mirror):
+        ids = np.unique(cells[(surface == surface_id) & (mirrored == mirror)])
+        x = points[ids] - points[ids].mean(0)
+        return np.linalg.svd(x)[2][2], points[ids].mean(0)
+
+    def degrees_from_up(n):
+        return np.degrees(np.arccos(min(1.0, abs(n @ UP))))
+
+    across = normal - (normal @ UP) * UP
+    across /= np.linalg.norm(across)
+    along = np.cross(UP, across)
+    top, _ = plane(0, 0)
+    side, side_centre = plane(2, 0)
+    far_side, far_centre = plane(2, 1)
+    return {
+        "s": s,
+        "plane from vertical": 90 - degrees_from_up(normal),
+        "top from level": degrees_from_up(top),
+        "side from vertical": 90 - degrees_from_up(side),
+        "far side from vertical": 90 - degrees_from_up(far_side),
+        "sides apart": abs((far_centre - side_centre) @ across),
+        "width": np.ptp(points @ across),
+        "length": np.ptp(points @ along),
+    }
+
+
+model, texture = monocle.reconstruct(scene)
+m = measure(model)
+alpha = description["symmetry"]["planeAngle"]
+from_view = monocle.vtkMonocleSymmetricSurfaces.PlaneAngleFromCameraPolarAngle(m["s"][0], m["s"][1], 35)
+ratio = m["width"] / m["length"]
+print("plane angle %.2f° (from the camera's tilt %.2f°); symmetry plane %.2f° from vertical; top "
+      "%.1f° from level; sides %.2f° and %.2f° from vertical, %.1f px apart; width / length %.3f "
+      "(Boxster %.4f)" % (alpha, from_view, m["plane from vertical"], m["top from level"],
+                          m["side from vertical"], m["far side from vertical"], m["sides apart"],
+                          ratio, BOXSTER_WIDTH_OVER_LENGTH))
+# (the scene took s from the front corners' join; the filter estimates it from every agreeing join)
+assert abs(from_view - alpha) < 0.1, (from_view, alpha)
+assert m["plane from vertical"] < 1.0
+assert m["top from level"] < 8.0
+assert m["side from vertical"] < 3.0 and m["far side from vertical"] < 3.0
+assert m["sides apart"] > 0.6 * m["width"]
+assert abs(ratio / BOXSTER_WIDTH_OVER_LENGTH - 1) < 0.05, ratio
+
+# the Necker-reversed interpretation fits none of it
+flipped = write_scene("eth80-car-flipped.monocle.json", dict(description["symmetry"], flipDepth=True))
+other = measure(monocle.reconstruct(flipped)[0])
+print("flipped: symmetry plane %.1f° from vertical, top %.1f° from level, width / length %.3f"
+      % (other["plane from vertical"], other["top from level"], other["width"] / other["length"]))
+assert other["plane from vertical"] > 20 and other["top from level"] > 45
+
+# reprojection onto edges traced from clicks of their own (y down, as the scene), against the
+# outlines of the visible (not mirrored) surfaces
+reader = monocle.vtkMonocleSceneReader()
+reader.SetFileName(scene)
+saliency = monocle.vtkMonocleSaliency()
+saliency.SetInputConnection(reader.GetOutputPort(0))
+reader.ConfigureSaliency(saliency)
+check = monocle.vtkMonocleEdgeTracer()
+check.SetInputConnection(saliency.GetOutputPort())
+check.SetSearchRadius(3)
+for x, y in ((122, 67), (181, 116), (92, 149), (44, 95), (200, 188), (213, 165), (60, 131),
+             (150, 198)):
+    check.AddSeedPoint(x, 255 - y)
+check.Update()
+traced = check.GetOutput()
+assert traced.GetNumberOfCells() == 8, traced.GetNumberOfCells()
+cells = vtk_to_numpy(model.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+visible = cells[vtk_to_numpy(model.GetCellData().GetArray("Mirrored")) == 0]
+edges = np.sort(np.concatenate([visible[:, [0, 1]], visible[:, [1, 2]], visible[:, [2, 0]]]), 1)
+unique, count = np.unique(edges, axis=0, return_counts=True)
+outline = unique[count == 1]
+points = vtk_to_numpy(model.GetPoints().GetData())[:, :2]
+a, b = points[outline[:, 0]], points[outline[:, 1]]
+d = b - a
+
+
+def distance(p):
+    t = np.clip(((p - a) * d).sum(1) / np.maximum((d * d).sum(1), 1e-12), 0, 1)
+    return np.sqrt((((a + t[:, None] * d) - p) ** 2).sum(1)).min()
+
+
+residual = np.array([distance(np.array(traced.GetPoint(i)[:2]))
+                     for i in range(traced.GetNumberOfPoints())])
+rms = float(np.sqrt(np.mean(residual ** 2)))
+print("reprojection: %d traced points on 8 edges, RMS %.3f px, max %.3f px"
+      % (len(residual), rms, residual.max()))
+assert len(residual) > 150 and rms <= 1.5, rms
