@@ -238,6 +238,7 @@ void AddSceneFieldData(const monocle::Scene& scene, const std::string& text, vtk
   surfaces->SetNumberOfComponents(2);
   auto unmirrored = IntArray(monocle::UnmirroredSurfaceIdsArrayName);
   auto quadrics = IntArray(monocle::QuadricSurfaceIdsArrayName);
+  auto parallels = IntArray(monocle::ParallelSurfaceIdsArrayName);
   if (scene.Surfaces)
   {
     for (const monocle::SceneSurface& f : *scene.Surfaces)
@@ -255,11 +256,16 @@ void AddSceneFieldData(const monocle::Scene& scene, const std::string& text, vtk
       {
         quadrics->InsertNextValue(f.Id);
       }
+      if (f.Parallel.value_or(false))
+      {
+        parallels->InsertNextValue(f.Id);
+      }
     }
   }
   fd->AddArray(surfaces);
   fd->AddArray(unmirrored);
   fd->AddArray(quadrics);
+  fd->AddArray(parallels);
   fd->AddArray(attachments);
   fd->AddArray(flipped);
   fd->AddArray(offsets);

@@ -91,6 +91,21 @@ void vtkMonocleSymmetricSurfaces::AddQuadricSurface(int surfaceId)
   this->Modified();
 }
 
+void vtkMonocleSymmetricSurfaces::AddParallelSurface(int surfaceId)
+{
+  this->ParallelSurfaces.push_back(surfaceId);
+  this->Modified();
+}
+
+void vtkMonocleSymmetricSurfaces::RemoveAllParallelSurfaces()
+{
+  if (!this->ParallelSurfaces.empty())
+  {
+    this->ParallelSurfaces.clear();
+    this->Modified();
+  }
+}
+
 void vtkMonocleSymmetricSurfaces::RemoveAllQuadricSurfaces()
 {
   if (!this->QuadricSurfaces.empty())
@@ -217,9 +232,18 @@ int vtkMonocleSymmetricSurfaces::RequestData(
       quadrics.insert(int(field->GetComponent(t, 0)));
     }
   }
+  std::set<int> parallels(this->ParallelSurfaces.begin(), this->ParallelSurfaces.end());
+  if (vtkDataArray* field = input->GetFieldData()->GetArray(monocle::ParallelSurfaceIdsArrayName))
+  {
+    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
+    {
+      parallels.insert(int(field->GetComponent(t, 0)));
+    }
+  }
   for (auto& entry : surfaces)
   {
     entry.second.Quadric = quadrics.count(entry.first) > 0;
+    entry.second.Parallel = parallels.count(entry.first) > 0;
   }
   if (vtkDataArray* unmirrored =
         input->GetFieldData()->GetArray(monocle::UnmirroredSurfaceIdsArrayName))

@@ -8,7 +8,8 @@
  * contract of Filters/Core/Labels.h: cell data `Label` (3 = symmetric, 4 = surface boundary),
  * `Partner` (the partner's `CurveId`), `CurveId` (optional: else the cell index), and field data
  * `Surfaces` ((SurfaceId, CurveId) tuples) and optionally `UnmirroredSurfaceIds` and
- * `QuadricSurfaceIds` (curved panels, fitted as quadrics instead of planes) — or the same
+ * `QuadricSurfaceIds` (curved panels, fitted as quadrics instead of planes) and
+ * `ParallelSurfaceIds` (planes parallel to the symmetry plane) — or the same
  * relations given on the filter (AddSurfaceCurve, AddSymmetricPair). Input 1
  * (optional): the photo, for texture coordinates.
  *
@@ -103,6 +104,11 @@ public:
   /// field data `QuadricSurfaceIds` does.
   void AddQuadricSurface(int surfaceId);
   void RemoveAllQuadricSurfaces();
+  /// Beyond the paper: fit that surface as a plane parallel to the symmetry plane (a car's side,
+  /// a house's long wall: one point of known depth is enough), as field data
+  /// `ParallelSurfaceIds` does.
+  void AddParallelSurface(int surfaceId);
+  void RemoveAllParallelSurfaces();
   ///@}
 
   ///@{
@@ -127,6 +133,7 @@ protected:
   std::vector<std::array<int, 2>> SurfaceCurves;
   std::vector<std::array<int, 2>> SymmetricPairs;
   std::vector<int> QuadricSurfaces;
+  std::vector<int> ParallelSurfaces;
 
 private:
   vtkMonocleSymmetricSurfaces(const vtkMonocleSymmetricSurfaces&) = delete;

@@ -524,6 +524,7 @@ const char* vtkMonocleTraceRepresentation::GetHelpText()
          "shift-click: add to the selection)\n"
          "  l  limb edge            c  cross-section (4.1)\n"
          "  p  symmetric pair (2)   s  surface     v  curved surface (4.2)\n"
+         "  b  side surface, parallel to the symmetry plane (4.2)\n"
          "  u  unlabel              x  delete (also Delete, BackSpace)\n"
          "  n  new part             a  attach: last selected's part to first's\n"
          "  f  flip depth of the selected parts\n"
@@ -930,6 +931,16 @@ int vtkMonocleTraceRepresentation::PairSelection()
 
 int vtkMonocleTraceRepresentation::SurfaceFromSelection(bool quadric)
 {
+  return this->AddSurfaceFromSelection(quadric ? 1 : 0);
+}
+
+int vtkMonocleTraceRepresentation::SideSurfaceFromSelection()
+{
+  return this->AddSurfaceFromSelection(2);
+}
+
+int vtkMonocleTraceRepresentation::AddSurfaceFromSelection(int model)
+{
   Internals& impl = *this->Impl;
   if (impl.Selected.empty())
   {
@@ -937,11 +948,15 @@ int vtkMonocleTraceRepresentation::SurfaceFromSelection(bool quadric)
     return 0;
   }
   int id = -1;
-  const int ok = Apply(this, "", [&] { id = impl.Editor.AddSurface(impl.Selected, quadric); });
+  using Model = monocle::SceneEditor::SurfaceModel;
+  const Model kind = model == 1 ? Model::Quadric : model == 2 ? Model::Parallel : Model::Planar;
+  const int ok = Apply(this, "", [&] { id = impl.Editor.AddSurface(impl.Selected, kind); });
   if (ok)
   {
-    this->SetStatusText(std::string(quadric ? "Curved surface " : "Surface ") + std::to_string(id) +
-      " from curve(s) " + List(impl.Selected) + ".");
+    this->SetStatusText(std::string(model == 1 ? "Curved surface "
+                            : model == 2       ? "Side "
+                                               : "Surface ") +
+      std::to_string(id) + " from curve(s) " + List(impl.Selected) + ".");
   }
   impl.Rebuild();
   return ok;

@@ -18,7 +18,8 @@
  * Edits (each one undoable, through monocle::SceneEditor; a refused edit returns 0 and leaves
  * GetStatusText() saying why): AcceptPreview (a new traced curve in the current part), a drawn
  * curve (BeginDrawing … EndDrawing),
- * SelectCurveAt, LabelSelection, PairSelection, SurfaceFromSelection, NewPart, AttachSelection,
+ * SelectCurveAt, LabelSelection, PairSelection, SurfaceFromSelection, SideSurfaceFromSelection,
+ * NewPart, AttachSelection,
  * FlipSelectedParts, SetSymmetryDirection, DeleteSelection, Undo, Redo.
  *
  * Output: GetCurves fills a vtkPolyData in the labelling contract (Labels.h) — one polyline per
@@ -106,6 +107,9 @@ public:
   int LabelSelection(int label); ///< a monocle::CurveLabel value (Labels.h)
   int PairSelection();           ///< two selected curves become a symmetric pair (§4.2)
   int SurfaceFromSelection(bool quadric);
+  /// The selection bounds a plane parallel to the symmetry plane (a car's side: §4.2, beyond
+  /// the paper).
+  int SideSurfaceFromSelection();
   int NewPart();
   int GetCurrentPart();
   /// The part of the last selected curve is attached to the part of the first (§4.1).
@@ -182,6 +186,8 @@ protected:
 private:
   vtkMonocleTraceRepresentation(const vtkMonocleTraceRepresentation&) = delete;
   void operator=(const vtkMonocleTraceRepresentation&) = delete;
+
+  int AddSurfaceFromSelection(int model); ///< 0 planar, 1 quadric, 2 parallel
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

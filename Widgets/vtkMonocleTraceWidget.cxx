@@ -194,6 +194,10 @@ int vtkMonocleTraceWidget::ProcessKey(const char* keySym, bool control)
   {
     edited = rep->SurfaceFromSelection(key == "v");
   }
+  else if (key == "b")
+  {
+    edited = rep->SideSurfaceFromSelection();
+  }
   else if (key == "n")
   {
     edited = rep->NewPart();

@@ -18,7 +18,8 @@
  * - `w`: draw a curve point by point instead (each click a point; Return ends it, Shift+Return
  *   or `k` closes it, BackSpace removes the last point, Esc or `w` cancels);
  * - keys: see vtkMonocleTraceRepresentation::GetHelpText() (shown with `h`): l limb, c
- *   cross-section, p symmetric pair, s surface, v curved surface, u unlabel, n new part, a attach,
+ *   cross-section, p symmetric pair, s surface, v curved surface, b side surface (parallel to the
+ *   symmetry plane), u unlabel, n new part, a attach,
  *   f flip depth, d direction (two presses), D estimated direction, [ ] plane angle, x / Delete /
  *   BackSpace delete, z / Ctrl+Z undo, y / Ctrl+Y / Z redo, Esc clear selection. Other keys and
  *   keys with Ctrl (but Ctrl+Z, Ctrl+Y) go on to the application.

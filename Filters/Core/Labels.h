@@ -24,7 +24,8 @@
  * - `Surfaces` (integer field data, two components per tuple): (SurfaceId, CurveId) — the curve
  *   bounds that surface (a curve may bound several); `UnmirroredSurfaceIds` (one component): the
  *   surfaces whose mirror image is not to be built; `QuadricSurfaceIds` (one component): the
- *   surfaces fitted as quadrics (curved panels) instead of planes.
+ *   surfaces fitted as quadrics (curved panels) instead of planes; `ParallelSurfaceIds` (one
+ *   component): the surfaces fitted as planes parallel to the symmetry plane (a car's side).
  * - `CurveId` (integer cell data): the curve's id in the scene; without it a curve's id is its
  *   cell index.
  * A generalized-cylinder part (§4.1) is two LimbEdge curves and one CrossSection curve with the
@@ -55,6 +56,7 @@ constexpr const char* PartnerArrayName = "Partner";
 constexpr const char* SurfacesArrayName = "Surfaces";
 constexpr const char* UnmirroredSurfaceIdsArrayName = "UnmirroredSurfaceIds";
 constexpr const char* QuadricSurfaceIdsArrayName = "QuadricSurfaceIds";
+constexpr const char* ParallelSurfaceIdsArrayName = "ParallelSurfaceIds";
 } // namespace monocle
 
 #endif

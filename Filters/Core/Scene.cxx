@@ -571,11 +571,19 @@ Scene ParseScene(const std::string& text)
       p.Boolean("mirror", surface.Mirror);
       if (const json* model = p.Find("model"))
       {
-        if (*model != "planar" && *model != "quadric")
+        if (*model == "parallel")
         {
-          Fail(p.Child("model"), "expected \"planar\" or \"quadric\", found " + model->dump());
+          surface.Parallel = true;
         }
-        surface.Quadric = *model == "quadric";
+        else if (*model == "planar" || *model == "quadric")
+        {
+          surface.Quadric = *model == "quadric";
+        }
+        else
+        {
+          Fail(p.Child("model"),
+            "expected \"planar\", \"quadric\" or \"parallel\", found " + model->dump());
+        }
       }
       p.Finish();
       scene.Surfaces->push_back(surface);
@@ -682,7 +690,11 @@ std::string WriteScene(const Scene& scene)
       o["id"] = f.Id;
       o["curves"] = f.Curves;
       Put(o, "mirror", f.Mirror);
-      if (f.Quadric)
+      if (f.Parallel.value_or(false))
+      {
+        o["model"] = "parallel";
+      }
+      else if (f.Quadric)
       {
         o["model"] = *f.Quadric ? "quadric" : "planar";
       }

@@ -139,6 +139,8 @@ struct SceneSurface
   std::vector<int> Curves;     ///< curve ids, each at most once
   std::optional<bool> Mirror;  ///< also build its mirror image (default true)
   std::optional<bool> Quadric; ///< "model": "quadric" (a curved panel) or "planar" (default)
+  /// "model": "parallel": a plane parallel to the symmetry plane (then Quadric is unset)
+  std::optional<bool> Parallel;
 };
 
 struct ScenePart

@@ -218,7 +218,7 @@ void SceneEditor::MakeSymmetricPair(int a, int b)
   this->Commit(std::move(next));
 }
 
-int SceneEditor::AddSurface(const std::vector<int>& ids, bool quadric)
+int SceneEditor::AddSurface(const std::vector<int>& ids, SurfaceModel model)
 {
   if (ids.empty())
   {
@@ -235,9 +235,13 @@ int SceneEditor::AddSurface(const std::vector<int>& ids, bool quadric)
     surface.Id = std::max(surface.Id, s.Id + 1);
   }
   surface.Curves = ids;
-  if (quadric)
+  if (model == SurfaceModel::Quadric)
   {
     surface.Quadric = true;
+  }
+  else if (model == SurfaceModel::Parallel)
+  {
+    surface.Parallel = true;
   }
   for (int id : ids)
   {

@@ -62,7 +62,19 @@ public:
   void SetLabel(const std::vector<int>& ids, CurveLabel label);
   void MakeSymmetricPair(int a, int b);
   /// A new surface bounded by `ids` (labelled Surface unless already SymmetricPair); its id.
-  int AddSurface(const std::vector<int>& ids, bool quadric);
+  /// Its model: a plane, a quadric (a curved panel) or a plane parallel to the symmetry plane
+  /// (SymmetricSurfaces.h).
+  enum class SurfaceModel
+  {
+    Planar,
+    Quadric,
+    Parallel
+  };
+  int AddSurface(const std::vector<int>& ids, SurfaceModel model);
+  int AddSurface(const std::vector<int>& ids, bool quadric)
+  {
+    return this->AddSurface(ids, quadric ? SurfaceModel::Quadric : SurfaceModel::Planar);
+  }
   ///@}
 
   ///@{

@@ -319,8 +319,8 @@ struct SurfaceFit
 };
 
 /// Least squares (Eigen) through `known`, in centred and scaled coordinates for a well
-/// conditioned system; refuses too few points, or points that do not fix the model (on one line
-/// for a plane; a rank-deficient system for a quadric).
+/// conditioned system; refuses too few points, or points that do not fix the model: within half
+/// a pixel (or 1 % of their extent) of one image line, or a rank-deficient system.
 SurfaceFit FitSurface(const std::vector<P3>& known, bool quadric, int id)
 {
   const int unknowns = quadric ? 6 : 3;
@@ -350,6 +350,20 @@ SurfaceFit FitSurface(const std::vector<P3>& known, bool quadric, int id)
     z[long(k)] = known[k][2];
   }
   bool ok = int(known.size()) >= unknowns;
+  // points on (or within half a pixel of) one image line leave the plane's tilt about that line to
+  // noise: a fitted curve's wiggles would pass the rank test and give a silently wrong surface
+  double sxx = 0, sxy = 0, syy = 0;
+  for (const P3& p : known)
+  {
+    sxx += (p[0] - cx) * (p[0] - cx) / double(known.size());
+    sxy += (p[0] - cx) * (p[1] - cy) / double(known.size());
+    syy += (p[1] - cy) * (p[1] - cy) / double(known.size());
+  }
+  const double mean = 0.5 * (sxx + syy);
+  const double spread = std::sqrt(std::max(0.0, mean * mean - sxx * syy + sxy * sxy));
+  const double minor = std::sqrt(std::max(0.0, mean - spread));
+  const double major = std::sqrt(mean + spread);
+  ok = ok && minor >= std::max(0.5, 0.01 * major);
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
   if (ok)
   {
@@ -378,6 +392,27 @@ SurfaceFit FitSurface(const std::vector<P3>& known, bool quadric, int id)
     const double e = c[0] / scale, g = c[1] / scale;
     fit.C = { 0, 0, 0, e, g, c[2] - e * cx - g * cy };
   }
+  return fit;
+}
+
+/// Beyond the paper: a plane parallel to the symmetry plane (normal `n`), through the mean offset
+/// n·X of `known` — one point of known depth is enough (a car's side, a house's long wall: the
+/// faces whose mirror images are the hidden ones, whose own edges rarely have visible partners).
+SurfaceFit FitParallelSurface(const std::vector<P3>& known, const P3& n, int id)
+{
+  if (known.empty())
+  {
+    throw SymmetryError("surface " + std::to_string(id) +
+      " (parallel to the symmetry plane) has no point of known depth: it needs a symmetric curve "
+      "whose partner is visible");
+  }
+  double d = 0;
+  for (const P3& p : known)
+  {
+    d += (n[0] * p[0] + n[1] * p[1] + n[2] * p[2]) / double(known.size());
+  }
+  SurfaceFit fit; // n·X = d, solved for z (n[2] = cos α > 0)
+  fit.C = { 0, 0, 0, -n[0] / n[2], -n[1] / n[2], d / n[2] };
   return fit;
 }
 
@@ -692,7 +727,8 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
           }
         }
       }
-      fits[f] = FitSurface(known, surfaces[f].Quadric, surfaces[f].Id);
+      fits[f] = surfaces[f].Parallel ? FitParallelSurface(known, plane.Normal(), surfaces[f].Id)
+                                     : FitSurface(known, surfaces[f].Quadric, surfaces[f].Id);
       for (int c : surfaces[f].Curves)
       {
         for (std::size_t k = 0; k < samples[std::size_t(c)].Points.size(); ++k)

@@ -37,7 +37,11 @@
  *    partner are put onto it; then the plane is refitted with the occluded points the mirrors add
  *    to its curves (step 5's points) and those samples are put onto the refitted plane. Beyond the
  *    paper, SymmetrySurface::Quadric fits z = M0 x² + M1 xy + M2 y² + M3 x + M4 y + M5 instead (a
- *    curved panel; at least six points of known depth). The surface is triangulated inside the
+ *    curved panel; at least six points of known depth), and SymmetrySurface::Parallel a plane
+ *    parallel to the symmetry plane, n·X = mean of n·X over the known points (a car's side, a
+ *    house's long wall: the faces whose mirrors are hidden, with no visible partners but the
+ *    corner they share with a face across the plane; one point of known depth). The surface is
+ *    triangulated inside the
  *    polygon its curves form when chained end to end, reduced to its corners (cv::approxPolyDP,
  *    0.05 px): CGAL's constrained Delaunay triangulation of the image-plane polygon (plus a grid
  *    of about 16 × 16 inner vertices for a quadric) lifted onto the surface, normals per vertex. A
@@ -50,7 +54,8 @@
  * estimated; a partner index out of range or not naming the curve back; a symmetric pair with no
  * correspondence; a symmetry direction within ParallelTolerance of a pair's mean edge direction
  * (the lines along s would run along the edges); a surface with fewer than three points of known
- * depth or with them on one line; a surface curve that has no depth at all; α outside (0°, 90°).
+ * depth or with them on one image line (within half a pixel, or 1 % of their extent); a parallel
+ * surface without any; a surface curve that has no depth at all; α outside (0°, 90°).
  */
 #ifndef monocle_SymmetricSurfaces_h
 #define monocle_SymmetricSurfaces_h
@@ -78,6 +83,9 @@ struct SymmetrySurface
   std::vector<int> Curves; ///< indices into the curves
   bool Mirror = true;      ///< also build its mirror image (the occluded half)
   bool Quadric = false;    ///< beyond the paper: a curved (quadric) surface instead of a plane
+  /// beyond the paper: a plane parallel to the symmetry plane (only its offset is fitted: one
+  /// point of known depth is enough); Quadric is then ignored
+  bool Parallel = false;
 };
 
 struct SymmetricParameters

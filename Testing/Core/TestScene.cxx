@@ -85,6 +85,11 @@ monocle::Scene FullScene()
   f.Mirror = false;
   f.Quadric = true;
   s.Surfaces->push_back(f);
+  monocle::SceneSurface side;
+  side.Id = 3;
+  side.Curves = { 0 };
+  side.Parallel = true;
+  s.Surfaces->push_back(side);
   return s;
 }
 
@@ -282,7 +287,7 @@ TEST(Scene, MalformedScenesNameTheirField)
       "surfaces[1].id: surface 1 is defined twice" },
     { "unknown surface model",
       Edited(R"(}]})", R"(}], "surfaces": [{"id": 1, "curves": [0], "model": "spline"}]})"),
-      "surfaces[0].model: expected \"planar\" or \"quadric\"" },
+      "surfaces[0].model: expected \"planar\", \"quadric\" or \"parallel\"" },
     { "plane angle of 90°", Edited(R"("curves")", R"("symmetry": {"planeAngle": 90}, "curves")"),
       "symmetry.planeAngle: must be a number in [1.0, 89.0]" },
   };

@@ -111,6 +111,11 @@ TEST(SceneEditor, PairsSurfacesAndPartsStayConsistent)
   ASSERT_TRUE(e.GetScene().Surfaces.has_value());
   EXPECT_TRUE(e.GetScene().Surfaces->at(0).Quadric.value_or(false));
   EXPECT_EQ(s, 0);
+  EXPECT_EQ(e.AddSurface({ b }, monocle::SceneEditor::SurfaceModel::Parallel), 1);
+  EXPECT_TRUE(e.GetScene().Surfaces->at(1).Parallel.value_or(false));
+  EXPECT_FALSE(e.GetScene().Surfaces->at(1).Quadric.has_value());
+  e.Undo();
+  EXPECT_EQ(e.GetScene().Surfaces->size(), 1u);
   // deleting a dissolves the pair and takes it off the surface
   e.DeleteCurves({ a });
   EXPECT_FALSE(e.FindCurve(b)->Partner.has_value());

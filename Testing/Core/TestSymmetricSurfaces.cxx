@@ -198,6 +198,110 @@ TEST(SymmetricSurfaces, CarCornersAndHiddenSideFromExactEdges)
   }
 }
 
+// Beyond the paper: a face parallel to the symmetry plane (the gable) whose only visible partner is
+// one edge (the rest of its edges unpaired) cannot be fitted as a plane (its known points lie on
+// one line), but as a plane parallel to the symmetry plane it comes out exact.
+TEST(SymmetricSurfaces, ParallelSurfaceNeedsOnlyOneVisiblePair)
+{
+  House house(MakeHouseView(35, 40));
+  P2 s;
+  double alpha;
+  house.Camera.Symmetry(s, alpha);
+  // keep the right roof edge 1 of the gable paired; the other left edges go (they would have no
+  // depth), the other right ones stay as unpaired bounds of the gable
+  const int kept = 1;
+  std::vector<int> index(house.Curves.size(), -1);
+  std::vector<monocle::SymmetricCurve> curves;
+  for (std::size_t k = 0; k < house.Curves.size(); ++k)
+  {
+    const int partner = house.Curves[k].Partner;
+    const bool leftEdge = k >= house.Profile.size() && partner >= 0;
+    if (!leftEdge || partner == kept)
+    {
+      index[k] = int(curves.size());
+      curves.push_back(house.Curves[k]);
+    }
+  }
+  const int keptPartner = house.Curves[std::size_t(kept)].Partner;
+  for (std::size_t k = 0; k < house.Curves.size(); ++k)
+  {
+    if (index[k] >= 0)
+    {
+      curves[std::size_t(index[k])].Partner = int(k) == kept ? index[std::size_t(keptPartner)]
+        : int(k) == keptPartner                              ? index[std::size_t(kept)]
+                                                             : -1;
+    }
+  }
+  for (auto& f : house.Surfaces)
+  {
+    for (int& c : f.Curves)
+    {
+      c = index[std::size_t(c)];
+    }
+  }
+  house.Curves = curves;
+  monocle::SymmetricParameters parameters;
+  parameters.Direction = s;
+  parameters.PlaneAngle = alpha;
+  try
+  {
+    monocle::ReconstructSymmetricSurfaces(house.Curves, house.Surfaces, parameters);
+    ADD_FAILURE() << "a plane through one line was accepted";
+  }
+  catch (const monocle::SymmetryError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("three off one line"), std::string::npos) << e.what();
+  }
+  house.Surfaces[0].Parallel = true;
+  const auto result =
+    monocle::ReconstructSymmetricSurfaces(house.Curves, house.Surfaces, parameters);
+  const auto& gable = result.Surfaces[0];
+  const auto& hidden = result.Surfaces[1];
+  ASSERT_TRUE(hidden.Mirrored);
+  std::vector<P3> got, truth;
+  for (int k = 0; k < int(house.Profile.size()); ++k)
+  {
+    const auto* v = VertexAt(gable, house.Right[std::size_t(k)]);
+    const auto* w = VertexAt(hidden, house.Right[std::size_t(k)]);
+    ASSERT_TRUE(v && w);
+    got.push_back(v->Position);
+    truth.push_back(house.TrueRight(k));
+    got.push_back(w->Position);
+    truth.push_back(house.TrueLeft(k));
+  }
+  double shift = 0;
+  for (std::size_t i = 0; i < got.size(); ++i)
+  {
+    shift += (truth[i][2] - got[i][2]) / double(got.size());
+  }
+  for (std::size_t i = 0; i < got.size(); ++i)
+  {
+    got[i][2] += shift;
+    EXPECT_LT(Distance(got[i], truth[i]), 1e-6 * 100) << i;
+  }
+  // its normal is the symmetry plane's, on the visible gable and (reflected) its mirror
+  const double sinA = std::sin(alpha * M_PI / 180), cosA = std::cos(alpha * M_PI / 180);
+  for (const auto& n : gable.Normals)
+  {
+    EXPECT_NEAR(std::fabs(n[0] * sinA * s[0] + n[1] * sinA * s[1] + n[2] * cosA), 1.0, 1e-9);
+  }
+  // without any point of known depth it is a clear error, not a guess
+  for (auto& c : house.Curves)
+  {
+    c.Partner = -1;
+  }
+  house.Surfaces.resize(1);
+  try
+  {
+    monocle::ReconstructSymmetricSurfaces(house.Curves, house.Surfaces, parameters);
+    ADD_FAILURE() << "a parallel surface without a known depth was accepted";
+  }
+  catch (const monocle::SymmetryError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("no point of known depth"), std::string::npos) << e.what();
+  }
+}
+
 // §4.2.3's claim: α is only an aspect ratio. Along the symmetry axis lengths stay, in the plane
 // across the axis they scale as 1 / cos α, across the plane as 1 / sin α.
 TEST(SymmetricSurfaces, PlaneAngleOnlyChangesTheAspectRatio)

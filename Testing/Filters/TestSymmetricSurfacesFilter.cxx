@@ -7,6 +7,7 @@
 #include "vtkMonocleNurbsFit.h"
 #include "vtkMonocleSymmetricSurfaces.h"
 
+#include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -217,4 +218,68 @@ TEST(SymmetricSurfacesFilter, ErrorsGiveEmptyOutputs)
   EXPECT_EQ(other.Symmetric->GetExecutive()->Update(), 0);
   vtkObject::GlobalWarningDisplayOn();
   EXPECT_EQ(other.Symmetric->GetOutput(0)->GetNumberOfPoints(), 0);
+}
+
+// Beyond the paper: the gable, parallel to the symmetry plane, with one visible pair left (its
+// right roof edge): refused as a plane through one line, built as a plane parallel to the
+// symmetry plane — from field data `ParallelSurfaceIds` or AddParallelSurface.
+TEST(SymmetricSurfacesFilter, ParallelSurfaceFromOneVisiblePair)
+{
+  HousePipeline pipeline;
+  const int profile = int(pipeline.House.Profile.size()), kept = 1;
+  const int keptPartner = pipeline.House.Partners[std::size_t(kept)];
+  vtkDataArray* label = pipeline.Curves->GetCellData()->GetArray(monocle::LabelArrayName);
+  vtkDataArray* partner = pipeline.Curves->GetCellData()->GetArray(monocle::PartnerArrayName);
+  for (int k = 0; k < int(pipeline.House.Segments.size()); ++k)
+  {
+    if (pipeline.House.Partners[std::size_t(k)] >= 0 && k != kept && k != keptPartner)
+    {
+      partner->SetComponent(k, 0, -1);
+      label->SetComponent(k, 0, k < profile ? monocle::Surface : monocle::Unlabelled);
+    }
+  }
+  pipeline.Curves->Modified();
+  pipeline.Symmetric->EstimateSymmetryDirectionOn();
+  vtkObject::GlobalWarningDisplayOff();
+  EXPECT_EQ(pipeline.Symmetric->GetExecutive()->Update(), 0);
+  vtkObject::GlobalWarningDisplayOn();
+
+  const auto check = [&](const char* how)
+  {
+    ASSERT_EQ(pipeline.Symmetric->GetExecutive()->Update(), 1) << how;
+    vtkPolyData* out = pipeline.Symmetric->GetOutput();
+    vtkFieldData* fd = out->GetFieldData();
+    const double s[2] = { fd->GetArray("SymmetryDirection")->GetComponent(0, 0),
+      fd->GetArray("SymmetryDirection")->GetComponent(0, 1) };
+    const double alpha = fd->GetArray("PlaneAngle")->GetComponent(0, 0) * M_PI / 180;
+    const double n[3] = { std::sin(alpha) * s[0], std::sin(alpha) * s[1], std::cos(alpha) };
+    vtkDataArray* id = out->GetCellData()->GetArray("SurfaceId");
+    vtkDataArray* normals = out->GetPointData()->GetNormals();
+    int checked = 0;
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      if (id->GetComponent(c, 0) == 0)
+      {
+        double v[3];
+        normals->GetTuple(out->GetCell(c)->GetPointId(0), v);
+        EXPECT_NEAR(std::fabs(v[0] * n[0] + v[1] * n[1] + v[2] * n[2]), 1.0, 1e-6) << how;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 2) << how;
+  };
+  vtkNew<vtkIntArray> parallel;
+  parallel->SetName(monocle::ParallelSurfaceIdsArrayName);
+  parallel->InsertNextValue(0);
+  pipeline.Curves->GetFieldData()->AddArray(parallel);
+  pipeline.Curves->Modified();
+  check("field data");
+  pipeline.Curves->GetFieldData()->RemoveArray(monocle::ParallelSurfaceIdsArrayName);
+  pipeline.Curves->Modified();
+  pipeline.Symmetric->AddParallelSurface(0);
+  check("AddParallelSurface");
+  pipeline.Symmetric->RemoveAllParallelSurfaces();
+  vtkObject::GlobalWarningDisplayOff();
+  EXPECT_EQ(pipeline.Symmetric->GetExecutive()->Update(), 0);
+  vtkObject::GlobalWarningDisplayOn();
 }

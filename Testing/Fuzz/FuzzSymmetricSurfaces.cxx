@@ -52,6 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     s.Mirror = next() & 1;
     s.Quadric = next() & 1;
+    s.Parallel = (next() & 3) == 0;
     surfaces.push_back(s);
   }
   monocle::SymmetricParameters p;
