@@ -797,6 +797,41 @@ NurbsCurve FitNurbsToParameters(
   return Solve(c, s, knots, order, int(knots.size()) - order, false);
 }
 
+namespace
+{
+/// The chain as a polyline: consecutive points more than 1.5 px apart (a drawn curve's clicks) are
+/// joined by points at most 1 px apart along the segment between them. Least squares only sees
+/// the chain's points, so between sparse points the curve was free: a span left without points
+/// (the Schoenberg–Whitney condition broken by a knot inserted there) swung tens of pixels off a
+/// drawn curve whose every point it met. Pixel chains (steps ≤ √2) are unchanged; a gap gets at
+/// most 32 points (longer gaps coarser steps: the fit's cost stays that of the chain).
+Chain Densify(const Chain& c, bool closed)
+{
+  const int n = c.Size();
+  const int segments = closed ? n : n - 1;
+  Chain out;
+  for (int i = 0; i < n; ++i)
+  {
+    out.X.push_back(c.X[i]);
+    out.Y.push_back(c.Y[i]);
+    if (i == segments)
+    {
+      break;
+    }
+    const int j = (i + 1) % n;
+    const double d = std::hypot(c.X[j] - c.X[i], c.Y[j] - c.Y[i]);
+    const int pieces = d > 1.5 ? std::min(32, int(std::ceil(d))) : 1;
+    for (int k = 1; k < pieces; ++k)
+    {
+      const double t = double(k) / pieces;
+      out.X.push_back(c.X[i] + t * (c.X[j] - c.X[i]));
+      out.Y.push_back(c.Y[i] + t * (c.Y[j] - c.Y[i]));
+    }
+  }
+  return out;
+}
+} // namespace
+
 NurbsFitResult FitNurbs(
   const double* xy, int count, bool closed, const NurbsFitParameters& parameters)
 {
@@ -841,6 +876,10 @@ NurbsFitResult FitNurbs(
   if (closed && c.Size() < 3)
   {
     throw NurbsError("a closed chain needs three distinct points");
+  }
+  if (c.Size() > 2)
+  {
+    c = Densify(c, closed);
   }
   NurbsFitResult result;
   const int order = std::min(parameters.Order, c.Size());

@@ -13,7 +13,11 @@
  * d − 1 and its knots are uniform, so the curve and its first d − 2 derivatives have no seam at
  * u_{d−1} ≡ u_N.
  *
- * Fitting (§3.1): a chain of n points (pixels, in order) becomes a NURBS with unit weights:
+ * Fitting (§3.1): a chain of n points (pixels, in order) becomes a NURBS with unit weights. The
+ * chain is a polyline: where consecutive points are more than 1.5 px apart (a drawn curve's
+ * clicks) points at most 1 px apart (at most 32 per gap) are put along the segment between them
+ * first (chains of two points excepted), so the curve follows the drawn segments, never only their
+ * end points; the errors below are over those points too.
  *   1. the control-point count N is the vertex count of cv::approxPolyDP at Tolerance (§3.1.1),
  *      at least d (and at least d for a closed curve's distinct points);
  *   2. knots: open curves clamped uniform — u_0 = … = u_{d−1} = 0, u_k = k − d + 1, u_N = … =

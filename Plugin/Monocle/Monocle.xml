@@ -391,10 +391,15 @@
         repeat_command="1" number_of_elements_per_command="1" number_of_elements="0" use_index="0" panel_visibility="advanced">
         <Documentation>SurfaceIds of curved panels, fitted as quadrics instead of planes (beyond the paper; at least six points of known depth each).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ParallelSurfaces" command="AddParallelSurface" clean_command="RemoveAllParallelSurfaces"
+        repeat_command="1" number_of_elements_per_command="1" number_of_elements="0" use_index="0" panel_visibility="advanced">
+        <Documentation>SurfaceIds of sides parallel to the symmetry plane (a car's side, a house's long wall; beyond the paper: one point of known depth is enough).</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Relations">
         <Property name="SurfaceCurves"/>
         <Property name="SymmetricPairs"/>
         <Property name="QuadricSurfaces"/>
+        <Property name="ParallelSurfaces"/>
       </PropertyGroup>
       <OutputPort name="Surfaces" index="0"/>
       <OutputPort name="Edges" index="1"/>

@@ -179,6 +179,47 @@ TEST(NurbsCurve, ToleranceIsGuaranteedOnAnalyticCurves)
 }
 
 // Centripetal parameters (√ of the chord) keep the guarantee, on a chain with uneven spacing.
+// A drawn curve (clicks, 4 to 12 px apart, zigzagging by a pixel: a cornice drawn on a château
+// photo) is a polyline: the fit must follow it between the clicks too. Least squares on the clicks
+// alone met the tolerance at every click and swung 37 px off between two of them (a knot put
+// into a span that then held no click).
+TEST(NurbsCurve, SparseDrawnPointsAreFollowedBetweenThem)
+{
+  const std::vector<double> xy = { 171.0, 161.5, 175.13, 161.46, 179.26, 161.42, 183.0, 163.6,
+    186.87, 165.04, 191.0, 165.0, 202.86, 164.0, 214.64, 165.0, 226.44, 165.5, 238.21, 166.75,
+    250.0, 167.5, 252.4, 167.6, 254.74, 169.2, 257.12, 169.8, 259.52, 169.9, 262.0, 168.0 };
+  const int n = int(xy.size() / 2);
+  const auto toPolyline = [&](const std::vector<double>& p)
+  {
+    double best = 1e300;
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      const double ax = xy[2 * i], ay = xy[2 * i + 1];
+      const double dx = xy[2 * i + 2] - ax, dy = xy[2 * i + 3] - ay;
+      const double t =
+        std::clamp(((p[0] - ax) * dx + (p[1] - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      best = std::min(best, std::hypot(p[0] - ax - t * dx, p[1] - ay - t * dy));
+    }
+    return best;
+  };
+  for (double tolerance : { 0.3, 0.5, 1.0 })
+  {
+    monocle::NurbsFitParameters parameters;
+    parameters.Tolerance = tolerance;
+    const auto fit = monocle::FitNurbs(xy.data(), n, false, parameters);
+    const auto& c = fit.Curve;
+    double worst = 0;
+    for (int k = 0; k <= 2000; ++k)
+    {
+      const double u =
+        c.GetFirstParameter() + (c.GetLastParameter() - c.GetFirstParameter()) * k / 2000;
+      worst = std::max(worst, toPolyline(c.Point(u)));
+    }
+    EXPECT_LE(worst, tolerance + 1e-6) << "tolerance " << tolerance;
+    EXPECT_LE(fit.MaxError, tolerance + 1e-9);
+  }
+}
+
 TEST(NurbsCurve, CentripetalParameterization)
 {
   std::vector<double> xy;
