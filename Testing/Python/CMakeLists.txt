@@ -20,10 +20,15 @@ add_test(NAME Python.Widget
 set_tests_properties(Python.Widget PROPERTIES
   LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
 
-# §4.2 on ETH-80's toy car (research data: read from MONOCLE_SHARED_DATA_DIR, skipped without it)
-add_test(NAME Python.Eth80Car
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestEth80Car.py" numbers
-          "${PROJECT_SOURCE_DIR}/Testing/Data/eth80-car2-035-045.monocle.json"
-          "${MONOCLE_SHARED_DATA_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/eth80-car")
-set_tests_properties(Python.Eth80Car PROPERTIES LABELS "python" TIMEOUT 120
-  SKIP_RETURN_CODE 77 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
+# §4.2 on real photos of research sets (read from MONOCLE_SHARED_DATA_DIR, skipped without it):
+# ETH-80's toy car and BSDS500's château
+foreach (case IN ITEMS "Eth80Car;eth80-car2-035-045" "BsdsChateau;bsds500-chateau-102061")
+  list(GET case 0 name)
+  list(GET case 1 scene)
+  add_test(NAME Python.${name}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Test${name}.py" numbers
+            "${PROJECT_SOURCE_DIR}/Testing/Data/${scene}.monocle.json"
+            "${MONOCLE_SHARED_DATA_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/${name}")
+  set_tests_properties(Python.${name} PROPERTIES LABELS "python" TIMEOUT 120
+    SKIP_RETURN_CODE 77 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
+endforeach ()

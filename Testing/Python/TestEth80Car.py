@@ -7,7 +7,7 @@ baselines show the bare shape (monocle-modeler --look clay), never the photo's p
     TestEth80Car.py numbers SCENE SHARED_DATA_DIR WORK_DIR
     TestEth80Car.py render SCENE SHARED_DATA_DIR WORK_DIR MODELER COMPARE BASELINE_DIR
 
-(the scene is copied into WORK_DIR with its photo taken from SHARED_DATA_DIR/eth80)
+(realphotos.py: the scene is copied into WORK_DIR with its photo taken from SHARED_DATA_DIR/eth80)
 
 numbers: the model from the original view reprojects onto edges traced from eight clicks of their
 own (RMS ≤ 1.5 px, the issue's bound); and against what is known of the scene: the plane angle
@@ -16,49 +16,19 @@ sides vertical, and the width over the length that of the real car (a Boxster 98
 long and 1780 mm wide: 0.4125) — while the other (Necker-reversed) depth interpretation is none
 of these. render: the clay model from the photo's view and turned, against baselines.
 """
-import json
-import os
-import subprocess
 import sys
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import monocle
+import realphotos
 
-mode, scene, shared, work = sys.argv[1:5]
-with open(scene) as f:
-    description = json.load(f)
-photo = os.path.abspath(os.path.join(shared, "eth80", os.path.basename(description["photo"]["path"])))
-if not os.path.exists(photo):
-    print("skipped: %s is absent (ETH-80 is read from ../shared/data, never committed)" % photo)
-    sys.exit(77)
-os.makedirs(work, exist_ok=True)
-
-
-def write_scene(name, symmetry):
-    copy = dict(description, photo=dict(description["photo"], path=photo), symmetry=symmetry)
-    path = os.path.join(work, name)
-    with open(path, "w") as f:
-        json.dump(copy, f)
-    return path
-
-
-scene = write_scene("eth80-car.monocle.json", description["symmetry"])
-
+mode, committed, shared, work = sys.argv[1:5]
+scene = realphotos.Scene(committed, shared, "eth80", work)
+description = scene.description
 if mode == "render":
-    modeler, compare, baselines = sys.argv[5:8]
-    shots = {}
-    for view in ("original", "orbit"):
-        shots[view] = os.path.join(work, "Eth80Car-%s.png" % view)
-        subprocess.run([modeler, scene, "--screenshot", shots[view], "--view", view,
-                        "--look", "clay", "--size", "384x384", "--quiet"], check=True)
-        subprocess.run([compare, shots[view], "-V", os.path.join(baselines, "Eth80Car-%s.png" % view),
-                        "-T", work], check=True)
-    # the comparison can fail: the turned view is not the original one
-    subprocess.run([compare, shots["orbit"], "--expect-mismatch", "-V",
-                    os.path.join(baselines, "Eth80Car-original.png"), "-T", work], check=True)
-    print("clay renderings match their baselines")
+    realphotos.render(scene, "Eth80Car", *sys.argv[5:8], size="384x384")
     sys.exit(0)
 
 THETA = np.radians(35.0)  # ETH-80's polar angle of this view
@@ -102,7 +72,7 @@ def measure(model):
     }
 
 
-model, texture = monocle.reconstruct(scene)
+model, texture = monocle.reconstruct(scene.path)
 m = measure(model)
 alpha = description["symmetry"]["planeAngle"]
 from_view = monocle.vtkMonocleSymmetricSurfaces.PlaneAngleFromCameraPolarAngle(m["s"][0], m["s"][1], 35)
@@ -121,46 +91,17 @@ assert m["sides apart"] > 0.6 * m["width"]
 assert abs(ratio / BOXSTER_WIDTH_OVER_LENGTH - 1) < 0.05, ratio
 
 # the Necker-reversed interpretation fits none of it
-flipped = write_scene("eth80-car-flipped.monocle.json", dict(description["symmetry"], flipDepth=True))
+flipped = scene.variant("eth80-car-flipped.monocle.json", {"flipDepth": True})
 other = measure(monocle.reconstruct(flipped)[0])
 print("flipped: symmetry plane %.1f° from vertical, top %.1f° from level, width / length %.3f"
       % (other["plane from vertical"], other["top from level"], other["width"] / other["length"]))
 assert other["plane from vertical"] > 20 and other["top from level"] > 45
 
-# reprojection onto edges traced from clicks of their own (y down, as the scene), against the
-# outlines of the visible (not mirrored) surfaces
-reader = monocle.vtkMonocleSceneReader()
-reader.SetFileName(scene)
-saliency = monocle.vtkMonocleSaliency()
-saliency.SetInputConnection(reader.GetOutputPort(0))
-reader.ConfigureSaliency(saliency)
-check = monocle.vtkMonocleEdgeTracer()
-check.SetInputConnection(saliency.GetOutputPort())
-check.SetSearchRadius(3)
-for x, y in ((122, 67), (181, 116), (92, 149), (44, 95), (200, 188), (213, 165), (60, 131),
-             (150, 198)):
-    check.AddSeedPoint(x, 255 - y)
-check.Update()
-traced = check.GetOutput()
-assert traced.GetNumberOfCells() == 8, traced.GetNumberOfCells()
-cells = vtk_to_numpy(model.GetPolys().GetConnectivityArray()).reshape(-1, 3)
-visible = cells[vtk_to_numpy(model.GetCellData().GetArray("Mirrored")) == 0]
-edges = np.sort(np.concatenate([visible[:, [0, 1]], visible[:, [1, 2]], visible[:, [2, 0]]]), 1)
-unique, count = np.unique(edges, axis=0, return_counts=True)
-outline = unique[count == 1]
-points = vtk_to_numpy(model.GetPoints().GetData())[:, :2]
-a, b = points[outline[:, 0]], points[outline[:, 1]]
-d = b - a
-
-
-def distance(p):
-    t = np.clip(((p - a) * d).sum(1) / np.maximum((d * d).sum(1), 1e-12), 0, 1)
-    return np.sqrt((((a + t[:, None] * d) - p) ** 2).sum(1)).min()
-
-
-residual = np.array([distance(np.array(traced.GetPoint(i)[:2]))
-                     for i in range(traced.GetNumberOfPoints())])
+# reprojection onto edges traced from eight clicks of their own
+residual, chains = realphotos.reprojection(
+    scene.path, model, ((122, 67), (181, 116), (92, 149), (44, 95), (200, 188), (213, 165),
+                        (60, 131), (150, 198)), 256)
 rms = float(np.sqrt(np.mean(residual ** 2)))
-print("reprojection: %d traced points on 8 edges, RMS %.3f px, max %.3f px"
-      % (len(residual), rms, residual.max()))
-assert len(residual) > 150 and rms <= 1.5, rms
+print("reprojection: %d traced points on %d edges, RMS %.3f px, max %.3f px"
+      % (len(residual), chains, rms, residual.max()))
+assert chains == 8 and len(residual) > 150 and rms <= 1.5, rms

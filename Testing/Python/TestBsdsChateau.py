@@ -1,0 +1,83 @@
+"""§4.2 on a real photo of a building: BSDS500's 102061 (the château of Azay-le-Rideau), modelled
+by Testing/Data/bsds500-chateau-102061.monocle.json as the box of its main block: the short (west)
+façade between its two corner towers, across the symmetry plane, and the long (south) façade, a
+side parallel to the symmetry plane ("model": "parallel") mirrored into the hidden north façade.
+The curves are drawn: the tower axes by eye (the box's corners; the towers are not modelled), the
+cornices and the waterline by eye and moved onto the CurveSaliency crest within 2 px. The pair is
+the two tower axes; the symmetry direction is given (the short façade's mid-height, between the
+perspective-sloped cornice and waterline); α = 56° from the windows, which are of one design on
+both façades (PlaneAngleFromLengthRatio with ratio 1 gives 51–60° within a pixel of measurement).
+The camera is about level and the view is perspective: the model is a box seen orthographically.
+
+    TestBsdsChateau.py numbers SCENE SHARED_DATA_DIR WORK_DIR
+    TestBsdsChateau.py render SCENE SHARED_DATA_DIR WORK_DIR MODELER COMPARE BASELINE_DIR
+
+numbers: the model reprojects onto edges traced from clicks of their own on the cornices and the
+waterline (RMS ≤ 1.5 px, the issue's bound), its depth order is the photo's (the corner tower in
+front, the hidden façade behind), the two façades meet at the corner, and the walls stand upright
+for a level camera. render: the clay model from the photo's view and turned, against baselines.
+"""
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import monocle
+import realphotos
+
+mode, committed, shared, work = sys.argv[1:5]
+scene = realphotos.Scene(committed, shared, "bsds500", work)
+if mode == "render":
+    realphotos.render(scene, "BsdsChateau", *sys.argv[5:8], size="320x480")
+    sys.exit(0)
+
+model, texture = monocle.reconstruct(scene.path)
+points = vtk_to_numpy(model.GetPoints().GetData())
+normals = vtk_to_numpy(model.GetPointData().GetNormals())
+surface = vtk_to_numpy(model.GetCellData().GetArray("SurfaceId"))
+mirrored = vtk_to_numpy(model.GetCellData().GetArray("Mirrored"))
+cells = vtk_to_numpy(model.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+
+
+def vertices(surface_id, mirror):
+    ids = np.unique(cells[(surface == surface_id) & (mirrored == mirror)])
+    assert len(ids) > 3, (surface_id, mirror)
+    return ids
+
+
+short, near, far = vertices(0, 0), vertices(1, 0), vertices(1, 1)
+assert not np.any((surface == 0) & (mirrored == 1)), "the short façade is its own mirror image"
+
+
+def depth_at(ids, x, y=480 - 220):
+    """the depth of the (planar) surface through these vertices at image point (x, y), y up"""
+    a = np.c_[points[ids, :2], np.ones(len(ids))]
+    plane, residual = np.linalg.lstsq(a, points[ids, 2], rcond=None)[:2]
+    assert np.abs(a @ plane - points[ids, 2]).max() < 1e-6  # a plane indeed
+    return plane @ [x, y, 1]
+
+
+corner, right, left = 171, 262, 48
+z = {"corner": depth_at(short, corner), "right": depth_at(short, right),
+     "left": depth_at(near, left), "corner (long façade)": depth_at(near, corner)}
+overlap = range(140, 171, 5)  # where the hidden façade projects behind the near one
+behind = min(depth_at(near, x) - depth_at(far, x) for x in overlap)
+print("depths: " + ", ".join("%s %.1f" % kv for kv in z.items())
+      + "; the hidden façade at least %.1f px behind the near one" % behind)
+assert z["corner"] > z["right"] + 20 and z["corner"] > z["left"] + 20  # the corner tower in front
+assert behind > 20
+assert abs(z["corner"] - z["corner (long façade)"]) < 2.0  # the façades meet at the corner
+
+# upright walls: a level camera sees vertical walls' normals perpendicular to the image's y
+for name, ids in (("short façade", short), ("long façade", near)):
+    tilt = np.degrees(np.arcsin(min(1.0, abs(normals[ids, 1].mean()))))
+    print("%s: normal %.1f° from level" % (name, tilt))
+    assert tilt < 10, (name, tilt)
+
+residual, chains = realphotos.reprojection(
+    scene.path, model, ((145, 169), (200, 166), (80, 270), (110, 273), (140, 276), (200, 277),
+                        (230, 277), (250, 277)), 481)
+rms = float(np.sqrt(np.mean(residual ** 2)))
+print("reprojection: %d traced points on %d edges, RMS %.3f px, max %.3f px"
+      % (len(residual), chains, rms, residual.max()))
+assert chains >= 3 and len(residual) > 100 and rms <= 1.5, rms

@@ -1,0 +1,97 @@
+"""Helpers of the tests on research photos (ETH-80, BSDS500), which may not be redistributed: they
+are read from ../shared/data (MONOCLE_SHARED_DATA_DIR), the tests skip (exit 77) without them, and
+their rendered baselines show the bare shape (monocle-modeler --look clay), never the pixels.
+"""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import monocle
+
+SKIP = 77
+
+
+class Scene:
+    """A committed scene whose photo lives in SHARED/<folder>: copied into `work` with the photo's
+    absolute path (skips the test when the photo is absent)."""
+
+    def __init__(self, scene, shared, folder, work):
+        with open(scene) as f:
+            self.description = json.load(f)
+        name = os.path.basename(self.description["photo"]["path"])
+        self.photo = os.path.abspath(os.path.join(shared, folder, name))
+        if not os.path.exists(self.photo):
+            print("skipped: %s is absent (research data are read from ../shared/data, never "
+                  "committed)" % self.photo)
+            sys.exit(SKIP)
+        self.work = work
+        os.makedirs(work, exist_ok=True)
+        self.path = self.variant(os.path.basename(scene), {})
+
+    def variant(self, name, symmetry):
+        """The scene with its symmetry group updated by `symmetry`, written as `name`."""
+        copy = dict(self.description, photo=dict(self.description["photo"], path=self.photo),
+                    symmetry=dict(self.description.get("symmetry", {}), **symmetry))
+        path = os.path.join(self.work, name)
+        with open(path, "w") as f:
+            json.dump(copy, f)
+        return path
+
+
+def render(scene, name, modeler, compare, baselines, size):
+    """Clay screenshots from the photo's view and turned, against Baseline/NAME-VIEW.png; the
+    turned one must not match the original's baseline (the comparison can fail)."""
+    shots = {}
+    for view in ("original", "orbit"):
+        shots[view] = os.path.join(scene.work, "%s-%s.png" % (name, view))
+        subprocess.run([modeler, scene.path, "--screenshot", shots[view], "--view", view,
+                        "--look", "clay", "--size", size, "--quiet"], check=True)
+        subprocess.run([compare, shots[view], "-V",
+                        os.path.join(baselines, "%s-%s.png" % (name, view)), "-T", scene.work],
+                       check=True)
+    subprocess.run([compare, shots["orbit"], "--expect-mismatch", "-V",
+                    os.path.join(baselines, "%s-original.png" % name), "-T", scene.work],
+                   check=True)
+    print("clay renderings match their baselines")
+
+
+def reprojection(scene_path, model, clicks, height):
+    """§4.2's check on a real photo: edges traced from `clicks` (x, y down) of their own, with the
+    scene's saliency, against the outlines of the visible (not mirrored) surfaces seen from the
+    photo's viewpoint (orthographic: drop z). Traced points beyond the model's image extent are
+    left out (an edge running on past the modelled part). Returns the distances (pixels) and the
+    number of traced chains."""
+    reader = monocle.vtkMonocleSceneReader()
+    reader.SetFileName(scene_path)
+    saliency = monocle.vtkMonocleSaliency()
+    saliency.SetInputConnection(reader.GetOutputPort(0))
+    reader.ConfigureSaliency(saliency)
+    tracer = monocle.vtkMonocleEdgeTracer()
+    tracer.SetInputConnection(saliency.GetOutputPort())
+    tracer.SetSearchRadius(3)
+    for x, y in clicks:
+        tracer.AddSeedPoint(x, height - 1 - y)
+    tracer.Update()
+    traced = tracer.GetOutput()
+    cells = vtk_to_numpy(model.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    visible = cells[vtk_to_numpy(model.GetCellData().GetArray("Mirrored")) == 0]
+    edges = np.sort(np.concatenate([visible[:, [0, 1]], visible[:, [1, 2]], visible[:, [2, 0]]]), 1)
+    unique, count = np.unique(edges, axis=0, return_counts=True)
+    outline = unique[count == 1]
+    points = vtk_to_numpy(model.GetPoints().GetData())[:, :2]
+    a, b = points[outline[:, 0]], points[outline[:, 1]]
+    d = b - a
+    used = points[np.unique(visible)]
+    lo, hi = used.min(0) - 1, used.max(0) + 1
+    distances = []
+    for i in range(traced.GetNumberOfPoints()):
+        p = np.array(traced.GetPoint(i)[:2])
+        if np.any(p < lo) or np.any(p > hi):
+            continue
+        t = np.clip(((p - a) * d).sum(1) / np.maximum((d * d).sum(1), 1e-12), 0, 1)
+        distances.append(np.sqrt((((a + t[:, None] * d) - p) ** 2).sum(1)).min())
+    return np.array(distances), traced.GetNumberOfCells()
