@@ -196,39 +196,12 @@ print("symmetric surfaces from the blox scene: %d triangles" % model.GetNumberOf
 
 # The blox model seen from the photo's viewpoint (orthographic: drop z) must lie on the photo's
 # edges: edges traced from five clicks of their own (not the scene's) against the outlines of the
-# visible surfaces, RMS ≤ 1.5 px (§4.2's reprojection check on a real photo).
-check = monocle.vtkMonocleEdgeTracer()
-check.SetInputConnection(saliency.GetOutputPort())
-check.SetSearchRadius(3)
-for x, y in ((108, 73), (125, 80), (125, 99), (141, 65), (148.5, 78)):  # y down, as the scene
-    check.AddSeedPoint(x, 255 - y)
-check.Update()
-traced = check.GetOutput()
-surfaces = symmetric.GetOutput()
-mirrored = surfaces.GetCellData().GetArray("Mirrored")
-count = {}
-for c in range(surfaces.GetNumberOfCells()):
-    if mirrored.GetValue(c):
-        continue
-    ids = [surfaces.GetCell(c).GetPointId(k) for k in range(3)]
-    for k in range(3):
-        e = tuple(sorted((ids[k], ids[(k + 1) % 3])))
-        count[e] = count.get(e, 0) + 1
-outline = [np.array([surfaces.GetPoint(a)[:2], surfaces.GetPoint(b)[:2]])
-           for (a, b), n in count.items() if n == 1]
-assert len(outline) >= 8, len(outline)
+# visible surfaces, RMS ≤ 1.5 px (§4.2's reprojection check on a real photo; realphotos.py).
+import realphotos  # noqa: E402
 
-
-def distance(p):
-    best = 1e9
-    for a, b in outline:
-        d = b - a
-        t = min(1.0, max(0.0, float(np.dot(p - a, d) / max(np.dot(d, d), 1e-12))))
-        best = min(best, float(np.linalg.norm(p - (a + t * d))))
-    return best
-
-
-d = np.array([distance(np.array(traced.GetPoint(i)[:2])) for i in range(traced.GetNumberOfPoints())])
+d, chains = realphotos.reprojection(
+    os.path.join(os.path.dirname(photo), "blox.monocle.json"), symmetric.GetOutput(),
+    ((108, 73), (125, 80), (125, 99), (141, 65), (148.5, 78)), 256)
 rms = float(np.sqrt(np.mean(d ** 2)))
 print("blox reprojection: %d traced points, RMS %.3f px, max %.3f px" % (len(d), rms, d.max()))
 assert len(d) > 100 and rms <= 1.5, rms
