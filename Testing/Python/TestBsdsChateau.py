@@ -15,7 +15,8 @@ The camera is about level and the view is perspective: the model is a box seen o
 numbers: the model reprojects onto edges traced from clicks of their own on the cornices and the
 waterline (RMS ≤ 1.5 px, the issue's bound), its depth order is the photo's (the corner tower in
 front, the hidden façade behind), the two façades meet at the corner, and the walls stand upright
-for a level camera. render: the clay model from the photo's view and turned, against baselines.
+for a level camera. render: the clay model from the photo's view and turned, against baselines,
+and the textured model from the photo's view, which must show the photo itself over the model.
 """
 import sys
 

@@ -14,7 +14,8 @@ own (RMS ≤ 1.5 px, the issue's bound); and against what is known of the scene:
 is the one the camera's tilt gives, the symmetry plane comes out vertical, the top level, the
 sides vertical, and the width over the length that of the real car (a Boxster 986 is 4315 mm
 long and 1780 mm wide: 0.4125) — while the other (Necker-reversed) depth interpretation is none
-of these. render: the clay model from the photo's view and turned, against baselines.
+of these. render: the clay model from the photo's view and turned, against baselines, and the
+textured model from the photo's view, which must show the photo itself where the model is.
 """
 import sys
 

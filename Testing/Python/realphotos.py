@@ -1,6 +1,7 @@
 """Helpers of the tests on research photos (ETH-80, BSDS500), which may not be redistributed: they
 are read from ../shared/data (MONOCLE_SHARED_DATA_DIR), the tests skip (exit 77) without them, and
-their rendered baselines show the bare shape (monocle-modeler --look clay), never the pixels.
+their rendered baselines show the bare shape (monocle-modeler --look clay), never the pixels; the
+texture is checked against the photo itself instead (textured_matches_photo).
 """
 import json
 import os
@@ -57,6 +58,51 @@ def render(scene, name, modeler, compare, baselines, size):
                     os.path.join(baselines, "%s-original.png" % name), "-T", scene.work],
                    check=True)
     print("clay renderings match their baselines")
+    textured_matches_photo(scene, name, modeler)
+
+
+def read_png(path):
+    import vtkmodules.all as vtk
+
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h = image.GetDimensions()[:2]
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
+
+
+def textured_matches_photo(scene, name, modeler):
+    """The textured model seen from the photo's viewpoint, at the photo's size, must show the photo
+    itself where the model is (each vertex textured from where the photo shows it; no baseline of
+    the photo's pixels needed): mean |difference| under 8 grey levels over the model's footprint
+    (the clay rendering's, eroded by 2 px), against about 0.6 × the photo's brightness where the
+    dimmed photo shows instead."""
+    import vtkmodules.all as vtk
+
+    shots = {}
+    for look in ("textured", "clay"):
+        shots[look] = os.path.join(scene.work, "%s-original-%s-photo-size.png" % (name, look))
+        subprocess.run([modeler, scene.path, "--screenshot", shots[look], "--view", "original",
+                        "--look", look, "--quiet"], check=True)
+    textured, clay = read_png(shots["textured"]), read_png(shots["clay"])
+    reader = vtk.vtkImageReader2Factory.CreateImageReader2(scene.photo)
+    reader.SetFileName(scene.photo)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h = image.GetDimensions()[:2]
+    photo = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
+    assert textured.shape == photo.shape, (textured.shape, photo.shape)
+    model = np.abs(clay - clay[0, 0]).sum(2) > 0  # the clay model's footprint
+    inner = model.copy()
+    for axis in (0, 1):
+        for shift in (-2, -1, 1, 2):
+            inner &= np.roll(model, shift, axis)
+    difference = np.abs(textured - photo).mean(2)
+    inside, outside = difference[inner].mean(), difference[~model].mean()
+    print("%s textured from the photo's view: |rendering - photo| %.2f grey levels over the model "
+          "(%d px), %.1f where the dimmed photo shows" % (name, inside, inner.sum(), outside))
+    assert inner.sum() > 1000 and inside < 8 and outside > 3 * inside, (inside, outside)
 
 
 def reprojection(scene_path, model, clicks, height):
