@@ -791,7 +791,14 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       pieces.push_back(samples[std::size_t(c)].Points);
     }
     const std::vector<P2> polygon = Simplify(ChainPolygon(pieces));
-    if (polygon.size() < 3)
+    double area = 0; // shoelace: a polygon of (nearly) collinear corners encloses nothing
+    for (std::size_t k = 0; k < polygon.size(); ++k)
+    {
+      const P2& a = polygon[k];
+      const P2& b = polygon[(k + 1) % polygon.size()];
+      area += 0.5 * (a[0] * b[1] - a[1] * b[0]);
+    }
+    if (polygon.size() < 3 || !(std::fabs(area) >= 0.25))
     {
       throw SymmetryError(
         "surface " + std::to_string(surfaces[f].Id) + "'s curves do not enclose a region");
@@ -810,6 +817,13 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       {
         cdt.insert_constraint(h0, h1);
       }
+    }
+    if (cdt.dimension() < 2)
+    {
+      // all corners on one line (possible for a side parallel to the plane, which needs no
+      // spread of known depths): no face to flood
+      throw SymmetryError(
+        "surface " + std::to_string(surfaces[f].Id) + "'s curves do not enclose a region");
     }
     MarkNesting(cdt);
     if (surfaces[f].Quadric)

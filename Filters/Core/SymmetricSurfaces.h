@@ -55,7 +55,8 @@
  * correspondence; a symmetry direction within ParallelTolerance of a pair's mean edge direction
  * (the lines along s would run along the edges); a surface with fewer than three points of known
  * depth or with them on one image line (within half a pixel, or 1 % of their extent); a parallel
- * surface without any; a surface curve that has no depth at all; α outside (0°, 90°).
+ * surface without any; a surface whose curves enclose less than a quarter of a pixel (all on one
+ * line); a surface curve that has no depth at all; α outside (0°, 90°).
  */
 #ifndef monocle_SymmetricSurfaces_h
 #define monocle_SymmetricSurfaces_h

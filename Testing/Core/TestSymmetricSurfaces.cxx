@@ -285,6 +285,24 @@ TEST(SymmetricSurfaces, ParallelSurfaceNeedsOnlyOneVisiblePair)
   {
     EXPECT_NEAR(std::fabs(n[0] * sinA * s[0] + n[1] * sinA * s[1] + n[2] * cosA), 1.0, 1e-9);
   }
+  // a side bounded by one straight curve encloses nothing: an error, not a flood through a
+  // one-dimensional triangulation (found by Fuzz.SymmetricSurfaces: a null face, SIGSEGV)
+  {
+    auto sides = house.Surfaces;
+    sides.push_back(sides[0]);
+    sides.back().Id = 7;
+    sides.back().Curves = { kept };
+    try
+    {
+      monocle::ReconstructSymmetricSurfaces(house.Curves, sides, parameters);
+      ADD_FAILURE() << "a side on one line was accepted";
+    }
+    catch (const monocle::SymmetryError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("do not enclose a region"), std::string::npos)
+        << e.what();
+    }
+  }
   // without any point of known depth it is a clear error, not a guess
   for (auto& c : house.Curves)
   {
