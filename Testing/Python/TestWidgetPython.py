@@ -77,6 +77,13 @@ drawn = json.loads(rep.GetSceneJSON())["curves"][3]
 check(drawn.get("closed") is True and drawn["points"][0] == [40.0, 359.0],
       "saved as a closed drawn curve, y down in the scene frame")
 check(rep.Undo() == 1 and rep.GetNumberOfCurves() == 3, "one undo removes the drawn curve")
+# a side surface (§4.2, parallel to the symmetry plane: key b) — saved as "model": "parallel"
+rep.SelectCurve(2)
+check(rep.SideSurfaceFromSelection() == 1 and rep.GetStatusText().startswith("Side "),
+      f"a side surface: {rep.GetStatusText()}")
+check(json.loads(rep.GetSceneJSON())["surfaces"][0].get("model") == "parallel",
+      "saved as a parallel surface")
+check(rep.Undo() == 1 and "surfaces" not in json.loads(rep.GetSceneJSON()), "undone")
 # the saved scene reconstructs: monocle.reconstruct runs the same pipeline on it
 try:
     model, texture = monocle.reconstruct(scene)
