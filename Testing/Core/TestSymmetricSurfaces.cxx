@@ -76,6 +76,39 @@ const monocle::SymmetricPoint* VertexAt(const monocle::SymmetricSurfaceMesh& mes
 }
 } // namespace
 
+// Every corner of the prism's right face (`face`) and of its hidden mirror (`hidden`): the
+// reconstructed positions with the free depth offset removed (`shift`, the mean depth
+// difference, added) and the true ones. False when a corner has no vertex.
+template <class Prism>
+bool FaceCorners(const Prism& house, const monocle::SymmetricSurfaceMesh& face,
+  const monocle::SymmetricSurfaceMesh& hidden, std::vector<P3>& got, std::vector<P3>& truth,
+  double& shift)
+{
+  for (int k = 0; k < int(house.Profile.size()); ++k)
+  {
+    const auto* v = VertexAt(face, house.Right[std::size_t(k)]);
+    const auto* w = VertexAt(hidden, house.Right[std::size_t(k)]);
+    if (!v || !w)
+    {
+      return false;
+    }
+    got.push_back(v->Position);
+    truth.push_back(house.TrueRight(k));
+    got.push_back(w->Position);
+    truth.push_back(house.TrueLeft(k));
+  }
+  shift = 0;
+  for (std::size_t i = 0; i < got.size(); ++i)
+  {
+    shift += (truth[i][2] - got[i][2]) / double(got.size());
+  }
+  for (P3& p : got)
+  {
+    p[2] += shift;
+  }
+  return true;
+}
+
 // Reconstructs `house` with α fixed from the known ratio of its width to the in-plane distance
 // between profile vertices a and b, and compares every corner (the hidden ones included) and the
 // hidden part of the partly visible left edge 0 with the truth.
@@ -123,25 +156,11 @@ void CheckPrism(const Prism& house, int a, int b, const std::array<double, 2>& a
 
     // every corner: the visible gable's and (hidden) its mirror's; depth known up to a shift
     std::vector<P3> got, truth;
-    for (int k = 0; k < int(house.Profile.size()); ++k)
-    {
-      const auto* v = VertexAt(gable, house.Right[std::size_t(k)]);
-      const auto* w = VertexAt(hidden, house.Right[std::size_t(k)]);
-      ASSERT_TRUE(v && w);
-      got.push_back(v->Position);
-      truth.push_back(house.TrueRight(k));
-      got.push_back(w->Position);
-      truth.push_back(house.TrueLeft(k));
-    }
     double shift = 0;
-    for (std::size_t i = 0; i < got.size(); ++i)
-    {
-      shift += (truth[i][2] - got[i][2]) / double(got.size());
-    }
+    ASSERT_TRUE(FaceCorners(house, gable, hidden, got, truth, shift));
     double lo[3] = { 1e9, 1e9, 1e9 }, hi[3] = { -1e9, -1e9, -1e9 }, sum = 0;
     for (std::size_t i = 0; i < got.size(); ++i)
     {
-      got[i][2] += shift;
       sum += Distance(got[i], truth[i]) * Distance(got[i], truth[i]);
       for (int c = 0; c < 3; ++c)
       {
@@ -259,24 +278,10 @@ TEST(SymmetricSurfaces, ParallelSurfaceNeedsOnlyOneVisiblePair)
   const auto& hidden = result.Surfaces[1];
   ASSERT_TRUE(hidden.Mirrored);
   std::vector<P3> got, truth;
-  for (int k = 0; k < int(house.Profile.size()); ++k)
-  {
-    const auto* v = VertexAt(gable, house.Right[std::size_t(k)]);
-    const auto* w = VertexAt(hidden, house.Right[std::size_t(k)]);
-    ASSERT_TRUE(v && w);
-    got.push_back(v->Position);
-    truth.push_back(house.TrueRight(k));
-    got.push_back(w->Position);
-    truth.push_back(house.TrueLeft(k));
-  }
   double shift = 0;
+  ASSERT_TRUE(FaceCorners(house, gable, hidden, got, truth, shift));
   for (std::size_t i = 0; i < got.size(); ++i)
   {
-    shift += (truth[i][2] - got[i][2]) / double(got.size());
-  }
-  for (std::size_t i = 0; i < got.size(); ++i)
-  {
-    got[i][2] += shift;
     EXPECT_LT(Distance(got[i], truth[i]), 1e-6 * 100) << i;
   }
   // its normal is the symmetry plane's, on the visible gable and (reflected) its mirror

@@ -33,21 +33,11 @@ if mode == "render":
     sys.exit(0)
 
 model, texture = monocle.reconstruct(scene.path)
-points = vtk_to_numpy(model.GetPoints().GetData())
+points, vertices = realphotos.surface_vertices(model)
 normals = vtk_to_numpy(model.GetPointData().GetNormals())
-surface = vtk_to_numpy(model.GetCellData().GetArray("SurfaceId"))
-mirrored = vtk_to_numpy(model.GetCellData().GetArray("Mirrored"))
-cells = vtk_to_numpy(model.GetPolys().GetConnectivityArray()).reshape(-1, 3)
-
-
-def vertices(surface_id, mirror):
-    ids = np.unique(cells[(surface == surface_id) & (mirrored == mirror)])
-    assert len(ids) > 3, (surface_id, mirror)
-    return ids
-
-
-short, near, far = vertices(0, 0), vertices(1, 0), vertices(1, 1)
-assert not np.any((surface == 0) & (mirrored == 1)), "the short façade is its own mirror image"
+short, near, far = vertices(0, False), vertices(1, False), vertices(1, True)
+assert min(len(short), len(near), len(far)) > 3
+assert len(vertices(0, True)) == 0, "the short façade is its own mirror image"
 
 
 def depth_at(ids, x, y=480 - 220):
@@ -75,10 +65,7 @@ for name, ids in (("short façade", short), ("long façade", near)):
     print("%s: normal %.1f° from level" % (name, tilt))
     assert tilt < 10, (name, tilt)
 
-residual, chains = realphotos.reprojection(
+rms, used, chains = realphotos.reprojection(
     scene.path, model, ((145, 169), (200, 166), (80, 270), (110, 273), (140, 276), (200, 277),
                         (230, 277), (250, 277)), 481)
-rms = float(np.sqrt(np.mean(residual ** 2)))
-print("reprojection: %d traced points on %d edges, RMS %.3f px, max %.3f px"
-      % (len(residual), chains, rms, residual.max()))
-assert chains >= 3 and len(residual) > 100 and rms <= 1.5, rms
+assert chains >= 3 and used > 100 and rms <= 1.5, rms

@@ -20,7 +20,6 @@ textured model from the photo's view, which must show the photo itself where the
 import sys
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import monocle
 import realphotos
@@ -42,13 +41,10 @@ def measure(model):
     s = np.array([field.GetArray("SymmetryDirection").GetValue(i) for i in range(2)])
     alpha = np.radians(field.GetArray("PlaneAngle").GetValue(0))
     normal = np.r_[np.sin(alpha) * s, np.cos(alpha)]  # the symmetry plane's (SymmetricSurfaces.h)
-    points = vtk_to_numpy(model.GetPoints().GetData())
-    surface = vtk_to_numpy(model.GetCellData().GetArray("SurfaceId"))
-    mirrored = vtk_to_numpy(model.GetCellData().GetArray("Mirrored"))
-    cells = vtk_to_numpy(model.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    points, vertices = realphotos.surface_vertices(model)
 
     def plane(surface_id, mirror):
-        ids = np.unique(cells[(surface == surface_id) & (mirrored == mirror)])
+        ids = vertices(surface_id, mirror)
         x = points[ids] - points[ids].mean(0)
         return np.linalg.svd(x)[2][2], points[ids].mean(0)
 
@@ -99,10 +95,7 @@ print("flipped: symmetry plane %.1f° from vertical, top %.1f° from level, widt
 assert other["plane from vertical"] > 20 and other["top from level"] > 45
 
 # reprojection onto edges traced from eight clicks of their own
-residual, chains = realphotos.reprojection(
+rms, used, chains = realphotos.reprojection(
     scene.path, model, ((122, 67), (181, 116), (92, 149), (44, 95), (200, 188), (213, 165),
                         (60, 131), (150, 198)), 256)
-rms = float(np.sqrt(np.mean(residual ** 2)))
-print("reprojection: %d traced points on %d edges, RMS %.3f px, max %.3f px"
-      % (len(residual), chains, rms, residual.max()))
-assert chains == 8 and len(residual) > 150 and rms <= 1.5, rms
+assert chains == 8 and used > 150 and rms <= 1.5, rms

@@ -199,12 +199,10 @@ print("symmetric surfaces from the blox scene: %d triangles" % model.GetNumberOf
 # visible surfaces, RMS ≤ 1.5 px (§4.2's reprojection check on a real photo; realphotos.py).
 import realphotos  # noqa: E402
 
-d, chains = realphotos.reprojection(
+rms, used, chains = realphotos.reprojection(
     os.path.join(os.path.dirname(photo), "blox.monocle.json"), symmetric.GetOutput(),
     ((108, 73), (125, 80), (125, 99), (141, 65), (148.5, 78)), 256)
-rms = float(np.sqrt(np.mean(d ** 2)))
-print("blox reprojection: %d traced points, RMS %.3f px, max %.3f px" % (len(d), rms, d.max()))
-assert len(d) > 100 and rms <= 1.5, rms
+assert used > 100 and rms <= 1.5, rms
 
 # the Python layer: reconstruct() and its error, export(), numpy views
 import re  # noqa: E402

@@ -61,6 +61,20 @@ def render(scene, name, modeler, compare, baselines, size):
     textured_matches_photo(scene, name, modeler)
 
 
+def surface_vertices(model):
+    """vertices(surface_id, mirrored): the point ids of that (mirrored or visible) surface of a
+    vtkMonocleSymmetricSurfaces output; with the points, as numpy arrays."""
+    points = vtk_to_numpy(model.GetPoints().GetData())
+    surface = vtk_to_numpy(model.GetCellData().GetArray("SurfaceId"))
+    mirrored = vtk_to_numpy(model.GetCellData().GetArray("Mirrored"))
+    cells = vtk_to_numpy(model.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+
+    def vertices(surface_id, mirror):
+        return np.unique(cells[(surface == surface_id) & (mirrored == int(mirror))])
+
+    return points, vertices
+
+
 def read_png(path):
     import vtkmodules.all as vtk
 
@@ -109,8 +123,8 @@ def reprojection(scene_path, model, clicks, height):
     """§4.2's check on a real photo: edges traced from `clicks` (x, y down) of their own, with the
     scene's saliency, against the outlines of the visible (not mirrored) surfaces seen from the
     photo's viewpoint (orthographic: drop z). Traced points beyond the model's image extent are
-    left out (an edge running on past the modelled part). Returns the distances (pixels) and the
-    number of traced chains."""
+    left out (an edge running on past the modelled part). Prints and returns the RMS distance
+    (pixels), the number of traced points used and the number of traced chains."""
     reader = monocle.vtkMonocleSceneReader()
     reader.SetFileName(scene_path)
     saliency = monocle.vtkMonocleSaliency()
@@ -140,4 +154,8 @@ def reprojection(scene_path, model, clicks, height):
             continue
         t = np.clip(((p - a) * d).sum(1) / np.maximum((d * d).sum(1), 1e-12), 0, 1)
         distances.append(np.sqrt((((a + t[:, None] * d) - p) ** 2).sum(1)).min())
-    return np.array(distances), traced.GetNumberOfCells()
+    distances = np.array(distances)
+    rms = float(np.sqrt(np.mean(distances ** 2))) if len(distances) else float("inf")
+    print("reprojection: %d traced points on %d edges, RMS %.3f px, max %.3f px"
+          % (len(distances), traced.GetNumberOfCells(), rms, distances.max(initial=0)))
+    return rms, len(distances), traced.GetNumberOfCells()

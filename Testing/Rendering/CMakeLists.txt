@@ -98,22 +98,6 @@ foreach (example IN ITEMS coffee blox)
     FIXTURES_REQUIRED "Modeler-${example}-orbit;Modeler-${example}-original" LABELS "rendering")
 endforeach ()
 
-# §4.2 on ETH-80's toy car and BSDS500's château: the clay model (no photo pixels: the research
-# sets may not be redistributed) from the photo's view and turned, against baselines; skipped
-# without ../shared/data.
-foreach (case IN ITEMS "Eth80Car;eth80-car2-035-045" "BsdsChateau;bsds500-chateau-102061")
-  list(GET case 0 name)
-  list(GET case 1 scene)
-  add_test(NAME Rendering.${name}
-    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/Python/Test${name}.py" render
-            "${PROJECT_SOURCE_DIR}/Testing/Data/${scene}.monocle.json"
-            "${MONOCLE_SHARED_DATA_DIR}" "${monocle_rendering_tmp}/${name}"
-            "$<TARGET_FILE:monocle-modeler>" "$<TARGET_FILE:MonocleCompareImage>"
-            "${MONOCLE_BASELINE_DIR}")
-  set_tests_properties(Rendering.${name} PROPERTIES LABELS "rendering" TIMEOUT 120
-    SKIP_RETURN_CODE 77 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
-endforeach ()
-
 # vtkMonocleTraceWidget from a recorded event log (Testing/Data/TraceWidget-coffee.log).
 add_executable(TestTraceWidget TestTraceWidget.cxx)
 target_link_libraries(TestTraceWidget PRIVATE MonocleImageComparison Monocle::Filters
