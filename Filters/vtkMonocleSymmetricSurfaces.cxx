@@ -474,4 +474,6 @@ void vtkMonocleSymmetricSurfaces::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Samples: " << this->Samples << "\n";
   os << indent << "SurfaceCurves: " << this->SurfaceCurves.size() << "\n";
   os << indent << "SymmetricPairs: " << this->SymmetricPairs.size() << "\n";
+  os << indent << "QuadricSurfaces: " << this->QuadricSurfaces.size() << "\n";
+  os << indent << "ParallelSurfaces: " << this->ParallelSurfaces.size() << "\n";
 }
