@@ -1,8 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# §4.2 on research photos (Testing/Python/TestNAME.py on Testing/Data/SCENE.monocle.json):
-# NAME:SCENE pairs
-set(MONOCLE_REAL_PHOTO_CASES "Eth80Car:eth80-car2-035-045" "BsdsChateau:bsds500-chateau-102061")
+# §4.2 on research photos: Testing/Python/TestNAME.py with its MakeNAMEScene.py
+set(MONOCLE_REAL_PHOTO_CASES Eth80Car BsdsChateau)
 add_subdirectory(Core)
 add_subdirectory(Filters)
 add_subdirectory(Rendering)

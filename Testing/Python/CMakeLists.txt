@@ -22,22 +22,16 @@ set_tests_properties(Python.Widget PROPERTIES
 
 # §4.2 on real photos of research sets (read from MONOCLE_SHARED_DATA_DIR, skipped without it):
 # ETH-80's toy car and BSDS500's château. Python.NAME checks the numbers; Rendering.NAME (needs
-# X) the clay model (no photo pixels: the sets may not be redistributed) from the photo's view
-# and turned against baselines, and the textured model against the photo itself.
-foreach (case IN LISTS MONOCLE_REAL_PHOTO_CASES)
-  string(REPLACE ":" ";" case "${case}")
-  list(GET case 0 name)
-  list(GET case 1 scene)
-  set(arguments "${PROJECT_SOURCE_DIR}/Testing/Data/${scene}.monocle.json"
-    "${MONOCLE_SHARED_DATA_DIR}")
+# X) the renderings against the photo, its mask and each other. The sets may not be
+# redistributed: the scenes are made at test time (MakeNAMEScene.py), nothing is committed.
+foreach (name IN LISTS MONOCLE_REAL_PHOTO_CASES)
   add_test(NAME Python.${name}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Test${name}.py" numbers
-            ${arguments} "${CMAKE_CURRENT_BINARY_DIR}/${name}-numbers")
+            "${MONOCLE_SHARED_DATA_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/${name}-numbers")
   add_test(NAME Rendering.${name}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Test${name}.py" render
-            ${arguments} "${CMAKE_CURRENT_BINARY_DIR}/${name}-render"
-            "$<TARGET_FILE:monocle-modeler>" "$<TARGET_FILE:MonocleCompareImage>"
-            "${MONOCLE_BASELINE_DIR}")
+            "${MONOCLE_SHARED_DATA_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/${name}-render"
+            "$<TARGET_FILE:monocle-modeler>" "$<TARGET_FILE:MonocleCompareImage>")
   set_tests_properties(Python.${name} PROPERTIES LABELS "python")
   set_tests_properties(Rendering.${name} PROPERTIES LABELS "rendering")
   set_tests_properties(Python.${name} Rendering.${name} PROPERTIES TIMEOUT 120

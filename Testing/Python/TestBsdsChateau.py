@@ -1,5 +1,7 @@
 """§4.2 on a real photo of a building: BSDS500's 102061 (the château of Azay-le-Rideau), modelled
-by Testing/Data/bsds500-chateau-102061.monocle.json as the box of its main block: the short (west)
+by the scene MakeBsdsChateauScene.py makes in WORK_DIR (from the person's lines drawn by eye and
+the photo; BSDS500 may not be redistributed, so nothing derived from it is committed) as the box
+of its main block: the short (west)
 façade between its two corner towers, across the symmetry plane, and the long (south) façade, a
 side parallel to the symmetry plane ("model": "parallel") mirrored into the hidden north façade.
 The curves are drawn: the tower axes by eye (the box's corners; the towers are not modelled), the
@@ -9,14 +11,14 @@ perspective-sloped cornice and waterline); α = 56° from the windows, which are
 both façades (PlaneAngleFromLengthRatio with ratio 1 gives 51–60° within a pixel of measurement).
 The camera is about level and the view is perspective: the model is a box seen orthographically.
 
-    TestBsdsChateau.py numbers SCENE SHARED_DATA_DIR WORK_DIR
-    TestBsdsChateau.py render SCENE SHARED_DATA_DIR WORK_DIR MODELER COMPARE BASELINE_DIR
+    TestBsdsChateau.py numbers SHARED_DATA_DIR WORK_DIR
+    TestBsdsChateau.py render SHARED_DATA_DIR WORK_DIR MODELER COMPARE
 
 numbers: the model reprojects onto edges traced from clicks of their own on the cornices and the
 waterline (RMS ≤ 1.5 px, the issue's bound), its depth order is the photo's (the corner tower in
 front, the hidden façade behind), the two façades meet at the corner, and the walls stand upright
-for a level camera. render: the clay model from the photo's view and turned, against baselines,
-and the textured model from the photo's view, which must show the photo itself over the model.
+for a level camera. render (realphotos.render): the textured model from the photo's view shows
+the photo itself over the model, and the turned clay view differs from the original.
 """
 import sys
 
@@ -26,10 +28,13 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 import monocle
 import realphotos
 
-mode, committed, shared, work = sys.argv[1:5]
-scene = realphotos.Scene(committed, shared, "bsds500", work)
+import MakeBsdsChateauScene  # noqa: E402
+
+mode, shared, work = sys.argv[1:4]
+scene = realphotos.Scene(MakeBsdsChateauScene.make, shared, "bsds500",
+                         "bsds500_102061_chateau.jpg", work)
 if mode == "render":
-    realphotos.render(scene, "BsdsChateau", *sys.argv[5:8], size="320x480")
+    realphotos.render(scene, "BsdsChateau", *sys.argv[4:6])
     sys.exit(0)
 
 model, texture = monocle.reconstruct(scene.path)

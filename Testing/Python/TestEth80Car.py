@@ -1,22 +1,21 @@
 """§4.2 on a real photo of a toy car: ETH-80's car2 (a Porsche Boxster) seen from a known viewpoint,
-θ = 35° off the vertical, modelled by Testing/Data/eth80-car2-035-045.monocle.json (how it was
-drawn: MakeEth80CarScene.py). ETH-80 may not be redistributed, so the photo is read from
-../shared/data and the test is skipped (exit 77) without it; for the same reason the rendered
-baselines show the bare shape (monocle-modeler --look clay), never the photo's pixels.
+θ = 35° off the vertical, modelled by the scene MakeEth80CarScene.py makes in WORK_DIR from the
+photo and its mask. ETH-80 may not be redistributed: the photo is read from ../shared/data, the
+test is skipped (exit 77) without it, and nothing derived from it is committed (realphotos.py).
 
-    TestEth80Car.py numbers SCENE SHARED_DATA_DIR WORK_DIR
-    TestEth80Car.py render SCENE SHARED_DATA_DIR WORK_DIR MODELER COMPARE BASELINE_DIR
-
-(realphotos.py: the scene is copied into WORK_DIR with its photo taken from SHARED_DATA_DIR/eth80)
+    TestEth80Car.py numbers SHARED_DATA_DIR WORK_DIR
+    TestEth80Car.py render SHARED_DATA_DIR WORK_DIR MODELER COMPARE
 
 numbers: the model from the original view reprojects onto edges traced from eight clicks of their
 own (RMS ≤ 1.5 px, the issue's bound); and against what is known of the scene: the plane angle
 is the one the camera's tilt gives, the symmetry plane comes out vertical, the top level, the
 sides vertical, and the width over the length that of the real car (a Boxster 986 is 4315 mm
 long and 1780 mm wide: 0.4125) — while the other (Necker-reversed) depth interpretation is none
-of these. render: the clay model from the photo's view and turned, against baselines, and the
-textured model from the photo's view, which must show the photo itself where the model is.
+of these. render (realphotos.render): the textured model from the photo's view shows the photo
+itself over the model, the clay model's footprint covers ETH-80's object mask, and the turned view
+differs from the original.
 """
+import os
 import sys
 
 import numpy as np
@@ -24,11 +23,14 @@ import numpy as np
 import monocle
 import realphotos
 
-mode, committed, shared, work = sys.argv[1:5]
-scene = realphotos.Scene(committed, shared, "eth80", work)
+import MakeEth80CarScene  # noqa: E402
+
+mode, shared, work = sys.argv[1:4]
+scene = realphotos.Scene(MakeEth80CarScene.make, shared, "eth80", "car2-035-045.png", work)
 description = scene.description
 if mode == "render":
-    realphotos.render(scene, "Eth80Car", *sys.argv[5:8], size="384x384")
+    realphotos.render(scene, "Eth80Car", *sys.argv[4:6],
+                      mask=os.path.join(shared, "eth80", "car2-035-045-map.png"))
     sys.exit(0)
 
 THETA = np.radians(35.0)  # ETH-80's polar angle of this view

@@ -1,7 +1,8 @@
 """Helpers of the tests on research photos (ETH-80, BSDS500), which may not be redistributed: they
-are read from ../shared/data (MONOCLE_SHARED_DATA_DIR), the tests skip (exit 77) without them, and
-their rendered baselines show the bare shape (monocle-modeler --look clay), never the pixels; the
-texture is checked against the photo itself instead (textured_matches_photo).
+are read from ../shared/data (MONOCLE_SHARED_DATA_DIR) and the tests skip (exit 77) without them.
+Nothing derived from them is committed: each test's scene is made at test time from the photo
+(and its mask) by Make<Name>Scene.py, and the renderings are checked against the photo itself
+and against each other, never against committed baselines.
 """
 import json
 import os
@@ -17,25 +18,24 @@ SKIP = 77
 
 
 class Scene:
-    """A committed scene whose photo lives in SHARED/<folder>: copied into `work` with the photo's
-    absolute path (skips the test when the photo is absent)."""
+    """The scene `make(folder, work)` writes from the photo SHARED/<folder>/<photo> (the test is
+    skipped when that photo is absent), and variants of it."""
 
-    def __init__(self, scene, shared, folder, work):
-        with open(scene) as f:
-            self.description = json.load(f)
-        name = os.path.basename(self.description["photo"]["path"])
-        self.photo = os.path.abspath(os.path.join(shared, folder, name))
+    def __init__(self, make, shared, folder, photo, work):
+        self.photo = os.path.abspath(os.path.join(shared, folder, photo))
         if not os.path.exists(self.photo):
             print("skipped: %s is absent (research data are read from ../shared/data, never "
                   "committed)" % self.photo)
             sys.exit(SKIP)
         self.work = work
         os.makedirs(work, exist_ok=True)
-        self.path = self.variant(os.path.basename(scene), {})
+        self.path = make(os.path.dirname(self.photo), work)
+        with open(self.path) as f:
+            self.description = json.load(f)
 
     def variant(self, name, symmetry):
         """The scene with its symmetry group updated by `symmetry`, written as `name`."""
-        copy = dict(self.description, photo=dict(self.description["photo"], path=self.photo),
+        copy = dict(self.description,
                     symmetry=dict(self.description.get("symmetry", {}), **symmetry))
         path = os.path.join(self.work, name)
         with open(path, "w") as f:
@@ -43,22 +43,30 @@ class Scene:
         return path
 
 
-def render(scene, name, modeler, compare, baselines, size):
-    """Clay screenshots from the photo's view and turned, against Baseline/NAME-VIEW.png; the
-    turned one must not match the original's baseline (the comparison can fail)."""
+def render(scene, name, modeler, compare, mask=None):
+    """Renderings of the model checked without baselines: the textured model from the photo's view
+    shows the photo itself over the model (textured_matches_photo); the clay (untextured) model's
+    footprint from the photo's view covers the object's mask, when the data set has one
+    (intersection over union ≥ 0.85); the turned clay view differs from the original one (the
+    comparison can fail)."""
     shots = {}
-    for view in ("original", "orbit"):
-        shots[view] = os.path.join(scene.work, "%s-%s.png" % (name, view))
-        subprocess.run([modeler, scene.path, "--screenshot", shots[view], "--view", view,
-                        "--look", "clay", "--size", size, "--quiet"], check=True)
-        subprocess.run([compare, shots[view], "-V",
-                        os.path.join(baselines, "%s-%s.png" % (name, view)), "-T", scene.work],
-                       check=True)
-    subprocess.run([compare, shots["orbit"], "--expect-mismatch", "-V",
-                    os.path.join(baselines, "%s-original.png" % name), "-T", scene.work],
-                   check=True)
-    print("clay renderings match their baselines")
-    textured_matches_photo(scene, name, modeler)
+    for look in ("textured", "clay"):
+        for view in ("original", "orbit"):
+            shots[look, view] = os.path.join(scene.work, "%s-%s-%s.png" % (name, look, view))
+            subprocess.run([modeler, scene.path, "--screenshot", shots[look, view], "--view",
+                            view, "--look", look, "--quiet"], check=True)
+    compared = os.path.join(scene.work, "compared")  # the comparison writes its images there
+    os.makedirs(compared, exist_ok=True)
+    subprocess.run([compare, shots["clay", "orbit"], "--expect-mismatch", "-V",
+                    shots["clay", "original"], "-T", compared], check=True)
+    clay = read_png(shots["clay", "original"])
+    footprint = np.abs(clay - clay[0, 0]).sum(2) > 0
+    if mask is not None:
+        m = read_png(mask)[:, :, 0] >= 128
+        iou = (footprint & m).sum() / max((footprint | m).sum(), 1)
+        print("%s: the clay model's footprint against the object mask: IoU %.3f" % (name, iou))
+        assert iou >= 0.85, iou
+    textured_matches_photo(scene, name, read_png(shots["textured", "original"]), footprint)
 
 
 def surface_vertices(model):
@@ -86,20 +94,13 @@ def read_png(path):
     return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
 
 
-def textured_matches_photo(scene, name, modeler):
+def textured_matches_photo(scene, name, textured, model):
     """The textured model seen from the photo's viewpoint, at the photo's size, must show the photo
-    itself where the model is (each vertex textured from where the photo shows it; no baseline of
-    the photo's pixels needed): mean |difference| under 8 grey levels over the model's footprint
-    (the clay rendering's, eroded by 2 px), against about 0.6 × the photo's brightness where the
-    dimmed photo shows instead."""
+    itself where the model is (each vertex textured from where the photo shows it): mean
+    |difference| under 8 grey levels over the model's footprint `model` (eroded by 2 px), against
+    about 0.6 × the photo's brightness where the dimmed photo shows instead."""
     import vtkmodules.all as vtk
 
-    shots = {}
-    for look in ("textured", "clay"):
-        shots[look] = os.path.join(scene.work, "%s-original-%s-photo-size.png" % (name, look))
-        subprocess.run([modeler, scene.path, "--screenshot", shots[look], "--view", "original",
-                        "--look", look, "--quiet"], check=True)
-    textured, clay = read_png(shots["textured"]), read_png(shots["clay"])
     reader = vtk.vtkImageReader2Factory.CreateImageReader2(scene.photo)
     reader.SetFileName(scene.photo)
     reader.Update()
@@ -107,7 +108,6 @@ def textured_matches_photo(scene, name, modeler):
     w, h = image.GetDimensions()[:2]
     photo = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
     assert textured.shape == photo.shape, (textured.shape, photo.shape)
-    model = np.abs(clay - clay[0, 0]).sum(2) > 0  # the clay model's footprint
     inner = model.copy()
     for axis in (0, 1):
         for shift in (-2, -1, 1, 2):
