@@ -17,10 +17,8 @@ import os
 import sys
 
 import numpy as np
-import vtkmodules.all as vtk
-from vtkmodules.util.numpy_support import vtk_to_numpy
 
-import monocle
+import realphotos
 
 # the person's lines (x right, y down, pixels): corners, then the cornices and the waterline
 CORNER, RIGHT, LEFT = 171.0, 262.0, 48.0
@@ -34,21 +32,7 @@ LONG_BASE = [(LEFT, 267), (CORNER, BOTTOM)]
 def make(data, out):
     """Writes OUT/bsds500-chateau-102061.monocle.json from DATA (the bsds500 folder); its path."""
     photo = os.path.abspath(os.path.join(data, "bsds500_102061_chateau.jpg"))
-    reader = vtk.vtkJPEGReader()
-    reader.SetFileName(photo)
-    saliency = monocle.vtkMonocleSaliency()
-    saliency.SetInputConnection(reader.GetOutputPort())
-    saliency.SetScale(2)
-    saliency.Update()
-    w, h = saliency.GetOutput().GetDimensions()[:2]
-    crest = vtk_to_numpy(saliency.GetOutput().GetPointData().GetArray("CurveSaliency"))
-    crest = crest.reshape(h, w)[::-1]
-
-    def at(p):
-        x0, y0 = int(p[0]), int(p[1])
-        fx, fy = p[0] - x0, p[1] - y0
-        return (crest[y0, x0] * (1 - fx) * (1 - fy) + crest[y0, x0 + 1] * fx * (1 - fy)
-                + crest[y0 + 1, x0] * (1 - fx) * fy + crest[y0 + 1, x0 + 1] * fx * fy)
+    at, (w, h) = realphotos.crest_sampler(photo, 2)
 
     def snapped(corners, per_segment):
         out_points = []

@@ -22,9 +22,9 @@ import sys
 
 import numpy as np
 import vtkmodules.all as vtk
-from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import monocle
+import realphotos
 
 
 def make(data, out):
@@ -54,22 +54,7 @@ def make(data, out):
     outline = np.stack([np.interp(t, arc, xy[:, 0]), np.interp(t, arc, xy[:, 1])], 1)
 
     # onto the crest
-    image = vtk.vtkPNGReader()
-    image.SetFileName(photo)
-    saliency = monocle.vtkMonocleSaliency()
-    saliency.SetInputConnection(image.GetOutputPort())
-    saliency.SetScale(2)
-    saliency.Update()
-    crest = vtk_to_numpy(saliency.GetOutput().GetPointData().GetArray("CurveSaliency"))
-    crest = crest.reshape(256, 256)[::-1]
-
-
-    def at(p):
-        x0, y0 = int(p[0]), int(p[1])
-        fx, fy = p[0] - x0, p[1] - y0
-        return (crest[y0, x0] * (1 - fx) * (1 - fy) + crest[y0, x0 + 1] * fx * (1 - fy)
-                + crest[y0 + 1, x0] * (1 - fx) * fy + crest[y0 + 1, x0 + 1] * fx * fy)
-
+    at, _ = realphotos.crest_sampler(photo, 2)
 
     n = len(outline)
     offsets, normals = [], []

@@ -69,6 +69,30 @@ def render(scene, name, modeler, compare, mask=None):
     textured_matches_photo(scene, name, read_png(shots["textured", "original"]), footprint)
 
 
+def crest_sampler(photo, scale):
+    """The photo's CurveSaliency at scale `scale`, as a function of an image point (x right, y
+    down; bilinear), and the photo's (width, height): for moving drawn curves onto the crest."""
+    import vtkmodules.all as vtk
+
+    reader = vtk.vtkImageReader2Factory.CreateImageReader2(photo)
+    reader.SetFileName(photo)
+    saliency = monocle.vtkMonocleSaliency()
+    saliency.SetInputConnection(reader.GetOutputPort())
+    saliency.SetScale(scale)
+    saliency.Update()
+    w, h = saliency.GetOutput().GetDimensions()[:2]
+    crest = vtk_to_numpy(saliency.GetOutput().GetPointData().GetArray("CurveSaliency"))
+    crest = crest.reshape(h, w)[::-1]
+
+    def at(p):
+        x0, y0 = int(p[0]), int(p[1])
+        fx, fy = p[0] - x0, p[1] - y0
+        return (crest[y0, x0] * (1 - fx) * (1 - fy) + crest[y0, x0 + 1] * fx * (1 - fy)
+                + crest[y0 + 1, x0] * (1 - fx) * fy + crest[y0 + 1, x0 + 1] * fx * fy)
+
+    return at, (w, h)
+
+
 def surface_vertices(model):
     """vertices(surface_id, mirrored): the point ids of that (mirrored or visible) surface of a
     vtkMonocleSymmetricSurfaces output; with the points, as numpy arrays."""
