@@ -6,7 +6,7 @@ packages=(
   build-essential cmake git ca-certificates
   libvtk9-dev python3-vtk9 python3-numpy
   paraview paraview-dev
-  libopencv-dev libeigen3-dev libcgal-dev nlohmann-json3-dev
+  libopencv-dev libeigen3-dev libcgal-dev nlohmann-json3-dev python3-pythran
   libgtest-dev libbenchmark-dev
   xvfb xauth
   clang libclang-rt-14-dev

@@ -53,6 +53,23 @@ target_link_libraries(MonocleCore PUBLIC opencv_core opencv_imgproc Threads::Thr
 target_link_libraries(MonocleCore PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>
   $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:CGAL::CGAL>)
 monocle_set_warnings(MonocleCore)
+# pocketfft (BSD-3-Clause), header-only: the saliency's FFTs, 2.5 × faster than cv::dft here.
+# Debian ships it inside python3-pythran (Utilities/setup-debian.sh installs that); upstream's
+# pocketfft_hdronly.hpp (github.com/mreineck/pocketfft, branch cpp) works too: point
+# MONOCLE_POCKETFFT_HEADER at either file.
+find_file(MONOCLE_POCKETFFT_HEADER
+  NAMES pocketfft_hdronly.hpp pythran/pythonic/numpy/fft/pocketfft.hpp
+  PATHS /usr/lib/python3/dist-packages
+  DOC "pocketfft's header: pocketfft_hdronly.hpp, or pythran/pythonic/numpy/fft/pocketfft.hpp (Debian: python3-pythran)")
+if (NOT MONOCLE_POCKETFFT_HEADER)
+  message(FATAL_ERROR "Monocle needs pocketfft's header: on Debian, apt-get install python3-pythran "
+    "(or run Utilities/setup-debian.sh); elsewhere set MONOCLE_POCKETFFT_HEADER to pocketfft_hdronly.hpp.")
+endif ()
+# Only that header, under its upstream name and as a system header (its warnings are not ours).
+configure_file("${MONOCLE_POCKETFFT_HEADER}"
+  "${CMAKE_CURRENT_BINARY_DIR}/pocketfft/pocketfft_hdronly.hpp" COPYONLY)
+target_include_directories(MonocleCore SYSTEM PRIVATE
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/pocketfft>")
 
 install(TARGETS MonocleCore EXPORT MonocleCoreTargets
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT development)

@@ -128,6 +128,12 @@ void BM_CoreSaliency(benchmark::State& state)
   state.counters["bytes/px"] = double(peak) / n;
   state.counters["ws bytes/px"] = double(workspace.GetBytes()) / n;
   state.counters["tokens"] = double(stats.Tokens);
+  if (stats.Tiles > 0)
+  {
+    state.counters["tiles"] = double(stats.Tiles);
+    state.counters["tile FFT"] = double(stats.TileFFTWidth); // × TileFFTHeight, printed below
+    state.counters["tile FFT rows"] = double(stats.TileFFTHeight);
+  }
   state.SetLabel(monocle::VotingMethodName(stats.MethodUsed));
 }
 
