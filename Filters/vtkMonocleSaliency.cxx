@@ -34,8 +34,17 @@ monocle::SaliencyParameters Parameters(const vtkMonocleSaliency* self)
   return p;
 }
 
-vtkSmartPointer<vtkFloatArray> NewMap(const char* name, vtkIdType count)
+// `previous` when only the filter still holds it (held == 1: the output has let it go, nobody
+// took it) and it has the size, else a new array.
+vtkSmartPointer<vtkFloatArray> NewMap(
+  const char* name, vtkIdType count, const vtkSmartPointer<vtkFloatArray>& previous)
 {
+  if (previous && previous->GetReferenceCount() == 1 && previous->GetNumberOfValues() == count &&
+    previous->GetNumberOfComponents() == 1)
+  {
+    previous->SetName(name);
+    return previous;
+  }
   auto a = vtkSmartPointer<vtkFloatArray>::New();
   a->SetName(name);
   a->SetNumberOfComponents(1);
@@ -49,9 +58,15 @@ vtkSmartPointer<vtkFloatArray> NewMap(const char* name, vtkIdType count)
 }
 } // namespace
 
+struct vtkMonocleSaliency::OutputArrays
+{
+  vtkSmartPointer<vtkFloatArray> Maps[5];
+};
+
 //------------------------------------------------------------------------------
 vtkMonocleSaliency::vtkMonocleSaliency()
   : Workspace(new monocle::SaliencyWorkspace)
+  , Previous(new OutputArrays)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
@@ -63,12 +78,14 @@ vtkMonocleSaliency::vtkMonocleSaliency()
 vtkMonocleSaliency::~vtkMonocleSaliency()
 {
   delete this->Workspace;
+  delete this->Previous;
 }
 
 //------------------------------------------------------------------------------
 void vtkMonocleSaliency::ReleaseWorkspace()
 {
   this->Workspace->Release();
+  *this->Previous = OutputArrays();
 }
 
 //------------------------------------------------------------------------------
@@ -252,16 +269,24 @@ int vtkMonocleSaliency::RequestData(
   region.Width = outExt[1] - outExt[0] + 1 - shrink;
   region.Height = outExt[3] - outExt[2] + 1 - shrink;
   const vtkIdType count = vtkIdType(region.Width) * region.Height;
-  auto lambda1 = NewMap("Lambda1", count);
-  auto lambda2 = NewMap("Lambda2", count);
-  auto orientation = NewMap("Orientation", count);
-  auto curve = NewMap("CurveSaliency", count);
-  auto junction = NewMap("JunctionSaliency", count);
+  // The executive has emptied the output (PrepareForNewData): a previous array still held by
+  // someone else (a shallow copy downstream, a Python variable) is left to them.
+  auto& previous = this->Previous->Maps;
+  auto lambda1 = NewMap("Lambda1", count, previous[0]);
+  auto lambda2 = NewMap("Lambda2", count, previous[1]);
+  auto orientation = NewMap("Orientation", count, previous[2]);
+  auto curve = NewMap("CurveSaliency", count, previous[3]);
+  auto junction = NewMap("JunctionSaliency", count, previous[4]);
   if (!lambda1 || !lambda2 || !orientation || !curve || !junction)
   {
     vtkErrorMacro("Out of memory for the output of " << count << " pixels.");
     return 0;
   }
+  previous[0] = lambda1;
+  previous[1] = lambda2;
+  previous[2] = orientation;
+  previous[3] = curve;
+  previous[4] = junction;
   monocle::SaliencyMaps maps;
   maps.Lambda1 = lambda1->GetPointer(0);
   maps.Lambda2 = lambda2->GetPointer(0);

@@ -124,8 +124,9 @@ public:
 
   /**
    * The filter keeps the FFT kernels and tile buffers of its last execution so that re-running
-   * it (a parameter changed) is faster; this frees them. GetWorkspaceSize() is their size in
-   * bytes.
+   * it (a parameter changed) is faster, and it writes a re-execution into its previous output
+   * arrays when nothing else holds them any more (no fresh memory to fault in, ~10 ms on a
+   * megapixel); this frees both. GetWorkspaceSize() is the size of the first in bytes.
    */
   void ReleaseWorkspace();
   vtkIdType GetWorkspaceSize();
@@ -160,6 +161,8 @@ protected:
 
 private:
   monocle::SaliencyWorkspace* Workspace;
+  struct OutputArrays;
+  OutputArrays* Previous; // the five maps of the last execution
   vtkMonocleSaliency(const vtkMonocleSaliency&) = delete;
   void operator=(const vtkMonocleSaliency&) = delete;
 };

@@ -40,8 +40,8 @@
  *
  * Implementations: `Direct` scatters every token's votes over its disc (cost ∝ tokens · R²);
  * `Fourier` writes the field as 2n+1 angular harmonics and evaluates each as an FFT convolution
- * (`cv::dft`) over tiles padded by R (cost ∝ pixels · log, independent of σ and of the number of
- * edges). They agree to float rounding (a test checks ≤ 1e-3 of the field's maximum; observed
+ * (pocketfft, see `FourierInstructionSet`) over tiles padded by R (cost ∝ pixels · log,
+ * independent of σ and of the number of edges). They agree to float rounding (a test checks ≤ 1e-3 of the field's maximum; observed
  * ~1e-6). `Automatic` picks the one a cost model says is faster.
  *
  * Threads: work is split into tiles (Fourier) or bands (Direct) whose layout does not depend on
@@ -235,6 +235,15 @@ bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& reg
 /// The method `Automatic` would choose for this many tokens, region, σ and n (a cost model).
 VotingMethod ChooseVotingMethod(
   std::size_t tokens, const PixelRegion& region, double scale, int angularExponent = 4);
+
+/**
+ * The instruction set the Fourier method's tile work runs with: "AVX2" on an x86-64 processor that
+ * has it (GCC builds; pocketfft's vectors 8 floats wide, its transforms 1.8 × faster), else
+ * "baseline" (the compiler's default, SSE2 on x86-64). Both give the same field: the same
+ * operations per value, no FMA. Setting the environment variable `MONOCLE_SALIENCY_BASELINE=1`
+ * forces "baseline" (read at every computation).
+ */
+const char* FourierInstructionSet();
 
 /// Name of a method ("Automatic", "Direct", "Fourier").
 const char* VotingMethodName(VotingMethod method);

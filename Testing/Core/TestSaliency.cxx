@@ -4,6 +4,7 @@
 #include "Saliency.h"
 #include "TestPhotos.h"
 
+#include <cstdlib>
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -311,6 +312,34 @@ TEST(Saliency, DirectAndFourierAgreeOnPhotos)
                 << " tokens, max |direct - fourier| / max = " << err / top << ", orientation "
                 << worst << " rad\n";
     }
+  }
+}
+
+// The AVX2 build of the Fourier tile work gives the very field of the baseline build (the same
+// operations per value), on a photo and at two scales whose tiles have odd and even sizes.
+TEST(Saliency, AVX2AndBaselineFourierAreIdentical)
+{
+  unsetenv("MONOCLE_SALIENCY_BASELINE");
+  if (std::string(FourierInstructionSet()) != "AVX2")
+  {
+    GTEST_SKIP() << "no AVX2 build or processor: only the baseline exists here";
+  }
+  const cv::Mat photo = Photo(std::string(MONOCLE_DATA_DIR) + "/coffee.png");
+  ASSERT_FALSE(photo.empty());
+  for (double sigma : { 3.0, 7.0 })
+  {
+    const SaliencyParameters p = WithMethod(VotingMethod::Fourier, sigma);
+    const Field fast = Compute(photo, p);
+    setenv("MONOCLE_SALIENCY_BASELINE", "1", 1);
+    EXPECT_STREQ(FourierInstructionSet(), "baseline");
+    const Field base = Compute(photo, p);
+    unsetenv("MONOCLE_SALIENCY_BASELINE");
+    ASSERT_GT(MaxOf(base.L1), 0.5);
+    EXPECT_EQ(MaxDifference(fast.L1, base.L1), 0.0) << sigma;
+    EXPECT_EQ(MaxDifference(fast.L2, base.L2), 0.0) << sigma;
+    EXPECT_EQ(MaxDifference(fast.Theta, base.Theta), 0.0) << sigma;
+    std::cout << "sigma " << sigma << ": " << fast.Stats.Tiles << " tiles of "
+              << fast.Stats.TileFFTWidth << " x " << fast.Stats.TileFFTHeight << "\n";
   }
 }
 

@@ -341,6 +341,40 @@ TEST(vtkMonocleSaliency, ThreadsAndMethods)
   EXPECT_LE(RelativeDifference(direct, fourier, "Lambda1"), 1e-3);
 }
 
+// A re-execution writes into the previous output arrays only when nothing else holds them: an
+// array somebody kept (a shallow copy, a variable) keeps the values it had.
+TEST(vtkMonocleSaliency, ReexecutionLeavesHeldArraysAlone)
+{
+  auto photo = ReadCoffee();
+  vtkNew<vtkMonocleSaliency> s;
+  s->SetInputData(photo);
+  s->SetScale(3.0);
+  s->Update();
+  const float* first = Map(s->GetOutput(), "CurveSaliency")->GetPointer(0);
+  s->SetScale(4.0);
+  s->Update();
+  vtkFloatArray* reused = Map(s->GetOutput(), "CurveSaliency");
+  EXPECT_EQ(reused->GetPointer(0), first) << "nobody held it: written again in place";
+
+  vtkSmartPointer<vtkFloatArray> held = reused; // as a user's variable would
+  const auto kept = Saliency(photo, 4.0);       // the values at σ = 4, computed apart
+  s->SetScale(6.0);
+  s->Update();
+  vtkFloatArray* fresh = Map(s->GetOutput(), "CurveSaliency");
+  EXPECT_NE(fresh, held.GetPointer());
+  double worst = 0, changed = 0;
+  vtkFloatArray* expected = Map(kept, "CurveSaliency");
+  for (vtkIdType i = 0; i < held->GetNumberOfValues(); ++i)
+  {
+    worst = std::max(worst, double(std::fabs(held->GetValue(i) - expected->GetValue(i))));
+    changed = std::max(changed, double(std::fabs(fresh->GetValue(i) - held->GetValue(i))));
+  }
+  EXPECT_EQ(worst, 0.0) << "the held array was overwritten";
+  EXPECT_GT(changed, 0.01) << "σ = 6 must give another field";
+  s->ReleaseWorkspace();
+  EXPECT_EQ(s->GetWorkspaceSize(), 0);
+}
+
 TEST(vtkMonocleSaliency, ProgressAndAbort)
 {
   auto photo = ReadCoffee();
