@@ -66,8 +66,13 @@ if (NOT MONOCLE_POCKETFFT_HEADER)
     "(or run Utilities/setup-debian.sh); elsewhere set MONOCLE_POCKETFFT_HEADER to pocketfft_hdronly.hpp.")
 endif ()
 # Only that header, under its upstream name and as a system header (its warnings are not ours).
-configure_file("${MONOCLE_POCKETFFT_HEADER}"
-  "${CMAKE_CURRENT_BINARY_DIR}/pocketfft/pocketfft_hdronly.hpp" COPYONLY)
+# The copy rounds the size its aligned_alloc asks for up to a multiple of the alignment, as C11
+# requires (glibc tolerates the odd sizes; AddressSanitizer rightly refuses them).
+file(READ "${MONOCLE_POCKETFFT_HEADER}" monocle_pocketfft)
+string(REGEX REPLACE "aligned_alloc\\(64, *num *\\* *sizeof\\(T\\)\\)"
+  "aligned_alloc(64, (num * sizeof(T) + 63) \& ~size_t(63))" monocle_pocketfft "${monocle_pocketfft}")
+file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/pocketfft/pocketfft_hdronly.hpp"
+  CONTENT "${monocle_pocketfft}" @ONLY)
 target_include_directories(MonocleCore SYSTEM PRIVATE
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/pocketfft>")
 

@@ -41,8 +41,8 @@
  * Implementations: `Direct` scatters every token's votes over its disc (cost ∝ tokens · R²);
  * `Fourier` writes the field as 2n+1 angular harmonics and evaluates each as an FFT convolution
  * (pocketfft, see `FourierInstructionSet`) over tiles padded by R (cost ∝ pixels · log,
- * independent of σ and of the number of edges). They agree to float rounding (a test checks ≤ 1e-3 of the field's maximum; observed
- * ~1e-6). `Automatic` picks the one a cost model says is faster.
+ * independent of σ and of the number of edges). They agree to float rounding (a test checks ≤ 1e-3
+ * of the field's maximum; observed ~1e-6). `Automatic` picks the one a cost model says is faster.
  *
  * Threads: work is split into tiles (Fourier) or bands (Direct) whose layout does not depend on
  * the number of threads, and every pixel's votes are summed in the same order, so the result is

@@ -80,8 +80,8 @@ void FirstHarmonic(const cv::Mat& F0, const cv::Mat& W0, const cv::Mat& W2, floa
     for (int u = 1; u < pairedEnd; ++u)
     {
       const float fr = F[2 * u], fi = -F[2 * u + 1]; // conj
-      Zm[fw - u] = cfloat(c1 * (fr * Wb[2 * u] - fi * Wb[2 * u + 1]),
-        c1 * (fr * Wb[2 * u + 1] + fi * Wb[2 * u]));
+      Zm[fw - u] = cfloat(
+        c1 * (fr * Wb[2 * u] - fi * Wb[2 * u + 1]), c1 * (fr * Wb[2 * u + 1] + fi * Wb[2 * u]));
     }
   }
 }
@@ -94,8 +94,8 @@ void FirstHarmonic(const cv::Mat& F0, const cv::Mat& W0, const cv::Mat& W2, floa
 //   Z(−ω)  += cZp F(−ω) Wp + cZm conj(F(ω) Wm)
 // One pass over the accumulators per harmonic; F(−ω) and Z(−ω) of a row are gathered into /
 // scattered from reversed copies, so that the main loop runs straight and vectorises.
-void AccumulateHarmonic(const cv::Mat& Fk, const cv::Mat& Wu, const cv::Mat& Wp,
-  const cv::Mat& Wm, float cU, float cZp, float cZm, TileBuffers& b)
+void AccumulateHarmonic(const cv::Mat& Fk, const cv::Mat& Wu, const cv::Mat& Wp, const cv::Mat& Wm,
+  float cU, float cZp, float cZm, TileBuffers& b)
 {
   const int fh = Fk.rows, fw = Fk.cols, hw = HalfWidth(fw);
   b.MirrorF.resize(hw);

@@ -134,7 +134,9 @@ void BM_CoreSaliency(benchmark::State& state)
     state.counters["tile FFT"] = double(stats.TileFFTWidth); // × TileFFTHeight, printed below
     state.counters["tile FFT rows"] = double(stats.TileFFTHeight);
   }
-  state.SetLabel(monocle::VotingMethodName(stats.MethodUsed));
+  state.SetLabel(stats.MethodUsed == monocle::VotingMethod::Fourier
+      ? std::string("Fourier ") + monocle::FourierInstructionSet()
+      : std::string(monocle::VotingMethodName(stats.MethodUsed)));
 }
 
 // The VTK filter on an in-memory vtkImageData (uint8 grey photo), as a pipeline runs it.
@@ -163,7 +165,9 @@ void BM_vtkMonocleSaliency(benchmark::State& state)
   for (auto _ : state)
   {
     filter->Modified();
-    filter->GetOutput()->ReleaseData(); // as a pipeline re-run: a new output every time
+    // As a pipeline re-run: the output emptied every time (the filter then writes into its
+    // previous arrays, which nothing else holds here).
+    filter->GetOutput()->ReleaseData();
     const auto t0 = Clock::now();
     filter->Update();
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -173,8 +177,9 @@ void BM_vtkMonocleSaliency(benchmark::State& state)
   state.counters["xDFT"] = perCall / Reference(threads);
   state.counters["ms"] = perCall * 1e3;
   state.counters["bytes/px"] = double(peak) / (double(Size) * Size) - outputBytes;
-  state.SetLabel(
-    filter->GetVotingMethodUsed() == vtkMonocleSaliency::FOURIER ? "Fourier" : "Direct");
+  state.SetLabel(filter->GetVotingMethodUsed() == vtkMonocleSaliency::FOURIER
+      ? std::string("Fourier ") + monocle::FourierInstructionSet()
+      : std::string("Direct"));
 }
 
 void SaliencyArguments(benchmark::internal::Benchmark* b)
