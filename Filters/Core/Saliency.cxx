@@ -171,13 +171,6 @@ void EigenRow(const float* u0, const float* zr, const float* zi, int zStride, in
   }
 }
 
-// Complex products written out: std::complex's operator* checks for infinities (a library call
-// per product without -ffast-math), and the spectra here are finite.
-inline cfloat Mul(cfloat a, cfloat b)
-{
-  return { a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real() };
-}
-
 // Tokens whose votes can reach `region`: inside region ⊕ R. `tokens` is sorted by (Y, X).
 std::vector<SaliencyToken> TokensNear(
   const std::vector<SaliencyToken>& tokens, const PixelRegion& region, int radius)
