@@ -89,6 +89,12 @@ void vtkMonocleSaliency::ReleaseWorkspace()
 }
 
 //------------------------------------------------------------------------------
+const char* vtkMonocleSaliency::GetFourierInstructionSet()
+{
+  return monocle::FourierInstructionSet();
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkMonocleSaliency::GetWorkspaceSize()
 {
   return static_cast<vtkIdType>(this->Workspace->GetBytes());

@@ -131,6 +131,13 @@ public:
   void ReleaseWorkspace();
   vtkIdType GetWorkspaceSize();
 
+  /**
+   * "AVX2" or "baseline": the instruction set the FOURIER method's tile work runs with on this
+   * processor (monocle::FourierInstructionSet in Filters/Core/Saliency.h). Both give the same
+   * field bit for bit; the environment variable MONOCLE_SALIENCY_BASELINE=1 forces "baseline".
+   */
+  static const char* GetFourierInstructionSet();
+
   ///@{
   /// About the last execution: tokens that voted, the method used (DIRECT or FOURIER), and how
   /// many NaN/Inf input pixels were replaced by 0.

@@ -335,6 +335,8 @@ TEST(vtkMonocleSaliency, ThreadsAndMethods)
     for (const char* name : Maps)
       EXPECT_EQ(RelativeDifference(one, two, name), 0.0) << name;
   }
+  const std::string isa = vtkMonocleSaliency::GetFourierInstructionSet();
+  EXPECT_TRUE(isa == "AVX2" || isa == "baseline") << isa;
   const auto direct = Saliency(photo, 6.0, vtkMonocleSaliency::DIRECT);
   const auto fourier = Saliency(photo, 6.0, vtkMonocleSaliency::FOURIER);
   EXPECT_LE(RelativeDifference(direct, fourier, "CurveSaliency"), 1e-3);

@@ -48,6 +48,10 @@ direct = vtk_to_numpy(s.GetOutput().GetPointData().GetArray("CurveSaliency")).re
 err = np.abs(direct - maps["CurveSaliency"]).max() / maps["CurveSaliency"].max()
 print("max |direct - fourier| / max =", err)
 assert err <= 1e-3
+# ... and the numpy views of the first run kept its values: a re-run writes into its previous
+# arrays only when nothing else holds them (the views do), else the two would be equal here.
+assert err > 0, "the Fourier maps were overwritten by the re-run"
+assert monocle.vtkMonocleSaliency.GetFourierInstructionSet() in ("AVX2", "baseline")
 print("PYTHON OK")
 
 # §2.2–2.3: the edge tracer on the same saliency, with clicks from Python.
