@@ -243,9 +243,9 @@ void VoteTile(const std::vector<SaliencyToken>& near, const PixelRegion& region,
   {
     const float* U0 = u0.ptr<float>(y);
     const cfloat* Z = b.Z.ptr<cfloat>(y);
-    const std::size_t row =
+    const std::size_t at =
       std::size_t(out.Y0 - region.Y0 + y) * region.Width + (out.X0 - region.X0);
     const float* z = reinterpret_cast<const float*>(Z); // std::complex is {re, im}
-    EigenRow(U0, z, z + 1, 2, out.Width, maps, row);
+    EigenRow(U0, z, z + 1, 2, out.Width, maps, at);
   }
 }
