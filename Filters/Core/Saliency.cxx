@@ -353,8 +353,8 @@ int HarmonicsNeeded(int n)
 std::size_t FourierBytes(const TilePlan& plan, int threads, int n)
 {
   const std::size_t cells = std::size_t(plan.FFTW) * plan.FFTH;
-  // per thread: token spectrum and Z (complex), U0's half-plane; shared: the kernels' half-planes
-  return cells * (std::size_t(threads) * (8 + 4 + 8) + std::size_t(HarmonicsNeeded(n)) * 4);
+  // per thread: token spectrum and Z (complex), U0's half-plane; shared: the kernels' quarters
+  return cells * (std::size_t(threads) * (8 + 4 + 8) + std::size_t(HarmonicsNeeded(n)) * 2);
 }
 
 // The tile layout must not depend on the number of threads (bit-identical results for any), so
@@ -411,6 +411,15 @@ int HalfWidth(int fw)
   return fw / 2 + 1;
 }
 
+// The kernel spectra are also conjugate-symmetric in v (ComputeKernelSpectra): only their rows
+// 0 .. fh/2 are kept, and row v of the half-plane is the stored row `KernelRow` names, conjugated
+// when `conjugate` is set.
+const cfloat* KernelRow(const cv::Mat& W, int v, int fh, bool& conjugate)
+{
+  conjugate = v > fh / 2;
+  return W.ptr<cfloat>(conjugate ? fh - v : v);
+}
+
 struct TileBuffers
 {
   cv::Mat Tokens; // f_k, then its spectrum F_k; at the end the real u0
@@ -462,7 +471,9 @@ namespace
 {
 // Kernel spectra W_j, j = 0, 2, ..., 2n+4, for the tile FFT size: w_j(d) = κ G(|d|) e^{ijφ(d)}
 // for 0 < |d| ≤ R, stored at d mod P. w_j is even (j is even), so W_j(−ω) = W_j(ω) and
-// W_{−j} = conj(W_j): only the half-plane u = 0 .. fw/2 is kept (HalfWidth columns). Tokens are
+// W_{−j} = conj(W_j): only the half-plane u = 0 .. fw/2 is kept (HalfWidth columns). And
+// w_j(x, −y) = conj(w_j(x, y)), so W_j(u, v) = conj(W_j(u, −v)): of that half-plane only the rows
+// v = 0 .. fh/2 are kept (KernelRow gives the others), a quarter of the spectrum. Tokens are
 // buffered at (pos − tile origin) mod P, so the tile's own pixels come out in the first rows of
 // the inverse transform; P ≥ T + 2R keeps the circular convolution free of wrap-around on them.
 std::vector<cv::Mat> ComputeKernelSpectra(double sigma, int radius, int n, int fw, int fh)
@@ -494,7 +505,7 @@ std::vector<cv::Mat> ComputeKernelSpectra(double sigma, int radius, int n, int f
     cfloat* d = w.ptr<cfloat>();
     pocketfft::c2c(baseline::FFTShape(fh, fw), baseline::FFTStride(w), baseline::FFTStride(w),
       { 0, 1 }, pocketfft::FORWARD, d, d, 1.f, 1);
-    spectra.push_back(w.colRange(0, HalfWidth(fw)).clone());
+    spectra.push_back(w(cv::Range(0, fh / 2 + 1), cv::Range(0, HalfWidth(fw))).clone());
   }
   return spectra;
 }

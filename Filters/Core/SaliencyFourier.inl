@@ -64,24 +64,27 @@ void FirstHarmonic(const cv::Mat& F0, const cv::Mat& W0, const cv::Mat& W2, floa
     const int vm = v == 0 ? 0 : fh - v;
     // std::complex<float> is {re, im}: the loops run on floats (GCC vectorises the first).
     const float* F = F0.ptr<float>(v);
-    const float* Wa = W0.ptr<float>(v);
-    const float* Wb = W2.ptr<float>(v);
+    bool conjugate;
+    const float* Wa = reinterpret_cast<const float*>(KernelRow(W0, v, fh, conjugate));
+    const float* Wb = reinterpret_cast<const float*>(KernelRow(W2, v, fh, conjugate));
+    const float s = conjugate ? -1.f : 1.f; // the kernels' imaginary parts' sign
     float* U = U0.ptr<float>(v);
     float* Zp = Z.ptr<float>(v);
     cfloat* Zm = Z.ptr<cfloat>(vm);
     for (int u = 0; u < hw; ++u)
     {
       const float fr = F[2 * u], fi = F[2 * u + 1];
-      U[2 * u] = c0 * (fr * Wa[2 * u] - fi * Wa[2 * u + 1]);
-      U[2 * u + 1] = c0 * (fr * Wa[2 * u + 1] + fi * Wa[2 * u]);
-      Zp[2 * u] = c1 * (fr * Wb[2 * u] - fi * Wb[2 * u + 1]);
-      Zp[2 * u + 1] = c1 * (fr * Wb[2 * u + 1] + fi * Wb[2 * u]);
+      const float ar = Wa[2 * u], ai = s * Wa[2 * u + 1], br = Wb[2 * u], bi = s * Wb[2 * u + 1];
+      U[2 * u] = c0 * (fr * ar - fi * ai);
+      U[2 * u + 1] = c0 * (fr * ai + fi * ar);
+      Zp[2 * u] = c1 * (fr * br - fi * bi);
+      Zp[2 * u + 1] = c1 * (fr * bi + fi * br);
     }
     for (int u = 1; u < pairedEnd; ++u)
     {
       const float fr = F[2 * u], fi = -F[2 * u + 1]; // conj
-      Zm[fw - u] = cfloat(
-        c1 * (fr * Wb[2 * u] - fi * Wb[2 * u + 1]), c1 * (fr * Wb[2 * u + 1] + fi * Wb[2 * u]));
+      const float br = Wb[2 * u], bi = s * Wb[2 * u + 1];
+      Zm[fw - u] = cfloat(c1 * (fr * br - fi * bi), c1 * (fr * bi + fi * br));
     }
   }
 }
@@ -107,9 +110,11 @@ void AccumulateHarmonic(const cv::Mat& Fk, const cv::Mat& Wu, const cv::Mat& Wp,
     const int vm = v == 0 ? 0 : fh - v;
     const cfloat* F = Fk.ptr<cfloat>(v);
     const cfloat* Fm = Fk.ptr<cfloat>(vm);
-    const cfloat* WU = Wu.ptr<cfloat>(v);
-    const cfloat* WP = Wp.ptr<cfloat>(v);
-    const cfloat* WM = Wm.ptr<cfloat>(v);
+    bool conjugate;
+    const cfloat* WU = KernelRow(Wu, v, fh, conjugate);
+    const cfloat* WP = KernelRow(Wp, v, fh, conjugate);
+    const cfloat* WM = KernelRow(Wm, v, fh, conjugate);
+    const float s = conjugate ? -1.f : 1.f; // the kernels' imaginary parts' sign
     cfloat* U = b.U0.ptr<cfloat>(v);
     cfloat* Zp = b.Z.ptr<cfloat>(v);
     cfloat* Zm = b.Z.ptr<cfloat>(vm);
@@ -127,7 +132,7 @@ void AccumulateHarmonic(const cv::Mat& Fk, const cv::Mat& Wu, const cv::Mat& Wp,
       // scalar loop below does the same for the rest of the row.
       using cv::v_float32x4;
       const v_float32x4 vU = cv::v_setall_f32(cU), vP = cv::v_setall_f32(cZp),
-                        vM = cv::v_setall_f32(cZm);
+                        vM = cv::v_setall_f32(cZm), vS = cv::v_setall_f32(s);
       for (; u + 4 <= hw; u += 4)
       {
         v_float32x4 ar, ai, mr, mi, p, q, pr, pi, nr, ni, ur, ui, zr, zi;
@@ -138,6 +143,9 @@ void AccumulateHarmonic(const cv::Mat& Fk, const cv::Mat& Wu, const cv::Mat& Wp,
         cv::v_load_deinterleave(reinterpret_cast<const float*>(WM + u), nr, ni);
         cv::v_load_deinterleave(reinterpret_cast<const float*>(U + u), ur, ui);
         cv::v_load_deinterleave(reinterpret_cast<const float*>(Zp + u), zr, zi);
+        q = q * vS;
+        pi = pi * vS;
+        ni = ni * vS;
         ur = ur + vU * (p * (ar + mr) - q * (ai + mi));
         ui = ui + vU * (p * (ai - mi) + q * (ar - mr));
         zr = zr + (vP * (ar * pr - ai * pi) + vM * (mr * nr - mi * ni));
@@ -160,11 +168,12 @@ void AccumulateHarmonic(const cv::Mat& Fk, const cv::Mat& Wu, const cv::Mat& Wp,
       for (; u < hw; ++u)
       {
         const float ar = A[2 * u], ai = A[2 * u + 1], mr = M[2 * u], mi = M[2 * u + 1];
-        const float p = Wu2[2 * u], q = Wu2[2 * u + 1];
+        const float p = Wu2[2 * u], q = s * Wu2[2 * u + 1];
         // a + conj m = (ar + mr) + i (ai − mi); i q (a − conj m) = −q (ai + mi) + i q (ar − mr)
         U2[2 * u] += cU * (p * (ar + mr) - q * (ai + mi));
         U2[2 * u + 1] += cU * (p * (ai - mi) + q * (ar - mr));
-        const float pr = Wp2[2 * u], pi = Wp2[2 * u + 1], nr = Wm2[2 * u], ni = Wm2[2 * u + 1];
+        const float pr = Wp2[2 * u], pi = s * Wp2[2 * u + 1], nr = Wm2[2 * u],
+                    ni = s * Wm2[2 * u + 1];
         // Z(ω) += cZp a Wp + cZm conj(m Wm);   Z(−ω) = cZp m Wp + cZm conj(a Wm)
         Z2[2 * u] += cZp * (ar * pr - ai * pi) + cZm * (mr * nr - mi * ni);
         Z2[2 * u + 1] += cZp * (ar * pi + ai * pr) - cZm * (mr * ni + mi * nr);
