@@ -66,22 +66,23 @@ double Normalisation(double sigma)
 }
 
 // atan2 to about 1e-6 rad, several times faster than std::atan2: the eigen pass runs it on every
-// pixel (a 7-term minimax polynomial of atan on [0, 1], then octant symmetry).
+// pixel (a 7-term minimax polynomial of atan on [0, 1], then octant symmetry). The coefficients,
+// highest degree first, are shared with the eigen pass's vector loop.
+constexpr float AtanCoefficients[] = { -0.0040540580f, 0.0218612288f, -0.0559098861f, 0.0964200441f,
+  -0.1390853351f, 0.1994653599f, -0.3332985605f };
+
 inline float FastAtan2(float y, float x)
 {
   const float ax = std::fabs(x), ay = std::fabs(y);
   const float mx = std::max(ax, ay), mn = std::min(ax, ay);
   const float a = mn / std::max(mx, std::numeric_limits<float>::min()); // atan2(0, 0) = 0
   const float s = a * a;
-  float r =
-    ((((((-0.0040540580f * s + 0.0218612288f) * s - 0.0559098861f) * s + 0.0964200441f) * s -
-        0.1390853351f) *
-         s +
-       0.1994653599f) *
-        s -
-      0.3332985605f) *
-      s * a +
-    a;
+  float r = AtanCoefficients[0];
+  for (int i = 1; i < 7; ++i)
+  {
+    r = r * s + AtanCoefficients[i];
+  }
+  r = r * s * a + a;
   r = ay > ax ? 1.57079637f - r : r;
   r = x < 0.f ? 3.14159274f - r : r;
   return y < 0.f ? -r : r;
@@ -108,23 +109,20 @@ void EigenRow(const float* u0, const float* zr, const float* zi, int zStride, in
                       tiny = cv::v_setall_f32(std::numeric_limits<float>::min()),
                       halfPi = cv::v_setall_f32(1.57079637f), pi = cv::v_setall_f32(3.14159274f),
                       piF = cv::v_setall_f32(static_cast<float>(M_PI));
-    const float poly[] = { -0.0040540580f, 0.0218612288f, -0.0559098861f, 0.0964200441f,
-      -0.1390853351f, 0.1994653599f, -0.3332985605f };
-    for (; x + 4 <= count; x += 4)
+    // The two layouts the callers have: {re, im} pairs, or separate arrays (the scalar loop
+    // handles any other).
+    const bool interleaved = zStride == 2 && zi == zr + 1;
+    for (; (interleaved || zStride == 1) && x + 4 <= count; x += 4)
     {
       v_float32x4 re, im;
-      if (zStride == 2 && zi == zr + 1)
+      if (interleaved)
       {
         cv::v_load_deinterleave(zr + 2 * x, re, im);
       }
-      else if (zStride == 1)
+      else
       {
         re = cv::v_load(zr + x);
         im = cv::v_load(zi + x);
-      }
-      else
-      {
-        break; // the scalar loop handles any other layout
       }
       const v_float32x4 u = cv::v_load(u0 + x);
       const v_float32x4 mag = cv::v_sqrt(re * re + im * im);
@@ -138,10 +136,10 @@ void EigenRow(const float* u0, const float* zr, const float* zi, int zStride, in
       const v_float32x4 ax = cv::v_abs(re), ay = cv::v_abs(im);
       const v_float32x4 a = cv::v_min(ax, ay) / cv::v_max(cv::v_max(ax, ay), tiny);
       const v_float32x4 s = a * a;
-      v_float32x4 r = cv::v_setall_f32(poly[0]);
+      v_float32x4 r = cv::v_setall_f32(AtanCoefficients[0]);
       for (int i = 1; i < 7; ++i)
       {
-        r = r * s + cv::v_setall_f32(poly[i]);
+        r = r * s + cv::v_setall_f32(AtanCoefficients[i]);
       }
       r = r * s * a + a;
       r = cv::v_select(ay > ax, halfPi - r, r);

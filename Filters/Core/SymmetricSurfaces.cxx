@@ -785,6 +785,11 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
   const P3 N = plane.Normal();
   for (std::size_t f = 0; f < surfaces.size(); ++f)
   {
+    const auto enclosesNothing = [&]()
+    {
+      return SymmetryError(
+        "surface " + std::to_string(surfaces[f].Id) + "'s curves do not enclose a region");
+    };
     std::vector<std::vector<P2>> pieces;
     for (int c : surfaces[f].Curves)
     {
@@ -800,8 +805,7 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     }
     if (polygon.size() < 3 || !(std::fabs(area) >= 0.25))
     {
-      throw SymmetryError(
-        "surface " + std::to_string(surfaces[f].Id) + "'s curves do not enclose a region");
+      throw enclosesNothing();
     }
     CDT cdt;
     std::vector<CDT::Vertex_handle> handles;
@@ -822,8 +826,7 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     {
       // all corners on one line (possible for a side parallel to the plane, which needs no
       // spread of known depths): no face to flood
-      throw SymmetryError(
-        "surface " + std::to_string(surfaces[f].Id) + "'s curves do not enclose a region");
+      throw enclosesNothing();
     }
     MarkNesting(cdt);
     if (surfaces[f].Quadric)
@@ -876,8 +879,7 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     }
     if (mesh.Triangles.empty())
     {
-      throw SymmetryError(
-        "surface " + std::to_string(surfaces[f].Id) + "'s curves do not enclose a region");
+      throw enclosesNothing();
     }
     // a (planar) surface across the symmetry plane (its normal ⟂ n) is its own mirror image
     const P3 sn = fits[f].Normal(polygon[0][0], polygon[0][1]);
