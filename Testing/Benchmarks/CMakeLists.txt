@@ -83,3 +83,23 @@ vtk_module_autoinit(TARGETS MonocleBenchmarkHover MODULES Monocle::Filters Monoc
 monocle_set_warnings(MonocleBenchmarkHover)
 add_test(NAME Benchmarks.Hover.Smoke COMMAND MonocleBenchmarkHover --benchmark_min_time=0.01)
 set_tests_properties(Benchmarks.Hover.Smoke PROPERTIES LABELS "benchmark;rendering" TIMEOUT 300)
+
+# The issue's whole-edge protocol on the BSDS500 photos of the shared data (skipped without them):
+# clicks per human edge, traced points on human boundaries, reproducibility, beside
+# IntelligentScissorsMB. The Goals test asserts the issue's goals (floors passed from here).
+add_executable(MonocleBenchmarkWholeEdges BenchmarkWholeEdges.cxx)
+target_link_libraries(MonocleBenchmarkWholeEdges PRIVATE Monocle::Core opencv_core opencv_imgproc
+  opencv_imgcodecs benchmark::benchmark)
+target_compile_definitions(MonocleBenchmarkWholeEdges PRIVATE
+  "MONOCLE_SHARED_DATA_DIR=\"${MONOCLE_SHARED_DATA_DIR}\"")
+monocle_set_warnings(MonocleBenchmarkWholeEdges)
+add_test(NAME Benchmarks.WholeEdges.Smoke
+  COMMAND MonocleBenchmarkWholeEdges --max-photos=1)
+set_tests_properties(Benchmarks.WholeEdges.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300
+  SKIP_RETURN_CODE 77)
+set(MONOCLE_WHOLE_EDGE_GOALS --max-median-clicks=1.5 --min-within-two=0.8 --min-on-boundary=0.95
+  --min-reproducible=0.9) # the issue's goals
+add_test(NAME Benchmarks.WholeEdges.Goals
+  COMMAND MonocleBenchmarkWholeEdges --check ${MONOCLE_WHOLE_EDGE_GOALS})
+set_tests_properties(Benchmarks.WholeEdges.Goals PROPERTIES LABELS "benchmark" TIMEOUT 300
+  SKIP_RETURN_CODE 77)
