@@ -63,6 +63,8 @@
 //   `_segments<k>` or `_boundaries` excluded) with its annotations `<stem>_segments<k>.png` in
 //   DIR2 (default DIR) — any BSDS-like folder (export a BSDS `.mat`'s groundTruth{k}.Segmentation
 //   to 16-bit PNGs).
+//   --overlays=DIR writes `<photo>_first_click.png` there: the human edges (green), what the first
+//   click traced (red), the first click (cyan circle), the clicks each edge needed (7 = "> 6").
 // Figures: RESULTS.md.
 #include "EdgeTracer.h"
 #include "Saliency.h"
@@ -123,6 +125,7 @@ struct Photo
 };
 
 std::vector<Photo> Photos;
+std::string OverlayDir; // --overlays=DIR
 
 bool Exists(const std::string& path)
 {
@@ -503,6 +506,9 @@ struct Figures
   std::size_t ScissorsTraced = 0, ScissorsPoints = 0, ScissorsOnBoundary = 0;
   std::vector<double> ScissorsMs;
   std::size_t Reproducible = 0;
+  std::vector<double> FirstCoverage; // share of the edge traced by the first click
+  std::vector<double> Distinct;      // distinct results of the 20 reproducibility clicks
+  std::size_t ReproducibilityRefused = 0, ReproducibilityClicksGiven = 0;
   std::size_t Edges = 0;
   std::map<std::string, int> Stops; // first-click diagnostics
 
@@ -520,6 +526,10 @@ struct Figures
     ScissorsOnBoundary += o.ScissorsOnBoundary;
     ScissorsMs.insert(ScissorsMs.end(), o.ScissorsMs.begin(), o.ScissorsMs.end());
     Reproducible += o.Reproducible;
+    FirstCoverage.insert(FirstCoverage.end(), o.FirstCoverage.begin(), o.FirstCoverage.end());
+    Distinct.insert(Distinct.end(), o.Distinct.begin(), o.Distinct.end());
+    ReproducibilityRefused += o.ReproducibilityRefused;
+    ReproducibilityClicksGiven += o.ReproducibilityClicksGiven;
     Edges = std::max(Edges, o.Edges); // set per photo; overall is recomputed
     for (const auto& s : o.Stops)
       Stops[s.first] += s.second;
@@ -627,9 +637,15 @@ Figures RunPerson(std::size_t index)
   f.Person = true;
   f.Edges = ph.Edges.size();
   cv::Mat mask(ph.H, ph.W, CV_8U);
+  cv::Mat overlay;
+  if (!OverlayDir.empty())
+    overlay = ph.Bgr * 0.4;
   for (std::size_t i = 0; i < ph.Edges.size(); ++i)
   {
     const HumanEdge& e = ph.Edges[i];
+    if (!overlay.empty())
+      for (const cv::Point& p : e.Pixels)
+        overlay.at<cv::Vec3b>(p) = { 0, 200, 0 };
     std::mt19937 random = Random(index, i, 0);
     std::vector<double> xy;
     cv::Point target = e.Pixels[e.Pixels.size() / 2];
@@ -646,18 +662,35 @@ Figures RunPerson(std::size_t index)
       const monocle::TraceResult r = TraceCurve(tracer, xy);
       f.Ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       if (clicks == 1)
+      {
         FirstClickStops(tracer, ph, e, r, f.Stops);
+        if (!overlay.empty())
+        {
+          for (const cv::Point2d& p : Points(r))
+            overlay.at<cv::Vec3b>(int(std::lround(p.y)), int(std::lround(p.x))) = { 0, 0, 255 };
+          cv::circle(
+            overlay, { int(std::lround(c.x)), int(std::lround(c.y)) }, 3, cv::Scalar(255, 255, 0));
+        }
+      }
       traced = Points(r);
       Stamp(mask, traced, Tolerance);
-      done = Covered(e, mask) >= TracedShare;
+      const double covered = Covered(e, mask);
+      if (clicks == 1)
+        f.FirstCoverage.push_back(covered);
+      done = covered >= TracedShare;
       if (!done)
         target = LongestUntracedMiddle(e, mask);
     }
     f.Clicks.push_back(done ? clicks : MaximumClicks + 1);
+    if (!overlay.empty())
+      cv::putText(overlay, std::to_string(int(f.Clicks.back())), e.Pixels[e.Pixels.size() / 2],
+        cv::FONT_HERSHEY_PLAIN, 0.8, cv::Scalar(255, 255, 255));
     f.Points += traced.size();
     for (const cv::Point2d& p : traced)
       f.OnBoundary += NearBoundary(ph.AnyBoundary, p.x, p.y, BoundaryRadius);
   }
+  if (!overlay.empty())
+    cv::imwrite(OverlayDir + "/" + ph.Name + "_first_click.png", overlay);
   return f;
 }
 
@@ -712,20 +745,22 @@ Figures RunReproducibility(std::size_t index)
     const HumanEdge& e = ph.Edges[i];
     std::mt19937 random = Random(index, i, 1);
     std::uniform_int_distribution<std::size_t> along(e.Pixels.size() / 4, 3 * e.Pixels.size() / 4);
-    std::vector<std::pair<double, double>> first;
-    bool same = true;
-    for (int k = 0; k < ReproducibilityClicks && same; ++k)
+    std::vector<std::vector<std::pair<double, double>>> results;
+    for (int k = 0; k < ReproducibilityClicks; ++k)
     {
       const cv::Point2d c = Near(e.Pixels[along(random)], ReproducibilityRadius, random);
       std::vector<std::pair<double, double>> set;
       for (const cv::Point2d& p : Points(TraceCurve(tracer, { c.x, c.y })))
         set.emplace_back(p.x, p.y);
       std::sort(set.begin(), set.end());
-      if (k == 0)
-        first = std::move(set);
-      else
-        same = set == first;
+      f.ReproducibilityRefused += set.empty();
+      ++f.ReproducibilityClicksGiven;
+      results.push_back(std::move(set));
     }
+    std::sort(results.begin(), results.end());
+    const std::size_t distinct = std::unique(results.begin(), results.end()) - results.begin();
+    f.Distinct.push_back(double(distinct));
+    const bool same = distinct == 1;
     f.Reproducible += same;
   }
   return f;
@@ -802,6 +837,18 @@ void PrintTable()
          "(segment files), ms per click (median, p95), IntelligentScissorsMB from the edge's two "
          "ends (share traced, its points on a boundary, ms per path), share of edges whose 20 "
          "single clicks gave one identical result\n";
+  if (all.Person)
+    out << "share of an edge traced by the first click: median "
+        << Percent(Median(all.FirstCoverage)) << ", p25 "
+        << Percent(Percentile(all.FirstCoverage, 0.25)) << ", p75 "
+        << Percent(Percentile(all.FirstCoverage, 0.75)) << "\n";
+  if (all.Reproducibility)
+    out << "reproducibility: distinct results of 20 clicks per edge: median "
+        << Median(all.Distinct) << ", max " << Percentile(all.Distinct, 1.0) << "; refused clicks "
+        << Percent(all.ReproducibilityClicksGiven
+               ? double(all.ReproducibilityRefused) / all.ReproducibilityClicksGiven
+               : 0)
+        << "\n";
   if (!all.Stops.empty())
   {
     out << "first-click stops (per edge end, or per refused click):\n";
@@ -824,6 +871,7 @@ void BM_WholeEdges(benchmark::State& state)
   state.counters["on_boundary"] = all.OnBoundaryShare();
   state.counters["median_ms"] = Median(all.Ms);
   state.counters["p95_ms"] = Percentile(all.Ms, 0.95);
+  state.counters["first_click_coverage"] = Median(all.FirstCoverage);
 }
 
 void BM_IntelligentScissors(benchmark::State& state)
@@ -841,7 +889,9 @@ void BM_Reproducibility(benchmark::State& state)
 {
   for (auto _ : state)
     Run(RunReproducibility);
-  state.counters["reproducible"] = Overall().ReproducibleShare();
+  const Figures all = Overall();
+  state.counters["reproducible"] = all.ReproducibleShare();
+  state.counters["median_distinct"] = Median(all.Distinct);
 }
 
 bool Option(const std::string& arg, const std::string& name, std::string* value)
@@ -866,6 +916,8 @@ int main(int argc, char** argv)
     if (arg == "--check")
       check = true;
     else if (Option(arg, "--photos", &photos) || Option(arg, "--annotations", &annotations))
+      continue;
+    else if (Option(arg, "--overlays", &OverlayDir))
       continue;
     else if (Option(arg, "--max-photos", &value))
       maxPhotos = std::atoi(value.c_str());
