@@ -808,8 +808,8 @@ void PrintTable()
     if (f.Person)
       out << std::setw(8) << f.MedianClicks() << std::setw(8) << Percent(f.OneClick())
           << std::setw(7) << Percent(f.WithinTwo()) << std::setw(7) << Percent(f.OverSix())
-          << std::setw(10) << Percent(f.OnBoundaryShare()) << std::setw(9) << Median(f.Ms)
-          << std::setw(8) << Percentile(f.Ms, 0.95);
+          << std::setw(10) << Percent(f.OnBoundaryShare()) << std::setprecision(2) << std::setw(9)
+          << Median(f.Ms) << std::setw(8) << Percentile(f.Ms, 0.95) << std::setprecision(1);
     else
       out << std::setw(8) << "-" << std::setw(8) << "-" << std::setw(7) << "-" << std::setw(7)
           << "-" << std::setw(10) << "-" << std::setw(9) << "-" << std::setw(8) << "-";
