@@ -832,6 +832,17 @@ void PrintTable()
   }
   const Figures all = Overall();
   row("all", all);
+  std::vector<double> lengths;
+  int closed = 0;
+  for (const Photo& ph : Photos)
+    for (const HumanEdge& e : ph.Edges)
+    {
+      lengths.push_back(double(e.Pixels.size()));
+      closed += e.Closed;
+    }
+  out << "human edges: " << lengths.size() << " (" << closed << " closed), length median "
+      << Median(lengths) << " px, range " << Percentile(lengths, 0) << "-" << Percentile(lengths, 1)
+      << " px\n";
   out << "columns: clicks per edge (median, '> 6' counted as 7; share traced with 1 click, with "
          "<= 2, not traced after 6), traced points within 2 px of any annotator's boundary "
          "(segment files), ms per click (median, p95), IntelligentScissorsMB from the edge's two "
