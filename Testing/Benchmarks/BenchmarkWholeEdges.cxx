@@ -389,7 +389,10 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
   return true;
 }
 
-// The clicks of one curve, traced: the adapter the simulated person is written against.
+// The clicks of one curve, traced: the adapter the simulated person is written against. Until
+// EdgeTracer has TraceSeeds(xy, curveIds), the clicks are traced as independent seeds and what is
+// traced is the union of their edges; with it, this becomes
+// `tracer.TraceSeeds(xy, std::vector<int>(xy.size() / 2, 0))` (one curve, id 0).
 monocle::TraceResult TraceCurve(const monocle::EdgeTracer& tracer, const std::vector<double>& xy)
 {
   return tracer.TraceSeeds(xy);
@@ -667,7 +670,8 @@ Figures RunPerson(std::size_t index)
         if (!overlay.empty())
         {
           for (const cv::Point2d& p : Points(r))
-            overlay.at<cv::Vec3b>(int(std::lround(p.y)), int(std::lround(p.x))) = { 0, 0, 255 };
+            overlay.at<cv::Vec3b>(std::clamp(int(std::lround(p.y)), 0, ph.H - 1),
+              std::clamp(int(std::lround(p.x)), 0, ph.W - 1)) = { 0, 0, 255 };
           cv::circle(
             overlay, { int(std::lround(c.x)), int(std::lround(c.y)) }, 3, cv::Scalar(255, 255, 0));
         }
