@@ -5,6 +5,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
@@ -211,15 +212,37 @@ int vtkMonocleEdgeTracer::RequestData(
   const double oz = origin[2] + ext[4] * spacing[2];
 
   std::vector<double> seeds;
+  std::vector<int> curveIds; // one per seed, −1: a curve of its own (empty: no CurveId at all)
   if (seedSet && seedSet->GetPoints())
   {
+    vtkDataArray* ids = seedSet->GetPointData()->GetArray("CurveId");
+    if (ids && ids->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro("The seeds' CurveId array must have one component, not "
+        << ids->GetNumberOfComponents() << ".");
+      return 0;
+    }
     for (vtkIdType i = 0; i < seedSet->GetNumberOfPoints(); ++i)
     {
       double p[3];
       seedSet->GetPoint(i, p);
       seeds.push_back(p[0]);
       seeds.push_back(p[1]);
+      if (ids)
+      {
+        const double id = ids->GetTuple1(i);
+        if (!std::isfinite(id) || id > VTK_INT_MAX || id < VTK_INT_MIN)
+        {
+          vtkErrorMacro("Seed " << i << " has the CurveId " << id << ", not an integer.");
+          return 0;
+        }
+        curveIds.push_back(static_cast<int>(std::floor(id)));
+      }
     }
+  }
+  if (!curveIds.empty())
+  {
+    curveIds.resize(curveIds.size() + this->SeedPoints.size() / 2, -1);
   }
   seeds.insert(seeds.end(), this->SeedPoints.begin(), this->SeedPoints.end());
   std::vector<double> pixels(seeds.size());
@@ -240,7 +263,7 @@ int vtkMonocleEdgeTracer::RequestData(
   try
   {
     const monocle::EdgeTracer tracer(view, parameters);
-    result = tracer.TraceSeeds(pixels);
+    result = tracer.TraceSeeds(pixels, curveIds);
   }
   catch (const std::exception& e)
   {
@@ -266,6 +289,8 @@ int vtkMonocleEdgeTracer::RequestData(
   closed->SetName("Closed");
   vtkNew<vtkFloatArray> meanSaliency;
   meanSaliency->SetName("MeanSaliency");
+  vtkNew<vtkIntArray> curveIdArray;
+  curveIdArray->SetName("CurveId");
   vtkNew<vtkIdTypeArray> startJunction, endJunction;
   startJunction->SetName("StartJunction");
   endJunction->SetName("EndJunction");
@@ -307,6 +332,8 @@ int vtkMonocleEdgeTracer::RequestData(
     }
     lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
     seedIds->InsertNextValue(firstSeed[e]);
+    curveIdArray->InsertNextValue(
+      curveIds.empty() || firstSeed[e] < 0 ? -1 : curveIds[static_cast<std::size_t>(firstSeed[e])]);
     closed->InsertNextValue(edge.Closed ? 1 : 0);
     meanSaliency->InsertNextValue(static_cast<float>(edge.MeanSaliency));
     startJunction->InsertNextValue(edge.StartJunction);
@@ -319,6 +346,7 @@ int vtkMonocleEdgeTracer::RequestData(
   edges->GetPointData()->AddArray(pixelIndex);
   edges->GetPointData()->SetActiveScalars("Saliency");
   edges->GetCellData()->AddArray(seedIds);
+  edges->GetCellData()->AddArray(curveIdArray);
   edges->GetCellData()->AddArray(closed);
   edges->GetCellData()->AddArray(meanSaliency);
   edges->GetCellData()->AddArray(startJunction);

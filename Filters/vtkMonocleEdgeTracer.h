@@ -10,12 +10,20 @@
  * be given as a list (AddSeedPoint / SetSeedPoints, the ParaView "Seed Points" property); the
  * points of input 1 come first, then the list. A seed's id is its index in that order.
  *
+ * Curves of several clicks: when input 1 has a point-data array `CurveId` (one component,
+ * integers), its seeds with the same CurveId value (≥ 0) form one curve, from its clicks in
+ * point order — the first traced to its stops, each further one joined to the nearer end by the
+ * minimal path along the saliency crest and grown on past it (Filters/Core/EdgeTracer.h); seeds
+ * with a negative CurveId, and the seed list, are one-click curves. Without the array every seed
+ * is a one-click curve (seeds on the same crest share one edge).
+ *
  * Output 0 (vtkPolyData, "Edges"): one polyline cell per distinct traced edge (seeds on the same
  * crest share one; a closed edge repeats its first point at the end), points at the sub-pixel
  * crest positions in world coordinates, canonically ordered (see Filters/Core/EdgeTracer.h).
  *   point data  `Tangent` (unit, 3 components, along the chain), `Saliency` (CurveSaliency),
  *               `PixelIndex` (2 ints: the integer pixel chain i, j)
- *   cell data   `SeedId` (the first seed giving the edge), `Closed` (0/1), `MeanSaliency`,
+ *   cell data   `SeedId` (the first seed giving the edge), `CurveId` (its seeds' CurveId, −1 for
+ *               one-click curves), `Closed` (0/1), `MeanSaliency`,
  *               `StartJunction`, `EndJunction` (ids of output 1's junctions, −1 for a free end)
  *   field data  `SeedEdgeIds` (per seed: its edge's cell id, or −1 if refused),
  *               `RefusedSeedIds` and `RefusedSeedReasons` (why each refused seed was refused)

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <map>
+#include <queue>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -31,6 +33,8 @@ constexpr int NeighbourX[8] = { 1, 1, 0, -1, -1, -1, 0, 1 };
 constexpr int NeighbourY[8] = { 0, 1, 1, 1, 0, -1, -1, -1 };
 // A candidate must lie ahead: its step within 70° of the oriented tangent.
 const double AheadCosine = std::cos(70.0 * M_PI / 180.0);
+// A step keeps the chain's course when it is within 50° of it.
+const double SmoothStepCosine = std::cos(50.0 * M_PI / 180.0);
 // A closed curve: the chain returns next to its first pixel after at least this many pixels.
 constexpr std::size_t MinimumLoop = 8;
 
@@ -87,6 +91,14 @@ EdgeTracer::EdgeTracer(const SaliencyView& view, const EdgeTracerParameters& par
   if (!(p.MaximumTurn > 0 && p.MaximumTurn <= 90))
   {
     throw EdgeTracerError("MaximumTurn must be in (0, 90] degrees");
+  }
+  if (!(p.BridgeLength >= 0 && p.BridgeLength <= 100))
+  {
+    throw EdgeTracerError("BridgeLength must be in [0, 100] pixels");
+  }
+  if (!(p.BridgeAngle > 0 && p.BridgeAngle <= 60))
+  {
+    throw EdgeTracerError("BridgeAngle must be in (0, 60] degrees");
   }
   if (p.MaximumLength < 2)
   {
@@ -197,16 +209,28 @@ bool EdgeTracer::FindEdge(double x, double y, int* crestX, int* crestY, std::str
   const int y0 = std::max(0, int(std::floor(y - r))),
             y1 = std::min(this->View.Height - 1, int(std::ceil(y + r)));
   int cx = -1, cy = -1;
-  double bestDistance = radius;
+  double bestDistance = radius + 1.0;
   float bestSaliency = -1;
   for (int qy = y0; qy <= y1; ++qy)
   {
     for (int qx = x0; qx <= x1; ++qx)
     {
-      const double d = std::hypot(qx - x, qy - y);
-      if (d > bestDistance + 1e-12 || !this->IsCrest(qx, qy) || this->IsBlocked(qx, qy))
+      double d = std::hypot(qx - x, qy - y);
+      if (d > radius + 1e-12 || !this->IsCrest(qx, qy))
       {
-        continue; // pixels at junctions are where edges end, not edge points
+        continue;
+      }
+      if (this->IsBlocked(qx, qy))
+      {
+        if (this->Parameters.BridgeLength <= 0)
+        {
+          continue; // pixels at junctions are where edges end, not edge points
+        }
+        d += 1.0; // growth crosses junctions where the curve goes on: a pixel off them is better
+      }
+      if (d > bestDistance + 1e-12)
+      {
+        continue;
       }
       const float cs = this->At(this->View.CurveSaliency, qx, qy);
       if (d < bestDistance - 1e-12 || cs > bestSaliency)
@@ -243,6 +267,81 @@ struct Growth
 };
 } // namespace
 
+// The chain's own direction over its last few pixels (the Orientation map of a textured edge
+// wobbles by tens of degrees from pixel to pixel; the chain's course does not).
+static bool ChainDirection(
+  const std::vector<Pixel>& pixels, int startX, int startY, double* dx, double* dy)
+{
+  constexpr std::size_t Span = 6;
+  if (pixels.empty())
+  {
+    return false;
+  }
+  const Pixel& last = pixels.back();
+  const Pixel first =
+    pixels.size() > Span ? pixels[pixels.size() - 1 - Span] : Pixel(startX, startY);
+  const double ux = last.first - first.first, uy = last.second - first.second;
+  const double length = std::hypot(ux, uy);
+  if (length < 2.5)
+  {
+    return false;
+  }
+  *dx = ux / length;
+  *dy = uy / length;
+  return true;
+}
+
+// §2.3 beyond the paper: where growth would stop (a junction, a corner or a crest that fades),
+// the crest pixel that continues the curve smoothly, within BridgeLength pixels ahead: nearest
+// first, within BridgeAngle of the course both in position and in Orientation, at most
+// 1 + r·tan(BridgeAngle)/2 pixels aside. None where curves really meet (an L, the stem of a T,
+// the end of an edge).
+static bool FindContinuation(const EdgeTracer& tracer, const SaliencyView& view,
+  const EdgeTracerParameters& p, int cx, int cy, double dx, double dy,
+  const std::unordered_set<std::int64_t>& visited, int* qx, int* qy)
+{
+  const int reach = int(std::ceil(p.BridgeLength));
+  const double cosine = std::cos(p.BridgeAngle * M_PI / 180.0);
+  const double slope = 0.5 * std::tan(p.BridgeAngle * M_PI / 180.0);
+  double best = 1e30;
+  for (int oy = -reach; oy <= reach; ++oy)
+  {
+    for (int ox = -reach; ox <= reach; ++ox)
+    {
+      const double r = std::hypot(double(ox), double(oy));
+      if (r < 1.5 || r > p.BridgeLength)
+      {
+        continue;
+      }
+      const double along = (ox * dx + oy * dy) / r;
+      const double aside = std::fabs(ox * dy - oy * dx);
+      if (along < cosine || aside > 1.0 + slope * r)
+      {
+        continue;
+      }
+      const int x = cx + ox, y = cy + oy;
+      if (x < 0 || y < 0 || x >= view.Width || y >= view.Height || visited.count(Key(x, y)) ||
+        !tracer.IsCrest(x, y))
+      {
+        continue;
+      }
+      const double theta = view.Orientation[std::size_t(y) * view.Width + x];
+      if (std::fabs(std::cos(theta) * dx + std::sin(theta) * dy) < cosine)
+      {
+        continue;
+      }
+      const double score = r + 2.0 * aside;
+      if (score < best)
+      {
+        best = score;
+        *qx = x;
+        *qy = y;
+      }
+    }
+  }
+  return best < 1e30;
+}
+
 // Grows from (x, y) in the direction (tx, ty); pixels in `visited` are never entered (the start
 // pixel is there: returning next to it closes the curve).
 static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
@@ -253,6 +352,40 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
   const double maximumTurn = p.MaximumTurn * M_PI / 180.0;
   int cx = x, cy = y;
   int bx = x, by = y; // the pixel before the current one (the start pixel at first)
+  // Crosses to a continuation found past a stop: the straight pixels up to it join the chain.
+  const auto bridge = [&](Stop* stop) -> bool
+  {
+    double dx, dy;
+    if (p.BridgeLength <= 0 || !ChainDirection(g.Pixels, x, y, &dx, &dy))
+    {
+      return false;
+    }
+    int qx = cx, qy = cy;
+    if (!FindContinuation(tracer, view, p, cx, cy, dx, dy, visited, &qx, &qy))
+    {
+      return false;
+    }
+    const int steps = std::max(std::abs(qx - cx), std::abs(qy - cy));
+    for (int k = 1; k <= steps; ++k)
+    {
+      const int px = cx + int(std::lround(double(k) * (qx - cx) / steps));
+      const int py = cy + int(std::lround(double(k) * (qy - cy) / steps));
+      if (visited.count(Key(px, py)))
+      {
+        continue; // the straight line grazes the chain (never its start: it is behind)
+      }
+      g.Pixels.emplace_back(px, py);
+      visited.insert(Key(px, py));
+    }
+    bx = g.Pixels.size() >= 2 ? g.Pixels[g.Pixels.size() - 2].first : cx;
+    by = g.Pixels.size() >= 2 ? g.Pixels[g.Pixels.size() - 2].second : cy;
+    cx = qx;
+    cy = qy;
+    tx = dx;
+    ty = dy;
+    *stop = Stop();
+    return true;
+  };
   for (;;)
   {
     if (int(already + g.Pixels.size()) >= p.MaximumLength)
@@ -330,6 +463,10 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
             }
           }
         }
+        if (bridge(&g.End))
+        {
+          continue;
+        }
       }
       break;
     }
@@ -345,8 +482,21 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
     const double thetaB = view.Orientation[std::size_t(by) * view.Width + bx];
     const double turn = std::acos(std::min(
       1.0, std::fabs(std::cos(thetaN) * std::cos(thetaB) + std::sin(thetaN) * std::sin(thetaB))));
-    const bool junction = tracer.IsBlocked(nx, ny) || turn > maximumTurn;
+    bool junction = tracer.IsBlocked(nx, ny) || turn > maximumTurn;
     const int jx = nx, jy = ny;
+    if (junction && !closes && p.BridgeLength > 0)
+    {
+      // Through a junction where this curve continues smoothly (the bar of a T, an X, a kink of
+      // the Orientation map on a textured edge): the next pixel keeps the chain's course, in
+      // position and in Orientation. Curves that really meet (an L, a Y, the stem of a T) do not.
+      double dx = tx, dy = ty;
+      ChainDirection(g.Pixels, x, y, &dx, &dy);
+      const double step =
+        (NeighbourX[bestK] * dx + NeighbourY[bestK] * dy) / ((bestK % 2) ? M_SQRT2 : 1.0);
+      junction = !(step >= SmoothStepCosine &&
+        std::fabs(std::cos(thetaN) * dx + std::sin(thetaN) * dy) >=
+          std::cos(p.BridgeAngle * M_PI / 180.0));
+    }
     if (junction)
     {
       if (closes)
@@ -357,6 +507,10 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
       g.End.AtJunction = true;
       g.End.X = jx;
       g.End.Y = jy;
+      if (bridge(&g.End))
+      {
+        continue;
+      }
       break;
     }
     g.Pixels.emplace_back(nx, ny);
@@ -381,6 +535,12 @@ void EdgeTracer::Refine(EdgePoint& q) const
   const double curvature = a - 2 * b + c;
   double offset = curvature < 0 ? 0.5 * (a - c) / curvature : 0.0;
   offset = std::min(0.5, std::max(-0.5, offset));
+  if (!std::isfinite(offset) || !std::isfinite(nx) || !std::isfinite(ny))
+  {
+    // a pixel crossed to a continuation need not be a crest pixel of a sane field
+    offset = 0;
+    nx = ny = 0;
+  }
   q.SubX = q.X + offset * nx;
   q.SubY = q.Y + offset * ny;
   q.Saliency = static_cast<float>(b);
@@ -444,7 +604,7 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
     *ty = std::sin(theta);
   };
 
-  if (this->IsBlocked(x, y))
+  if (p.BridgeLength <= 0 && this->IsBlocked(x, y))
   {
     throw EdgeTracerError("(" + std::to_string(x) + ", " + std::to_string(y) +
       ") is at a junction: an edge starts from one of its own pixels");
@@ -491,8 +651,9 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
     {
       const bool front = !Smaller(chain.back(), chain.front());
       start = front ? chain.front() : chain.back();
-      const Pixel& towards =
-        chain.size() > 1 ? (front ? chain[1] : chain[chain.size() - 2]) : start;
+      // the chain's course over its first pixels (one step is a poor guide on a zigzag crest)
+      const std::size_t ahead = std::min<std::size_t>(6, chain.size() - 1);
+      const Pixel& towards = front ? chain[ahead] : chain[chain.size() - 1 - ahead];
       dx = towards.first - start.first;
       dy = towards.second - start.second;
       if (dx == 0 && dy == 0)
@@ -507,6 +668,12 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
     retraced.insert(retraced.end(), again.Pixels.begin(), again.Pixels.end());
     endStop = again.End;
     const bool stable = retraced == chain && again.Closed == closed;
+    if (!stable && !closed && !again.Closed && retraced.size() < chain.size())
+    {
+      // The growth from this end stopped sooner than the one that reached it (a crossing is
+      // judged on the course so far): the longer chain stands, its ends as found.
+      break;
+    }
     chain.swap(retraced);
     closed = again.Closed;
     if (closed)
@@ -545,12 +712,117 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
 
 TraceResult EdgeTracer::TraceSeeds(const std::vector<double>& xy) const
 {
+  return this->TraceSeeds(xy, {});
+}
+
+std::vector<std::pair<int, int>> EdgeTracer::MinimalPath(int x0, int y0, int x1, int y1) const
+{
+  const int w = this->View.Width, h = this->View.Height;
+  if (x0 < 0 || y0 < 0 || x1 < 0 || y1 < 0 || x0 >= w || x1 >= w || y0 >= h || y1 >= h)
+  {
+    throw EdgeTracerError("MinimalPath: a pixel is outside the saliency field");
+  }
+  const double distance = std::hypot(double(x1 - x0), double(y1 - y0));
+  const int margin = int(std::ceil(std::max(10.0, 0.5 * distance)));
+  const int bx0 = std::max(0, std::min(x0, x1) - margin),
+            bx1 = std::min(w - 1, std::max(x0, x1) + margin);
+  const int by0 = std::max(0, std::min(y0, y1) - margin),
+            by1 = std::min(h - 1, std::max(y0, y1) + margin);
+  const int bw = bx1 - bx0 + 1, bh = by1 - by0 + 1;
+  const std::size_t cells = std::size_t(bw) * bh;
+  // Per-pixel cost and crest flag, once.
+  std::vector<float> base(cells);
+  std::vector<float> salient(cells);
+  for (int y = by0; y <= by1; ++y)
+  {
+    for (int x = bx0; x <= bx1; ++x)
+    {
+      float cs = this->At(this->View.CurveSaliency, x, y);
+      cs = std::isfinite(cs) ? std::min(1.f, std::max(0.f, cs)) : 0.f;
+      const std::size_t k = std::size_t(y - by0) * bw + (x - bx0);
+      base[k] = 0.02f + (1.f - cs) * (1.f - cs) + (this->IsCrest(x, y) ? 0.f : 0.5f);
+      salient[k] = 0.5f * cs;
+    }
+  }
+  std::vector<double> cost(cells, std::numeric_limits<double>::infinity());
+  std::vector<int> from(cells, -1);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  const int start = (y0 - by0) * bw + (x0 - bx0), goal = (y1 - by0) * bw + (x1 - bx0);
+  cost[start] = 0;
+  queue.emplace(0.0, start);
+  double stepAngle[8][2];
+  for (int k = 0; k < 8; ++k)
+  {
+    const double len = (k % 2) ? M_SQRT2 : 1.0;
+    stepAngle[k][0] = NeighbourX[k] / len;
+    stepAngle[k][1] = NeighbourY[k] / len;
+  }
+  while (!queue.empty())
+  {
+    const auto [c, k] = queue.top();
+    queue.pop();
+    if (c > cost[k])
+    {
+      continue;
+    }
+    if (k == goal)
+    {
+      break;
+    }
+    const int x = k % bw, y = k / bw;
+    for (int n = 0; n < 8; ++n)
+    {
+      const int qx = x + NeighbourX[n], qy = y + NeighbourY[n];
+      if (qx < 0 || qy < 0 || qx >= bw || qy >= bh)
+      {
+        continue;
+      }
+      const int q = qy * bw + qx;
+      const double theta = this->At(this->View.Orientation, qx + bx0, qy + by0);
+      double agreement =
+        std::fabs(std::cos(theta) * stepAngle[n][0] + std::sin(theta) * stepAngle[n][1]);
+      if (!std::isfinite(agreement))
+      {
+        agreement = 0;
+      }
+      const double step = ((n % 2) ? M_SQRT2 : 1.0) * (base[q] + salient[q] * (1.0 - agreement));
+      if (c + step < cost[q])
+      {
+        cost[q] = c + step;
+        from[q] = k;
+        queue.emplace(cost[q], q);
+      }
+    }
+  }
+  std::vector<std::pair<int, int>> path;
+  for (int k = goal; k >= 0; k = from[k])
+  {
+    path.emplace_back(k % bw + bx0, k / bw + by0);
+    if (k == start)
+    {
+      break;
+    }
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+TraceResult EdgeTracer::TraceSeeds(
+  const std::vector<double>& xy, const std::vector<int>& curveIds) const
+{
   if (xy.size() % 2)
   {
     throw EdgeTracerError("seeds must be x y pairs (an odd number of values was given)");
   }
+  if (!curveIds.empty() && curveIds.size() != xy.size() / 2)
+  {
+    throw EdgeTracerError("one curve id per seed is needed: " + std::to_string(xy.size() / 2) +
+      " seeds, " + std::to_string(curveIds.size()) + " curve ids");
+  }
   TraceResult result;
-  std::unordered_map<std::int64_t, int> owner; // crest pixel -> edge
+  result.Seeds.resize(xy.size() / 2);
+  std::unordered_map<std::int64_t, int> owner; // crest pixel -> one-click edge
   const double r = this->Parameters.JunctionRadius;
   const auto junctionAt = [&](int sx, int sy)
   {
@@ -591,42 +863,112 @@ TraceResult EdgeTracer::TraceSeeds(const std::vector<double>& xy) const
     result.Junctions.push_back(junction);
     return int(result.Junctions.size() - 1);
   };
-
-  for (std::size_t s = 0; s < xy.size() / 2; ++s)
+  // Adds an edge with its end stops (junction pixels or −1); returns its index.
+  const auto addEdge = [&](TracedEdge edge, const int stops[4])
   {
-    SeedResult seed;
+    const int id = int(result.Edges.size());
+    if (stops[0] >= 0)
+    {
+      edge.StartJunction = junctionAt(stops[0], stops[1]);
+      result.Junctions[edge.StartJunction].Edges.push_back(id);
+    }
+    if (stops[2] >= 0)
+    {
+      edge.EndJunction = junctionAt(stops[2], stops[3]);
+      result.Junctions[edge.EndJunction].Edges.push_back(id);
+    }
+    result.Edges.push_back(std::move(edge));
+    return id;
+  };
+  // Snaps seed s; false (and the seed refused) when the click is refused.
+  const auto snap = [&](std::size_t s, int* cx, int* cy)
+  {
+    SeedResult& seed = result.Seeds[s];
     const double x = xy[2 * s], y = xy[2 * s + 1];
-    int cx, cy;
-    if (!this->FindEdge(x, y, &cx, &cy, &seed.Reason))
+    if (!this->FindEdge(x, y, cx, cy, &seed.Reason))
     {
       const bool outside = !std::isfinite(x) || !std::isfinite(y) || x < -0.5 || y < -0.5 ||
         x >= this->View.Width - 0.5 || y >= this->View.Height - 0.5;
       seed.Status = outside ? SeedStatus::OutsideImage : SeedStatus::NoEdgeNearby;
-      result.Seeds.push_back(seed);
-      continue;
+      return false;
     }
     seed.Status = SeedStatus::Traced;
-    seed.CrestX = cx;
-    seed.CrestY = cy;
+    seed.CrestX = *cx;
+    seed.CrestY = *cy;
+    return true;
+  };
+  const auto tooShort = [&](std::size_t s, int cx, int cy)
+  {
+    SeedResult& seed = result.Seeds[s];
+    seed.Status = SeedStatus::TooShort;
+    seed.Reason = "the crest at (" + std::to_string(cx) + ", " + std::to_string(cy) +
+      ") is a single pixel between junctions: no edge to trace there";
+  };
+
+  // The curves of several clicks, in the order of their first seed.
+  std::map<int, std::vector<std::size_t>> curves;
+  std::vector<int> curveOrder;
+  for (std::size_t s = 0; s < result.Seeds.size(); ++s)
+  {
+    const int id = curveIds.empty() ? -1 : curveIds[s];
+    if (id >= 0)
+    {
+      auto& members = curves[id];
+      if (members.empty())
+      {
+        curveOrder.push_back(id);
+      }
+      members.push_back(s);
+    }
+  }
+  std::vector<bool> done(result.Seeds.size(), false);
+  for (std::size_t s = 0; s < result.Seeds.size(); ++s)
+  {
+    if (done[s])
+    {
+      continue;
+    }
+    const int id = curveIds.empty() ? -1 : curveIds[s];
+    if (id >= 0)
+    {
+      // The whole curve now (at its first seed), so that edges keep the order of first seeds.
+      const std::vector<std::size_t>& members = curves[id];
+      for (std::size_t m : members)
+      {
+        done[m] = true;
+      }
+      const int edge = this->TraceCurve(members, snap, tooShort, addEdge);
+      for (std::size_t m : members)
+      {
+        if (result.Seeds[m].Status == SeedStatus::Traced)
+        {
+          result.Seeds[m].Edge = edge;
+        }
+      }
+      continue;
+    }
+    done[s] = true;
+    int cx, cy;
+    if (!snap(s, &cx, &cy))
+    {
+      continue;
+    }
+    SeedResult& seed = result.Seeds[s];
     const auto known = owner.find(Key(cx, cy));
     if (known != owner.end())
     {
       seed.Edge = known->second;
-      result.Seeds.push_back(seed);
       continue;
     }
     int stops[4];
     TracedEdge edge = this->Trace(cx, cy, stops);
     if (edge.Points.size() < 2)
     {
-      seed.Status = SeedStatus::TooShort;
-      seed.Reason = "the crest at (" + std::to_string(cx) + ", " + std::to_string(cy) +
-        ") is a single pixel between junctions: no edge to trace there";
-      result.Seeds.push_back(seed);
+      tooShort(s, cx, cy);
       continue;
     }
-    int id = -1;
-    for (std::size_t e = 0; e < result.Edges.size() && id < 0; ++e)
+    int same = -1;
+    for (std::size_t e = 0; e < result.Edges.size() && same < 0; ++e)
     {
       const TracedEdge& other = result.Edges[e];
       if (other.Points.size() == edge.Points.size() && other.Closed == edge.Closed &&
@@ -635,32 +977,129 @@ TraceResult EdgeTracer::TraceSeeds(const std::vector<double>& xy) const
         other.Points.back().X == edge.Points.back().X &&
         other.Points.back().Y == edge.Points.back().Y)
       {
-        id = int(e);
+        same = int(e);
       }
     }
-    if (id < 0)
+    if (same < 0)
     {
-      id = int(result.Edges.size());
-      if (stops[0] >= 0)
+      for (const EdgePoint& q : edge.Points)
       {
-        edge.StartJunction = junctionAt(stops[0], stops[1]);
-        result.Junctions[edge.StartJunction].Edges.push_back(id);
+        owner.emplace(Key(q.X, q.Y), int(result.Edges.size()));
       }
-      if (stops[2] >= 0)
+      same = addEdge(std::move(edge), stops);
+    }
+    seed.Edge = same;
+  }
+  return result;
+}
+
+template <typename Snap, typename TooShort, typename AddEdge>
+int EdgeTracer::TraceCurve(
+  const std::vector<std::size_t>& members, Snap& snap, TooShort& tooShort, AddEdge& addEdge) const
+{
+  std::vector<Pixel> chain;
+  bool closed = false;
+  int stops[4] = { -1, -1, -1, -1 };
+  for (std::size_t s : members)
+  {
+    int cx, cy;
+    if (!snap(s, &cx, &cy))
+    {
+      continue;
+    }
+    if (chain.empty())
+    {
+      int first[4];
+      const TracedEdge edge = this->Trace(cx, cy, first);
+      if (edge.Points.size() < 2)
       {
-        edge.EndJunction = junctionAt(stops[2], stops[3]);
-        result.Junctions[edge.EndJunction].Edges.push_back(id);
+        tooShort(s, cx, cy);
+        continue;
       }
       for (const EdgePoint& q : edge.Points)
       {
-        owner.emplace(Key(q.X, q.Y), id);
+        chain.emplace_back(q.X, q.Y);
       }
-      result.Edges.push_back(std::move(edge));
+      closed = edge.Closed;
+      std::copy(first, first + 4, stops);
+      continue;
     }
-    seed.Edge = id;
-    result.Seeds.push_back(seed);
+    // On the chain already (within two pixels): nothing to add.
+    bool on = false;
+    for (const Pixel& q : chain)
+    {
+      if (std::abs(q.first - cx) <= 2 && std::abs(q.second - cy) <= 2)
+      {
+        on = true;
+        break;
+      }
+    }
+    if (on)
+    {
+      continue;
+    }
+    // Joined to the nearer end by the minimal path, then grown on past the click.
+    const bool atBack =
+      std::hypot(double(chain.back().first - cx), double(chain.back().second - cy)) <=
+      std::hypot(double(chain.front().first - cx), double(chain.front().second - cy));
+    const Pixel end = atBack ? chain.back() : chain.front();
+    std::vector<Pixel> path = this->MinimalPath(end.first, end.second, cx, cy);
+    std::unordered_set<std::int64_t> visited;
+    for (const Pixel& q : chain)
+    {
+      visited.insert(Key(q.first, q.second));
+    }
+    std::vector<Pixel> added;
+    for (std::size_t k = 1; k < path.size(); ++k)
+    {
+      if (visited.insert(Key(path[k].first, path[k].second)).second)
+      {
+        added.push_back(path[k]);
+      }
+    }
+    if (!added.empty())
+    {
+      const std::size_t back = std::min<std::size_t>(6, path.size() - 1);
+      const Pixel& before = path[path.size() - 1 - back];
+      double dx = cx - before.first, dy = cy - before.second;
+      const double length = std::hypot(dx, dy);
+      dx = length > 0 ? dx / length : 1.0;
+      dy = length > 0 ? dy / length : 0.0;
+      Growth on = GrowChain(*this, this->View, this->Parameters, cx, cy, dx, dy, visited, -1, -1,
+        chain.size() + added.size());
+      added.insert(added.end(), on.Pixels.begin(), on.Pixels.end());
+      const int stopX = on.End.AtJunction ? on.End.X : -1,
+                stopY = on.End.AtJunction ? on.End.Y : -1;
+      if (atBack)
+      {
+        chain.insert(chain.end(), added.begin(), added.end());
+        stops[2] = stopX;
+        stops[3] = stopY;
+      }
+      else
+      {
+        chain.insert(chain.begin(), added.rbegin(), added.rend());
+        stops[0] = stopX;
+        stops[1] = stopY;
+      }
+      closed = false;
+    }
   }
-  return result;
+  if (chain.empty())
+  {
+    return -1;
+  }
+  if (!closed && chain.size() >= MinimumLoop &&
+    std::abs(chain.front().first - chain.back().first) <= 1 &&
+    std::abs(chain.front().second - chain.back().second) <= 1)
+  {
+    closed = true;
+  }
+  if (closed)
+  {
+    std::fill(stops, stops + 4, -1);
+  }
+  return addEdge(this->FromChain(chain, closed), stops);
 }
 
 } // namespace monocle

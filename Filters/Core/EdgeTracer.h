@@ -60,6 +60,17 @@
  * stop. Junctions closer than JunctionRadius are one junction object, shared by all the edges that
  * end there, so curves and junctions form a graph.
  *
+ * Curves of several clicks (beyond the paper: the person's second click joins): the first click
+ * that snaps is traced as above; each further click whose crest pixel lies more than two pixels
+ * from the chain is joined to the nearer end of the chain by the minimal path between them, and
+ * the chain then grows on past that click (away from the path) to the next stop. A click on the
+ * chain already adds nothing; a refused click is reported and skipped. The curve is closed when
+ * its two ends meet (within one pixel, at least 8 pixels long). The minimal path (a live wire on
+ * the tensor field, which neither the paper nor the live-wire tools have) minimises the sum over
+ * its steps s into pixels q of |s| · (0.02 + (1 − min(1, CS(q)))² + 0.5·[q not a crest pixel] +
+ * 0.5·min(1, CS(q))·(1 − |cos(θ(q) − angle(s))|)), over the bounding box of its ends grown by
+ * max(10, half their distance) pixels; ties go to the smaller pixel index (deterministic).
+ *
  * Errors: EdgeTracerError for maps of inconsistent size or missing arrays and invalid
  * parameters; refused clicks are results (SeedResult), not exceptions.
  */
@@ -99,7 +110,9 @@ struct EdgeTracerParameters
   double JunctionMinimumLambda2 = 0.15; ///< λ2 a junction needs, at least (0.18–0.8 at junctions)
   double MaximumTurn = 45.0;            ///< degrees the tangent may turn over two steps
   double JunctionRadius = 3.0;          ///< pixels: junction refinement and merging
-  int MaximumLength = 200000;           ///< points in one edge, at most
+  double BridgeLength = 8.0;  ///< pixels a stop may be crossed to a smooth continuation (0: never)
+  double BridgeAngle = 20.0;  ///< degrees a continuation may deviate from the chain's course
+  int MaximumLength = 200000; ///< points in one edge, at most
 };
 
 struct EdgePoint
@@ -166,6 +179,19 @@ public:
   /// Snaps and traces every click, shares equal edges and junctions (§2.2–2.3 as a graph).
   TraceResult TraceSeeds(const std::vector<double>& xy) const;
 
+  /// Curves of several clicks: seed k (x = xy[2k], y = xy[2k+1]) belongs to curve curveIds[k].
+  /// Seeds of one curve id (≥ 0) form one edge, from their clicks in order (see "Curves of
+  /// several clicks" above); a seed with a negative id is a curve of its own, traced as by
+  /// TraceSeeds(xy) (and shared with equal one-click edges). An empty curveIds is TraceSeeds(xy).
+  /// Throws EdgeTracerError when curveIds is neither empty nor one per seed.
+  TraceResult TraceSeeds(const std::vector<double>& xy, const std::vector<int>& curveIds) const;
+
+  /// The live wire between two pixels on the tensor field: the minimal path from (x0, y0) to
+  /// (x1, y1) (8-connected, both included) whose cost favours salient crest pixels whose
+  /// Orientation agrees with the step (see "Curves of several clicks"). Throws EdgeTracerError
+  /// for pixels outside the field.
+  std::vector<std::pair<int, int>> MinimalPath(int x0, int y0, int x1, int y1) const;
+
   /// True if pixel (x, y) is a crest pixel (see the contract above).
   bool IsCrest(int x, int y) const;
 
@@ -184,6 +210,9 @@ private:
   float At(const float* map, int x, int y) const { return map[std::size_t(y) * View.Width + x]; }
   void Normal(int x, int y, double* nx, double* ny) const;
   TracedEdge FromChain(const std::vector<std::pair<int, int>>& chain, bool closed) const;
+  template <typename Snap, typename TooShort, typename AddEdge>
+  int TraceCurve(const std::vector<std::size_t>& members, Snap& snap, TooShort& tooShort,
+    AddEdge& addEdge) const;
   void Refine(EdgePoint& p) const;
 
   SaliencyView View;

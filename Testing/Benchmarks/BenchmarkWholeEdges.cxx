@@ -26,8 +26,8 @@
 //  - Simulated person: clicks within 2 px (uniform in the disc) of the edge's middle pixel (half
 //    way along its walk); while the edge is not traced and fewer than six clicks were given, it
 //    adds a click within 2 px of the middle of the longest run of untraced pixels (a run wraps
-//    round a closed edge). All clicks so far are given as one curve: TraceCurve() below (the
-//    existing TraceSeeds(xy); one CurveId once EdgeTracer has it); what is traced is the
+//    round a closed edge). All clicks so far are given as one curve: TraceCurve() below
+//    (TraceSeeds(xy, curveIds) with one CurveId); what is traced is the
 //    sub-pixel points (SubX, SubY) of every edge of the result. Clicks per edge = the clicks
 //    given when the edge became traced; an edge not traced after six counts as 7 ("> 6") in the
 //    median.
@@ -389,13 +389,10 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
   return true;
 }
 
-// The clicks of one curve, traced: the adapter the simulated person is written against. Until
-// EdgeTracer has TraceSeeds(xy, curveIds), the clicks are traced as independent seeds and what is
-// traced is the union of their edges; with it, this becomes
-// `tracer.TraceSeeds(xy, std::vector<int>(xy.size() / 2, 0))` (one curve, id 0).
+// The clicks of one curve, traced: all of them one curve (CurveId 0), in click order.
 monocle::TraceResult TraceCurve(const monocle::EdgeTracer& tracer, const std::vector<double>& xy)
 {
-  return tracer.TraceSeeds(xy);
+  return tracer.TraceSeeds(xy, std::vector<int>(xy.size() / 2, 0));
 }
 
 std::vector<cv::Point2d> Points(const monocle::TraceResult& r)

@@ -10,6 +10,7 @@
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageChangeInformation.h"
 #include "vtkImageData.h"
@@ -175,6 +176,69 @@ TEST(vtkMonocleEdgeTracer, SeedsFromAPointSetAndRefusedSeeds)
   idle->Update();
   EXPECT_EQ(idle->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_EQ(idle->GetOutput(1)->GetNumberOfPoints(), 0);
+}
+
+// Seeds with a CurveId point-data array: the seeds of one id are one curve, in point order (the
+// second click, on the left side, is joined round the corner to the first, on the bottom side);
+// a negative id is a one-click curve; a CurveId of two components is an error.
+TEST(vtkMonocleEdgeTracer, SeedsWithCurveIdFormOneCurve)
+{
+  auto image = Rectangle();
+  vtkNew<vtkMonocleSaliency> saliency;
+  saliency->SetInputData(image);
+  vtkNew<vtkPolyData> seeds;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(100, 27, 0);  // bottom side (j = 29.5)
+  points->InsertNextPoint(37, 70, 0);   // left side (i = 39.5)
+  points->InsertNextPoint(100, 122, 0); // top side, a curve of its own
+  seeds->SetPoints(points);
+  vtkNew<vtkIntArray> ids;
+  ids->SetName("CurveId");
+  ids->InsertNextValue(4);
+  ids->InsertNextValue(4);
+  ids->InsertNextValue(-1);
+  seeds->GetPointData()->AddArray(ids);
+  vtkNew<vtkMonocleEdgeTracer> tracer;
+  tracer->SetInputConnection(saliency->GetOutputPort());
+  tracer->SetSeedData(seeds);
+  tracer->Update();
+  vtkPolyData* edges = tracer->GetOutput();
+  ASSERT_EQ(edges->GetNumberOfCells(), 2);
+  auto* curve = vtkIntArray::SafeDownCast(edges->GetCellData()->GetArray("CurveId"));
+  ASSERT_TRUE(curve);
+  EXPECT_EQ(curve->GetValue(0), 4);
+  EXPECT_EQ(curve->GetValue(1), -1);
+  auto* seedEdges = vtkIdTypeArray::SafeDownCast(edges->GetFieldData()->GetArray("SeedEdgeIds"));
+  EXPECT_EQ(seedEdges->GetValue(0), 0);
+  EXPECT_EQ(seedEdges->GetValue(1), 0);
+  EXPECT_EQ(seedEdges->GetValue(2), 1);
+  // the curve runs along the bottom side and up the left side
+  vtkNew<vtkIdList> cell;
+  edges->GetCellPoints(0, cell);
+  bool bottom = false, left = false;
+  for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+  {
+    double p[3];
+    edges->GetPoint(cell->GetId(k), p);
+    bottom = bottom || (std::fabs(p[1] - 29.5) < 1.0 && p[0] > 60 && p[0] < 140);
+    left = left || (std::fabs(p[0] - 39.5) < 1.0 && p[1] > 50 && p[1] < 100);
+  }
+  EXPECT_TRUE(bottom && left);
+  // a CurveId of two components is refused with an error
+  vtkNew<vtkIntArray> wide;
+  wide->SetName("CurveId");
+  wide->SetNumberOfComponents(2);
+  wide->SetNumberOfTuples(3);
+  wide->FillValue(0);
+  seeds->GetPointData()->RemoveArray("CurveId");
+  seeds->GetPointData()->AddArray(wide);
+  seeds->Modified();
+  vtkNew<vtkTest::ErrorObserver> errors;
+  tracer->AddObserver(vtkCommand::ErrorEvent, errors);
+  tracer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  tracer->Update();
+  EXPECT_TRUE(errors->GetError());
+  EXPECT_NE(errors->GetErrorMessage().find("CurveId"), std::string::npos);
 }
 
 // Cell-data saliency (as for ParaView's GDAL photos) gives the same edges, at the cell centres.
