@@ -15,41 +15,52 @@
  * paper extracts (the asymmetric test keeps a crest one pixel wide on a plateau).
  *
  * Edge finding (§2.2): the crest pixel nearest to the click within SearchRadius pixels (the most
- * salient one on ties) — the paper's "closest edge point". The paper reaches it by gradient
- * ascent on λ1; that was implemented first and measured on photos to climb past a near edge to a
- * stronger structure (a click 5 px from an edge snapped 7.4 px away, onto another one), so the
- * nearest crest pixel is searched for directly, which is exact and as cheap (a disc of
- * SearchRadius). The click is refused — with a reason, never a guess — when no crest pixel lies
- * within SearchRadius (the paper's "undefined" case) or the click is outside the image.
+ * salient one on ties) — the paper's "closest edge point"; a junction pixel (IsBlocked) counts as
+ * one pixel farther than it is (a pixel off the junction is a better start). The paper reaches it
+ * by gradient ascent on λ1; that was implemented first and measured on photos to climb past a
+ * near edge to a stronger structure (a click 5 px from an edge snapped 7.4 px away, onto another
+ * one), so the nearest crest pixel is searched for directly, which is exact and as cheap (a disc
+ * of SearchRadius). The click is refused — with a reason, never a guess — when no crest pixel
+ * lies within SearchRadius (the paper's "undefined" case) or the click is outside the image.
  *
  * Edge extraction (§2.3): from the seed crest pixel, grow the chain on both sides: the candidates
  * for the next pixel are the crest pixels among the 8 neighbours that lie ahead (their step makes
  * an angle below 70° with the oriented tangent) and are not in the chain yet; the smoothest is
  * taken (smallest turn of the step from the tangent plus smallest change of tangent, ties broken
- * by a fixed neighbour order). Growth stops when no candidate remains, or at a junction:
- *  - the next pixel is a junction pixel: JunctionSaliency ≥ JunctionThreshold and λ2 = Lambda1 −
- *    CurveSaliency ≥ JunctionMinimumLambda2 (the junction map is a ratio, as high a pixel beside
- *    a curve, where both eigenvalues are small, as at a junction: λ2 tells them apart on the
- *    crest — measured at σ = 2: ≈ 0 on a crest, 0.26 at a T, 0.55 at an X), or one of its
- *    neighbours has that JunctionSaliency and λ2 ≥ 1.6 · JunctionMinimumLambda2 (a T's centre
- *    lies beside the crest of its through-edge; beside a straight crest λ2 ≈ 0.11, beside a
- *    circle ≤ 0.22, at a T ≥ 0.26);
- *  - a corner: the tangent turns by more than MaximumTurn over two steps (a rounded corner turns
- *    90° over two or three pixels; a circle of radius 20 turns 6°) — the crest of an L cuts
- *    diagonally past the corner pixel, whose CurveSaliency is low; its
- *    λ2, 0.18 at σ = 2, is no higher than beside a circle, so the junction map alone cannot tell);
- *  - the crest fades (no candidate) with a junction pixel within two steps ahead, as where
- *    curves cross.
- * The junction test concerns one pixel and the turn test a pair of pixels two steps apart, so
- * growth stops at the same junction from either side (at most a pixel apart). A chain that comes
- * back next to its first pixel is closed. Edge finding never snaps to a junction pixel, and Trace
- * refuses to start on one.
+ * by a fixed neighbour order). The paper stops at every junction; on photos the junction map is
+ * high along textured edges (measured on BSDS500: 116 of 121 one-click stops inside a human edge
+ * were junction stops, and edges came out 6–17 px long), so a junction only stops the curve where
+ * curves really meet:
+ *  - the chain's course is the direction from its pixel six steps back to its last pixel (the
+ *    seed's Orientation while it is shorter than 2.5 px);
+ *  - a stop candidate is the next pixel being a junction pixel (IsBlocked, below) or a corner (the
+ *    tangent turns by more than MaximumTurn over two steps); it is crossed when the step keeps
+ *    the course (within 50°) and the next pixel's Orientation is within BridgeAngle of it (the bar
+ *    of a T, an X, a kink of the Orientation map on a textured edge);
+ *  - otherwise, and where no crest pixel lies ahead, growth crosses to the nearest crest pixel
+ *    within BridgeLength pixels ahead that continues the curve (within BridgeAngle of the course
+ *    in position and in Orientation, at most 1 + r·tan(BridgeAngle)/2 px aside), filling the
+ *    straight pixels up to it; with none (an L, a Y, the stem of a T, the end of an edge), it
+ *    stops, at a junction when the stop candidate was one, or when a junction pixel lies within
+ *    two steps ahead of a crest that fades.
+ * BridgeLength = 0 restores the paper's behaviour (every junction stops the curve).
+ * Junction pixels: JunctionSaliency ≥ JunctionThreshold and λ2 = Lambda1 − CurveSaliency ≥
+ * JunctionMinimumLambda2 (the junction map is a ratio, as high a pixel beside a curve, where both
+ * eigenvalues are small, as at a junction: λ2 tells them apart on the crest — measured at σ = 2:
+ * ≈ 0 on a crest, 0.26 at a T, 0.55 at an X), or one of its neighbours has that JunctionSaliency
+ * and λ2 ≥ 1.6 · JunctionMinimumLambda2 (a T's centre lies beside the crest of its through-edge;
+ * beside a straight crest λ2 ≈ 0.11, beside a circle ≤ 0.22, at a T ≥ 0.26). A rounded corner
+ * turns 90° over two or three pixels; a circle of radius 20 turns 6°.
+ * A chain that comes back next to its first pixel is closed. With BridgeLength = 0, edge finding
+ * never snaps to a junction pixel and Trace refuses to start on one.
  *
- * Reproducibility: the chain does not depend on where on the crest the seed fell. After growing,
- * the chain is traced again from its canonical end — the end pixel that is smallest in (y, x) —
- * until that is a fixed point; a closed chain starts at its smallest pixel and runs towards the
- * smaller of that pixel's two chain neighbours. Same field + clicks snapping to the same crest →
- * bit-identical chains.
+ * Reproducibility: after growing, the chain is traced again from its canonical end — the end
+ * pixel that is smallest in (y, x), towards its sixth pixel — until that is a fixed point; a
+ * closed chain starts at its smallest pixel and runs towards the smaller of that pixel's two
+ * chain neighbours. A re-trace shorter than the chain it started from (crossings are judged on
+ * the course so far, which differs by direction) leaves the chain as it was. Same field + same
+ * click → bit-identical chains; clicks on one crest mostly give the same chain (on BSDS500's human
+ * edges 20 clicks within 5 px rarely all agree: MonocleBenchmarkWholeEdges reports it).
  *
  * Points: each chain point keeps its pixel, a sub-pixel position (vertex of the parabola through
  * CS at p − n, p, p + n, clamped to half a pixel along n) and a unit tangent oriented along the
