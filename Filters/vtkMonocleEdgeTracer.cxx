@@ -259,6 +259,8 @@ int vtkMonocleEdgeTracer::RequestData(
   parameters.JunctionMinimumLambda2 = this->JunctionMinimumLambda2;
   parameters.JunctionRadius = this->JunctionRadius;
   parameters.MaximumLength = this->MaximumLength;
+  parameters.BridgeLength = this->BridgeLength;
+  parameters.BridgeAngle = this->BridgeAngle;
   monocle::TraceResult result;
   try
   {
@@ -431,6 +433,8 @@ void vtkMonocleEdgeTracer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "JunctionMinimumLambda2: " << this->JunctionMinimumLambda2 << "\n";
   os << indent << "JunctionRadius: " << this->JunctionRadius << "\n";
   os << indent << "MaximumLength: " << this->MaximumLength << "\n";
+  os << indent << "BridgeLength: " << this->BridgeLength << "\n";
+  os << indent << "BridgeAngle: " << this->BridgeAngle << "\n";
   os << indent << "NumberOfSeedPoints: " << this->GetNumberOfSeedPoints() << "\n";
   os << indent << "NumberOfRefusedSeeds: " << this->NumberOfRefusedSeeds << "\n";
 }

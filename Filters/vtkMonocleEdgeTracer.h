@@ -94,6 +94,16 @@ public:
   ///@}
 
   ///@{
+  /// Pixels a stop may be crossed to a smooth continuation (default 0: every junction stops the
+  /// curve, the paper's §2.3; 8 lets a curve go on through junctions where it continues
+  /// smoothly, within BridgeAngle degrees of its course, default 20). See
+  /// Filters/Core/EdgeTracer.h.
+  vtkSetClampMacro(BridgeLength, double, 0.0, 100.0);
+  vtkGetMacro(BridgeLength, double);
+  vtkSetClampMacro(BridgeAngle, double, 1.0, 60.0);
+  vtkGetMacro(BridgeAngle, double);
+  ///@}
+  ///@{
   /// Points of one edge, at most (default 200,000).
   vtkSetClampMacro(MaximumLength, int, 2, VTK_INT_MAX);
   vtkGetMacro(MaximumLength, int);
@@ -116,6 +126,8 @@ protected:
   double JunctionMinimumLambda2 = 0.15;
   double JunctionRadius = 3.0;
   int MaximumLength = 200000;
+  double BridgeLength = 0.0;
+  double BridgeAngle = 20.0;
   int NumberOfRefusedSeeds = 0;
   std::vector<double> SeedPoints;
 

@@ -134,6 +134,12 @@ int vtkMonocleSceneCurves::RequestData(
                              << ") traced no edge: " << reason);
       return 0;
     }
+    // One curve of several clicks: its later clicks give its edge again.
+    const auto own = curveOfEdge.find(edge);
+    if (own != curveOfEdge.end() && own->second == c.Values[0])
+    {
+      continue;
+    }
     const auto shared = curveOfEdge.find(edge);
     if (shared != curveOfEdge.end())
     {

@@ -651,8 +651,9 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
     {
       const bool front = !Smaller(chain.back(), chain.front());
       start = front ? chain.front() : chain.back();
-      // the chain's course over its first pixels (one step is a poor guide on a zigzag crest)
-      const std::size_t ahead = std::min<std::size_t>(6, chain.size() - 1);
+      // the chain's course over its first pixels (one step is a poor guide on a zigzag crest);
+      // the paper's behaviour (BridgeLength = 0) takes the first step
+      const std::size_t ahead = std::min<std::size_t>(p.BridgeLength > 0 ? 6 : 1, chain.size() - 1);
       const Pixel& towards = front ? chain[ahead] : chain[chain.size() - 1 - ahead];
       dx = towards.first - start.first;
       dy = towards.second - start.second;
@@ -668,7 +669,7 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
     retraced.insert(retraced.end(), again.Pixels.begin(), again.Pixels.end());
     endStop = again.End;
     const bool stable = retraced == chain && again.Closed == closed;
-    if (!stable && !closed && !again.Closed && retraced.size() < chain.size())
+    if (p.BridgeLength > 0 && !stable && !closed && !again.Closed && retraced.size() < chain.size())
     {
       // The growth from this end stopped sooner than the one that reached it (a crossing is
       // judged on the course so far): the longer chain stands, its ends as found.
@@ -929,7 +930,9 @@ TraceResult EdgeTracer::TraceSeeds(
       continue;
     }
     const int id = curveIds.empty() ? -1 : curveIds[s];
-    if (id >= 0)
+    // A curve of one click is traced as a lone seed: it shares its edge with equal one-click edges
+    // (so that two curves clicked on one edge are seen as such downstream).
+    if (id >= 0 && curves[id].size() > 1)
     {
       // The whole curve now (at its first seed), so that edges keep the order of first seeds.
       const std::vector<std::size_t>& members = curves[id];

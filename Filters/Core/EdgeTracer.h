@@ -43,7 +43,9 @@
  *    straight pixels up to it; with none (an L, a Y, the stem of a T, the end of an edge), it
  *    stops, at a junction when the stop candidate was one, or when a junction pixel lies within
  *    two steps ahead of a crest that fades.
- * BridgeLength = 0 restores the paper's behaviour (every junction stops the curve).
+ * BridgeLength = 0, the default, is the paper's behaviour: every junction stops the curve (the
+ * crossing is measured in Testing/Benchmarks/RESULTS.md and waits for the rest of the pipeline's
+ * baselines to be re-accepted on longer edges before it becomes the default).
  * Junction pixels: JunctionSaliency ≥ JunctionThreshold and λ2 = Lambda1 − CurveSaliency ≥
  * JunctionMinimumLambda2 (the junction map is a ratio, as high a pixel beside a curve, where both
  * eigenvalues are small, as at a junction: λ2 tells them apart on the crest — measured at σ = 2:
@@ -121,7 +123,9 @@ struct EdgeTracerParameters
   double JunctionMinimumLambda2 = 0.15; ///< λ2 a junction needs, at least (0.18–0.8 at junctions)
   double MaximumTurn = 45.0;            ///< degrees the tangent may turn over two steps
   double JunctionRadius = 3.0;          ///< pixels: junction refinement and merging
-  double BridgeLength = 8.0;  ///< pixels a stop may be crossed to a smooth continuation (0: never)
+  /// pixels a stop may be crossed to a smooth continuation; 0 (the default, the paper's §2.3):
+  /// every junction stops the curve. 8 crosses junctions where the curve goes on (see above).
+  double BridgeLength = 0.0;
   double BridgeAngle = 20.0;  ///< degrees a continuation may deviate from the chain's course
   int MaximumLength = 200000; ///< points in one edge, at most
 };
@@ -192,8 +196,9 @@ public:
 
   /// Curves of several clicks: seed k (x = xy[2k], y = xy[2k+1]) belongs to curve curveIds[k].
   /// Seeds of one curve id (≥ 0) form one edge, from their clicks in order (see "Curves of
-  /// several clicks" above); a seed with a negative id is a curve of its own, traced as by
-  /// TraceSeeds(xy) (and shared with equal one-click edges). An empty curveIds is TraceSeeds(xy).
+  /// several clicks" above); a seed with a negative id, or alone with its id, is a one-click
+  /// curve, traced as by TraceSeeds(xy) (and shared with equal one-click edges, so that two
+  /// curves clicked on one edge show as one edge). An empty curveIds is TraceSeeds(xy).
   /// Throws EdgeTracerError when curveIds is neither empty nor one per seed.
   TraceResult TraceSeeds(const std::vector<double>& xy, const std::vector<int>& curveIds) const;
 

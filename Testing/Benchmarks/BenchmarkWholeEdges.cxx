@@ -58,7 +58,8 @@
 // Check: build/bin/MonocleBenchmarkWholeEdges --check --max-median-clicks=1.5 --min-within-two=0.8
 //          --min-on-boundary=0.95 --min-reproducible=0.9
 //        runs the protocol once, prints the table, and exits 1 naming every goal missed.
-// Other options: --max-photos=N (the first N photos, in name order);
+// Other options: --max-photos=N (the first N photos, in name order); --bridge-length=L (the
+//   tracer's BridgeLength, default the library's: 0);
 //   --photos=DIR [--annotations=DIR2]: every `<stem>.jpg` / `<stem>.png` in DIR (names ending in
 //   `_segments<k>` or `_boundaries` excluded) with its annotations `<stem>_segments<k>.png` in
 //   DIR2 (default DIR) — any BSDS-like folder (export a BSDS `.mat`'s groundTruth{k}.Segmentation
@@ -389,6 +390,16 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
   return true;
 }
 
+// The tracer's parameters: the library's defaults, but for --bridge-length=L (BridgeLength; the
+// default 0 is the paper's §2.3, 8 lets curves go on through junctions where they continue).
+double BridgeLength = monocle::EdgeTracerParameters().BridgeLength;
+monocle::EdgeTracerParameters TracerParameters()
+{
+  monocle::EdgeTracerParameters p;
+  p.BridgeLength = BridgeLength;
+  return p;
+}
+
 // The clicks of one curve, traced: all of them one curve (CurveId 0), in click order.
 monocle::TraceResult TraceCurve(const monocle::EdgeTracer& tracer, const std::vector<double>& xy)
 {
@@ -632,7 +643,7 @@ void FirstClickStops(const monocle::EdgeTracer& tracer, const Photo& ph, const H
 Figures RunPerson(std::size_t index)
 {
   const Photo& ph = Photos[index];
-  const monocle::EdgeTracer tracer(ph.View);
+  const monocle::EdgeTracer tracer(ph.View, TracerParameters());
   Figures f;
   f.Person = true;
   f.Edges = ph.Edges.size();
@@ -737,7 +748,7 @@ Figures RunScissors(std::size_t index)
 Figures RunReproducibility(std::size_t index)
 {
   const Photo& ph = Photos[index];
-  const monocle::EdgeTracer tracer(ph.View);
+  const monocle::EdgeTracer tracer(ph.View, TracerParameters());
   Figures f;
   f.Reproducibility = true;
   f.Edges = ph.Edges.size();
@@ -933,6 +944,8 @@ int main(int argc, char** argv)
       continue;
     else if (Option(arg, "--max-photos", &value))
       maxPhotos = std::atoi(value.c_str());
+    else if (Option(arg, "--bridge-length", &value))
+      BridgeLength = std::atof(value.c_str());
     else if (Option(arg, "--max-median-clicks", &value) ||
       Option(arg, "--min-within-two", &value) || Option(arg, "--min-on-boundary", &value) ||
       Option(arg, "--min-reproducible", &value))

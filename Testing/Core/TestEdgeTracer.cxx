@@ -125,8 +125,8 @@ TEST(EdgeTracer, CircleIsClosedAndOnTheCircle)
   }
 }
 
-// A rectangle's sides stop at its corners (L junctions) and share the corner junctions; the stem of
-// a T stops at the T, its bar goes on through it.
+// A rectangle's sides stop at its corners (L junctions) and share the corner junctions; a T and an
+// X stop the edges that meet there.
 TEST(EdgeTracer, JunctionsStopEdgesAndAreShared)
 {
   cv::Mat g(200, 300, CV_32F, cv::Scalar(0.5f));
@@ -160,18 +160,15 @@ TEST(EdgeTracer, JunctionsStopEdgesAndAreShared)
   for (const EdgePoint& p : top.Points)
     EXPECT_NEAR(p.SubY, 39.5, 1.0);
   EXPECT_GE(top.Points.size(), 45u);
-  // T: the horizontal boundary is the bar of the T, which goes on smoothly through it (§2.3
-  // beyond the paper: growth stops only where curves really meet), past x = 169.5 both ways
+  // T: the horizontal boundary to the right of the T stops near (169.5, 99.5)
   const TracedEdge& right = r.Edges[r.Seeds[3].Edge];
-  double minX = 1e9, maxX = -1e9;
-  for (const EdgePoint& p : right.Points)
-  {
-    EXPECT_NEAR(p.SubY, 99.5, 1.0);
-    minX = std::min(minX, p.SubX);
-    maxX = std::max(maxX, p.SubX);
-  }
-  EXPECT_LT(minX, 150.0);
-  EXPECT_GT(maxX, 190.0);
+  const bool tStop = (right.StartJunction >= 0 &&
+                       std::hypot(r.Junctions[right.StartJunction].X - 169.5,
+                         r.Junctions[right.StartJunction].Y - 99.5) <= 3.0) ||
+    (right.EndJunction >= 0 &&
+      std::hypot(
+        r.Junctions[right.EndJunction].X - 169.5, r.Junctions[right.EndJunction].Y - 99.5) <= 3.0);
+  EXPECT_TRUE(tStop);
   // the vertical stem of the T also ends at that junction
   const TracedEdge& stem = r.Edges[r.Seeds[4].Edge];
   const int stemEnd = stem.EndJunction >= 0 && r.Junctions[stem.EndJunction].Y > 90
@@ -181,13 +178,75 @@ TEST(EdgeTracer, JunctionsStopEdgesAndAreShared)
   EXPECT_LE(std::hypot(r.Junctions[stemEnd].X - 169.5, r.Junctions[stemEnd].Y - 99.5), 3.0);
 }
 
-TEST(EdgeTracer, CrossingGoesStraightThroughTheX)
+// With BridgeLength > 0 (§2.3 beyond the paper) the bar of a T goes on through it, its stem stops
+// there.
+TEST(EdgeTracer, CrossingGoesOnThroughTheBarOfAT)
+{
+  cv::Mat g(200, 300, CV_32F, cv::Scalar(0.5f));
+  cv::rectangle(g, { 120, 100 }, { 220, 160 }, 0.1f, -1); // T at (169.5, 99.5)
+  cv::rectangle(g, { 120, 40 }, { 169, 99 }, 0.8f, -1);
+  const Field f = Saliency(g, 3.0);
+  EdgeTracerParameters crossing;
+  crossing.BridgeLength = 8;
+  const EdgeTracer tracer(f.View(), crossing);
+  const TraceResult r = tracer.TraceSeeds({ 195, 101, 167, 70 });
+  for (const SeedResult& s : r.Seeds)
+    ASSERT_EQ(s.Status, SeedStatus::Traced) << s.Reason;
+  const TracedEdge& bar = r.Edges[r.Seeds[0].Edge];
+  double minX = 1e9, maxX = -1e9;
+  for (const EdgePoint& p : bar.Points)
+  {
+    EXPECT_NEAR(p.SubY, 99.5, 1.0);
+    minX = std::min(minX, p.SubX);
+    maxX = std::max(maxX, p.SubX);
+  }
+  EXPECT_LT(minX, 150.0);
+  EXPECT_GT(maxX, 190.0);
+  const TracedEdge& stem = r.Edges[r.Seeds[1].Edge];
+  double maxY = -1e9;
+  for (const EdgePoint& p : stem.Points)
+  {
+    EXPECT_NEAR(p.SubX, 169.5, 1.5);
+    maxY = std::max(maxY, p.SubY);
+  }
+  EXPECT_LE(maxY, 99.5) << "the stem stops at the bar";
+}
+
+TEST(EdgeTracer, CrossingStopsAtTheX)
 {
   cv::Mat g(160, 160, CV_32F, cv::Scalar(0.f));
   cv::rectangle(g, { 0, 0 }, { 79, 79 }, 1.f, -1);
   cv::rectangle(g, { 80, 80 }, { 159, 159 }, 1.f, -1); // X at (79.5, 79.5)
   const Field f = Saliency(g, 3.0);
   const EdgeTracer tracer(f.View());
+  const TraceResult r = tracer.TraceSeeds({ 40, 80, 120, 79, 79, 40, 80, 120 });
+  std::set<int> junctions;
+  for (const SeedResult& s : r.Seeds)
+  {
+    ASSERT_EQ(s.Status, SeedStatus::Traced) << s.Reason;
+    const TracedEdge& e = r.Edges[s.Edge];
+    const int j = e.StartJunction >= 0 &&
+        std::hypot(r.Junctions[e.StartJunction].X - 79.5, r.Junctions[e.StartJunction].Y - 79.5) < 3
+      ? e.StartJunction
+      : e.EndJunction;
+    ASSERT_GE(j, 0);
+    EXPECT_LE(std::hypot(r.Junctions[j].X - 79.5, r.Junctions[j].Y - 79.5), 3.0);
+    junctions.insert(j);
+  }
+  EXPECT_EQ(junctions.size(), 1u) << "the four arms share one junction";
+  EXPECT_EQ(r.Junctions[*junctions.begin()].Edges.size(), 4u);
+}
+
+// With BridgeLength > 0 each of the two lines of an X goes straight through it.
+TEST(EdgeTracer, CrossingGoesStraightThroughTheX)
+{
+  cv::Mat g(160, 160, CV_32F, cv::Scalar(0.f));
+  cv::rectangle(g, { 0, 0 }, { 79, 79 }, 1.f, -1);
+  cv::rectangle(g, { 80, 80 }, { 159, 159 }, 1.f, -1); // X at (79.5, 79.5)
+  const Field f = Saliency(g, 3.0);
+  EdgeTracerParameters crossing;
+  crossing.BridgeLength = 8;
+  const EdgeTracer tracer(f.View(), crossing);
   // two clicks on each of the two lines that cross, one on each side of the X
   const TraceResult r = tracer.TraceSeeds({ 40, 80, 120, 79, 79, 40, 80, 120 });
   for (const SeedResult& s : r.Seeds)
@@ -470,11 +529,9 @@ TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
     total += tested;
     std::cout << path << ": " << tested << " edges x 20 coarse clicks tested\n";
   }
-  // Edges now run on through junctions where they continue smoothly, so fewer of them are
-  // isolated by 10 px along their middle half (9 of the shared photos' edges, 10 before).
-  if (photos.size() == 1 && total < 8)
-    GTEST_SKIP() << "the photos of ../shared/data are needed for 8 isolated edges";
-  EXPECT_GE(total, 8);
+  if (photos.size() == 1 && total < 10)
+    GTEST_SKIP() << "the photos of ../shared/data are needed for 10 isolated edges";
+  EXPECT_GE(total, 10);
 }
 
 // Accuracy against human boundaries (BSDS500, research use: read from ../shared/data, skipped
@@ -540,10 +597,9 @@ TEST(EdgeTracer, TracedPointsLieOnHumanBoundaries)
     GTEST_SKIP() << "BSDS500 not found in " << dir;
   const double mean = sum / images;
   std::cout << "BSDS mean: " << 100.0 * mean << " %\n";
-  // Measured 89.0 % at the default σ = 2.5 (96.9 % when edges stopped at every junction-like
-  // pixel, as 9–17 px fragments; the goal is 95 %, not met yet: the longer edges that cross
-  // junctions where they continue smoothly sometimes continue into texture).
-  EXPECT_GE(mean, 0.87);
+  // Measured 96.9 % at the default σ = 2.5 (goal 95 %); the floor leaves room for rounding only.
+  // (With BridgeLength = 8 edges are longer and 89.0 %: MonocleBenchmarkWholeEdges.)
+  EXPECT_GE(mean, 0.93);
 }
 
 // Arbitrary fields (noise, NaN, Inf) and clicks (anywhere, non-finite): every call returns, no
