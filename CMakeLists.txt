@@ -53,7 +53,10 @@ endfunction ()
 
 set(MONOCLE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Examples/Data")
 set(MONOCLE_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline")
-# The research-use photo sets are read from here by tests that skip when it is absent.
+# A few open-licence photos for the tests (Testing/Data/README.md lists their licences).
+set(MONOCLE_TEST_PHOTOS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Photos")
+# More photos and the research-use photo sets are read from here by tests that skip when it is
+# absent; the environment variable MONOCLE_SHARED_DATA_DIR overrides it when the tests run.
 set(MONOCLE_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
   CACHE PATH "Folder with the shared test photographs (optional)")
 

@@ -5,6 +5,7 @@ add_executable(MonocleCoreTests TestSaliency.cxx TestEdgeTracer.cxx TestNurbsCur
 target_link_libraries(MonocleCoreTests PRIVATE Monocle::Core GTest::gtest_main)
 target_compile_definitions(MonocleCoreTests PRIVATE
   "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\""
+  "MONOCLE_TEST_PHOTOS_DIR=\"${MONOCLE_TEST_PHOTOS_DIR}\""
   "MONOCLE_SHARED_DATA_DIR=\"${MONOCLE_SHARED_DATA_DIR}\"")
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 target_link_libraries(MonocleCoreTests PRIVATE opencv_imgcodecs)

@@ -6,6 +6,7 @@ target_link_libraries(MonocleFilterTests PRIVATE
   Monocle::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::IOImage VTK::ImagingCore VTK::ImagingColor VTK::TestingRendering GTest::gtest_main)
 target_compile_definitions(MonocleFilterTests PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\""
+  "MONOCLE_TEST_PHOTOS_DIR=\"${MONOCLE_TEST_PHOTOS_DIR}\""
   "MONOCLE_SHARED_DATA_DIR=\"${MONOCLE_SHARED_DATA_DIR}\""
   "MONOCLE_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/Output\"")
 # the tests rebuild curves from the output arrays with Core
