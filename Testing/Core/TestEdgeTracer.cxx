@@ -2,6 +2,7 @@
 // GoogleTest of §2.2–2.3 (Filters/Core/EdgeTracer.h) on synthetic images and real photos.
 #include "EdgeTracer.h"
 #include "Saliency.h"
+#include "SharedData.h"
 #include "TestPhotos.h"
 
 #include <gtest/gtest.h>
@@ -392,8 +393,8 @@ TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
     { "opencv_building.jpg", "opencv_box.png", "opencv_blox.jpg", "opencv_home.jpg",
       "skimage_rocket.jpg", "sklearn_china.jpg", "opencv_aloeL.jpg", "opencv_box_in_scene.png" })
   {
-    const std::string path = std::string(MONOCLE_SHARED_DATA_DIR) + "/photos/" + name;
-    if (!Photo(path).empty())
+    const std::string path = monocle::testing::OpenPhoto(name); // bundled or shared
+    if (!path.empty())
       photos.push_back(path);
   }
   std::mt19937 random(12345);
@@ -472,8 +473,6 @@ TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
   }
   // Edges now run on through junctions where they continue smoothly, so fewer of them are
   // isolated by 10 px along their middle half (9 of the shared photos' edges, 10 before).
-  if (photos.size() == 1 && total < 8)
-    GTEST_SKIP() << "the photos of ../shared/data are needed for 8 isolated edges";
   EXPECT_GE(total, 8);
 }
 
@@ -486,7 +485,9 @@ TEST(EdgeTracer, TracedPointsLieOnHumanBoundaries)
   const double Sigma = std::getenv("MONOCLE_BSDS_SIGMA")
     ? std::atof(std::getenv("MONOCLE_BSDS_SIGMA"))
     : SaliencyParameters().Scale;
-  const std::string dir = std::string(MONOCLE_SHARED_DATA_DIR) + "/bsds500/";
+  const std::string dir = monocle::testing::SharedDataDir() + "/bsds500/";
+  if (!monocle::testing::IsDirectory(dir)) // cv::glob throws on a missing folder
+    GTEST_SKIP() << monocle::testing::ResearchSetAbsent("BSDS500", dir);
   std::vector<cv::String> files;
   cv::glob(dir + "*_boundaries.png", files, false);
   std::mt19937 random(7);
@@ -537,7 +538,7 @@ TEST(EdgeTracer, TracedPointsLieOnHumanBoundaries)
     ++images;
   }
   if (images == 0)
-    GTEST_SKIP() << "BSDS500 not found in " << dir;
+    GTEST_SKIP() << monocle::testing::ResearchSetAbsent("BSDS500", dir + "*_boundaries.png");
   const double mean = sum / images;
   std::cout << "BSDS mean: " << 100.0 * mean << " %\n";
   // Measured 89.0 % at the default σ = 2.5 (96.9 % when edges stopped at every junction-like
