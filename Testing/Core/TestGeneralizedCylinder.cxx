@@ -4,6 +4,7 @@
 #include "GeneralizedCylinder.h"
 #include "GeneralizedCylinderTruth.h"
 #include "NurbsCurve.h"
+#include "SharedData.h"
 
 #include <gtest/gtest.h>
 
@@ -410,7 +411,7 @@ struct CupMask
 // keeps what is reached from regressing: 6° for each cup, 3.5° on average.
 TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
 {
-  const std::string dir = std::string(MONOCLE_SHARED_DATA_DIR) + "/eth80/";
+  const std::string dir = monocle::testing::SharedDataDir() + "/eth80/";
   const char* cups[] = { "cup2-035-045", "cup2-045-000", "cup2-066-027", "cup3-035-045",
     "cup3-045-000", "cup3-066-027" };
   int measured = 0;
@@ -460,7 +461,7 @@ TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
   }
   if (measured == 0)
   {
-    GTEST_SKIP() << "ETH-80 not found in " << dir;
+    GTEST_SKIP() << monocle::testing::ResearchSetAbsent("ETH-80", dir + "cup*-map.png");
   }
   EXPECT_LE(sum / measured, 3.5);
   std::cout << measured << " cups, tilt error mean " << sum / measured << "°, worst " << worst
@@ -476,9 +477,10 @@ TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
 TEST(GeneralizedCylinder, Eth80MugHandleIsASecondPart)
 {
   CupMask cup;
-  if (!cup.Read(std::string(MONOCLE_SHARED_DATA_DIR) + "/eth80/cup2-045-000-map.png"))
+  const std::string mask = monocle::testing::SharedDataDir() + "/eth80/cup2-045-000-map.png";
+  if (!cup.Read(mask))
   {
-    GTEST_SKIP() << "ETH-80 not found in " << MONOCLE_SHARED_DATA_DIR;
+    GTEST_SKIP() << monocle::testing::ResearchSetAbsent("ETH-80", mask);
   }
   std::vector<double> body1, body2, inner, outer;
   int holeTop = -1;

@@ -2,6 +2,7 @@
 // GoogleTest of §2.1 (Filters/Core/Saliency.h): geometry on synthetic images, the agreement of
 // the two implementations on real photos, threads, pieces and bad input.
 #include "Saliency.h"
+#include "SharedData.h"
 #include "TestPhotos.h"
 
 #include <cstdlib>
@@ -285,8 +286,8 @@ TEST(Saliency, DirectAndFourierAgreeOnPhotos)
   std::vector<std::string> photos = { std::string(MONOCLE_DATA_DIR) + "/coffee.png" };
   for (const char* name : { "opencv_building.jpg", "sklearn_china.jpg", "opencv_box.png" })
   {
-    const std::string path = std::string(MONOCLE_SHARED_DATA_DIR) + "/photos/" + name;
-    if (!Photo(path).empty())
+    const std::string path = monocle::testing::OpenPhoto(name); // bundled or shared
+    if (!path.empty())
       photos.push_back(path);
   }
   for (const std::string& path : photos)

@@ -8,6 +8,7 @@
 #include "vtkMonocleSaliency.h"
 
 #include "NurbsCurve.h"
+#include "SharedData.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -282,8 +283,8 @@ TEST(vtkMonocleNurbsFit, SharedPhotosAgainstThePapersCount)
   for (const char* name : { "opencv_building.jpg", "opencv_box.png", "sklearn_china.jpg",
          "skimage_rocket.jpg", "opencv_home.jpg" })
   {
-    const std::string path = std::string(MONOCLE_SHARED_DATA_DIR) + "/photos/" + name;
-    if (vtksys::SystemTools::FileExists(path))
+    const std::string path = monocle::testing::OpenPhoto(name); // bundled or shared
+    if (!path.empty())
       photos.push_back(path);
   }
   for (const std::string& photo : photos)
