@@ -20,7 +20,8 @@ add_test(NAME Python.Widget
 set_tests_properties(Python.Widget PROPERTIES
   LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
 
-# §4.2 on real photos of research sets (read from MONOCLE_SHARED_DATA_DIR, skipped without it):
+# §4.2 on real photos of research sets (read from MONOCLE_SHARED_DATA_DIR, skipped without it;
+# the environment variable of that name, when set, overrides the path passed here):
 # ETH-80's toy car and BSDS500's château. Python.NAME checks the numbers; Rendering.NAME (needs
 # X) the renderings against the photo, its mask and each other. The sets may not be
 # redistributed: the scenes are made at test time (MakeNAMEScene.py), nothing is committed.

@@ -31,8 +31,9 @@ import realphotos
 import MakeBsdsChateauScene  # noqa: E402
 
 mode, shared, work = sys.argv[1:4]
+shared = realphotos.shared_dir(shared)
 scene = realphotos.Scene(MakeBsdsChateauScene.make, shared, "bsds500",
-                         "bsds500_102061_chateau.jpg", work)
+                         "bsds500_102061_chateau.jpg", work, "BSDS500")
 if mode == "render":
     realphotos.render(scene, "BsdsChateau", *sys.argv[4:6])
     sys.exit(0)

@@ -26,7 +26,9 @@ import realphotos
 import MakeEth80CarScene  # noqa: E402
 
 mode, shared, work = sys.argv[1:4]
-scene = realphotos.Scene(MakeEth80CarScene.make, shared, "eth80", "car2-035-045.png", work)
+shared = realphotos.shared_dir(shared)
+scene = realphotos.Scene(MakeEth80CarScene.make, shared, "eth80", "car2-035-045.png", work,
+                         "ETH-80", needs=["car2-035-045-map.png"])
 description = scene.description
 if mode == "render":
     realphotos.render(scene, "Eth80Car", *sys.argv[4:6],

@@ -1,5 +1,6 @@
 """Helpers of the tests on research photos (ETH-80, BSDS500), which may not be redistributed: they
-are read from ../shared/data (MONOCLE_SHARED_DATA_DIR) and the tests skip (exit 77) without them.
+are read from ../shared/data (MONOCLE_SHARED_DATA_DIR: the environment variable when set, else the
+folder CMake passes) and the tests skip (exit 77) without them.
 Nothing derived from them is committed: each test's scene is made at test time from the photo
 (and its mask) by Make<Name>Scene.py, and the renderings are checked against the photo itself
 and against each other, never against committed baselines.
@@ -17,16 +18,27 @@ import monocle
 SKIP = 77
 
 
+def shared_dir(configured):
+    """The shared data folder: the environment variable MONOCLE_SHARED_DATA_DIR when set and not
+    empty (so one build runs with and without it), else `configured` (CMake's
+    MONOCLE_SHARED_DATA_DIR, default ../shared/data). The same rule as Testing/Core/SharedData.h."""
+    return os.environ.get("MONOCLE_SHARED_DATA_DIR") or configured
+
+
 class Scene:
     """The scene `make(folder, work)` writes from the photo SHARED/<folder>/<photo> (the test is
-    skipped when that photo is absent), and variants of it."""
+    skipped when that photo or one of the other files `needs` of that folder is absent), and
+    variants of it. The set is named `name` in the skip message (Utilities/run-tests.sh counts the
+    skips by its wording, that of Testing/Core/SharedData.h)."""
 
-    def __init__(self, make, shared, folder, photo, work):
+    def __init__(self, make, shared, folder, photo, work, name, needs=()):
         self.photo = os.path.abspath(os.path.join(shared, folder, photo))
-        if not os.path.exists(self.photo):
-            print("skipped: %s is absent (research data are read from ../shared/data, never "
-                  "committed)" % self.photo)
-            sys.exit(SKIP)
+        for path in [self.photo] + [os.path.join(shared, folder, f) for f in needs]:
+            if not os.path.isfile(path):
+                print("skipped: the research photo set %s is absent (%s; it is read from "
+                      "MONOCLE_SHARED_DATA_DIR, default ../shared/data, never committed)"
+                      % (name, path))
+                sys.exit(SKIP)
         self.work = work
         os.makedirs(work, exist_ok=True)
         self.path = make(os.path.dirname(self.photo), work)
