@@ -316,8 +316,9 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
     annotations = photos;
   if (!Exists(photos) || !Exists(annotations))
   {
-    std::cerr << "no photo folder " << photos << " or annotation folder " << annotations
-              << " (set MONOCLE_SHARED_DATA_DIR or --photos): skipped\n";
+    std::cerr << "the research photo set BSDS500 is absent (no photo folder " << photos
+              << " or annotation folder " << annotations
+              << "; set MONOCLE_SHARED_DATA_DIR or --photos): skipped\n";
     return false;
   }
   std::vector<cv::String> files, more;
@@ -337,7 +338,8 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
     stems.resize(maxPhotos);
   if (stems.empty())
   {
-    std::cerr << "no photo in " << photos << ": skipped\n";
+    std::cerr << "the research photo set BSDS500 is absent (no photo in " << photos
+              << "): skipped\n";
     return false;
   }
   for (const std::string& stem : stems)
