@@ -2,6 +2,7 @@
 // GoogleTest of §2.2–2.3 (Filters/Core/EdgeTracer.h) on synthetic images and real photos.
 #include "EdgeTracer.h"
 #include "Saliency.h"
+#include "SharedData.h"
 #include "TestPhotos.h"
 
 #include <gtest/gtest.h>
@@ -451,8 +452,8 @@ TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
     { "opencv_building.jpg", "opencv_box.png", "opencv_blox.jpg", "opencv_home.jpg",
       "skimage_rocket.jpg", "sklearn_china.jpg", "opencv_aloeL.jpg", "opencv_box_in_scene.png" })
   {
-    const std::string path = std::string(MONOCLE_SHARED_DATA_DIR) + "/photos/" + name;
-    if (!Photo(path).empty())
+    const std::string path = monocle::testing::OpenPhoto(name); // bundled or shared
+    if (!path.empty())
       photos.push_back(path);
   }
   std::mt19937 random(12345);
@@ -529,8 +530,7 @@ TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
     total += tested;
     std::cout << path << ": " << tested << " edges x 20 coarse clicks tested\n";
   }
-  if (photos.size() == 1 && total < 10)
-    GTEST_SKIP() << "the photos of ../shared/data are needed for 10 isolated edges";
+  // real photos are always there (bundled copies in Testing/Data/Photos when ../shared is absent)
   EXPECT_GE(total, 10);
 }
 
@@ -543,7 +543,9 @@ TEST(EdgeTracer, TracedPointsLieOnHumanBoundaries)
   const double Sigma = std::getenv("MONOCLE_BSDS_SIGMA")
     ? std::atof(std::getenv("MONOCLE_BSDS_SIGMA"))
     : SaliencyParameters().Scale;
-  const std::string dir = std::string(MONOCLE_SHARED_DATA_DIR) + "/bsds500/";
+  const std::string dir = monocle::testing::SharedDataDir() + "/bsds500/";
+  if (!monocle::testing::IsDirectory(dir)) // cv::glob throws on a missing folder
+    GTEST_SKIP() << monocle::testing::ResearchSetAbsent("BSDS500", dir);
   std::vector<cv::String> files;
   cv::glob(dir + "*_boundaries.png", files, false);
   std::mt19937 random(7);
@@ -594,7 +596,7 @@ TEST(EdgeTracer, TracedPointsLieOnHumanBoundaries)
     ++images;
   }
   if (images == 0)
-    GTEST_SKIP() << "BSDS500 not found in " << dir;
+    GTEST_SKIP() << monocle::testing::ResearchSetAbsent("BSDS500", dir + "*_boundaries.png");
   const double mean = sum / images;
   std::cout << "BSDS mean: " << 100.0 * mean << " %\n";
   // Measured 96.9 % at the default σ = 2.5 (goal 95 %); the floor leaves room for rounding only.
