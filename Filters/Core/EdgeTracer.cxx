@@ -631,9 +631,81 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
     closed = backward.Closed;
   }
 
-  // 2. Canonical form: re-trace from the smallest end (open) or pixel (closed) until stable.
+  // 2. Canonical form. With crossings (BridgeLength > 0) an open chain is first made maximal:
+  //    it is grown again from each end in turn, towards the other, while that lengthens it (a
+  //    crossing is judged on the course so far, so growth from an end can reach past where the
+  //    growth that found the end stopped); then it runs from its smallest end. Otherwise (and for
+  //    a closed chain): re-trace from the smallest end (open) or pixel (closed) until stable.
   Stop startStop, endStop;
-  for (int iteration = 0; iteration < 4; ++iteration)
+  const bool crossing = p.BridgeLength > 0 && !closed;
+  // The course of the chain from its end `front` (or back) inwards, over six pixels.
+  const auto inwards = [&](bool front, double* dx, double* dy)
+  {
+    const Pixel& start = front ? chain.front() : chain.back();
+    const std::size_t ahead = std::min<std::size_t>(6, chain.size() - 1);
+    const Pixel& towards = front ? chain[ahead] : chain[chain.size() - 1 - ahead];
+    *dx = towards.first - start.first;
+    *dy = towards.second - start.second;
+    if (*dx == 0 && *dy == 0)
+    {
+      tangentAt(start.first, start.second, dx, dy);
+    }
+  };
+  if (crossing)
+  {
+    bool fromFront = !Smaller(chain.back(), chain.front());
+    for (int iteration = 0, quiet = 0; iteration < 8 && quiet < 2; ++iteration)
+    {
+      const Pixel start = fromFront ? chain.front() : chain.back();
+      double dx, dy;
+      inwards(fromFront, &dx, &dy);
+      std::unordered_set<std::int64_t> seen{ Key(start.first, start.second) };
+      Growth again = GrowChain(*this, this->View, p, start.first, start.second, dx, dy, seen,
+        start.first, start.second, 1);
+      if (again.Pixels.size() + 1 > chain.size() || again.Closed)
+      {
+        chain.assign(1, start);
+        chain.insert(chain.end(), again.Pixels.begin(), again.Pixels.end());
+        if (again.Closed)
+        {
+          closed = true;
+          break;
+        }
+        quiet = 0;
+        fromFront = false; // the new chain starts at `start`: grow again from its far end
+      }
+      else
+      {
+        ++quiet;
+        fromFront = !fromFront;
+      }
+    }
+    if (!closed)
+    {
+      if (Smaller(chain.back(), chain.front()))
+      {
+        std::reverse(chain.begin(), chain.end());
+      }
+      // What stops each end: growth beyond it, away from the chain, for a few steps.
+      std::unordered_set<std::int64_t> all;
+      for (const Pixel& q : chain)
+      {
+        all.insert(Key(q.first, q.second));
+      }
+      for (int end = 0; end < 2; ++end)
+      {
+        const Pixel start = end == 0 ? chain.front() : chain.back();
+        double dx, dy;
+        inwards(end == 0, &dx, &dy);
+        std::unordered_set<std::int64_t> behind(all);
+        const Growth beyond = GrowChain(*this, this->View, p, start.first, start.second, -dx, -dy,
+          behind, start.first, start.second, std::size_t(std::max(0, p.MaximumLength - 3)));
+        (end == 0 ? startStop : endStop) = beyond.End.AtJunction ? beyond.End : Stop();
+      }
+    }
+  }
+  // 2. Canonical form: re-trace from the smallest end (open) or pixel (closed) until stable.
+  for (int iteration = 0; iteration < 4 && !crossing; ++iteration)
   {
     Pixel start;
     double dx, dy;
@@ -651,10 +723,8 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
     {
       const bool front = !Smaller(chain.back(), chain.front());
       start = front ? chain.front() : chain.back();
-      // the chain's course over its first pixels (one step is a poor guide on a zigzag crest);
-      // the paper's behaviour (BridgeLength = 0) takes the first step
-      const std::size_t ahead = std::min<std::size_t>(p.BridgeLength > 0 ? 6 : 1, chain.size() - 1);
-      const Pixel& towards = front ? chain[ahead] : chain[chain.size() - 1 - ahead];
+      const Pixel& towards =
+        chain.size() > 1 ? (front ? chain[1] : chain[chain.size() - 2]) : start;
       dx = towards.first - start.first;
       dy = towards.second - start.second;
       if (dx == 0 && dy == 0)
@@ -669,12 +739,6 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
     retraced.insert(retraced.end(), again.Pixels.begin(), again.Pixels.end());
     endStop = again.End;
     const bool stable = retraced == chain && again.Closed == closed;
-    if (p.BridgeLength > 0 && !stable && !closed && !again.Closed && retraced.size() < chain.size())
-    {
-      // The growth from this end stopped sooner than the one that reached it (a crossing is
-      // judged on the course so far): the longer chain stands, its ends as found.
-      break;
-    }
     chain.swap(retraced);
     closed = again.Closed;
     if (closed)
