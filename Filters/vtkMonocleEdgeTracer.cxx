@@ -261,6 +261,7 @@ int vtkMonocleEdgeTracer::RequestData(
   parameters.MaximumLength = this->MaximumLength;
   parameters.BridgeLength = this->BridgeLength;
   parameters.BridgeAngle = this->BridgeAngle;
+  parameters.MinimumEdgeLength = this->MinimumEdgeLength;
   monocle::TraceResult result;
   try
   {
@@ -435,6 +436,7 @@ void vtkMonocleEdgeTracer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumLength: " << this->MaximumLength << "\n";
   os << indent << "BridgeLength: " << this->BridgeLength << "\n";
   os << indent << "BridgeAngle: " << this->BridgeAngle << "\n";
+  os << indent << "MinimumEdgeLength: " << this->MinimumEdgeLength << "\n";
   os << indent << "NumberOfSeedPoints: " << this->GetNumberOfSeedPoints() << "\n";
   os << indent << "NumberOfRefusedSeeds: " << this->NumberOfRefusedSeeds << "\n";
 }

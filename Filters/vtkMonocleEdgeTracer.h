@@ -104,6 +104,13 @@ public:
   vtkGetMacro(BridgeAngle, double);
   ///@}
   ///@{
+  /// Points a one-click edge should have (default 2): when the nearest crest pixel traces fewer
+  /// (a texture crest beside the edge), the next nearest crest pixels within SearchRadius are
+  /// tried and the first long enough, else the longest, is the click's edge.
+  vtkSetClampMacro(MinimumEdgeLength, int, 2, 1000);
+  vtkGetMacro(MinimumEdgeLength, int);
+  ///@}
+  ///@{
   /// Points of one edge, at most (default 200,000).
   vtkSetClampMacro(MaximumLength, int, 2, VTK_INT_MAX);
   vtkGetMacro(MaximumLength, int);
@@ -128,6 +135,7 @@ protected:
   int MaximumLength = 200000;
   double BridgeLength = 0.0;
   double BridgeAngle = 20.0;
+  int MinimumEdgeLength = 2;
   int NumberOfRefusedSeeds = 0;
   std::vector<double> SeedPoints;
 

@@ -100,6 +100,10 @@ EdgeTracer::EdgeTracer(const SaliencyView& view, const EdgeTracerParameters& par
   {
     throw EdgeTracerError("BridgeAngle must be in (0, 60] degrees");
   }
+  if (p.MinimumEdgeLength < 2 || p.MinimumEdgeLength > 1000)
+  {
+    throw EdgeTracerError("MinimumEdgeLength must be in [2, 1000] points");
+  }
   if (p.MaximumLength < 2)
   {
     throw EdgeTracerError("MaximumLength must be at least 2");
@@ -775,6 +779,113 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
   return edge;
 }
 
+std::vector<std::pair<int, int>> EdgeTracer::CrestCandidates(
+  double x, double y, std::size_t maximum) const
+{
+  std::vector<std::pair<int, int>> result;
+  if (!std::isfinite(x) || !std::isfinite(y) || x < -0.5 || y < -0.5 ||
+    x >= this->View.Width - 0.5 || y >= this->View.Height - 0.5)
+  {
+    return result;
+  }
+  // ranked as FindEdge ranks them: distance (+1 px on a junction pixel), then saliency, then (y, x)
+  struct Candidate
+  {
+    double Distance;
+    float Saliency;
+    int X, Y;
+  };
+  std::vector<Candidate> found;
+  const double radius = this->Parameters.SearchRadius;
+  const int r = int(std::floor(radius));
+  for (int qy = std::max(0, int(std::floor(y - r)));
+       qy <= std::min(this->View.Height - 1, int(std::ceil(y + r))); ++qy)
+  {
+    for (int qx = std::max(0, int(std::floor(x - r)));
+         qx <= std::min(this->View.Width - 1, int(std::ceil(x + r))); ++qx)
+    {
+      double d = std::hypot(qx - x, qy - y);
+      if (d > radius + 1e-12 || !this->IsCrest(qx, qy))
+      {
+        continue;
+      }
+      if (this->IsBlocked(qx, qy))
+      {
+        if (this->Parameters.BridgeLength <= 0)
+        {
+          continue;
+        }
+        d += 1.0;
+      }
+      found.push_back({ d, this->At(this->View.CurveSaliency, qx, qy), qx, qy });
+    }
+  }
+  std::sort(found.begin(), found.end(),
+    [](const Candidate& a, const Candidate& b)
+    {
+      if (std::fabs(a.Distance - b.Distance) > 1e-12)
+      {
+        return a.Distance < b.Distance;
+      }
+      if (a.Saliency != b.Saliency)
+      {
+        return a.Saliency > b.Saliency;
+      }
+      return a.Y != b.Y ? a.Y < b.Y : a.X < b.X;
+    });
+  for (std::size_t k = 0; k < found.size() && result.size() < maximum; ++k)
+  {
+    result.emplace_back(found[k].X, found[k].Y);
+  }
+  return result;
+}
+
+TracedEdge EdgeTracer::TraceClick(double x, double y, int* crestX, int* crestY, int stops[4]) const
+{
+  TracedEdge edge = this->Trace(*crestX, *crestY, stops);
+  const std::size_t wanted = std::size_t(std::max(2, this->Parameters.MinimumEdgeLength));
+  if (edge.Points.size() >= wanted || wanted <= 2)
+  {
+    return edge;
+  }
+  // The nearest crest pixel traces a fragment (a texture crest beside the edge, a pixel between
+  // junctions): the next nearest ones that are not on a fragment already tried, up to 24; the
+  // first that traces MinimumEdgeLength points, else the longest.
+  std::unordered_set<std::int64_t> tried;
+  for (const EdgePoint& q : edge.Points)
+  {
+    tried.insert(Key(q.X, q.Y));
+  }
+  int best[4];
+  std::copy(stops, stops + 4, best);
+  for (const auto& c : this->CrestCandidates(x, y, 24))
+  {
+    if (tried.count(Key(c.first, c.second)))
+    {
+      continue;
+    }
+    int other[4];
+    TracedEdge candidate = this->Trace(c.first, c.second, other);
+    for (const EdgePoint& q : candidate.Points)
+    {
+      tried.insert(Key(q.X, q.Y));
+    }
+    if (candidate.Points.size() > edge.Points.size())
+    {
+      edge = std::move(candidate);
+      std::copy(other, other + 4, best);
+      *crestX = c.first;
+      *crestY = c.second;
+      if (edge.Points.size() >= wanted)
+      {
+        break;
+      }
+    }
+  }
+  std::copy(best, best + 4, stops);
+  return edge;
+}
+
 TraceResult EdgeTracer::TraceSeeds(const std::vector<double>& xy) const
 {
   return this->TraceSeeds(xy, {});
@@ -1004,7 +1115,7 @@ TraceResult EdgeTracer::TraceSeeds(
       {
         done[m] = true;
       }
-      const int edge = this->TraceCurve(members, snap, tooShort, addEdge);
+      const int edge = this->TraceCurve(members, xy, result, snap, tooShort, addEdge);
       for (std::size_t m : members)
       {
         if (result.Seeds[m].Status == SeedStatus::Traced)
@@ -1028,12 +1139,14 @@ TraceResult EdgeTracer::TraceSeeds(
       continue;
     }
     int stops[4];
-    TracedEdge edge = this->Trace(cx, cy, stops);
+    TracedEdge edge = this->TraceClick(xy[2 * s], xy[2 * s + 1], &cx, &cy, stops);
     if (edge.Points.size() < 2)
     {
       tooShort(s, cx, cy);
       continue;
     }
+    seed.CrestX = cx;
+    seed.CrestY = cy;
     int same = -1;
     for (std::size_t e = 0; e < result.Edges.size() && same < 0; ++e)
     {
@@ -1061,8 +1174,8 @@ TraceResult EdgeTracer::TraceSeeds(
 }
 
 template <typename Snap, typename TooShort, typename AddEdge>
-int EdgeTracer::TraceCurve(
-  const std::vector<std::size_t>& members, Snap& snap, TooShort& tooShort, AddEdge& addEdge) const
+int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::vector<double>& xy,
+  TraceResult& result, Snap& snap, TooShort& tooShort, AddEdge& addEdge) const
 {
   std::vector<Pixel> chain;
   bool closed = false;
@@ -1077,7 +1190,9 @@ int EdgeTracer::TraceCurve(
     if (chain.empty())
     {
       int first[4];
-      const TracedEdge edge = this->Trace(cx, cy, first);
+      const TracedEdge edge = this->TraceClick(xy[2 * s], xy[2 * s + 1], &cx, &cy, first);
+      result.Seeds[s].CrestX = cx;
+      result.Seeds[s].CrestY = cy;
       if (edge.Points.size() < 2)
       {
         tooShort(s, cx, cy);

@@ -126,7 +126,11 @@ struct EdgeTracerParameters
   /// pixels a stop may be crossed to a smooth continuation; 0 (the default, the paper's §2.3):
   /// every junction stops the curve. 8 crosses junctions where the curve goes on (see above).
   double BridgeLength = 0.0;
-  double BridgeAngle = 20.0;  ///< degrees a continuation may deviate from the chain's course
+  double BridgeAngle = 20.0; ///< degrees a continuation may deviate from the chain's course
+  /// Points a one-click edge should have: when the nearest crest pixel traces fewer, the next
+  /// nearest crest pixels (up to 24, not on a fragment already tried) are traced and the first
+  /// with that many points, else the longest, is the click's edge. 2 (the default): the nearest.
+  int MinimumEdgeLength = 2;
   int MaximumLength = 200000; ///< points in one edge, at most
 };
 
@@ -208,6 +212,10 @@ public:
   /// for pixels outside the field.
   std::vector<std::pair<int, int>> MinimalPath(int x0, int y0, int x1, int y1) const;
 
+  /// The crest pixels within SearchRadius of a click, ranked as FindEdge ranks them (at most
+  /// `maximum`; empty for a click outside the image).
+  std::vector<std::pair<int, int>> CrestCandidates(double x, double y, std::size_t maximum) const;
+
   /// True if pixel (x, y) is a crest pixel (see the contract above).
   bool IsCrest(int x, int y) const;
 
@@ -227,8 +235,9 @@ private:
   void Normal(int x, int y, double* nx, double* ny) const;
   TracedEdge FromChain(const std::vector<std::pair<int, int>>& chain, bool closed) const;
   template <typename Snap, typename TooShort, typename AddEdge>
-  int TraceCurve(const std::vector<std::size_t>& members, Snap& snap, TooShort& tooShort,
-    AddEdge& addEdge) const;
+  int TraceCurve(const std::vector<std::size_t>& members, const std::vector<double>& xy,
+    TraceResult& result, Snap& snap, TooShort& tooShort, AddEdge& addEdge) const;
+  TracedEdge TraceClick(double x, double y, int* crestX, int* crestY, int stops[4]) const;
   void Refine(EdgePoint& p) const;
 
   SaliencyView View;

@@ -58,8 +58,9 @@
 // Check: build/bin/MonocleBenchmarkWholeEdges --check --max-median-clicks=1.5 --min-within-two=0.8
 //          --min-on-boundary=0.95 --min-reproducible=0.9
 //        runs the protocol once, prints the table, and exits 1 naming every goal missed.
-// Other options: --max-photos=N (the first N photos, in name order); --bridge-length=L (the
-//   tracer's BridgeLength, default the library's: 0);
+// Other options: --max-photos=N (the first N photos, in name order); --bridge-length=L and
+//   --minimum-edge-length=N (the tracer's BridgeLength and MinimumEdgeLength; default the
+//   library's, 0 and 2);
 //   --photos=DIR [--annotations=DIR2]: every `<stem>.jpg` / `<stem>.png` in DIR (names ending in
 //   `_segments<k>` or `_boundaries` excluded) with its annotations `<stem>_segments<k>.png` in
 //   DIR2 (default DIR) — any BSDS-like folder (export a BSDS `.mat`'s groundTruth{k}.Segmentation
@@ -395,10 +396,12 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
 // The tracer's parameters: the library's defaults, but for --bridge-length=L (BridgeLength; the
 // default 0 is the paper's §2.3, 8 lets curves go on through junctions where they continue).
 double BridgeLength = monocle::EdgeTracerParameters().BridgeLength;
+int MinimumEdgeLength = monocle::EdgeTracerParameters().MinimumEdgeLength;
 monocle::EdgeTracerParameters TracerParameters()
 {
   monocle::EdgeTracerParameters p;
   p.BridgeLength = BridgeLength;
+  p.MinimumEdgeLength = MinimumEdgeLength;
   return p;
 }
 
@@ -948,6 +951,8 @@ int main(int argc, char** argv)
       maxPhotos = std::atoi(value.c_str());
     else if (Option(arg, "--bridge-length", &value))
       BridgeLength = std::atof(value.c_str());
+    else if (Option(arg, "--minimum-edge-length", &value))
+      MinimumEdgeLength = std::atoi(value.c_str());
     else if (Option(arg, "--max-median-clicks", &value) ||
       Option(arg, "--min-within-two", &value) || Option(arg, "--min-on-boundary", &value) ||
       Option(arg, "--min-reproducible", &value))

@@ -324,6 +324,31 @@ TEST(EdgeTracer, SecondClickJoinsAcrossAGap)
   EXPECT_TRUE(SameChain(e, again.Edges[0]));
 }
 
+// MinimumEdgeLength: a click nearer to a speck than to the edge meant gets the edge when the
+// speck's crest traces fewer points than asked for (the default takes the nearest crest).
+TEST(EdgeTracer, MinimumEdgeLengthSkipsSpecks)
+{
+  cv::Mat g(120, 200, CV_32F, cv::Scalar(0.f));
+  cv::rectangle(g, { 0, 60 }, { 199, 119 }, 1.f, -1); // a step edge at y = 59.5
+  cv::rectangle(g, { 97, 48 }, { 102, 50 }, 1.f, -1); // a speck, its lower side 9 px above it
+  const Field f = Saliency(g, 2.0);
+  const TracedEdge nearest = TraceClick(EdgeTracer(f.View()), 100, 53);
+  ASSERT_FALSE(nearest.Points.empty());
+  EdgeTracerParameters p;
+  p.MinimumEdgeLength = 40;
+  const EdgeTracer tracer(f.View(), p);
+  const TraceResult r = tracer.TraceSeeds({ 100, 53 });
+  ASSERT_EQ(r.Seeds[0].Status, SeedStatus::Traced) << r.Seeds[0].Reason;
+  const TracedEdge& e = r.Edges[r.Seeds[0].Edge];
+  EXPECT_GE(e.Points.size(), 150u);
+  for (const EdgePoint& q : e.Points)
+    EXPECT_NEAR(q.SubY, 59.5, 1.0);
+  EXPECT_NEAR(r.Seeds[0].CrestY, 59.5, 1.0) << "the crest the click went to is on the edge";
+  EXPECT_LT(nearest.Points.size(), 40u) << "the nearest crest is the speck's";
+  p.MinimumEdgeLength = 1;
+  EXPECT_THROW(EdgeTracer(f.View(), p), EdgeTracerError);
+}
+
 // Two parallel edges 6 px apart: the click goes to the nearer one.
 TEST(EdgeTracer, ParallelLinesClickGoesToTheNearer)
 {
