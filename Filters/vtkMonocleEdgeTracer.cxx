@@ -262,6 +262,7 @@ int vtkMonocleEdgeTracer::RequestData(
   parameters.BridgeLength = this->BridgeLength;
   parameters.BridgeAngle = this->BridgeAngle;
   parameters.MinimumEdgeLength = this->MinimumEdgeLength;
+  parameters.FollowCorners = this->FollowCorners;
   monocle::TraceResult result;
   try
   {
@@ -437,6 +438,7 @@ void vtkMonocleEdgeTracer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BridgeLength: " << this->BridgeLength << "\n";
   os << indent << "BridgeAngle: " << this->BridgeAngle << "\n";
   os << indent << "MinimumEdgeLength: " << this->MinimumEdgeLength << "\n";
+  os << indent << "FollowCorners: " << (this->FollowCorners ? "on" : "off") << "\n";
   os << indent << "NumberOfSeedPoints: " << this->GetNumberOfSeedPoints() << "\n";
   os << indent << "NumberOfRefusedSeeds: " << this->NumberOfRefusedSeeds << "\n";
 }

@@ -111,6 +111,14 @@ public:
   vtkGetMacro(MinimumEdgeLength, int);
   ///@}
   ///@{
+  /// With BridgeLength > 0, curves also go on round corners and bends where exactly one crest
+  /// branch leaves the stop (a region's outline between its real junctions); default off (the
+  /// paper's L junctions stop curves).
+  vtkSetMacro(FollowCorners, bool);
+  vtkGetMacro(FollowCorners, bool);
+  vtkBooleanMacro(FollowCorners, bool);
+  ///@}
+  ///@{
   /// Points of one edge, at most (default 200,000).
   vtkSetClampMacro(MaximumLength, int, 2, VTK_INT_MAX);
   vtkGetMacro(MaximumLength, int);
@@ -136,6 +144,7 @@ protected:
   double BridgeLength = 0.0;
   double BridgeAngle = 20.0;
   int MinimumEdgeLength = 2;
+  bool FollowCorners = false;
   int NumberOfRefusedSeeds = 0;
   std::vector<double> SeedPoints;
 

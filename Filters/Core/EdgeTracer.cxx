@@ -346,6 +346,80 @@ static bool FindContinuation(const EdgeTracer& tracer, const SaliencyView& view,
   return best < 1e30;
 }
 
+// Beyond the paper, with FollowCorners: where no smooth continuation exists, the crest pixels
+// on the ring of CornerRing pixels around the stop, outside the chain and more than 60° away from
+// the way back, fall into angular clusters (runs of ring pixels); exactly one cluster is a corner
+// or a bend of one boundary (the curve goes on), two or more are curves that really meet (a T's
+// stem, a Y) and stop it. The cluster's most salient pixel is the continuation.
+constexpr int CornerRing = 4;
+static bool FindSingleBranch(const EdgeTracer& tracer, const SaliencyView& view, int cx, int cy,
+  double dx, double dy, const std::unordered_set<std::int64_t>& visited, int* qx, int* qy)
+{
+  struct RingPixel
+  {
+    double Angle;
+    int X, Y;
+    bool Crest;
+  };
+  std::vector<RingPixel> ring;
+  for (int oy = -CornerRing; oy <= CornerRing; ++oy)
+  {
+    for (int ox = -CornerRing; ox <= CornerRing; ++ox)
+    {
+      const double r = std::hypot(double(ox), double(oy));
+      if (std::fabs(r - CornerRing) > 0.5)
+      {
+        continue;
+      }
+      const int x = cx + ox, y = cy + oy;
+      const bool inside = x >= 0 && y >= 0 && x < view.Width && y < view.Height;
+      // the way back (within 60° of −course) is never a branch
+      const bool back = -(ox * dx + oy * dy) / r > 0.5;
+      ring.push_back({ std::atan2(double(oy), double(ox)), x, y,
+        inside && !back && !visited.count(Key(x, y)) && tracer.IsCrest(x, y) });
+    }
+  }
+  std::sort(ring.begin(), ring.end(),
+    [](const RingPixel& a, const RingPixel& b) { return a.Angle < b.Angle; });
+  // clusters of consecutive crest pixels, circularly
+  const std::size_t n = ring.size();
+  std::size_t first = n;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (!ring[k].Crest)
+    {
+      first = k;
+      break;
+    }
+  }
+  if (first == n)
+  {
+    return false; // crest all round: a blob, not a boundary
+  }
+  int clusters = 0;
+  float best = -1;
+  for (std::size_t i = 1; i <= n; ++i)
+  {
+    const RingPixel& q = ring[(first + i) % n];
+    const RingPixel& before = ring[(first + i - 1) % n];
+    if (q.Crest && !before.Crest)
+    {
+      ++clusters;
+    }
+    if (q.Crest && clusters == 1)
+    {
+      const float cs = view.CurveSaliency[std::size_t(q.Y) * view.Width + q.X];
+      if (cs > best)
+      {
+        best = cs;
+        *qx = q.X;
+        *qy = q.Y;
+      }
+    }
+  }
+  return clusters == 1;
+}
+
 // Grows from (x, y) in the direction (tx, ty); pixels in `visited` are never entered (the start
 // pixel is there: returning next to it closes the curve).
 static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
@@ -367,7 +441,35 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
     int qx = cx, qy = cy;
     if (!FindContinuation(tracer, view, p, cx, cy, dx, dy, visited, &qx, &qy))
     {
-      return false;
+      if (!p.FollowCorners)
+      {
+        return false;
+      }
+      // Round the last corner back to the start: the outline closes.
+      if (startX >= 0 && already + g.Pixels.size() >= 2 * MinimumLoop &&
+        std::hypot(double(cx - startX), double(cy - startY)) <= CornerRing + 1.0)
+      {
+        const int steps = std::max(std::abs(startX - cx), std::abs(startY - cy));
+        for (int k = 1; k < steps; ++k)
+        {
+          const int px = cx + int(std::lround(double(k) * (startX - cx) / steps));
+          const int py = cy + int(std::lround(double(k) * (startY - cy) / steps));
+          if (visited.insert(Key(px, py)).second)
+          {
+            g.Pixels.emplace_back(px, py);
+          }
+        }
+        g.Closed = true;
+        *stop = Stop();
+        return false;
+      }
+      if (!FindSingleBranch(tracer, view, cx, cy, dx, dy, visited, &qx, &qy))
+      {
+        return false;
+      }
+      const double length = std::hypot(double(qx - cx), double(qy - cy));
+      dx = (qx - cx) / length; // the new course: round the corner
+      dy = (qy - cy) / length;
     }
     const int steps = std::max(std::abs(qx - cx), std::abs(qy - cy));
     for (int k = 1; k <= steps; ++k)

@@ -131,6 +131,12 @@ struct EdgeTracerParameters
   /// nearest crest pixels (up to 24, not on a fragment already tried) are traced and the first
   /// with that many points, else the longest, is the click's edge. 2 (the default): the nearest.
   int MinimumEdgeLength = 2;
+  /// With BridgeLength > 0: where no smooth continuation exists, a curve also goes on round a
+  /// corner or bend when exactly one crest branch leaves the stop (on a ring of 4 px, away from
+  /// the way back); two or more branches stop it. false (the default): corners stop curves (the
+  /// paper's L junctions). A region's whole outline between its real junctions (BSDS500's human
+  /// edges) needs true.
+  bool FollowCorners = false;
   int MaximumLength = 200000; ///< points in one edge, at most
 };
 

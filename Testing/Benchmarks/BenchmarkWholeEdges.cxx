@@ -60,7 +60,7 @@
 //        runs the protocol once, prints the table, and exits 1 naming every goal missed.
 // Other options: --max-photos=N (the first N photos, in name order); --bridge-length=L and
 //   --minimum-edge-length=N (the tracer's BridgeLength and MinimumEdgeLength; default the
-//   library's, 0 and 2);
+//   library's, 0 and 2); --follow-corners (FollowCorners on);
 //   --photos=DIR [--annotations=DIR2]: every `<stem>.jpg` / `<stem>.png` in DIR (names ending in
 //   `_segments<k>` or `_boundaries` excluded) with its annotations `<stem>_segments<k>.png` in
 //   DIR2 (default DIR) — any BSDS-like folder (export a BSDS `.mat`'s groundTruth{k}.Segmentation
@@ -397,11 +397,13 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
 // default 0 is the paper's §2.3, 8 lets curves go on through junctions where they continue).
 double BridgeLength = monocle::EdgeTracerParameters().BridgeLength;
 int MinimumEdgeLength = monocle::EdgeTracerParameters().MinimumEdgeLength;
+bool FollowCorners = monocle::EdgeTracerParameters().FollowCorners;
 monocle::EdgeTracerParameters TracerParameters()
 {
   monocle::EdgeTracerParameters p;
   p.BridgeLength = BridgeLength;
   p.MinimumEdgeLength = MinimumEdgeLength;
+  p.FollowCorners = FollowCorners;
   return p;
 }
 
@@ -953,6 +955,8 @@ int main(int argc, char** argv)
       BridgeLength = std::atof(value.c_str());
     else if (Option(arg, "--minimum-edge-length", &value))
       MinimumEdgeLength = std::atoi(value.c_str());
+    else if (arg == "--follow-corners")
+      FollowCorners = true;
     else if (Option(arg, "--max-median-clicks", &value) ||
       Option(arg, "--min-within-two", &value) || Option(arg, "--min-on-boundary", &value) ||
       Option(arg, "--min-reproducible", &value))

@@ -238,6 +238,43 @@ TEST(EdgeTracer, CrossingStopsAtTheX)
   EXPECT_EQ(r.Junctions[*junctions.begin()].Edges.size(), 4u);
 }
 
+// FollowCorners: a rectangle's outline is one closed curve (its corners have one branch each);
+// at a T, where two branches leave the stem's end, the stem still stops.
+TEST(EdgeTracer, FollowCornersGoesRoundARectangleAndStopsAtAT)
+{
+  cv::Mat g(200, 300, CV_32F, cv::Scalar(0.5f));
+  cv::rectangle(g, { 30, 40 }, { 90, 130 }, 1.f, -1);
+  cv::rectangle(g, { 120, 100 }, { 220, 160 }, 0.1f, -1); // T at (169.5, 99.5)
+  cv::rectangle(g, { 120, 40 }, { 169, 99 }, 0.8f, -1);
+  const Field f = Saliency(g, 3.0);
+  EdgeTracerParameters p;
+  p.BridgeLength = 8;
+  p.FollowCorners = true;
+  const EdgeTracer tracer(f.View(), p);
+  const TraceResult r = tracer.TraceSeeds({ 60, 37, 150, 120 });
+  ASSERT_EQ(r.Seeds[0].Status, SeedStatus::Traced) << r.Seeds[0].Reason;
+  const TracedEdge& outline = r.Edges[r.Seeds[0].Edge];
+  EXPECT_TRUE(outline.Closed);
+  std::set<int> sides;
+  for (const EdgePoint& q : outline.Points)
+  {
+    sides.insert(std::fabs(q.SubY - 39.5) < 1.5 ? 0
+        : std::fabs(q.SubY - 130.5) < 1.5       ? 1
+        : std::fabs(q.SubX - 29.5) < 1.5        ? 2
+        : std::fabs(q.SubX - 90.5) < 1.5        ? 3
+                                                : 4);
+  }
+  EXPECT_EQ(sides, std::set<int>({ 0, 1, 2, 3 })) << "all four sides, nothing else";
+  // the stem of the T (x = 169.5, above the bar y = 99.5) stops at the bar: two branches leave
+  // it there (its other end goes round the corners it meets, and on through the straight left
+  // sides x = 119.5 of both rectangles)
+  const TraceResult t = tracer.TraceSeeds({ 172, 70 });
+  ASSERT_EQ(t.Seeds[0].Status, SeedStatus::Traced) << t.Seeds[0].Reason;
+  for (const EdgePoint& q : t.Edges[t.Seeds[0].Edge].Points)
+    EXPECT_FALSE(std::fabs(q.SubX - 169.5) < 1.5 && q.SubY > 101.0 && q.SubY < 150.0)
+      << q.SubX << ", " << q.SubY;
+}
+
 // With BridgeLength > 0 each of the two lines of an X goes straight through it.
 TEST(EdgeTracer, CrossingGoesStraightThroughTheX)
 {
