@@ -263,6 +263,7 @@ int vtkMonocleEdgeTracer::RequestData(
   parameters.BridgeAngle = this->BridgeAngle;
   parameters.MinimumEdgeLength = this->MinimumEdgeLength;
   parameters.FollowCorners = this->FollowCorners;
+  parameters.EndsAtClicks = this->EndsAtClicks;
   monocle::TraceResult result;
   try
   {
@@ -439,6 +440,7 @@ void vtkMonocleEdgeTracer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BridgeAngle: " << this->BridgeAngle << "\n";
   os << indent << "MinimumEdgeLength: " << this->MinimumEdgeLength << "\n";
   os << indent << "FollowCorners: " << (this->FollowCorners ? "on" : "off") << "\n";
+  os << indent << "EndsAtClicks: " << (this->EndsAtClicks ? "on" : "off") << "\n";
   os << indent << "NumberOfSeedPoints: " << this->GetNumberOfSeedPoints() << "\n";
   os << indent << "NumberOfRefusedSeeds: " << this->NumberOfRefusedSeeds << "\n";
 }

@@ -119,6 +119,14 @@ public:
   vtkBooleanMacro(FollowCorners, bool);
   ///@}
   ///@{
+  /// A curve of several clicks (CurveId) ends at its first and last clicks: the minimal paths
+  /// between consecutive clicks, nothing grown past them (the live wire); closed when the last
+  /// click comes back to the first. Default off: the curve grows on to its stops.
+  vtkSetMacro(EndsAtClicks, bool);
+  vtkGetMacro(EndsAtClicks, bool);
+  vtkBooleanMacro(EndsAtClicks, bool);
+  ///@}
+  ///@{
   /// Points of one edge, at most (default 200,000).
   vtkSetClampMacro(MaximumLength, int, 2, VTK_INT_MAX);
   vtkGetMacro(MaximumLength, int);
@@ -145,6 +153,7 @@ protected:
   double BridgeAngle = 20.0;
   int MinimumEdgeLength = 2;
   bool FollowCorners = false;
+  bool EndsAtClicks = false;
   int NumberOfRefusedSeeds = 0;
   std::vector<double> SeedPoints;
 

@@ -1282,6 +1282,75 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
   std::vector<Pixel> chain;
   bool closed = false;
   int stops[4] = { -1, -1, -1, -1 };
+  if (this->Parameters.EndsAtClicks)
+  {
+    // The live wire: the curve runs from its first click to its last along the minimal paths
+    // between consecutive clicks, nothing grown past them; it is closed when the last click
+    // snaps within two pixels of the first.
+    std::vector<Pixel> clicks;
+    for (std::size_t s : members)
+    {
+      int cx, cy;
+      if (snap(s, &cx, &cy))
+      {
+        clicks.emplace_back(cx, cy);
+      }
+    }
+    if (clicks.size() == 1)
+    {
+      int first[4];
+      int cx = clicks[0].first, cy = clicks[0].second;
+      std::size_t s = members[0];
+      for (std::size_t m : members)
+      {
+        if (result.Seeds[m].Status == SeedStatus::Traced)
+        {
+          s = m;
+          break;
+        }
+      }
+      const TracedEdge edge = this->TraceClick(xy[2 * s], xy[2 * s + 1], &cx, &cy, first);
+      if (edge.Points.size() < 2)
+      {
+        tooShort(s, cx, cy);
+        return -1;
+      }
+      return addEdge(edge, first);
+    }
+    if (clicks.empty())
+    {
+      return -1;
+    }
+    const bool loop = clicks.size() >= 3 &&
+      std::abs(clicks.back().first - clicks.front().first) <= 2 &&
+      std::abs(clicks.back().second - clicks.front().second) <= 2;
+    if (loop)
+    {
+      clicks.back() = clicks.front();
+    }
+    std::unordered_set<std::int64_t> visited;
+    for (std::size_t k = 0; k + 1 < clicks.size(); ++k)
+    {
+      const std::vector<Pixel> path = this->MinimalPath(
+        clicks[k].first, clicks[k].second, clicks[k + 1].first, clicks[k + 1].second);
+      for (std::size_t i = (k == 0 ? 0 : 1); i < path.size(); ++i)
+      {
+        if (loop && k + 2 == clicks.size() && i + 1 == path.size())
+        {
+          break; // the first pixel again
+        }
+        if (visited.insert(Key(path[i].first, path[i].second)).second)
+        {
+          chain.push_back(path[i]);
+        }
+      }
+    }
+    if (chain.size() < 2)
+    {
+      return -1;
+    }
+    return addEdge(this->FromChain(chain, loop && chain.size() >= MinimumLoop), stops);
+  }
   for (std::size_t s : members)
   {
     int cx, cy;

@@ -137,6 +137,11 @@ struct EdgeTracerParameters
   /// paper's L junctions). A region's whole outline between its real junctions (BSDS500's human
   /// edges) needs true.
   bool FollowCorners = false;
+  /// A curve of several clicks ends at its first and last clicks: it is the minimal paths between
+  /// consecutive clicks (the live wire), nothing grown past them, closed when the last click
+  /// snaps within two pixels of the first. false (the default): the first click is traced to its
+  /// stops and the curve grows on past the later ones (see "Curves of several clicks").
+  bool EndsAtClicks = false;
   int MaximumLength = 200000; ///< points in one edge, at most
 };
 

@@ -361,6 +361,47 @@ TEST(EdgeTracer, SecondClickJoinsAcrossAGap)
   EXPECT_TRUE(SameChain(e, again.Edges[0]));
 }
 
+// EndsAtClicks: a curve of several clicks is the live wire between them — it starts and ends at
+// its first and last clicks (a limb that meets a rim tangentially must stop where the person
+// says), and closes when the last click comes back to the first.
+TEST(EdgeTracer, EndsAtClicksIsTheLiveWireBetweenTheClicks)
+{
+  cv::Mat g(120, 240, CV_32F, cv::Scalar(0.f));
+  cv::rectangle(g, { 10, 60 }, { 109, 119 }, 1.f, -1);
+  cv::rectangle(g, { 130, 60 }, { 229, 119 }, 1.f, -1); // y = 59.5 with a 20 px gap
+  const Field f = Saliency(g, 2.0);
+  EdgeTracerParameters p;
+  p.EndsAtClicks = true;
+  const EdgeTracer tracer(f.View(), p);
+  const TraceResult r = tracer.TraceSeeds({ 60, 58, 180, 61 }, { 0, 0 });
+  ASSERT_EQ(r.Edges.size(), 1u);
+  const TracedEdge& e = r.Edges[0];
+  EXPECT_FALSE(e.Closed);
+  EXPECT_NEAR(e.Points.front().SubX, 60, 1.5);
+  EXPECT_NEAR(e.Points.back().SubX, 180, 1.5);
+  for (std::size_t i = 0; i < e.Points.size(); ++i)
+  {
+    EXPECT_NEAR(e.Points[i].SubY, 59.5, 2.0) << i; // across the gap too
+    if (i > 0)
+    {
+      EXPECT_LE(std::abs(e.Points[i].X - e.Points[i - 1].X), 1) << i;
+      EXPECT_LE(std::abs(e.Points[i].Y - e.Points[i - 1].Y), 1) << i;
+    }
+  }
+  // a circle from four clicks and back to the first: closed, on the circle
+  cv::Mat c(200, 200, CV_32F, cv::Scalar(0.f));
+  cv::circle(c, { 100, 100 }, 60, 1.f, -1);
+  const Field fc = Saliency(c, 2.0);
+  const EdgeTracer round(fc.View(), p);
+  const TraceResult rc =
+    round.TraceSeeds({ 160, 100, 100, 160, 40, 100, 100, 40, 160, 100 }, { 3, 3, 3, 3, 3 });
+  ASSERT_EQ(rc.Edges.size(), 1u);
+  EXPECT_TRUE(rc.Edges[0].Closed);
+  for (const EdgePoint& q : rc.Edges[0].Points)
+    EXPECT_NEAR(std::hypot(q.SubX - 100, q.SubY - 100), 60, 1.5);
+  EXPECT_GE(rc.Edges[0].Points.size(), 300u);
+}
+
 // MinimumEdgeLength: a click nearer to a speck than to the edge meant gets the edge when the
 // speck's crest traces fewer points than asked for (the default takes the nearest crest).
 TEST(EdgeTracer, MinimumEdgeLengthSkipsSpecks)
