@@ -221,6 +221,40 @@ SceneCurve ReadCurve(const json& j, const std::string& path, const ScenePhoto& p
     curve.Seed = ObjectReader::ReadPoint(*seed, r.Child("seed"));
     CheckInside(*curve.Seed, photo, r.Child("seed"));
   }
+  if (const json* seeds = r.Find("seeds"))
+  {
+    if (curve.Seed)
+    {
+      Fail(
+        path, "a traced curve has either \"seed\" (one click) or \"seeds\" (its clicks), not both");
+    }
+    if (!seeds->is_array())
+    {
+      Fail(r.Child("seeds"), "expected an array of clicks [x, y], found " + TypeName(*seeds));
+    }
+    if (seeds->empty() || seeds->size() > SceneMaximumPointsPerCurve)
+    {
+      Fail(r.Child("seeds"),
+        "a traced curve needs 1 to " + std::to_string(SceneMaximumPointsPerCurve) +
+          " clicks, not " + std::to_string(seeds->size()));
+    }
+    curve.SeedList = true;
+    curve.MoreSeeds.reserve(seeds->size() - 1);
+    for (std::size_t i = 0; i < seeds->size(); ++i)
+    {
+      const std::string p = r.Child("seeds") + "[" + std::to_string(i) + "]";
+      const auto click = ObjectReader::ReadPoint((*seeds)[i], p);
+      CheckInside(click, photo, p);
+      if (i == 0)
+      {
+        curve.Seed = click;
+      }
+      else
+      {
+        curve.MoreSeeds.push_back(click);
+      }
+    }
+  }
   if (const json* points = r.Find("points"))
   {
     if (!points->is_array())
@@ -243,12 +277,13 @@ SceneCurve ReadCurve(const json& j, const std::string& path, const ScenePhoto& p
   }
   if (curve.Seed.has_value() == !curve.Points.empty())
   {
-    Fail(path, "a curve has either a \"seed\" (traced) or \"points\" (drawn)");
+    Fail(path, "a curve has either a \"seed\" or \"seeds\" (traced) or \"points\" (drawn)");
   }
   r.Boolean("closed", curve.Closed);
   if (curve.Closed && curve.Seed)
   {
-    Fail(r.Child("closed"), "only a drawn curve says whether it is closed");
+    Fail(r.Child("closed"),
+      "only a drawn curve says whether it is closed (a traced one is closed when its edge is)");
   }
   r.Integer("partner", curve.Partner, 0, INT_MAX);
   r.Finish();
@@ -649,7 +684,17 @@ std::string WriteScene(const Scene& scene)
     o["id"] = c.Id;
     o["label"] = SceneLabelName(c.Label);
     o["part"] = c.Part;
-    if (c.Seed)
+    if ((c.SeedList && c.Seed) || !c.MoreSeeds.empty())
+    {
+      // further clicks without a first are not a curve: a null that ParseScene refuses
+      ordered seeds = ordered::array({ c.Seed ? Point(*c.Seed) : ordered() });
+      for (const auto& p : c.MoreSeeds)
+      {
+        seeds.push_back(Point(p));
+      }
+      o["seeds"] = seeds;
+    }
+    else if (c.Seed)
     {
       o["seed"] = Point(*c.Seed);
     }

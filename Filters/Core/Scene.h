@@ -19,15 +19,20 @@
  *   "curves": [ { "id": 0, "label": "limb", "part": 0, "seed": [190, 185] },
  *               { "id": 2, "label": "cross-section", "part": 0, "closed": true,
  *                 "points": [[176, 110], [201, 260], …] },
- *               { "id": 5, "label": "symmetric", "partner": 6, "seed": [..] } ],
+ *               { "id": 5, "label": "symmetric", "partner": 6, "seed": [..] },
+ *               { "id": 7, "label": "limb", "part": 1, "seeds": [[40, 12], [60, 90]] } ],
  *   "parts": [ { "id": 0 }, { "id": 1, "parent": 0, "flipDepth": true } ],
  *   "surfaces": [ { "id": 0, "curves": [5, 6, 7], "mirror": true } ] }
  * @endcode
  * Coordinates are the photo's pixels as an image editor shows them: x to the right from the
  * left edge's pixel centre 0, y *down* from the top row's centre 0. (VTK's image frame has y up;
  * SceneToImageFrame converts.) A curve is either traced from one click (`seed`, §2.2: the
- * pipeline snaps it to the nearest edge and traces it to its junctions) or drawn (`points`, at
- * least two, `closed` optional): the fallback where a photo's edge is too weak to trace.
+ * pipeline snaps it to the nearest edge and traces it to its junctions), traced from several
+ * clicks in order (`seeds`, at least one: the first traced so, each further one joined to the
+ * nearer end along the saliency crest and grown on, EdgeTracer.h's "Curves of several clicks";
+ * one curve, one edge), or drawn (`points`, at least two, `closed` optional): the fallback where
+ * a photo's edge is too weak to trace. `"seeds": [[x, y]]` is one click, as `"seed": [x, y]`,
+ * and is written back as it was given.
  * Labels (Labels.h): "unlabelled", "limb", "cross-section", "symmetric", "surface".
  *
  * Every parameter group and every parameter in it is optional: absent means the filter's
@@ -39,8 +44,9 @@
  * path, e.g. `curves[3].partner: curve 9 does not exist`): not JSON; wrong "format"; a version
  * other than 1; an unknown key anywhere (a misspelt key is refused, not ignored); a wrong type;
  * a number out of its range or not finite; a missing photo path or curves array; duplicate
- * curve or part ids; an unknown label; a curve with both or neither of seed and points, or
- * fewer than two points; a seed or point outside the photo (when its size is given); a curve in
+ * curve or part ids; an unknown label; a curve with not exactly one of seed, seeds and points,
+ * an empty seeds, fewer than two points, or `closed` on a traced curve; a click or point
+ * outside the photo (when its size is given; the path names it, `curves[2].seeds[1]`); a curve in
  * a part that `parts` does not list (when `parts` is given); a partner that does not exist, is
  * itself, is not labelled symmetric or does not name this curve back; a parent that does not
  * exist, is the part itself, or closes a cycle; a surface id defined twice, a surface without
@@ -48,7 +54,8 @@
  * ReadSceneFile also checks that it exists and that its content matches `sha256`
  * (VerifyScenePhoto).
  *
- * Limits: a scene file of at most 64 MiB, at most 10 000 curves and 10⁶ points per curve.
+ * Limits: a scene file of at most 64 MiB, at most 10 000 curves and 10⁶ points (or clicks) per
+ * curve.
  */
 #ifndef monocle_Scene_h
 #define monocle_Scene_h
@@ -126,10 +133,29 @@ struct SceneCurve
   int Id = 0;
   CurveLabel Label = Unlabelled;
   int Part = 0;
-  std::optional<std::array<double, 2>> Seed; ///< a click, traced (§2.2)
+  /// A traced curve's clicks (§2.2), in order: Seed is the first (set exactly when the curve is
+  /// traced, so `if (c.Seed)` still tells traced from drawn), MoreSeeds the further ones, which
+  /// make one curve with it (EdgeTracer.h's "Curves of several clicks"; only with Seed).
+  std::optional<std::array<double, 2>> Seed;
+  std::vector<std::array<double, 2>> MoreSeeds;
+  /// Written as "seeds" even with one click (the file said so); WriteScene writes "seeds"
+  /// whenever MoreSeeds is not empty, whatever this says, and "seed" otherwise.
+  bool SeedList = false;
   std::vector<std::array<double, 2>> Points; ///< or a drawn polyline
   std::optional<bool> Closed;                ///< drawn curves only
   std::optional<int> Partner;                ///< the other curve of a symmetric pair (§4.2)
+
+  /// Every click in order: Seed then MoreSeeds (empty for a drawn curve).
+  std::vector<std::array<double, 2>> Seeds() const
+  {
+    std::vector<std::array<double, 2>> all;
+    if (this->Seed)
+    {
+      all.push_back(*this->Seed);
+    }
+    all.insert(all.end(), this->MoreSeeds.begin(), this->MoreSeeds.end());
+    return all;
+  }
 };
 
 /// §4.2.3: a group of curves bounding one (planar) surface of a symmetric object.

@@ -17,6 +17,7 @@
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+#include <utility>
 
 namespace
 {
@@ -168,6 +169,114 @@ TEST(Scene, RoundTripIsIdentical)
   EXPECT_FALSE(changed == s);
 }
 
+// A curve of several clicks ("seeds"): Seed is the first click, MoreSeeds the others, and the
+// file says "seeds" back, even for one click; "seed" stays "seed".
+TEST(Scene, CurveOfSeveralClicks)
+{
+  const std::string text = Edited(R"("seed": [10, 20])",
+    R"("seeds": [[10, 20], [30.5, 20.25], [60, 10]]}, {"id": 1, "seeds": [[5, 5]]},
+    {"id": 2, "seed": [7, 7])");
+  const monocle::Scene s = monocle::ParseScene(text);
+  ASSERT_EQ(s.Curves.size(), 3u);
+  const monocle::SceneCurve& c = s.Curves[0];
+  ASSERT_TRUE(c.Seed.has_value());
+  EXPECT_EQ((*c.Seed)[0], 10);
+  ASSERT_EQ(c.MoreSeeds.size(), 2u);
+  EXPECT_EQ(c.MoreSeeds[0][0], 30.5);
+  EXPECT_EQ(c.MoreSeeds[0][1], 20.25);
+  EXPECT_EQ(c.MoreSeeds[1][0], 60);
+  EXPECT_TRUE(c.SeedList);
+  EXPECT_EQ(c.Seeds().size(), 3u);
+  EXPECT_EQ(c.Seeds()[2][1], 10);
+  EXPECT_TRUE(c.Points.empty());
+  // one click given as "seeds" is one click, written back as "seeds"
+  EXPECT_TRUE(s.Curves[1].SeedList);
+  EXPECT_TRUE(s.Curves[1].MoreSeeds.empty());
+  EXPECT_EQ(s.Curves[1].Seeds().size(), 1u);
+  EXPECT_FALSE(s.Curves[2].SeedList);
+
+  const std::string canonical = monocle::WriteScene(s);
+  EXPECT_EQ(monocle::WriteScene(monocle::ParseScene(canonical)), canonical); // byte for byte
+  EXPECT_TRUE(monocle::ParseScene(canonical) == s);
+  EXPECT_NE(canonical.find("\"seeds\": [\n        [\n          10.0,\n          20.0\n"
+                           "        ],\n        [\n          30.5,\n          20.25\n"),
+    std::string::npos)
+    << canonical;
+  // curve 1 is written as "seeds", curve 2 as "seed"
+  const auto one = canonical.find("\"id\": 1,"), two = canonical.find("\"id\": 2,");
+  ASSERT_NE(one, std::string::npos);
+  ASSERT_NE(two, std::string::npos);
+  EXPECT_NE(canonical.substr(one, two - one).find("\"seeds\""), std::string::npos);
+  EXPECT_NE(canonical.substr(two).find("\"seed\": ["), std::string::npos);
+  EXPECT_EQ(canonical.substr(two).find("\"seeds\""), std::string::npos);
+
+  // built in code: further clicks make "seeds" whatever SeedList says; one click is "seed"
+  monocle::Scene built = monocle::ParseScene(Minimal);
+  EXPECT_EQ(monocle::WriteScene(built).find("\"seeds\""), std::string::npos);
+  built.Curves[0].MoreSeeds.push_back({ { 40, 30 } });
+  const std::string twoClicks = monocle::WriteScene(built);
+  EXPECT_NE(twoClicks.find("\"seeds\""), std::string::npos);
+  EXPECT_EQ(twoClicks.find("\"seed\""), std::string::npos);
+  const monocle::Scene back = monocle::ParseScene(twoClicks);
+  EXPECT_TRUE(back == built);
+  EXPECT_EQ(back.Curves[0].MoreSeeds.at(0)[1], 30);
+  // the order of the clicks is the curve's: another order is another scene
+  monocle::Scene swapped = built;
+  std::swap(*swapped.Curves[0].Seed, swapped.Curves[0].MoreSeeds[0]);
+  EXPECT_FALSE(swapped == built);
+  // further clicks without a first one are not a curve: the text does not parse
+  monocle::Scene headless = built;
+  headless.Curves[0].Seed.reset();
+  EXPECT_NE(ErrorOf(monocle::WriteScene(headless)).find("curves[0].seeds[0]: expected [x, y]"),
+    std::string::npos);
+}
+
+// Every scene file written before "seeds" existed reads and writes back byte for byte: the
+// canonical text of a one-click curve is still "seed", exactly as before.
+TEST(Scene, ExistingScenesRoundTripByteForByte)
+{
+  const std::string minimal = R"({
+  "format": "monocle-scene",
+  "version": 1,
+  "photo": {
+    "path": "p.png",
+    "width": 100,
+    "height": 50
+  },
+  "curves": [
+    {
+      "id": 0,
+      "label": "limb",
+      "part": 0,
+      "seed": [
+        10.0,
+        20.0
+      ]
+    }
+  ]
+}
+)";
+  EXPECT_EQ(monocle::WriteScene(monocle::ParseScene(Minimal)), minimal);
+  EXPECT_EQ(monocle::WriteScene(monocle::ParseScene(minimal)), minimal);
+  for (const char* name : { "coffee.monocle.json", "blox.monocle.json" })
+  {
+    // the bundled files are hand-edited (key order): their canonical text round-trips exactly
+    const monocle::Scene s =
+      monocle::ParseScene(monocle::ReadFile(std::string(MONOCLE_DATA_DIR "/") + name));
+    const std::string canonical = monocle::WriteScene(s);
+    EXPECT_EQ(monocle::WriteScene(monocle::ParseScene(canonical)), canonical) << name;
+    EXPECT_EQ(canonical.find("\"seeds\""), std::string::npos) << name;
+    for (const auto& c : s.Curves)
+    {
+      EXPECT_FALSE(c.SeedList) << name;
+      EXPECT_TRUE(c.MoreSeeds.empty()) << name;
+    }
+  }
+  const monocle::Scene full = monocle::ParseScene(monocle::WriteScene(FullScene()));
+  EXPECT_EQ(monocle::WriteScene(full), monocle::WriteScene(FullScene()));
+  EXPECT_EQ(monocle::WriteScene(full).find("\"seeds\""), std::string::npos);
+}
+
 TEST(Scene, MinimalSceneHasDefaults)
 {
   const monocle::Scene s = monocle::ParseScene(Minimal);
@@ -241,6 +350,26 @@ TEST(Scene, MalformedScenesNameTheirField)
       "curves[0].points[1][1]: expected a number" },
     { "closed traced curve", Edited(R"("seed": [10, 20])", R"("seed": [10, 20], "closed": true)"),
       "curves[0].closed:" },
+    { "seed and seeds",
+      Edited(R"("seed": [10, 20])", R"("seed": [10, 20], "seeds": [[10, 20], [30, 20]])"),
+      "curves[0]: a traced curve has either \"seed\" (one click) or \"seeds\"" },
+    { "seeds and points",
+      Edited(R"("seed": [10, 20])", R"("seeds": [[10, 20]], "points": [[1, 1], [2, 2]])"),
+      "curves[0]: a curve has either" },
+    { "seeds not an array", Edited(R"("seed": [10, 20])", R"("seeds": {"x": 10})"),
+      "curves[0].seeds: expected an array of clicks" },
+    { "empty seeds", Edited(R"("seed": [10, 20])", R"("seeds": [])"),
+      "curves[0].seeds: a traced curve needs 1 to 1000000 clicks, not 0" },
+    { "a click of three numbers", Edited(R"("seed": [10, 20])", R"("seeds": [[1, 1], [2, 2, 2]])"),
+      "curves[0].seeds[1]: expected [x, y]" },
+    { "a click not a number", Edited(R"("seed": [10, 20])", R"("seeds": [[1, 1], [2, "a"]])"),
+      "curves[0].seeds[1][1]: expected a number" },
+    { "a click outside the photo",
+      Edited(R"("seed": [10, 20])", R"("seeds": [[10, 20], [30, 20], [10, 60]])"),
+      "curves[0].seeds[2]: (10.0, 60.0) is outside the 100 × 50 photo" },
+    { "closed curve of clicks",
+      Edited(R"("seed": [10, 20])", R"("seeds": [[10, 20], [30, 20]], "closed": true)"),
+      "curves[0].closed: only a drawn curve" },
     { "partner that does not exist",
       Edited(R"("label": "limb")", R"("label": "symmetric", "partner": 9)"),
       "curves[0].partner: curve 9 does not exist" },
