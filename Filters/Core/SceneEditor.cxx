@@ -147,6 +147,20 @@ int SceneEditor::AddTracedCurve(const std::array<double, 2>& seed)
   return this->AddCurve(std::move(c));
 }
 
+int SceneEditor::AddClick(int id, const std::array<double, 2>& click)
+{
+  Scene next = this->Current;
+  SceneCurve& c = Curve(next, id);
+  if (!c.Seed)
+  {
+    throw SceneError("curve " + std::to_string(id) + " is drawn: only a traced curve has clicks");
+  }
+  c.MoreSeeds.push_back(click);
+  const int clicks = int(1 + c.MoreSeeds.size());
+  this->Commit(std::move(next));
+  return clicks;
+}
+
 int SceneEditor::AddDrawnCurve(const std::vector<std::array<double, 2>>& points, bool closed)
 {
   SceneCurve c;

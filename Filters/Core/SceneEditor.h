@@ -2,9 +2,10 @@
 /**
  * @file SceneEditor.h
  * @brief The edits a person makes on a scene (Scene.h) while modelling — add a clicked or drawn
- *        curve, label curves, pair them, group them into surfaces, start and attach parts, flip
- *        a part's depth, set the symmetry direction and plane angle, delete — with undo and redo
- *        of every edit. What vtkMonocleTraceWidget does to the scene, free of VTK.
+ *        curve or a further click of a traced one, label curves, pair them, group them into
+ * surfaces, start and attach parts, flip a part's depth, set the symmetry direction and plane
+ * angle, delete — with undo and redo of every edit. What vtkMonocleTraceWidget does to the scene,
+ * free of VTK.
  *
  * Contract
  * --------
@@ -21,6 +22,11 @@
  * - Relabelling a curve of a symmetric pair as anything else dissolves the pair (both partners
  *   lose `partner`; the other keeps its label); deleting a curve dissolves its pair and removes
  *   it from every surface (a surface left without curves is removed).
+ * - Curves of several clicks: AddTracedCurve makes a curve of one click (`seed`), AddClick
+ *   appends a further click to it (`seeds`), each one undo step (Undo takes the last click off
+ *   again). A curve is deleted whole, with all its clicks, and its labels, pair and surfaces are
+ *   the curve's, whatever its number of clicks; there is no edit moving or removing one click
+ *   of a curve (delete the curve and click it again).
  * - Labels: SetLabel accepts every CurveLabel; MakeSymmetricPair labels two distinct curves
  *   SymmetricPair and names each as the other's partner (their previous pairs dissolved).
  */
@@ -53,6 +59,9 @@ public:
   ///@{
   /// Curves. The point lists are in the scene's frame (x right, y down). Each returns the new id.
   int AddTracedCurve(const std::array<double, 2>& seed);
+  /// Appends a click to the traced curve `id` (its clicks stay one curve, in order: Scene.h's
+  /// `seeds`); refused for a drawn curve or an unknown id. Returns the curve's click count.
+  int AddClick(int id, const std::array<double, 2>& click);
   int AddDrawnCurve(const std::vector<std::array<double, 2>>& points, bool closed);
   void DeleteCurves(const std::vector<int>& ids);
   ///@}

@@ -167,3 +167,56 @@ TEST(SceneEditor, HistoryIsBounded)
   }
   EXPECT_EQ(undone, SceneEditor::HistoryLimit);
 }
+
+// A curve of several clicks: AddClick appends to a traced curve ("seeds" in the file), one undo
+// step per click; a drawn curve, an unknown curve or a click outside the photo is refused; the
+// curve keeps its labels and relations and is deleted whole.
+TEST(SceneEditor, FurtherClicksOfATracedCurve)
+{
+  SceneEditor e(Photo());
+  const int a = e.AddTracedCurve({ 10, 20 });
+  const int b = e.AddTracedCurve({ 60, 20 });
+  const int d = e.AddDrawnCurve({ { 10, 5 }, { 35, 10 } }, false);
+  e.MakeSymmetricPair(a, b);
+  const Scene oneClick = e.GetScene();
+  EXPECT_EQ(WriteScene(oneClick).find("\"seeds\""), std::string::npos);
+
+  EXPECT_EQ(e.AddClick(a, { 30, 25 }), 2);
+  EXPECT_EQ(e.AddClick(a, { 50.5, 30 }), 3);
+  const Scene threeClicks = e.GetScene();
+  const SceneCurve* c = e.FindCurve(a);
+  ASSERT_NE(c, nullptr);
+  ASSERT_TRUE(c->Seed.has_value());
+  EXPECT_EQ((*c->Seed)[0], 10);
+  ASSERT_EQ(c->MoreSeeds.size(), 2u);
+  EXPECT_EQ(c->MoreSeeds[1][0], 50.5);
+  EXPECT_EQ(c->Label, SymmetricPair); // the curve's labels and pair stay
+  EXPECT_EQ(c->Partner.value_or(-1), b);
+  EXPECT_EQ(e.FindCurve(b)->MoreSeeds.size(), 0u);
+  // the file holds the clicks in order and reads back the same
+  const std::string text = WriteScene(threeClicks);
+  EXPECT_NE(text.find("\"seeds\""), std::string::npos);
+  EXPECT_EQ(ParseScene(text), threeClicks);
+
+  // refused: a drawn curve, an unknown curve, a click outside the photo
+  EXPECT_THROW(e.AddClick(d, { 20, 20 }), SceneError);
+  EXPECT_THROW(e.AddClick(42, { 20, 20 }), SceneError);
+  EXPECT_THROW(e.AddClick(a, { 500, 20 }), SceneError);
+  EXPECT_EQ(e.GetScene(), threeClicks);
+
+  // one undo step per click, and redo puts them back
+  EXPECT_TRUE(e.Undo());
+  EXPECT_EQ(e.FindCurve(a)->MoreSeeds.size(), 1u);
+  EXPECT_TRUE(e.Undo());
+  EXPECT_EQ(e.GetScene(), oneClick);
+  EXPECT_TRUE(e.Redo());
+  EXPECT_TRUE(e.Redo());
+  EXPECT_EQ(e.GetScene(), threeClicks);
+
+  // deleting the curve deletes all its clicks (and dissolves its pair)
+  e.DeleteCurves({ a });
+  EXPECT_EQ(e.FindCurve(a), nullptr);
+  EXPECT_FALSE(e.FindCurve(b)->Partner.has_value());
+  e.Undo();
+  EXPECT_EQ(e.GetScene(), threeClicks);
+}
