@@ -163,17 +163,19 @@ int vtkMonocleSceneReader::RequestInformation(vtkInformationVector* outputVector
   for (std::size_t i = 0; i < impl.Scene.Curves.size(); ++i)
   {
     const auto& c = impl.Scene.Curves[i];
-    std::vector<std::array<double, 2>> points = c.Points;
-    if (c.Seed)
+    const bool traced = c.Seed.has_value();
+    const std::vector<std::array<double, 2>> points = traced ? c.Seeds() : c.Points;
+    for (std::size_t k = 0; k < points.size(); ++k)
     {
-      points.push_back(*c.Seed);
-    }
-    for (const auto& p : points)
-    {
+      const auto& p = points[k];
       if (p[0] < -0.5 || p[1] < -0.5 || p[0] > width - 0.5 || p[1] > height - 0.5)
       {
-        vtkErrorMacro(<< this->FileName << ": curves[" << i << "]: (" << p[0] << ", " << p[1]
-                      << ") is outside the " << width << " × " << height << " photo.");
+        // the field's path, as ParseScene names it when the scene gives the photo's size
+        const std::string field = !traced      ? ".points[" + std::to_string(k) + "]"
+          : c.SeedList || !c.MoreSeeds.empty() ? ".seeds[" + std::to_string(k) + "]"
+                                               : ".seed";
+        vtkErrorMacro(<< this->FileName << ": curves[" << i << "]" << field << ": (" << p[0] << ", "
+                      << p[1] << ") is outside the " << width << " × " << height << " photo.");
         return 0;
       }
     }
@@ -360,12 +362,17 @@ int vtkMonocleSceneReader::RequestData(vtkInformationVector* outputVector)
     const int values[4] = { c.Id, int(c.Label), c.Part, c.Partner.value_or(-1) };
     if (c.Seed)
     {
-      const auto p = frame(*c.Seed);
-      seedVerts->InsertNextCell(1);
-      seedVerts->InsertCellPoint(seedPoints->InsertNextPoint(p[0], p[1], 0));
-      for (int k = 0; k < 4; ++k)
+      // every click of the curve, in order, with the curve's arrays: vtkMonocleEdgeTracer makes
+      // the seeds of one CurveId one curve
+      for (const auto& click : c.Seeds())
       {
-        seedArrays[k]->InsertNextValue(values[k]);
+        const auto p = frame(click);
+        seedVerts->InsertNextCell(1);
+        seedVerts->InsertCellPoint(seedPoints->InsertNextPoint(p[0], p[1], 0));
+        for (int k = 0; k < 4; ++k)
+        {
+          seedArrays[k]->InsertNextValue(values[k]);
+        }
       }
       continue;
     }

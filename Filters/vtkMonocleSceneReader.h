@@ -7,8 +7,10 @@
  * Outputs:
  * 0 ("Photo", vtkImageData): the photo, read by VTK's image readers (PNG, JPEG, TIFF, …), point
  *   scalars, origin 0, spacing 1 (VTK's image frame: y up).
- * 1 ("Seeds", vtkPolyData): one vertex per traced curve at its click, in the photo's frame — the
- *   seed input of vtkMonocleEdgeTracer.
+ * 1 ("Seeds", vtkPolyData): one vertex per click of each traced curve, in the photo's frame, in
+ *   the scene's order (a curve of several clicks, `seeds`, gives its clicks in order, all with
+ *   the curve's CurveId, so vtkMonocleEdgeTracer traces them as one curve) — the seed input of
+ *   vtkMonocleEdgeTracer.
  * 2 ("DrawnCurves", vtkPolyData): one polyline per drawn curve (a closed one repeats its first
  *   point), in the photo's frame.
  * Outputs 1 and 2 carry the labels (Filters/Core/Labels.h): point data (1) or cell data (2)

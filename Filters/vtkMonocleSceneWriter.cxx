@@ -141,6 +141,15 @@ void vtkMonocleSceneWriter::WriteData()
   }
   const int height = *scene.Photo.Height;
 
+  // how the base scene wrote its curves: a curve of one click given as "seeds" stays so
+  std::set<int> seedLists;
+  for (const auto& c : scene.Curves)
+  {
+    if (c.SeedList)
+    {
+      seedLists.insert(c.Id);
+    }
+  }
   std::map<int, monocle::SceneCurve> curves; // by CurveId
   const auto common = [&](vtkDataSetAttributes* data, vtkIdType t, monocle::SceneCurve& c)
   {
@@ -158,18 +167,39 @@ void vtkMonocleSceneWriter::WriteData()
   for (vtkIdType s = 0; seeds && s < seeds->GetNumberOfPoints(); ++s)
   {
     monocle::SceneCurve c;
-    if (!common(seeds->GetPointData(), s, c) || curves.count(c.Id))
+    if (!common(seeds->GetPointData(), s, c))
     {
       vtkErrorMacro("Seed " << s
-                            << ": needs a new, non-negative CurveId, a known Label and a "
+                            << ": needs a non-negative CurveId, a known Label and a "
                                "non-negative PartId.");
       this->SetErrorCode(vtkErrorCode::UserError);
       return;
     }
     double x[3];
     seeds->GetPoint(s, x);
-    c.Seed = monocle::ImageFrameToScene({ x[0], x[1] }, height);
-    curves[c.Id] = c;
+    const auto click = monocle::ImageFrameToScene({ x[0], x[1] }, height);
+    const auto known = curves.find(c.Id);
+    if (known == curves.end())
+    {
+      c.Seed = click;
+      c.SeedList = seedLists.count(c.Id) > 0;
+      curves[c.Id] = c;
+      continue;
+    }
+    // a further click of that curve: the same curve, so the same labels
+    monocle::SceneCurve& first = known->second;
+    if (first.Label != c.Label || first.Part != c.Part || first.Partner != c.Partner)
+    {
+      vtkErrorMacro("Seed " << s << ": a further click of curve " << c.Id << " with Label "
+                            << int(c.Label) << ", PartId " << c.Part << ", Partner "
+                            << c.Partner.value_or(-1) << ", but its first click has Label "
+                            << int(first.Label) << ", PartId " << first.Part << ", Partner "
+                            << first.Partner.value_or(-1)
+                            << ": the clicks of one curve share its labels.");
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return;
+    }
+    first.MoreSeeds.push_back(click);
   }
   vtkNew<vtkIdList> ids;
   for (vtkIdType d = 0; drawn && d < drawn->GetNumberOfCells(); ++d)

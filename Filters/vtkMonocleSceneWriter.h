@@ -4,11 +4,13 @@
  * @brief   saves labelled clicks and drawn curves as a Monocle scene file (Filters/Core/Scene.h,
  *          docs/scene-format.md) — the inverse of vtkMonocleSceneReader.
  *
- * Input 0: the seeds, one point per traced curve with point data `CurveId`, `Label` and
+ * Input 0: the seeds, one point per click with point data `CurveId`, `Label` and
  * optionally `PartId`, `Partner` (output 1 of vtkMonocleSceneReader, or what a
- * widget collects). Input 1 (optional): drawn curves, one polyline per curve with the same arrays
- * as cell data and `Closed` (output 2 of the reader). Points are in the photo's image frame
- * (origin 0, spacing 1, y up, as the reader gives them).
+ * widget collects). Seeds sharing a CurveId are one curve's clicks in point order (written as
+ * `seeds`; a lone seed as `seed`, unless the base scene wrote that curve as `seeds`); they must
+ * agree on Label, PartId and Partner (an error otherwise). Input 1 (optional): drawn curves, one
+ * polyline per curve with the same arrays as cell data and `Closed` (output 2 of the reader).
+ * Points are in the photo's image frame (origin 0, spacing 1, y up, as the reader gives them).
  *
  * Everything else — the photo, the parameters, the parts, the surfaces — comes from the base scene:
  * the field data `SceneJSON` of input 0 (or 1), which the reader attaches, or else PhotoFileName
