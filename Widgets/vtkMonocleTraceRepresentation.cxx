@@ -55,7 +55,7 @@ using Point2 = std::array<double, 2>;
 // what was drawn for one curve of the scene (world frame)
 struct CurveGeometry
 {
-  std::optional<Point2> Seed; // the scene's seed or
+  std::vector<Point2> Seeds;  // the scene's clicks (a traced curve) or
   std::vector<Point2> Drawn;  // drawn points this geometry was made from (scene frame)
   std::vector<Point2> Chain;  // traced edge or drawn points, world frame
   std::vector<Point2> Fitted; // its NURBS fit (§3), sampled, world frame
@@ -217,16 +217,33 @@ struct vtkMonocleTraceRepresentation::Internals
   bool Trace(double x, double y, monocle::TracedEdge* edge, std::vector<Point2>* junctions,
     std::string* reason) const
   {
+    return this->Trace(std::vector<Point2>{ { x, y } }, edge, junctions, reason);
+  }
+
+  /// A curve of several clicks (world points, in order): one edge (EdgeTracer.h's "Curves of
+  /// several clicks"), as the pipeline traces a scene's `seeds`.
+  bool Trace(const std::vector<Point2>& clicks, monocle::TracedEdge* edge,
+    std::vector<Point2>* junctions, std::string* reason) const
+  {
     if (!this->Saliency)
     {
       *reason = "no saliency yet: set the photo's saliency (SetSaliency)";
       return false;
     }
-    const Point2 ij = this->WorldToPixel(x, y);
+    std::vector<double> xy;
+    for (const Point2& click : clicks)
+    {
+      const Point2 ij = this->WorldToPixel(click[0], click[1]);
+      xy.push_back(ij[0]);
+      xy.push_back(ij[1]);
+    }
     try
     {
       const monocle::EdgeTracer tracer(this->View, this->TracingParameters());
-      const monocle::TraceResult r = tracer.TraceSeeds({ ij[0], ij[1] });
+      // one click: a lone seed, exactly as before; several: one curve id
+      const monocle::TraceResult r = clicks.size() == 1
+        ? tracer.TraceSeeds(xy)
+        : tracer.TraceSeeds(xy, std::vector<int>(clicks.size(), 0));
       const monocle::SeedResult& seed = r.Seeds.at(0);
       if (seed.Status != monocle::SeedStatus::Traced)
       {
@@ -325,20 +342,25 @@ struct vtkMonocleTraceRepresentation::Internals
     {
       const auto old = this->Geometry.find(c.Id);
       const bool closed = c.Closed.value_or(false);
-      if (old != this->Geometry.end() && old->second.Seed == c.Seed &&
+      const std::vector<Point2> seeds = c.Seeds();
+      if (old != this->Geometry.end() && old->second.Seeds == seeds &&
         old->second.Drawn == c.Points && (c.Seed || old->second.Closed == closed))
       {
         next[c.Id] = old->second;
         continue;
       }
       CurveGeometry g;
-      g.Seed = c.Seed;
+      g.Seeds = seeds;
       g.Drawn = c.Points;
       if (c.Seed)
       {
-        const Point2 w = this->SceneToWorld(*c.Seed);
+        std::vector<Point2> world;
+        for (const Point2& p : seeds)
+        {
+          world.push_back(this->SceneToWorld(p));
+        }
         monocle::TracedEdge edge;
-        g.Traced = this->Trace(w[0], w[1], &edge, nullptr, &g.Reason);
+        g.Traced = this->Trace(world, &edge, nullptr, &g.Reason);
         if (g.Traced)
         {
           g.Chain = this->EdgeWorldPoints(edge);
@@ -788,7 +810,7 @@ int vtkMonocleTraceRepresentation::AcceptPreview()
   const auto key = Internals::EdgeKey(impl.PreviewEdge);
   for (const auto& entry : impl.Geometry)
   {
-    if (entry.second.Seed && entry.second.Edge == key)
+    if (!entry.second.Seeds.empty() && entry.second.Edge == key)
     {
       // the reconstruction refuses two clicks on one edge: select the curve instead
       impl.Selected = { entry.first };
@@ -819,6 +841,32 @@ int vtkMonocleTraceRepresentation::AcceptPreview()
     }
     this->SetStatusText("Added curve " + std::to_string(id) + " (part " +
       std::to_string(impl.Editor.GetCurrentPart()) + "); label it: l, c, p, s, v.");
+  }
+  return ok;
+}
+
+int vtkMonocleTraceRepresentation::AddClickToSelection(double x, double y)
+{
+  Internals& impl = *this->Impl;
+  const monocle::SceneCurve* c =
+    impl.Selected.size() == 1 ? impl.Editor.FindCurve(impl.Selected[0]) : nullptr;
+  if (!c || !c->Seed)
+  {
+    this->SetStatusText("A further click needs one traced curve selected (click it first).");
+    return 0;
+  }
+  const int id = c->Id;
+  const Point2 click = impl.WorldToScene(x, y);
+  int clicks = 0;
+  const int ok = Apply(this, "", [&] { clicks = impl.Editor.AddClick(id, click); });
+  if (ok)
+  {
+    impl.HasPreview = false;
+    impl.PreviewJunctions.clear();
+    impl.Rebuild();
+    const auto& g = impl.Geometry[id];
+    this->SetStatusText("Curve " + std::to_string(id) + ": " + std::to_string(clicks) + " clicks" +
+      (g.Traced ? "." : ", traces nothing: " + g.Reason));
   }
   return ok;
 }

@@ -16,7 +16,8 @@
  * image actor); the scene file stores them y down (Scene.h), converted on the way.
  *
  * Edits (each one undoable, through monocle::SceneEditor; a refused edit returns 0 and leaves
- * GetStatusText() saying why): AcceptPreview (a new traced curve in the current part), a drawn
+ * GetStatusText() saying why): AcceptPreview (a new traced curve in the current part),
+ * AddClickToSelection (a further click of the selected traced curve), a drawn
  * curve (BeginDrawing … EndDrawing),
  * SelectCurveAt, LabelSelection, PairSelection, SurfaceFromSelection, SideSurfaceFromSelection,
  * NewPart, AttachSelection,
@@ -97,6 +98,11 @@ public:
   ///@{
   /// Edits; 1 when done.
   int AcceptPreview();
+  /// A further click at (x, y) on the one selected traced curve (a curve of several clicks,
+  /// Scene.h's `seeds`: its edge joined to the click along the crest and grown on past it); the
+  /// curve is traced again from all its clicks. Refused without exactly one traced curve
+  /// selected. Undo takes the click off again.
+  int AddClickToSelection(double x, double y);
   /// Selects the curve within SelectionTolerance pixels of (x, y); `extend` toggles it in the
   /// selection instead of replacing the selection. 0 when no curve is there.
   int SelectCurveAt(double x, double y, bool extend = false);

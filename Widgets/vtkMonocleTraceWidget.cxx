@@ -102,6 +102,12 @@ void vtkMonocleTraceWidget::SelectAction(vtkAbstractWidget* w)
     self->Changed(false);
     return;
   }
+  if (self->Interactor->GetControlKey() && rep->GetNumberOfSelectedCurves() == 1)
+  {
+    // a further click of the selected curve (one curve of several clicks)
+    self->Changed(rep->AddClickToSelection(xy[0], xy[1]) != 0);
+    return;
+  }
   const bool extend = self->Interactor->GetShiftKey() != 0;
   if (rep->SelectCurveAt(xy[0], xy[1], extend))
   {

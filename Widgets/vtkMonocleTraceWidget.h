@@ -15,6 +15,8 @@
  *   near, the status line says why; over a curve, the preview is hidden;
  * - left click: on a curve (within SelectionTolerance px), select it (shift: toggle it in the
  *   selection); elsewhere, add the previewed edge as a new curve (fitted to NURBS, §3);
+ * - Ctrl+left click with one traced curve selected: a further click of that curve (the curve is
+ *   traced again from all its clicks, one edge: the scene's `seeds`);
  * - `w`: draw a curve point by point instead (each click a point; Return ends it, Shift+Return
  *   or `k` closes it, BackSpace removes the last point, Esc or `w` cancels);
  * - keys: see vtkMonocleTraceRepresentation::GetHelpText() (shown with `h`): l limb, c

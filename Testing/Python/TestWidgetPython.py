@@ -77,6 +77,20 @@ drawn = json.loads(rep.GetSceneJSON())["curves"][3]
 check(drawn.get("closed") is True and drawn["points"][0] == [40.0, 359.0],
       "saved as a closed drawn curve, y down in the scene frame")
 check(rep.Undo() == 1 and rep.GetNumberOfCurves() == 3, "one undo removes the drawn curve")
+# a further click of the selected traced curve (Ctrl+click): one curve of two clicks, "seeds"
+rep.SelectCurve(2)
+rep.SelectCurve(1, True)
+check(rep.AddClickToSelection(293, 399 - 14) == 0, "a further click needs one curve selected")
+rep.SelectCurve(2)
+check(rep.AddClickToSelection(293, 399 - 14) == 1, f"a second click of the rim: {rep.GetStatusText()}")
+rim = json.loads(rep.GetSceneJSON())["curves"][2]
+check("seed" not in rim and rim.get("seeds") == [[291.0, 14.0], [293.0, 14.0]],
+      "saved as the curve's two clicks, in order")
+curves = vtkPolyData()
+rep.GetCurves(curves)
+check(curves.GetNumberOfCells() == 3, "still three curves (the rim once)")
+check(rep.Undo() == 1 and "seed" in json.loads(rep.GetSceneJSON())["curves"][2],
+      "undo takes the click off")
 # a side surface (§4.2, parallel to the symmetry plane: key b) — saved as "model": "parallel"
 rep.SelectCurve(2)
 check(rep.SideSurfaceFromSelection() == 1 and rep.GetStatusText().startswith("Side "),
