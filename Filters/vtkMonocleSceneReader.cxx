@@ -487,6 +487,11 @@ bool vtkMonocleSceneReader::ConfigureEdgeTracer(vtkMonocleEdgeTracer* tracer)
   MONOCLE_APPLY(t.JunctionMinimumLambda2, tracer->SetJunctionMinimumLambda2);
   MONOCLE_APPLY(t.JunctionRadius, tracer->SetJunctionRadius);
   MONOCLE_APPLY(t.MaximumLength, tracer->SetMaximumLength);
+  MONOCLE_APPLY(t.BridgeLength, tracer->SetBridgeLength);
+  MONOCLE_APPLY(t.BridgeAngle, tracer->SetBridgeAngle);
+  MONOCLE_APPLY(t.MinimumEdgeLength, tracer->SetMinimumEdgeLength);
+  MONOCLE_APPLY(t.FollowCorners, tracer->SetFollowCorners);
+  MONOCLE_APPLY(t.EndsAtClicks, tracer->SetEndsAtClicks);
   return true;
 }
 

@@ -156,6 +156,11 @@ struct vtkMonocleTraceRepresentation::Internals
     p.JunctionMinimumLambda2 = t->GetJunctionMinimumLambda2();
     p.JunctionRadius = t->GetJunctionRadius();
     p.MaximumLength = t->GetMaximumLength();
+    p.BridgeLength = t->GetBridgeLength();
+    p.BridgeAngle = t->GetBridgeAngle();
+    p.MinimumEdgeLength = t->GetMinimumEdgeLength();
+    p.FollowCorners = t->GetFollowCorners();
+    p.EndsAtClicks = t->GetEndsAtClicks();
     return p;
   }
 
@@ -172,6 +177,11 @@ struct vtkMonocleTraceRepresentation::Internals
       s.Tracing.JunctionMinimumLambda2.value_or(d->GetJunctionMinimumLambda2()));
     t->SetJunctionRadius(s.Tracing.JunctionRadius.value_or(d->GetJunctionRadius()));
     t->SetMaximumLength(s.Tracing.MaximumLength.value_or(d->GetMaximumLength()));
+    t->SetBridgeLength(s.Tracing.BridgeLength.value_or(d->GetBridgeLength()));
+    t->SetBridgeAngle(s.Tracing.BridgeAngle.value_or(d->GetBridgeAngle()));
+    t->SetMinimumEdgeLength(s.Tracing.MinimumEdgeLength.value_or(d->GetMinimumEdgeLength()));
+    t->SetFollowCorners(s.Tracing.FollowCorners.value_or(d->GetFollowCorners()));
+    t->SetEndsAtClicks(s.Tracing.EndsAtClicks.value_or(d->GetEndsAtClicks()));
     this->FitParameters->SetOrder(s.Fitting.Order.value_or(f->GetOrder()));
     this->FitParameters->SetTolerance(s.Fitting.Tolerance.value_or(f->GetTolerance()));
   }
@@ -207,6 +217,11 @@ struct vtkMonocleTraceRepresentation::Internals
       d->GetJunctionMinimumLambda2());
     Record(s.Tracing.JunctionRadius, t->GetJunctionRadius(), d->GetJunctionRadius());
     Record(s.Tracing.MaximumLength, t->GetMaximumLength(), d->GetMaximumLength());
+    Record(s.Tracing.BridgeLength, t->GetBridgeLength(), d->GetBridgeLength());
+    Record(s.Tracing.BridgeAngle, t->GetBridgeAngle(), d->GetBridgeAngle());
+    Record(s.Tracing.MinimumEdgeLength, t->GetMinimumEdgeLength(), d->GetMinimumEdgeLength());
+    Record(s.Tracing.FollowCorners, t->GetFollowCorners(), d->GetFollowCorners());
+    Record(s.Tracing.EndsAtClicks, t->GetEndsAtClicks(), d->GetEndsAtClicks());
     Record(s.Fitting.Order, this->FitParameters->GetOrder(), f->GetOrder());
     Record(s.Fitting.Tolerance, this->FitParameters->GetTolerance(), f->GetTolerance());
     return s;

@@ -510,6 +510,11 @@ Scene ParseScene(const std::string& text)
     g.Number("junctionMinimumLambda2", scene.Tracing.JunctionMinimumLambda2, 0, 1e6);
     g.Number("junctionRadius", scene.Tracing.JunctionRadius, 0.5, 100);
     g.Integer("maximumLength", scene.Tracing.MaximumLength, 2, INT_MAX);
+    g.Number("bridgeLength", scene.Tracing.BridgeLength, 0, 100);
+    g.Number("bridgeAngle", scene.Tracing.BridgeAngle, 1, 60);
+    g.Integer("minimumEdgeLength", scene.Tracing.MinimumEdgeLength, 2, 1000);
+    g.Boolean("followCorners", scene.Tracing.FollowCorners);
+    g.Boolean("endsAtClicks", scene.Tracing.EndsAtClicks);
     g.Finish();
   }
   if (const json* j = r.Find("fitting"))
@@ -654,6 +659,11 @@ std::string WriteScene(const Scene& scene)
   Put(g, "junctionMinimumLambda2", scene.Tracing.JunctionMinimumLambda2);
   Put(g, "junctionRadius", scene.Tracing.JunctionRadius);
   Put(g, "maximumLength", scene.Tracing.MaximumLength);
+  Put(g, "bridgeLength", scene.Tracing.BridgeLength);
+  Put(g, "bridgeAngle", scene.Tracing.BridgeAngle);
+  Put(g, "minimumEdgeLength", scene.Tracing.MinimumEdgeLength);
+  Put(g, "followCorners", scene.Tracing.FollowCorners);
+  Put(g, "endsAtClicks", scene.Tracing.EndsAtClicks);
   PutGroup(root, "tracing", g);
   g = ordered::object();
   Put(g, "order", scene.Fitting.Order);

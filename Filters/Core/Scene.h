@@ -11,7 +11,9 @@
  *   "photo": { "path": "coffee.png", "width": 600, "height": 400, "sha256": "…64 hex…" },
  *   "saliency":  { "scale": 5, "lowThreshold": 20, "highThreshold": 60, "angularExponent": 4 },
  *   "tracing":   { "searchRadius": 8, "minimumSaliency": 0.05, "junctionThreshold": 0.05,
- *                  "junctionMinimumLambda2": 0, "junctionRadius": 3, "maximumLength": 100000 },
+ *                  "junctionMinimumLambda2": 0, "junctionRadius": 3, "maximumLength": 100000,
+ *                  "bridgeLength": 8, "bridgeAngle": 20, "minimumEdgeLength": 15,
+ *                  "followCorners": false, "endsAtClicks": true },
  *   "fitting":   { "order": 3, "tolerance": 0.5 },
  *   "cylinders": { "ringResolution": 48, "samples": 100, "flipDepth": false, "depthOffset": 0,
  *                  "capping": false, "mirrorBackTexture": false },
@@ -102,6 +104,9 @@ struct SceneTracing
   std::optional<double> SearchRadius, MinimumSaliency, JunctionThreshold, JunctionMinimumLambda2,
     JunctionRadius;
   std::optional<int> MaximumLength;
+  std::optional<double> BridgeLength, BridgeAngle; ///< crossing junctions (EdgeTracer.h)
+  std::optional<int> MinimumEdgeLength;
+  std::optional<bool> FollowCorners, EndsAtClicks;
 };
 
 /// §3, vtkMonocleNurbsFit's properties of the same names

@@ -40,6 +40,9 @@ monocle::Scene FullScene()
   s.Saliency.AngularExponent = 4;
   s.Tracing.SearchRadius = 8;
   s.Tracing.MaximumLength = 5000;
+  s.Tracing.BridgeLength = 8;
+  s.Tracing.MinimumEdgeLength = 15;
+  s.Tracing.EndsAtClicks = true;
   s.Fitting.Order = 3;
   s.Fitting.Tolerance = 0.1 + 0.2; // not exactly representable: tests round-trip precision
   s.Cylinders.RingResolution = 48;
@@ -160,8 +163,13 @@ TEST(Scene, RoundTripIsIdentical)
   EXPECT_EQ(back.Curves[1].Label, monocle::CrossSection);
   EXPECT_EQ(back.Curves[1].Points[2][1], 6.125);
   EXPECT_EQ(back.Parts->at(1).Parent.value(), 0);
+  EXPECT_EQ(back.Tracing.BridgeLength.value(), 8);
+  EXPECT_EQ(back.Tracing.MinimumEdgeLength.value(), 15);
+  EXPECT_TRUE(back.Tracing.EndsAtClicks.value());
+  EXPECT_NE(text.find("\"endsAtClicks\": true"), std::string::npos) << text;
   // absent parameters stay absent
   EXPECT_FALSE(back.Saliency.HighThreshold.has_value());
+  EXPECT_FALSE(back.Tracing.FollowCorners.has_value());
   EXPECT_FALSE(back.Curves[0].Closed.has_value());
 
   monocle::Scene changed = s;
@@ -396,6 +404,12 @@ TEST(Scene, MalformedScenesNameTheirField)
     { "threshold not a number",
       Edited(R"("curves")", R"("saliency": {"lowThreshold": "high"}, "curves")"),
       "saliency.lowThreshold: expected a number" },
+    { "bridge length out of range",
+      Edited(R"("curves")", R"("tracing": {"bridgeLength": 101}, "curves")"),
+      "tracing.bridgeLength" },
+    { "endsAtClicks not a boolean",
+      Edited(R"("curves")", R"("tracing": {"endsAtClicks": 1}, "curves")"),
+      "tracing.endsAtClicks" },
     { "unknown parameter", Edited(R"("curves")", R"("tracing": {"radius": 3}, "curves")"),
       "tracing.radius: unknown key" },
     { "flip not a boolean", Edited(R"("curves")", R"("cylinders": {"flipDepth": 1}, "curves")"),
