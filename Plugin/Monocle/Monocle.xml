@@ -152,6 +152,26 @@
         <IntRangeDomain name="range" min="2"/>
         <Documentation>Points of one edge, at most.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="BridgeLength" command="SetBridgeLength" number_of_elements="1" default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0" max="100.0"/>
+        <Documentation>Pixels a stop may be crossed to a smooth continuation: 0 (the paper) stops an edge at every junction; 8 lets it go on through junctions where it continues smoothly (the bar of a T, an X, a textured edge).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BridgeAngle" command="SetBridgeAngle" number_of_elements="1" default_values="20.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1.0" max="60.0"/>
+        <Documentation>Degrees a continuation may deviate from the edge's course (with Bridge Length above 0).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MinimumEdgeLength" command="SetMinimumEdgeLength" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="2" max="1000"/>
+        <Documentation>Points a one-click edge should have: when the nearest crest traces fewer, the next nearest crests within the search radius are tried.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FollowCorners" command="SetFollowCorners" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>With Bridge Length above 0, edges also go on round corners where exactly one crest branch leaves the stop (a region's whole outline).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="EndsAtClicks" command="SetEndsAtClicks" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Seeds with a CurveId array: a curve of several clicks ends at its first and last clicks (the live wire between them) instead of growing on to its junctions.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Edges" index="0"/>
       <OutputPort name="Junctions" index="1"/>
       <PropertyGroup label="Seeds">
@@ -165,6 +185,11 @@
         <Property name="JunctionMinimumLambda2"/>
         <Property name="JunctionRadius"/>
         <Property name="MaximumLength"/>
+        <Property name="BridgeLength"/>
+        <Property name="BridgeAngle"/>
+        <Property name="MinimumEdgeLength"/>
+        <Property name="FollowCorners"/>
+        <Property name="EndsAtClicks"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Monocle"/>

@@ -14,7 +14,8 @@ pxm = sm.vtkSMProxyManager.GetProxyManager().GetActiveSessionProxyManager()
 prototype = pxm.GetPrototypeProxy("filters", "MonocleEdgeTracer")
 assert prototype is not None and prototype.GetXMLLabel() == "Edge Tracer"
 for name in ("SeedPoints", "SearchRadius", "MinimumSaliency", "JunctionThreshold",
-             "JunctionMinimumLambda2", "JunctionRadius", "MaximumLength", "Seeds"):
+             "JunctionMinimumLambda2", "JunctionRadius", "MaximumLength", "Seeds",
+             "BridgeLength", "BridgeAngle", "MinimumEdgeLength", "FollowCorners", "EndsAtClicks"):
     prop = prototype.GetProperty(name)
     assert prop is not None, name
     assert len(prop.GetDocumentation().GetDescription().strip()) > 20, "undocumented: " + name
@@ -34,7 +35,7 @@ assert edges.GetNumberOfCells() >= 1
 assert edges.GetNumberOfPoints() > 50, edges.GetNumberOfPoints()
 for name in ("Tangent", "Saliency", "PixelIndex"):
     assert edges.GetPointData().GetArray(name) is not None, name
-for name in ("SeedId", "Closed", "MeanSaliency", "StartJunction", "EndJunction"):
+for name in ("SeedId", "CurveId", "Closed", "MeanSaliency", "StartJunction", "EndJunction"):
     assert edges.GetCellData().GetArray(name) is not None, name
 seed_edges = edges.GetFieldData().GetArray("SeedEdgeIds")
 assert seed_edges.GetValue(0) >= 0
@@ -46,4 +47,11 @@ assert "outside the image" in reasons.GetValue(refused.GetNumberOfTuples() - 1)
 ys = [edges.GetPoint(i)[1] for i in range(edges.GetNumberOfPoints())]
 print("y range of the traced points", min(ys), max(ys))
 assert abs(min(ys) - 16.0) <= 8.0, "the edge is not the clicked one"
+# crossing junctions where the rim goes on smoothly: the same click traces at least as much
+points = edges.GetNumberOfPoints()
+tracer.BridgeLength = 8.0
+tracer.UpdatePipeline()
+crossing = sm.Fetch(tracer, idx=0)
+print("points with BridgeLength 8:", crossing.GetNumberOfPoints(), "(0:", points, ")")
+assert crossing.GetNumberOfPoints() >= points
 print("PLUGIN EDGE TRACER OK")
