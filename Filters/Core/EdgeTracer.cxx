@@ -271,6 +271,31 @@ struct Growth
 };
 } // namespace
 
+// Loop erasure: where a pixel comes again, the loop between its two visits is cut out, so the
+// chain stays 8-connected and its pixels distinct.
+static void LoopErase(std::vector<Pixel>& chain)
+{
+  std::unordered_map<std::int64_t, std::size_t> at;
+  std::vector<Pixel> out;
+  out.reserve(chain.size());
+  for (const Pixel& q : chain)
+  {
+    const auto seen = at.find(Key(q.first, q.second));
+    if (seen != at.end())
+    {
+      for (std::size_t k = seen->second + 1; k < out.size(); ++k)
+      {
+        at.erase(Key(out[k].first, out[k].second));
+      }
+      out.resize(seen->second + 1);
+      continue;
+    }
+    at.emplace(Key(q.first, q.second), out.size());
+    out.push_back(q);
+  }
+  chain.swap(out);
+}
+
 // The chain's own direction over its last few pixels (the Orientation map of a textured edge
 // wobbles by tens of degrees from pixel to pixel; the chain's course does not).
 static bool ChainDirection(
@@ -430,6 +455,24 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
   const double maximumTurn = p.MaximumTurn * M_PI / 180.0;
   int cx = x, cy = y;
   int bx = x, by = y; // the pixel before the current one (the start pixel at first)
+  // The straight, 8-connected pixels from the current one to (qx, qy) (included when `last`):
+  // false when one of them is on the chain already or they would make it longer than
+  // MaximumLength.
+  const auto line = [&](int qx, int qy, bool last, std::vector<Pixel>* out) -> bool
+  {
+    const int steps = std::max(std::abs(qx - cx), std::abs(qy - cy));
+    for (int k = 1; k <= (last ? steps : steps - 1); ++k)
+    {
+      const int px = cx + int(std::lround(double(k) * (qx - cx) / steps));
+      const int py = cy + int(std::lround(double(k) * (qy - cy) / steps));
+      if (visited.count(Key(px, py)))
+      {
+        return false;
+      }
+      out->emplace_back(px, py);
+    }
+    return already + g.Pixels.size() + out->size() <= std::size_t(p.MaximumLength);
+  };
   // Crosses to a continuation found past a stop: the straight pixels up to it join the chain.
   const auto bridge = [&](Stop* stop) -> bool
   {
@@ -446,18 +489,15 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
         return false;
       }
       // Round the last corner back to the start: the outline closes.
+      std::vector<Pixel> back;
       if (startX >= 0 && already + g.Pixels.size() >= 2 * MinimumLoop &&
-        std::hypot(double(cx - startX), double(cy - startY)) <= CornerRing + 1.0)
+        std::hypot(double(cx - startX), double(cy - startY)) <= CornerRing + 1.0 &&
+        line(startX, startY, false, &back))
       {
-        const int steps = std::max(std::abs(startX - cx), std::abs(startY - cy));
-        for (int k = 1; k < steps; ++k)
+        for (const Pixel& q : back)
         {
-          const int px = cx + int(std::lround(double(k) * (startX - cx) / steps));
-          const int py = cy + int(std::lround(double(k) * (startY - cy) / steps));
-          if (visited.insert(Key(px, py)).second)
-          {
-            g.Pixels.emplace_back(px, py);
-          }
+          g.Pixels.push_back(q);
+          visited.insert(Key(q.first, q.second));
         }
         g.Closed = true;
         *stop = Stop();
@@ -471,17 +511,15 @@ static Growth GrowChain(const EdgeTracer& tracer, const SaliencyView& view,
       dx = (qx - cx) / length; // the new course: round the corner
       dy = (qy - cy) / length;
     }
-    const int steps = std::max(std::abs(qx - cx), std::abs(qy - cy));
-    for (int k = 1; k <= steps; ++k)
+    std::vector<Pixel> across;
+    if (!line(qx, qy, true, &across))
     {
-      const int px = cx + int(std::lround(double(k) * (qx - cx) / steps));
-      const int py = cy + int(std::lround(double(k) * (qy - cy) / steps));
-      if (visited.count(Key(px, py)))
-      {
-        continue; // the straight line grazes the chain (never its start: it is behind)
-      }
-      g.Pixels.emplace_back(px, py);
-      visited.insert(Key(px, py));
+      return false; // the straight pixels would cross the chain, or make it too long
+    }
+    for (const Pixel& q : across)
+    {
+      g.Pixels.push_back(q);
+      visited.insert(Key(q.first, q.second));
     }
     bx = g.Pixels.size() >= 2 ? g.Pixels[g.Pixels.size() - 2].first : cx;
     by = g.Pixels.size() >= 2 ? g.Pixels[g.Pixels.size() - 2].second : cy;
@@ -995,6 +1033,12 @@ TraceResult EdgeTracer::TraceSeeds(const std::vector<double>& xy) const
 
 std::vector<std::pair<int, int>> EdgeTracer::MinimalPath(int x0, int y0, int x1, int y1) const
 {
+  return this->MinimalPathAvoiding(x0, y0, x1, y1, nullptr);
+}
+
+std::vector<std::pair<int, int>> EdgeTracer::MinimalPathAvoiding(
+  int x0, int y0, int x1, int y1, const std::unordered_set<std::int64_t>* avoided) const
+{
   const int w = this->View.Width, h = this->View.Height;
   if (x0 < 0 || y0 < 0 || x1 < 0 || y1 < 0 || x0 >= w || x1 >= w || y0 >= h || y1 >= h)
   {
@@ -1057,6 +1101,10 @@ std::vector<std::pair<int, int>> EdgeTracer::MinimalPath(int x0, int y0, int x1,
         continue;
       }
       const int q = qy * bw + qx;
+      if (avoided && avoided->count(Key(qx + bx0, qy + by0)))
+      {
+        continue;
+      }
       const double theta = this->At(this->View.Orientation, qx + bx0, qy + by0);
       double agreement =
         std::fabs(std::cos(theta) * stepAngle[n][0] + std::sin(theta) * stepAngle[n][1]);
@@ -1074,6 +1122,10 @@ std::vector<std::pair<int, int>> EdgeTracer::MinimalPath(int x0, int y0, int x1,
     }
   }
   std::vector<std::pair<int, int>> path;
+  if (goal != start && from[goal] < 0)
+  {
+    return path; // unreachable without crossing what is avoided
+  }
   for (int k = goal; k >= 0; k = from[k])
   {
     path.emplace_back(k % bw + bx0, k / bw + by0);
@@ -1220,9 +1272,14 @@ TraceResult EdgeTracer::TraceSeeds(
       const int edge = this->TraceCurve(members, xy, result, snap, tooShort, addEdge);
       for (std::size_t m : members)
       {
-        if (result.Seeds[m].Status == SeedStatus::Traced)
+        SeedResult& seed = result.Seeds[m];
+        if (seed.Status == SeedStatus::Traced && edge < 0)
         {
-          result.Seeds[m].Edge = edge;
+          tooShort(m, seed.CrestX, seed.CrestY);
+        }
+        else if (seed.Status == SeedStatus::Traced)
+        {
+          seed.Edge = edge;
         }
       }
       continue;
@@ -1328,7 +1385,6 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
     {
       clicks.back() = clicks.front();
     }
-    std::unordered_set<std::int64_t> visited;
     for (std::size_t k = 0; k + 1 < clicks.size(); ++k)
     {
       const std::vector<Pixel> path = this->MinimalPath(
@@ -1339,17 +1395,22 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
         {
           break; // the first pixel again
         }
-        if (visited.insert(Key(path[i].first, path[i].second)).second)
-        {
-          chain.push_back(path[i]);
-        }
+        chain.push_back(path[i]);
       }
+    }
+    LoopErase(chain);
+    if (chain.size() > std::size_t(this->Parameters.MaximumLength))
+    {
+      chain.resize(std::size_t(this->Parameters.MaximumLength));
     }
     if (chain.size() < 2)
     {
       return -1;
     }
-    return addEdge(this->FromChain(chain, loop && chain.size() >= MinimumLoop), stops);
+    const bool round = loop && chain.size() >= MinimumLoop &&
+      std::abs(chain.back().first - chain.front().first) <= 1 &&
+      std::abs(chain.back().second - chain.front().second) <= 1;
+    return addEdge(this->FromChain(chain, round), stops);
   }
   for (std::size_t s : members)
   {
@@ -1395,52 +1456,57 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
     const bool atBack =
       std::hypot(double(chain.back().first - cx), double(chain.back().second - cy)) <=
       std::hypot(double(chain.front().first - cx), double(chain.front().second - cy));
-    const Pixel end = atBack ? chain.back() : chain.front();
-    std::vector<Pixel> path = this->MinimalPath(end.first, end.second, cx, cy);
-    std::unordered_set<std::int64_t> visited;
-    for (const Pixel& q : chain)
+    if (!atBack)
     {
-      visited.insert(Key(q.first, q.second));
+      std::reverse(chain.begin(), chain.end());
+      std::swap(stops[0], stops[2]);
+      std::swap(stops[1], stops[3]);
     }
-    std::vector<Pixel> added;
-    for (std::size_t k = 1; k < path.size(); ++k)
+    // the path may not run over the chain (it would double back over it)
+    std::unordered_set<std::int64_t> avoided;
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k)
     {
-      if (visited.insert(Key(path[k].first, path[k].second)).second)
-      {
-        added.push_back(path[k]);
-      }
+      avoided.insert(Key(chain[k].first, chain[k].second));
     }
-    if (!added.empty())
+    const std::vector<Pixel> path =
+      this->MinimalPathAvoiding(chain.back().first, chain.back().second, cx, cy, &avoided);
+    if (path.size() >= 2)
     {
-      const std::size_t back = std::min<std::size_t>(6, path.size() - 1);
-      const Pixel& before = path[path.size() - 1 - back];
+      chain.insert(chain.end(), path.begin() + 1, path.end());
+      const std::size_t back = std::min<std::size_t>(6, chain.size() - 1);
+      const Pixel& before = chain[chain.size() - 1 - back];
       double dx = cx - before.first, dy = cy - before.second;
       const double length = std::hypot(dx, dy);
       dx = length > 0 ? dx / length : 1.0;
       dy = length > 0 ? dy / length : 0.0;
-      Growth on = GrowChain(*this, this->View, this->Parameters, cx, cy, dx, dy, visited, -1, -1,
-        chain.size() + added.size());
-      added.insert(added.end(), on.Pixels.begin(), on.Pixels.end());
-      const int stopX = on.End.AtJunction ? on.End.X : -1,
-                stopY = on.End.AtJunction ? on.End.Y : -1;
-      if (atBack)
+      std::unordered_set<std::int64_t> visited;
+      for (const Pixel& q : chain)
       {
-        chain.insert(chain.end(), added.begin(), added.end());
-        stops[2] = stopX;
-        stops[3] = stopY;
+        visited.insert(Key(q.first, q.second));
       }
-      else
-      {
-        chain.insert(chain.begin(), added.rbegin(), added.rend());
-        stops[0] = stopX;
-        stops[1] = stopY;
-      }
-      closed = false;
+      const Growth on = GrowChain(
+        *this, this->View, this->Parameters, cx, cy, dx, dy, visited, -1, -1, chain.size());
+      chain.insert(chain.end(), on.Pixels.begin(), on.Pixels.end());
+      stops[2] = on.End.AtJunction ? on.End.X : -1;
+      stops[3] = on.End.AtJunction ? on.End.Y : -1;
     }
+    if (!atBack)
+    {
+      std::reverse(chain.begin(), chain.end());
+      std::swap(stops[0], stops[2]);
+      std::swap(stops[1], stops[3]);
+    }
+    closed = false;
   }
-  if (chain.empty())
+  if (chain.size() < 2)
   {
     return -1;
+  }
+  if (chain.size() > std::size_t(this->Parameters.MaximumLength))
+  {
+    chain.resize(std::size_t(this->Parameters.MaximumLength)); // joins can go past it
+    closed = false;
+    stops[2] = stops[3] = -1;
   }
   if (!closed && chain.size() >= MinimumLoop &&
     std::abs(chain.front().first - chain.back().first) <= 1 &&

@@ -91,8 +91,10 @@
 #define monocle_EdgeTracer_h
 
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace monocle
@@ -249,6 +251,8 @@ private:
   int TraceCurve(const std::vector<std::size_t>& members, const std::vector<double>& xy,
     TraceResult& result, Snap& snap, TooShort& tooShort, AddEdge& addEdge) const;
   TracedEdge TraceClick(double x, double y, int* crestX, int* crestY, int stops[4]) const;
+  std::vector<std::pair<int, int>> MinimalPathAvoiding(
+    int x0, int y0, int x1, int y1, const std::unordered_set<std::int64_t>* avoided) const;
   void Refine(EdgePoint& p) const;
 
   SaliencyView View;

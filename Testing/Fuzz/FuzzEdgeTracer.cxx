@@ -4,7 +4,8 @@
 // values), parameters in and out of range, clicks inside and outside the image. The tracer
 // throws EdgeTracerError for bad parameters; otherwise every seed has a status, every traced
 // edge is a chain of distinct 8-connected pixels inside the image within MaximumLength, and
-// every edge and junction index is valid. Nothing else.
+// every edge and junction index is valid — also with crossings, corners, candidate crests and
+// curves of several clicks (CurveIds). Nothing else.
 #include "EdgeTracer.h"
 
 #include <cmath>
@@ -104,11 +105,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     clicks.push_back(double(int(next()) - 40) / 2.0 + 0.25 * (next() % 4));
     clicks.push_back(double(int(next()) - 40) / 2.0 + 0.25 * (next() % 4));
   }
+  // beyond the paper (bytes after the clicks; an older, shorter input leaves them at 0, the
+  // paper's behaviour): crossings, corners, candidate crests, curves of several clicks
+  const std::uint8_t mode = next();
+  p.BridgeLength = (mode & 1) ? 1 + next() % 12 : 0;
+  p.BridgeAngle = 5 + next() % 50;
+  p.FollowCorners = mode & 2;
+  p.EndsAtClicks = mode & 4;
+  p.MinimumEdgeLength = (mode & 8) ? 2 + next() % 40 : 2;
+  std::vector<int> curveIds;
+  if (mode & 16)
+  {
+    for (int c = 0; c < count; ++c)
+    {
+      curveIds.push_back(int(next() % 4) - 1); // −1 (alone), 0, 1, 2
+    }
+  }
   monocle::TraceResult r;
   try
   {
     const monocle::EdgeTracer tracer(view, p);
-    r = tracer.TraceSeeds(clicks);
+    r = tracer.TraceSeeds(clicks, curveIds);
   }
   catch (const monocle::EdgeTracerError&)
   {
