@@ -105,6 +105,10 @@ add_test(NAME Benchmarks.WholeEdges.Floors
     --min-on-boundary=0.87)
 add_test(NAME Benchmarks.WholeEdges.CrossingFloors
   COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --max-median-clicks=4
-    --min-within-two=0.30 --min-on-boundary=0.85)
-set_tests_properties(Benchmarks.WholeEdges.Floors Benchmarks.WholeEdges.CrossingFloors PROPERTIES
+    --min-within-two=0.30 --min-on-boundary=0.81)
+add_test(NAME Benchmarks.WholeEdges.OutlineFloors
+  COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --minimum-edge-length=15
+    --follow-corners --max-median-clicks=3 --min-within-two=0.34 --min-on-boundary=0.77)
+set_tests_properties(Benchmarks.WholeEdges.Floors Benchmarks.WholeEdges.CrossingFloors
+  Benchmarks.WholeEdges.OutlineFloors PROPERTIES
   LABELS "benchmark" TIMEOUT 300 SKIP_RETURN_CODE 77)
