@@ -61,6 +61,7 @@
 // Other options: --max-photos=N (the first N photos, in name order); --bridge-length=L and
 //   --minimum-edge-length=N (the tracer's BridgeLength and MinimumEdgeLength; default the
 //   library's, 0 and 2); --follow-corners (FollowCorners on);
+//   --scale=S (the saliency's σ, default the library's);
 //   --photos=DIR [--annotations=DIR2]: every `<stem>.jpg` / `<stem>.png` in DIR (names ending in
 //   `_segments<k>` or `_boundaries` excluded) with its annotations `<stem>_segments<k>.png` in
 //   DIR2 (default DIR) — any BSDS-like folder (export a BSDS `.mat`'s groundTruth{k}.Segmentation
@@ -308,6 +309,15 @@ std::string SharedDataDir()
   return MONOCLE_SHARED_DATA_DIR;
 }
 
+// The saliency's parameters: the library's defaults, but for --scale=S (σ).
+double Scale = monocle::SaliencyParameters().Scale;
+monocle::SaliencyParameters PhotoSaliencyParameters()
+{
+  monocle::SaliencyParameters p;
+  p.Scale = Scale;
+  return p;
+}
+
 // Reads the photos and annotations and computes the saliency; false (with a message) when the
 // data are absent.
 bool Load(std::string photos, std::string annotations, int maxPhotos)
@@ -384,7 +394,7 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
     monocle::ConvertToGrey(rgb.ptr<unsigned char>(), 3, n, grey.data());
     for (auto* m : { &ph.L1, &ph.L2, &ph.Theta, &ph.CS, &ph.JS })
       m->assign(n, 0.f);
-    monocle::ComputeSaliency(grey.data(), ph.W, ph.H, { 0, 0, ph.W, ph.H }, {},
+    monocle::ComputeSaliency(grey.data(), ph.W, ph.H, { 0, 0, ph.W, ph.H }, PhotoSaliencyParameters(),
       { ph.L1.data(), ph.L2.data(), ph.Theta.data(), ph.CS.data(), ph.JS.data() });
     Photos.push_back(std::move(ph));
   }
@@ -957,6 +967,8 @@ int main(int argc, char** argv)
       MinimumEdgeLength = std::atoi(value.c_str());
     else if (arg == "--follow-corners")
       FollowCorners = true;
+    else if (Option(arg, "--scale", &value))
+      Scale = std::atof(value.c_str());
     else if (Option(arg, "--max-median-clicks", &value) ||
       Option(arg, "--min-within-two", &value) || Option(arg, "--min-on-boundary", &value) ||
       Option(arg, "--min-reproducible", &value))
