@@ -422,6 +422,8 @@ private:
         std::snprintf(info + std::strlen(info), sizeof(info) - std::strlen(info), ", %.0f ms", ms);
       }
       this->ModelInfo->SetInput(info);
+      double bounds[6];
+      this->Model->GetBounds(bounds);
       if (this->FirstModel)
       {
         this->ModelView->ResetCamera();
@@ -431,6 +433,13 @@ private:
         this->ModelView->ResetCamera();
         this->FirstModel = false;
       }
+      else if (Elsewhere(bounds, this->ModelBounds))
+      {
+        // the model moved out of the view or changed size by far (a first model of a few
+        // polygons, then the real one): frame it again, keeping the person's view direction
+        this->ModelView->ResetCamera();
+      }
+      std::copy(bounds, bounds + 6, this->ModelBounds);
     }
     else
     {
@@ -570,6 +579,20 @@ private:
   ModelerWindowOptions Options;
   std::string SceneFile, Autosave, Loaded, Errors;
   bool Dirty = false, Restored = false, FirstModel = true;
+  double ModelBounds[6] = { 0, -1, 0, -1, 0, -1 }; // the last model's, to see when it moved away
+  // true when box a is disjoint from box b or its diagonal is over 3 times larger or smaller
+  static bool Elsewhere(const double a[6], const double b[6])
+  {
+    double da = 0, db = 0;
+    bool apart = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      da += (a[2 * k + 1] - a[2 * k]) * (a[2 * k + 1] - a[2 * k]);
+      db += (b[2 * k + 1] - b[2 * k]) * (b[2 * k + 1] - b[2 * k]);
+      apart = apart || a[2 * k] > b[2 * k + 1] || b[2 * k] > a[2 * k + 1];
+    }
+    return apart || da > 9 * db || db > 9 * da;
+  }
   vtkSmartPointer<vtkImageData> PhotoImage;
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkRenderWindowInteractor> Interactor;

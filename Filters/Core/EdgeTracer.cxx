@@ -1053,8 +1053,8 @@ std::vector<std::pair<int, int>> EdgeTracer::MinimalPathAvoiding(
   const int bw = bx1 - bx0 + 1, bh = by1 - by0 + 1;
   const std::size_t cells = std::size_t(bw) * bh;
   // Per-pixel cost and crest flag, once.
-  std::vector<float> base(cells);
-  std::vector<float> salient(cells);
+  std::vector<float> base(cells), salient(cells), tangentX(cells), tangentY(cells);
+  std::vector<unsigned char> blocked(cells, 0);
   for (int y = by0; y <= by1; ++y)
   {
     for (int x = bx0; x <= bx1; ++x)
@@ -1064,15 +1064,21 @@ std::vector<std::pair<int, int>> EdgeTracer::MinimalPathAvoiding(
       const std::size_t k = std::size_t(y - by0) * bw + (x - bx0);
       base[k] = 0.02f + (1.f - cs) * (1.f - cs) + (this->IsCrest(x, y) ? 0.f : 0.5f);
       salient[k] = 0.5f * cs;
+      const float theta = this->At(this->View.Orientation, x, y);
+      tangentX[k] = std::isfinite(theta) ? std::cos(theta) : 0.f;
+      tangentY[k] = std::isfinite(theta) ? std::sin(theta) : 0.f;
+      blocked[k] = avoided && avoided->count(Key(x, y)) ? 1 : 0;
     }
   }
-  std::vector<double> cost(cells, std::numeric_limits<double>::infinity());
-  std::vector<int> from(cells, -1);
-  using Entry = std::pair<double, int>;
+  // Dijkstra over states (pixel, direction of the step into it), so that a turn can cost: a
+  // path that zigzags through texture turns by 90° and more at every few pixels, a boundary
+  // (straight, or curved over more than a pixel) by at most 45° per step.
+  const std::size_t states = cells * 8;
+  std::vector<float> cost(states, std::numeric_limits<float>::infinity());
+  std::vector<int> from(states, -1);
+  using Entry = std::pair<float, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   const int start = (y0 - by0) * bw + (x0 - bx0), goal = (y1 - by0) * bw + (x1 - bx0);
-  cost[start] = 0;
-  queue.emplace(0.0, start);
   double stepAngle[8][2];
   for (int k = 0; k < 8; ++k)
   {
@@ -1080,18 +1086,10 @@ std::vector<std::pair<int, int>> EdgeTracer::MinimalPathAvoiding(
     stepAngle[k][0] = NeighbourX[k] / len;
     stepAngle[k][1] = NeighbourY[k] / len;
   }
-  while (!queue.empty())
+  // the cost of a turn of `units` × 45° between two steps
+  constexpr float TurnCost[5] = { 0.f, 0.f, 0.4f, 1.2f, 2.f };
+  const auto relax = [&](int k, int kd, float c)
   {
-    const auto [c, k] = queue.top();
-    queue.pop();
-    if (c > cost[k])
-    {
-      continue;
-    }
-    if (k == goal)
-    {
-      break;
-    }
     const int x = k % bw, y = k / bw;
     for (int n = 0; n < 8; ++n)
     {
@@ -1101,38 +1099,64 @@ std::vector<std::pair<int, int>> EdgeTracer::MinimalPathAvoiding(
         continue;
       }
       const int q = qy * bw + qx;
-      if (avoided && avoided->count(Key(qx + bx0, qy + by0)))
+      if (blocked[q])
       {
         continue;
       }
-      const double theta = this->At(this->View.Orientation, qx + bx0, qy + by0);
-      double agreement =
-        std::fabs(std::cos(theta) * stepAngle[n][0] + std::sin(theta) * stepAngle[n][1]);
-      if (!std::isfinite(agreement))
+      const double agreement =
+        std::fabs(tangentX[q] * stepAngle[n][0] + tangentY[q] * stepAngle[n][1]);
+      const int units = kd < 0 ? 0 : std::min(std::abs(n - kd), 8 - std::abs(n - kd));
+      const float step =
+        float(((n % 2) ? M_SQRT2 : 1.0) * (base[q] + salient[q] * (1.0 - agreement))) +
+        TurnCost[units];
+      const int state = q * 8 + n;
+      if (c + step < cost[state])
       {
-        agreement = 0;
-      }
-      const double step = ((n % 2) ? M_SQRT2 : 1.0) * (base[q] + salient[q] * (1.0 - agreement));
-      if (c + step < cost[q])
-      {
-        cost[q] = c + step;
-        from[q] = k;
-        queue.emplace(cost[q], q);
+        cost[state] = c + step;
+        from[state] = kd < 0 ? -2 - k : k * 8 + kd; // −2 − pixel: stepped from the start
+        queue.emplace(cost[state], state);
       }
     }
+  };
+  relax(start, -1, 0.f);
+  int reached = -1;
+  while (!queue.empty())
+  {
+    const auto [c, state] = queue.top();
+    queue.pop();
+    if (c > cost[state])
+    {
+      continue;
+    }
+    const int k = state / 8, kd = state % 8;
+    if (k == goal)
+    {
+      reached = state;
+      break;
+    }
+    relax(k, kd, c);
   }
   std::vector<std::pair<int, int>> path;
-  if (goal != start && from[goal] < 0)
+  if (goal == start)
+  {
+    path.emplace_back(x0, y0);
+    return path;
+  }
+  if (reached < 0)
   {
     return path; // unreachable without crossing what is avoided
   }
-  for (int k = goal; k >= 0; k = from[k])
+  for (int state = reached;;)
   {
+    const int k = state / 8;
     path.emplace_back(k % bw + bx0, k / bw + by0);
-    if (k == start)
+    const int previous = from[state];
+    if (previous <= -2)
     {
+      path.emplace_back(x0, y0);
       break;
     }
+    state = previous;
   }
   std::reverse(path.begin(), path.end());
   return path;

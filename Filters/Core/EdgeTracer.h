@@ -81,8 +81,11 @@
  * its two ends meet (within one pixel, at least 8 pixels long). The minimal path (a live wire on
  * the tensor field, which neither the paper nor the live-wire tools have) minimises the sum over
  * its steps s into pixels q of |s| · (0.02 + (1 − min(1, CS(q)))² + 0.5·[q not a crest pixel] +
- * 0.5·min(1, CS(q))·(1 − |cos(θ(q) − angle(s))|)), over the bounding box of its ends grown by
- * max(10, half their distance) pixels; ties go to the smaller pixel index (deterministic).
+ * 0.5·min(1, CS(q))·(1 − |cos(θ(q) − angle(s))|)) plus, between consecutive steps, 0.4 for a
+ * 90° turn, 1.2 for 135° and 2 for 180° (45° is free: a boundary at any angle alternates two
+ * directions; texture zigzags), over the bounding box of its ends grown by max(10, half their
+ * distance) pixels (Dijkstra on (pixel, incoming step) states; deterministic). A join's path may
+ * not run over the curve itself (MinimalPathAvoiding); a click it cannot reach is skipped.
  *
  * Errors: EdgeTracerError for maps of inconsistent size or missing arrays and invalid
  * parameters; refused clicks are results (SeedResult), not exceptions.
