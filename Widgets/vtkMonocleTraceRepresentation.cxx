@@ -558,7 +558,8 @@ vtkMonocleTraceRepresentation::~vtkMonocleTraceRepresentation() = default;
 const char* vtkMonocleTraceRepresentation::GetHelpText()
 {
   return "Monocle: point at an edge, click to add it (click a curve: select;\n"
-         "shift-click: add to the selection)\n"
+         "shift-click: add to the selection; Ctrl+click: one more click for the\n"
+         "selected traced curve, joined to it along the edge)\n"
          "  l  limb edge            c  cross-section (4.1)\n"
          "  p  symmetric pair (2)   s  surface     v  curved surface (4.2)\n"
          "  b  side surface, parallel to the symmetry plane (4.2)\n"
