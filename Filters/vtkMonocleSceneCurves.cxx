@@ -108,6 +108,19 @@ int vtkMonocleSceneCurves::RequestData(
   auto* refusedReasons =
     vtkStringArray::SafeDownCast(edges->GetFieldData()->GetAbstractArray("RefusedSeedReasons"));
   std::map<vtkIdType, int> curveOfEdge;
+  // A curve of several clicks whose other clicks traced survives a refused one (a warning names
+  // it); a curve none of whose clicks traced is an error. Which clicks of each curve traced:
+  std::map<int, int> tracedClicks, clickCount, clickIndex;
+  for (vtkIdType s = 0; s < seedCount; ++s)
+  {
+    Curve c;
+    if (ReadValues(seeds->GetPointData(), s, c.Values))
+    {
+      const vtkIdType edge = static_cast<vtkIdType>(seedEdges->GetComponent(s, 0));
+      tracedClicks[c.Values[0]] += edge >= 0 && edge < edges->GetNumberOfCells() ? 1 : 0;
+      ++clickCount[c.Values[0]];
+    }
+  }
   for (vtkIdType s = 0; s < seedCount; ++s)
   {
     Curve c;
@@ -116,9 +129,25 @@ int vtkMonocleSceneCurves::RequestData(
       vtkErrorMacro("The seeds (input 1) need point data 'CurveId' and 'Label'.");
       return 0;
     }
+    const int click = clickIndex[c.Values[0]]++;
     const vtkIdType edge = static_cast<vtkIdType>(seedEdges->GetComponent(s, 0));
     double x[3];
     seeds->GetPoint(s, x);
+    if ((edge < 0 || edge >= edges->GetNumberOfCells()) && tracedClicks[c.Values[0]] > 0)
+    {
+      std::string reason = "no edge was traced";
+      for (vtkIdType r = 0; refusedIds && refusedReasons && r < refusedIds->GetNumberOfTuples();
+           ++r)
+      {
+        if (vtkIdType(refusedIds->GetComponent(r, 0)) == s)
+        {
+          reason = refusedReasons->GetValue(r);
+        }
+      }
+      vtkWarningMacro("Curve " << c.Values[0] << ": its click " << click + 1 << " at (" << x[0]
+                               << ", " << x[1] << ") is left out: " << reason);
+      continue;
+    }
     if (edge < 0 || edge >= edges->GetNumberOfCells())
     {
       std::string reason = "no edge was traced";
@@ -130,8 +159,16 @@ int vtkMonocleSceneCurves::RequestData(
           reason = refusedReasons->GetValue(r);
         }
       }
-      vtkErrorMacro("Curve " << c.Values[0] << ": its click at (" << x[0] << ", " << x[1]
-                             << ") traced no edge: " << reason);
+      if (clickCount[c.Values[0]] > 1)
+      {
+        vtkErrorMacro("Curve " << c.Values[0] << ": none of its clicks traced an edge; click "
+                               << click + 1 << " at (" << x[0] << ", " << x[1] << "): " << reason);
+      }
+      else
+      {
+        vtkErrorMacro("Curve " << c.Values[0] << ": its click at (" << x[0] << ", " << x[1]
+                               << ") traced no edge: " << reason);
+      }
       return 0;
     }
     // One curve of several clicks: its later clicks give its edge again.

@@ -200,6 +200,55 @@ TEST(SceneCurves, RefusedAndSharedClicksAreErrors)
 // A curve of several clicks ("seeds"): the reader gives each click as a seed of the curve's
 // CurveId, in order; the tracer makes them one edge; vtkMonocleSceneCurves gives ONE labelled
 // curve for it, passing by both clicks.
+// A curve of several clicks survives a refused click (a warning names it, by its place in the
+// curve); a curve none of whose clicks traced is an error naming one of them.
+TEST(SceneCurves, ARefusedClickOfACurveIsLeftOutWithAWarning)
+{
+  const std::string folder = Folder();
+  const auto run = [&](const std::string& seeds, std::string* warnings, std::string* errors)
+  {
+    vtkNew<vtkMonocleSceneReader> reader;
+    reader->SetFileName(
+      WriteCoffeeScene(folder, R"({"id": 3, "label": "limb", "seeds": )" + seeds + R"(},
+      {"id": 1, "label": "cross-section", "points": [[1, 2], [3, 4]]})")
+        .c_str());
+    vtkNew<vtkMonocleSaliency> saliency;
+    saliency->SetInputConnection(reader->GetOutputPort(0));
+    vtkNew<vtkMonocleEdgeTracer> tracer;
+    tracer->SetInputConnection(saliency->GetOutputPort());
+    tracer->SetSeedConnection(reader->GetOutputPort(1));
+    vtkNew<vtkMonocleSceneCurves> joined;
+    joined->SetInputConnection(0, tracer->GetOutputPort(0));
+    joined->SetSeedConnection(reader->GetOutputPort(1));
+    joined->SetDrawnCurvesConnection(reader->GetOutputPort(2));
+    vtkNew<vtkCallbackCommand> warned, failed;
+    warned->SetClientData(warnings);
+    failed->SetClientData(errors);
+    for (vtkCallbackCommand* c : { warned.GetPointer(), failed.GetPointer() })
+    {
+      c->SetCallback([](vtkObject*, unsigned long, void* text, void* data)
+        { *static_cast<std::string*>(text) += static_cast<const char*>(data); });
+    }
+    joined->AddObserver(vtkCommand::WarningEvent, warned);
+    joined->AddObserver(vtkCommand::ErrorEvent, failed);
+    tracer->AddObserver(vtkCommand::WarningEvent, warned); // its own note of refused seeds
+    const int ok = joined->GetExecutive()->Update();
+    return std::make_pair(ok, joined->GetOutput()->GetNumberOfCells());
+  };
+  std::string warnings, errors;
+  // the saucer's rim, then a click in the dark corner
+  auto result = run("[[300, 383], [3, 3]]", &warnings, &errors);
+  EXPECT_EQ(result.first, 1) << errors;
+  EXPECT_EQ(result.second, 2);
+  EXPECT_NE(warnings.find("Curve 3: its click 2 at (3, 396) is left out"), std::string::npos)
+    << warnings;
+  warnings.clear();
+  errors.clear();
+  result = run("[[3, 3], [4, 5]]", &warnings, &errors);
+  EXPECT_EQ(result.first, 0);
+  EXPECT_NE(errors.find("Curve 3: none of its clicks traced an edge"), std::string::npos) << errors;
+}
+
 TEST(SceneCurves, ACurveOfSeveralClicksIsOneLabelledEdge)
 {
   const std::string folder = Folder();
