@@ -107,6 +107,7 @@ struct vtkMonocleTraceRepresentation::Internals
   monocle::TracedEdge PreviewEdge;
   std::vector<Point2> PreviewJunctions;
   bool HasPreview = false;
+  bool Extending = false; // the Ctrl key: preview a further click of the selected curve
   Point2 PreviewClick = { 0, 0 };
   // a curve being drawn point by point (the fallback where an edge is too weak to trace)
   bool Drawing = false;
@@ -757,6 +758,32 @@ int vtkMonocleTraceRepresentation::Preview(double x, double y)
     return 0;
   }
   std::string reason;
+  const monocle::SceneCurve* extended =
+    impl.Extending && impl.Selected.size() == 1 ? impl.Editor.FindCurve(impl.Selected[0]) : nullptr;
+  if (extended && extended->Seed)
+  {
+    // what a Ctrl+click here would make of the selected curve
+    std::vector<Point2> clicks;
+    for (const auto& c : extended->Seeds())
+    {
+      clicks.push_back(impl.SceneToWorld(c));
+    }
+    clicks.push_back({ x, y });
+    impl.HasPreview = impl.Trace(clicks, &impl.PreviewEdge, &impl.PreviewJunctions, &reason);
+    impl.PreviewClick = { x, y };
+    impl.Status = impl.HasPreview ? "Ctrl+click: curve " + std::to_string(extended->Id) + " with " +
+        std::to_string(clicks.size()) + " clicks, " +
+        std::to_string(impl.PreviewEdge.Points.size()) + " points."
+                                  : reason;
+    if (!impl.HasPreview)
+    {
+      impl.PreviewJunctions.clear();
+    }
+    impl.StatusActor->SetInput(impl.Status.c_str());
+    impl.RebuildPreview();
+    this->Modified();
+    return impl.HasPreview ? 1 : 0;
+  }
   impl.HasPreview = impl.Trace(x, y, &impl.PreviewEdge, &impl.PreviewJunctions, &reason);
   impl.PreviewClick = { x, y };
   if (!impl.HasPreview)
@@ -774,6 +801,16 @@ int vtkMonocleTraceRepresentation::Preview(double x, double y)
   impl.RebuildPreview();
   this->Modified();
   return impl.HasPreview ? 1 : 0;
+}
+
+void vtkMonocleTraceRepresentation::SetExtendingPreview(bool extending)
+{
+  this->Impl->Extending = extending;
+}
+
+bool vtkMonocleTraceRepresentation::GetExtendingPreview()
+{
+  return this->Impl->Extending;
 }
 
 void vtkMonocleTraceRepresentation::ClearPreview()
@@ -1366,7 +1403,9 @@ int vtkMonocleTraceRepresentation::ComputeInteractionState(int X, int Y, int)
     this->InteractionState = Outside;
     return this->InteractionState;
   }
-  const int curve = this->Impl->CurveAt(xy[0], xy[1], this->SelectionTolerance);
+  const int curve = this->Impl->Extending && this->Impl->Selected.size() == 1
+    ? -1 // Ctrl held: the preview of a further click, wherever the pointer is
+    : this->Impl->CurveAt(xy[0], xy[1], this->SelectionTolerance);
   if (curve >= 0)
   {
     this->ClearPreview();

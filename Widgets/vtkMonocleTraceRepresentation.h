@@ -91,6 +91,11 @@ public:
   /// preview's points and junctions (world frame) and why there is none.
   int Preview(double x, double y);
   void ClearPreview();
+  /// While on (the widget sets it from the Ctrl key), with one traced curve selected, the preview
+  /// is that curve traced from all its clicks and one more at the pointer: what a Ctrl+click adds
+  /// (AddClickToSelection).
+  void SetExtendingPreview(bool extending);
+  bool GetExtendingPreview();
   vtkPolyData* GetPreviewPolyData();
   int GetNumberOfPreviewJunctions();
   ///@}

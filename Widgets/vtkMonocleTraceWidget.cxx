@@ -80,6 +80,7 @@ void vtkMonocleTraceWidget::MoveAction(vtkAbstractWidget* w)
   }
   self->PointerInside = true;
   rep->DisplayToImage(X, Y, self->LastPointer);
+  rep->SetExtendingPreview(self->Interactor->GetControlKey() != 0);
   rep->ComputeInteractionState(X, Y);
   self->Changed(false);
 }

@@ -82,6 +82,13 @@ rep.SelectCurve(2)
 rep.SelectCurve(1, True)
 check(rep.AddClickToSelection(293, 399 - 14) == 0, "a further click needs one curve selected")
 rep.SelectCurve(2)
+# Ctrl held: the preview is the selected curve with one more click at the pointer
+rep.SetExtendingPreview(True)
+check(rep.Preview(293, 399 - 14) == 1 and rep.GetStatusText().startswith("Ctrl+click: curve 2 with 2 clicks"),
+      f"the Ctrl preview: {rep.GetStatusText()}")
+rep.SetExtendingPreview(False)
+check(rep.Preview(293, 399 - 14) == 1 and "click to add it" in rep.GetStatusText(),
+      f"without Ctrl, the one-click preview again: {rep.GetStatusText()}")
 check(rep.AddClickToSelection(293, 399 - 14) == 1, f"a second click of the rim: {rep.GetStatusText()}")
 rim = json.loads(rep.GetSceneJSON())["curves"][2]
 check("seed" not in rim and rim.get("seeds") == [[291.0, 14.0], [293.0, 14.0]],
