@@ -105,7 +105,9 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   }
   if (symmetry.Lines.size() < 2)
   {
-    throw GeneralizedCylinderError("the limbs give fewer than two symmetry lines: no axis");
+    throw GeneralizedCylinderError("the limbs give fewer than two symmetry lines: no axis (are "
+                                   "the limb edges too short, or not facing each other? add "
+                                   "clicks along them)");
   }
   // 2. the cross-sections' ellipses; the one seen most completely (a cup's whole rim, not its
   //    base's visible half) gives the shape and the nearer end

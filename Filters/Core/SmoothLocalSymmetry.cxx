@@ -191,7 +191,8 @@ SymmetryAxis ComputeSmoothLocalSymmetry(
   if (candidates.empty())
   {
     throw SymmetryError("the two limb edges have no symmetry line: they do not overlap along any "
-                        "common axis");
+                        "common axis (trace both limbs over the same stretch of the object: add "
+                        "clicks along the shorter one)");
   }
   // 2. the longest, smoothest chain monotone in both parameters (dynamic programming)
   std::sort(candidates.begin(), candidates.end(),
