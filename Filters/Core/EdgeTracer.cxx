@@ -207,45 +207,9 @@ bool EdgeTracer::FindEdge(double x, double y, int* crestX, int* crestY, std::str
   // to a stronger structure (measured: a click 5 px from an edge snapped 7.4 px away), so the
   // nearest crest is searched for directly — the same "closest edge point", found exactly.
   const double radius = this->Parameters.SearchRadius;
-  const int r = int(std::floor(radius));
-  const int x0 = std::max(0, int(std::floor(x - r))),
-            x1 = std::min(this->View.Width - 1, int(std::ceil(x + r)));
-  const int y0 = std::max(0, int(std::floor(y - r))),
-            y1 = std::min(this->View.Height - 1, int(std::ceil(y + r)));
-  int cx = -1, cy = -1;
-  double bestDistance = radius + 1.0;
-  float bestSaliency = -1;
-  for (int qy = y0; qy <= y1; ++qy)
-  {
-    for (int qx = x0; qx <= x1; ++qx)
-    {
-      double d = std::hypot(qx - x, qy - y);
-      if (d > radius + 1e-12 || !this->IsCrest(qx, qy))
-      {
-        continue;
-      }
-      if (this->IsBlocked(qx, qy))
-      {
-        if (this->Parameters.BridgeLength <= 0)
-        {
-          continue; // pixels at junctions are where edges end, not edge points
-        }
-        d += 1.0; // growth crosses junctions where the curve goes on: a pixel off them is better
-      }
-      if (d > bestDistance + 1e-12)
-      {
-        continue;
-      }
-      const float cs = this->At(this->View.CurveSaliency, qx, qy);
-      if (d < bestDistance - 1e-12 || cs > bestSaliency)
-      {
-        bestDistance = d;
-        bestSaliency = cs;
-        cx = qx;
-        cy = qy;
-      }
-    }
-  }
+  const auto nearest = this->CrestCandidates(x, y, 1);
+  const int cx = nearest.empty() ? -1 : nearest[0].first;
+  const int cy = nearest.empty() ? -1 : nearest[0].second;
   if (cx < 0)
   {
     return refuse("no salient edge within " + Short(radius) + " px of the click (" + Short(x) +
@@ -928,7 +892,8 @@ std::vector<std::pair<int, int>> EdgeTracer::CrestCandidates(
   {
     return result;
   }
-  // ranked as FindEdge ranks them: distance (+1 px on a junction pixel), then saliency, then (y, x)
+  // the ranking of FindEdge (§2.2): distance (+1 px on a junction pixel, which is skipped when
+  // BridgeLength is 0), then the higher saliency, then (y, x)
   struct Candidate
   {
     double Distance;
@@ -960,19 +925,26 @@ std::vector<std::pair<int, int>> EdgeTracer::CrestCandidates(
       found.push_back({ d, this->At(this->View.CurveSaliency, qx, qy), qx, qy });
     }
   }
-  std::sort(found.begin(), found.end(),
-    [](const Candidate& a, const Candidate& b)
+  const auto before = [](const Candidate& a, const Candidate& b)
+  {
+    if (std::fabs(a.Distance - b.Distance) > 1e-12)
     {
-      if (std::fabs(a.Distance - b.Distance) > 1e-12)
-      {
-        return a.Distance < b.Distance;
-      }
-      if (a.Saliency != b.Saliency)
-      {
-        return a.Saliency > b.Saliency;
-      }
-      return a.Y != b.Y ? a.Y < b.Y : a.X < b.X;
-    });
+      return a.Distance < b.Distance;
+    }
+    if (a.Saliency != b.Saliency)
+    {
+      return a.Saliency > b.Saliency;
+    }
+    return a.Y != b.Y ? a.Y < b.Y : a.X < b.X;
+  };
+  if (maximum == 1 && !found.empty())
+  {
+    // FindEdge's case (every hover of the widget): the first one, no sort
+    const Candidate& c = *std::min_element(found.begin(), found.end(), before);
+    result.emplace_back(c.X, c.Y);
+    return result;
+  }
+  std::sort(found.begin(), found.end(), before);
   for (std::size_t k = 0; k < found.size() && result.size() < maximum; ++k)
   {
     result.emplace_back(found[k].X, found[k].Y);
@@ -1259,20 +1231,14 @@ TraceResult EdgeTracer::TraceSeeds(
       ") is a single pixel between junctions: no edge to trace there";
   };
 
-  // The curves of several clicks, in the order of their first seed.
+  // The seeds of each curve id, in order (a curve is traced at its first seed, below).
   std::map<int, std::vector<std::size_t>> curves;
-  std::vector<int> curveOrder;
   for (std::size_t s = 0; s < result.Seeds.size(); ++s)
   {
     const int id = curveIds.empty() ? -1 : curveIds[s];
     if (id >= 0)
     {
-      auto& members = curves[id];
-      if (members.empty())
-      {
-        curveOrder.push_back(id);
-      }
-      members.push_back(s);
+      curves[id].push_back(s);
     }
   }
   std::vector<bool> done(result.Seeds.size(), false);
@@ -1369,11 +1335,13 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
     // between consecutive clicks, nothing grown past them; it is closed when the last click
     // snaps within two pixels of the first.
     std::vector<Pixel> clicks;
-    for (std::size_t s : members)
+    std::size_t s = members[0]; // the first seed that snapped
+    for (std::size_t m : members)
     {
       int cx, cy;
-      if (snap(s, &cx, &cy))
+      if (snap(m, &cx, &cy))
       {
+        s = clicks.empty() ? m : s;
         clicks.emplace_back(cx, cy);
       }
     }
@@ -1381,15 +1349,6 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
     {
       int first[4];
       int cx = clicks[0].first, cy = clicks[0].second;
-      std::size_t s = members[0];
-      for (std::size_t m : members)
-      {
-        if (result.Seeds[m].Status == SeedStatus::Traced)
-        {
-          s = m;
-          break;
-        }
-      }
       const TracedEdge edge = this->TraceClick(xy[2 * s], xy[2 * s + 1], &cx, &cy, first);
       if (edge.Points.size() < 2)
       {

@@ -394,7 +394,8 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
     monocle::ConvertToGrey(rgb.ptr<unsigned char>(), 3, n, grey.data());
     for (auto* m : { &ph.L1, &ph.L2, &ph.Theta, &ph.CS, &ph.JS })
       m->assign(n, 0.f);
-    monocle::ComputeSaliency(grey.data(), ph.W, ph.H, { 0, 0, ph.W, ph.H }, PhotoSaliencyParameters(),
+    monocle::ComputeSaliency(grey.data(), ph.W, ph.H, { 0, 0, ph.W, ph.H },
+      PhotoSaliencyParameters(),
       { ph.L1.data(), ph.L2.data(), ph.Theta.data(), ph.CS.data(), ph.JS.data() });
     Photos.push_back(std::move(ph));
   }
