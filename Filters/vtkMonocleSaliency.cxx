@@ -28,6 +28,7 @@ monocle::SaliencyParameters Parameters(const vtkMonocleSaliency* self)
   p.Scale = s->GetScale();
   p.LowThreshold = s->GetLowThreshold();
   p.HighThreshold = s->GetHighThreshold();
+  p.ContrastReference = s->GetContrastReference();
   p.AngularExponent = s->GetAngularExponent();
   p.Method = static_cast<monocle::VotingMethod>(s->GetVotingMethod());
   p.NumberOfThreads = s->GetNumberOfThreads();
@@ -309,7 +310,8 @@ int vtkMonocleSaliency::RequestData(
     const monocle::SaliencyParameters parameters = Parameters(this);
     monocle::ValidateParameters(parameters);
     stats.NonFinitePixels = monocle::ReplaceNonFinite(grey.data(), grey.size());
-    const auto tokens = monocle::ExtractTokens(grey.data(), width, height, parameters);
+    const auto tokens =
+      monocle::ExtractTokens(grey.data(), width, height, parameters, &stats.ThresholdScale);
     std::vector<float>().swap(grey);
     this->UpdateProgress(0.05);
     if (!this->GetAbortExecute())
@@ -339,6 +341,7 @@ int vtkMonocleSaliency::RequestData(
     return 1; // aborted: leave the output empty
   }
   this->NumberOfTokens = static_cast<vtkIdType>(stats.Tokens);
+  this->ThresholdScale = stats.ThresholdScale;
   this->VotingMethodUsed = static_cast<int>(stats.MethodUsed);
 
   output->SetExtent(outExt);
@@ -361,6 +364,7 @@ void vtkMonocleSaliency::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "LowThreshold: " << this->LowThreshold << "\n";
   os << indent << "HighThreshold: " << this->HighThreshold << "\n";
+  os << indent << "ContrastReference: " << this->ContrastReference << "\n";
   os << indent << "AngularExponent: " << this->AngularExponent << "\n";
   os << indent << "VotingMethod: "
      << monocle::VotingMethodName(static_cast<monocle::VotingMethod>(this->VotingMethod)) << "\n";
@@ -371,5 +375,6 @@ void vtkMonocleSaliency::PrintSelf(ostream& os, vtkIndent indent)
      << monocle::VotingMethodName(static_cast<monocle::VotingMethod>(this->VotingMethodUsed))
      << "\n";
   os << indent << "NumberOfNonFinitePixels: " << this->NumberOfNonFinitePixels << "\n";
+  os << indent << "ThresholdScale: " << this->ThresholdScale << "\n";
   os << indent << "WorkspaceSize: " << this->Workspace->GetBytes() << "\n";
 }

@@ -88,6 +88,19 @@ public:
 
   ///@{
   /**
+   * Low-contrast photos (default 1.0; 0 = absolute thresholds): with hysteresis, both thresholds
+   * are multiplied by s = clamp(C / ContrastReference, 0.1, 1), C the 99th percentile of the
+   * photo's gradient magnitude, so that a photo whose strongest edges are faint (a limb 0.05 grey
+   * levels off its background) still gives tokens; photos with C ≥ ContrastReference (every
+   * bundled and BSDS500 photo: C = 1.0–2.9) keep the absolute thresholds. GetThresholdScale() is
+   * the s of the last execution. See Filters/Core/Saliency.h, "Low-contrast photos".
+   */
+  vtkSetClampMacro(ContrastReference, double, 0.0, 1.0e6);
+  vtkGetMacro(ContrastReference, double);
+  ///@}
+
+  ///@{
+  /**
    * n in the angular profile cos^{2n} of the stick field, 1..8 (default 4): higher is more
    * selective in direction, and costs one more FFT per step.
    */
@@ -144,6 +157,8 @@ public:
   vtkGetMacro(NumberOfTokens, vtkIdType);
   vtkGetMacro(VotingMethodUsed, int);
   vtkGetMacro(NumberOfNonFinitePixels, vtkIdType);
+  /// The factor the Canny thresholds were multiplied by (1 unless the photo's contrast is low).
+  vtkGetMacro(ThresholdScale, double);
   ///@}
 
 protected:
@@ -157,6 +172,7 @@ protected:
   double Scale = 2.5;
   double LowThreshold = 0.25;
   double HighThreshold = 0.6;
+  double ContrastReference = 1.0;
   int AngularExponent = 4;
   int VotingMethod = AUTOMATIC;
   int NumberOfThreads = 0;
@@ -165,6 +181,7 @@ protected:
   vtkIdType NumberOfTokens = 0;
   int VotingMethodUsed = DIRECT;
   vtkIdType NumberOfNonFinitePixels = 0;
+  double ThresholdScale = 1.0;
 
 private:
   monocle::SaliencyWorkspace* Workspace;

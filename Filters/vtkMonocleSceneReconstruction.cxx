@@ -249,8 +249,9 @@ int vtkMonocleSceneReconstruction::RequestData(
         k << info.st_size << ' ' << info.st_mtim.tv_sec << '.' << info.st_mtim.tv_nsec;
       }
       k << ' ' << saliency->GetScale() << ' ' << saliency->GetLowThreshold() << ' '
-        << saliency->GetHighThreshold() << ' ' << saliency->GetAngularExponent() << ' '
-        << saliency->GetVotingMethod() << ' ' << saliency->GetMaximumNumberOfPixels();
+        << saliency->GetHighThreshold() << ' ' << saliency->GetContrastReference() << ' '
+        << saliency->GetAngularExponent() << ' ' << saliency->GetVotingMethod() << ' '
+        << saliency->GetMaximumNumberOfPixels();
       key = k.str();
     }
     if (impl.SaliencyCache && key == impl.SaliencyKey)

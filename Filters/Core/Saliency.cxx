@@ -708,6 +708,11 @@ void ValidateParameters(const SaliencyParameters& p)
     throw SaliencyError("edge thresholds must satisfy 0 <= LowThreshold <= HighThreshold, got " +
       std::to_string(p.LowThreshold) + " and " + std::to_string(p.HighThreshold));
   }
+  if (!(p.ContrastReference >= 0.0) || !std::isfinite(p.ContrastReference))
+  {
+    throw SaliencyError(
+      "ContrastReference must be finite and >= 0, got " + std::to_string(p.ContrastReference));
+  }
   if (p.AngularExponent < 1 || p.AngularExponent > 8)
   {
     throw SaliencyError(
@@ -733,8 +738,34 @@ std::size_t ReplaceNonFinite(float* grey, std::size_t count)
   return bad;
 }
 
+// Low-contrast photos (see Saliency.h): the factor of the hysteresis thresholds, from the 99th
+// percentile of the gradient magnitude sampled on a 4-pixel grid (a quarter of a millisecond at
+// 1 MP, against the tens of the voting).
+static double ContrastThresholdScale(
+  const cv::Mat& dx, const cv::Mat& dy, const SaliencyParameters& p)
+{
+  if (!(p.ContrastReference > 0.0) || IsLocalDetector(p))
+  {
+    return 1.0;
+  }
+  std::vector<float> magnitudes;
+  magnitudes.reserve(std::size_t((dx.rows + 3) / 4) * std::size_t((dx.cols + 3) / 4));
+  for (int y = 0; y < dx.rows; y += 4)
+  {
+    const short* gx = dx.ptr<short>(y);
+    const short* gy = dy.ptr<short>(y);
+    for (int x = 0; x < dx.cols; x += 4)
+    {
+      magnitudes.push_back(std::hypot(float(gx[x]), float(gy[x])) / GradientQuantum);
+    }
+  }
+  const auto at = magnitudes.begin() + std::ptrdiff_t(0.99 * double(magnitudes.size() - 1));
+  std::nth_element(magnitudes.begin(), at, magnitudes.end());
+  return std::min(1.0, std::max(0.1, double(*at) / p.ContrastReference));
+}
+
 std::vector<SaliencyToken> ExtractTokens(
-  const float* grey, int width, int height, const SaliencyParameters& p)
+  const float* grey, int width, int height, const SaliencyParameters& p, double* thresholdScale)
 {
   ValidateParameters(p);
   if (width <= 0 || height <= 0 || !grey)
@@ -757,8 +788,13 @@ std::vector<SaliencyToken> ExtractTokens(
     cv::Sobel(image, g, CV_32F, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
     g.convertTo(dy, CV_16S, GradientQuantum);
   }
-  cv::Canny(
-    dx, dy, edges, p.LowThreshold * GradientQuantum, p.HighThreshold * GradientQuantum, true);
+  const double scale = ContrastThresholdScale(dx, dy, p);
+  if (thresholdScale)
+  {
+    *thresholdScale = scale;
+  }
+  cv::Canny(dx, dy, edges, scale * p.LowThreshold * GradientQuantum,
+    scale * p.HighThreshold * GradientQuantum, true);
 
   float window[2 * TensorHalf + 1];
   for (int d = -TensorHalf; d <= TensorHalf; ++d)
@@ -908,7 +944,8 @@ bool ComputeSaliency(float* grey, int width, int height, const PixelRegion& regi
     throw SaliencyError("the output region is not inside the image");
   }
   const std::size_t bad = ReplaceNonFinite(grey, std::size_t(width) * height);
-  const auto tokens = ExtractTokens(grey, width, height, p);
+  double thresholdScale = 1.0;
+  const auto tokens = ExtractTokens(grey, width, height, p, &thresholdScale);
   if (progress && !progress(0.05))
   {
     return false;
@@ -920,6 +957,7 @@ bool ComputeSaliency(float* grey, int width, int height, const PixelRegion& regi
   if (stats)
   {
     stats->NonFinitePixels = bad;
+    stats->ThresholdScale = thresholdScale;
   }
   return done;
 }

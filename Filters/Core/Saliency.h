@@ -15,7 +15,20 @@
  * intensities in [0, 1] (a unit step gives 4). `LowThreshold < HighThreshold` uses Canny's
  * hysteresis, which is a global operation: callers that split an image into pieces must then give
  * the whole image as input (see `InputMargin`). `LowThreshold == HighThreshold` is a purely local
- * detector (non-maximum suppression + one threshold). Each edge pixel becomes a token whose tensor
+ * detector (non-maximum suppression + one threshold).
+ *
+ * Low-contrast photos: with hysteresis, both thresholds are scaled by the photo's own contrast
+ * when it is low, s = clamp(C / ContrastReference, 0.1, 1), C the 99th percentile of the Sobel
+ * magnitude over every fourth pixel of every fourth row (a photo's strong edges; 1.0–2.9 on the
+ * bundled and BSDS500 photos, so that their tokens are those of the absolute thresholds). A limb
+ * 0.05 grey levels off its background (a magnitude of 0.2) in a photo of such limbs then gives
+ * tokens: the absolute low threshold alone would need 0.0625. The floor 0.1 keeps thresholds
+ * above an 8-bit photo's quantisation (one grey level gives a magnitude ≤ 0.016). A local
+ * detector (LowThreshold == HighThreshold) and ContrastReference = 0 keep the absolute thresholds
+ * (pieces of an image are then computed apart; the statistic needs the whole image). The scale
+ * used is reported (`ExtractTokens`' `thresholdScale`).
+ *
+ * Each edge pixel becomes a token whose tensor
  * is its local structure tensor (5×5 Gaussian window, σ = 1 px) normalised by its largest
  * eigenvalue: a stick of weight s = (μ1 − μ2)/μ1 with tangent β ⟂ gradient, plus a ball of weight
  * b = μ2/μ1. Corners, where the gradient has no single direction, therefore cast ball votes — the
@@ -89,6 +102,9 @@ struct SaliencyParameters
   double LowThreshold = 0.25; ///< Canny low threshold (Sobel L2 magnitude, intensities in [0,1])
   double HighThreshold = 0.6; ///< Canny high threshold; == LowThreshold disables hysteresis
   int AngularExponent = 4;    ///< n of cos^{2n}: angular selectivity of the stick field, 1..8
+  /// Sobel magnitude of a photo's strong edges below which the hysteresis thresholds are scaled
+  /// down with the photo's contrast (see "Low-contrast photos"), ≥ 0; 0: absolute thresholds.
+  double ContrastReference = 1.0;
   VotingMethod Method = VotingMethod::Automatic;
   int NumberOfThreads = 0; ///< 0: std::thread::hardware_concurrency()
 };
@@ -118,6 +134,7 @@ struct SaliencyStatistics
 {
   std::size_t Tokens = 0;          ///< edge tokens that voted into the region
   std::size_t NonFinitePixels = 0; ///< NaN/Inf input pixels replaced by 0
+  double ThresholdScale = 1.0;     ///< factor of the Canny thresholds (low-contrast photos)
   VotingMethod MethodUsed = VotingMethod::Direct;
   int Tiles = 0;        ///< Fourier tiles (0 for Direct)
   int TileFFTWidth = 0; ///< padded FFT size of a tile
@@ -212,9 +229,10 @@ void ConvertToGrey(const T* pixels, int components, std::size_t count, float* gr
 std::size_t ReplaceNonFinite(float* grey, std::size_t count);
 
 /// Edge tokens of the whole grey image (sorted by Y then X). Non-finite pixels must have been
-/// replaced already.
-std::vector<SaliencyToken> ExtractTokens(
-  const float* grey, int width, int height, const SaliencyParameters& parameters);
+/// replaced already. `*thresholdScale` (when given) receives the factor s the thresholds were
+/// scaled by (1 when absolute; see "Low-contrast photos").
+std::vector<SaliencyToken> ExtractTokens(const float* grey, int width, int height,
+  const SaliencyParameters& parameters, double* thresholdScale = nullptr);
 
 /**
  * Dense tensor voting of `grey` (width × height) evaluated on `region` (inside the image), into

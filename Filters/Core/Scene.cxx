@@ -498,6 +498,7 @@ Scene ParseScene(const std::string& text)
     g.Number("scale", scene.Saliency.Scale, 0.5, 200);
     g.Number("lowThreshold", scene.Saliency.LowThreshold, 0, 1e6);
     g.Number("highThreshold", scene.Saliency.HighThreshold, 0, 1e6);
+    g.Number("contrastReference", scene.Saliency.ContrastReference, 0, 1e6);
     g.Integer("angularExponent", scene.Saliency.AngularExponent, 1, 8);
     g.Finish();
   }
@@ -650,6 +651,7 @@ std::string WriteScene(const Scene& scene)
   Put(g, "scale", scene.Saliency.Scale);
   Put(g, "lowThreshold", scene.Saliency.LowThreshold);
   Put(g, "highThreshold", scene.Saliency.HighThreshold);
+  Put(g, "contrastReference", scene.Saliency.ContrastReference);
   Put(g, "angularExponent", scene.Saliency.AngularExponent);
   PutGroup(root, "saliency", g);
   g = ordered::object();

@@ -61,7 +61,8 @@
 // Other options: --max-photos=N (the first N photos, in name order); --bridge-length=L and
 //   --minimum-edge-length=N (the tracer's BridgeLength and MinimumEdgeLength; default the
 //   library's, 0 and 2); --follow-corners (FollowCorners on);
-//   --scale=S (the saliency's σ, default the library's);
+//   --scale=S (the saliency's σ, default the library's); --low-threshold=T, --high-threshold=T
+//   (the saliency's Canny thresholds, default the library's);
 //   --photos=DIR [--annotations=DIR2]: every `<stem>.jpg` / `<stem>.png` in DIR (names ending in
 //   `_segments<k>` or `_boundaries` excluded) with its annotations `<stem>_segments<k>.png` in
 //   DIR2 (default DIR) — any BSDS-like folder (export a BSDS `.mat`'s groundTruth{k}.Segmentation
@@ -311,10 +312,14 @@ std::string SharedDataDir()
 
 // The saliency's parameters: the library's defaults, but for --scale=S (σ).
 double Scale = monocle::SaliencyParameters().Scale;
+double LowThreshold = monocle::SaliencyParameters().LowThreshold;
+double HighThreshold = monocle::SaliencyParameters().HighThreshold;
 monocle::SaliencyParameters PhotoSaliencyParameters()
 {
   monocle::SaliencyParameters p;
   p.Scale = Scale;
+  p.LowThreshold = LowThreshold;
+  p.HighThreshold = HighThreshold;
   return p;
 }
 
@@ -970,6 +975,10 @@ int main(int argc, char** argv)
       FollowCorners = true;
     else if (Option(arg, "--scale", &value))
       Scale = std::atof(value.c_str());
+    else if (Option(arg, "--low-threshold", &value))
+      LowThreshold = std::atof(value.c_str());
+    else if (Option(arg, "--high-threshold", &value))
+      HighThreshold = std::atof(value.c_str());
     else if (Option(arg, "--max-median-clicks", &value) ||
       Option(arg, "--min-within-two", &value) || Option(arg, "--min-on-boundary", &value) ||
       Option(arg, "--min-reproducible", &value))

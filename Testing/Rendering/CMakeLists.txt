@@ -51,13 +51,18 @@ set_tests_properties(Rendering.SymmetricEndToEnd PROPERTIES LABELS "rendering" T
 
 add_executable(TestGeneralizedCylinderEndToEnd TestGeneralizedCylinderEndToEnd.cxx)
 target_link_libraries(TestGeneralizedCylinderEndToEnd PRIVATE MonocleImageComparison
-  Monocle::Filters Monocle::Core VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
-  VTK::RenderingOpenGL2 opencv_core opencv_imgproc)
+  Monocle::Filters Monocle::Core VTK::CommonCore VTK::CommonDataModel VTK::IOImage
+  VTK::RenderingCore VTK::RenderingOpenGL2 opencv_core opencv_imgproc)
 vtk_module_autoinit(TARGETS TestGeneralizedCylinderEndToEnd
   MODULES Monocle::Filters VTK::RenderingOpenGL2 VTK::RenderingCore)
 monocle_set_warnings(TestGeneralizedCylinderEndToEnd)
 add_test(NAME Rendering.GeneralizedCylinderEndToEnd COMMAND TestGeneralizedCylinderEndToEnd)
 set_tests_properties(Rendering.GeneralizedCylinderEndToEnd PROPERTIES LABELS "rendering" TIMEOUT 120)
+# the same cylinder softly shaded, 0.05 grey levels off its background (the low-contrast case)
+add_test(NAME Rendering.GeneralizedCylinderEndToEndLowContrast
+  COMMAND TestGeneralizedCylinderEndToEnd soft)
+set_tests_properties(Rendering.GeneralizedCylinderEndToEndLowContrast PROPERTIES
+  LABELS "rendering" TIMEOUT 120)
 
 # The main job's screenshots (monocle-modeler --screenshot) against baselines: for each bundled
 # scene and view, a fixture renders it, the comparison checks it; the orbit rendering compared with

@@ -28,10 +28,12 @@ namespace monocle
 {
 namespace testing
 {
-/// `object` (cell scalars: direct RGB colours) without lighting, by an orthographic camera that
-/// maps world (x, y) to pixel (x, y) of a width × height image (VTK's frame, y up), seen from
-/// z = +2000 (the objects lie within a few hundred of z = 0).
-inline vtkSmartPointer<vtkImageData> RenderFlat(vtkPolyData* object, int width, int height)
+/// `object` (cell or point scalars: direct RGB colours, point colours interpolated across the
+/// cells) without lighting, by an orthographic camera that maps world (x, y) to pixel (x, y) of a
+/// width × height image (VTK's frame, y up), seen from z = +2000 (the objects lie within a few
+/// hundred of z = 0), on a background of grey `background`.
+inline vtkSmartPointer<vtkImageData> RenderFlat(
+  vtkPolyData* object, int width, int height, double background = 0.05)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(object);
@@ -43,7 +45,7 @@ inline vtkSmartPointer<vtkImageData> RenderFlat(vtkPolyData* object, int width, 
   renderer->AddActor(actor);
   vtkNew<vtkRenderWindow> window;
   FramePhoto(window, renderer, width, height);
-  renderer->SetBackground(0.05, 0.05, 0.05);
+  renderer->SetBackground(background, background, background);
   renderer->GetActiveCamera()->SetPosition(0.5 * (width - 1), 0.5 * (height - 1), 2000);
   renderer->ResetCameraClippingRange();
   window->Render();

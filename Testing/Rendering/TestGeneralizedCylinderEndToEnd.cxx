@@ -7,6 +7,12 @@
 // limbs: the rim's back half), NURBS curves (§3) and the reconstruction (§4.1). Prints and checks
 // the figures: the tilt, the radius, and the axis RMS error (after the free depth offset) as a
 // fraction of the axis length. Needs an X display (xvfb-run).
+//
+// `TestGeneralizedCylinderEndToEnd soft` is the low-contrast case: the same cylinder softly
+// shaded (its side 0.55–0.57 grey, shading that varies smoothly round it, its cap 0.62) on a
+// background of 0.50, so that its limbs are 0.05 grey levels off the background — no edge token
+// at the absolute Canny thresholds; the saliency's contrast-relative thresholds (Saliency.h,
+// "Low-contrast photos") find them, from the same four clicks.
 #include "GeneralizedCylinder.h"
 #include "MonocleEndToEnd.h"
 #include "NurbsCurve.h"
@@ -18,8 +24,11 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -36,6 +45,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <string>
 #include <vector>
 
 namespace
@@ -82,9 +92,15 @@ monocle::NurbsCurve Fit(const std::vector<cv::Point2f>& chain, bool closed)
 }
 } // namespace
 
-int main(int, char*[])
+int main(int argc, char* argv[])
 {
-  // the cylinder's side (grey, lit) and its far cap (white)
+  const bool soft = argc > 1 && std::string(argv[1]) == "soft";
+  // the cylinder's side (grey) and its far cap (white); soft: point colours, low contrast
+  const auto grey = [](double g)
+  {
+    const double v = std::round(255 * g);
+    return std::array<double, 3>{ v, v, v };
+  };
   const int rings = 60, around = 90;
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
@@ -94,7 +110,12 @@ int main(int, char*[])
   {
     for (int j = 0; j < around; ++j)
     {
-      points->InsertNextPoint(Surface(double(i) / rings, 2 * M_PI * j / around).data());
+      const double phi = 2 * M_PI * j / around;
+      points->InsertNextPoint(Surface(double(i) / rings, phi).data());
+      if (soft) // lighter towards the viewer (sin φ > 0 faces +z): 0.55 at the limbs, 0.57
+      {
+        colours->InsertNextTuple(grey(0.55 + 0.02 * std::max(0.0, std::sin(phi))).data());
+      }
     }
   }
   for (int i = 0; i < rings; ++i)
@@ -104,23 +125,46 @@ int main(int, char*[])
       const vtkIdType q[4] = { i * around + j, i * around + (j + 1) % around,
         (i + 1) * around + (j + 1) % around, (i + 1) * around + j };
       polys->InsertNextCell(4, q);
-      colours->InsertNextTuple3(150, 150, 150);
+      if (!soft)
+      {
+        colours->InsertNextTuple3(150, 150, 150);
+      }
     }
   }
   // the far end's centre, on the axis
+  // soft: the cap has its own rim points (its colour must not blend into the side's)
+  const vtkIdType rim0 = soft ? points->GetNumberOfPoints() : rings * around;
+  if (soft)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      points->InsertNextPoint(points->GetPoint(rings * around + j));
+      colours->InsertNextTuple(grey(0.62).data());
+    }
+  }
   const vtkIdType centre = points->InsertNextPoint(X0 + L * std::cos(E), Y0, L * std::sin(E));
+  if (soft)
+  {
+    colours->InsertNextTuple(grey(0.62).data());
+  }
   for (int j = 0; j < around; ++j)
   {
-    const vtkIdType t[3] = { centre, rings * around + j, rings * around + (j + 1) % around };
+    const vtkIdType t[3] = { centre, rim0 + j, rim0 + (j + 1) % around };
     polys->InsertNextCell(3, t);
-    colours->InsertNextTuple3(250, 250, 250);
+    if (!soft)
+    {
+      colours->InsertNextTuple3(250, 250, 250);
+    }
   }
   vtkNew<vtkPolyData> cylinder;
   cylinder->SetPoints(points);
   cylinder->SetPolys(polys);
-  cylinder->GetCellData()->SetScalars(colours);
+  (soft ? static_cast<vtkDataSetAttributes*>(cylinder->GetPointData())
+        : static_cast<vtkDataSetAttributes*>(cylinder->GetCellData()))
+    ->SetScalars(colours);
   const int W = 480, H = 400;
-  vtkSmartPointer<vtkImageData> image = monocle::testing::RenderFlat(cylinder, W, H);
+  vtkSmartPointer<vtkImageData> image =
+    monocle::testing::RenderFlat(cylinder, W, H, soft ? 0.5 : 0.05);
 
   // clicks, 2 px off: the limbs' middles, the rim's top and bottom (far end)
   const double xEnd = X0 + L * std::cos(E);
@@ -140,6 +184,23 @@ int main(int, char*[])
     tracer->AddSeedPoint(c.x, c.y);
   }
   tracer->Update();
+  if (soft)
+  {
+    // the case is only a low-contrast one if the absolute thresholds would have found nothing
+    vtkNew<vtkMonocleSaliency> absolute;
+    absolute->SetInputData(image);
+    absolute->SetScale(2);
+    absolute->SetContrastReference(0);
+    absolute->Update();
+    std::cout << "soft shading: " << absolute->GetNumberOfTokens()
+              << " tokens at the absolute thresholds, " << saliency->GetNumberOfTokens()
+              << " with the thresholds scaled by " << saliency->GetThresholdScale() << "\n";
+    if (absolute->GetNumberOfTokens() != 0 || !(saliency->GetThresholdScale() < 1))
+    {
+      std::cerr << "the soft-shaded rendering is not a low-contrast photo\n";
+      return EXIT_FAILURE;
+    }
+  }
   vtkPolyData* traced = tracer->GetOutput();
   vtkDataArray* seedEdges = traced->GetFieldData()->GetArray("SeedEdgeIds");
   std::vector<std::vector<cv::Point2f>> chains;
@@ -154,8 +215,15 @@ int main(int, char*[])
   }
   const auto limb1 = monocle::testing::TrimAtCorners(chains[0], clicks[0]),
              limb2 = monocle::testing::TrimAtCorners(chains[1], clicks[1]);
-  if (std::getenv("MONOCLE_DEBUG"))
+  if (const char* debug = std::getenv("MONOCLE_DEBUG"))
   {
+    vtkNew<vtkPNGWriter> png; // MONOCLE_DEBUG=FILE.png also writes the rendering
+    png->SetInputData(image);
+    png->SetFileName(debug);
+    if (std::string(debug).size() > 4)
+    {
+      png->Write();
+    }
     for (int k = 0; k < 4; ++k)
     {
       cv::Rect2f box = cv::boundingRect(chains[std::size_t(k)]);
@@ -218,11 +286,14 @@ int main(int, char*[])
             << "radius " << radius << " (true " << R << ", " << 100 * std::fabs(radius - R) / R
             << " %), axis RMS " << axisRms << " px = " << 100 * axisRms / L << " % of its length, "
             << part.Axis.size() << " axis points\n";
+  // the low-contrast case is held to the goal, 1 % of the axis (measured 0.81 %)
+  const double axisBound = soft ? 0.01 : 0.03;
   const bool ok =
-    std::fabs(tilt - 60) < 5 && std::fabs(radius - R) < 0.05 * R && axisRms < 0.03 * L;
+    std::fabs(tilt - 60) < 5 && std::fabs(radius - R) < 0.05 * R && axisRms < axisBound * L;
   if (!ok)
   {
-    std::cerr << "outside the bounds checked here (tilt ±5°, radius ±5 %, axis 3 %)\n";
+    std::cerr << "outside the bounds checked here (tilt ±5°, radius ±5 %, axis " << 100 * axisBound
+              << " %)\n";
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
