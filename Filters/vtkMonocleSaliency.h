@@ -88,11 +88,11 @@ public:
 
   ///@{
   /**
-   * Low-contrast photos (default 1.0; 0 = absolute thresholds): with hysteresis, both thresholds
+   * Low-contrast photos (default 0.8; 0 = absolute thresholds): with hysteresis, both thresholds
    * are multiplied by s = clamp(C / ContrastReference, 0.1, 1), C the 99th percentile of the
    * photo's gradient magnitude, so that a photo whose strongest edges are faint (a limb 0.05 grey
    * levels off its background) still gives tokens; photos with C ≥ ContrastReference (every
-   * bundled and BSDS500 photo: C = 1.0–2.9) keep the absolute thresholds. GetThresholdScale() is
+   * bundled and BSDS500 photo: C = 0.98–2.9) keep the absolute thresholds. GetThresholdScale() is
    * the s of the last execution. See Filters/Core/Saliency.h, "Low-contrast photos".
    */
   vtkSetClampMacro(ContrastReference, double, 0.0, 1.0e6);
@@ -172,7 +172,7 @@ protected:
   double Scale = 2.5;
   double LowThreshold = 0.25;
   double HighThreshold = 0.6;
-  double ContrastReference = 1.0;
+  double ContrastReference = 0.8;
   int AngularExponent = 4;
   int VotingMethod = AUTOMATIC;
   int NumberOfThreads = 0;

@@ -19,7 +19,7 @@
  *
  * Low-contrast photos: with hysteresis, both thresholds are scaled by the photo's own contrast
  * when it is low, s = clamp(C / ContrastReference, 0.1, 1), C the 99th percentile of the Sobel
- * magnitude over every fourth pixel of every fourth row (a photo's strong edges; 1.0–2.9 on the
+ * magnitude over every fourth pixel of every fourth row (a photo's strong edges; 0.98–2.9 on the
  * bundled and BSDS500 photos, so that their tokens are those of the absolute thresholds). A limb
  * 0.05 grey levels off its background (a magnitude of 0.2) in a photo of such limbs then gives
  * tokens: the absolute low threshold alone would need 0.0625. The floor 0.1 keeps thresholds
@@ -104,7 +104,7 @@ struct SaliencyParameters
   int AngularExponent = 4;    ///< n of cos^{2n}: angular selectivity of the stick field, 1..8
   /// Sobel magnitude of a photo's strong edges below which the hysteresis thresholds are scaled
   /// down with the photo's contrast (see "Low-contrast photos"), ≥ 0; 0: absolute thresholds.
-  double ContrastReference = 1.0;
+  double ContrastReference = 0.8;
   VotingMethod Method = VotingMethod::Automatic;
   int NumberOfThreads = 0; ///< 0: std::thread::hardware_concurrency()
 };

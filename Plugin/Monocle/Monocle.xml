@@ -51,7 +51,7 @@
         <DoubleRangeDomain name="range" min="0.0" max="6.0"/>
         <Documentation>Canny high threshold. Equal to LowThreshold, hysteresis is off and the detector is local, so parallel pieces need less input.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="ContrastReference" command="SetContrastReference" number_of_elements="1" default_values="1.0" panel_visibility="advanced">
+      <DoubleVectorProperty name="ContrastReference" command="SetContrastReference" number_of_elements="1" default_values="0.8" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.0" max="6.0"/>
         <Documentation>Low-contrast photos: with hysteresis, both thresholds are scaled by clamp(C / ContrastReference, 0.1, 1), C the 99th percentile of the photo's gradient magnitude, so that a photo whose strongest edges are faint still gives edges. 0 keeps the thresholds absolute.</Documentation>
       </DoubleVectorProperty>

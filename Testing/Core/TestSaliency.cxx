@@ -447,3 +447,65 @@ TEST(Saliency, AbortStopsEarly)
   EXPECT_FALSE(done);
   EXPECT_EQ(calls, 2);
 }
+
+// "Low-contrast photos" (Saliency.h): a disc 0.05 grey levels off its background gives no token
+// at the absolute thresholds and its whole outline with the contrast-relative ones; every photo
+// the project has (bundled, and the shared BSDS500 ones when present) keeps the absolute
+// thresholds (scale exactly 1, so their tokens are unchanged).
+TEST(Saliency, LowContrastPhotosScaleTheThresholds)
+{
+  const int W = 200, H = 160;
+  std::vector<float> grey(std::size_t(W) * H, 0.5f);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if (std::hypot(x - 100.3, y - 80.6) < 50)
+        grey[std::size_t(y) * W + x] = 0.55f;
+  SaliencyParameters absolute;
+  absolute.ContrastReference = 0;
+  double scale = 0;
+  EXPECT_TRUE(ExtractTokens(grey.data(), W, H, absolute, &scale).empty());
+  EXPECT_EQ(scale, 1.0);
+  const auto tokens = ExtractTokens(grey.data(), W, H, SaliencyParameters(), &scale);
+  EXPECT_LT(scale, 0.3);
+  EXPECT_GE(scale, 0.1);
+  EXPECT_GT(tokens.size(), std::size_t(2 * M_PI * 50 * 0.9)); // the outline, at least 90 %
+  for (const auto& t : tokens)
+    EXPECT_NEAR(std::hypot(t.X - 100.3, t.Y - 80.6), 50, 2.0);
+  // a local detector keeps absolute thresholds (pieces are computed apart)
+  SaliencyParameters local;
+  local.LowThreshold = local.HighThreshold = 0.4;
+  EXPECT_TRUE(ExtractTokens(grey.data(), W, H, local, &scale).empty());
+  EXPECT_EQ(scale, 1.0);
+  // a blank image: no contrast, no token (the floor keeps quantisation noise out)
+  std::vector<float> blank(std::size_t(W) * H, 0.5f);
+  EXPECT_TRUE(ExtractTokens(blank.data(), W, H, SaliencyParameters(), &scale).empty());
+  EXPECT_EQ(scale, 0.1);
+  SaliencyParameters bad;
+  bad.ContrastReference = -1;
+  EXPECT_THROW(ValidateParameters(bad), SaliencyError);
+
+  std::vector<std::string> photos = { std::string(MONOCLE_DATA_DIR) + "/coffee.png",
+    std::string(MONOCLE_DATA_DIR) + "/blox.jpg" };
+  for (const char* name :
+    { "opencv_building.jpg", "opencv_box.png", "opencv_box_in_scene.png", "opencv_home.jpg" })
+  {
+    const std::string path = monocle::testing::OpenPhoto(name); // bundled or shared
+    if (!path.empty())
+      photos.push_back(path);
+  }
+  // the research set's faintest photos (P99 of the gradient 0.98–1.03), when present
+  for (const char* name : { "3096", "227040", "102061_chateau" })
+  {
+    const std::string path =
+      monocle::testing::SharedDataDir() + "/bsds500/bsds500_" + name + ".jpg";
+    if (monocle::testing::IsFile(path))
+      photos.push_back(path);
+  }
+  for (const std::string& path : photos)
+  {
+    const cv::Mat photo = monocle::testing::GreyPhoto(path, false);
+    ASSERT_FALSE(photo.empty()) << path;
+    ExtractTokens(photo.ptr<float>(), photo.cols, photo.rows, SaliencyParameters(), &scale);
+    EXPECT_EQ(scale, 1.0) << path;
+  }
+}
