@@ -88,6 +88,19 @@ public:
 
   ///@{
   /**
+   * σ_d of the Gaussian derivative the edge tokens are found with, pixels in [0, 20] (default 0:
+   * the 3×3 Sobel gradient of the unblurred photo, the paper's edge image): a blur of 2 px keeps
+   * fine texture (thatch, grass, wood grain) from outvoting the boundary of a region, and the
+   * gradient is rescaled so that the thresholds keep their units. With the tracer's crossing
+   * (BridgeLength 8, FollowCorners on) and thresholds 0.15/0.4 it is the tracing of photos
+   * measured in Testing/Benchmarks/RESULTS.md. See Filters/Core/Saliency.h, "Tokens".
+   */
+  vtkSetClampMacro(DerivativeScale, double, 0.0, 20.0);
+  vtkGetMacro(DerivativeScale, double);
+  ///@}
+
+  ///@{
+  /**
    * Low-contrast photos (default 0.8; 0 = absolute thresholds): with hysteresis, both thresholds
    * are multiplied by s = clamp(C / ContrastReference, 0.1, 1), C the 99th percentile of the
    * photo's gradient magnitude, so that a photo whose strongest edges are faint (a limb 0.05 grey
@@ -173,6 +186,7 @@ protected:
   double LowThreshold = 0.25;
   double HighThreshold = 0.6;
   double ContrastReference = 0.8;
+  double DerivativeScale = 0.0;
   int AngularExponent = 4;
   int VotingMethod = AUTOMATIC;
   int NumberOfThreads = 0;

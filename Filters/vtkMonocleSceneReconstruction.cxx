@@ -250,8 +250,8 @@ int vtkMonocleSceneReconstruction::RequestData(
       }
       k << ' ' << saliency->GetScale() << ' ' << saliency->GetLowThreshold() << ' '
         << saliency->GetHighThreshold() << ' ' << saliency->GetContrastReference() << ' '
-        << saliency->GetAngularExponent() << ' ' << saliency->GetVotingMethod() << ' '
-        << saliency->GetMaximumNumberOfPixels();
+        << saliency->GetDerivativeScale() << ' ' << saliency->GetAngularExponent() << ' '
+        << saliency->GetVotingMethod() << ' ' << saliency->GetMaximumNumberOfPixels();
       key = k.str();
     }
     if (impl.SaliencyCache && key == impl.SaliencyKey)

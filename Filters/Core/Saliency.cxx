@@ -38,6 +38,30 @@ constexpr int DetectorSupport = 5;
 // Structure-tensor window half-size and its Gaussian (σ = 1 px) weights.
 constexpr int TensorHalf = 2;
 
+// The Gaussian blur of the derivative scale σ_d reaches ceil(3 σ_d) pixels.
+int DerivativeRadius(double derivativeScale)
+{
+  return static_cast<int>(std::ceil(3.0 * derivativeScale));
+}
+
+// Sobel's peak on a unit step blurred by σ_d, relative to its 4 on the sharp step: the discrete
+// kernel's largest difference, so that the thresholds keep their units whatever σ_d is.
+double StepGain(double derivativeScale)
+{
+  const int r = DerivativeRadius(derivativeScale);
+  std::vector<double> g(std::size_t(2 * r + 1));
+  double sum = 0;
+  for (int i = -r; i <= r; ++i)
+  {
+    g[std::size_t(i + r)] = std::exp(-0.5 * i * i / (derivativeScale * derivativeScale));
+    sum += g[std::size_t(i + r)];
+  }
+  // the blurred step rises by g[r]/sum between the two pixels beside it; Sobel's x part sees
+  // the rise over two pixels (g[r-1] + g[r]) / sum, its [1 2 1] across sums to 4
+  const double rise = (r > 0 ? g[std::size_t(r - 1)] + g[std::size_t(r)] : 1.0) / sum;
+  return std::max(1.0, 1.0 / rise);
+}
+
 double Binomial(int n, int k)
 {
   double r = 1.0;
@@ -687,7 +711,8 @@ int VotingRadius(double scale)
 
 int InputMargin(const SaliencyParameters& parameters)
 {
-  return VotingRadius(parameters.Scale) + DetectorSupport;
+  return VotingRadius(parameters.Scale) + DetectorSupport +
+    (parameters.DerivativeScale > 0.0 ? DerivativeRadius(parameters.DerivativeScale) : 0);
 }
 
 bool IsLocalDetector(const SaliencyParameters& parameters)
@@ -707,6 +732,11 @@ void ValidateParameters(const SaliencyParameters& p)
   {
     throw SaliencyError("edge thresholds must satisfy 0 <= LowThreshold <= HighThreshold, got " +
       std::to_string(p.LowThreshold) + " and " + std::to_string(p.HighThreshold));
+  }
+  if (!(p.DerivativeScale >= 0.0 && p.DerivativeScale <= 20.0))
+  {
+    throw SaliencyError(
+      "DerivativeScale must be in [0, 20] pixels, got " + std::to_string(p.DerivativeScale));
   }
   if (!(p.ContrastReference >= 0.0) || !std::isfinite(p.ContrastReference))
   {
@@ -783,10 +813,21 @@ std::vector<SaliencyToken> ExtractTokens(
   {
     cv::Mat g(height, width, CV_32F);
     AdviseHugePages(g.data, g.total() * g.elemSize());
-    cv::Sobel(image, g, CV_32F, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
-    g.convertTo(dx, CV_16S, GradientQuantum);
-    cv::Sobel(image, g, CV_32F, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
-    g.convertTo(dy, CV_16S, GradientQuantum);
+    // Gaussian-derivative tokens (see "Tokens" in Saliency.h): the blur's kernel reaches
+    // DerivativeRadius pixels; the gradient is rescaled so that a unit step still gives 4.
+    cv::Mat source = image;
+    double gain = 1.0;
+    if (p.DerivativeScale > 0.0)
+    {
+      const int r = DerivativeRadius(p.DerivativeScale);
+      cv::GaussianBlur(image, source, cv::Size(2 * r + 1, 2 * r + 1), p.DerivativeScale,
+        p.DerivativeScale, cv::BORDER_REPLICATE);
+      gain = StepGain(p.DerivativeScale);
+    }
+    cv::Sobel(source, g, CV_32F, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+    g.convertTo(dx, CV_16S, GradientQuantum * gain);
+    cv::Sobel(source, g, CV_32F, 0, 1, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+    g.convertTo(dy, CV_16S, GradientQuantum * gain);
   }
   const double scale = ContrastThresholdScale(dx, dy, p);
   if (thresholdScale)

@@ -12,7 +12,13 @@
  *
  * Tokens (§2.1, "an edge image obtained by a classical edge detector"): `cv::Canny` on the 3×3
  * Sobel gradient with the L2 norm. Thresholds are in units of that gradient magnitude for
- * intensities in [0, 1] (a unit step gives 4). `LowThreshold < HighThreshold` uses Canny's
+ * intensities in [0, 1] (a unit step gives 4). With DerivativeScale σ_d > 0 (beyond the paper:
+ * Gaussian-derivative edges, Canny's own), the photo is first blurred by a Gaussian of σ_d (kernel
+ * radius ceil(3σ_d)) and the gradient multiplied by the factor that keeps a unit step at 4, so
+ * the thresholds keep their meaning: fine texture (thatch, grass, grain) then no longer scatters
+ * tokens along a region's boundary, whose edge the person means (measured on BSDS500's human
+ * edges, Testing/Benchmarks/RESULTS.md: with σ_d = 2 a second click traces 54 % of them, 32 %
+ * without). The blur adds its radius to `InputMargin`. `LowThreshold < HighThreshold` uses Canny's
  * hysteresis, which is a global operation: callers that split an image into pieces must then give
  * the whole image as input (see `InputMargin`). `LowThreshold == HighThreshold` is a purely local
  * detector (non-maximum suppression + one threshold).
@@ -105,6 +111,9 @@ struct SaliencyParameters
   /// Sobel magnitude of a photo's strong edges below which the hysteresis thresholds are scaled
   /// down with the photo's contrast (see "Low-contrast photos"), ≥ 0; 0: absolute thresholds.
   double ContrastReference = 0.8;
+  /// σ_d of the Gaussian the photo is blurred by before its Sobel gradient (the tokens are
+  /// Gaussian-derivative edges at that scale, see "Tokens"), pixels in [0, 20]; 0: none.
+  double DerivativeScale = 0.0;
   VotingMethod Method = VotingMethod::Automatic;
   int NumberOfThreads = 0; ///< 0: std::thread::hardware_concurrency()
 };

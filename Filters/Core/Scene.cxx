@@ -499,6 +499,7 @@ Scene ParseScene(const std::string& text)
     g.Number("lowThreshold", scene.Saliency.LowThreshold, 0, 1e6);
     g.Number("highThreshold", scene.Saliency.HighThreshold, 0, 1e6);
     g.Number("contrastReference", scene.Saliency.ContrastReference, 0, 1e6);
+    g.Number("derivativeScale", scene.Saliency.DerivativeScale, 0, 20);
     g.Integer("angularExponent", scene.Saliency.AngularExponent, 1, 8);
     g.Finish();
   }
@@ -652,6 +653,7 @@ std::string WriteScene(const Scene& scene)
   Put(g, "lowThreshold", scene.Saliency.LowThreshold);
   Put(g, "highThreshold", scene.Saliency.HighThreshold);
   Put(g, "contrastReference", scene.Saliency.ContrastReference);
+  Put(g, "derivativeScale", scene.Saliency.DerivativeScale);
   Put(g, "angularExponent", scene.Saliency.AngularExponent);
   PutGroup(root, "saliency", g);
   g = ordered::object();

@@ -94,7 +94,7 @@ struct ScenePhoto
 /// §2.1, vtkMonocleSaliency's properties of the same names
 struct SceneSaliency
 {
-  std::optional<double> Scale, LowThreshold, HighThreshold, ContrastReference;
+  std::optional<double> Scale, LowThreshold, HighThreshold, ContrastReference, DerivativeScale;
   std::optional<int> AngularExponent;
 };
 

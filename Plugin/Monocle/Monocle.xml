@@ -51,6 +51,10 @@
         <DoubleRangeDomain name="range" min="0.0" max="6.0"/>
         <Documentation>Canny high threshold. Equal to LowThreshold, hysteresis is off and the detector is local, so parallel pieces need less input.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="DerivativeScale" command="SetDerivativeScale" number_of_elements="1" default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0" max="20.0"/>
+        <Documentation>Sigma in pixels of the Gaussian derivative the edge tokens are found with (0: the 3x3 Sobel gradient of the unblurred photo). The blur keeps fine texture from outvoting the boundaries of regions.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ContrastReference" command="SetContrastReference" number_of_elements="1" default_values="0.8" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.0" max="6.0"/>
         <Documentation>Low-contrast photos: with hysteresis, both thresholds are scaled by clamp(C / ContrastReference, 0.1, 1), C the 99th percentile of the photo's gradient magnitude, so that a photo whose strongest edges are faint still gives edges. 0 keeps the thresholds absolute.</Documentation>
@@ -79,6 +83,7 @@
         <Property name="SelectInputScalars"/>
         <Property name="LowThreshold"/>
         <Property name="HighThreshold"/>
+        <Property name="DerivativeScale"/>
         <Property name="ContrastReference"/>
       </PropertyGroup>
       <PropertyGroup label="Resources">

@@ -314,12 +314,14 @@ std::string SharedDataDir()
 double Scale = monocle::SaliencyParameters().Scale;
 double LowThreshold = monocle::SaliencyParameters().LowThreshold;
 double HighThreshold = monocle::SaliencyParameters().HighThreshold;
+double DerivativeScale = monocle::SaliencyParameters().DerivativeScale;
 monocle::SaliencyParameters PhotoSaliencyParameters()
 {
   monocle::SaliencyParameters p;
   p.Scale = Scale;
   p.LowThreshold = LowThreshold;
   p.HighThreshold = HighThreshold;
+  p.DerivativeScale = DerivativeScale;
   return p;
 }
 
@@ -414,9 +416,13 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
 double BridgeLength = monocle::EdgeTracerParameters().BridgeLength;
 int MinimumEdgeLength = monocle::EdgeTracerParameters().MinimumEdgeLength;
 bool FollowCorners = monocle::EdgeTracerParameters().FollowCorners;
+double MinimumSaliency = monocle::EdgeTracerParameters().MinimumSaliency;
+double JunctionMinimumLambda2 = monocle::EdgeTracerParameters().JunctionMinimumLambda2;
 monocle::EdgeTracerParameters TracerParameters()
 {
   monocle::EdgeTracerParameters p;
+  p.MinimumSaliency = MinimumSaliency;
+  p.JunctionMinimumLambda2 = JunctionMinimumLambda2;
   p.BridgeLength = BridgeLength;
   p.MinimumEdgeLength = MinimumEdgeLength;
   p.FollowCorners = FollowCorners;
@@ -979,6 +985,12 @@ int main(int argc, char** argv)
       LowThreshold = std::atof(value.c_str());
     else if (Option(arg, "--high-threshold", &value))
       HighThreshold = std::atof(value.c_str());
+    else if (Option(arg, "--minimum-saliency", &value))
+      MinimumSaliency = std::atof(value.c_str());
+    else if (Option(arg, "--junction-minimum-lambda2", &value))
+      JunctionMinimumLambda2 = std::atof(value.c_str());
+    else if (Option(arg, "--derivative-scale", &value))
+      DerivativeScale = std::atof(value.c_str());
     else if (Option(arg, "--max-median-clicks", &value) ||
       Option(arg, "--min-within-two", &value) || Option(arg, "--min-on-boundary", &value) ||
       Option(arg, "--min-reproducible", &value))

@@ -351,24 +351,26 @@ TEST(Saliency, PieceWithMarginEqualsWholeImage)
   const cv::Mat photo = Photo(std::string(MONOCLE_DATA_DIR) + "/coffee.png");
   ASSERT_FALSE(photo.empty());
   for (VotingMethod method : { VotingMethod::Direct, VotingMethod::Fourier })
-  {
-    SaliencyParameters p = WithMethod(method, 4.0);
-    p.LowThreshold = p.HighThreshold = 0.4;
-    ASSERT_TRUE(IsLocalDetector(p));
-    const Field whole = Compute(photo, p);
-    const double top = MaxOf(whole.L1);
-    const PixelRegion piece{ 230, 90, 170, 140 };
-    const int m = InputMargin(p);
-    const cv::Rect crop(piece.X0 - m, piece.Y0 - m, piece.Width + 2 * m, piece.Height + 2 * m);
-    const Field part = Compute(photo(crop).clone(), p, { m, m, piece.Width, piece.Height });
-    double err = 0;
-    for (int y = 0; y < piece.Height; ++y)
-      for (int x = 0; x < piece.Width; ++x)
-        err = std::max(err,
-          double(
-            std::fabs(part.At(part.CS, x, y) - whole.At(whole.CS, piece.X0 + x, piece.Y0 + y))));
-    EXPECT_LE(err, 1e-5 * top) << VotingMethodName(method);
-  }
+    for (double derivativeScale : { 0.0, 2.0 }) // the blur widens the margin by its radius
+    {
+      SaliencyParameters p = WithMethod(method, 4.0);
+      p.LowThreshold = p.HighThreshold = 0.4;
+      p.DerivativeScale = derivativeScale;
+      ASSERT_TRUE(IsLocalDetector(p));
+      const Field whole = Compute(photo, p);
+      const double top = MaxOf(whole.L1);
+      const PixelRegion piece{ 230, 90, 170, 140 };
+      const int m = InputMargin(p);
+      const cv::Rect crop(piece.X0 - m, piece.Y0 - m, piece.Width + 2 * m, piece.Height + 2 * m);
+      const Field part = Compute(photo(crop).clone(), p, { m, m, piece.Width, piece.Height });
+      double err = 0;
+      for (int y = 0; y < piece.Height; ++y)
+        for (int x = 0; x < piece.Width; ++x)
+          err = std::max(err,
+            double(
+              std::fabs(part.At(part.CS, x, y) - whole.At(whole.CS, piece.X0 + x, piece.Y0 + y))));
+      EXPECT_LE(err, 1e-5 * top) << VotingMethodName(method);
+    }
 }
 
 TEST(Saliency, NonFinitePixelsAreReplacedAndCounted)
@@ -405,6 +407,11 @@ TEST(Saliency, BadInputIsRefused)
   EXPECT_THROW(ValidateParameters(p), SaliencyError);
   p = {};
   p.AngularExponent = 0;
+  EXPECT_THROW(ValidateParameters(p), SaliencyError);
+  p = {};
+  p.DerivativeScale = -1;
+  EXPECT_THROW(ValidateParameters(p), SaliencyError);
+  p.DerivativeScale = 25;
   EXPECT_THROW(ValidateParameters(p), SaliencyError);
   p = {};
   SaliencyMaps missing = MapsOf(f);
@@ -508,4 +515,47 @@ TEST(Saliency, LowContrastPhotosScaleTheThresholds)
     ExtractTokens(photo.ptr<float>(), photo.cols, photo.rows, SaliencyParameters(), &scale);
     EXPECT_EQ(scale, 1.0) << path;
   }
+}
+
+// Gaussian-derivative tokens (DerivativeScale, Saliency.h "Tokens"): the thresholds keep their
+// units — a step of 0.1 (Sobel 0.4) is found at σ_d = 0, 1, 2, 4 with low/high 0.3/0.35 and none of
+// them finds a step of 0.07 (0.28) — and its tokens stay on the step; fine texture beside a
+// boundary (grain of ±0.1 per pixel) gives tokens at σ_d = 0 and under a tenth of them at 2.
+TEST(Saliency, DerivativeScaleKeepsThresholdUnitsAndDropsFineTexture)
+{
+  const int W = 96, H = 80;
+  for (double contrast : { 0.1, 0.07 })
+  {
+    cv::Mat step = Blank(W, H);
+    for (int y = 0; y < H; ++y)
+      for (int x = 48; x < W; ++x)
+        step.at<float>(y, x) = float(contrast);
+    for (double derivativeScale : { 0.0, 1.0, 2.0, 4.0 })
+    {
+      SaliencyParameters p;
+      p.LowThreshold = 0.3;
+      p.HighThreshold = 0.35;
+      p.DerivativeScale = derivativeScale;
+      p.ContrastReference = 0; // absolute thresholds: the units are what is tested
+      const auto tokens = ExtractTokens(step.ptr<float>(), W, H, p);
+      if (contrast > 0.08)
+      {
+        EXPECT_GE(tokens.size(), std::size_t(H - 4)) << derivativeScale;
+        for (const auto& t : tokens)
+          EXPECT_NEAR(t.X, 47.5, 1.0) << derivativeScale;
+      }
+      else
+        EXPECT_TRUE(tokens.empty()) << derivativeScale << ": " << tokens.size();
+    }
+  }
+  cv::Mat texture = Blank(W, H);
+  cv::RNG random(7);
+  random.fill(texture, cv::RNG::UNIFORM, 0.4, 0.6); // grain: ±0.1 per pixel
+  SaliencyParameters p;
+  p.ContrastReference = 0;
+  const std::size_t fine = ExtractTokens(texture.ptr<float>(), W, H, p).size();
+  p.DerivativeScale = 2;
+  const std::size_t blurred = ExtractTokens(texture.ptr<float>(), W, H, p).size();
+  EXPECT_GT(fine, std::size_t(W * H / 20));
+  EXPECT_LT(blurred * 10, fine);
 }
