@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -23,7 +24,44 @@ struct FittedSection
   std::vector<cv::Point2f> Samples;
   double Centre[2] = { 0, 0 };
   double Major = 0, Minor = 0, Angle = 0, Ratio = 0, Coverage = 0;
+  int End = 0;                    ///< the axis end it lies at: 0 first, 1 last
+  double Direction[2] = { 1, 0 }; ///< the axis' image direction there, first end to last
+  double Cotangent = 0;           ///< cot γ: the axis' slope out of the image plane there
 };
+
+/// The projected axis' direction at one end (0 first, 1 last), oriented from the first end to
+/// the last: from that end to the centre a tenth of the axis' image length along it.
+void EndDirection(const std::vector<SymmetryLine>& lines, int end, double direction[2])
+{
+  double total = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i)
+  {
+    total += std::hypot(
+      lines[i].Centre[0] - lines[i - 1].Centre[0], lines[i].Centre[1] - lines[i - 1].Centre[1]);
+  }
+  const int n = int(lines.size()), step = end == 0 ? 1 : -1;
+  int i = end == 0 ? 0 : n - 1;
+  const SymmetryLine& e = lines[std::size_t(i)];
+  double walked = 0;
+  while (i + step >= 0 && i + step < n && walked < 0.1 * total)
+  {
+    walked += std::hypot(lines[std::size_t(i + step)].Centre[0] - lines[std::size_t(i)].Centre[0],
+      lines[std::size_t(i + step)].Centre[1] - lines[std::size_t(i)].Centre[1]);
+    i += step;
+  }
+  direction[0] = double(step) * (lines[std::size_t(i)].Centre[0] - e.Centre[0]);
+  direction[1] = double(step) * (lines[std::size_t(i)].Centre[1] - e.Centre[1]);
+  const double norm = std::hypot(direction[0], direction[1]);
+  direction[0] = norm > 0 ? direction[0] / norm : 1.0;
+  direction[1] = norm > 0 ? direction[1] / norm : 0.0;
+}
+
+std::string ShortNumber(double x)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2g", x);
+  return text;
+}
 
 FittedSection FitSection(const NurbsCurve& crossSection, int count)
 {
@@ -66,6 +104,23 @@ FittedSection FitSection(const NurbsCurve& crossSection, int count)
     (f.Major - f.Minor) * (f.Major - f.Minor) / ((f.Major + f.Minor) * (f.Major + f.Minor));
   const double perimeter = M_PI * (f.Major + f.Minor) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
   f.Coverage = crossSection.ArcLength() / perimeter;
+  if (f.Ratio < 0.02)
+  {
+    // a shallow traced arc fits an ellipse of no width (issue 17: a 13-point arc gave a ratio
+    // of 2e-11, read as an axis exactly in the image plane, a tilt of 90°)
+    throw GeneralizedCylinderError("the cross-section is nearly a straight line (its ellipse's "
+                                   "minor/major axis ratio is " +
+      ShortNumber(f.Ratio) +
+      ", under 0.02): it fixes no ellipse; trace the cross-section's curve round its end of the "
+      "part, at least its visible half");
+  }
+  if (f.Coverage < 0.15)
+  {
+    throw GeneralizedCylinderError("the cross-section covers " +
+      std::to_string(int(std::lround(100 * f.Coverage))) +
+      " % of its fitted ellipse (a short or shallow arc, nearly a line, fixes none): trace at "
+      "least its visible half");
+  }
   return f;
 }
 } // namespace
@@ -109,41 +164,12 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
                                    "the limb edges too short, or not facing each other? add "
                                    "clicks along them)");
   }
-  // 2. the cross-sections' ellipses; the one seen most completely (a cup's whole rim, not its
-  //    base's visible half) gives the shape and the nearer end
+  // 2. the cross-sections' ellipses, each at the axis end nearest its centre
   std::vector<FittedSection> sections;
   for (const NurbsCurve& c : crossSections)
   {
     sections.push_back(FitSection(c, parameters.Samples));
   }
-  const std::size_t main =
-    sections.size() == 2 && sections[1].Coverage > sections[0].Coverage ? 1 : 0;
-  const FittedSection& section = sections[main];
-  const std::vector<cv::Point2f>& samples = section.Samples;
-  part.EllipseMajor = section.Major;
-  part.EllipseMinor = section.Minor;
-  part.EllipseAngle = section.Angle;
-  part.EllipseCentre[0] = section.Centre[0];
-  part.EllipseCentre[1] = section.Centre[1];
-  const double ratio = section.Ratio;
-  // one cross-section: γ from its ratio; two: the axis plane's slope cot γ solved from both (their
-  // estimates averaged, weighted by the ellipses' sizes: a larger ellipse is measured better)
-  double cotangent = 0, weights = 0;
-  for (const FittedSection& f : sections)
-  {
-    const double g = std::acos(std::min(1.0, f.Ratio));
-    if (std::sin(g) < 0.1) // γ < 5.7°: cot γ > 10 turns ellipse-fit noise into depth
-    {
-      throw GeneralizedCylinderError(
-        "the cross-section is a circle: the axis points at the viewer and its depth cannot be "
-        "inferred from it");
-    }
-    cotangent += f.Major * std::cos(g) / std::sin(g);
-    weights += f.Major;
-  }
-  cotangent /= weights;
-  part.Tilt = std::atan2(1.0, cotangent);
-  // 3. the planar axis sloping along the projected chord, the cross-section end nearer
   const SymmetryLine& first = symmetry.Lines.front();
   const SymmetryLine& last = symmetry.Lines.back();
   double d[2] = { last.Centre[0] - first.Centre[0], last.Centre[1] - first.Centre[1] };
@@ -157,22 +183,201 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   }
   d[0] /= chord;
   d[1] /= chord;
-  const double toFirst =
-    std::hypot(part.EllipseCentre[0] - first.Centre[0], part.EllipseCentre[1] - first.Centre[1]);
-  const double toLast =
-    std::hypot(part.EllipseCentre[0] - last.Centre[0], part.EllipseCentre[1] - last.Centre[1]);
-  double sign = toLast <= toFirst ? 1.0 : -1.0;
+  for (FittedSection& f : sections)
+  {
+    const double toFirst = std::hypot(f.Centre[0] - first.Centre[0], f.Centre[1] - first.Centre[1]);
+    const double toLast = std::hypot(f.Centre[0] - last.Centre[0], f.Centre[1] - last.Centre[1]);
+    f.End = toLast <= toFirst ? 1 : 0;
+    // the axis' direction in the image at that end: the ellipse's minor direction (a circle
+    // orthogonal to the axis projects with its minor axis along the projected axis, however
+    // the axis bends before it), oriented from the first axis end to the last by the symmetry
+    // lines' centres near that end; for a near-circle (ratio > 0.95) the minor direction is
+    // the fit's noise and the centres' direction is taken
+    double c[2];
+    EndDirection(symmetry.Lines, f.End, c);
+    f.Direction[0] = -std::sin(f.Angle);
+    f.Direction[1] = std::cos(f.Angle);
+    if (f.Ratio > 0.95)
+    {
+      f.Direction[0] = c[0];
+      f.Direction[1] = c[1];
+    }
+    else if (f.Direction[0] * c[0] + f.Direction[1] * c[1] < 0)
+    {
+      f.Direction[0] = -f.Direction[0];
+      f.Direction[1] = -f.Direction[1];
+    }
+    const double g = std::acos(std::min(1.0, f.Ratio));
+    if (std::sin(g) < 0.1) // γ < 5.7°: cot γ > 10 turns ellipse-fit noise into depth
+    {
+      throw GeneralizedCylinderError(
+        "the cross-section is a circle: the axis points at the viewer and its depth cannot be "
+        "inferred from it");
+    }
+    f.Cotangent = std::cos(g) / std::sin(g);
+  }
+  if (sections.size() == 2 && sections[0].End == sections[1].End)
+  {
+    throw GeneralizedCylinderError(std::string("both cross-sections lie at the ") +
+      (sections[0].End ? "last" : "first") +
+      " end of the axis: draw one at each end (a rim and a base), or only one");
+  }
+  // 3. the planar axis: z = DepthOffset + g·(c − c₀) for a plane of image gradient g, each
+  //    section's equation g·m = σ cot γ (m its end's direction, σ = +1 when the axis runs
+  //    towards the viewer there)
+  double gradient[2] = { 0, 0 };
+  const auto chordSlope = [&](double weightedSlope, double weightedProjection)
+  {
+    // the axis plane's steepest slope assumed along the chord: g = λ d
+    gradient[0] = weightedSlope / weightedProjection * d[0];
+    gradient[1] = weightedSlope / weightedProjection * d[1];
+  };
+  const auto facing = [&](const FittedSection& f)
+  {
+    // the section's cap faces the viewer when the axis runs out of the part towards the viewer
+    const double slope = gradient[0] * f.Direction[0] + gradient[1] * f.Direction[1];
+    return f.End == 1 ? slope > 0 : slope < 0;
+  };
+  if (sections.size() == 1)
+  {
+    const FittedSection& f = sections[0];
+    const double along = f.Direction[0] * d[0] + f.Direction[1] * d[1];
+    if (along < 0.5)
+    {
+      throw GeneralizedCylinderError("the axis at the cross-section's end turns " +
+        std::to_string(int(std::lround(std::acos(std::clamp(along, -1.0, 1.0)) * 180 / M_PI))) +
+        "° away from the axis chord: one cross-section cannot fix the plane of so bent an axis "
+        "(draw the other end's cross-section too)");
+    }
+    // its end faces the viewer (the nearer end, a cup's rim seen from above)
+    chordSlope((f.End == 1 ? 1.0 : -1.0) * f.Cotangent, along);
+    part.Depth = GeneralizedCylinderDepth::OneSection;
+    part.AxisPlaneAssumed = true;
+  }
+  else
+  {
+    const FittedSection &f0 = sections[0], &f1 = sections[1];
+    const double cross = f0.Direction[0] * f1.Direction[1] - f0.Direction[1] * f1.Direction[0];
+    if (std::fabs(cross) < std::sin(10 * M_PI / 180))
+    {
+      // the ends' directions (nearly) parallel in the image: both sections measure the slope
+      // along them, nothing across; the steepest slope is assumed along the chord, both
+      // estimates averaged, weighted by the ellipses' sizes (a larger one is measured better).
+      // The signs: a straight axis runs towards the viewer at both ends or away at both.
+      double slope = 0, projection = 0;
+      for (const FittedSection& f : sections)
+      {
+        const double along = f.Direction[0] * d[0] + f.Direction[1] * d[1];
+        if (std::fabs(along) < 0.5)
+        {
+          throw GeneralizedCylinderError(
+            "the axis at both cross-sections' ends turns more than 60° away from the axis "
+            "chord, both the same way: the plane of the axis cannot be fixed from them");
+        }
+        slope += f.Major * f.Cotangent * std::fabs(along);
+        projection += f.Major * along * along;
+      }
+      chordSlope(slope, projection);
+      part.AxisPlaneAssumed = true;
+    }
+    else
+    {
+      // both equations, exactly: g·m₀ = cot γ₀, g·m₁ = ρ cot γ₁, of the two relative signs ρ
+      // the flatter plane (smaller |g|: the other tilts the axis plane steeply to make the
+      // ends' directions agree; it is the only one when the ends are nearly parallel)
+      double best[2] = { 0, 0 }, bestNorm = std::numeric_limits<double>::infinity();
+      for (const double rho : { 1.0, -1.0 })
+      {
+        const double b0 = f0.Cotangent, b1 = rho * f1.Cotangent;
+        const double g0 = (b0 * f1.Direction[1] - b1 * f0.Direction[1]) / cross;
+        const double g1 = (f0.Direction[0] * b1 - f1.Direction[0] * b0) / cross;
+        if (std::hypot(g0, g1) < bestNorm)
+        {
+          bestNorm = std::hypot(g0, g1);
+          best[0] = g0;
+          best[1] = g1;
+        }
+      }
+      gradient[0] = best[0];
+      gradient[1] = best[1];
+    }
+    // the sign (which way the axis runs in depth): the cross-section seen more completely
+    // faces the viewer (a cup's whole rim, its base's visible half); when both are whole, or
+    // both halves, that ties, and the one higher in the image faces the viewer (a part standing
+    // on a table seen from above); for ends level in the image, the one on the right
+    const double coverageGap = f0.Coverage - f1.Coverage;
+    const FittedSection* front = nullptr;
+    if (std::fabs(coverageGap) >= 0.25)
+    {
+      front = coverageGap > 0 ? &f0 : &f1;
+      part.Depth = GeneralizedCylinderDepth::Coverage;
+    }
+    else
+    {
+      const double dx = f1.Centre[0] - f0.Centre[0], dy = f1.Centre[1] - f0.Centre[1];
+      front = (std::fabs(dy) >= 0.25 * std::fabs(dx) ? dy > 0 : dx > 0) ? &f1 : &f0;
+      part.Depth = GeneralizedCylinderDepth::UpperSectionFaces;
+    }
+    if (!facing(*front))
+    {
+      gradient[0] = -gradient[0];
+      gradient[1] = -gradient[1];
+    }
+  }
   if (parameters.FlipDepth)
   {
-    sign = -sign;
+    gradient[0] = -gradient[0];
+    gradient[1] = -gradient[1];
   }
+  part.DepthFlipped = parameters.FlipDepth;
+  part.AxisPlaneGradient[0] = gradient[0];
+  part.AxisPlaneGradient[1] = gradient[1];
+  // the main section (shape, reported ellipse): the one facing the viewer, seen whole
+  std::size_t main = 0;
+  if (sections.size() == 2)
+  {
+    main = facing(sections[1]) && !facing(sections[0]) ? 1 : 0;
+    if (facing(sections[0]) == facing(sections[1]))
+    {
+      main = sections[1].Coverage > sections[0].Coverage ? 1 : 0;
+    }
+  }
+  const FittedSection& section = sections[main];
+  const std::vector<cv::Point2f>& samples = section.Samples;
+  part.EllipseMajor = section.Major;
+  part.EllipseMinor = section.Minor;
+  part.EllipseAngle = section.Angle;
+  part.EllipseCentre[0] = section.Centre[0];
+  part.EllipseCentre[1] = section.Centre[1];
+  const double ratio = section.Ratio;
   for (const SymmetryLine& l : symmetry.Lines)
   {
-    const double along =
-      (l.Centre[0] - first.Centre[0]) * d[0] + (l.Centre[1] - first.Centre[1]) * d[1];
-    part.Axis.push_back(
-      { l.Centre[0], l.Centre[1], parameters.DepthOffset + sign * along * cotangent });
+    const double dz =
+      gradient[0] * (l.Centre[0] - first.Centre[0]) + gradient[1] * (l.Centre[1] - first.Centre[1]);
+    part.Axis.push_back({ l.Centre[0], l.Centre[1], parameters.DepthOffset + dz });
     part.Radii.push_back(0.5 * l.Length);
+  }
+  {
+    // the tilt of the chord, and the axis' 3-D direction at each end (from the ends' image
+    // directions and the plane: a section's own direction where there is one)
+    const double slope = gradient[0] * d[0] + gradient[1] * d[1];
+    part.Tilt = std::atan2(1.0, std::fabs(slope));
+    for (int end = 0; end < 2; ++end)
+    {
+      double m[2];
+      EndDirection(symmetry.Lines, end, m);
+      for (const FittedSection& f : sections)
+      {
+        if (f.End == end)
+        {
+          m[0] = f.Direction[0];
+          m[1] = f.Direction[1];
+        }
+      }
+      const double z = gradient[0] * m[0] + gradient[1] * m[1];
+      const double n = std::sqrt(1 + z * z);
+      part.EndTangents[end] = { m[0] / n, m[1] / n, z / n };
+    }
   }
   // 4. the cross-section's shape, un-foreshortened, as a radius per angle (unit half-width)
   const double ux = std::cos(part.EllipseAngle), uy = std::sin(part.EllipseAngle);

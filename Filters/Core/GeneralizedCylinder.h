@@ -10,16 +10,33 @@
  * offset: the first axis point gets z = DepthOffset.
  * 1. The symmetry lines of the limbs (SmoothLocalSymmetry.h): their centres are the projected
  *    axis, their half-lengths the radius at each axis point (the sweep function).
- * 2. The cross-section is fitted with cv::fitEllipseDirect (Fitzgibbon's direct least squares).
- *    Its minor/major ratio is |cos γ|, γ the angle between the 3-D axis and the viewing direction.
- *    With two cross-sections the slope cot γ is solved from both (their estimates averaged,
- *    weighted by their major half-axes), and the one whose curve covers more of its ellipse is
- *    the main one (shape, nearer end).
- * 3. The axis is planar and its plane slopes along the projected axis chord d (first centre to
- *    last): axis point i gets z_i = DepthOffset + s · ((c_i − c_0)·d) · cot γ, s = ±1. The sign —
- *    whether the axis runs towards the viewer or away — is the one under which the cross-section
- *    end is the nearer end (the end whose rim is seen whole on a cup seen from above), flipped
- *    by FlipDepth.
+ * 2. Each cross-section is fitted with cv::fitEllipseDirect (Fitzgibbon's direct least squares)
+ *    and belongs to the axis end nearest its centre (two sections at one end are refused). Its
+ *    minor/major ratio is |cos γ|, γ the angle between the axis' tangent at that end and the
+ *    viewing direction; its minor direction is the tangent's image direction m (a circle
+ *    orthogonal to the axis projects so, however the axis bends before it; for a near-circle,
+ *    ratio > 0.95, the direction of the symmetry lines' centres over the last tenth of the axis).
+ * 3. The axis is planar (the paper's): z_i = DepthOffset + g·(c_i − c_0), g the image gradient
+ *    of its plane. Each section gives one equation g·m = ±cot γ.
+ *    - Two sections whose ends' directions differ by 10° or more in the image fix g exactly;
+ *      of the two relative signs the flatter plane (smaller |g|) is taken (the other tilts the
+ *      plane steeply so that the ends' directions agree; the reading is two-fold, as a circle's
+ *      ellipse is).
+ *    - One section, or two whose ends are parallel in the image (a straight part, a symmetric
+ *      S-bend), measure the slope along m only: the plane's steepest slope is then ASSUMED
+ *      along the projected chord d (first centre to last), g = λd, λ from the section(s)
+ *      (weighted by their major half-axes); AxisPlaneAssumed is set. Refused when the end's
+ *      direction is more than 60° from the chord (d·m < 0.5: so bent an axis cannot be fixed by
+ *      that assumption; draw the other end's cross-section).
+ *    The sign (towards the viewer or away), reported in Depth: with one section its end faces
+ *    the viewer (the nearer end, a cup's rim seen from above); with two, the one whose curve
+ *    covers at least 0.25 more of its ellipse faces the viewer (a whole rim, a base's visible
+ *    half; Coverage); when that ties (both given whole, or both halves — orthographic images
+ *    of a straight part are then the same both ways, a Necker reversal) the one higher in the
+ *    image faces the viewer (a part standing on a table seen from above; ends level within
+ *    1 : 4, the one on the right; UpperSectionFaces). FlipDepth turns any of them over
+ *    (DepthFlipped). Tilt is the 3-D chord's angle with the view; EndTangents the axis'
+ *    direction at each end.
  * 4. The cross-section shape: the cross-section curve's samples in the ellipse's frame, the minor
  *    direction divided by the ratio (un-foreshortened), normalised to unit half-width along the
  *    major direction (the limbs touch the section where it is widest across the axis, so a
@@ -32,8 +49,12 @@
  *
  * Errors: GeneralizedCylinderError for limbs with no symmetry lines, a cross-section too small or
  * degenerate for an ellipse (fewer than 5 distinct points, a major half-axis under 0.5 px, a ratio
- * that is not finite), or one so nearly circular (γ < 5.7°, sin γ < 0.1) that the axis points at
- * the viewer and cot γ would turn the fit's noise into depth.
+ * that is not finite), a near-line one (minor/major ratio under 0.02: a shallow arc fits an
+ * ellipse of no width, which would read as an axis exactly in the image plane with a shape
+ * divided by that ratio) or one covering under a fifth of its ellipse (a short arc does not fix
+ * one), one so nearly circular (γ < 5.7°, sin γ < 0.1) that the axis points at the viewer and
+ * cot γ would turn the fit's noise into depth, two sections at one end, and an axis plane that
+ * cannot be fixed (above).
  */
 #ifndef monocle_GeneralizedCylinder_h
 #define monocle_GeneralizedCylinder_h
@@ -61,12 +82,26 @@ struct GeneralizedCylinderParameters
   int Samples = 200;       ///< samples of the symmetry computation and of the cross-section
 };
 
+/// How the depth sign of a part was chosen (ReconstructGeneralizedCylinder's step 3).
+enum class GeneralizedCylinderDepth
+{
+  OneSection,        ///< one cross-section: its end faces the viewer
+  Coverage,          ///< two: the one covering more of its ellipse faces the viewer
+  UpperSectionFaces, ///< two that tie on coverage: the one higher in the image faces the viewer
+};
+
 struct GeneralizedCylinderPart
 {
   std::vector<std::array<double, 3>> Axis; ///< 3-D axis points, one per symmetry line
   std::vector<double> Radii;               ///< sweep function: radius at each axis point
-  double Tilt = 0;                         ///< γ, radians between the axis and the view direction
-  double EllipseCentre[2] = { 0, 0 };      ///< of the fitted cross-section
+  double Tilt = 0; ///< radians between the 3-D chord (first axis point to last) and the view
+  /// the axis' unit 3-D direction at its first and last point (first to last)
+  std::array<std::array<double, 3>, 2> EndTangents{};
+  double AxisPlaneGradient[2] = { 0, 0 }; ///< g: dz per image x and y along the axis plane
+  bool AxisPlaneAssumed = false; ///< g's component across the chord assumed (one section...)
+  GeneralizedCylinderDepth Depth = GeneralizedCylinderDepth::OneSection; ///< the sign's evidence
+  bool DepthFlipped = false;                         ///< FlipDepth turned the chosen sign over
+  double EllipseCentre[2] = { 0, 0 };                ///< of the fitted cross-section
   double EllipseMajor = 0, EllipseMinor = 0;         ///< half-axes
   double EllipseAngle = 0;                           ///< of the major axis, radians from +x
   std::vector<std::array<double, 3>> Vertices;       ///< rings of RingResolution vertices
@@ -79,10 +114,9 @@ struct GeneralizedCylinderPart
 GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   const NurbsCurve& limb2, const NurbsCurve& crossSection,
   const GeneralizedCylinderParameters& parameters = {});
-/// The same with one or two cross-sections (e.g. a cup's rim and the visible half of its base):
-/// the axis plane's slope cot γ is the mean of both ellipses' estimates weighted by their major
-/// half-axes; the cross-section whose curve covers more of its ellipse gives the shape and the
-/// nearer end.
+/// The same with one or two cross-sections (e.g. a cup's rim and the visible half of its base,
+/// or a bent tube's two ends): the axis plane from both (step 3); the one facing the viewer
+/// gives the shape and the reported ellipse (on a tie, the one covering more of its ellipse).
 GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   const NurbsCurve& limb2, const std::vector<NurbsCurve>& crossSections,
   const GeneralizedCylinderParameters& parameters = {});
