@@ -11,6 +11,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -148,6 +149,10 @@ int vtkMonocleGeneralizedCylinder::RequestData(
   axisPartId->SetName("AxisPartId");
   vtkNew<vtkDoubleArray> tilt;
   tilt->SetName("Tilt");
+  vtkNew<vtkIntArray> depthEvidence;
+  depthEvidence->SetName("DepthEvidence");
+  vtkNew<vtkIntArray> axisPlaneAssumed;
+  axisPlaneAssumed->SetName("AxisPlaneAssumed");
 
   // per-part choices (Labels.h): flipped depth signs and depth offsets
   std::set<int> flipped;
@@ -209,6 +214,17 @@ int vtkMonocleGeneralizedCylinder::RequestData(
       vtkErrorMacro("Part " << id << ": " << e.what());
       return 0;
     }
+    if (reconstructed.back().Depth == monocle::GeneralizedCylinderDepth::UpperSectionFaces)
+    {
+      // the sign was the default, not evidence (issue 17): say so, and how to turn it over
+      vtkWarningMacro("Part " << id << ": both cross-sections are seen equally whole (or "
+                              << "equally in part), so the depth sign was not evident; the one "
+                                 "higher in the image (on the right for level ends) was taken "
+                                 "as facing the viewer"
+                              << (partParameters.FlipDepth ? ", then turned over by FlipDepth"
+                                                           : "; set FlipDepth for the other")
+                              << ".");
+    }
     index[id] = int(ids.size());
     ids.push_back(id);
   }
@@ -258,19 +274,52 @@ int vtkMonocleGeneralizedCylinder::RequestData(
     return 0;
   }
 
+  // the mesh, written straight into preallocated arrays (issue 17: inserting point by point,
+  // reading each cell's points back through vtkPoints to orient it, cost as much as the
+  // reconstruction itself)
+  vtkIdType pointCount = 0, cellCount = 0, connectivityCount = 0;
+  for (const monocle::GeneralizedCylinderPart& gc : reconstructed)
+  {
+    const bool caps = this->Capping && gc.Rings >= 2;
+    pointCount += vtkIdType(gc.Rings) * R + (caps ? 2 * (R + 1) : 0);
+    cellCount += vtkIdType(std::max(0, gc.Rings - 1)) * R + (caps ? 2 * R : 0);
+    connectivityCount += 4 * vtkIdType(std::max(0, gc.Rings - 1)) * R + (caps ? 6 * R : 0);
+  }
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(pointCount);
+  points->SetData(coordinates);
+  normals->SetNumberOfTuples(pointCount);
+  tcoords->SetNumberOfTuples(pointCount);
+  cellPartId->SetNumberOfValues(cellCount);
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(cellCount + 1);
+  connectivity->SetNumberOfValues(connectivityCount);
+  double* xyz = coordinates->GetPointer(0);
+  float* nxyz = normals->GetPointer(0);
+  float* uv = tcoords->GetPointer(0);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* cell = connectivity->GetPointer(0);
+  int* cellPart = cellPartId->GetPointer(0);
+  vtkIdType point = 0, cellIndex = 0, written = 0;
+  offset[0] = 0;
   for (size_t k = 0; k < ids.size(); ++k)
   {
     const int id = ids[k];
     const monocle::GeneralizedCylinderPart& gc = reconstructed[k];
-    const vtkIdType first = points->GetNumberOfPoints();
+    const vtkIdType first = point;
     // texture: the image position of `seen` (the vertex itself, or its mirrored counterpart)
     const auto addVertex = [&](const std::array<double, 3>& p, const std::array<double, 3>& n,
                              const std::array<double, 3>& seen)
     {
-      points->InsertNextPoint(p.data());
-      normals->InsertNextTuple3(n[0], n[1], n[2]);
-      tcoords->InsertNextTuple2((seen[0] - textureOrigin[0]) / textureSize[0],
-        (seen[1] - textureOrigin[1]) / textureSize[1]);
+      std::copy(p.begin(), p.end(), xyz + 3 * point);
+      for (int c = 0; c < 3; ++c)
+      {
+        nxyz[3 * point + c] = float(n[c]);
+      }
+      uv[2 * point] = float((seen[0] - textureOrigin[0]) / textureSize[0]);
+      uv[2 * point + 1] = float((seen[1] - textureOrigin[1]) / textureSize[1]);
+      ++point;
     };
     // cells wound counter-clockwise seen from their vertices' normals, so that renderers'
     // two-sided lighting and back-face culling agree with Normals
@@ -279,24 +328,24 @@ int vtkMonocleGeneralizedCylinder::RequestData(
       double geometric[3] = { 0, 0, 0 }, shading[3] = { 0, 0, 0 };
       for (vtkIdType k = 0; k < count; ++k)
       {
-        double a[3], b[3], n[3];
-        points->GetPoint(ids[k], a);
-        points->GetPoint(ids[(k + 1) % count], b);
+        const double* a = xyz + 3 * ids[k];
+        const double* b = xyz + 3 * ids[(k + 1) % count];
         geometric[0] += (a[1] - b[1]) * (a[2] + b[2]); // Newell's normal
         geometric[1] += (a[2] - b[2]) * (a[0] + b[0]);
         geometric[2] += (a[0] - b[0]) * (a[1] + b[1]);
-        normals->GetTuple(ids[k], n);
         for (int c = 0; c < 3; ++c)
         {
-          shading[c] += n[c];
+          shading[c] += nxyz[3 * ids[k] + c];
         }
       }
       if (geometric[0] * shading[0] + geometric[1] * shading[1] + geometric[2] * shading[2] < 0)
       {
         std::reverse(ids, ids + count);
       }
-      polys->InsertNextCell(count, ids);
-      cellPartId->InsertNextValue(id);
+      std::copy(ids, ids + count, cell + written);
+      written += count;
+      offset[++cellIndex] = written;
+      cellPart[cellIndex - 1] = id;
     };
     for (int i = 0; i < gc.Rings; ++i)
     {
@@ -335,12 +384,12 @@ int vtkMonocleGeneralizedCylinder::RequestData(
           c = length > 0 ? c / length : 0;
         }
         // the rim again, with the cap's normal (a sharp edge, as vtkPolyDataNormals splits it)
-        const vtkIdType rim = points->GetNumberOfPoints();
+        const vtkIdType rim = point;
         for (int j = 0; j < R; ++j)
         {
           addVertex(gc.Vertices[size_t(end) * R + j], n, gc.Vertices[size_t(end) * R + j]);
         }
-        const vtkIdType hub = points->GetNumberOfPoints();
+        const vtkIdType hub = point;
         addVertex(centre, n, centre);
         for (int j = 0; j < R; ++j)
         {
@@ -356,8 +405,11 @@ int vtkMonocleGeneralizedCylinder::RequestData(
       axisPartId->InsertNextValue(id);
     }
     tilt->InsertNextValue(gc.Tilt * 180.0 / M_PI);
+    depthEvidence->InsertNextValue(int(gc.Depth));
+    axisPlaneAssumed->InsertNextValue(gc.AxisPlaneAssumed ? 1 : 0);
   }
 
+  polys->SetData(offsets, connectivity);
   output->SetPoints(points);
   output->SetPolys(polys);
   output->GetPointData()->SetNormals(normals);
@@ -370,6 +422,8 @@ int vtkMonocleGeneralizedCylinder::RequestData(
   output->GetFieldData()->AddArray(radii);
   output->GetFieldData()->AddArray(axisPartId);
   output->GetFieldData()->AddArray(tilt);
+  output->GetFieldData()->AddArray(depthEvidence);
+  output->GetFieldData()->AddArray(axisPlaneAssumed);
   return 1;
 }
 

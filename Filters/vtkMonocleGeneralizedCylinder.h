@@ -19,7 +19,13 @@
  * photo does, or with MirrorBackTexture their mirrored front counterpart's). Cell data
  * `PartId`. Field data: `Axis` (3 components, the 3-D axis points of all parts in order),
  * `Radii` (the sweep function, one per axis point), `AxisPartId` (the part of each axis point),
- * `Tilt` (per part, in order of PartId: degrees between the axis and the viewing direction).
+ * `Tilt` (per part, in order of PartId: degrees between the axis' chord and the viewing
+ * direction), `DepthEvidence` (per part: how its depth sign was chosen, the values of
+ * monocle::GeneralizedCylinderDepth — 0 one cross-section, its end nearer; 1 the cross-section
+ * seen more whole faces the viewer; 2 a tie, the one higher in the image faces the viewer, with
+ * a warning naming FlipDepth) and `AxisPlaneAssumed` (per part, 1 when the axis plane's slope
+ * across the chord was assumed zero: one cross-section, or two whose ends are parallel in the
+ * image; see GeneralizedCylinder.h).
  *
  * Each part is reconstructed on its own at DepthOffset; then the part graph (AddAttachment and
  * the input's field data `Attachments`: (child, parent) PartIds) shifts every attached part in

@@ -11,7 +11,16 @@
 // Run: build/bin/MonocleBenchmarkGeneralizedCylinder
 #include "GeneralizedCylinder.h"
 #include "GeneralizedCylinderTruth.h"
+#include "Labels.h"
+#include "MonocleNurbsPolyData.h"
 #include "NurbsCurve.h"
+#include "vtkMonocleGeneralizedCylinder.h"
+
+#include "vtkCellData.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
 
 #include <benchmark/benchmark.h>
 #include <opencv2/imgproc.hpp>
@@ -95,6 +104,58 @@ BENCHMARK(BM_ReconstructGeneralizedCylinder)
   ->Arg(100)
   ->Arg(200)
   ->Arg(400)
+  ->Unit(benchmark::kMicrosecond);
+
+// The same part through the VTK filter (what the modeler's `cylinders` stage runs): the labelled
+// NURBS curves in, the meshed, textured surface with its cap fans out; a 1224 × 816 photo as
+// input 1, for texture coordinates. Re-executed each iteration (Modified).
+void BM_GeneralizedCylinderFilter(benchmark::State& state)
+{
+  const Vase& vase = TheVase();
+  vtkNew<vtkPolyData> curves;
+  vtkNew<vtkPolyData> controlPolygons;
+  monocle::NurbsToPolyData(
+    { vase.Limb1, vase.Limb2, vase.Rim }, { 0, 0, 0 }, 8, curves, controlPolygons);
+  vtkNew<vtkIntArray> labels, parts;
+  labels->SetName(monocle::LabelArrayName);
+  parts->SetName(monocle::PartIdArrayName);
+  for (const int label : { monocle::LimbEdge, monocle::LimbEdge, monocle::CrossSection })
+  {
+    labels->InsertNextValue(label);
+    parts->InsertNextValue(0);
+  }
+  curves->GetCellData()->AddArray(labels);
+  curves->GetCellData()->AddArray(parts);
+  vtkNew<vtkImageData> photo;
+  photo->SetDimensions(1224, 816, 1);
+  photo->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  vtkNew<vtkMonocleGeneralizedCylinder> filter;
+  filter->SetInputData(curves);
+  filter->SetInputData(1, photo);
+  filter->SetSamples(int(state.range(0)));
+  filter->SetRingResolution(36);
+  const double reference = ReferenceSeconds(int(state.range(0)));
+  vtkIdType polygons = 0;
+  const auto start = Clock::now();
+  for (auto _ : state)
+  {
+    filter->Modified();
+    filter->Update();
+    polygons = filter->GetOutput()->GetNumberOfPolys();
+  }
+  const double seconds =
+    std::chrono::duration<double>(Clock::now() - start).count() / double(state.iterations());
+  if (polygons == 0)
+  {
+    state.SkipWithError("the filter failed");
+  }
+  state.counters["us"] = seconds * 1e6;
+  state.counters["x_fitEllipseDirect"] = seconds / reference;
+  state.counters["polygons"] = double(polygons);
+}
+BENCHMARK(BM_GeneralizedCylinderFilter)
+  ->ArgName("samples")
+  ->Arg(200)
   ->Unit(benchmark::kMicrosecond);
 } // namespace
 

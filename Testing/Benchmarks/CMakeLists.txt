@@ -41,7 +41,9 @@ set_tests_properties(Benchmarks.NurbsFit.Smoke PROPERTIES LABELS "benchmark" TIM
 
 add_executable(MonocleBenchmarkGeneralizedCylinder BenchmarkGeneralizedCylinder.cxx)
 target_link_libraries(MonocleBenchmarkGeneralizedCylinder PRIVATE Monocle::Core
+  Monocle::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   benchmark::benchmark)
+vtk_module_autoinit(TARGETS MonocleBenchmarkGeneralizedCylinder MODULES Monocle::Filters)
 target_include_directories(MonocleBenchmarkGeneralizedCylinder PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}/../Core") # the §4.1 ground-truth harness
 monocle_set_warnings(MonocleBenchmarkGeneralizedCylinder)

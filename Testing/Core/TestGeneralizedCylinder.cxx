@@ -829,3 +829,41 @@ TEST(GeneralizedCylinder, NearLineCrossSectionIsRefused)
     }
   }
 }
+
+// Issue 17, item 1, one end seen: the oblique arch of ObliqueBentTubeFromBothEnds with its rim
+// alone. One ellipse measures the slope along its end's direction only; the plane's slope across
+// the chord is assumed zero, and the result says so (AxisPlaneAssumed, Depth OneSection). The
+// rim's ellipse still fixes the axis' direction at its own end (within 1°). An axis that turns
+// more than 60° from its chord at the section's end is refused with what to do.
+TEST(GeneralizedCylinder, OneEndStatesItsAssumptionOrRefuses)
+{
+  const PlaneOfAxis plane = ObliquePlane(35, 40);
+  const auto arch = monocle::testing::ProjectPlanarTube(
+    plane.Origin, plane.U, plane.V, 100, [](double t) { return 25 * std::sin(M_PI * t); },
+    [](double t) { return 25 * M_PI * std::cos(M_PI * t); }, 6);
+  const auto part = ReconstructGeneralizedCylinder(
+    Fit(arch.Upper, false), Fit(arch.Lower, false), Fit(arch.Rim, true));
+  EXPECT_TRUE(part.AxisPlaneAssumed);
+  EXPECT_EQ(part.Depth, GeneralizedCylinderDepth::OneSection);
+  const TubeError e = CompareTube(part, arch, 6);
+  std::cout << "oblique arch, rim alone: axis RMS " << e.AxisRms << " px ("
+            << 100 * e.AxisRms / arch.Length << " %), rim's end tangent " << e.Tangent1 << "°\n";
+  EXPECT_LE(e.Tangent1, 1.0);
+  EXPECT_LE(e.Radius, 0.01);
+
+  // a half-circle arch in the image plane: its ends run at 90° to the chord
+  const double origin[3] = { 50, 100, 0 }, u[3] = { 1, 0, 0 }, v[3] = { 0, 0.9, 0.436 };
+  const auto bow = monocle::testing::ProjectPlanarTube(
+    origin, u, v, 100, [](double t) { return 80 * std::sin(M_PI * t); },
+    [](double t) { return 80 * M_PI * std::cos(M_PI * t); }, 5);
+  try
+  {
+    ReconstructGeneralizedCylinder(
+      Fit(bow.Upper, false), Fit(bow.Lower, false), Fit(bow.Rim, true));
+    ADD_FAILURE() << "a section at 60° or more from the chord was accepted";
+  }
+  catch (const GeneralizedCylinderError& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("other end"), std::string::npos) << error.what();
+  }
+}
