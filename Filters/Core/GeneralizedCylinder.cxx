@@ -427,6 +427,15 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
       c /= norm; // the chord is at least half a pixel (checked above)
     }
   }
+  // the ring's profile at unit radius, once (issue 17: a sine and cosine per vertex were a
+  // fourteenth of the part's time)
+  std::vector<double> ringX(R), ringY(R);
+  for (int j = 0; j < R; ++j)
+  {
+    const double phi = 2 * M_PI * (j + 0.5) / R;
+    ringX[j] = shape[j] * std::cos(phi);
+    ringY[j] = shape[j] * std::sin(phi);
+  }
   part.Vertices.reserve(size_t(n) * R);
   part.ImagePositions.reserve(size_t(n) * R);
   for (int i = 0; i < n; ++i)
@@ -468,9 +477,8 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
       t[0] * e1[1] - t[1] * e1[0] };
     for (int j = 0; j < R; ++j)
     {
-      const double phi = 2 * M_PI * (j + 0.5) / R;
-      const double x = shape[j] * std::cos(phi) * part.Radii[i];
-      const double y = shape[j] * std::sin(phi) * part.Radii[i];
+      const double x = ringX[j] * part.Radii[i];
+      const double y = ringY[j] * part.Radii[i];
       const std::array<double, 3> v = { p[0] + x * e1[0] + y * e2[0], p[1] + x * e1[1] + y * e2[1],
         p[2] + x * e1[2] + y * e2[2] };
       part.Vertices.push_back(v);

@@ -146,27 +146,60 @@ SymmetryAxis ComputeSmoothLocalSymmetry(
     }
     return 0.5 * (lo + hi);
   };
-  // 1. partners of the samples of c1 on c2, and of the samples of c2 on c1
+  // 1. partners of the samples of c1 on c2, and of the samples of c2 on c1. The function on
+  //    the grid is computed first, in a loop without branches over the frames' coordinates
+  //    (issue 17: scanning it frame by frame was half of this function's time), then scanned.
+  std::vector<double> px1(K + 1), py1(K + 1), tx1(K + 1), ty1(K + 1);
+  std::vector<double> px2(K + 1), py2(K + 1), tx2(K + 1), ty2(K + 1), values(K + 1);
+  for (int i = 0; i <= K; ++i)
+  {
+    px1[i] = f1[i].P[0];
+    py1[i] = f1[i].P[1];
+    tx1[i] = f1[i].T[0];
+    ty1[i] = f1[i].T[1];
+    px2[i] = f2[i].P[0];
+    py2[i] = f2[i].P[1];
+    tx2[i] = f2[i].T[0];
+    ty2[i] = f2[i].T[1];
+  }
   for (int i = 0; i <= K; ++i)
   {
     for (int pass = 0; pass < 2; ++pass)
     {
       const Frame& fixed = pass == 0 ? f1[i] : f2[i];
-      const std::vector<Frame>& other = pass == 0 ? f2 : f1;
       const std::vector<double>& grid = pass == 0 ? s2 : s1;
       const auto g = [&](double x)
       { return pass == 0 ? Symmetry(fixed, At(c2, x, sign2)) : Symmetry(At(c1, x, 1.0), fixed); };
-      double previous = pass == 0 ? Symmetry(fixed, other[0]) : Symmetry(other[0], fixed);
+      // Symmetry(a, b) = (b.P − a.P)·(a.T + b.T), a the c1 frame, b the c2 frame, as written
+      // there (the same rounding)
+      const double fx = fixed.P[0], fy = fixed.P[1], ftx = fixed.T[0], fty = fixed.T[1];
+      double* value = values.data();
+      if (pass == 0)
+      {
+        const double *ox = px2.data(), *oy = py2.data(), *otx = tx2.data(), *oty = ty2.data();
+        for (int j = 0; j <= K; ++j)
+        {
+          value[j] = (ox[j] - fx) * (ftx + otx[j]) + (oy[j] - fy) * (fty + oty[j]);
+        }
+      }
+      else
+      {
+        const double *ox = px1.data(), *oy = py1.data(), *otx = tx1.data(), *oty = ty1.data();
+        for (int j = 0; j <= K; ++j)
+        {
+          value[j] = (fx - ox[j]) * (otx[j] + ftx) + (fy - oy[j]) * (oty[j] + fty);
+        }
+      }
       for (int j = 1; j <= K; ++j)
       {
-        const double value = pass == 0 ? Symmetry(fixed, other[j]) : Symmetry(other[j], fixed);
+        const double previous = value[j - 1];
         // a sign change brackets a root; an exact zero is one, but a run of zeros (a limb
         // shrunk to a point: no tangent) is no symmetry at all and gives none
-        if ((previous == 0 && value != 0) || (previous != 0 && (previous < 0) != (value < 0)))
+        if ((previous == 0 && value[j] != 0) || (previous != 0 && (previous < 0) != (value[j] < 0)))
         {
           const double x = previous == 0
             ? grid[j - 1]
-            : root(g, grid[j - 1], grid[j], previous, value, grid[K] - grid[0]);
+            : root(g, grid[j - 1], grid[j], previous, value[j], grid[K] - grid[0]);
           if (pass == 0)
           {
             add(s1[i], x);
@@ -176,7 +209,6 @@ SymmetryAxis ComputeSmoothLocalSymmetry(
             add(x, s2[i]);
           }
         }
-        previous = value;
       }
     }
   }
@@ -221,8 +253,16 @@ SymmetryAxis ComputeSmoothLocalSymmetry(
       }
       // A smooth axis may widen or narrow (a vase), but not faster than it advances: only the
       // part of the length change beyond the centres' step is penalised.
-      const double step = std::hypot(c.Centre[0] - d.Centre[0], c.Centre[1] - d.Centre[1]);
+      const double sx = c.Centre[0] - d.Centre[0], sy = c.Centre[1] - d.Centre[1];
+      const double step = std::sqrt(sx * sx + sy * sy);
       const double jump = std::max(0.0, std::fabs(c.Length - d.Length) - step);
+      // the turn's penalty only lowers the gain: a link that cannot win without it is skipped
+      // before its arc cosine (a third of the programme's time)
+      const double bound = 0.5 * (du1 + du2) - parameters.Smoothness * (jump / mean);
+      if (!(score[j] + bound > score[i]))
+      {
+        continue;
+      }
       // ... and its symmetry lines turn smoothly: the turn between consecutive lines is
       // penalised too (it keeps stray local symmetries, which cover no more, out of the chain).
       const double turn = std::acos(std::min(

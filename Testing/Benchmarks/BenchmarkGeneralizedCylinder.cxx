@@ -2,9 +2,14 @@
 // §4.1 benchmark: reconstructing one generalized-cylinder part from its fitted curves (goal
 // ≤ 2 ms), beside the reference measured in the same process: cv::fitEllipseDirect on the
 // cross-section's samples (one step of the reconstruction). Counters:
-//   us                    time per part, microseconds
-//   x_fitEllipseDirect    time / the reference's time
+//   us, cpu_us            time per part, microseconds, wall and the thread's CPU time
+//   x_fitEllipseDirect    wall time / the reference's, the reference run 8 times after the
+//                         part in every iteration (the same load for both)
+//   cpu_x_fitEllipseDirect  the same ratio of CPU times
 //   rings                 axis points (symmetry lines) of the part
+//   polygons              the filter's output cells
+// BM_GeneralizedCylinderFilter runs the same part through vtkMonocleGeneralizedCylinder (what
+// the modeler's `cylinders` stage runs: curves in, mesh, normals, texture coordinates, caps out).
 // The part: a vase (radius 10 + 6 sin πt) 100 px long, tilted 30° out of the image plane, its
 // limbs and rim exact orthographic projections fitted at 0.05 px; Samples 100, 200 (the
 // default), 400, RingResolution 36.
@@ -27,6 +32,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <vector>
 
 namespace
@@ -56,7 +62,8 @@ const Vase& TheVase()
   return vase;
 }
 
-double ReferenceSeconds(int samples)
+// The reference's input: the rim's samples, as the reconstruction samples it.
+std::vector<cv::Point2f> ReferencePoints(int samples)
 {
   const Vase& vase = TheVase();
   std::vector<cv::Point2f> points;
@@ -67,15 +74,49 @@ double ReferenceSeconds(int samples)
     vase.Rim.Evaluate(u0 + (u1 - u0) * k / samples, 0, p);
     points.emplace_back(float(p[0]), float(p[1]));
   }
-  const auto start = Clock::now();
-  const int repeats = 2000;
-  double sink = 0;
-  for (int r = 0; r < repeats; ++r)
+  return points;
+}
+
+double ThreadSeconds()
+{
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// Times `work` (one part) and, right after it in every iteration, `ReferenceRepeats` runs of
+// the reference, so that both see the same load (on a shared machine a reference measured once
+// before the loop drifted by half against it); wall and thread-CPU time for both.
+constexpr int ReferenceRepeats = 8;
+template <class Work>
+void Measure(benchmark::State& state, int samples, Work work)
+{
+  const std::vector<cv::Point2f> points = ReferencePoints(samples);
+  double wall = 0, cpu = 0, referenceWall = 0, referenceCpu = 0, sink = 0;
+  for (auto _ : state)
   {
-    sink += cv::fitEllipseDirect(points).size.width;
+    auto start = Clock::now();
+    double cpuStart = ThreadSeconds();
+    work();
+    auto end = Clock::now();
+    double cpuEnd = ThreadSeconds();
+    wall += std::chrono::duration<double>(end - start).count();
+    cpu += cpuEnd - cpuStart;
+    for (int r = 0; r < ReferenceRepeats; ++r)
+    {
+      sink += cv::fitEllipseDirect(points).size.width;
+    }
+    start = Clock::now();
+    cpuStart = ThreadSeconds();
+    referenceWall += std::chrono::duration<double>(start - end).count();
+    referenceCpu += cpuStart - cpuEnd;
   }
   benchmark::DoNotOptimize(sink);
-  return std::chrono::duration<double>(Clock::now() - start).count() / repeats;
+  const double n = double(state.iterations());
+  state.counters["us"] = wall / n * 1e6;
+  state.counters["cpu_us"] = cpu / n * 1e6;
+  state.counters["x_fitEllipseDirect"] = wall / (referenceWall / ReferenceRepeats);
+  state.counters["cpu_x_fitEllipseDirect"] = cpu / (referenceCpu / ReferenceRepeats);
 }
 
 void BM_ReconstructGeneralizedCylinder(benchmark::State& state)
@@ -84,19 +125,15 @@ void BM_ReconstructGeneralizedCylinder(benchmark::State& state)
   monocle::GeneralizedCylinderParameters p;
   p.Samples = int(state.range(0));
   p.RingResolution = 36;
-  const double reference = ReferenceSeconds(p.Samples);
   int rings = 0;
-  const auto start = Clock::now();
-  for (auto _ : state)
-  {
-    const auto part = monocle::ReconstructGeneralizedCylinder(vase.Limb1, vase.Limb2, vase.Rim, p);
-    rings = part.Rings;
-    benchmark::DoNotOptimize(part.Vertices.data());
-  }
-  const double seconds =
-    std::chrono::duration<double>(Clock::now() - start).count() / double(state.iterations());
-  state.counters["us"] = seconds * 1e6;
-  state.counters["x_fitEllipseDirect"] = seconds / reference;
+  Measure(state, p.Samples,
+    [&]
+    {
+      const auto part =
+        monocle::ReconstructGeneralizedCylinder(vase.Limb1, vase.Limb2, vase.Rim, p);
+      rings = part.Rings;
+      benchmark::DoNotOptimize(part.Vertices.data());
+    });
   state.counters["rings"] = rings;
 }
 BENCHMARK(BM_ReconstructGeneralizedCylinder)
@@ -134,23 +171,18 @@ void BM_GeneralizedCylinderFilter(benchmark::State& state)
   filter->SetInputData(1, photo);
   filter->SetSamples(int(state.range(0)));
   filter->SetRingResolution(36);
-  const double reference = ReferenceSeconds(int(state.range(0)));
   vtkIdType polygons = 0;
-  const auto start = Clock::now();
-  for (auto _ : state)
-  {
-    filter->Modified();
-    filter->Update();
-    polygons = filter->GetOutput()->GetNumberOfPolys();
-  }
-  const double seconds =
-    std::chrono::duration<double>(Clock::now() - start).count() / double(state.iterations());
+  Measure(state, int(state.range(0)),
+    [&]
+    {
+      filter->Modified();
+      filter->Update();
+      polygons = filter->GetOutput()->GetNumberOfPolys();
+    });
   if (polygons == 0)
   {
     state.SkipWithError("the filter failed");
   }
-  state.counters["us"] = seconds * 1e6;
-  state.counters["x_fitEllipseDirect"] = seconds / reference;
   state.counters["polygons"] = double(polygons);
 }
 BENCHMARK(BM_GeneralizedCylinderFilter)
