@@ -397,3 +397,62 @@ TEST(GeneralizedCylinderFilter, MirrorBackTextureUsesTheFrontCounterpart)
   EXPECT_GT(back, mirrored->GetNumberOfPoints() / 4); // about half the side faces away
   EXPECT_GT(moved, back / 2); // tilted parts: the mirror is elsewhere in the photo
 }
+
+// Issue 17 through the filter: a standing cylinder (axis 15° out of the image plane) with its
+// rim and base both traced whole. The depth sign is a tie's default: field data DepthEvidence 2
+// (monocle::GeneralizedCylinderDepth::UpperSectionFaces), a warning naming FlipDepth, the rim
+// (upper) nearer; a part with one rim reports 0 and AxisPlaneAssumed 1. FlipDepth turns it over.
+TEST(GeneralizedCylinderFilter, TwoWholeEndsReportTheDepthChoice)
+{
+  Pipeline p;
+  const double e = 15 * M_PI / 180;
+  const double origin[3] = { 100, 50, 0 }, u[3] = { 0, std::cos(e), std::sin(e) },
+               v[3] = { 1, 0, 0 };
+  const auto tube = monocle::testing::ProjectPlanarTube(
+    origin, u, v, 100, [](double) { return 0.0; }, [](double) { return 0.0; }, 20, 200, 180);
+  p.AddCurve(tube.Upper, false, monocle::LimbEdge, 0);
+  p.AddCurve(tube.Lower, false, monocle::LimbEdge, 0);
+  p.AddCurve(tube.Base, true, monocle::CrossSection, 0);
+  p.AddCurve(tube.Rim, true, monocle::CrossSection, 0);
+  p.AddCylinder(1, 50, 200, 30 * M_PI / 180, 100, 10);
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  p.Cylinder->AddObserver(vtkCommand::WarningEvent, warnings);
+  ASSERT_EQ(p.Cylinder->GetExecutive()->Update(), 1);
+  EXPECT_NE(warnings->GetWarningMessage().find("Part 0: both cross-sections"), std::string::npos)
+    << warnings->GetWarningMessage();
+  EXPECT_NE(warnings->GetWarningMessage().find("FlipDepth"), std::string::npos);
+  vtkFieldData* field = p.Cylinder->GetOutput()->GetFieldData();
+  auto* evidence = field->GetArray("DepthEvidence");
+  auto* assumed = field->GetArray("AxisPlaneAssumed");
+  auto* axis = field->GetArray("Axis");
+  auto* axisPart = field->GetArray("AxisPartId");
+  ASSERT_TRUE(evidence && assumed && axis && axisPart);
+  ASSERT_EQ(evidence->GetNumberOfTuples(), 2);
+  EXPECT_EQ(evidence->GetComponent(0, 0), 2);
+  EXPECT_EQ(evidence->GetComponent(1, 0), 0);
+  EXPECT_EQ(assumed->GetComponent(1, 0), 1);
+  // part 0's axis: the upper end (larger y) nearer
+  const auto endsOfPart0 = [&]
+  {
+    vtkIdType first = -1, last = -1;
+    for (vtkIdType i = 0; i < axisPart->GetNumberOfTuples(); ++i)
+    {
+      if (axisPart->GetComponent(i, 0) == 0)
+      {
+        first = first < 0 ? i : first;
+        last = i;
+      }
+    }
+    const bool firstUpper = axis->GetComponent(first, 1) > axis->GetComponent(last, 1);
+    const vtkIdType upper = firstUpper ? first : last, lower = firstUpper ? last : first;
+    return axis->GetComponent(upper, 2) - axis->GetComponent(lower, 2);
+  };
+  const double rise = endsOfPart0();
+  EXPECT_NEAR(rise, 100 * std::sin(e), 0.5);
+  p.Cylinder->FlipDepthOn();
+  ASSERT_EQ(p.Cylinder->GetExecutive()->Update(), 1);
+  field = p.Cylinder->GetOutput()->GetFieldData();
+  axis = field->GetArray("Axis");
+  axisPart = field->GetArray("AxisPartId");
+  EXPECT_NEAR(endsOfPart0(), -rise, 1e-6);
+}
