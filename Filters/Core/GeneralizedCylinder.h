@@ -43,7 +43,8 @@
  *    square-ish section is as wide as its silhouette); it is swept along the 3-D axis,
  *    orthogonal to it, scaled by each radius, its major direction kept perpendicular to the axis
  *    in the image.
- * Result: the 3-D axis points, radii, the tilt γ, and a quad mesh (Rings rings of
+ * Result: the 3-D axis points, radii, the tilt, the end directions, the depth sign's evidence
+ * (Depth, DepthFlipped, AxisPlaneAssumed), and a quad mesh (Rings rings of
  * RingResolution vertices, vertex i·RingResolution + j) with per-vertex image positions for
  * texture coordinates and unit outward normals.
  *

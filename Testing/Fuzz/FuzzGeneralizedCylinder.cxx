@@ -92,9 +92,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (result.Vertices.size() != std::size_t(result.Rings) * std::size_t(p.RingResolution) ||
         result.Normals.size() != result.Vertices.size() ||
         result.ImagePositions.size() != result.Vertices.size() ||
-        result.Axis.size() != result.Radii.size() || !std::isfinite(result.Tilt))
+        result.Axis.size() != result.Radii.size() || !std::isfinite(result.Tilt) ||
+        !std::isfinite(result.AxisPlaneGradient[0]) || !std::isfinite(result.AxisPlaneGradient[1]))
       {
         std::abort();
+      }
+      for (const auto& t : result.EndTangents) // issue 17: unit 3-D end directions
+      {
+        if (!Finite(t) || std::fabs(std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]) - 1) > 1e-6)
+        {
+          std::abort();
+        }
       }
       for (std::size_t i = 0; i < result.Vertices.size(); ++i)
       {
