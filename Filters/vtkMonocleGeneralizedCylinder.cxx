@@ -329,7 +329,7 @@ int vtkMonocleGeneralizedCylinder::RequestData(
       for (vtkIdType k = 0; k < count; ++k)
       {
         const double* a = xyz + 3 * ids[k];
-        const double* b = xyz + 3 * ids[(k + 1) % count];
+        const double* b = xyz + 3 * ids[k + 1 == count ? 0 : k + 1];
         geometric[0] += (a[1] - b[1]) * (a[2] + b[2]); // Newell's normal
         geometric[1] += (a[2] - b[2]) * (a[0] + b[0]);
         geometric[2] += (a[0] - b[0]) * (a[1] + b[1]);
