@@ -23,7 +23,8 @@
  * direction), `DepthEvidence` (per part: how its depth sign was chosen, the values of
  * monocle::GeneralizedCylinderDepth — 0 one cross-section, its end nearer; 1 the cross-section
  * seen more whole faces the viewer; 2 a tie, the one higher in the image faces the viewer, with
- * a warning naming FlipDepth) and `AxisPlaneAssumed` (per part, 1 when the axis plane's slope
+ * a warning naming FlipDepth; 3 both seen in part, both caps face away) and `AxisPlaneAssumed`
+ * (per part, 1 when the axis plane's slope
  * across the chord was assumed zero: one cross-section, or two whose ends are parallel in the
  * image; see GeneralizedCylinder.h).
  *

@@ -15,13 +15,17 @@
  *    minor/major ratio is |cos γ|, γ the angle between the axis' tangent at that end and the
  *    viewing direction; its minor direction is the tangent's image direction m (a circle
  *    orthogonal to the axis projects so, however the axis bends before it; for a near-circle,
- *    ratio > 0.95, the direction of the symmetry lines' centres over the last tenth of the axis).
+ *    ratio > 0.95, the direction of the symmetry lines' centres over the last 3 % of the axis).
  * 3. The axis is planar (the paper's): z_i = DepthOffset + g·(c_i − c_0), g the image gradient
  *    of its plane. Each section gives one equation g·m = ±cot γ.
- *    - Two sections whose ends' directions differ by 10° or more in the image fix g exactly;
- *      of the two relative signs the flatter plane (smaller |g|) is taken (the other tilts the
- *      plane steeply so that the ends' directions agree; the reading is two-fold, as a circle's
- *      ellipse is).
+ *    - Two sections whose ends' directions differ by 10° or more in the image fix g exactly,
+ *      given the relative sign of their equations, which the ellipses leave two-fold (each
+ *      circle's ellipse is): the axis' depth is taken as monotonic between the ends (towards
+ *      the viewer at both or away at both: one cap faces the viewer, the other away, as on a
+ *      straight part), except when both sections are seen in part (each covering under 3/4 of
+ *      its ellipse, within 1/4 of each other): then both caps face away and the axis turns
+ *      back in depth between them (BothSeenInPart). An axis whose both caps face the viewer (a
+ *      U seen from above, both ends traced whole) is read as monotonic: not inferred.
  *    - One section, or two whose ends are parallel in the image (a straight part, a symmetric
  *      S-bend), measure the slope along m only: the plane's steepest slope is then ASSUMED
  *      along the projected chord d (first centre to last), g = λd, λ from the section(s)
@@ -31,8 +35,9 @@
  *    The sign (towards the viewer or away), reported in Depth: with one section its end faces
  *    the viewer (the nearer end, a cup's rim seen from above); with two, the one whose curve
  *    covers at least 0.25 more of its ellipse faces the viewer (a whole rim, a base's visible
- *    half; Coverage); when that ties (both given whole, or both halves — orthographic images
- *    of a straight part are then the same both ways, a Necker reversal) the one higher in the
+ *    half; Coverage); both seen in part with ends not parallel, as above; otherwise a tie (both
+ *    given whole, or both halves of a straight part — orthographic images of it are then the
+ *    same both ways, a Necker reversal) and the one higher in the
  *    image faces the viewer (a part standing on a table seen from above; ends level within
  *    1 : 4, the one on the right; UpperSectionFaces). FlipDepth turns any of them over
  *    (DepthFlipped). Tilt is the 3-D chord's angle with the view; EndTangents the axis'
@@ -89,6 +94,7 @@ enum class GeneralizedCylinderDepth
   OneSection,        ///< one cross-section: its end faces the viewer
   Coverage,          ///< two: the one covering more of its ellipse faces the viewer
   UpperSectionFaces, ///< two that tie on coverage: the one higher in the image faces the viewer
+  BothSeenInPart,    ///< two seen in part, ends not parallel: both caps face away (see step 3)
 };
 
 struct GeneralizedCylinderPart

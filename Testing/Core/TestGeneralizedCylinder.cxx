@@ -867,3 +867,112 @@ TEST(GeneralizedCylinder, OneEndStatesItsAssumptionOrRefuses)
     EXPECT_NE(std::string(error.what()).find("other end"), std::string::npos) << error.what();
   }
 }
+
+// Issue 17 asks for scenes the project was not tuned on: 60 random planar tubes (seeded) —
+// arches w = b sin πt and asymmetric S-bends w = b sin 2πt (1 − t/2), b in [8, 20] over 100,
+// radius 5 — in random oblique planes (e in [15°, 50°], β in [−60°, 60°]), both ends traced as
+// seen (whole when the cap faces the viewer, the visible half otherwise). Every one the contract
+// reads (ends' image directions 12° or more apart, and not both caps facing the viewer, which is
+// read as monotonic) meets the goals; a cap within 1.4° of edge-on, whose ellipse is a line, is
+// refused, if at all, with the reason; the rest are counted (measured, not asserted).
+TEST(GeneralizedCylinder, RandomObliqueTubesAsSeen)
+{
+  unsigned state = 17;
+  const auto uniform = [&](double lo, double hi)
+  {
+    state = state * 1664525u + 1013904223u;
+    return lo + (hi - lo) * double(state >> 8) / double(1u << 24);
+  };
+  int read = 0, met = 0, parallel = 0, bothFacing = 0, edgeOn = 0;
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    const double e = uniform(15, 50), beta = uniform(-60, 60), bend = uniform(8, 20);
+    const bool arch = trial % 2 == 1;
+    const PlaneOfAxis plane = ObliquePlane(e, beta);
+    const auto w = [&](double t)
+    { return arch ? bend * std::sin(M_PI * t) : bend * std::sin(2 * M_PI * t) * (1 - t / 2); };
+    const auto dw = [&](double t)
+    {
+      return arch
+        ? bend * M_PI * std::cos(M_PI * t)
+        : bend * (2 * M_PI * std::cos(2 * M_PI * t) * (1 - t / 2) - std::sin(2 * M_PI * t) / 2);
+    };
+    const auto tube =
+      monocle::testing::ProjectPlanarTube(plane.Origin, plane.U, plane.V, 100, w, dw, 5);
+    const double a0 = std::atan2(tube.Tangent0[1], tube.Tangent0[0]);
+    const double a1 = std::atan2(tube.Tangent1[1], tube.Tangent1[0]);
+    const double apart = std::fabs(std::remainder(a1 - a0, 2 * M_PI)) * 180 / M_PI;
+    if (apart < 12)
+    {
+      ++parallel;
+      continue;
+    }
+    if (tube.Tangent0[2] < 0 && tube.Tangent1[2] > 0)
+    {
+      ++bothFacing;
+      continue;
+    }
+    SCOPED_TRACE("trial " + std::to_string(trial) + ": e " + std::to_string(e) + ", beta " +
+      std::to_string(beta) + ", bend " + std::to_string(bend) + (arch ? ", arch" : ", S"));
+    if (std::min(std::fabs(tube.Tangent0[2]), std::fabs(tube.Tangent1[2])) < 0.025)
+    {
+      // a cap seen edge-on (under 1.4° from it): its ellipse is a line, refused with the reason
+      ++edgeOn;
+      try
+      {
+        ReconstructGeneralizedCylinder(Fit(tube.Upper, false), Fit(tube.Lower, false),
+          std::vector<NurbsCurve>{
+            FitRing(tube.BaseSeen, tube.Base.size()), FitRing(tube.RimSeen, tube.Rim.size()) });
+      }
+      catch (const GeneralizedCylinderError& x)
+      {
+        EXPECT_NE(std::string(x.what()).find("line"), std::string::npos) << x.what();
+      }
+      continue;
+    }
+    ++read;
+    GeneralizedCylinderPart part;
+    try
+    {
+      part = ReconstructGeneralizedCylinder(Fit(tube.Upper, false), Fit(tube.Lower, false),
+        std::vector<NurbsCurve>{
+          FitRing(tube.BaseSeen, tube.Base.size()), FitRing(tube.RimSeen, tube.Rim.size()) });
+    }
+    catch (const GeneralizedCylinderError& x)
+    {
+      ADD_FAILURE() << x.what() << " (end elevations " << std::asin(tube.Tangent0[2]) * 180 / M_PI
+                    << "°, " << std::asin(tube.Tangent1[2]) * 180 / M_PI << "°)";
+      continue;
+    }
+    const TubeError error = CompareTube(part, tube, 5);
+    ExpectTubeGoals(error, tube.Length);
+    met += error.AxisRms <= 0.005 * tube.Length && error.Radius <= 0.01 && error.Tangent0 <= 1 &&
+      error.Tangent1 <= 1;
+  }
+  std::cout << "random oblique tubes: " << met << " of " << read << " read by the contract meet "
+            << "the goals; " << parallel << " with parallel ends, " << bothFacing
+            << " with both caps facing the viewer (not read), " << edgeOn
+            << " with a cap edge-on (refused or read)\n";
+  EXPECT_GE(read, 30);
+}
+
+// Issue 17: an arch bulging towards the viewer (its depth turns back: both caps face away), both
+// ends traced as seen — two visible halves. Read as BothSeenInPart, within the goals.
+TEST(GeneralizedCylinder, ArchTurningBackInDepthFromTwoHalves)
+{
+  const double origin[3] = { 50, 100, 0 }, u[3] = { 1, 0, 0 }, v[3] = { 0, 0.6, 0.8 };
+  const auto arch = monocle::testing::ProjectPlanarTube(
+    origin, u, v, 100, [](double t) { return 30 * std::sin(M_PI * t); },
+    [](double t) { return 30 * M_PI * std::cos(M_PI * t); }, 5);
+  ASSERT_GT(arch.Tangent0[2], 0); // both caps face away: −T₀ and T₁ point from the viewer
+  ASSERT_LT(arch.Tangent1[2], 0);
+  ASSERT_LT(arch.BaseSeen.size(), arch.Base.size());
+  ASSERT_LT(arch.RimSeen.size(), arch.Rim.size());
+  const auto part = ReconstructGeneralizedCylinder(Fit(arch.Upper, false), Fit(arch.Lower, false),
+    std::vector<NurbsCurve>{ Fit(arch.BaseSeen, false), Fit(arch.RimSeen, false) });
+  EXPECT_EQ(part.Depth, GeneralizedCylinderDepth::BothSeenInPart);
+  const TubeError e = CompareTube(part, arch, 5);
+  std::cout << "arch turning back: axis RMS " << e.AxisRms << " px, end tangents " << e.Tangent0
+            << "° / " << e.Tangent1 << "°\n";
+  ExpectTubeGoals(e, arch.Length);
+}
