@@ -276,8 +276,9 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
         if (std::fabs(along) < 0.5)
         {
           throw GeneralizedCylinderError(
-            "the axis at both cross-sections' ends turns more than 60° away from the axis "
-            "chord, both the same way: the plane of the axis cannot be fixed from them");
+            "the axis at a cross-section's end turns more than 60° from the axis chord and the "
+            "two ends run parallel in the image (a C-shaped part seen flat): the axis plane's "
+            "slope along the chord is in neither ellipse");
         }
         slope += f.Major * f.Cotangent * std::fabs(along);
         projection += f.Major * along * along;
