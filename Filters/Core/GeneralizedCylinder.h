@@ -57,7 +57,7 @@
  * degenerate for an ellipse (fewer than 5 distinct points, a major half-axis under 0.5 px, a ratio
  * that is not finite), a near-line one (minor/major ratio under 0.02: a shallow arc fits an
  * ellipse of no width, which would read as an axis exactly in the image plane with a shape
- * divided by that ratio) or one covering under a fifth of its ellipse (a short arc does not fix
+ * divided by that ratio) or one covering under 15 % of its ellipse (a short arc does not fix
  * one), one so nearly circular (γ < 5.7°, sin γ < 0.1) that the axis points at the viewer and
  * cot γ would turn the fit's noise into depth, two sections at one end, and an axis plane that
  * cannot be fixed (above).
