@@ -27,6 +27,17 @@
  * nothing, an inconsistent labelling, …), a curve the NURBS fit cannot fit (the fit alone skips it
  * with a warning; a model missing a curve is worse than no model), and a scene with nothing to
  * reconstruct.
+ *
+ * KeepPartialModel (default off): what builds is kept — a surface (§4.2) or a part (§4.1) that
+ * cannot be reconstructed is left out of the model instead of failing the whole request, as an
+ * editor needs while a person is still labelling. When the stage of the cylinders or of the
+ * symmetric surfaces fails, each of its parts (surfaces) is tried alone (the other parts'
+ * curves unlabelled, the attachments to them dropped; the other surfaces' curves kept for the
+ * symmetry direction), and the stage runs again with those that built. Each one left out is an
+ * omission: GetNumberOfOmissions, GetOmissionKind ("surface" or "part"), GetOmissionId (its
+ * SurfaceId or PartId), GetOmissionCurveIds (its curves), GetOmissionMessage (in a person's
+ * words: "surface 1 needs one more symmetric pair ..."), each also a warning; the model's field
+ * data `OmittedCurveIds` lists their curves. The request fails as before when nothing builds.
  */
 #ifndef vtkMonocleSceneReconstruction_h
 #define vtkMonocleSceneReconstruction_h
@@ -34,9 +45,13 @@
 #include "MonocleFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <memory> // for std::unique_ptr
-#include <string> // for ReadableMessage
+#include "vtkSmartPointer.h" // for BuildGroups
 
+#include <functional> // for BuildGroups
+#include <memory>     // for std::unique_ptr
+#include <string>     // for ReadableMessage
+
+class vtkIdList;
 class vtkImageData;
 class vtkMonocleSceneReader;
 
@@ -57,6 +72,28 @@ public:
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
+
+  ///@{
+  /// Keep the surfaces and parts that build when others fail (see above).
+  vtkSetMacro(KeepPartialModel, vtkTypeBool);
+  vtkGetMacro(KeepPartialModel, vtkTypeBool);
+  vtkBooleanMacro(KeepPartialModel, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// What the last update left out with KeepPartialModel on (see above).
+  int GetNumberOfOmissions();
+  const char* GetOmissionKind(int omission);
+  int GetOmissionId(int omission);
+  void GetOmissionCurveIds(int omission, vtkIdList* curveIds);
+  const char* GetOmissionMessage(int omission);
+  ///@}
+
+  /// A stage's message (ReadableMessage's) in a person's words, without class names or
+  /// curve-index lists: "surface 1 has 49 points of known depth, not three off one line: ..."
+  /// → "surface 1 needs one more symmetric pair: ...". Unknown messages keep their text, without
+  /// the "vtkClass: " prefixes.
+  static std::string PlainMessage(const std::string& message);
 
   vtkPolyData* GetModelOutput() { return this->GetOutput(0); }
   vtkImageData* GetPhotoOutput();
@@ -85,10 +122,16 @@ protected:
 
   char* FileName = nullptr;
   int NumberOfThreads = 0;
+  vtkTypeBool KeepPartialModel = 0;
 
 private:
   vtkMonocleSceneReconstruction(const vtkMonocleSceneReconstruction&) = delete;
   void operator=(const vtkMonocleSceneReconstruction&) = delete;
+
+  /// KeepPartialModel's stage: the groups (kind "surface" or "part") of `fitted` that build,
+  /// each filter made by `make`; nullptr when none does (omissions recorded).
+  vtkSmartPointer<vtkPolyData> BuildGroups(const std::string& kind, vtkPolyData* fitted,
+    const std::function<vtkSmartPointer<vtkAlgorithm>(vtkPolyData*)>& make, double span);
 
   struct Internals;
   std::unique_ptr<Internals> Impl;

@@ -4,6 +4,7 @@
 #include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleNurbsFit.h"
 #include "vtkMonocleSceneReader.h"
+#include "vtkMonocleTraceWidget.h"
 
 #include "EdgeTracer.h"
 #include "FileIO.h"
@@ -17,6 +18,7 @@
 #include "vtkCoordinate.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -43,6 +45,8 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -65,7 +69,8 @@ struct CurveGeometry
   std::array<int, 3> Edge = { -1, -1, 0 }; // first pixel and length: equal edges, equal keys
 };
 
-vtkSmartPointer<vtkActor2D> OverlayActor(vtkPolyData* data, const double rgb[3], double width)
+vtkSmartPointer<vtkActor2D> OverlayActor(
+  vtkPolyData* data, const double rgb[3], double width, bool scalars = true)
 {
   vtkNew<vtkCoordinate> world;
   world->SetCoordinateSystemToWorld();
@@ -73,6 +78,7 @@ vtkSmartPointer<vtkActor2D> OverlayActor(vtkPolyData* data, const double rgb[3],
   mapper->SetInputData(data);
   mapper->SetTransformCoordinate(world);
   mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarVisibility(scalars ? 1 : 0);
   auto actor = vtkSmartPointer<vtkActor2D>::New();
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
@@ -114,16 +120,64 @@ struct vtkMonocleTraceRepresentation::Internals
   std::vector<Point2> Drawn; // world frame
   Point2 Pointer = { 0, 0 }; // the last previewed position (the drawing's rubber band)
   std::string Status;
+  std::string HelpText;
+  vtkRenderer* HelpRenderer = nullptr; // not owned: the application's
+  int StatusWidth = 0;                 // the view width the status text was wrapped for
+  std::set<int> Failed;                // curves marked as left out of the model
 
-  vtkNew<vtkPolyData> CurvesData, SelectionData, PreviewData, JunctionData;
+  vtkNew<vtkPolyData> CurvesData, SelectionData, PreviewData, JunctionData, FailedData;
   vtkSmartPointer<vtkActor2D> CurvesActor, SelectionActor, PreviewActor, JunctionActor;
+  // dark outlines under the curves and the preview (a white curve on a white rim reads), and the
+  // wide red band under failed curves
+  vtkSmartPointer<vtkActor2D> CurvesOutline, PreviewOutline, FailedActor;
   vtkNew<vtkTextActor> StatusActor, HelpActor, CursorActor;
 
   /// Everything drawn, in drawing order (the selection under the curves, text on top).
-  std::array<vtkProp*, 7> Props()
+  std::array<vtkProp*, 10> Props()
   {
-    return { this->SelectionActor, this->CurvesActor, this->PreviewActor, this->JunctionActor,
-      this->StatusActor, this->HelpActor, this->CursorActor };
+    return { this->FailedActor, this->SelectionActor, this->CurvesOutline, this->CurvesActor,
+      this->PreviewOutline, this->PreviewActor, this->JunctionActor, this->StatusActor,
+      this->HelpActor, this->CursorActor };
+  }
+
+  /// The status into its actor, wrapped at words to the view's width (14 px Arial: about 7.5 px
+  /// a character).
+  void ShowStatus()
+  {
+    const std::size_t columns =
+      this->StatusWidth > 0 ? std::size_t(std::max(20, int((this->StatusWidth - 16) / 7.5))) : 200;
+    std::string out, line;
+    std::size_t at = 0;
+    const std::string& text = this->Status;
+    while (at <= text.size())
+    {
+      const std::size_t eol = std::min(text.find('\n', at), text.size());
+      std::string word;
+      for (std::size_t k = at; k <= eol; ++k)
+      {
+        if (k == eol || text[k] == ' ')
+        {
+          if (!line.empty() && line.size() + 1 + word.size() > columns)
+          {
+            out += line + "\n";
+            line.clear();
+          }
+          if (!word.empty())
+          {
+            line += (line.empty() ? "" : " ") + word;
+          }
+          word.clear();
+        }
+        else
+        {
+          word += text[k];
+        }
+      }
+      out += line + (eol < text.size() ? "\n" : "");
+      line.clear();
+      at = eol + 1;
+    }
+    this->StatusActor->SetInput(out.c_str());
   }
 
   // ---------------------------------------------------------------- frames
@@ -436,8 +490,8 @@ struct vtkMonocleTraceRepresentation::Internals
   void Rebuild()
   {
     this->UpdateGeometry();
-    std::vector<const std::vector<Point2>*> lines, selected;
-    std::vector<bool> closed, selectedClosed;
+    std::vector<const std::vector<Point2>*> lines, selected, failed;
+    std::vector<bool> closed, selectedClosed, failedClosed;
     vtkNew<vtkUnsignedCharArray> colours;
     colours->SetNumberOfComponents(3);
     for (const monocle::SceneCurve& c : this->Editor.GetScene().Curves)
@@ -455,8 +509,14 @@ struct vtkMonocleTraceRepresentation::Internals
         selected.push_back(&g.Fitted);
         selectedClosed.push_back(false);
       }
+      if (this->Failed.count(c.Id))
+      {
+        failed.push_back(&g.Fitted);
+        failedClosed.push_back(false);
+      }
     }
     this->Polylines(selected, selectedClosed, this->SelectionData);
+    this->Polylines(failed, failedClosed, this->FailedData);
     this->Polylines(lines, closed, this->CurvesData);
     this->CurvesData->GetCellData()->SetScalars(colours);
     this->RebuildPreview();
@@ -524,8 +584,15 @@ vtkMonocleTraceRepresentation::vtkMonocleTraceRepresentation()
 {
   Internals& impl = *this->Impl;
   const double white[3] = { 1, 1, 1 }, yellow[3] = { 1, 0.9, 0.1 }, red[3] = { 1, 0.15, 0.1 };
-  impl.SelectionActor = OverlayActor(impl.SelectionData, yellow, 6);
+  const double dark[3] = { 0.05, 0.05, 0.08 };
+  impl.FailedActor = OverlayActor(impl.FailedData, red, 9, false);
+  impl.FailedActor->GetProperty()->SetOpacity(0.75);
+  impl.SelectionActor = OverlayActor(impl.SelectionData, yellow, 7);
+  impl.CurvesOutline = OverlayActor(impl.CurvesData, dark, 4.5, false);
+  impl.CurvesOutline->GetProperty()->SetOpacity(0.8);
   impl.CurvesActor = OverlayActor(impl.CurvesData, white, 2.5);
+  impl.PreviewOutline = OverlayActor(impl.PreviewData, dark, 4.5, false);
+  impl.PreviewOutline->GetProperty()->SetOpacity(0.8);
   impl.PreviewActor = OverlayActor(impl.PreviewData, yellow, 2.5);
   impl.JunctionActor = OverlayActor(impl.JunctionData, red, 3);
   for (vtkTextActor* text : { impl.StatusActor.Get(), impl.HelpActor.Get() })
@@ -540,7 +607,11 @@ vtkMonocleTraceRepresentation::vtkMonocleTraceRepresentation()
   impl.HelpActor->SetPosition(0.01, 0.99);
   impl.HelpActor->GetTextProperty()->SetVerticalJustificationToTop();
   impl.HelpActor->GetTextProperty()->SetFontFamilyToCourier();
-  impl.HelpActor->SetInput(GetHelpText());
+  impl.HelpActor->GetTextProperty()->SetFontSize(12);
+  impl.HelpActor->GetTextProperty()->SetBackgroundOpacity(0.85);
+  impl.HelpText = GetHelpText();
+  impl.HelpActor->SetInput(impl.HelpText.c_str());
+  impl.HelpActor->VisibilityOff();
   // beside the pointer: why a click here would add nothing
   impl.CursorActor->GetTextProperty()->SetFontSize(13);
   impl.CursorActor->GetTextProperty()->SetColor(1, 0.85, 0.3);
@@ -558,20 +629,81 @@ vtkMonocleTraceRepresentation::~vtkMonocleTraceRepresentation() = default;
 //------------------------------------------------------------------------------
 const char* vtkMonocleTraceRepresentation::GetHelpText()
 {
-  return "Monocle: point at an edge, click to add it (click a curve: select;\n"
-         "shift-click: add to the selection; Ctrl+click: one more click for the\n"
-         "selected traced curve, joined to it along the edge)\n"
-         "  l  limb edge            c  cross-section (4.1)\n"
-         "  p  symmetric pair (2)   s  surface     v  curved surface (4.2)\n"
-         "  b  side surface, parallel to the symmetry plane (4.2)\n"
-         "  u  unlabel              x  delete (also Delete, BackSpace)\n"
-         "  n  new part             a  attach: last selected's part to first's\n"
-         "  f  flip depth of the selected parts\n"
-         "  d  symmetry direction: press at two points along it   D  estimate it\n"
-         "  [ ]  plane angle -/+ 1 degree\n"
-         "  z  undo (Ctrl+Z)        y  redo (Ctrl+Y, Z)\n"
-         "  w  draw a curve point by point (Return ends, Shift+Return closes)\n"
-         "  Esc  clear selection    h  this help";
+  static const std::string text = vtkMonocleTraceWidget::GetKeyTableHelp();
+  return text.c_str();
+}
+
+void vtkMonocleTraceRepresentation::SetShownHelpText(const std::string& text)
+{
+  this->Impl->HelpText = text;
+  this->Impl->HelpActor->SetInput(text.c_str());
+  this->Modified();
+}
+
+const char* vtkMonocleTraceRepresentation::GetShownHelpText()
+{
+  return this->Impl->HelpText.c_str();
+}
+
+void vtkMonocleTraceRepresentation::SetHelpRenderer(vtkRenderer* renderer)
+{
+  Internals& impl = *this->Impl;
+  if (impl.HelpRenderer)
+  {
+    impl.HelpRenderer->RemoveViewProp(impl.HelpActor);
+  }
+  impl.HelpRenderer = renderer;
+  if (renderer)
+  {
+    renderer->AddViewProp(impl.HelpActor);
+  }
+  this->Modified();
+}
+
+void vtkMonocleTraceRepresentation::SetHelpVisibility(vtkTypeBool visible)
+{
+  this->HelpVisibility = visible ? 1 : 0;
+  this->Impl->HelpActor->SetVisibility(this->HelpVisibility);
+  this->Modified();
+}
+
+void vtkMonocleTraceRepresentation::SetFailedCurveIds(vtkIdList* curveIds)
+{
+  std::set<int> failed;
+  for (vtkIdType i = 0; curveIds && i < curveIds->GetNumberOfIds(); ++i)
+  {
+    failed.insert(int(curveIds->GetId(i)));
+  }
+  if (failed != this->Impl->Failed)
+  {
+    this->Impl->Failed.swap(failed);
+    this->Impl->Rebuild();
+    this->Modified();
+  }
+}
+
+int vtkMonocleTraceRepresentation::GetNumberOfFailedCurves()
+{
+  return int(this->Impl->Failed.size());
+}
+
+std::string vtkMonocleTraceRepresentation::SceneFrameText(const std::string& text, int height)
+{
+  static const std::regex point(
+    R"(\b(click|at|of) \((-?[0-9]+(?:\.[0-9]*)?(?:e[-+]?[0-9]+)?), (-?[0-9]+(?:\.[0-9]*)?(?:e[-+]?[0-9]+)?)\))");
+  std::string out;
+  auto begin = text.cbegin();
+  std::smatch m;
+  while (std::regex_search(begin, text.cend(), m, point))
+  {
+    const Point2 p =
+      monocle::ImageFrameToScene({ std::stod(m[2].str()), std::stod(m[3].str()) }, height);
+    char xy[96];
+    std::snprintf(xy, sizeof(xy), "%s (%.1f, %.1f)", m[1].str().c_str(), p[0], p[1]);
+    out.append(begin, m[0].first).append(xy);
+    begin = m[0].second;
+  }
+  return out.append(begin, text.cend());
 }
 
 //------------------------------------------------------------------------------
@@ -649,8 +781,9 @@ const char* vtkMonocleTraceRepresentation::GetStatusText()
 
 void vtkMonocleTraceRepresentation::SetStatusText(const std::string& text)
 {
-  this->Impl->Status = text;
-  this->Impl->StatusActor->SetInput(text.c_str());
+  Internals& impl = *this->Impl;
+  impl.Status = text;
+  impl.ShowStatus();
   this->Modified();
 }
 
@@ -770,6 +903,7 @@ int vtkMonocleTraceRepresentation::Preview(double x, double y)
     }
     clicks.push_back({ x, y });
     impl.HasPreview = impl.Trace(clicks, &impl.PreviewEdge, &impl.PreviewJunctions, &reason);
+    reason = SceneFrameText(reason, impl.Height());
     impl.PreviewClick = { x, y };
     impl.Status = impl.HasPreview ? "Ctrl+click: curve " + std::to_string(extended->Id) + " with " +
         std::to_string(clicks.size()) + " clicks, " +
@@ -779,12 +913,13 @@ int vtkMonocleTraceRepresentation::Preview(double x, double y)
     {
       impl.PreviewJunctions.clear();
     }
-    impl.StatusActor->SetInput(impl.Status.c_str());
+    impl.ShowStatus();
     impl.RebuildPreview();
     this->Modified();
     return impl.HasPreview ? 1 : 0;
   }
   impl.HasPreview = impl.Trace(x, y, &impl.PreviewEdge, &impl.PreviewJunctions, &reason);
+  reason = SceneFrameText(reason, impl.Height());
   impl.PreviewClick = { x, y };
   if (!impl.HasPreview)
   {
@@ -797,7 +932,7 @@ int vtkMonocleTraceRepresentation::Preview(double x, double y)
       (impl.PreviewEdge.Closed ? " (closed)" : "") + ", " +
       std::to_string(impl.PreviewJunctions.size()) + " junction(s): click to add it.";
   }
-  impl.StatusActor->SetInput(impl.Status.c_str());
+  impl.ShowStatus();
   impl.RebuildPreview();
   this->Modified();
   return impl.HasPreview ? 1 : 0;
@@ -919,7 +1054,7 @@ int vtkMonocleTraceRepresentation::AddClickToSelection(double x, double y)
     impl.Rebuild();
     const auto& g = impl.Geometry[id];
     this->SetStatusText("Curve " + std::to_string(id) + ": " + std::to_string(clicks) + " clicks" +
-      (g.Traced ? "." : ", traces nothing: " + g.Reason));
+      (g.Traced ? "." : ", traces nothing: " + SceneFrameText(g.Reason, impl.Height())));
   }
   return ok;
 }
@@ -1178,19 +1313,164 @@ int vtkMonocleTraceRepresentation::DeleteSelection()
   return ok;
 }
 
+namespace
+{
+/// What turned scene `a` into scene `b`, in a person's words ("curve 3 added", "the label of
+/// curve 2"): what an undo or a redo says it did.
+std::string DescribeEdit(const monocle::Scene& a, const monocle::Scene& b)
+{
+  std::map<int, const monocle::SceneCurve*> ca, cb;
+  for (const auto& c : a.Curves)
+  {
+    ca[c.Id] = &c;
+  }
+  for (const auto& c : b.Curves)
+  {
+    cb[c.Id] = &c;
+  }
+  std::vector<int> added, removed, labelled, paired, clicked, drawn, moved;
+  for (const auto& e : cb)
+  {
+    if (!ca.count(e.first))
+    {
+      added.push_back(e.first);
+    }
+  }
+  for (const auto& e : ca)
+  {
+    const auto other = cb.find(e.first);
+    if (other == cb.end())
+    {
+      removed.push_back(e.first);
+      continue;
+    }
+    const monocle::SceneCurve &x = *e.second, &y = *other->second;
+    if (x.Partner != y.Partner)
+    {
+      paired.push_back(e.first);
+    }
+    else if (x.Label != y.Label)
+    {
+      labelled.push_back(e.first);
+    }
+    if (x.Seeds() != y.Seeds())
+    {
+      clicked.push_back(e.first);
+    }
+    if (x.Points != y.Points || x.Closed != y.Closed)
+    {
+      drawn.push_back(e.first);
+    }
+    if (x.Part != y.Part)
+    {
+      moved.push_back(e.first);
+    }
+  }
+  const auto list = [](const std::vector<int>& ids)
+  {
+    std::string text = ids.size() == 1 ? "curve " : "curves ";
+    for (std::size_t i = 0; i < ids.size(); ++i)
+    {
+      text += (i ? ", " : "") + std::to_string(ids[i]);
+    }
+    return text;
+  };
+  std::vector<std::string> what;
+  if (!added.empty())
+  {
+    what.push_back(list(added) + " added");
+  }
+  if (!removed.empty())
+  {
+    what.push_back(list(removed) + " deleted");
+  }
+  if (!paired.empty())
+  {
+    what.push_back("the symmetric pair of " + list(paired));
+  }
+  if (!labelled.empty())
+  {
+    what.push_back("the label of " + list(labelled));
+  }
+  if (!clicked.empty())
+  {
+    what.push_back("a click of " + list(clicked));
+  }
+  if (!drawn.empty())
+  {
+    what.push_back("the points of " + list(drawn));
+  }
+  if (!moved.empty() && added.empty())
+  {
+    what.push_back("the part of " + list(moved));
+  }
+  const auto surfaces = [](const monocle::Scene& s)
+  {
+    std::vector<std::pair<int, std::vector<int>>> out;
+    for (const auto& f : s.Surfaces.value_or(std::vector<monocle::SceneSurface>{}))
+    {
+      out.emplace_back(f.Id, f.Curves);
+    }
+    return out;
+  };
+  const auto parts = [](const monocle::Scene& s)
+  {
+    std::vector<std::string> out;
+    for (const auto& p : s.Parts.value_or(std::vector<monocle::ScenePart>{}))
+    {
+      out.push_back(std::to_string(p.Id) + "/" + std::to_string(p.Parent.value_or(-1)) + "/" +
+        std::to_string(p.FlipDepth.value_or(false)) + "/" +
+        std::to_string(p.DepthOffset.value_or(0)));
+    }
+    return out;
+  };
+  if (surfaces(a) != surfaces(b) && added.empty() && removed.empty())
+  {
+    what.push_back("a surface");
+  }
+  if (parts(a) != parts(b) && what.empty())
+  {
+    what.push_back("a part (new, attached or depth flipped)");
+  }
+  if (a.Symmetry.PlaneAngle != b.Symmetry.PlaneAngle)
+  {
+    char angle[64];
+    std::snprintf(angle, sizeof(angle), "the plane angle (now %.1f degrees)",
+      b.Symmetry.PlaneAngle.value_or(45.0));
+    what.push_back(angle);
+  }
+  if (a.Symmetry.Direction != b.Symmetry.Direction)
+  {
+    what.push_back("the symmetry direction");
+  }
+  std::string text;
+  for (std::size_t i = 0; i < what.size(); ++i)
+  {
+    text += (i == 0 ? "" : i + 1 == what.size() ? " and " : ", ") + what[i];
+  }
+  return text.empty() ? "the last edit" : text;
+}
+} // namespace
+
 int vtkMonocleTraceRepresentation::Undo()
 {
+  const monocle::Scene before = this->Impl->Editor.GetScene();
   const bool ok = this->Impl->Editor.Undo();
   this->Impl->Rebuild();
-  this->SetStatusText(ok ? "Undone." : "Nothing to undo.");
+  // said as the edit that is taken back: what the redo would do again
+  this->SetStatusText(ok
+      ? "Undone: " + DescribeEdit(this->Impl->Editor.GetScene(), before) + " (y redoes it)."
+      : "Nothing to undo.");
   return ok ? 1 : 0;
 }
 
 int vtkMonocleTraceRepresentation::Redo()
 {
+  const monocle::Scene before = this->Impl->Editor.GetScene();
   const bool ok = this->Impl->Editor.Redo();
   this->Impl->Rebuild();
-  this->SetStatusText(ok ? "Redone." : "Nothing to redo.");
+  this->SetStatusText(ok ? "Redone: " + DescribeEdit(before, this->Impl->Editor.GetScene()) + "."
+                         : "Nothing to redo.");
   return ok ? 1 : 0;
 }
 
@@ -1427,7 +1707,15 @@ int vtkMonocleTraceRepresentation::ComputeInteractionState(int X, int Y, int)
 //------------------------------------------------------------------------------
 void vtkMonocleTraceRepresentation::BuildRepresentation()
 {
-  this->Impl->HelpActor->SetVisibility(this->HelpVisibility);
+  Internals& impl = *this->Impl;
+  impl.HelpActor->SetVisibility(this->HelpVisibility);
+  // the status wrapped to the view's width (a long message is not cut at the view's edge)
+  const int width = this->Renderer ? this->Renderer->GetSize()[0] : 0;
+  if (width > 0 && width != impl.StatusWidth)
+  {
+    impl.StatusWidth = width;
+    this->SetStatusText(std::string(impl.Status));
+  }
   this->BuildTime.Modified();
 }
 
@@ -1454,7 +1742,8 @@ int vtkMonocleTraceRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
   int count = 0;
   for (vtkProp* p : this->Impl->Props())
   {
-    count += p->GetVisibility() ? p->RenderOpaqueGeometry(viewport) : 0;
+    const bool elsewhere = p == this->Impl->HelpActor && this->Impl->HelpRenderer;
+    count += p->GetVisibility() && !elsewhere ? p->RenderOpaqueGeometry(viewport) : 0;
   }
   return count;
 }
@@ -1465,7 +1754,8 @@ int vtkMonocleTraceRepresentation::RenderOverlay(vtkViewport* viewport)
   int count = 0;
   for (vtkProp* p : this->Impl->Props())
   {
-    count += p->GetVisibility() ? p->RenderOverlay(viewport) : 0;
+    const bool elsewhere = p == this->Impl->HelpActor && this->Impl->HelpRenderer;
+    count += p->GetVisibility() && !elsewhere ? p->RenderOverlay(viewport) : 0;
   }
   return count;
 }

@@ -30,9 +30,15 @@
  *
  * Drawing (overlay, over the photo): the preview edge (yellow) and its junctions (red), curves
  * coloured by label (unlabelled white, limb green, cross-section cyan, symmetric magenta, surface
- * orange) as their NURBS fits (§3), the selection wider in yellow, the status line at the bottom,
- * "no edge here" beside the pointer where a click would add nothing (ComputeInteractionState),
- * and the help (toggled by SetHelpVisibility, `h` in the widget) at the top left.
+ * orange) as their NURBS fits (§3), each over a dark outline so that it reads on light and dark
+ * photos alike, the selection wider in yellow, the curves of SetFailedCurveIds under a wide red
+ * band (what the reconstruction had to leave out), the status line at the bottom (wrapped to
+ * the view's width), "no edge here" beside the pointer where a click would add nothing
+ * (ComputeInteractionState), and the help (toggled by SetHelpVisibility, `h` in the widget) at
+ * the top left of the photo's renderer or of SetHelpRenderer's.
+ *
+ * Messages a person reads give points in the scene's frame (y down, one decimal, as the scene
+ * file and image editors do): SceneFrameText converts the tracer's (y up) ones.
  */
 #ifndef vtkMonocleTraceRepresentation_h
 #define vtkMonocleTraceRepresentation_h
@@ -43,7 +49,9 @@
 #include <memory> // for std::unique_ptr
 #include <string> // for the scene's text
 
+class vtkIdList;
 class vtkImageData;
+class vtkRenderer;
 class vtkMonocleEdgeTracer;
 class vtkMonocleNurbsFit;
 class vtkPolyData;
@@ -164,11 +172,31 @@ public:
   ///@}
 
   ///@{
-  vtkSetMacro(HelpVisibility, vtkTypeBool);
   vtkGetMacro(HelpVisibility, vtkTypeBool);
   vtkBooleanMacro(HelpVisibility, vtkTypeBool);
   ///@}
+  /// The widget's key table as help (vtkMonocleTraceWidget::GetKeyTableHelp).
   static const char* GetHelpText();
+  ///@{
+  /// The help shown (GetHelpText until set: an application appends its own keys).
+  void SetShownHelpText(const std::string& text);
+  const char* GetShownHelpText();
+  ///@}
+  /// Shows the help in that renderer instead of over the photo (nullptr: over the photo).
+  void SetHelpRenderer(vtkRenderer* renderer);
+  void SetHelpVisibility(vtkTypeBool visible);
+
+  ///@{
+  /// Curves drawn marked as failed (CurveIds; the Modeler marks what the reconstruction left
+  /// out). Empty: none.
+  void SetFailedCurveIds(vtkIdList* curveIds);
+  int GetNumberOfFailedCurves();
+  ///@}
+
+  /// `text` with every point written "(x, y)" after "click", "at" or "of" — the tracer's
+  /// messages, image frame, y up — in the scene's frame (y down, photo `height` pixels high),
+  /// one decimal: "the click (264.964, 142.282)" → "the click (265.0, 257.3)" for height 400.
+  static std::string SceneFrameText(const std::string& text, int height);
 
   /// The last message: what an edit did or why it was refused, or why nothing is previewed.
   const char* GetStatusText();

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkMonocleTraceWidget);
 
@@ -130,6 +131,165 @@ void vtkMonocleTraceWidget::KeyAction(vtkAbstractWidget* w)
   }
 }
 
+namespace
+{
+enum class Act
+{
+  Limb,
+  CrossSection,
+  Pair,
+  Surface,
+  CurvedSurface,
+  SideSurface,
+  Unlabel,
+  Delete,
+  NewPart,
+  Attach,
+  Flip,
+  Direction,
+  EstimateDirection,
+  AngleDown,
+  AngleUp,
+  Undo,
+  Redo,
+  Draw,
+  ClearSelection,
+  Help,
+  EndDrawing,
+  CloseDrawing,
+  RemovePoint,
+  CancelDrawing
+};
+
+struct KeyRow
+{
+  Act Action;
+  const char* Syms; // X key symbols, space-separated
+  bool Control;
+  int WhileDrawing; // 0 not while drawing, 1 only then, 2 both
+  const char* Name;
+  const char* Help;
+};
+
+// The one table of the widget's keys: ProcessKey dispatches on it, GetKeyTableHelp lists it.
+const KeyRow Keys[] = {
+  { Act::Limb, "l", false, 0, "l", "limb edge (4.1)" },
+  { Act::CrossSection, "c", false, 0, "c", "cross-section (4.1)" },
+  { Act::Pair, "p", false, 0, "p", "symmetric pair (4.2)" },
+  { Act::Surface, "s", false, 0, "s", "surface (4.2)" },
+  { Act::CurvedSurface, "v", false, 0, "v", "curved surface (4.2)" },
+  { Act::SideSurface, "b", false, 0, "b", "side: parallel to symmetry" },
+  { Act::Unlabel, "u", false, 0, "u", "unlabel" },
+  { Act::Delete, "x Delete BackSpace", false, 0, "x, Del", "delete the selection" },
+  { Act::NewPart, "n", false, 0, "n", "new part" },
+  { Act::Attach, "a", false, 0, "a", "attach last part to first" },
+  { Act::Flip, "f", false, 0, "f", "flip parts' depth (4.1.2)" },
+  { Act::Direction, "d", false, 0, "d", "direction (press twice)" },
+  { Act::EstimateDirection, "D", false, 0, "D", "estimate the direction" },
+  { Act::AngleDown, "bracketleft", false, 0, "[", "plane angle -1 degree" },
+  { Act::AngleUp, "bracketright", false, 0, "]", "plane angle +1 degree" },
+  { Act::Undo, "z", false, 0, "z", "undo" },
+  { Act::Undo, "z", true, 2, "Ctrl+Z", "undo" },
+  { Act::Redo, "y Z", false, 0, "y, Z", "redo" },
+  { Act::Redo, "y Z", true, 2, "Ctrl+Y", "redo (or Ctrl+Shift+Z)" },
+  { Act::Draw, "w", false, 0, "w", "draw a curve by points" },
+  { Act::ClearSelection, "Escape", false, 0, "Esc", "clear the selection" },
+  { Act::Help, "h", false, 2, "h", "this help (again: hide)" },
+  { Act::EndDrawing, "Return KP_Enter", false, 1, "Return", "end it (Shift: closed)" },
+  { Act::CloseDrawing, "k", false, 1, "k", "end it closed" },
+  { Act::RemovePoint, "BackSpace Delete", false, 1, "BackSpace", "remove the last point" },
+  { Act::CancelDrawing, "Escape w", false, 1, "Esc, w", "cancel the drawing" },
+};
+constexpr int KeyCount = int(sizeof(Keys) / sizeof(Keys[0]));
+
+bool HasSym(const char* syms, const std::string& key)
+{
+  const std::string list = std::string(" ") + syms + " ";
+  return list.find(" " + key + " ") != std::string::npos;
+}
+
+const KeyRow* FindKey(const std::string& key, bool control, bool drawing)
+{
+  for (const KeyRow& row : Keys)
+  {
+    const bool when = row.WhileDrawing == 2 || (row.WhileDrawing == 1) == drawing;
+    if (row.Control == control && when && HasSym(row.Syms, key))
+    {
+      return &row;
+    }
+  }
+  return nullptr;
+}
+} // namespace
+
+int vtkMonocleTraceWidget::GetNumberOfKeys()
+{
+  return KeyCount;
+}
+
+const char* vtkMonocleTraceWidget::GetKeySyms(int row)
+{
+  return row >= 0 && row < KeyCount ? Keys[row].Syms : nullptr;
+}
+
+bool vtkMonocleTraceWidget::GetKeyControl(int row)
+{
+  return row >= 0 && row < KeyCount && Keys[row].Control;
+}
+
+int vtkMonocleTraceWidget::GetKeyWhileDrawing(int row)
+{
+  return row >= 0 && row < KeyCount ? Keys[row].WhileDrawing : 0;
+}
+
+const char* vtkMonocleTraceWidget::GetKeyName(int row)
+{
+  return row >= 0 && row < KeyCount ? Keys[row].Name : nullptr;
+}
+
+const char* vtkMonocleTraceWidget::GetKeyHelp(int row)
+{
+  return row >= 0 && row < KeyCount ? Keys[row].Help : nullptr;
+}
+
+std::string vtkMonocleTraceWidget::GetKeyTableHelp()
+{
+  // two columns of "key  what", the drawing's keys apart
+  const auto column = [](const KeyRow& row)
+  {
+    std::string cell = std::string(row.Name);
+    cell.resize(std::max<std::size_t>(cell.size() + 1, 10), ' ');
+    return cell + row.Help;
+  };
+  std::string text = "Mouse on the photo: point at an edge to preview it, click to add it;\n"
+                     "click a curve: select it (Shift+click: add to the selection);\n"
+                     "Ctrl+click: one more click for the selected traced curve\n";
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    text += pass == 0 ? "Keys (on the selection):\n" : "While drawing (w):\n";
+    std::vector<std::string> cells;
+    for (const KeyRow& row : Keys)
+    {
+      if ((row.WhileDrawing == 1) == (pass == 1))
+      {
+        cells.push_back(column(row));
+      }
+    }
+    for (std::size_t i = 0; i < cells.size(); i += 2)
+    {
+      std::string line = "  " + cells[i];
+      if (i + 1 < cells.size())
+      {
+        line.resize(std::max<std::size_t>(line.size() + 1, 38), ' ');
+        line += cells[i + 1];
+      }
+      text += line + "\n";
+    }
+  }
+  text.pop_back();
+  return text;
+}
+
 int vtkMonocleTraceWidget::ProcessKey(const char* keySym, bool control)
 {
   auto* rep = this->GetTraceRepresentation();
@@ -138,128 +298,102 @@ int vtkMonocleTraceWidget::ProcessKey(const char* keySym, bool control)
     return 0;
   }
   const std::string key = keySym;
-  int edited = -1; // −1: not ours; 0: handled, nothing edited; 1: the scene changed
-  if (rep->GetDrawing() && !control)
+  const bool drawing = rep->GetDrawing() != 0;
+  const KeyRow* row = FindKey(key, control, drawing);
+  if (!row)
   {
-    // while drawing: the drawing's keys, and nothing else edits the scene
-    if (key == "Return" || key == "KP_Enter" || key == "k")
-    {
-      const bool closed = key == "k" || (this->Interactor && this->Interactor->GetShiftKey());
-      edited = rep->EndDrawing(closed);
-    }
-    else if (key == "BackSpace" || key == "Delete")
-    {
-      rep->RemoveLastDrawnPoint();
-      edited = 0;
-    }
-    else if (key == "Escape" || key == "w")
-    {
-      rep->CancelDrawing();
-      edited = 0;
-    }
-    else if (key == "h")
-    {
+    return 0; // not the widget's: the application's, or unknown
+  }
+  int edited = -1; // −1: not done; 0: handled, nothing edited; 1: the scene changed
+  switch (row->Action)
+  {
+    case Act::Help:
       rep->SetHelpVisibility(!rep->GetHelpVisibility());
       edited = 0;
-    }
-    else
-    {
-      return 0;
-    }
-    this->Changed(edited > 0);
-    return 1;
-  }
-  if (control)
-  {
-    if (key == "z" || key == "Z")
-    {
-      edited = key == "z" ? rep->Undo() : rep->Redo();
-    }
-    else if (key == "y")
-    {
-      edited = rep->Redo();
-    }
-  }
-  else if (key == "h")
-  {
-    rep->SetHelpVisibility(!rep->GetHelpVisibility());
-    edited = 0;
-  }
-  else if (key == "w")
-  {
-    edited = rep->BeginDrawing() ? 0 : -1;
-  }
-  else if (key == "l" || key == "c" || key == "u")
-  {
-    edited = rep->LabelSelection(key == "l" ? 1 : key == "c" ? 2 : 0);
-  }
-  else if (key == "p")
-  {
-    edited = rep->PairSelection();
-  }
-  else if (key == "s" || key == "v")
-  {
-    edited = rep->SurfaceFromSelection(key == "v");
-  }
-  else if (key == "b")
-  {
-    edited = rep->SideSurfaceFromSelection();
-  }
-  else if (key == "n")
-  {
-    edited = rep->NewPart();
-  }
-  else if (key == "a")
-  {
-    edited = rep->AttachSelection();
-  }
-  else if (key == "f")
-  {
-    edited = rep->FlipSelectedParts();
-  }
-  else if (key == "d")
-  {
-    if (!this->DirectionPending)
-    {
-      this->DirectionPending = true;
-      std::copy(this->LastPointer, this->LastPointer + 2, this->DirectionStart);
-      rep->SetStatusText("Symmetry direction: move along it and press d again.");
+      break;
+    case Act::EndDrawing:
+    case Act::CloseDrawing:
+      edited = rep->EndDrawing(
+        row->Action == Act::CloseDrawing || (this->Interactor && this->Interactor->GetShiftKey()));
+      break;
+    case Act::RemovePoint:
+      rep->RemoveLastDrawnPoint();
       edited = 0;
-    }
-    else
+      break;
+    case Act::CancelDrawing:
+      rep->CancelDrawing();
+      edited = 0;
+      break;
+    case Act::Draw:
+      edited = rep->BeginDrawing() ? 0 : -1;
+      break;
+    case Act::Limb:
+    case Act::CrossSection:
+    case Act::Unlabel:
+      edited = rep->LabelSelection(row->Action == Act::Limb ? 1
+          : row->Action == Act::CrossSection                ? 2
+                                                            : 0);
+      break;
+    case Act::Pair:
+      edited = rep->PairSelection();
+      break;
+    case Act::Surface:
+    case Act::CurvedSurface:
+      edited = rep->SurfaceFromSelection(row->Action == Act::CurvedSurface);
+      break;
+    case Act::SideSurface:
+      edited = rep->SideSurfaceFromSelection();
+      break;
+    case Act::NewPart:
+      edited = rep->NewPart();
+      break;
+    case Act::Attach:
+      edited = rep->AttachSelection();
+      break;
+    case Act::Flip:
+      edited = rep->FlipSelectedParts();
+      break;
+    case Act::Direction:
+      if (!this->DirectionPending)
+      {
+        this->DirectionPending = true;
+        std::copy(this->LastPointer, this->LastPointer + 2, this->DirectionStart);
+        rep->SetStatusText("Symmetry direction: move along it and press d again.");
+        edited = 0;
+      }
+      else
+      {
+        this->DirectionPending = false;
+        edited = rep->SetSymmetryDirection(this->DirectionStart[0], this->DirectionStart[1],
+          this->LastPointer[0], this->LastPointer[1]);
+      }
+      break;
+    case Act::EstimateDirection:
+      edited = rep->ClearSymmetryDirection();
+      break;
+    case Act::AngleDown:
+    case Act::AngleUp:
     {
-      this->DirectionPending = false;
-      edited = rep->SetSymmetryDirection(this->DirectionStart[0], this->DirectionStart[1],
-        this->LastPointer[0], this->LastPointer[1]);
+      const double now = rep->GetPlaneAngle() > 0 ? rep->GetPlaneAngle() : 45.0;
+      const double step = row->Action == Act::AngleDown ? -1 : 1;
+      edited = rep->SetPlaneAngle(std::min(89.0, std::max(1.0, now + step)));
+      break;
     }
-  }
-  else if (key == "D")
-  {
-    edited = rep->ClearSymmetryDirection();
-  }
-  else if (key == "bracketleft" || key == "bracketright")
-  {
-    const double now = rep->GetPlaneAngle() > 0 ? rep->GetPlaneAngle() : 45.0;
-    const double next = std::min(89.0, std::max(1.0, now + (key == "bracketleft" ? -1 : 1)));
-    edited = rep->SetPlaneAngle(next);
-  }
-  else if (key == "x" || key == "Delete" || key == "BackSpace")
-  {
-    edited = rep->DeleteSelection();
-  }
-  else if (key == "z")
-  {
-    edited = rep->Undo();
-  }
-  else if (key == "y" || key == "Z")
-  {
-    edited = rep->Redo();
-  }
-  else if (key == "Escape")
-  {
-    rep->ClearSelection();
-    this->DirectionPending = false;
-    edited = 0;
+    case Act::Delete:
+      edited = rep->DeleteSelection();
+      break;
+    case Act::Undo:
+      edited = rep->Undo();
+      break;
+    case Act::Redo:
+      edited = rep->Redo();
+      break;
+    case Act::ClearSelection:
+      rep->ClearSelection();
+      this->DirectionPending = false;
+      rep->SetStatusText("Selection cleared.");
+      edited = 0;
+      break;
   }
   if (edited < 0)
   {

@@ -19,12 +19,14 @@
  *   traced again from all its clicks, one edge: the scene's `seeds`);
  * - `w`: draw a curve point by point instead (each click a point; Return ends it, Shift+Return
  *   or `k` closes it, BackSpace removes the last point, Esc or `w` cancels);
- * - keys: see vtkMonocleTraceRepresentation::GetHelpText() (shown with `h`): l limb, c
- *   cross-section, p symmetric pair, s surface, v curved surface, b side surface (parallel to the
- *   symmetry plane), u unlabel, n new part, a attach,
- *   f flip depth, d direction (two presses), D estimated direction, [ ] plane angle, x / Delete /
- *   BackSpace delete, z / Ctrl+Z undo, y / Ctrl+Y / Z redo, Esc clear selection. Other keys and
- *   keys with Ctrl (but Ctrl+Z, Ctrl+Y) go on to the application.
+ * - keys: the key table (GetNumberOfKeys, GetKeySyms, GetKeyControl, GetKeyWhileDrawing,
+ *   GetKeyName, GetKeyHelp) — one table that both ProcessKey dispatches on and GetHelpText
+ *   lists, so the help names every key the widget acts on: l limb, c cross-section, p symmetric
+ *   pair, s surface, v curved surface, b side surface (parallel to the symmetry plane), u
+ *   unlabel, n new part, a attach, f flip depth, d direction (two presses), D estimated
+ *   direction, [ ] plane angle, x / Delete / BackSpace delete, z / Ctrl+Z undo, y / Ctrl+Y / Z
+ *   redo, Esc clear selection, h help. Other keys and keys with Ctrl (but Ctrl+Z, Ctrl+Y) go on
+ *   to the application.
  *
  * Events: InteractionEvent on every change (preview, selection, edit); EndInteractionEvent after
  * every edit of the scene (added, labelled, deleted, undone, …) — the moment to save or
@@ -36,6 +38,8 @@
 
 #include "MonocleWidgetsModule.h" // for export macro
 #include "vtkAbstractWidget.h"
+
+#include <string> // for GetKeyTableHelp
 
 class vtkMonocleTraceRepresentation;
 
@@ -52,6 +56,23 @@ public:
 
   /// Runs a key as if typed (the key symbol, e.g. "l", "Delete"): 1 when the widget used it.
   int ProcessKey(const char* keySym, bool control = false);
+
+  ///@{
+  /// The key table: row i acts on the key symbols GetKeySyms(i) (space-separated X key symbols,
+  /// e.g. "x Delete BackSpace"), with Ctrl held when GetKeyControl(i); GetKeyWhileDrawing(i) is
+  /// 0 when the row acts while no curve is being drawn point by point (`w`), 1 only while one
+  /// is, 2 both. GetKeyName is how the help writes the keys ("x, Delete"), GetKeyHelp what they
+  /// do.
+  static int GetNumberOfKeys();
+  static const char* GetKeySyms(int row);
+  static bool GetKeyControl(int row);
+  static int GetKeyWhileDrawing(int row);
+  static const char* GetKeyName(int row);
+  static const char* GetKeyHelp(int row);
+  /// The key table as help text, two columns: what vtkMonocleTraceRepresentation::GetHelpText
+  /// shows (an application appends its own keys: SetHelpText).
+  static std::string GetKeyTableHelp();
+  ///@}
 
 protected:
   vtkMonocleTraceWidget();

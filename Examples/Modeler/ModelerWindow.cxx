@@ -9,7 +9,17 @@
 // autosave), Ctrl+E exports SCENE.gltf, SCENE.obj and SCENE.ply beside it, a file dropped on the
 // window is opened. Opening a photo edits PHOTO_STEM.monocle.json beside it (opened if it exists).
 // The slider sets §4.2's plane angle α; `f` flips the depth of the selected curves' parts
-// (§4.1.2's ellipse sign); `q` quits (the autosave keeps the work).
+// (§4.1.2's ellipse sign); `q` quits (the autosave keeps the work; with unsaved edits the
+// first `q` says where they are kept, the second quits), `r` frames the model again.
+//
+// Keys: only Monocle's act — the widget's key table (vtkMonocleTraceWidget) and the window's
+// (WindowKeys below), both listed by the help (`h`, drawn over the model view so that the photo
+// stays visible); VTK's interactor-style keys (3 stereo, e exit, w/s wireframe, p pick, f fly,
+// r reset, …) are switched off; any other key says "h shows the keys".
+//
+// Frames: a frame draws the model view only when something in it changed (its camera, the
+// model, its texts, the slider); a hover over the photo redraws the photo view alone (VTK 9.1
+// keeps the other view's pixels in its render framebuffer).
 #include "ModelerWindow.h"
 
 #include "vtkMonocleModelWriter.h"
@@ -24,6 +34,7 @@
 #include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
+#include "vtkIdList.h"
 #include "vtkImageActor.h"
 #include "vtkImageData.h"
 #include "vtkImageMapper3D.h"
@@ -32,6 +43,7 @@
 #include "vtkInteractorEventRecorder.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -49,6 +61,7 @@
 #include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -103,6 +116,89 @@ std::string SceneStem(const std::string& scene)
   return scene;
 }
 
+/// Trackball camera without VTK's keys (3 stereo, e exit, w wireframe, r reset, …): the window
+/// acts only on Monocle's keys.
+class MonocleStyle : public vtkInteractorStyleTrackballCamera
+{
+public:
+  static MonocleStyle* New();
+  vtkTypeMacro(MonocleStyle, vtkInteractorStyleTrackballCamera);
+  void OnChar() override {}
+  void OnKeyPress() override {}
+  void OnKeyRelease() override {}
+};
+vtkStandardNewMacro(MonocleStyle);
+
+/// The window's own keys (the widget's are vtkMonocleTraceWidget's table); mouse rows have no
+/// key symbols and are listed in the help only.
+enum class WindowAct
+{
+  Save,
+  Export,
+  Frame,
+  Quit,
+  None
+};
+struct WindowKey
+{
+  WindowAct Action;
+  const char* Syms;
+  bool Control;
+  const char* Name;
+  const char* Help;
+};
+const WindowKey WindowKeys[] = {
+  { WindowAct::Save, "s S", true, "Ctrl+S", "save the scene" },
+  { WindowAct::Export, "e E", true, "Ctrl+E", "export .gltf .obj .ply" },
+  { WindowAct::Frame, "r", false, "r", "frame the model again" },
+  { WindowAct::Quit, "q", false, "q", "quit (edits are autosaved)" },
+  { WindowAct::None, "", false, "drag", "turn model (Shift: pan)" },
+  { WindowAct::None, "", false, "wheel", "zoom the view under it" },
+  { WindowAct::None, "", false, "middle", "drag: pan the view" },
+  { WindowAct::None, "", false, "slider", "plane angle (4.2)" },
+};
+
+bool HasSym(const char* syms, const std::string& key)
+{
+  return (std::string(" ") + syms + " ").find(" " + key + " ") != std::string::npos;
+}
+
+std::string WindowHelp()
+{
+  std::string text = vtkMonocleTraceRepresentation::GetHelpText();
+  text += "\nWindow:\n";
+  std::vector<std::string> cells;
+  for (const WindowKey& k : WindowKeys)
+  {
+    std::string cell = k.Name;
+    cell.resize(std::max<std::size_t>(cell.size() + 1, 10), ' ');
+    cells.push_back(cell + k.Help);
+  }
+  for (std::size_t i = 0; i < cells.size(); i += 2)
+  {
+    std::string line = "  " + cells[i];
+    if (i + 1 < cells.size())
+    {
+      line.resize(std::max<std::size_t>(line.size() + 1, 38), ' ');
+      line += cells[i + 1];
+    }
+    text += line + (i + 2 < cells.size() ? "\n" : "");
+  }
+  return text;
+}
+
+/// A message on one line (a scene's reader may give several), without VTK class names.
+std::string OneLine(const std::string& text)
+{
+  std::string out = vtkMonocleSceneReconstruction::PlainMessage(text);
+  for (char& c : out)
+  {
+    c = c == '\n' ? ';' : c;
+  }
+  return out;
+}
+} // namespace
+
 class ModelerWindow
 {
 public:
@@ -113,10 +209,79 @@ public:
 
   int Run()
   {
+    if (!this->Setup())
+    {
+      return 1;
+    }
+    const bool offscreen = !this->Options.Screenshot.empty();
+    if (!this->Options.Record.empty())
+    {
+      this->Recorder->SetInteractor(this->Interactor);
+      this->Recorder->SetFileName(this->Options.Record.c_str());
+      this->Recorder->On();
+      this->Recorder->Record();
+    }
+    if (!this->Options.Play.empty())
+    {
+      if (!Exists(this->Options.Play))
+      {
+        std::cerr << "monocle-modeler: no event log " << this->Options.Play << "\n";
+        return 1;
+      }
+      vtkNew<vtkInteractorEventRecorder> player;
+      player->SetInteractor(this->Interactor);
+      player->SetFileName(this->Options.Play.c_str());
+      player->Play();
+      player->Off();
+    }
+    if (offscreen)
+    {
+      this->Window->Render();
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(this->Window);
+      grab->ReadFrontBufferOff();
+      grab->Update();
+      vtkNew<vtkPNGWriter> png;
+      png->SetFileName(this->Options.Screenshot.c_str());
+      png->SetInputConnection(grab->GetOutputPort());
+      png->Write();
+      std::string status = this->Trace->GetStatusText();
+      std::replace(status.begin(), status.end(), '\n', ' ');
+      std::cerr << "monocle-modeler: " << this->Trace->GetNumberOfCurves() << " curves, model "
+                << this->Model->GetNumberOfPolys() << " polygons; " << status << "\n"
+                << "monocle-modeler: model " << (this->ModelInView() ? "in view" : "not in view")
+                << ", stereo " << (this->Window->GetStereoRender() ? "on" : "off") << ", style "
+                << this->Interactor->GetInteractorStyle()->GetClassName() << ", "
+                << this->Trace->GetNumberOfFailedCurves() << " curves marked failed, help "
+                << (this->Trace->GetHelpVisibility() ? "shown" : "hidden") << "\n"
+                << "monocle-modeler: model info: " << this->ModelInfo->GetInput() << "\n";
+      return png->GetErrorCode() == 0 ? 0 : 1;
+    }
+    this->Interactor->Start();
+    if (!this->Options.Record.empty())
+    {
+      this->Recorder->Stop();
+    }
+    if (this->Dirty)
+    {
+      std::cerr << "monocle-modeler: the unsaved edits are kept in " << this->Autosave
+                << "; opening " << this->SceneFile
+                << " again restores them (Ctrl+S there saves them into the scene)\n";
+    }
+    return 0;
+  }
+
+  vtkRenderWindowInteractor* GetInteractor() { return this->Interactor; }
+  int GetModelFrames() const { return this->ModelFrames; }
+  const std::string& GetError() const { return this->OpenError; }
+
+  /// Everything but the event loop: false (and the error printed) when the input cannot open.
+  bool Setup()
+  {
     this->Window->SetSize(this->Options.Width, this->Options.Height);
     this->Window->SetWindowName("Monocle Modeler");
     this->Window->SetMultiSamples(0);
-    const bool offscreen = !this->Options.Screenshot.empty();
+    const bool offscreen = !this->Options.Screenshot.empty() || this->Options.Offscreen;
     this->Window->SetOffScreenRendering(offscreen ? 1 : 0);
     this->PhotoView->SetViewport(0, 0, 0.5, 1);
     this->ModelView->SetViewport(0.5, 0, 1, 1);
@@ -141,19 +306,26 @@ public:
     {
       text->GetTextProperty()->SetFontSize(14);
       text->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
+      text->GetTextProperty()->SetBackgroundColor(0, 0, 0);
+      text->GetTextProperty()->SetBackgroundOpacity(0.45);
       text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
       this->ModelView->AddViewProp(text);
     }
     this->Title->SetPosition(0.02, 0.97);
     this->Title->GetTextProperty()->SetVerticalJustificationToTop();
     this->ModelInfo->SetPosition(0.02, 0.16);
+    // the help over the model view, not over the photo being traced
+    this->Trace->SetShownHelpText(WindowHelp());
+    this->Trace->SetHelpRenderer(this->ModelView);
 
     this->Widget->SetInteractor(this->Interactor);
     this->Widget->SetDefaultRenderer(this->PhotoView);
     this->Widget->SetRepresentation(this->Trace);
     this->Observe(this->Widget, vtkCommand::EndInteractionEvent, &ModelerWindow::OnEdit);
-    this->Observe(this->Interactor, vtkCommand::KeyPressEvent, &ModelerWindow::OnKey, 1.0f);
-    this->Observe(this->Interactor, vtkCommand::CharEvent, &ModelerWindow::OnChar, 1.0f);
+    // after the widgets (0.5): a key the trace widget used does not come here
+    this->Observe(this->Interactor, vtkCommand::CharEvent, &ModelerWindow::OnChar, 0.25f);
+    this->Observe(this->Window, vtkCommand::StartEvent, &ModelerWindow::OnRenderStart);
+    this->Reconstruction->KeepPartialModelOn();
     this->Observe(this->Interactor, vtkCommand::DropFilesEvent, &ModelerWindow::OnDrop);
     this->Observe(this->Reconstruction, vtkCommand::ErrorEvent, &ModelerWindow::OnError);
     vtkNew<vtkCallbackCommand> ignore; // the executive repeats the filter's message
@@ -183,55 +355,15 @@ public:
     this->Interactor->Initialize();
     if (!this->Open(this->Options.Input))
     {
-      std::cerr << "monocle-modeler: " << this->Trace->GetStatusText() << "\n";
-      return 1;
+      this->OpenError = OneLine(this->Trace->GetStatusText());
+      std::cerr << "monocle-modeler: " << this->OpenError << "\n";
+      return false;
     }
     this->Widget->On();
     this->Slider->SetCurrentRenderer(this->ModelView);
     this->Slider->On();
-    if (!this->Options.Record.empty())
-    {
-      this->Recorder->SetInteractor(this->Interactor);
-      this->Recorder->SetFileName(this->Options.Record.c_str());
-      this->Recorder->On();
-      this->Recorder->Record();
-    }
     this->Window->Render();
-    if (!this->Options.Play.empty())
-    {
-      if (!Exists(this->Options.Play))
-      {
-        std::cerr << "monocle-modeler: no event log " << this->Options.Play << "\n";
-        return 1;
-      }
-      vtkNew<vtkInteractorEventRecorder> player;
-      player->SetInteractor(this->Interactor);
-      player->SetFileName(this->Options.Play.c_str());
-      player->Play();
-      player->Off();
-    }
-    if (offscreen)
-    {
-      this->Window->Render();
-      vtkNew<vtkWindowToImageFilter> grab;
-      grab->SetInput(this->Window);
-      grab->ReadFrontBufferOff();
-      grab->Update();
-      vtkNew<vtkPNGWriter> png;
-      png->SetFileName(this->Options.Screenshot.c_str());
-      png->SetInputConnection(grab->GetOutputPort());
-      png->Write();
-      std::cerr << "monocle-modeler: " << this->Trace->GetNumberOfCurves() << " curves, model "
-                << this->Model->GetNumberOfPolys() << " polygons; " << this->Trace->GetStatusText()
-                << "\n";
-      return png->GetErrorCode() == 0 ? 0 : 1;
-    }
-    this->Interactor->Start();
-    if (!this->Options.Record.empty())
-    {
-      this->Recorder->Stop();
-    }
-    return 0;
+    return true;
   }
 
 private:
@@ -282,7 +414,8 @@ private:
     }
     if (load.empty() && photo.empty())
     {
-      this->Trace->SetStatusText("Cannot open " + scene + ": no such scene file");
+      this->Trace->SetStatusText("Cannot open " + scene +
+        ": no such scene file. Open a photo (PNG, JPEG) to start a new scene beside it.");
       return false;
     }
     // the photo, and the saliency parameters of the scene (its reader checks the photo)
@@ -299,7 +432,8 @@ private:
       reader->Update();
       if (!this->Errors.empty())
       {
-        this->Trace->SetStatusText("Cannot open " + load + ": " + this->Errors);
+        this->Trace->SetStatusText("Cannot open " + load + ": " + OneLine(this->Errors) +
+          ". Fix the scene file (docs/scene-format.md), or open its photo to start again.");
         return false;
       }
       image = reader->GetPhotoOutput();
@@ -310,7 +444,8 @@ private:
       const std::string problem = vtkMonocleSceneReader::CheckPhotoFile(photo);
       if (!problem.empty()) // VTK's readers crash on a PNG cut short
       {
-        this->Trace->SetStatusText("Cannot open " + photo + ": " + problem);
+        this->Trace->SetStatusText(
+          "Cannot open " + photo + ": " + problem + ". Give a PNG or JPEG photo, or a scene.");
         return false;
       }
       vtkNew<vtkImageReader2Factory> factory;
@@ -318,8 +453,8 @@ private:
       png.TakeReference(factory->CreateImageReader2(photo.c_str()));
       if (!png)
       {
-        this->Trace->SetStatusText(
-          "Cannot open " + input + ": not a scene (.json) nor a photo VTK can read");
+        this->Trace->SetStatusText("Cannot open " + input +
+          ": not a scene (.json) nor a photo VTK can read. Give a PNG or JPEG photo, or a scene.");
         return false;
       }
       png->SetFileName(photo.c_str());
@@ -327,7 +462,8 @@ private:
       image = png->GetOutput();
       if (image->GetNumberOfPoints() == 0)
       {
-        this->Trace->SetStatusText("Cannot read the photo " + photo + ".");
+        this->Trace->SetStatusText(
+          "Cannot read the photo " + photo + ". Give a PNG or JPEG photo, or a scene.");
         return false;
       }
     }
@@ -348,14 +484,18 @@ private:
                                  : this->Trace->LoadScene(load.c_str()) != 0;
     if (!ok)
     {
+      this->Trace->SetStatusText(
+        std::string(this->Trace->GetStatusText()) + ". Fix the scene file, or open its photo.");
       return false;
     }
     this->Dirty = this->Restored;
+    this->QuitAsked = false;
     this->Loaded = load;
     this->FirstModel = true;
     this->Reconstruct();
     this->Trace->SetStatusText(this->Restored
-        ? "Restored the unsaved edits of the last session from " + autosave +
+        ? "Restored the unsaved edits of the last session from " +
+          autosave.substr(autosave.find_last_of('/') + 1) +
           " (Ctrl+S saves them). Press h for help."
         : "Opened " + (load.empty() ? photo : load) + ". Press h for help.");
     this->UpdateTitle();
@@ -383,7 +523,7 @@ private:
     const std::string name = this->SceneFile.substr(this->SceneFile.find_last_of('/') + 1);
     this->Window->SetWindowName(("Monocle Modeler - " + name + (this->Dirty ? " *" : "")).c_str());
     this->Title->SetInput(("3-D model  " + name + (this->Dirty ? " (unsaved)" : "") +
-      "\ndrag: turn, wheel: zoom; Ctrl+S save, Ctrl+E export")
+      "\ndrag: turn, wheel: zoom, r: frame; h: all keys")
                             .c_str());
   }
 
@@ -411,6 +551,8 @@ private:
     const bool ok = this->Reconstruction->GetExecutive()->Update() == 1 && this->Errors.empty();
     const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const int height = this->PhotoImage ? this->PhotoImage->GetDimensions()[1] : 0;
+    vtkNew<vtkIdList> failed;
     if (ok)
     {
       this->Model->ShallowCopy(this->Reconstruction->GetModelOutput());
@@ -421,37 +563,50 @@ private:
       {
         std::snprintf(info + std::strlen(info), sizeof(info) - std::strlen(info), ", %.0f ms", ms);
       }
-      this->ModelInfo->SetInput(info);
+      std::string text = info;
+      // what could not be built stays out of the model, its curves red on the photo
+      for (int i = 0; i < this->Reconstruction->GetNumberOfOmissions(); ++i)
+      {
+        vtkNew<vtkIdList> ids;
+        this->Reconstruction->GetOmissionCurveIds(i, ids);
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+        {
+          failed->InsertUniqueId(ids->GetId(k));
+        }
+        std::string message = vtkMonocleTraceRepresentation::SceneFrameText(
+          this->Reconstruction->GetOmissionMessage(i), height);
+        message[0] = char(std::toupper(message[0]));
+        text += "\n" + Wrap("Left out (red on the photo): " + message, 70);
+      }
+      this->ModelInfo->SetInput(text.c_str());
+      this->ModelActor->SetVisibility(1); // before framing: ResetCamera frames visible props
       double bounds[6];
       this->Model->GetBounds(bounds);
       if (this->FirstModel)
       {
-        this->ModelView->ResetCamera();
+        this->ModelView->ResetCamera(bounds);
         this->ModelView->GetActiveCamera()->Azimuth(30);
         this->ModelView->GetActiveCamera()->Elevation(15);
         this->ModelView->GetActiveCamera()->OrthogonalizeViewUp();
-        this->ModelView->ResetCamera();
+        this->ModelView->ResetCamera(bounds);
         this->FirstModel = false;
       }
-      else if (Elsewhere(bounds, this->ModelBounds))
+      else if (Elsewhere(bounds, this->ModelBounds) || !this->ModelInView())
       {
-        // the model moved out of the view or changed size by far (a first model of a few
-        // polygons, then the real one): frame it again, keeping the person's view direction
-        this->ModelView->ResetCamera();
+        // the model left the view or changed size by far (a first model of a few polygons, then
+        // the real one; a new plane angle): frame it again, keeping the person's view direction
+        this->ModelView->ResetCamera(bounds);
       }
       std::copy(bounds, bounds + 6, this->ModelBounds);
     }
     else
     {
       this->Model->Initialize();
-      std::string message = this->Errors;
-      const auto colon = message.find(": ");
-      if (message.rfind("vtkMonocleSceneReconstruction", 0) == 0 && colon != std::string::npos)
-      {
-        message = message.substr(colon + 2);
-      }
+      const std::string message = vtkMonocleTraceRepresentation::SceneFrameText(
+        vtkMonocleSceneReconstruction::PlainMessage(this->Errors), height);
       this->ModelInfo->SetInput(("No model yet:\n" + Wrap(message, 70)).c_str());
     }
+    this->Trace->SetFailedCurveIds(failed);
     this->ModelActor->SetVisibility(ok ? 1 : 0);
     this->SliderRep->SetValue(this->Trace->GetPlaneAngle() > 0 ? this->Trace->GetPlaneAngle() : 45);
   }
@@ -496,36 +651,6 @@ private:
     }
   }
 
-  void OnKey(void*)
-  {
-    if (!this->Interactor->GetControlKey() || !this->Interactor->GetKeySym())
-    {
-      return;
-    }
-    const std::string key = this->Interactor->GetKeySym();
-    if (key == "s" || key == "S")
-    {
-      if (this->Trace->SaveScene(this->SceneFile.c_str()))
-      {
-        ::unlink(this->Autosave.c_str());
-        this->Dirty = false;
-        this->Loaded = this->SceneFile;
-        this->Trace->SetStatusText("Saved " + this->SceneFile + ".");
-      }
-    }
-    else if (key == "e" || key == "E")
-    {
-      this->Export();
-    }
-    else
-    {
-      return;
-    }
-    this->UpdateTitle();
-    this->Window->Render();
-    this->Current->SetAbortFlag(1);
-  }
-
   void Export()
   {
     if (this->Model->GetNumberOfPolys() == 0)
@@ -553,14 +678,132 @@ private:
     this->Trace->SetStatusText("Exported " + written + ".");
   }
 
+  void Save()
+  {
+    if (this->Trace->SaveScene(this->SceneFile.c_str()))
+    {
+      ::unlink(this->Autosave.c_str());
+      this->Dirty = false;
+      this->Loaded = this->SceneFile;
+      this->Trace->SetStatusText("Saved " + this->SceneFile + ".");
+    }
+  }
+
+  /// A key the trace widget did not use: the window's (WindowKeys), or "h shows the keys".
   void OnChar(void*)
   {
-    // VTK's styles quit on `e` too: only `q` quits here (the autosave keeps the work)
-    const char code = this->Interactor->GetKeyCode();
-    if (code == 'e' || code == 'E')
+    const char* sym = this->Interactor->GetKeySym();
+    const std::string key = sym ? sym : "";
+    const bool control = this->Interactor->GetControlKey() != 0;
+    for (const char* modifier : { "Shift", "Control", "Alt", "Meta", "Super", "Caps_Lock",
+           "Num_Lock", "ISO_", "Hyper", "Mode_switch" })
     {
-      this->Current->SetAbortFlag(1);
+      if (key.empty() || key.rfind(modifier, 0) == 0)
+      {
+        return; // a modifier alone is no key
+      }
     }
+    this->Current->SetAbortFlag(1);
+    WindowAct act = WindowAct::None;
+    for (const WindowKey& k : WindowKeys)
+    {
+      if (*k.Syms && k.Control == control && HasSym(k.Syms, key))
+      {
+        act = k.Action;
+      }
+    }
+    if (act != WindowAct::Quit)
+    {
+      this->QuitAsked = false;
+    }
+    switch (act)
+    {
+      case WindowAct::Save:
+        this->Save();
+        break;
+      case WindowAct::Export:
+        this->Export();
+        break;
+      case WindowAct::Frame:
+        if (this->ModelActor->GetVisibility())
+        {
+          this->ModelView->ResetCamera(this->ModelBounds);
+          this->Trace->SetStatusText("The model is framed again.");
+        }
+        else
+        {
+          this->Trace->SetStatusText("No model to frame yet.");
+        }
+        break;
+      case WindowAct::Quit:
+        if (this->Dirty && !this->QuitAsked)
+        {
+          this->QuitAsked = true;
+          this->Trace->SetStatusText("Unsaved edits: they are kept in " + this->Autosave +
+            " and come back when the scene is opened again. Press q again to quit, Ctrl+S to "
+            "save first.");
+          break;
+        }
+        this->Interactor->TerminateApp();
+        return;
+      case WindowAct::None:
+      {
+        const std::string shown = (control ? "Ctrl+" : "") + key;
+        this->Trace->SetStatusText("The key " + shown + " does nothing here: h shows the keys.");
+        break;
+      }
+    }
+    this->UpdateTitle();
+    this->Window->Render();
+  }
+
+  /// Draws the model view only when something in it changed (see the top of this file).
+  void OnRenderStart(void*)
+  {
+    vtkMTimeType t = this->ModelView->GetMTime();
+    for (vtkObject* o : std::initializer_list<vtkObject*>{ this->ModelView->GetActiveCamera(),
+           this->ModelActor, this->ModelActor->GetProperty(), this->Model, this->Texture,
+           this->ModelInfo, this->Title, this->SliderRep })
+    {
+      t = std::max(t, o->GetMTime());
+    }
+    const int* size = this->Window->GetSize();
+    const int help = this->Trace->GetHelpVisibility() ? 1 : 0;
+    const bool draw = this->ModelFrames == 0 || t != this->ModelDrawn ||
+      size[0] != this->DrawnSize[0] || size[1] != this->DrawnSize[1] || help != this->DrawnHelp;
+    this->ModelView->SetDraw(draw ? 1 : 0);
+    if (draw)
+    {
+      this->ModelDrawn = t;
+      this->DrawnSize[0] = size[0];
+      this->DrawnSize[1] = size[1];
+      this->DrawnHelp = help;
+      ++this->ModelFrames;
+    }
+  }
+
+  /// Every corner of the model's box inside the model view.
+  bool ModelInView()
+  {
+    if (!this->ModelActor->GetVisibility() || this->Model->GetNumberOfPoints() == 0)
+    {
+      return false;
+    }
+    double b[6];
+    this->Model->GetBounds(b);
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      this->ModelView->SetWorldPoint(
+        b[corner & 1 ? 1 : 0], b[corner & 2 ? 3 : 2], b[corner & 4 ? 5 : 4], 1.0);
+      this->ModelView->WorldToView();
+      double v[3];
+      this->ModelView->GetViewPoint(v);
+      if (std::fabs(v[0]) > 1.0 || std::fabs(v[1]) > 1.0)
+      {
+        return false;
+      }
+    }
+    return true;
   }
 
   void OnDrop(void* data)
@@ -578,7 +821,11 @@ private:
 
   ModelerWindowOptions Options;
   std::string SceneFile, Autosave, Loaded, Errors;
-  bool Dirty = false, Restored = false, FirstModel = true;
+  bool Dirty = false, Restored = false, FirstModel = true, QuitAsked = false;
+  std::string OpenError;
+  int ModelFrames = 0, DrawnHelp = 0;
+  int DrawnSize[2] = { 0, 0 };
+  vtkMTimeType ModelDrawn = 0;
   double ModelBounds[6] = { 0, -1, 0, -1, 0, -1 }; // the last model's, to see when it moved away
   // true when box a is disjoint from box b or its diagonal is over 3 times larger or smaller
   static bool Elsewhere(const double a[6], const double b[6])
@@ -596,7 +843,7 @@ private:
   vtkSmartPointer<vtkImageData> PhotoImage;
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkRenderWindowInteractor> Interactor;
-  vtkNew<vtkInteractorStyleTrackballCamera> Style;
+  vtkNew<MonocleStyle> Style;
   vtkNew<vtkRenderer> PhotoView, ModelView;
   vtkNew<vtkImageActor> Photo;
   vtkNew<vtkMonocleTraceWidget> Widget;
@@ -613,10 +860,63 @@ private:
   std::vector<vtkSmartPointer<vtkCallbackCommand>> Commands;
   vtkCallbackCommand* Current = nullptr;
 };
-} // namespace
 
 int RunModelerWindow(const ModelerWindowOptions& options)
 {
   ModelerWindow window(options);
   return window.Run();
+}
+
+ModelerWindow* OpenModelerWindow(const ModelerWindowOptions& options, std::string* error)
+{
+  auto* window = new ModelerWindow(options);
+  if (!window->Setup())
+  {
+    if (error)
+    {
+      *error = window->GetError();
+    }
+    delete window;
+    return nullptr;
+  }
+  return window;
+}
+
+void CloseModelerWindow(ModelerWindow* window)
+{
+  delete window;
+}
+
+vtkRenderWindowInteractor* GetModelerWindowInteractor(ModelerWindow* window)
+{
+  return window ? window->GetInteractor() : nullptr;
+}
+
+int GetModelerWindowModelFrames(ModelerWindow* window)
+{
+  return window ? window->GetModelFrames() : 0;
+}
+
+std::string GetModelerWindowHelp()
+{
+  return WindowHelp();
+}
+
+std::string GetModelerWindowKeyTable()
+{
+  std::string table;
+  for (int i = 0; i < vtkMonocleTraceWidget::GetNumberOfKeys(); ++i)
+  {
+    table += std::string(vtkMonocleTraceWidget::GetKeySyms(i)) + "\t" +
+      (vtkMonocleTraceWidget::GetKeyControl(i) ? "ctrl" : "-") + "\t" +
+      vtkMonocleTraceWidget::GetKeyName(i) + "\n";
+  }
+  for (const WindowKey& k : WindowKeys)
+  {
+    if (*k.Syms)
+    {
+      table += std::string(k.Syms) + "\t" + (k.Control ? "ctrl" : "-") + "\t" + k.Name + "\n";
+    }
+  }
+  return table;
 }

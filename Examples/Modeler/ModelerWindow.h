@@ -15,10 +15,29 @@ struct ModelerWindowOptions
   std::string Screenshot; ///< save the window as PNG (after Play) and exit, offscreen
   int Width = 1200, Height = 500;
   int Threads = 0;
+  bool Offscreen = false; ///< render offscreen (Screenshot implies it)
 };
 
 /// Runs the window; the process exit code (0, or 1 with a message when the input cannot be
 /// opened).
 int RunModelerWindow(const ModelerWindowOptions& options);
+
+class ModelerWindow;
+class vtkRenderWindowInteractor;
+
+/// The window opened on options.Input, drawn once, without its event loop (benchmarks and
+/// tests drive it through the interactor): nullptr, with `error` saying why, when the input
+/// cannot be opened. CloseModelerWindow deletes it.
+ModelerWindow* OpenModelerWindow(const ModelerWindowOptions& options, std::string* error);
+void CloseModelerWindow(ModelerWindow* window);
+vtkRenderWindowInteractor* GetModelerWindowInteractor(ModelerWindow* window);
+/// Frames that drew the model view (a frame that changed only the photo view does not).
+int GetModelerWindowModelFrames(ModelerWindow* window);
+
+/// The help the window shows with `h`: the widget's key table and the window's own keys.
+std::string GetModelerWindowHelp();
+/// Every key the window acts on, one per line: "KEYSYMS<TAB>ctrl|-<TAB>NAME" (the widget's
+/// table, then the window's), what the help is built from.
+std::string GetModelerWindowKeyTable();
 
 #endif

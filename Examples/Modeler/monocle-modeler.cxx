@@ -9,6 +9,7 @@
 // the tracing widget beside the model, rebuilt after every edit, autosaved. --play replays an
 // event log (vtkInteractorEventRecorder) after loading, --record writes one of the session,
 // --window-screenshot saves the window (offscreen) and exits: for tests and documentation.
+// --keys prints the window's key table (every key it acts on), --keys-help the help it shows.
 //
 // The main job, headless: the scene file (docs/scene-format.md) drives the whole pipeline —
 // saliency (§2.1) → tracing of the clicks (§2.2–2.3) → NURBS curves (§3) → generalized
@@ -74,7 +75,8 @@ int Usage(const std::string& why)
                "       [--size WxH] [--threads N] [--quiet] [--verbose]\n"
                "   or: monocle-modeler PHOTO_OR_SCENE [--size WxH] [--threads N]\n"
                "       [--play LOG] [--record LOG] [--window-screenshot WINDOW.png]\n"
-               "       (the Modeler window: press h in it for the keys)\n";
+               "       (the Modeler window: press h in it for the keys)\n"
+               "   or: monocle-modeler --keys | --keys-help   (the window's key table, its help)\n";
   return 2;
 }
 
@@ -335,6 +337,12 @@ int main(int argc, char* argv[])
     else if (a == "--verbose")
     {
       verbose = true;
+    }
+    else if (a == "--keys" || a == "--keys-help")
+    {
+      // the Modeler window's key table, or the help it shows with h (the tests compare them)
+      std::cout << (a == "--keys" ? GetModelerWindowKeyTable() : GetModelerWindowHelp() + "\n");
+      return 0;
     }
     else if (a == "--help" || a == "-h")
     {
