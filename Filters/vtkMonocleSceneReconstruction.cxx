@@ -653,10 +653,13 @@ std::string vtkMonocleSceneReconstruction::PlainMessage(const std::string& messa
     const char* Plain;
   };
   static const Rule rules[] = {
+    { R"(surface ([0-9]+) has 0 points of known depth, not three off one line[^\n]*)",
+      "surface $1 needs a symmetric pair: none of its curves has a visible mirror image (select "
+      "two mirror-image curves on its edge and press p)" },
     { R"(surface ([0-9]+) has ([0-9]+) points of known depth, not three off one line[^\n]*)",
       "surface $1 needs one more symmetric pair: its known points lie on one line (select two "
       "mirror-image curves on its edge and press p)" },
-    { R"(surface ([0-9]+) has ([0-9]+) points of known depth, not six spread out[^\n]*)",
+    { R"(surface ([0-9]+) has [0-9]+ points of known depth, not six spread out[^\n]*)",
       "curved surface $1 needs more symmetric pairs spread over it (select two mirror-image "
       "curves and press p)" },
     { R"(surface ([0-9]+) \(parallel to the symmetry plane\) has no point of known depth[^\n]*)",

@@ -585,9 +585,9 @@ vtkMonocleTraceRepresentation::vtkMonocleTraceRepresentation()
   Internals& impl = *this->Impl;
   const double white[3] = { 1, 1, 1 }, yellow[3] = { 1, 0.9, 0.1 }, red[3] = { 1, 0.15, 0.1 };
   const double dark[3] = { 0.05, 0.05, 0.08 };
-  impl.FailedActor = OverlayActor(impl.FailedData, red, 9, false);
-  impl.FailedActor->GetProperty()->SetOpacity(0.75);
-  impl.SelectionActor = OverlayActor(impl.SelectionData, yellow, 7);
+  impl.FailedActor = OverlayActor(impl.FailedData, red, 11, false);
+  impl.FailedActor->GetProperty()->SetOpacity(0.9);
+  impl.SelectionActor = OverlayActor(impl.SelectionData, yellow, 9);
   impl.CurvesOutline = OverlayActor(impl.CurvesData, dark, 4.5, false);
   impl.CurvesOutline->GetProperty()->SetOpacity(0.8);
   impl.CurvesActor = OverlayActor(impl.CurvesData, white, 2.5);

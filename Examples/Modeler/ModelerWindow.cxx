@@ -330,6 +330,8 @@ public:
     this->Observe(this->Reconstruction, vtkCommand::ErrorEvent, &ModelerWindow::OnError);
     vtkNew<vtkCallbackCommand> ignore; // the executive repeats the filter's message
     this->Reconstruction->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, ignore);
+    // warnings (what is left out, a click the tracer refused) are said in the window
+    this->Observe(this->Reconstruction, vtkCommand::WarningEvent, &ModelerWindow::OnWarning);
     this->Reconstruction->SetNumberOfThreads(this->Options.Threads);
 
     // §4.2's plane angle α
@@ -545,6 +547,7 @@ private:
       return;
     }
     this->Errors.clear();
+    this->Warnings.clear();
     this->Reconstruction->SetFileName(file.c_str());
     this->Reconstruction->Modified();
     const auto start = std::chrono::steady_clock::now();
@@ -577,6 +580,17 @@ private:
           this->Reconstruction->GetOmissionMessage(i), height);
         message[0] = char(std::toupper(message[0]));
         text += "\n" + Wrap("Left out (red on the photo): " + message, 70);
+      }
+      for (const std::string& w : this->Warnings)
+      {
+        if (w.find("left out of the model") == std::string::npos)
+        {
+          text += "\n" +
+            Wrap("Note: " +
+                vtkMonocleTraceRepresentation::SceneFrameText(
+                  vtkMonocleSceneReconstruction::PlainMessage(w), height),
+              70);
+        }
       }
       this->ModelInfo->SetInput(text.c_str());
       this->ModelActor->SetVisibility(1); // before framing: ResetCamera frames visible props
@@ -634,6 +648,12 @@ private:
     this->Reconstruct();
     this->UpdateTitle();
     this->Window->Render();
+  }
+
+  void OnWarning(void* data)
+  {
+    this->Warnings.push_back(
+      vtkMonocleSceneReconstruction::ReadableMessage(static_cast<const char*>(data)));
   }
 
   void OnError(void* data)
@@ -823,6 +843,7 @@ private:
   std::string SceneFile, Autosave, Loaded, Errors;
   bool Dirty = false, Restored = false, FirstModel = true, QuitAsked = false;
   std::string OpenError;
+  std::vector<std::string> Warnings;
   int ModelFrames = 0, DrawnHelp = 0;
   int DrawnSize[2] = { 0, 0 };
   vtkMTimeType ModelDrawn = 0;

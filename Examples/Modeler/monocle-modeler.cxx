@@ -34,6 +34,7 @@
 #include "vtkMonocleModelWriter.h"
 #include "vtkMonocleSceneReader.h"
 #include "vtkMonocleSceneReconstruction.h"
+#include "vtkMonocleTraceRepresentation.h"
 
 #include "vtkActor.h"
 #include "vtkAlgorithm.h"
@@ -60,6 +61,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <unistd.h>
@@ -94,6 +96,15 @@ struct Monitor
   std::string Stage;
   std::string Errors;
   std::vector<std::string> Warnings;
+  // the photo's height once the scene is read (0 before): messages give points y down, as the
+  // scene file does (the tracer's are y up)
+  std::function<int()> PhotoHeight;
+
+  std::string Person(const std::string& text) const
+  {
+    const int height = this->PhotoHeight ? this->PhotoHeight() : 0;
+    return height > 0 ? vtkMonocleTraceRepresentation::SceneFrameText(text, height) : text;
+  }
 
   static void OnEvent(vtkObject*, unsigned long event, void* self, void* data)
   {
@@ -167,13 +178,14 @@ bool RunStage(Monitor& monitor, bool verbose, const char* name, F update)
   {
     for (const auto& w : monitor.Warnings)
     {
-      std::cerr << "monocle-modeler: " << name << ": warning: " << w << "\n";
+      std::cerr << "monocle-modeler: " << name << ": warning: " << monitor.Person(w) << "\n";
     }
   }
   if (!ok)
   {
     std::cerr << "monocle-modeler: " << name
-              << " failed: " << (monitor.Errors.empty() ? "(no message)" : monitor.Errors) << "\n";
+              << " failed: "
+              << (monitor.Errors.empty() ? "(no message)" : monitor.Person(monitor.Errors)) << "\n";
     return false;
   }
   if (verbose)
@@ -409,6 +421,11 @@ int main(int argc, char* argv[])
   reconstruction->SetFileName(scene.c_str());
   reconstruction->SetNumberOfThreads(threads);
   monitor.Watch(reconstruction);
+  monitor.PhotoHeight = [&]() -> int
+  {
+    vtkImageData* read = reconstruction->GetSceneReader()->GetPhotoOutput();
+    return read && read->GetNumberOfPoints() > 0 ? read->GetDimensions()[1] : 0;
+  };
   if (!RunStage(monitor, false, "reconstruction",
         [&] { return reconstruction->GetExecutive()->Update() == 1; }))
   {
