@@ -65,6 +65,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -325,6 +326,7 @@ public:
     // after the widgets (0.5): a key the trace widget used does not come here
     this->Observe(this->Interactor, vtkCommand::CharEvent, &ModelerWindow::OnChar, 0.25f);
     this->Observe(this->Window, vtkCommand::StartEvent, &ModelerWindow::OnRenderStart);
+    this->Observe(this->Window, vtkCommand::EndEvent, &ModelerWindow::OnRenderEnd);
     this->Reconstruction->KeepPartialModelOn();
     this->Observe(this->Interactor, vtkCommand::DropFilesEvent, &ModelerWindow::OnDrop);
     this->Observe(this->Reconstruction, vtkCommand::ErrorEvent, &ModelerWindow::OnError);
@@ -434,8 +436,11 @@ private:
       reader->Update();
       if (!this->Errors.empty())
       {
-        this->Trace->SetStatusText("Cannot open " + load + ": " + OneLine(this->Errors) +
-          ". Fix the scene file (docs/scene-format.md), or open its photo to start again.");
+        const std::string why = OneLine(this->Errors);
+        this->Trace->SetStatusText("Cannot open " + load + ": " + why +
+          (why.find("photo.path") != std::string::npos
+              ? ". Put the photo there, or fix photo.path in the scene file."
+              : ". Fix the scene file (docs/scene-format.md), or open its photo to start again."));
         return false;
       }
       image = reader->GetPhotoOutput();
@@ -777,8 +782,8 @@ private:
     this->Window->Render();
   }
 
-  /// Draws the model view only when something in it changed (see the top of this file).
-  void OnRenderStart(void*)
+  /// The latest modification time of what the model view shows.
+  vtkMTimeType ModelViewTime()
   {
     vtkMTimeType t = this->ModelView->GetMTime();
     for (vtkObject* o : std::initializer_list<vtkObject*>{ this->ModelView->GetActiveCamera(),
@@ -787,18 +792,37 @@ private:
     {
       t = std::max(t, o->GetMTime());
     }
+    return t;
+  }
+
+  /// Draws the model view only when something in it changed (see the top of this file).
+  void OnRenderStart(void*)
+  {
     const int* size = this->Window->GetSize();
     const int help = this->Trace->GetHelpVisibility() ? 1 : 0;
-    const bool draw = this->ModelFrames == 0 || t != this->ModelDrawn ||
+    const bool draw = this->ModelFrames == 0 || this->ModelViewTime() != this->ModelDrawn ||
       size[0] != this->DrawnSize[0] || size[1] != this->DrawnSize[1] || help != this->DrawnHelp;
     this->ModelView->SetDraw(draw ? 1 : 0);
-    if (draw)
+    if (!draw)
     {
-      this->ModelDrawn = t;
+      this->ModelDrawn = this->ModelViewTime(); // SetDraw itself modified the renderer
+    }
+    else
+    {
       this->DrawnSize[0] = size[0];
       this->DrawnSize[1] = size[1];
       this->DrawnHelp = help;
       ++this->ModelFrames;
+    }
+  }
+
+  /// After a frame that drew the model view: what it showed, with what the render itself
+  /// modified (the camera's clipping range, the renderer's aspect).
+  void OnRenderEnd(void*)
+  {
+    if (this->ModelView->GetDraw())
+    {
+      this->ModelDrawn = this->ModelViewTime();
     }
   }
 

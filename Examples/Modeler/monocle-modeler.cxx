@@ -183,8 +183,7 @@ bool RunStage(Monitor& monitor, bool verbose, const char* name, F update)
   }
   if (!ok)
   {
-    std::cerr << "monocle-modeler: " << name
-              << " failed: "
+    std::cerr << "monocle-modeler: " << name << " failed: "
               << (monitor.Errors.empty() ? "(no message)" : monitor.Person(monitor.Errors)) << "\n";
     return false;
   }

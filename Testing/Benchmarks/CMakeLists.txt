@@ -112,3 +112,19 @@ add_test(NAME Benchmarks.WholeEdges.OutlineFloors
 set_tests_properties(Benchmarks.WholeEdges.Floors Benchmarks.WholeEdges.CrossingFloors
   Benchmarks.WholeEdges.OutlineFloors PROPERTIES
   LABELS "benchmark" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# One hover update of the whole Modeler window, both views (issue 21: goal ≤ 16 ms); needs an X
+# server.
+add_executable(MonocleBenchmarkWindowHover BenchmarkWindowHover.cxx)
+target_link_libraries(MonocleBenchmarkWindowHover PRIVATE MonocleModelerWindow
+  VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::InteractionStyle benchmark::benchmark)
+target_compile_definitions(MonocleBenchmarkWindowHover PRIVATE
+  "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\"")
+vtk_module_autoinit(TARGETS MonocleBenchmarkWindowHover MODULES Monocle::Filters Monocle::Widgets
+  VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+monocle_set_warnings(MonocleBenchmarkWindowHover)
+add_test(NAME Benchmarks.WindowHover.Smoke
+  COMMAND MonocleBenchmarkWindowHover --benchmark_min_time=0.01)
+set_tests_properties(Benchmarks.WindowHover.Smoke PROPERTIES LABELS "benchmark;rendering"
+  TIMEOUT 300)
