@@ -507,3 +507,130 @@ TEST(SceneReconstruction, ThreadCountDoesNotChangeTheModel)
     }
   }
 }
+
+namespace
+{
+// `path`'s text with `insert` put right after the first `after`
+std::string WithInserted(
+  const std::string& path, const std::string& after, const std::string& insert)
+{
+  std::string text = monocle::ReadFile(path);
+  const auto at = text.find(after);
+  EXPECT_NE(at, std::string::npos) << after;
+  return at == std::string::npos ? text : text.insert(at + after.size(), insert);
+}
+
+// the whole pipeline on `scene`: the model's polygon count, -1 when the request failed
+vtkIdType Polygons(vtkMonocleSceneReconstruction* r, const std::string& scene, int* errors)
+{
+  *errors = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetClientData(errors);
+  count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  const unsigned long tag = r->AddObserver(vtkCommand::ErrorEvent, count);
+  vtkNew<vtkCallbackCommand> quiet;
+  const unsigned long warnings = r->AddObserver(vtkCommand::WarningEvent, quiet);
+  r->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  r->SetFileName(scene.c_str());
+  r->Modified();
+  const bool ok = r->GetExecutive()->Update() == 1;
+  r->RemoveObserver(tag);
+  r->RemoveObserver(warnings);
+  return ok && *errors == 0 ? r->GetModelOutput()->GetNumberOfPolys() : -1;
+}
+} // namespace
+
+// Issue 21: one failing surface must not empty the model. KeepPartialModel keeps the surfaces
+// that build; the failing one is an omission named in a person's words, with its curves.
+TEST(SceneReconstruction, KeepPartialModelLeavesOutAFailingSurface)
+{
+  const std::string folder = Folder();
+  monocle::WriteFileAtomically(
+    folder + "/blox.jpg", monocle::ReadFile(MONOCLE_DATA_DIR "/blox.jpg"));
+  const std::string good = folder + "/blox.monocle.json";
+  monocle::WriteFileAtomically(good, monocle::ReadFile(MONOCLE_DATA_DIR "/blox.monocle.json"));
+  // surface 3 of surface-labelled curves only: no point of its plane has a known depth
+  const std::string bad = folder + "/bad.monocle.json";
+  monocle::WriteFileAtomically(
+    bad, WithInserted(good, "\"surfaces\": [", R"({"id": 3, "curves": [4, 5, 6]}, )"));
+  vtkNew<vtkMonocleSceneReconstruction> r;
+  int errors = 0;
+  const vtkIdType whole = Polygons(r, good, &errors);
+  ASSERT_GT(whole, 0);
+  EXPECT_EQ(r->GetNumberOfOmissions(), 0);
+  EXPECT_EQ(Polygons(r, bad, &errors), -1) << "without the option, the whole request fails";
+  EXPECT_GT(errors, 0);
+  r->KeepPartialModelOn();
+  EXPECT_EQ(Polygons(r, bad, &errors), whole) << "the three surfaces that build stay whole";
+  EXPECT_EQ(errors, 0);
+  ASSERT_EQ(r->GetNumberOfOmissions(), 1);
+  EXPECT_STREQ(r->GetOmissionKind(0), "surface");
+  EXPECT_EQ(r->GetOmissionId(0), 3);
+  vtkNew<vtkIdList> ids;
+  r->GetOmissionCurveIds(0, ids);
+  ASSERT_EQ(ids->GetNumberOfIds(), 3);
+  EXPECT_EQ(ids->GetId(0), 4);
+  EXPECT_EQ(ids->GetId(2), 6);
+  const std::string message = r->GetOmissionMessage(0);
+  EXPECT_EQ(message.rfind("surface 3 needs a symmetric pair", 0), 0u) << message;
+  EXPECT_EQ(message.find("vtk"), std::string::npos) << message;
+  EXPECT_EQ(message.find("CurveId"), std::string::npos) << message;
+  vtkDataArray* omitted = r->GetModelOutput()->GetFieldData()->GetArray("OmittedCurveIds");
+  ASSERT_NE(omitted, nullptr);
+  EXPECT_EQ(omitted->GetNumberOfTuples(), 3);
+  // the good scene again: no omission left from the last update
+  EXPECT_EQ(Polygons(r, good, &errors), whole);
+  EXPECT_EQ(r->GetNumberOfOmissions(), 0);
+}
+
+TEST(SceneReconstruction, KeepPartialModelLeavesOutAFailingPart)
+{
+  const std::string folder = Folder();
+  monocle::WriteFileAtomically(
+    folder + "/coffee.png", monocle::ReadFile(MONOCLE_DATA_DIR "/coffee.png"));
+  const std::string good = folder + "/coffee.monocle.json";
+  monocle::WriteFileAtomically(good, monocle::ReadFile(MONOCLE_DATA_DIR "/coffee.monocle.json"));
+  // a part of one limb (the handle, begun): no generalized cylinder yet
+  const std::string bad = folder + "/bad.monocle.json";
+  monocle::WriteFileAtomically(bad,
+    WithInserted(good, "\"curves\": [",
+      R"({"id": 9, "label": "limb", "part": 1, "points": [[190, 300], [205, 330], [215, 360]]}, )"));
+  monocle::WriteFileAtomically(bad, WithInserted(bad, "\"parts\": [", R"({"id": 1}, )"));
+  vtkNew<vtkMonocleSceneReconstruction> r;
+  r->KeepPartialModelOn();
+  int errors = 0;
+  const vtkIdType whole = Polygons(r, good, &errors);
+  ASSERT_GT(whole, 0);
+  EXPECT_EQ(Polygons(r, bad, &errors), whole) << "the cup stays";
+  ASSERT_EQ(r->GetNumberOfOmissions(), 1);
+  EXPECT_STREQ(r->GetOmissionKind(0), "part");
+  EXPECT_EQ(r->GetOmissionId(0), 1);
+  EXPECT_EQ(std::string(r->GetOmissionMessage(0)),
+    "part 1 needs two limb edges (l) and one cross-section (c); it has 1 and 0");
+  // nothing builds: the request fails, saying what each part needs
+  const std::string none = folder + "/none.monocle.json";
+  std::string text = monocle::ReadFile(bad);
+  for (const char* from : { "\"cross-section\"" })
+  {
+    for (auto at = text.find(from); at != std::string::npos; at = text.find(from))
+    {
+      text.replace(at, std::string(from).size(), "\"unlabelled\"");
+    }
+  }
+  monocle::WriteFileAtomically(none, text);
+  EXPECT_EQ(Polygons(r, none, &errors), -1);
+  EXPECT_GT(errors, 0);
+  EXPECT_EQ(r->GetNumberOfOmissions(), 2);
+}
+
+TEST(SceneReconstruction, PlainMessagesNameNoClassesNorIndexLists)
+{
+  EXPECT_EQ(vtkMonocleSceneReconstruction::PlainMessage(
+              "vtkMonocleSceneReconstruction: symmetry failed: vtkMonocleSymmetricSurfaces: "
+              "surface 1 has 49 points of known depth, not three off one line: it needs "
+              "symmetric curves whose partners are visible (curves 0 = CurveId 0, 1 = CurveId 1)"),
+    "surface 1 needs one more symmetric pair: its known points lie on one line (select two "
+    "mirror-image curves on its edge and press p)");
+  EXPECT_EQ(
+    vtkMonocleSceneReconstruction::PlainMessage("vtkMonocleX: something else"), "something else");
+}
