@@ -254,7 +254,8 @@ public:
                 << ", stereo " << (this->Window->GetStereoRender() ? "on" : "off") << ", style "
                 << this->Interactor->GetInteractorStyle()->GetClassName() << ", "
                 << this->Trace->GetNumberOfFailedCurves() << " curves marked failed, help "
-                << (this->Trace->GetHelpVisibility() ? "shown" : "hidden") << "\n"
+                << (this->Trace->GetHelpVisibility() ? "shown" : "hidden") << ", " << this->Frames
+                << " frames, the model view drawn in " << this->ModelFrames << "\n"
                 << "monocle-modeler: model info: " << this->ModelInfo->GetInput() << "\n";
       return png->GetErrorCode() == 0 ? 0 : 1;
     }
@@ -798,6 +799,7 @@ private:
   /// Draws the model view only when something in it changed (see the top of this file).
   void OnRenderStart(void*)
   {
+    ++this->Frames;
     const int* size = this->Window->GetSize();
     const int help = this->Trace->GetHelpVisibility() ? 1 : 0;
     const bool draw = this->ModelFrames == 0 || this->ModelViewTime() != this->ModelDrawn ||
@@ -868,7 +870,7 @@ private:
   bool Dirty = false, Restored = false, FirstModel = true, QuitAsked = false;
   std::string OpenError;
   std::vector<std::string> Warnings;
-  int ModelFrames = 0, DrawnHelp = 0;
+  int ModelFrames = 0, DrawnHelp = 0, Frames = 0;
   int DrawnSize[2] = { 0, 0 };
   vtkMTimeType ModelDrawn = 0;
   double ModelBounds[6] = { 0, -1, 0, -1, 0, -1 }; // the last model's, to see when it moved away

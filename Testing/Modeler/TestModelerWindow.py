@@ -241,6 +241,10 @@ code, err = run(os.path.join(folder, "coffee.monocle.json"), "--play",
                 os.path.join(folder, "off.png"), *size)
 check("the click (299.5, -20.5) is outside the image" in err,
       "a point above the photo is y < 0 (the scene's frame, y down), one decimal")
+frames = err.split(" frames, the model view drawn in ")
+check(len(frames) == 2 and
+      int(frames[0].rsplit(" ", 1)[1]) - int(frames[1].split()[0]) >= 3,
+      "two pointer moves over the photo and the screenshot's frame draw the photo view alone")
 
 # 11. undo says what it undid; 12. q with unsaved edits says where they are kept
 folder = fresh("undo")
