@@ -670,6 +670,9 @@ std::string vtkMonocleSceneReconstruction::PlainMessage(const std::string& messa
     { R"([Pp]art ([0-9]+) has ([0-9]+) limb edges and ([0-9]+) cross-sections[^\n]*)",
       "part $1 needs two limb edges (l) and one cross-section (c); it has $2 and $3" },
     { R"(^[Pp]art ([0-9]+): )", "part $1: " },
+    { R"([^\n]*: nothing to reconstruct: [^\n]*)",
+      "nothing to build yet: label two limb edges (l) and a cross-section (c) of a part, or pair "
+      "mirror-image curves (p) and make a surface of them (s)" },
   };
   for (const Rule& rule : rules)
   {

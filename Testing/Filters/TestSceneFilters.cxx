@@ -633,4 +633,10 @@ TEST(SceneReconstruction, PlainMessagesNameNoClassesNorIndexLists)
     "mirror-image curves on its edge and press p)");
   EXPECT_EQ(
     vtkMonocleSceneReconstruction::PlainMessage("vtkMonocleX: something else"), "something else");
+  EXPECT_EQ(vtkMonocleSceneReconstruction::PlainMessage(
+              "vtkMonocleSceneReconstruction: /tmp/cup.autosave.monocle.json: nothing to "
+              "reconstruct: no curve is labelled limb or cross-section (§4.1) and the scene has "
+              "no surfaces (§4.2)"),
+    "nothing to build yet: label two limb edges (l) and a cross-section (c) of a part, or pair "
+    "mirror-image curves (p) and make a surface of them (s)");
 }

@@ -178,6 +178,19 @@ check(code == 0 and "3 curves, model " in err and " model 0 polygons" not in err
       "two limbs and a cross-section drawn and labelled on a new scene build a model")
 check("model in view" in err, "the first model of a new scene is in view")
 
+# later edits keep it in view: the plane angle of the blocks from 36.5 to 61.5 degrees
+folder = os.path.join(work, "plane-angle")
+shutil.rmtree(folder, ignore_errors=True)
+os.makedirs(folder)
+for f in ("blox.jpg", "blox.monocle.json"):
+    shutil.copy(os.path.join(data, f), folder)
+code, err = run(os.path.join(folder, "blox.monocle.json"), "--play",
+                os.path.join(testing, "Modeler-plane-angle.log"), "--window-screenshot",
+                os.path.join(folder, "angle.png"), *size)
+print(err.strip())
+check(code == 0 and "Plane angle 61.5 degrees." in err and "model in view" in err,
+      "25 presses of ] (plane angle 61.5) keep the blocks in view")
+
 # 7. VTK's default keys act no more: the window looks the same, stereo and style unchanged,
 # and the last one says where the keys are
 folder = fresh("vtk-keys")
