@@ -61,6 +61,7 @@
 #include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -68,6 +69,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -255,7 +257,9 @@ public:
                 << this->Interactor->GetInteractorStyle()->GetClassName() << ", "
                 << this->Trace->GetNumberOfFailedCurves() << " curves marked failed, help "
                 << (this->Trace->GetHelpVisibility() ? "shown" : "hidden") << ", " << this->Frames
-                << " frames, the model view drawn in " << this->ModelFrames << "\n"
+                << " frames, the model view drawn in " << this->ModelFrames << ", camera distance "
+                << std::fixed << std::setprecision(3)
+                << this->ModelView->GetActiveCamera()->GetDistance() << "\n"
                 << "monocle-modeler: model info: " << this->ModelInfo->GetInput() << "\n";
       return png->GetErrorCode() == 0 ? 0 : 1;
     }
@@ -611,12 +615,15 @@ private:
         this->ModelView->ResetCamera(bounds);
         this->FirstModel = false;
       }
-      else if (Elsewhere(bounds, this->ModelBounds) || !this->ModelInView())
+      else if (Elsewhere(bounds, this->ModelBounds) ||
+        (this->CameraAsFramed() ? !this->ModelInView() : !this->ModelInView(true)))
       {
         // the model left the view or changed size by far (a first model of a few polygons, then
-        // the real one; a new plane angle): frame it again, keeping the person's view direction
+        // the real one; a new plane angle): frame it again, keeping the person's view direction.
+        // A view the person zoomed or panned is left alone while some of the model is in it.
         this->ModelView->ResetCamera(bounds);
       }
+      this->RememberFraming();
       std::copy(bounds, bounds + 6, this->ModelBounds);
     }
     else
@@ -754,6 +761,7 @@ private:
         if (this->ModelActor->GetVisibility())
         {
           this->ModelView->ResetCamera(this->ModelBounds);
+          this->RememberFraming();
           this->Trace->SetStatusText("The model is framed again.");
         }
         else
@@ -828,8 +836,24 @@ private:
     }
   }
 
-  /// Every corner of the model's box inside the model view.
-  bool ModelInView()
+  /// The camera as the window last framed it (position, focal point, view up, angle).
+  std::array<double, 10> CameraState()
+  {
+    vtkCamera* c = this->ModelView->GetActiveCamera();
+    std::array<double, 10> s;
+    c->GetPosition(s.data());
+    c->GetFocalPoint(s.data() + 3);
+    c->GetViewUp(s.data() + 6);
+    s[9] = c->GetViewAngle();
+    return s;
+  }
+  void RememberFraming() { this->Framed = this->CameraState(); }
+  /// false once the person turned, zoomed or panned the model view since the window framed it
+  bool CameraAsFramed() { return this->CameraState() == this->Framed; }
+
+  /// Every corner of the model's box inside the model view (`any`: some of the box's centre
+  /// and corners).
+  bool ModelInView(bool any = false)
   {
     if (!this->ModelActor->GetVisibility() || this->Model->GetNumberOfPoints() == 0)
     {
@@ -837,19 +861,19 @@ private:
     }
     double b[6];
     this->Model->GetBounds(b);
-    for (int corner = 0; corner < 8; ++corner)
+    int inside = 0;
+    for (int corner = 0; corner < 9; ++corner)
     {
-      this->ModelView->SetWorldPoint(
-        b[corner & 1 ? 1 : 0], b[corner & 2 ? 3 : 2], b[corner & 4 ? 5 : 4], 1.0);
+      const bool centre = corner == 8;
+      this->ModelView->SetWorldPoint(centre ? 0.5 * (b[0] + b[1]) : b[corner & 1 ? 1 : 0],
+        centre ? 0.5 * (b[2] + b[3]) : b[corner & 2 ? 3 : 2],
+        centre ? 0.5 * (b[4] + b[5]) : b[corner & 4 ? 5 : 4], 1.0);
       this->ModelView->WorldToView();
       double v[3];
       this->ModelView->GetViewPoint(v);
-      if (std::fabs(v[0]) > 1.0 || std::fabs(v[1]) > 1.0)
-      {
-        return false;
-      }
+      inside += std::fabs(v[0]) <= 1.0 && std::fabs(v[1]) <= 1.0 ? 1 : 0;
     }
-    return true;
+    return any ? inside > 0 : inside == 9;
   }
 
   void OnDrop(void* data)
@@ -873,6 +897,7 @@ private:
   int ModelFrames = 0, DrawnHelp = 0, Frames = 0;
   int DrawnSize[2] = { 0, 0 };
   vtkMTimeType ModelDrawn = 0;
+  std::array<double, 10> Framed{};                 // the model view's camera as last framed
   double ModelBounds[6] = { 0, -1, 0, -1, 0, -1 }; // the last model's, to see when it moved away
   // true when box a is disjoint from box b or its diagonal is over 3 times larger or smaller
   static bool Elsewhere(const double a[6], const double b[6])

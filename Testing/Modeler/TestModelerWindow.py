@@ -191,6 +191,17 @@ print(err.strip())
 check(code == 0 and "Plane angle 61.5 degrees." in err and "model in view" in err,
       "25 presses of ] (plane angle 61.5) keep the blocks in view")
 
+# ... without fighting the person: a model view zoomed with the wheel stays zoomed after an edit
+distances = []
+for log in ("Modeler-zoom.log", "Modeler-zoom-edit.log", None):
+    args = ["--play", os.path.join(testing, log)] if log else []
+    code, err = run(os.path.join(folder, "blox.monocle.json"), *args, "--window-screenshot",
+                    os.path.join(folder, "zoom.png"), *size)
+    distances.append(float(err.split("camera distance ")[1].split()[0]))
+print("camera distances: zoomed", distances[0], "zoomed + edit", distances[1], "as framed", distances[2])
+check(distances[0] < 0.8 * distances[2] and distances[1] == distances[0],
+      "the wheel zooms the model view, and an edit keeps the person's zoom")
+
 # 7. VTK's default keys act no more: the window looks the same, stereo and style unchanged,
 # and the last one says where the keys are
 folder = fresh("vtk-keys")
@@ -256,7 +267,7 @@ check("the click (299.5, -20.5) is outside the image" in err,
       "a point above the photo is y < 0 (the scene's frame, y down), one decimal")
 frames = err.split(" frames, the model view drawn in ")
 check(len(frames) == 2 and
-      int(frames[0].rsplit(" ", 1)[1]) - int(frames[1].split()[0]) >= 3,
+      int(frames[0].rsplit(" ", 1)[1]) - int(frames[1].split(",")[0]) >= 3,
       "two pointer moves over the photo and the screenshot's frame draw the photo view alone")
 
 # 11. undo says what it undid; 12. q with unsaved edits says where they are kept
