@@ -162,6 +162,12 @@ struct vtkMonocleTraceRepresentation::Internals
             out += line + "\n";
             line.clear();
           }
+          while (word.size() > columns) // a long path: cut where it must
+          {
+            out += (line.empty() ? "" : line + "\n") + word.substr(0, columns) + "\n";
+            line.clear();
+            word.erase(0, columns);
+          }
           if (!word.empty())
           {
             line += (line.empty() ? "" : " ") + word;

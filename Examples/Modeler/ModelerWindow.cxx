@@ -190,6 +190,11 @@ std::string WindowHelp()
   return text;
 }
 
+std::string BaseName(const std::string& path)
+{
+  return path.substr(path.find_last_of('/') + 1);
+}
+
 /// A message on one line (a scene's reader may give several), without VTK class names.
 std::string OneLine(const std::string& text)
 {
@@ -509,7 +514,7 @@ private:
         ? "Restored the unsaved edits of the last session from " +
           autosave.substr(autosave.find_last_of('/') + 1) +
           " (Ctrl+S saves them). Press h for help."
-        : "Opened " + (load.empty() ? photo : load) + ". Press h for help.");
+        : "Opened " + BaseName(load.empty() ? photo : load) + ". Press h for help.");
     this->UpdateTitle();
     return true;
   }
