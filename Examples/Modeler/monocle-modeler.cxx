@@ -9,6 +9,7 @@
 // the tracing widget beside the model, rebuilt after every edit, autosaved. --play replays an
 // event log (vtkInteractorEventRecorder) after loading, --record writes one of the session,
 // --window-screenshot saves the window (offscreen) and exits: for tests and documentation.
+// --keys prints the window's key table (every key it acts on), --keys-help the help it shows.
 //
 // The main job, headless: the scene file (docs/scene-format.md) drives the whole pipeline —
 // saliency (§2.1) → tracing of the clicks (§2.2–2.3) → NURBS curves (§3) → generalized
@@ -33,6 +34,7 @@
 #include "vtkMonocleModelWriter.h"
 #include "vtkMonocleSceneReader.h"
 #include "vtkMonocleSceneReconstruction.h"
+#include "vtkMonocleTraceRepresentation.h"
 
 #include "vtkActor.h"
 #include "vtkAlgorithm.h"
@@ -59,6 +61,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <unistd.h>
@@ -74,7 +77,8 @@ int Usage(const std::string& why)
                "       [--size WxH] [--threads N] [--quiet] [--verbose]\n"
                "   or: monocle-modeler PHOTO_OR_SCENE [--size WxH] [--threads N]\n"
                "       [--play LOG] [--record LOG] [--window-screenshot WINDOW.png]\n"
-               "       (the Modeler window: press h in it for the keys)\n";
+               "       (the Modeler window: press h in it for the keys)\n"
+               "   or: monocle-modeler --keys | --keys-help   (the window's key table, its help)\n";
   return 2;
 }
 
@@ -92,6 +96,15 @@ struct Monitor
   std::string Stage;
   std::string Errors;
   std::vector<std::string> Warnings;
+  // the photo's height once the scene is read (0 before): messages give points y down, as the
+  // scene file does (the tracer's are y up)
+  std::function<int()> PhotoHeight;
+
+  std::string Person(const std::string& text) const
+  {
+    const int height = this->PhotoHeight ? this->PhotoHeight() : 0;
+    return height > 0 ? vtkMonocleTraceRepresentation::SceneFrameText(text, height) : text;
+  }
 
   static void OnEvent(vtkObject*, unsigned long event, void* self, void* data)
   {
@@ -165,13 +178,13 @@ bool RunStage(Monitor& monitor, bool verbose, const char* name, F update)
   {
     for (const auto& w : monitor.Warnings)
     {
-      std::cerr << "monocle-modeler: " << name << ": warning: " << w << "\n";
+      std::cerr << "monocle-modeler: " << name << ": warning: " << monitor.Person(w) << "\n";
     }
   }
   if (!ok)
   {
-    std::cerr << "monocle-modeler: " << name
-              << " failed: " << (monitor.Errors.empty() ? "(no message)" : monitor.Errors) << "\n";
+    std::cerr << "monocle-modeler: " << name << " failed: "
+              << (monitor.Errors.empty() ? "(no message)" : monitor.Person(monitor.Errors)) << "\n";
     return false;
   }
   if (verbose)
@@ -336,6 +349,12 @@ int main(int argc, char* argv[])
     {
       verbose = true;
     }
+    else if (a == "--keys" || a == "--keys-help")
+    {
+      // the Modeler window's key table, or the help it shows with h (the tests compare them)
+      std::cout << (a == "--keys" ? GetModelerWindowKeyTable() : GetModelerWindowHelp() + "\n");
+      return 0;
+    }
     else if (a == "--help" || a == "-h")
     {
       Usage("builds a textured 3-D model from a scene file");
@@ -401,6 +420,11 @@ int main(int argc, char* argv[])
   reconstruction->SetFileName(scene.c_str());
   reconstruction->SetNumberOfThreads(threads);
   monitor.Watch(reconstruction);
+  monitor.PhotoHeight = [&]() -> int
+  {
+    vtkImageData* read = reconstruction->GetSceneReader()->GetPhotoOutput();
+    return read && read->GetNumberOfPoints() > 0 ? read->GetDimensions()[1] : 0;
+  };
   if (!RunStage(monitor, false, "reconstruction",
         [&] { return reconstruction->GetExecutive()->Update() == 1; }))
   {
