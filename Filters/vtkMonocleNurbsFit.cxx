@@ -21,6 +21,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <sstream>
 #include <vector>
@@ -87,9 +88,17 @@ int vtkMonocleNurbsFit::RequestData(
   vtkCellArray* lines = input->GetLines();
   std::vector<double> heights;
   std::vector<vtkIdType> sourceCells;
-  vtkNew<vtkDoubleArray> maxError, rmsError;
+  vtkNew<vtkDoubleArray> maxError, rmsError, curveError, hausdorff, noise;
   maxError->SetName("MaxError");
   rmsError->SetName("RmsError");
+  curveError->SetName("CurveToPolylineError");
+  hausdorff->SetName("HausdorffError");
+  noise->SetName("NoiseLevel");
+  vtkNew<vtkUnsignedCharArray> fallback, belowNoise;
+  fallback->SetName("Fallback");
+  belowNoise->SetName("ToleranceBelowNoise");
+  std::ostringstream fallbacks;
+  int fallbackCount = 0;
   vtkNew<vtkIntArray> polygonCount;
   polygonCount->SetName("PolygonControlPoints");
   vtkNew<vtkIdTypeArray> failedIds;
@@ -134,7 +143,18 @@ int vtkMonocleNurbsFit::RequestData(
       sourceCells.push_back(cellId);
       maxError->InsertNextValue(r.MaxError);
       rmsError->InsertNextValue(r.RmsError);
+      curveError->InsertNextValue(r.CurveToPolylineError);
+      hausdorff->InsertNextValue(r.HausdorffError);
+      noise->InsertNextValue(r.NoiseLevel);
+      fallback->InsertNextValue(r.Fallback ? 1 : 0);
+      belowNoise->InsertNextValue(r.ToleranceBelowNoise ? 1 : 0);
       polygonCount->InsertNextValue(r.PolygonControlPoints);
+      if (r.Fallback && ++fallbackCount <= 5)
+      {
+        fallbacks << "\n  cell " << cellId << ": " << xy.size() / 2 << " points, noise level "
+                  << r.NoiseLevel << (r.ToleranceBelowNoise ? " (above the tolerance)" : "")
+                  << ", polygon of " << r.Curve.GetNumberOfControlPoints() << " points";
+      }
     }
     catch (const std::exception& e)
     {
@@ -176,6 +196,11 @@ int vtkMonocleNurbsFit::RequestData(
   }
   outCD->AddArray(maxError);
   outCD->AddArray(rmsError);
+  outCD->AddArray(curveError);
+  outCD->AddArray(hausdorff);
+  outCD->AddArray(noise);
+  outCD->AddArray(fallback);
+  outCD->AddArray(belowNoise);
   outCD->AddArray(polygonCount);
   // the relations of the labelling contract (Labels.h: parts, surfaces, per-part choices) and
   // whatever else the input carries travel with the curves to the reconstructions; the fit's own
@@ -193,6 +218,15 @@ int vtkMonocleNurbsFit::RequestData(
   }
   curvesOut->GetFieldData()->AddArray(failedIds);
   curvesOut->GetFieldData()->AddArray(failedReasons);
+  if (fallbackCount)
+  {
+    vtkWarningMacro(<< fallbackCount << " of " << count << " polylines have no curve of order "
+                    << this->Order << " within the tolerance " << this->Tolerance
+                    << " both ways with fewer control points than points: fitted as the order-2 "
+                       "polygon of their dominant points instead (cell data Fallback = 1; "
+                       "a tolerance below the input's noise needs that):"
+                    << fallbacks.str());
+  }
   if (failedIds->GetNumberOfTuples())
   {
     vtkWarningMacro(<< failedIds->GetNumberOfTuples() << " of " << count

@@ -11,8 +11,15 @@
  * Output 0 ("Curves"): each fitted curve sampled as a polyline (SamplesPerSpan points per knot
  * span), with the input cell's data passed through and
  *   cell data   `Order`, `NumberOfControlPoints`, `PolygonControlPoints` (the paper's count,
- *               §3.1.1), `MaxError`, `RmsError` (world units: pixels for a photo of spacing 1),
- *               `Closed`, `KnotOffset`, `ControlPointOffset`
+ *               §3.1.1), `MaxError` and `RmsError` (points → curve: the input points' distances
+ *               to the curve), `CurveToPolylineError` (curve → polyline: the largest distance of
+ *               a curve point to the input polyline), `HausdorffError` (the larger of the two:
+ *               the two-sided distance the tolerance bounds), `NoiseLevel` (the input's own
+ *               noise estimate), all in world units (pixels for a photo of spacing 1);
+ *               `Fallback` (1: no curve of the order held the tolerance both ways with fewer
+ *               control points than input points, and the curve is the order-2 polygon of the
+ *               input's dominant points — a warning names such cells), `ToleranceBelowNoise`
+ *               (1: Tolerance < NoiseLevel), `Closed`, `KnotOffset`, `ControlPointOffset`
  *   field data  `Knots`, `Weights` (1 component) and `ControlPoints` (3) of all curves one after
  *               the other: curve c's knots are Knots[KnotOffset(c) …] (NumberOfControlPoints +
  *               Order of them), its control points ControlPoints[ControlPointOffset(c) …];
@@ -41,8 +48,8 @@ public:
 
   enum FitModes
   {
-    TOLERANCE = 0,  ///< guarantee MaxError ≤ Tolerance with as few control points as found
-    FIXED_COUNT = 1 ///< the paper's control-point count (§3.1.1), errors reported
+    TOLERANCE = 0,  ///< HausdorffError ≤ Tolerance with as few control points as found
+    FIXED_COUNT = 1 ///< the paper's control-point count (§3.1.1), errors (both ways) reported
   };
   enum Parameterizations
   {
@@ -57,7 +64,8 @@ public:
   ///@}
 
   ///@{
-  /// Largest distance from an input point to its curve, in world units (default 0.5).
+  /// Largest two-sided distance between a curve and its input polyline (input points → curve and
+  /// curve → polyline), in world units (default 0.5).
   vtkSetClampMacro(Tolerance, double, 1e-6, 1e6);
   vtkGetMacro(Tolerance, double);
   ///@}

@@ -8,6 +8,7 @@ packages=(
   paraview paraview-dev
   libopencv-dev libeigen3-dev libcgal-dev nlohmann-json3-dev python3-pythran
   libgtest-dev libbenchmark-dev
+  libocct-modeling-algorithms-dev libocct-foundation-dev libocct-modeling-data-dev
   xvfb xauth
   clang libclang-rt-14-dev
 )

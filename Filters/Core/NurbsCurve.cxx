@@ -42,7 +42,7 @@ void BasisFunctions(const std::vector<double>& U, int i, double u, int p, double
 void BasisDerivatives(
   const std::vector<double>& U, int i, double u, int p, int n, double ders[3][MaximumOrder + 1])
 {
-  double ndu[MaximumOrder + 1][MaximumOrder + 1], a[2][MaximumOrder + 1];
+  double ndu[MaximumOrder + 1][MaximumOrder + 1], a[2][MaximumOrder + 1] = {};
   double left[MaximumOrder + 1], right[MaximumOrder + 1];
   ndu[0][0] = 1.0;
   for (int j = 1; j <= p; ++j)
@@ -804,14 +804,17 @@ namespace
 /// the chain's points, so between sparse points the curve was free: a span left without points
 /// (the Schoenberg–Whitney condition broken by a knot inserted there) swung tens of pixels off a
 /// drawn curve whose every point it met. Pixel chains (steps ≤ √2) are unchanged; a gap gets at
-/// most 32 points (longer gaps coarser steps: the fit's cost stays that of the chain).
-Chain Densify(const Chain& c, bool closed)
+/// most 32 points (longer gaps coarser steps: the fit's cost stays that of the chain). `fine`:
+/// every side gets points at most ½ px apart (at least its middle).
+Chain Densify(const Chain& c, bool closed, std::vector<int>* where, bool fine)
 {
   const int n = c.Size();
   const int segments = closed ? n : n - 1;
   Chain out;
+  where->assign(n, 0);
   for (int i = 0; i < n; ++i)
   {
+    (*where)[i] = out.Size();
     out.X.push_back(c.X[i]);
     out.Y.push_back(c.Y[i]);
     if (i == segments)
@@ -820,7 +823,9 @@ Chain Densify(const Chain& c, bool closed)
     }
     const int j = (i + 1) % n;
     const double d = std::hypot(c.X[j] - c.X[i], c.Y[j] - c.Y[i]);
-    const int pieces = d > 1.5 ? std::min(32, int(std::ceil(d))) : 1;
+    const int pieces = fine ? std::min(32, std::max(2, int(std::ceil(2 * d))))
+      : d > 1.5             ? std::min(32, int(std::ceil(d)))
+                            : 1;
     for (int k = 1; k < pieces; ++k)
     {
       const double t = double(k) / pieces;
@@ -829,6 +834,553 @@ Chain Densify(const Chain& c, bool closed)
     }
   }
   return out;
+}
+} // namespace
+
+namespace
+{
+// Squared distance from (x, y) to segment i of the chain's polyline (point i to point i + 1, the
+// last one back to the first when the chain is closed).
+inline double SegmentDistance2(const Chain& c, int i, double x, double y)
+{
+  const int j = i + 1 == c.Size() ? 0 : i + 1;
+  const double ax = c.X[i], ay = c.Y[i];
+  const double dx = c.X[j] - ax, dy = c.Y[j] - ay;
+  const double l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? std::min(1.0, std::max(0.0, ((x - ax) * dx + (y - ay) * dy) / l2)) : 0;
+  const double ex = x - ax - t * dx, ey = y - ay - t * dy;
+  return ex * ex + ey * ey;
+}
+
+// Position of a non-rational 2-D spline (stored control points, unit weights) at u in its domain.
+inline void SplinePoint(const std::vector<double>& knots, const std::vector<double>& control,
+  int order, double u, double* x, double* y)
+{
+  const int p = order - 1;
+  const int last = int(control.size() / 2) - 1;
+  const int span = Span(knots, p, last, u);
+  double N[MaximumOrder + 1];
+  BasisFunctions(knots, span, u, p, N);
+  double px = 0, py = 0;
+  for (int j = 0; j <= p; ++j)
+  {
+    px += N[j] * control[2 * (span - p + j)];
+    py += N[j] * control[2 * (span - p + j) + 1];
+  }
+  *x = px;
+  *y = py;
+}
+
+/// Bounds of |C''| on every knot span of a non-rational spline of order ≥ 3: the largest norm of
+/// the second-derivative curve's control points there (its convex hull holds C''); infinite on a
+/// span next to a repeated knot.
+std::vector<double> SecondDerivativeBounds(
+  const std::vector<double>& U, const std::vector<double>& P, int order)
+{
+  const int p = order - 1;
+  const int total = int(P.size() / 2);
+  std::vector<double> bounds(U.size(), std::numeric_limits<double>::infinity());
+  if (p < 2)
+  {
+    return bounds;
+  }
+  // first-derivative control points D_k = p (P_{k+1} − P_k) / (u_{k+p+1} − u_{k+1}), second
+  // Q_k = (p − 1) (D_{k+1} − D_k) / (u_{k+p+1} − u_{k+2})
+  std::vector<double> D(2 * std::size_t(total - 1));
+  std::vector<char> finite(std::size_t(total - 1), 1);
+  for (int k = 0; k + 1 < total; ++k)
+  {
+    const double h = U[k + p + 1] - U[k + 1];
+    finite[k] = h > 0;
+    D[2 * k] = h > 0 ? p * (P[2 * k + 2] - P[2 * k]) / h : 0;
+    D[2 * k + 1] = h > 0 ? p * (P[2 * k + 3] - P[2 * k + 1]) / h : 0;
+  }
+  std::vector<double> Q(
+    std::size_t(std::max(0, total - 2)), std::numeric_limits<double>::infinity());
+  for (int k = 0; k + 2 < total; ++k)
+  {
+    const double h = U[k + p + 1] - U[k + 2];
+    if (h > 0 && finite[k] && finite[k + 1])
+    {
+      Q[k] = (p - 1) * std::hypot(D[2 * k + 2] - D[2 * k], D[2 * k + 3] - D[2 * k + 1]) / h;
+    }
+  }
+  // span j (U[j] ≤ u < U[j+1], p ≤ j < total) uses Q_{j−p} … Q_{j−2}
+  for (int j = p; j < total; ++j)
+  {
+    double m = 0;
+    for (int k = j - p; k <= j - 2; ++k)
+    {
+      m = std::max(m, Q[std::size_t(k)]);
+    }
+    bounds[std::size_t(j)] = m;
+  }
+  return bounds;
+}
+
+/// The curve → polyline half of the Hausdorff distance, interval by interval [s_i, s_{i+1}]
+/// between consecutive chain points, as an upper bound. First: P(s_i) and P(s_{i+1}) are within
+/// e_i and e_{i+1} (the deviations |P(s) − c|) of segment i, so is their chord (the distance to a
+/// segment is convex), and the curve is within (s_{i+1} − s_i)² max|C''| / 8 of that chord
+/// (orders ≥ 3: C' is continuous). Where that bound is beyond `limit` the interval is sampled
+/// instead: m = max(2, ⌈2 |c_{i+1} − c_i|⌉) pieces (at most 0.5 px of polyline each; at order 2
+/// the knots inside are samples too, the curve being straight between them), and each piece is
+/// bounded the same way against whichever of the segments i − 2 … i + 2 gives the least (the
+/// larger distance of its two ends to that segment, plus its own chord term). The interval's value
+/// is the smaller of its two bounds. Returns the largest; with `stop`, as soon as one is beyond
+/// `limit`; `failing` (if given) receives the parameters of the pieces beyond it.
+double CurveToPolyline(const Chain& c, bool closed, const std::vector<double>& s,
+  const std::vector<double>& knots, const std::vector<double>& control, int order, double end,
+  const std::vector<double>& e, double limit, bool stop, std::vector<double>* failing = nullptr)
+{
+  const int n = c.Size();
+  const int intervals = closed ? n : n - 1;
+  const int p = order - 1;
+  const int last = int(control.size() / 2) - 1;
+  const std::vector<double> curvature = SecondDerivativeBounds(knots, control, order);
+  double worst = 0;
+  int span = p;
+  std::vector<double> u;
+  std::vector<int> segments;
+  std::vector<double> distances; // per sample, per segment of the window
+  for (int i = 0; i < intervals; ++i)
+  {
+    const int j = i + 1 == n ? 0 : i + 1;
+    const double a = s[i], b = i + 1 < n ? s[i + 1] : end;
+    while (span < last && knots[std::size_t(span) + 1] <= a)
+    {
+      ++span;
+    }
+    double second = 0; // max |C''| over the interval's spans (orders ≥ 3)
+    if (p >= 2)
+    {
+      for (int k = span; k <= last && knots[std::size_t(k)] < b; ++k)
+      {
+        second = std::max(second, curvature[std::size_t(k)]);
+      }
+    }
+    const double bound = p >= 2
+      ? std::max(e[std::size_t(i)], e[std::size_t(j)]) + (b - a) * (b - a) * second / 8
+      : std::numeric_limits<double>::infinity();
+    if (bound <= limit || (!stop && !failing && bound <= worst))
+    {
+      worst = std::max(worst, bound);
+      continue;
+    }
+    const double length = std::hypot(c.X[j] - c.X[i], c.Y[j] - c.Y[i]);
+    const int m = std::max(2, int(std::ceil(2 * length)));
+    u.clear();
+    for (int k = 0; k <= m; ++k)
+    {
+      u.push_back(k == m ? b : a + (b - a) * k / m);
+    }
+    if (p < 2)
+    {
+      for (int k = span; k <= last && knots[std::size_t(k)] < b; ++k)
+      {
+        if (knots[std::size_t(k)] > a)
+        {
+          u.push_back(knots[std::size_t(k)]);
+        }
+      }
+      std::sort(u.begin(), u.end());
+    }
+    segments.clear();
+    for (int o = -2; o <= 2; ++o)
+    {
+      int seg = i + o;
+      if (closed)
+      {
+        seg = (seg % n + n) % n;
+      }
+      else if (seg < 0 || seg > n - 2)
+      {
+        continue;
+      }
+      segments.push_back(seg);
+    }
+    const std::size_t w = segments.size();
+    distances.resize(u.size() * w);
+    for (std::size_t k = 0; k < u.size(); ++k)
+    {
+      double x, y;
+      SplinePoint(knots, control, order, u[k], &x, &y);
+      for (std::size_t g = 0; g < w; ++g)
+      {
+        distances[k * w + g] = std::sqrt(SegmentDistance2(c, segments[g], x, y));
+      }
+    }
+    double sampled = 0;
+    for (std::size_t k = 0; k + 1 < u.size(); ++k)
+    {
+      const double h = u[k + 1] - u[k];
+      double piece = std::numeric_limits<double>::infinity();
+      for (std::size_t g = 0; g < w; ++g)
+      {
+        piece = std::min(piece, std::max(distances[k * w + g], distances[(k + 1) * w + g]));
+      }
+      piece += h * h * second / 8;
+      if (failing && piece > limit)
+      {
+        failing->push_back(0.5 * (u[k] + u[k + 1]));
+      }
+      sampled = std::max(sampled, piece);
+    }
+    worst = std::max(worst, std::min(bound, sampled));
+    if (stop && worst > limit)
+    {
+      return worst;
+    }
+  }
+  return worst;
+}
+
+/// Position and first derivative of a non-rational 2-D spline at u in its domain.
+inline void SplineDerivative(const std::vector<double>& knots, const std::vector<double>& control,
+  int order, double u, double* out)
+{
+  const int p = order - 1;
+  const int last = int(control.size() / 2) - 1;
+  const int span = Span(knots, p, last, u);
+  double ders[3][MaximumOrder + 1];
+  BasisDerivatives(knots, span, u, p, 1, ders);
+  out[0] = out[1] = out[2] = out[3] = 0;
+  for (int j = 0; j <= p; ++j)
+  {
+    const double cx = control[2 * (span - p + j)], cy = control[2 * (span - p + j) + 1];
+    out[0] += ders[0][j] * cx;
+    out[1] += ders[0][j] * cy;
+    out[2] += ders[1][j] * cx;
+    out[3] += ders[1][j] * cy;
+  }
+}
+
+/// The distance of chain point i to the curve, sharpened where |P(s_i) − c_i| is beyond `limit`
+/// (and, when `give_up` > 0, not beyond it: a point that far off is not brought back): Gauss–
+/// Newton steps u ← u − (P(u) − c_i)·P'(u) / |P'(u)|² from s_i, kept within [s_{i−3}, s_{i+3}]
+/// (the chord-length parameter is an estimate: a point's nearest curve point may lie a little
+/// along the curve). The result is the distance to a curve point, so never less than the true
+/// distance.
+double PointDistance(const NurbsCurve& curve, const Chain& c, const std::vector<double>& s, int i,
+  double deviation, double limit, double end, double giveUp = 0, int steps = 6)
+{
+  if (deviation <= limit || (giveUp > 0 && deviation > giveUp))
+  {
+    return deviation;
+  }
+  const int n = c.Size();
+  const double lo = s[std::size_t(std::max(0, i - 3))];
+  const double hi = i + 3 < n ? s[std::size_t(i + 3)] : end;
+  const std::vector<double>& U = curve.GetKnots();
+  const std::vector<double>& P = curve.GetControlPoints();
+  const int order = curve.GetOrder();
+  double u = s[std::size_t(i)], d[4];
+  double best = deviation;
+  for (int step = 0; step < steps; ++step)
+  {
+    SplineDerivative(U, P, order, u, d);
+    const double rx = d[0] - c.X[i], ry = d[1] - c.Y[i];
+    best = std::min(best, std::sqrt(rx * rx + ry * ry));
+    const double speed2 = d[2] * d[2] + d[3] * d[3];
+    if (best <= limit || !(speed2 > 1e-300))
+    {
+      break;
+    }
+    const double next = std::min(std::max(u - (d[2] * rx + d[3] * ry) / speed2, lo), hi);
+    if (std::fabs(next - u) < 1e-13)
+    {
+      break;
+    }
+    u = next;
+  }
+  return best;
+}
+
+/// The reported point errors: |P(s_i) − c_i| sharpened by PointDistance for the largest ones,
+/// in decreasing order until the next is no more than the largest sharpened one (so the maximum
+/// is that of the sharpened distances), at a fraction of the cost of sharpening them all.
+void SharpenLargest(const NurbsCurve& curve, const Chain& c, const std::vector<double>& s,
+  double end, std::vector<double>* e)
+{
+  std::vector<double>& v = *e;
+  const double largest = *std::max_element(v.begin(), v.end());
+  double threshold = 0.5 * largest, sharpened = 0;
+  std::vector<char> done(v.size(), 0);
+  while (true)
+  {
+    std::vector<int> order;
+    for (int i = 0; i < int(v.size()); ++i)
+    {
+      if (!done[std::size_t(i)] && v[std::size_t(i)] > threshold)
+      {
+        order.push_back(i);
+      }
+    }
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return v[a] > v[b]; });
+    for (int i : order)
+    {
+      if (v[std::size_t(i)] <= sharpened)
+      {
+        return;
+      }
+      v[std::size_t(i)] = PointDistance(curve, c, s, i, v[std::size_t(i)], 0.0, end, 0, 12);
+      done[std::size_t(i)] = 1;
+      sharpened = std::max(sharpened, v[std::size_t(i)]);
+    }
+    if (sharpened >= threshold || threshold <= 0)
+    {
+      return;
+    }
+    threshold = sharpened; // every unsharpened value is ≤ the old threshold: go on down to here
+  }
+}
+
+/// Douglas–Peucker in double precision with the distance to the segment (not its line), so the
+/// kept points' polyline is within `tolerance` of every dropped point and, by the continuity of
+/// the projection onto each chord, every chord point is within it of the chain's own polyline
+/// too: a two-sided bound. Closed chains are split at point 0 and the point farthest from it.
+/// Returns the kept indices (ascending) and, in *error, the largest distance of a dropped point.
+std::vector<int> DouglasPeucker(const Chain& c, bool closed, double tolerance, double* error)
+{
+  const int n = c.Size();
+  std::vector<char> keep(n, 0);
+  *error = 0;
+  const auto segment2 = [&](int a, int b, int k)
+  {
+    const double ax = c.X[a], ay = c.Y[a];
+    const double dx = c.X[b] - ax, dy = c.Y[b] - ay;
+    const double l2 = dx * dx + dy * dy;
+    const double t =
+      l2 > 0 ? std::min(1.0, std::max(0.0, ((c.X[k] - ax) * dx + (c.Y[k] - ay) * dy) / l2)) : 0;
+    const double ex = c.X[k] - ax - t * dx, ey = c.Y[k] - ay - t * dy;
+    return ex * ex + ey * ey;
+  };
+  std::vector<std::pair<int, int>> stack; // index ranges [a, b]; b may be n (point 0 again)
+  const auto at = [&](int k) { return k == n ? 0 : k; };
+  keep[0] = 1;
+  if (closed)
+  {
+    int far = 1;
+    double farthest = -1;
+    for (int k = 1; k < n; ++k)
+    {
+      const double d2 =
+        (c.X[k] - c.X[0]) * (c.X[k] - c.X[0]) + (c.Y[k] - c.Y[0]) * (c.Y[k] - c.Y[0]);
+      if (d2 > farthest)
+      {
+        farthest = d2;
+        far = k;
+      }
+    }
+    keep[far] = 1;
+    stack.emplace_back(0, far);
+    stack.emplace_back(far, n);
+  }
+  else
+  {
+    keep[n - 1] = 1;
+    stack.emplace_back(0, n - 1);
+  }
+  const double tolerance2 = tolerance * tolerance;
+  while (!stack.empty())
+  {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    double worst = -1;
+    int split = -1;
+    for (int k = a + 1; k < b; ++k)
+    {
+      const double d2 = segment2(a, at(b), k);
+      if (d2 > worst)
+      {
+        worst = d2;
+        split = k;
+      }
+    }
+    if (split < 0)
+    {
+      continue;
+    }
+    if (worst > tolerance2)
+    {
+      keep[split] = 1;
+      stack.emplace_back(a, split);
+      stack.emplace_back(split, b);
+    }
+    else
+    {
+      *error = std::max(*error, std::sqrt(worst));
+    }
+  }
+  std::vector<int> kept;
+  for (int k = 0; k < n; ++k)
+  {
+    if (keep[k])
+    {
+      kept.push_back(k);
+    }
+  }
+  return kept;
+}
+
+/// Breakpoints of `spans` knot spans on [0, 1] (open: the interior ones, spans − 1 of them;
+/// closed: spans of them, the first at 0) equidistributing a piecewise-constant knot density
+/// (density[k] on [q_k, q_{k+1}], q ascending from 0 to 1).
+std::vector<double> Equidistribute(
+  const std::vector<double>& q, const std::vector<double>& density, bool closed, int spans)
+{
+  const int sides = int(density.size());
+  std::vector<double> G(sides + 1, 0.0);
+  for (int k = 0; k < sides; ++k)
+  {
+    G[k + 1] = G[k] + density[k] * (q[k + 1] - q[k]);
+  }
+  std::vector<double> breakpoints;
+  int side = 0;
+  for (int m = closed ? 0 : 1; m < spans; ++m)
+  {
+    const double target = G[sides] * m / spans;
+    while (side + 1 < sides && G[side + 1] < target)
+    {
+      ++side;
+    }
+    const double width = G[side + 1] - G[side];
+    const double t = width > 0 ? std::min(1.0, std::max(0.0, (target - G[side]) / width)) : 0;
+    breakpoints.push_back(q[side] + t * (q[side + 1] - q[side]));
+  }
+  return breakpoints;
+}
+
+/// Smooths a density over neighbouring sides (a log average, ¼ ½ ¼), so that spans change
+/// length gradually, and floors it at 2 % of its mean (a straight run still gets spans).
+void SmoothDensity(std::vector<double>* density, bool closed)
+{
+  std::vector<double>& d = *density;
+  const int sides = int(d.size());
+  double mean = 0;
+  for (double v : d)
+  {
+    mean += v / sides;
+  }
+  std::vector<double> logs(sides);
+  for (int k = 0; k < sides; ++k)
+  {
+    logs[k] = std::log(std::max(d[k], 0.02 * mean + 1e-300));
+  }
+  for (int k = 0; k < sides; ++k)
+  {
+    const int before = k > 0 ? k - 1 : (closed ? sides - 1 : k);
+    const int after = k + 1 < sides ? k + 1 : (closed ? 0 : k);
+    d[k] = std::exp(0.25 * logs[before] + 0.5 * logs[k] + 0.25 * logs[after]);
+  }
+}
+
+/// The knot density of the dominant points (the kept points of Douglas–Peucker at the
+/// tolerance, at parameters q, ascending in [0, 1), 0 and 1 added): a polygon at tolerance t has
+/// sides L ∝ κ^{−1/2}, and an order-d spline span within t is about κ^{−(d−1)/d} long on an arc,
+/// so the density on a side of length L is L^{−2(d−1)/d} (order 2: one span per side, the
+/// polygon itself).
+std::vector<double> DominantDensity(std::vector<double>* q, int order, bool closed)
+{
+  if (q->empty() || q->front() > 0)
+  {
+    q->insert(q->begin(), 0.0);
+  }
+  if (q->back() < 1)
+  {
+    q->push_back(1.0);
+  }
+  const int sides = int(q->size()) - 1;
+  const double beta = 2.0 * (order - 1) / order;
+  std::vector<double> density(sides);
+  for (int k = 0; k < sides; ++k)
+  {
+    density[k] = std::pow(std::max((*q)[k + 1] - (*q)[k], 1e-9), -beta);
+  }
+  SmoothDensity(&density, closed);
+  return density;
+}
+
+/// The knot density of a pilot fit of order ≥ 3 (Piegl and Tiller's error-bounded approximation
+/// puts knots where the curve's higher derivatives are large: an order-d span of length h is
+/// within about h^d |C^(d)| of a smooth curve): |C'''| per span from the jumps of C'' at its
+/// knots over the spans' length, density |C'''|^(1/3), on the pilot's own spans.
+std::vector<double> PilotDensity(const NurbsCurve& pilot, bool closed, std::vector<double>* q)
+{
+  const std::vector<double>& U = pilot.GetKnots();
+  const int p = pilot.GetOrder() - 1;
+  const int spans =
+    closed ? pilot.GetNumberOfControlPoints() - p : pilot.GetNumberOfControlPoints() - p;
+  q->clear();
+  std::vector<double> second(2 * std::size_t(spans));
+  for (int j = 0; j < spans; ++j)
+  {
+    const double a = U[std::size_t(p + j)], b = U[std::size_t(p + j + 1)];
+    q->push_back(a);
+    double d[6];
+    pilot.Evaluate(0.5 * (a + b), 2, d);
+    second[2 * j] = d[4];
+    second[2 * j + 1] = d[5];
+  }
+  q->push_back(U[std::size_t(p + spans)]);
+  // the jump at the knot between spans j − 1 and j, over the mean of their lengths
+  std::vector<double> jump(std::size_t(spans) + 1, 0.0);
+  for (int j = 0; j <= spans; ++j)
+  {
+    int before = j - 1, after = j;
+    if (closed)
+    {
+      before = (before + spans) % spans;
+      after %= spans;
+    }
+    else if (before < 0 || after >= spans)
+    {
+      continue;
+    }
+    const double h = 0.5 * ((*q)[before + 1] - (*q)[before] + (*q)[after + 1] - (*q)[after]);
+    jump[j] = std::hypot(second[2 * after] - second[2 * before],
+                second[2 * after + 1] - second[2 * before + 1]) /
+      std::max(h, 1e-12);
+  }
+  if (!closed && spans > 1)
+  {
+    jump[0] = jump[1];
+    jump[spans] = jump[spans - 1];
+  }
+  std::vector<double> density(spans);
+  for (int j = 0; j < spans; ++j)
+  {
+    density[j] = std::cbrt(0.5 * (jump[j] + jump[j + 1]));
+  }
+  SmoothDensity(&density, closed);
+  return density;
+}
+
+/// The knot vector of N distinct control points from breakpoints (see DensityBreakpoints):
+/// open: clamped, d zeros, the interior breakpoints, d ones; closed: periodic,
+/// u_k = τ_{(k−p) mod N} + ⌊(k−p)/N⌋ for k = 0 … N + 2p, so u_{k+N} = u_k + 1 and the curve has
+/// no seam at u_p = τ_0 = 0.
+std::vector<double> KnotsFromBreakpoints(const std::vector<double>& tau, int order, bool closed)
+{
+  const int p = order - 1;
+  std::vector<double> knots;
+  if (closed)
+  {
+    const int N = int(tau.size());
+    for (int k = 0; k <= N + 2 * p; ++k)
+    {
+      const int i = k - p;
+      const int wrap = i >= 0 ? i / N : -((-i + N - 1) / N);
+      knots.push_back(tau[std::size_t(i - wrap * N)] + wrap);
+    }
+  }
+  else
+  {
+    knots.assign(order, 0.0);
+    knots.insert(knots.end(), tau.begin(), tau.end());
+    knots.insert(knots.end(), order, 1.0);
+  }
+  return knots;
 }
 } // namespace
 
@@ -848,7 +1400,7 @@ NurbsFitResult FitNurbs(
     throw NurbsError("the chain is empty");
   }
   // consecutive repeats carry no shape
-  Chain c;
+  Chain input;
   for (int i = 0; i < count; ++i)
   {
     const double x = xy[2 * i], y = xy[2 * i + 1];
@@ -856,34 +1408,65 @@ NurbsFitResult FitNurbs(
     {
       throw NurbsError("chain point " + std::to_string(i) + " is not finite");
     }
-    if (c.Size() && x == c.X.back() && y == c.Y.back())
+    if (input.Size() && x == input.X.back() && y == input.Y.back())
     {
       continue;
     }
-    c.X.push_back(x);
-    c.Y.push_back(y);
+    input.X.push_back(x);
+    input.Y.push_back(y);
   }
-  if (closed && c.Size() > 1 && c.X.front() == c.X.back() && c.Y.front() == c.Y.back())
+  if (closed && input.Size() > 1 && input.X.front() == input.X.back() &&
+    input.Y.front() == input.Y.back())
   {
-    c.X.pop_back();
-    c.Y.pop_back();
+    input.X.pop_back();
+    input.Y.pop_back();
   }
-  if (c.Size() < 2)
+  if (input.Size() < 2)
   {
     throw NurbsError("a chain needs two distinct points to fit a curve (" + std::to_string(count) +
       " given, all equal)");
   }
-  if (closed && c.Size() < 3)
+  if (closed && input.Size() < 3)
   {
     throw NurbsError("a closed chain needs three distinct points");
   }
-  if (c.Size() > 2)
+  std::vector<int> where(input.Size());
+  for (int i = 0; i < input.Size(); ++i)
   {
-    c = Densify(c, closed);
+    where[i] = i;
   }
+  // Below 0.1 px the polyline's own sides matter as much as its points (a pixel step of a
+  // 40 px radius already bows 0.005 px from its chord): every side gets points at most ½ px
+  // apart, so the least squares follow the polyline, not only its vertices.
+  const Chain c = input.Size() > 2
+    ? Densify(input, closed, &where,
+        parameters.Mode == NurbsFitMode::Tolerance && parameters.Tolerance < 0.1)
+    : input;
   NurbsFitResult result;
   const int order = std::min(parameters.Order, c.Size());
   result.Order = order;
+  const double tolerance = parameters.Tolerance;
+  // The input's own noise: the RMS distance of each input point from the chord of its two
+  // neighbours, / √1.5 (for independent noise of deviation σ that distance has variance 1.5 σ²).
+  {
+    const int n = input.Size();
+    double sum = 0;
+    int terms = 0;
+    for (int i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
+    {
+      const int a = (i + n - 1) % n, b = (i + 1) % n;
+      const double dx = input.X[b] - input.X[a], dy = input.Y[b] - input.Y[a];
+      const double l = std::hypot(dx, dy);
+      if (l > 0)
+      {
+        const double cross = (input.X[i] - input.X[a]) * dy - (input.Y[i] - input.Y[a]) * dx;
+        sum += cross * cross / (l * l);
+        ++terms;
+      }
+    }
+    result.NoiseLevel = terms ? std::sqrt(sum / terms / 1.5) : 0.0;
+    result.ToleranceBelowNoise = tolerance < result.NoiseLevel;
+  }
 
   // §3.1.1: the control-point count from a polygonal approximation at the tolerance.
   std::vector<cv::Point2f> polyline(c.Size());
@@ -892,194 +1475,344 @@ NurbsFitResult FitNurbs(
     polyline[i] = cv::Point2f(float(c.X[i]), float(c.Y[i]));
   }
   std::vector<cv::Point2f> polygon;
-  cv::approxPolyDP(polyline, polygon, parameters.Tolerance, closed);
+  cv::approxPolyDP(polyline, polygon, tolerance, closed);
   result.PolygonControlPoints = int(polygon.size());
-  const int limit = std::min(parameters.MaximumControlPoints, c.Size());
-  int distinct = std::min(std::max(int(polygon.size()), order), std::max(limit, order));
-
-  std::vector<double> knots = UniformKnots(order, distinct, closed);
   const int p = order - 1;
   // the chain's normalised chord (or centripetal) parameters in [0, 1), computed once
   const std::vector<double> unit = Parameters(c, closed, parameters.Parameterization, 0.0, 1.0);
-  const auto parameterize = [&](const std::vector<double>& U, int N)
+  std::vector<double> e;
+
+  if (parameters.Mode == NurbsFitMode::FixedCount)
   {
-    const double first = closed ? double(p) : U[order - 1];
-    const double span = closed ? double(N) : U[N] - U[order - 1];
-    std::vector<double> mapped(unit.size());
+    // the paper (§3.1): the polygon's count, uniform knots, errors reported
+    const int limit = std::min(parameters.MaximumControlPoints, c.Size());
+    const int distinct = std::min(std::max(int(polygon.size()), order), std::max(limit, order));
+    const std::vector<double> knots = UniformKnots(order, distinct, closed);
+    const double first = closed ? double(p) : knots[order - 1];
+    const double span = closed ? double(distinct) : knots[distinct] - knots[order - 1];
+    std::vector<double> s(unit.size());
     for (std::size_t i = 0; i < unit.size(); ++i)
     {
-      mapped[i] = first + span * unit[i];
+      s[i] = first + span * unit[i];
     }
     if (!closed)
     {
-      mapped.back() = U[N]; // exactly the end of the domain
+      s.back() = knots[distinct];
     }
-    return mapped;
-  };
-  std::vector<double> s = parameterize(knots, distinct);
-  std::vector<double> e;
-  NurbsCurve curve = Solve(c, s, knots, order, distinct, closed, &e);
-
-  if (parameters.Mode == NurbsFitMode::Tolerance && !closed && distinct > order)
-  {
-    // Open curves start from half the paper's count and refine where the bound fails: knot
-    // insertion places control points where the curve needs them, in a few rounds (each a fit).
-    const int start = std::max(order, (distinct + 1) / 2);
-    std::vector<double> U = UniformKnots(order, start, false);
-    std::vector<double> sm = parameterize(U, start);
-    std::vector<double> ce;
-    NurbsCurve candidate = Solve(c, sm, U, order, start, false, &ce);
-    distinct = start;
-    knots.swap(U);
-    s.swap(sm);
-    curve = candidate;
-    e.swap(ce);
+    result.Curve = Solve(c, s, knots, order, distinct, closed, &e);
+    const double end = closed ? first + span : knots[distinct];
+    result.CurveToPolylineError = CurveToPolyline(
+      c, closed, s, knots, result.Curve.GetControlPoints(), order, end, e, 0.0, false);
+    SharpenLargest(result.Curve, c, s, end, &e);
   }
-  if (parameters.Mode == NurbsFitMode::Tolerance)
+  else
   {
-    const auto worst = [&]() { return int(std::max_element(e.begin(), e.end()) - e.begin()); };
-    while (e[worst()] > parameters.Tolerance && distinct < limit)
+    // Tolerance mode: knots that follow the curve (a density from the dominant points) and the
+    // fewest control points whose curve is within the tolerance both ways, found by bisection on
+    // the count; never more control points than input points.
+    double polygonError = 0;
+    std::vector<int> dominant = DouglasPeucker(input, closed, tolerance, &polygonError);
+    std::vector<double> q;
+    for (int k : dominant)
     {
-      if (closed)
+      q.push_back(unit[std::size_t(where[std::size_t(k)])]);
+    }
+    const int cap = std::max(order, std::min(parameters.MaximumControlPoints, input.Size() - 1));
+    std::vector<double> s = unit;
+    if (!closed)
+    {
+      s.back() = 1.0;
+    }
+    struct Candidate
+    {
+      NurbsCurve Curve;
+      std::vector<double> Errors;
+      int Count = 0;
+      std::vector<double> Params;
+    };
+    // a fit with the knots of breakpoints `tau`; true when within the tolerance both ways. With
+    // `failing`, every parameter where it is not (points and curve samples) is collected.
+    const auto fit = [&](
+                       const std::vector<double>& tau, Candidate* out, std::vector<double>* failing)
+    {
+      const int N = closed ? int(tau.size()) : int(tau.size()) + order;
+      const std::vector<double> knots = KnotsFromBreakpoints(tau, order, closed);
+      std::vector<double> deviations;
+      NurbsCurve curve = Solve(c, s, knots, order, N, closed, &deviations);
+      // one parameter correction (Hoschek): every inner point's parameter moves to its
+      // projection on the curve (two Gauss–Newton steps), and the control points are refitted;
+      // the chord-length parameters tie points to places along the curve that a curve within
+      // the tolerance need not keep, and costs control points (about 6 % on the analytic chains)
+      std::vector<double> sc = s;
       {
-        // periodic knots stay uniform: one more control point per round (10 % at least)
-        distinct = std::min(limit, distinct + std::max(1, distinct / 10));
-        knots = UniformKnots(order, distinct, true);
-        s = parameterize(knots, distinct);
-      }
-      else
-      {
-        // a knot in the middle of every span holding a point beyond the tolerance (parameters
-        // unchanged): the worst spans first, all of them in one round
-        std::vector<int> spans;
-        for (int i = 0; i < c.Size(); ++i)
+        const int n = c.Size();
+        const std::vector<double>& P = curve.GetControlPoints();
+        for (int i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
         {
-          if (e[i] > parameters.Tolerance)
+          double u = sc[std::size_t(i)], d[4];
+          for (int k = 0; k < 2; ++k)
           {
-            const int span = Span(knots, p, distinct - 1, s[i]);
-            if (spans.empty() || spans.back() != span)
+            SplineDerivative(knots, P, order, u, d);
+            const double speed2 = d[2] * d[2] + d[3] * d[3];
+            if (!(speed2 > 1e-300))
             {
-              spans.push_back(span);
+              break;
             }
+            u -= (d[2] * (d[0] - c.X[i]) + d[3] * (d[1] - c.Y[i])) / speed2;
+            u = std::min(std::max(u, 0.0), closed ? std::nextafter(1.0, 0.0) : 1.0);
           }
+          sc[std::size_t(i)] = std::max(u, i ? sc[std::size_t(i - 1)] : 0.0);
         }
-        std::sort(spans.begin(), spans.end());
-        spans.erase(std::unique(spans.begin(), spans.end()), spans.end());
-        std::vector<double> added;
-        for (int span : spans)
-        {
-          if (distinct + int(added.size()) >= limit)
-          {
-            break;
-          }
-          added.push_back(0.5 * (knots[span] + knots[span + 1]));
-        }
-        for (double knot : added)
-        {
-          knots.insert(std::upper_bound(knots.begin() + order, knots.end() - order, knot), knot);
-        }
-        distinct += int(added.size());
+        curve = Solve(c, sc, knots, order, N, closed, &deviations);
       }
-      curve = Solve(c, s, knots, order, distinct, closed, &e);
-    }
-    // Closed curves, whose knots stay uniform: fewer control points than the paper's count if
-    // the bound allows, the smallest uniform count that still holds it (bisection; the error
-    // falls as control points are added).
-    if (closed && distinct > order)
-    {
-      // The approximation error of a smooth curve falls about as N^−order: start from the count
-      // that predicts (with a 10 % margin), then bisect between what fails and what holds.
-      const double worstNow = *std::max_element(e.begin(), e.end());
-      int lo = order, hi = distinct; // hi holds the bound
-      const auto attempt = [&](int mid)
+      bool within = true;
+      for (int i = 0; i < c.Size() && (within || failing); ++i)
       {
-        const std::vector<double> U = UniformKnots(order, mid, closed);
-        const std::vector<double> sm = parameterize(U, mid);
-        std::vector<double> ce;
-        NurbsCurve candidate = Solve(c, sm, U, order, mid, closed, &ce);
-        if (*std::max_element(ce.begin(), ce.end()) > parameters.Tolerance)
+        if (PointDistance(curve, c, sc, i, deviations[i], tolerance, 1.0,
+              failing ? 3 * tolerance : 0) > tolerance)
         {
-          return false;
-        }
-        distinct = mid;
-        knots = U;
-        s = sm;
-        curve = candidate;
-        e.swap(ce);
-        return true;
-      };
-      if (worstNow > 0)
-      {
-        const double ratio = std::pow(worstNow / parameters.Tolerance, 1.0 / order);
-        const int guess = std::max(order, std::min(hi - 1, int(std::ceil(1.1 * distinct * ratio))));
-        if (guess < hi)
-        {
-          if (attempt(guess))
+          within = false;
+          if (failing)
           {
-            hi = guess;
-          }
-          else
-          {
-            lo = guess + 1;
+            failing->push_back(sc[i]);
           }
         }
       }
-      while (lo < hi)
+      // the curve → polyline distance (an upper bound)
+      if (within || failing)
       {
-        const int mid = (lo + hi) / 2;
-        if (attempt(mid))
-        {
-          hi = mid;
-        }
-        else
-        {
-          lo = mid + 1;
-        }
+        within = CurveToPolyline(c, closed, sc, knots, curve.GetControlPoints(), order, 1.0,
+                   deviations, tolerance, !failing, failing) <= tolerance &&
+          within;
       }
-    }
-  }
-  if (parameters.Mode == NurbsFitMode::Tolerance &&
-    *std::max_element(e.begin(), e.end()) > parameters.Tolerance)
-  {
-    // No curve of this order within the control-point limit meets the bound (a chain noisier
-    // than the tolerance): the guarantee is kept with the order-2 curve through every chain
-    // point, knots at the chain's own parameters.
-    const int m = c.Size();
-    std::vector<double> t = Parameters(c, closed, parameters.Parameterization, 0.0, 1.0);
-    std::vector<double> control;
-    std::vector<double> U;
-    for (int i = 0; i < m; ++i)
+      if (within && out)
+      {
+        out->Curve = std::move(curve);
+        out->Errors = std::move(deviations);
+        out->Count = N;
+        out->Params = std::move(sc);
+      }
+      return within;
+    };
+    // the knot density: the dominant points' at order 2, a pilot fit's (uniform knots, half the
+    // dominant points) at higher orders
+    std::vector<double> sides = q, weights;
+    if (order == 2 || order == c.Size())
     {
-      control.push_back(c.X[i]);
-      control.push_back(c.Y[i]);
-    }
-    if (closed)
-    {
-      control.push_back(c.X[0]); // the wrapped control point
-      control.push_back(c.Y[0]);
-      U.push_back(t[m - 1] - 1.0);
-      U.insert(U.end(), t.begin(), t.end());
-      U.push_back(1.0);
-      U.push_back(1.0 + t[1]);
+      weights = DominantDensity(&sides, order, closed);
     }
     else
     {
-      U.push_back(t[0]);
-      U.insert(U.end(), t.begin(), t.end());
-      U.push_back(t[m - 1]);
+      const int pilotCount = std::min(cap, std::max(order + 1, int(dominant.size()) / 2));
+      const int pilotSpans = closed ? pilotCount : pilotCount - p;
+      std::vector<double> uniform;
+      for (int k = closed ? 0 : 1; k < pilotSpans; ++k)
+      {
+        uniform.push_back(double(k) / pilotSpans);
+      }
+      const NurbsCurve pilot =
+        Solve(c, s, KnotsFromBreakpoints(uniform, order, closed), order, pilotCount, closed);
+      weights = PilotDensity(pilot, closed, &sides);
     }
-    curve = NurbsCurve(2, 2, U, control, {}, closed);
-    result.Order = 2;
-    std::fill(e.begin(), e.end(), 0.0);
+    const auto density = [&](int N)
+    { return Equidistribute(sides, weights, closed, closed ? N : N - p); };
+    Candidate best;
+    bool found = false;
+    int hi = -1; // holds
+    if (order == c.Size())
+    {
+      found = fit(density(order), &best, nullptr);
+      hi = order;
+    }
+    else
+    {
+      // 1. error-driven knots (the refinement of Piegl and Tiller's error-bounded approximation):
+      // from a fifth of the dominant points on the density's knots, a knot in every span where
+      // the curve is beyond the tolerance (at the mean of the places where it is, kept a quarter
+      // span from the span's ends), refitted until it holds or reaches the cap
+      const int start = std::min(cap, std::max(order, int(dominant.size()) / 5));
+      int lo = order - 1; // the density's count below which nothing was found to hold
+      std::vector<double> tau = density(start);
+      for (int round = 0; round < 200; ++round)
+      {
+        const int N = closed ? int(tau.size()) : int(tau.size()) + order;
+        if (N > cap)
+        {
+          break;
+        }
+        std::vector<double> failing;
+        Candidate candidate;
+        if (fit(tau, &candidate, &failing))
+        {
+          best = std::move(candidate);
+          found = true;
+          break;
+        }
+        if (round == 0)
+        {
+          lo = N;
+        }
+        // the span of each failing parameter: breakpoints [0, τ…, 1] (closed: τ_0 = 0)
+        std::vector<double> edges;
+        if (!closed)
+        {
+          edges.push_back(0.0);
+        }
+        edges.insert(edges.end(), tau.begin(), tau.end());
+        edges.push_back(1.0);
+        std::vector<double> added;
+        std::sort(failing.begin(), failing.end());
+        std::size_t f = 0;
+        for (std::size_t k = 0; k + 1 < edges.size(); ++k)
+        {
+          const double a = edges[k], b = edges[k + 1];
+          double sum = 0;
+          int terms = 0;
+          while (f < failing.size() && failing[f] < b)
+          {
+            if (failing[f] >= a)
+            {
+              sum += failing[f];
+              ++terms;
+            }
+            ++f;
+          }
+          if (terms && N + int(added.size()) < cap)
+          {
+            const double w = b - a;
+            added.push_back(std::min(b - 0.25 * w, std::max(a + 0.25 * w, sum / terms)));
+          }
+        }
+        if (added.empty())
+        {
+          break;
+        }
+        tau.insert(tau.end(), added.begin(), added.end());
+        std::sort(tau.begin(), tau.end());
+      }
+      if (!found)
+      {
+        // the cap itself, on the density's knots
+        Candidate candidate;
+        if (fit(density(cap), &candidate, nullptr))
+        {
+          best = std::move(candidate);
+          found = true;
+        }
+      }
+      // 2. the density's knots alone may hold with fewer (a smooth curve, far above the noise):
+      // bisection between the first count that failed and the count found
+      int high = found ? best.Count : lo;
+      while (found && high - lo > 1)
+      {
+        const int mid = (lo + high) / 2;
+        Candidate candidate;
+        if (fit(density(mid), &candidate, nullptr))
+        {
+          high = mid;
+          best = std::move(candidate);
+        }
+        else
+        {
+          lo = mid;
+        }
+      }
+      hi = found ? best.Count : -1;
+    }
+    const bool polygonIsFewer = order == 2 && found && int(dominant.size()) < hi;
+    if (!found || polygonIsFewer)
+    {
+      // No curve of the order within the cap (a chain noisier than the tolerance), or, at order 2,
+      // the dominant points themselves are fewer: the order-2 curve through the dominant points
+      // of Douglas–Peucker at the tolerance, within it both ways (see DouglasPeucker), knots at
+      // their own chord-length parameters. Reported: Result::Fallback.
+      Chain kept;
+      for (int k : dominant)
+      {
+        kept.X.push_back(input.X[std::size_t(k)]);
+        kept.Y.push_back(input.Y[std::size_t(k)]);
+      }
+      if (closed && kept.Size() < 3)
+      {
+        // a closed chain along a line and back: a third vertex, between the two
+        const int k = dominant[1] / 2 > 0 ? dominant[1] / 2 : (dominant[1] + input.Size()) / 2;
+        dominant.insert(dominant.begin() + (k < dominant[1] ? 1 : 2), k);
+        kept = Chain();
+        for (int j : dominant)
+        {
+          kept.X.push_back(input.X[std::size_t(j)]);
+          kept.Y.push_back(input.Y[std::size_t(j)]);
+        }
+      }
+      const int m = kept.Size();
+      const std::vector<double> t = Parameters(kept, closed, parameters.Parameterization, 0.0, 1.0);
+      std::vector<double> control, U;
+      for (int i = 0; i < m; ++i)
+      {
+        control.push_back(kept.X[i]);
+        control.push_back(kept.Y[i]);
+      }
+      if (closed)
+      {
+        control.push_back(kept.X[0]); // the wrapped control point
+        control.push_back(kept.Y[0]);
+        U.push_back(t[m - 1] - 1.0);
+        U.insert(U.end(), t.begin(), t.end());
+        U.push_back(1.0);
+        U.push_back(1.0 + t[1]);
+      }
+      else
+      {
+        U.push_back(t[0]);
+        U.insert(U.end(), t.begin(), t.end());
+        U.push_back(t[m - 1]);
+      }
+      result.Curve = NurbsCurve(2, 2, U, control, {}, closed);
+      result.Order = 2;
+      result.Fallback = !found;
+      // every chain point's distance to the polygon: from Douglas–Peucker's chords
+      e.assign(std::size_t(input.Size()), 0.0);
+      for (std::size_t k = 0; k + 1 < dominant.size() + (closed ? 1 : 0); ++k)
+      {
+        const int a = dominant[k];
+        const int b = k + 1 < dominant.size() ? dominant[k + 1] : input.Size();
+        const int bb = b == input.Size() ? 0 : b;
+        const double ax = input.X[a], ay = input.Y[a];
+        const double dx = input.X[bb] - ax, dy = input.Y[bb] - ay;
+        const double l2 = dx * dx + dy * dy;
+        for (int i = a + 1; i < b; ++i)
+        {
+          const double tt = l2 > 0
+            ? std::min(1.0, std::max(0.0, ((input.X[i] - ax) * dx + (input.Y[i] - ay) * dy) / l2))
+            : 0;
+          e[std::size_t(i)] = std::hypot(input.X[i] - ax - tt * dx, input.Y[i] - ay - tt * dy);
+        }
+      }
+      // the chords are within the dropped points' largest distance of the polyline (see
+      // DouglasPeucker): that bound is the curve → polyline error
+      result.CurveToPolylineError = polygonError;
+    }
+    else
+    {
+      result.Curve = std::move(best.Curve);
+      e = std::move(best.Errors);
+      s = std::move(best.Params);
+      // (the bound of CurveToPolyline takes the deviations at the chain's parameters)
+      result.CurveToPolylineError = CurveToPolyline(c, closed, s, result.Curve.GetKnots(),
+        result.Curve.GetControlPoints(), order, 1.0, e, 0.0, false);
+      SharpenLargest(result.Curve, c, s, 1.0, &e);
+    }
   }
-  result.Curve = curve;
   double sum = 0;
+  result.MaxError = 0;
   for (double v : e)
   {
     result.MaxError = std::max(result.MaxError, v);
     sum += v * v;
   }
-  result.RmsError = std::sqrt(sum / e.size());
+  result.RmsError = std::sqrt(sum / double(e.size()));
+  result.HausdorffError = std::max(result.MaxError, result.CurveToPolylineError);
+  result.WithinTolerance = result.HausdorffError <= tolerance;
   return result;
 }
 

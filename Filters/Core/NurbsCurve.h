@@ -10,8 +10,9 @@
  * notation, §3.1). It is defined on [u_{d−1}, u_N]:
  *   P(u) = Σ w_k B_{k,d}(u) p_k / Σ w_k B_{k,d}(u)   (Cox–de Boor basis, de Boor evaluation).
  * A closed curve is stored unclamped and periodic: its last d − 1 control points repeat its first
- * d − 1 and its knots are uniform, so the curve and its first d − 2 derivatives have no seam at
- * u_{d−1} ≡ u_N.
+ * d − 1 and its knots are periodic (u_{k+M} − u_k the same for every k, M the distinct control
+ * points; uniform in the fit's FixedCount mode), so the curve and its first d − 2 derivatives
+ * have no seam at u_{d−1} ≡ u_N.
  *
  * Fitting (§3.1): a chain of n points (pixels, in order) becomes a NURBS with unit weights. The
  * chain is a polyline: where consecutive points are more than 1.5 px apart (a drawn curve's
@@ -29,20 +30,37 @@
  *   4. control points by linear least squares, Σ_i |P(s_i) − c_i|², through a sparse banded
  *      normal matrix (Eigen's SimplicialLDLT), never a dense inverse. Open curves pass through
  *      their first and last chain points (§3.1.2: they are control points).
- * Tolerance mode (beyond the paper) guarantees max_i dist(c_i, curve) ≤ Tolerance, where dist is
- * the distance from the chain point to its nearest curve point. Open curves start from half the
- * paper's count and, while the bound fails, get a knot in the middle of every span that holds a
- * point beyond it (all such spans in one round, a refit per round): the control points go where
- * the curve needs them, in a few rounds. Closed curves keep uniform periodic knots: one more
- * control point per round (10 % at least) while the bound fails, or, when the paper's count holds
- * it, the smallest uniform count that does (a prediction from the error's N^−order decay, then
- * bisection). The bound is checked on |P(s_i) − c_i|, the distance to the curve point at the chain
- * point's own parameter, which is never less than its distance to the curve. When no curve of
- * the requested order within MaximumControlPoints meets the bound (a chain noisier than the
- * tolerance), the result is the order-2 curve through every chain point (knots at the chain's
- * own parameters; Result::Order says 2), which does. The achieved MaxError and RmsError are
- * reported. FixedCount mode is the paper's method alone (step 1–4),
- * with its errors reported.
+ * Tolerance mode (beyond the paper) bounds the two-sided (Hausdorff) distance between the curve
+ * and the chain's polyline by Tolerance, and reports both halves:
+ *   - points → curve (MaxError, RmsError): for every chain point an upper bound of its distance
+ *     to the curve — |P(s_i) − c_i|, sharpened by Gauss–Newton steps towards its nearest curve
+ *     point where it matters; never less than the true distance;
+ *   - curve → polyline (CurveToPolylineError): per interval [s_i, s_{i+1}] between consecutive
+ *     chain points, the smaller of a bound (max(e_i, e_{i+1}) + (s_{i+1} − s_i)² max|C''| / 8,
+ *     orders ≥ 3, e the deviations |P(s) − c|) and the distance of samples at most 0.5 px apart
+ *     along the polyline to its nearby segments; a fit is accepted with this at most
+ *     0.99 Tolerance (1 % kept for what lies between samples);
+ *   HausdorffError = max of the two; WithinTolerance says HausdorffError ≤ Tolerance.
+ * The knots follow the curve: a pilot fit (uniform knots, half the dominant points — the
+ * vertices of Douglas–Peucker at Tolerance) gives a knot density |C'''|^(1/3) (from the jumps of
+ * C'' at its knots; at order 2, the dominant points' spacing). The search is (a) error-driven
+ * knot insertion from a fifth of the dominant points on that density — a knot in every span
+ * where the curve is beyond the tolerance, at the mean of its failing parameters — until the fit
+ * holds, then (b) bisection for fewer control points on the density's knots alone. Every fit is
+ * least squares after one parameter correction (each inner point's parameter moved to its
+ * projection on a first fit). Open curves have clamped knots in [0, 1]; closed curves periodic
+ * knots (u_{k+M} = u_k + 1), so they have no seam. The count is capped at MaximumControlPoints
+ * and at one less than the chain's input points: never more control points than input points.
+ * When no curve of the order within that cap holds the tolerance (a tolerance below the chain's
+ * noise), the result is the order-2 polygon of the dominant points (Douglas–Peucker in double
+ * precision with point-to-segment distances: every input point within Tolerance of it and, by
+ * the continuity of the projection onto each side, every side within it of the polyline), with
+ * Result::Fallback set and Result::Order 2; at order 2 that polygon is also taken when it has
+ * fewer vertices than the fit found. NoiseLevel estimates the input's own noise: the RMS
+ * distance of each input point to the chord of its two neighbours, / √1.5 (the deviation σ of
+ * independent noise); ToleranceBelowNoise = Tolerance < NoiseLevel.
+ * FixedCount mode is the paper's method alone (steps 1–4, uniform knots), with both halves of
+ * its errors reported the same way (it does not bound them).
  *
  * Degenerate chains: fewer than two distinct points → NurbsError; fewer points than the order →
  * the order is lowered to the point count (two points give a straight segment, order 2) and
@@ -124,7 +142,7 @@ private:
 /// How the control-point count is chosen.
 enum class NurbsFitMode
 {
-  Tolerance = 0, ///< guarantee MaxError ≤ Tolerance with as few control points as found
+  Tolerance = 0, ///< HausdorffError ≤ Tolerance with as few control points as found
   FixedCount = 1 ///< the paper: the polygonal-approximation count, errors reported
 };
 
@@ -137,7 +155,7 @@ enum class NurbsParameterization
 struct NurbsFitParameters
 {
   int Order = 3;          ///< d, 2..10 (the paper uses 3)
-  double Tolerance = 0.5; ///< pixels
+  double Tolerance = 0.5; ///< pixels (tolerance mode: bounds the two-sided distance)
   NurbsFitMode Mode = NurbsFitMode::Tolerance;
   NurbsParameterization Parameterization = NurbsParameterization::ChordLength;
   int MaximumControlPoints = 100000;
@@ -146,10 +164,19 @@ struct NurbsFitParameters
 struct NurbsFitResult
 {
   NurbsCurve Curve;
-  double MaxError = 0;          ///< max distance of a chain point to the curve, pixels
-  double RmsError = 0;          ///< root-mean-square of those distances
+  double MaxError = 0; ///< points → curve: max distance of a chain point to the curve, pixels
+  double RmsError = 0; ///< root-mean-square of those distances
+  /// curve → polyline: max distance of a curve point to the chain's polyline (sampled, see the
+  /// contract), pixels
+  double CurveToPolylineError = 0;
+  double HausdorffError = 0;    ///< max(MaxError, CurveToPolylineError): the two-sided distance
+  bool WithinTolerance = false; ///< HausdorffError ≤ Tolerance
   int PolygonControlPoints = 0; ///< the paper's count (§3.1.1)
-  int Order = 0;                ///< the order used (lowered for very short chains)
+  int Order = 0;                ///< the order used (lowered for very short chains, 2 in a fallback)
+  bool Fallback = false;        ///< tolerance mode: no curve of the order within the cap held
+                                ///< the tolerance; the result is the order-2 dominant-point polygon
+  double NoiseLevel = 0;        ///< the input's own noise estimate, pixels (see the contract)
+  bool ToleranceBelowNoise = false; ///< Tolerance < NoiseLevel
 };
 
 /// §3: fits `xy` (count x y pairs, in chain order; closed if `closed`). Throws NurbsError.

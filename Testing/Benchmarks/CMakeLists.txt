@@ -29,15 +29,35 @@ add_test(NAME Benchmarks.EdgeTracer.Smoke
   COMMAND MonocleBenchmarkEdgeTracer "--benchmark_filter=BM_Monocle")
 set_tests_properties(Benchmarks.EdgeTracer.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 600)
 
+# §3 beside OpenCASCADE's Geom2dAPI_PointsToBSpline: an optional dependency of this benchmark
+# only (Debian: libocct-modeling-algorithms-dev, libocct-foundation-dev,
+# libocct-modeling-data-dev; LGPL 2.1 with an exception, linked dynamically). Without it the
+# benchmark builds, says so, and its Check test skips.
+find_package(OpenCASCADE QUIET COMPONENTS FoundationClasses ModelingData ModelingAlgorithms)
 add_executable(MonocleBenchmarkNurbsFit BenchmarkNurbsFit.cxx)
 target_link_libraries(MonocleBenchmarkNurbsFit PRIVATE Monocle::Core opencv_imgcodecs
   benchmark::benchmark)
 target_compile_definitions(MonocleBenchmarkNurbsFit PRIVATE
-  "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\"")
+  "MONOCLE_TEST_PHOTOS_DIR=\"${MONOCLE_TEST_PHOTOS_DIR}\""
+  "MONOCLE_SHARED_DATA_DIR=\"${MONOCLE_SHARED_DATA_DIR}\"")
+if(OpenCASCADE_FOUND)
+  message(STATUS "MonocleBenchmarkNurbsFit: beside OpenCASCADE ${OpenCASCADE_VERSION}")
+  target_include_directories(MonocleBenchmarkNurbsFit SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(MonocleBenchmarkNurbsFit PRIVATE TKGeomAlgo TKG2d TKGeomBase TKMath
+    TKernel)
+  target_compile_definitions(MonocleBenchmarkNurbsFit PRIVATE MONOCLE_HAVE_OPENCASCADE)
+else()
+  message(STATUS "MonocleBenchmarkNurbsFit: OpenCASCADE not found, built without its reference")
+endif()
 monocle_set_warnings(MonocleBenchmarkNurbsFit)
 add_test(NAME Benchmarks.NurbsFit.Smoke
-  COMMAND MonocleBenchmarkNurbsFit --benchmark_min_time=0.01)
+  COMMAND MonocleBenchmarkNurbsFit --no-compare --benchmark_min_time=0.01)
 set_tests_properties(Benchmarks.NurbsFit.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300)
+# The issue's goals, asserted: on the analytic chains and the traced photo edges, at 1 and
+# 0.5 px, control points in all ≤ OpenCASCADE's and every curve within the tolerance both ways.
+add_test(NAME Benchmarks.NurbsFit.Check COMMAND MonocleBenchmarkNurbsFit --check)
+set_tests_properties(Benchmarks.NurbsFit.Check PROPERTIES LABELS "benchmark" TIMEOUT 900
+  SKIP_RETURN_CODE 77)
 
 add_executable(MonocleBenchmarkGeneralizedCylinder BenchmarkGeneralizedCylinder.cxx)
 target_link_libraries(MonocleBenchmarkGeneralizedCylinder PRIVATE Monocle::Core

@@ -508,3 +508,193 @@ TEST(NurbsCurve, AMillionPointChainIsFitted)
     EXPECT_GT(fit.Curve.GetNumberOfControlPoints(), 10);
   }
 }
+
+namespace
+{
+// The curve → polyline half of the Hausdorff distance, measured independently of the fit: the
+// curve sampled densely (64 samples per knot span, 8 per chain point at least), each sample's
+// distance to every segment of the chain's polyline.
+double CurveToPolyline(const NurbsCurve& curve, const std::vector<double>& xy, bool closed)
+{
+  const int n = int(xy.size() / 2);
+  const int segments = closed ? n : n - 1;
+  const double a = curve.GetFirstParameter(), b = curve.GetLastParameter();
+  const int spans = curve.GetNumberOfControlPoints() - curve.GetOrder() + 1;
+  const int samples = std::max(64 * spans, 8 * n);
+  double worst = 0;
+  for (int k = 0; k <= samples; ++k)
+  {
+    const auto p = curve.Point(a + (b - a) * k / samples);
+    double best = 1e300;
+    for (int i = 0; i < segments; ++i)
+    {
+      const int j = (i + 1) % n;
+      const double ax = xy[2 * i], ay = xy[2 * i + 1];
+      const double dx = xy[2 * j] - ax, dy = xy[2 * j + 1] - ay;
+      const double l2 = dx * dx + dy * dy;
+      const double t =
+        l2 > 0 ? std::clamp(((p[0] - ax) * dx + (p[1] - ay) * dy) / l2, 0.0, 1.0) : 0.0;
+      best = std::min(best, std::hypot(p[0] - ax - t * dx, p[1] - ay - t * dy));
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+double PolylineLength(const std::vector<double>& xy, bool closed)
+{
+  const int n = int(xy.size() / 2);
+  double length = 0;
+  for (int i = 0; i < (closed ? n : n - 1); ++i)
+  {
+    const int j = (i + 1) % n;
+    length += std::hypot(xy[2 * j] - xy[2 * i], xy[2 * j + 1] - xy[2 * i + 1]);
+  }
+  return length;
+}
+
+// Pixel-quantized samples of a curve (rounded to pixels, consecutive repeats dropped).
+std::vector<double> Pixels(const std::vector<double>& xy)
+{
+  std::vector<double> out;
+  for (std::size_t i = 0; i < xy.size(); i += 2)
+  {
+    const double x = std::round(xy[i]), y = std::round(xy[i + 1]);
+    if (out.empty() || x != out[out.size() - 2] || y != out.back())
+    {
+      out.push_back(x);
+      out.push_back(y);
+    }
+  }
+  return out;
+}
+} // namespace
+
+// Issue 20: the tolerance bounds the two-sided distance. Closed and open curves, clean (exact
+// sub-pixel samples 1 px apart), noisy (±0.3 px) and pixel-quantized, at tolerances from 1 px down
+// to 0.005 px: every chain point within the tolerance of the curve, the curve never farther than
+// the tolerance from the chain's polyline (both measured here, independently of the fit), fewer
+// control points than input points, and below 0.1 px an arc length within 1 % of the polyline's.
+TEST(NurbsCurve, TheToleranceBoundsBothWays)
+{
+  struct Case
+  {
+    const char* Name;
+    double (*X)(double);
+    double (*Y)(double);
+    double T0, T1;
+    bool Closed;
+  };
+  const Case cases[] = {
+    { "ellipse", [](double t) { return 100 + 60 * std::cos(t); },
+      [](double t) { return 100 + 40 * std::sin(t); }, 0, 2 * M_PI - 0.02, true },
+    { "sine", [](double t) { return t; }, [](double t) { return 50 + 12 * std::sin(t / 25); }, 0,
+      250, false },
+    { "spiral", [](double t) { return 100 + (30 + 4 * t) * std::cos(t); },
+      [](double t) { return 100 + (30 + 4 * t) * std::sin(t); }, 0, 2 * M_PI, false },
+  };
+  int fallbacks = 0, fits = 0;
+  for (const Case& k : cases)
+  {
+    for (int kind = 0; kind < 3; ++kind) // clean, noisy, pixels
+    {
+      std::vector<double> xy = Sampled(k.X, k.Y, k.T0, k.T1, 1.0, kind == 1 ? 0.3 : 0.0, 7);
+      if (kind == 2)
+        xy = Pixels(xy);
+      const int n = int(xy.size() / 2);
+      const double length = PolylineLength(xy, k.Closed);
+      for (double tolerance : { 1.0, 0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005 })
+      {
+        NurbsFitParameters p;
+        p.Tolerance = tolerance;
+        const NurbsFitResult r = FitNurbs(xy.data(), n, k.Closed, p);
+        const std::string what = std::string(k.Name) +
+          (kind == 0      ? " clean"
+              : kind == 1 ? " noisy"
+                          : " pixels") +
+          " at " + std::to_string(tolerance) + " px";
+        const double toCurve = WorstDistance(r.Curve, xy);
+        const double toPolyline = CurveToPolyline(r.Curve, xy, k.Closed);
+        EXPECT_LE(toCurve, tolerance + 1e-9) << what;
+        EXPECT_LE(toPolyline, tolerance + 1e-9) << what;
+        EXPECT_LE(r.HausdorffError, tolerance) << what;
+        EXPECT_TRUE(r.WithinTolerance) << what;
+        // the reported halves are upper bounds of what is measured here (up to sampling)
+        EXPECT_GE(r.MaxError, toCurve - 1e-9) << what;
+        EXPECT_GE(r.CurveToPolylineError, toPolyline - 1e-9) << what;
+        EXPECT_LT(r.Curve.GetNumberOfControlPoints(), n) << what;
+        EXPECT_EQ(r.Curve.IsClosed(), k.Closed) << what;
+        if (tolerance < 0.1)
+        {
+          EXPECT_NEAR(r.Curve.ArcLength(), length, 0.01 * length) << what;
+        }
+        fallbacks += r.Fallback;
+        ++fits;
+        std::cout << what << ": " << n << " points, " << r.Curve.GetNumberOfControlPoints()
+                  << " control points (order " << r.Order << (r.Fallback ? ", fallback" : "")
+                  << "), points→curve " << toCurve << ", curve→polyline " << toPolyline
+                  << ", noise " << r.NoiseLevel << "\n";
+      }
+    }
+  }
+  std::cout << fallbacks << " of " << fits << " fits fell back to the dominant-point polygon\n";
+}
+
+// Issue 20's report: a closed outline of 95 points (209 px long) fitted at 0.01 px got 215 control
+// points, a reported MaxError of 0.00996 and a curve 396 px long that looped 13.8 px off the
+// outline between the points. The same kind of outline here (a digital circle of radius 33, its
+// pixels in angle order): fewer control points than points, within the tolerance both ways, no
+// loops (arc length within 1 %), and the fallback said.
+TEST(NurbsCurve, ATightToleranceGivesNoLoops)
+{
+  std::vector<double> outline;
+  // a digital disk's boundary, traced in angle order
+  for (int k = 0; k < 4000; ++k)
+  {
+    const double t = 2 * M_PI * k / 4000;
+    outline.push_back(60 + 33.3 * std::cos(t));
+    outline.push_back(60 + 33.3 * std::sin(t));
+  }
+  outline = Pixels(outline);
+  if (outline[0] == outline[outline.size() - 2] && outline[1] == outline.back())
+  {
+    outline.pop_back();
+    outline.pop_back();
+  }
+  const int n = int(outline.size() / 2);
+  const double length = PolylineLength(outline, true);
+  std::cout << "outline: " << n << " points, " << length << " px long\n";
+  for (double tolerance : { 0.05, 0.01 })
+  {
+    NurbsFitParameters p;
+    p.Tolerance = tolerance;
+    const NurbsFitResult r = FitNurbs(outline.data(), n, true, p);
+    EXPECT_LT(r.Curve.GetNumberOfControlPoints(), n) << tolerance;
+    EXPECT_LE(CurveToPolyline(r.Curve, outline, true), tolerance + 1e-9) << tolerance;
+    EXPECT_LE(WorstDistance(r.Curve, outline), tolerance + 1e-9) << tolerance;
+    EXPECT_NEAR(r.Curve.ArcLength(), length, 0.01 * length) << tolerance;
+    EXPECT_TRUE(r.Curve.IsClosed());
+    // pixel steps: no smooth curve follows them within 0.01 px, and the result says so
+    EXPECT_TRUE(r.Fallback) << tolerance;
+    EXPECT_EQ(r.Order, 2);
+    EXPECT_TRUE(r.ToleranceBelowNoise) << r.NoiseLevel;
+  }
+}
+
+// The paper's fixed count stays, and its errors are reported both ways (it bounds neither).
+TEST(NurbsCurve, FixedCountReportsBothErrors)
+{
+  const auto xy = Sampled([](double t) { return t; },
+    [](double t) { return 50 + 20 * std::sin(t / 15); }, 0, 200, 1.0, 0.3, 3);
+  NurbsFitParameters p;
+  p.Mode = NurbsFitMode::FixedCount;
+  p.Tolerance = 0.5;
+  const NurbsFitResult r = FitNurbs(xy.data(), int(xy.size() / 2), false, p);
+  EXPECT_EQ(r.Curve.GetNumberOfControlPoints(), r.PolygonControlPoints);
+  const double toPolyline = CurveToPolyline(r.Curve, xy, false);
+  EXPECT_GE(r.MaxError, WorstDistance(r.Curve, xy) - 1e-9);
+  EXPECT_GE(r.CurveToPolylineError, toPolyline - 1e-9);
+  EXPECT_DOUBLE_EQ(r.HausdorffError, std::max(r.MaxError, r.CurveToPolylineError));
+  EXPECT_EQ(r.WithinTolerance, r.HausdorffError <= 0.5);
+  EXPECT_FALSE(r.Fallback);
+}
