@@ -1056,7 +1056,7 @@ inline void SplineDerivative(const std::vector<double>& knots, const std::vector
 }
 
 /// The distance of chain point i to the curve, sharpened where |P(s_i) − c_i| is beyond `limit`
-/// (and, when `give_up` > 0, not beyond it: a point that far off is not brought back): Gauss–
+/// (and, when `giveUp` > 0, not beyond that: a point so far off is taken as beyond): Gauss–
 /// Newton steps u ← u − (P(u) − c_i)·P'(u) / |P'(u)|² from s_i, kept within [s_{i−3}, s_{i+3}]
 /// (the chord-length parameter is an estimate: a point's nearest curve point may lie a little
 /// along the curve). The result is the distance to a curve point, so never less than the true
@@ -1715,6 +1715,40 @@ NurbsFitResult FitNurbs(
         else
         {
           lo = mid;
+        }
+      }
+      // 3. knot removal (after Tiller): each interior knot of the result in turn is taken out
+      // and the curve refitted, and kept out when the fit still holds — the insertion rounds put
+      // knots in every failing span at once, some of which the others made unneeded. At most
+      // eight trials (the cost of a few fits).
+      if (found)
+      {
+        const std::vector<double>& U = best.Curve.GetKnots();
+        std::vector<double> tau;
+        if (closed)
+        {
+          tau.assign(U.begin() + p, U.begin() + p + best.Count);
+        }
+        else
+        {
+          tau.assign(U.begin() + order, U.begin() + best.Count);
+        }
+        const std::size_t first = closed ? 1 : 0; // a closed curve keeps τ_0 = 0
+        int trials = 0;
+        for (std::size_t k = first; k < tau.size() && trials < 8 && best.Count > order; ++trials)
+        {
+          std::vector<double> fewer = tau;
+          fewer.erase(fewer.begin() + std::ptrdiff_t(k));
+          Candidate candidate;
+          if (fit(fewer, &candidate, nullptr))
+          {
+            tau.swap(fewer);
+            best = std::move(candidate);
+          }
+          else
+          {
+            ++k;
+          }
         }
       }
       hi = found ? best.Count : -1;

@@ -46,11 +46,13 @@
  * C'' at its knots; at order 2, the dominant points' spacing). The search is (a) error-driven
  * knot insertion from a fifth of the dominant points on that density — a knot in every span
  * where the curve is beyond the tolerance, at the mean of its failing parameters — until the fit
- * holds, then (b) bisection for fewer control points on the density's knots alone. Every fit is
- * least squares after one parameter correction (each inner point's parameter moved to its
- * projection on a first fit). Open curves have clamped knots in [0, 1]; closed curves periodic
- * knots (u_{k+M} = u_k + 1), so they have no seam. The count is capped at MaximumControlPoints
- * and at one less than the chain's input points: never more control points than input points.
+ * holds, then (b) bisection for fewer control points on the density's knots alone, then (c) knot
+ * removal: up to eight of the result's interior knots taken out in turn, each kept out when the
+ * refit still holds. Every fit is least squares after one parameter correction (each inner
+ * point's parameter moved to its projection on a first fit). Open curves have clamped knots in
+ * [0, 1]; closed curves periodic knots (u_{k+M} = u_k + 1), so they have no seam. The count is
+ * capped at MaximumControlPoints and at one less than the chain's input points: never more
+ * control points than input points.
  * When no curve of the order within that cap holds the tolerance (a tolerance below the chain's
  * noise), the result is the order-2 polygon of the dominant points (Douglas–Peucker in double
  * precision with point-to-segment distances: every input point within Tolerance of it and, by

@@ -34,6 +34,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -106,7 +107,12 @@ TEST(vtkMonocleNurbsFit, TracedEdgesBecomeCurvesWithinTolerance)
   ASSERT_NE(curves->GetCellData()->GetArray("MeanSaliency"), nullptr);
   auto* maxError = vtkDoubleArray::SafeDownCast(curves->GetCellData()->GetArray("MaxError"));
   auto* count = vtkIntArray::SafeDownCast(curves->GetCellData()->GetArray("NumberOfControlPoints"));
-  ASSERT_TRUE(maxError && count);
+  auto* curveError =
+    vtkDoubleArray::SafeDownCast(curves->GetCellData()->GetArray("CurveToPolylineError"));
+  auto* hausdorff = vtkDoubleArray::SafeDownCast(curves->GetCellData()->GetArray("HausdorffError"));
+  ASSERT_TRUE(maxError && count && curveError && hausdorff);
+  for (const char* name : { "NoiseLevel", "Fallback", "ToleranceBelowNoise" })
+    EXPECT_NE(curves->GetCellData()->GetArray(name), nullptr) << name;
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c)
   {
@@ -124,6 +130,28 @@ TEST(vtkMonocleNurbsFit, TracedEdgesBecomeCurvesWithinTolerance)
     }
     EXPECT_LE(worst, 0.5 + 1e-9) << "curve " << c;
     EXPECT_LT(count->GetValue(c), ids->GetNumberOfIds()) << "compact";
+    // issue 20: the other half, curve → polyline, by dense sampling against every segment
+    double away = 0;
+    const double a = curve.GetFirstParameter(), b = curve.GetLastParameter();
+    for (int k = 0; k <= 2000; ++k)
+    {
+      const auto q = curve.Point(a + (b - a) * k / 2000);
+      double best = 1e300;
+      for (vtkIdType i = 0; i + 1 < ids->GetNumberOfIds(); ++i)
+      {
+        double p0[3], p1[3];
+        edges->GetPoint(ids->GetId(i), p0);
+        edges->GetPoint(ids->GetId(i + 1), p1);
+        const double dx = p1[0] - p0[0], dy = p1[1] - p0[1], l2 = dx * dx + dy * dy;
+        const double t =
+          l2 > 0 ? std::clamp(((q[0] - p0[0]) * dx + (q[1] - p0[1]) * dy) / l2, 0.0, 1.0) : 0.0;
+        best = std::min(best, std::hypot(q[0] - p0[0] - t * dx, q[1] - p0[1] - t * dy));
+      }
+      away = std::max(away, best);
+    }
+    EXPECT_LE(away, 0.5 + 1e-9) << "curve " << c;
+    EXPECT_LE(hausdorff->GetValue(c), 0.5) << "curve " << c;
+    EXPECT_GE(curveError->GetValue(c), away - 1e-9) << "curve " << c;
   }
   for (const char* name : { "Parameter", "Tangent" })
     EXPECT_NE(curves->GetPointData()->GetArray(name), nullptr) << name;
@@ -330,6 +358,59 @@ TEST(vtkMonocleNurbsFit, SharedPhotosAgainstThePapersCount)
     EXPECT_EQ(within, curves) << photo << ": 100 % within tolerance";
     EXPECT_GT(curves, 10) << photo;
   }
+}
+
+// Issue 20: a tolerance below the input's noise is said, never hidden: the curve is the order-2
+// polygon of the dominant points (within the tolerance both ways, fewer points than the input),
+// cell data Fallback = 1 and ToleranceBelowNoise = 1, and a warning names the cell; a smooth
+// polyline in the same input is fitted as usual (Fallback = 0).
+TEST(vtkMonocleNurbsFit, AToleranceBelowTheNoiseIsReported)
+{
+  vtkNew<vtkPolyData> data;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  std::vector<vtkIdType> noisy, smooth;
+  for (int i = 0; i < 200; ++i)
+  {
+    const double jitter = 0.3 * std::sin(12.9898 * i) * std::cos(78.233 * i); // ±0.3 px
+    noisy.push_back(points->InsertNextPoint(i, 40 + 10 * std::sin(i / 20.0) + jitter, 0));
+    smooth.push_back(points->InsertNextPoint(i, 100 + 10 * std::sin(i / 20.0), 0));
+  }
+  lines->InsertNextCell(vtkIdType(noisy.size()), noisy.data());
+  lines->InsertNextCell(vtkIdType(smooth.size()), smooth.data());
+  data->SetPoints(points);
+  data->SetLines(lines);
+  vtkNew<vtkMonocleNurbsFit> fit;
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  fit->AddObserver(vtkCommand::WarningEvent, warnings);
+  fit->SetInputData(data);
+  fit->SetTolerance(0.02);
+  fit->Update();
+  vtkPolyData* out = fit->GetOutput();
+  ASSERT_EQ(out->GetNumberOfCells(), 2);
+  auto* fallback = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("Fallback"));
+  auto* below =
+    vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("ToleranceBelowNoise"));
+  auto* noise = vtkDoubleArray::SafeDownCast(out->GetCellData()->GetArray("NoiseLevel"));
+  auto* hausdorff = vtkDoubleArray::SafeDownCast(out->GetCellData()->GetArray("HausdorffError"));
+  auto* order = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("Order"));
+  auto* count = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("NumberOfControlPoints"));
+  ASSERT_TRUE(fallback && below && noise && hausdorff && order && count);
+  EXPECT_EQ(fallback->GetValue(0), 1);
+  EXPECT_EQ(below->GetValue(0), 1);
+  EXPECT_GT(noise->GetValue(0), 0.02);
+  EXPECT_EQ(order->GetValue(0), 2);
+  EXPECT_LT(count->GetValue(0), 200);
+  EXPECT_LE(hausdorff->GetValue(0), 0.02);
+  EXPECT_TRUE(warnings->GetWarning());
+  EXPECT_NE(warnings->GetWarningMessage().find("Fallback = 1"), std::string::npos)
+    << warnings->GetWarningMessage();
+  EXPECT_NE(warnings->GetWarningMessage().find("cell 0"), std::string::npos);
+  EXPECT_EQ(fallback->GetValue(1), 0);
+  EXPECT_EQ(below->GetValue(1), 0);
+  EXPECT_EQ(order->GetValue(1), 3);
+  EXPECT_LE(hausdorff->GetValue(1), 0.02);
+  EXPECT_LT(count->GetValue(1), 50);
 }
 
 TEST(vtkMonocleNurbsFit, PrintSelf)
