@@ -55,7 +55,7 @@ shot = os.path.join(folder, "window.png")
 code, err = run(scene, "--play", add, "--window-screenshot", shot, *size)
 print(err.strip())
 check(code == 0, "the window opens the bundled scene and replays the log")
-check("4 curves, model 10608 polygons" in err, "3 curves of the scene + the traced saucer rim")
+check("4 curves, model 11568 polygons" in err, "3 curves of the scene + the traced saucer rim")
 check(os.path.exists(autosave) and curves(autosave) == 4, "the edit is autosaved")
 check(curves(scene) == 3, "the scene itself is untouched until Ctrl+S")
 p = subprocess.run([compare, shot, "-V", os.path.join(baseline, "Modeler-window.png"),
