@@ -13,9 +13,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <list>
 #include <map>
+#include <set>
 #include <sstream>
+#include <tuple>
 
 namespace monocle
 {
@@ -318,101 +321,239 @@ struct SurfaceFit
   }
 };
 
-/// Least squares (Eigen) through `known`, in centred and scaled coordinates for a well
-/// conditioned system; refuses too few points, or points that do not fix the model: within half
-/// a pixel (or 1 % of their extent) of one image line, or a rank-deficient system.
-SurfaceFit FitSurface(const std::vector<P3>& known, bool quadric, int id)
+/// A point of known depth and its weight in the surface fit.
+struct Known
 {
-  const int unknowns = quadric ? 6 : 3;
-  double cx = 0, cy = 0, scale = 1;
-  for (const P3& p : known)
+  double X = 0, Y = 0, Z = 0, W = 1;
+};
+
+enum class SurfaceModel
+{
+  Plane,       ///< z = a x + b y + c
+  Quadric,     ///< beyond the paper: a curved panel
+  Parallel,    ///< beyond the paper: parallel to the symmetry plane (one unknown)
+  AcrossPlane, ///< a plane that is its own mirror image: it contains n (two unknowns)
+};
+
+/// Weighted least squares (Eigen) through `known` in centred and scaled coordinates, then —
+/// beyond the paper, for hand-placed corners — Tukey's biweight on the residuals (scale: 1.4826 ×
+/// their weighted median), five reweightings: a few points off the others' surface (the ends of
+/// an edge drawn from a corner clicked a pixel off) stop pulling it. Refuses too few points, or
+/// points that do not fix the model: within a pixel (or 2 % of their extent) of one image line
+/// (for AcrossPlane: of one line along s), or a rank-deficient system.
+SurfaceFit FitSurface(
+  const std::vector<Known>& known, SurfaceModel model, const Plane& plane, int id, bool robust)
+{
+  const P3 n = plane.Normal();
+  SurfaceFit fit;
+  if (model == SurfaceModel::Parallel)
   {
-    cx += p[0] / double(known.size());
-    cy += p[1] / double(known.size());
+    if (known.empty())
+    {
+      throw SymmetryError("surface " + std::to_string(id) +
+        " (parallel to the symmetry plane) has no point of known depth: it needs a symmetric "
+        "curve whose partner is visible, a curve on the symmetry plane, or a curve or corner it "
+        "shares with a surface whose depth is known");
+    }
   }
-  for (const P3& p : known)
+  double cx = 0, cy = 0, scale = 1, total = 0;
+  for (const Known& p : known)
   {
-    scale = std::max(scale, std::max(std::fabs(p[0] - cx), std::fabs(p[1] - cy)));
+    cx += p.X;
+    cy += p.Y;
   }
-  Eigen::MatrixXd A(long(known.size()), unknowns);
-  Eigen::VectorXd z(long(known.size()));
+  cx /= double(std::max<std::size_t>(1, known.size()));
+  cy /= double(std::max<std::size_t>(1, known.size()));
+  for (const Known& p : known)
+  {
+    scale = std::max(scale, std::max(std::fabs(p.X - cx), std::fabs(p.Y - cy)));
+    total += p.W;
+  }
+  // the design: z − offset(x, y) = Σ c_k φ_k(x', y'), x' = (x − cx) / scale
+  const P2 across{ -plane.S[1], plane.S[0] };
+  const double cot = plane.CosA / plane.SinA;
+  const int unknowns = model == SurfaceModel::Quadric ? 6
+    : model == SurfaceModel::Plane                    ? 3
+    : model == SurfaceModel::AcrossPlane              ? 2
+                                                      : 1;
+  const auto row = [&](const Known& p, double* phi, double& target)
+  {
+    const double x = (p.X - cx) / scale, y = (p.Y - cy) / scale;
+    switch (model)
+    {
+      case SurfaceModel::Quadric:
+        phi[0] = x * x, phi[1] = x * y, phi[2] = y * y, phi[3] = x, phi[4] = y, phi[5] = 1;
+        target = p.Z;
+        break;
+      case SurfaceModel::Plane:
+        phi[0] = x, phi[1] = y, phi[2] = 1;
+        target = p.Z;
+        break;
+      case SurfaceModel::AcrossPlane:
+        // z = cot α (s·p) + λ (s⊥·p) + c: the normal (−∂z/∂x, −∂z/∂y, 1) is ⟂ n
+        phi[0] = across[0] * x + across[1] * y, phi[1] = 1;
+        target = p.Z - cot * (plane.S[0] * p.X + plane.S[1] * p.Y);
+        break;
+      case SurfaceModel::Parallel:
+        // n·X = d: z = (d − n_x x − n_y y) / n_z
+        phi[0] = 1 / n[2];
+        target = p.Z + (n[0] * p.X + n[1] * p.Y) / n[2];
+        break;
+    }
+  };
+  bool ok = int(known.size()) >= unknowns && total > 0;
+  if (ok && (model == SurfaceModel::Plane || model == SurfaceModel::Quadric))
+  {
+    // points on (or within a pixel of) one image line leave the tilt about that line to noise:
+    // a fitted curve's wiggles would pass the rank test and give a silently wrong surface
+    double sxx = 0, sxy = 0, syy = 0;
+    for (const Known& p : known)
+    {
+      sxx += (p.X - cx) * (p.X - cx) / double(known.size());
+      sxy += (p.X - cx) * (p.Y - cy) / double(known.size());
+      syy += (p.Y - cy) * (p.Y - cy) / double(known.size());
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(
+      (Eigen::Matrix2d() << sxx, sxy, sxy, syy).finished());
+    const Eigen::Vector2d minorAxis = eigen.eigenvectors().col(0);
+    const double major = std::sqrt(std::max(0.0, eigen.eigenvalues()[1]));
+    double off = 0;
+    for (const Known& p : known)
+    {
+      off = std::max(off, std::fabs(minorAxis[0] * (p.X - cx) + minorAxis[1] * (p.Y - cy)));
+    }
+    ok = off >= std::max(1.0, 0.02 * major);
+  }
+  if (ok && model == SurfaceModel::AcrossPlane)
+  {
+    double lo = 1e300, hi = -1e300;
+    for (const Known& p : known)
+    {
+      const double u = across[0] * p.X + across[1] * p.Y;
+      lo = std::min(lo, u);
+      hi = std::max(hi, u);
+    }
+    ok = hi - lo >= 1.0;
+  }
+  std::vector<double> weights(known.size());
   for (std::size_t k = 0; k < known.size(); ++k)
   {
-    const double x = (known[k][0] - cx) / scale, y = (known[k][1] - cy) / scale;
-    if (quadric)
-    {
-      A.row(long(k)) << x * x, x * y, y * y, x, y, 1.0;
-    }
-    else
-    {
-      A.row(long(k)) << x, y, 1.0;
-    }
-    z[long(k)] = known[k][2];
+    weights[k] = known[k].W;
   }
-  bool ok = int(known.size()) >= unknowns;
-  // points on (or within half a pixel of) one image line leave the plane's tilt about that line to
-  // noise: a fitted curve's wiggles would pass the rank test and give a silently wrong surface
-  double sxx = 0, sxy = 0, syy = 0;
-  for (const P3& p : known)
+  Eigen::VectorXd c;
+  const auto solve = [&]() -> bool
   {
-    sxx += (p[0] - cx) * (p[0] - cx) / double(known.size());
-    sxy += (p[0] - cx) * (p[1] - cy) / double(known.size());
-    syy += (p[1] - cy) * (p[1] - cy) / double(known.size());
-  }
-  const double mean = 0.5 * (sxx + syy);
-  const double spread = std::sqrt(std::max(0.0, mean * mean - sxx * syy + sxy * sxy));
-  const double minor = std::sqrt(std::max(0.0, mean - spread));
-  const double major = std::sqrt(mean + spread);
-  ok = ok && minor >= std::max(0.5, 0.01 * major);
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
-  if (ok)
-  {
+    Eigen::MatrixXd A(long(known.size()), unknowns);
+    Eigen::VectorXd z(long(known.size()));
+    double phi[6], target = 0;
+    for (std::size_t k = 0; k < known.size(); ++k)
+    {
+      row(known[k], phi, target);
+      const double w = std::sqrt(weights[k]);
+      for (int u = 0; u < unknowns; ++u)
+      {
+        A(long(k), u) = w * phi[u];
+      }
+      z[long(k)] = w * target;
+    }
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
     qr.setThreshold(1e-9);
     qr.compute(A);
-    ok = qr.rank() == unknowns;
-  }
+    if (qr.rank() != unknowns)
+    {
+      return false;
+    }
+    c = qr.solve(z);
+    return c.allFinite();
+  };
+  ok = ok && solve();
   if (!ok)
   {
     throw SymmetryError("surface " + std::to_string(id) + " has " + std::to_string(known.size()) +
-      " points of known depth, not " + (quadric ? "six spread out" : "three off one line") +
-      ": it needs symmetric curves whose partners are visible");
+      " points of known depth, not " +
+      (model == SurfaceModel::Quadric          ? "six spread out"
+          : model == SurfaceModel::AcrossPlane ? "two off one line along the symmetry direction"
+                                               : "three off one line") +
+      ": it needs symmetric curves whose partners are visible, a curve on the symmetry plane "
+      "(its own partner), or curves and corners it shares with surfaces whose depth is known" +
+      (model == SurfaceModel::Plane ? " (a side parallel to the symmetry plane: model parallel)"
+                                    : ""));
   }
-  const Eigen::VectorXd c = qr.solve(z);
-  // back to image coordinates, x' = (x − cx) / scale
-  SurfaceFit fit;
-  if (quadric)
+  for (int iteration = 0; robust && iteration < 5 && int(known.size()) > 2 * unknowns; ++iteration)
   {
-    const double a = c[0] / (scale * scale), b = c[1] / (scale * scale);
-    const double d = c[2] / (scale * scale), e = c[3] / scale, g = c[4] / scale;
-    fit.C = { a, b, d, e - 2 * a * cx - b * cy, g - 2 * d * cy - b * cx,
-      c[5] - e * cx - g * cy + a * cx * cx + b * cx * cy + d * cy * cy };
+    std::vector<std::pair<double, double>> residuals; // (|r|, weight)
+    std::vector<double> r(known.size());
+    double phi[6], target = 0;
+    for (std::size_t k = 0; k < known.size(); ++k)
+    {
+      row(known[k], phi, target);
+      double value = 0;
+      for (int u = 0; u < unknowns; ++u)
+      {
+        value += phi[u] * c[u];
+      }
+      r[k] = target - value;
+      residuals.push_back({ std::fabs(r[k]), known[k].W });
+    }
+    std::sort(residuals.begin(), residuals.end());
+    double half = 0, median = 0;
+    for (const auto& e : residuals)
+    {
+      half += e.second;
+      if (half >= 0.5 * total)
+      {
+        median = e.first;
+        break;
+      }
+    }
+    const double sigma = 1.4826 * median;
+    if (!(sigma > 1e-9 * scale))
+    {
+      break; // an exact fit: nothing to reject
+    }
+    const double cut = 4.685 * sigma;
+    const std::vector<double> previous = weights;
+    for (std::size_t k = 0; k < known.size(); ++k)
+    {
+      const double u = r[k] / cut;
+      weights[k] = std::fabs(u) < 1 ? known[k].W * (1 - u * u) * (1 - u * u) : 0.0;
+    }
+    const Eigen::VectorXd kept = c;
+    if (!solve())
+    {
+      weights = previous; // the inliers alone do not fix it: keep the last fit
+      c = kept;
+      break;
+    }
   }
-  else
+  // back to image coordinates
+  switch (model)
   {
-    const double e = c[0] / scale, g = c[1] / scale;
-    fit.C = { 0, 0, 0, e, g, c[2] - e * cx - g * cy };
+    case SurfaceModel::Quadric:
+    {
+      const double a = c[0] / (scale * scale), b = c[1] / (scale * scale);
+      const double d = c[2] / (scale * scale), e = c[3] / scale, g = c[4] / scale;
+      fit.C = { a, b, d, e - 2 * a * cx - b * cy, g - 2 * d * cy - b * cx,
+        c[5] - e * cx - g * cy + a * cx * cx + b * cx * cy + d * cy * cy };
+      break;
+    }
+    case SurfaceModel::Plane:
+    {
+      const double e = c[0] / scale, g = c[1] / scale;
+      fit.C = { 0, 0, 0, e, g, c[2] - e * cx - g * cy };
+      break;
+    }
+    case SurfaceModel::AcrossPlane:
+    {
+      const double l = c[0] / scale;
+      fit.C = { 0, 0, 0, cot * plane.S[0] + l * across[0], cot * plane.S[1] + l * across[1],
+        c[1] - l * (across[0] * cx + across[1] * cy) };
+      break;
+    }
+    case SurfaceModel::Parallel:
+      fit.C = { 0, 0, 0, -n[0] / n[2], -n[1] / n[2], c[0] / n[2] };
+      break;
   }
-  return fit;
-}
-
-/// Beyond the paper: a plane parallel to the symmetry plane (normal `n`), through the mean offset
-/// n·X of `known` — one point of known depth is enough (a car's side, a house's long wall: the
-/// faces whose mirror images are the hidden ones, whose own edges rarely have visible partners).
-SurfaceFit FitParallelSurface(const std::vector<P3>& known, const P3& n, int id)
-{
-  if (known.empty())
-  {
-    throw SymmetryError("surface " + std::to_string(id) +
-      " (parallel to the symmetry plane) has no point of known depth: it needs a symmetric curve "
-      "whose partner is visible");
-  }
-  double d = 0;
-  for (const P3& p : known)
-  {
-    d += (n[0] * p[0] + n[1] * p[1] + n[2] * p[2]) / double(known.size());
-  }
-  SurfaceFit fit; // n·X = d, solved for z (n[2] = cos α > 0)
-  fit.C = { 0, 0, 0, -n[0] / n[2], -n[1] / n[2], d / n[2] };
   return fit;
 }
 
@@ -483,26 +624,53 @@ void MarkNesting(CDT& cdt)
   }
 }
 
-/// The curves' polylines chained end to end into one polygon (nearest free end first).
-std::vector<P2> ChainPolygon(std::vector<std::vector<P2>> pieces)
+/// A vertex of the model: a corner (A: corner index), a kept curve sample (A: curve, B: sample)
+/// or an inner grid vertex of a quadric (A: surface, B: index); Mirrored: its mirror image.
+struct VertexKey
 {
-  std::vector<P2> polygon;
+  int Kind = 0, A = 0, B = 0, Mirrored = 0;
+  bool operator<(const VertexKey& o) const
+  {
+    return std::tie(Kind, A, B, Mirrored) < std::tie(o.Kind, o.A, o.B, o.Mirrored);
+  }
+  bool operator==(const VertexKey& o) const
+  {
+    return Kind == o.Kind && A == o.A && B == o.B && Mirrored == o.Mirrored;
+  }
+};
+constexpr int CornerKey = 0, SampleKey = 1, GridKey = 2;
+
+/// The curves' vertex chains joined end to end into one polygon: a piece whose end is the
+/// polygon's last vertex first, else the piece with the nearest end.
+std::vector<std::pair<VertexKey, P2>> ChainPolygon(
+  std::vector<std::vector<std::pair<VertexKey, P2>>> pieces)
+{
+  std::vector<std::pair<VertexKey, P2>> polygon;
   if (pieces.empty())
   {
     return polygon;
   }
   polygon = pieces[0];
   pieces.erase(pieces.begin());
-  while (!pieces.empty())
+  while (!pieces.empty() && !polygon.empty())
   {
-    const P2 end = polygon.back();
+    const auto& end = polygon.back();
     std::size_t best = 0;
     bool reverse = false;
     double bestDistance = 1e300;
     for (std::size_t k = 0; k < pieces.size(); ++k)
     {
-      const double d0 = std::hypot(pieces[k].front()[0] - end[0], pieces[k].front()[1] - end[1]);
-      const double d1 = std::hypot(pieces[k].back()[0] - end[0], pieces[k].back()[1] - end[1]);
+      if (pieces[k].empty())
+      {
+        continue;
+      }
+      const auto distance = [&](const std::pair<VertexKey, P2>& v)
+      {
+        return v.first == end.first
+          ? -1.0
+          : std::hypot(v.second[0] - end.second[0], v.second[1] - end.second[1]);
+      };
+      const double d0 = distance(pieces[k].front()), d1 = distance(pieces[k].back());
       if (std::min(d0, d1) < bestDistance)
       {
         bestDistance = std::min(d0, d1);
@@ -510,7 +678,7 @@ std::vector<P2> ChainPolygon(std::vector<std::vector<P2>> pieces)
         reverse = d1 < d0;
       }
     }
-    std::vector<P2> piece = pieces[best];
+    auto piece = pieces[best];
     if (reverse)
     {
       std::reverse(piece.begin(), piece.end());
@@ -518,54 +686,83 @@ std::vector<P2> ChainPolygon(std::vector<std::vector<P2>> pieces)
     polygon.insert(polygon.end(), piece.begin(), piece.end());
     pieces.erase(pieces.begin() + long(best));
   }
-  // drop repeated points (shared junctions) and the closing repeat
-  std::vector<P2> clean;
-  for (const P2& p : polygon)
+  // drop repeated vertices (shared corners) and the closing repeat
+  std::vector<std::pair<VertexKey, P2>> clean;
+  const auto same = [](const std::pair<VertexKey, P2>& a, const std::pair<VertexKey, P2>& b)
   {
-    if (clean.empty() || std::hypot(p[0] - clean.back()[0], p[1] - clean.back()[1]) > 1e-6)
+    return a.first == b.first ||
+      std::hypot(a.second[0] - b.second[0], a.second[1] - b.second[1]) <= 1e-6;
+  };
+  for (const auto& p : polygon)
+  {
+    if (clean.empty() || !same(p, clean.back()))
     {
       clean.push_back(p);
     }
   }
-  while (clean.size() > 1 &&
-    std::hypot(clean.front()[0] - clean.back()[0], clean.front()[1] - clean.back()[1]) <= 1e-6)
+  while (clean.size() > 1 && same(clean.front(), clean.back()))
   {
     clean.pop_back();
   }
   return clean;
 }
-/// The polygon with the points that lie within 0.05 px of its simplified outline dropped
-/// (cv::approxPolyDP): planar surfaces need only their corners, and the texture mapping is
-/// affine on each triangle whatever their number.
-std::vector<P2> Simplify(const std::vector<P2>& polygon)
+
+/// The samples of a curve kept as polygon vertices: those cv::approxPolyDP keeps at 0.05 px (a
+/// planar surface needs only its corners, and the texture mapping is affine on each triangle
+/// whatever their number), the ends of an open curve always. Chosen once per curve, so the
+/// surfaces a curve bounds share its vertices (no T-junction, no seam).
+std::vector<int> KeptSamples(const Sampled& s, bool closed)
 {
-  if (polygon.size() < 4)
+  std::vector<int> kept;
+  const int m = int(s.Points.size());
+  if (m < 4)
   {
-    return polygon;
+    for (int k = 0; k < m; ++k)
+    {
+      kept.push_back(k);
+    }
+    return kept;
   }
-  // approxPolyDP takes floats: it picks the corners, the doubles are kept
+  // approxPolyDP takes floats: it picks the samples, the doubles are kept
   std::vector<cv::Point2f> in, out;
-  for (const P2& p : polygon)
+  for (const P2& p : s.Points)
   {
     in.emplace_back(float(p[0]), float(p[1]));
   }
-  cv::approxPolyDP(in, out, 0.05, true);
-  std::vector<P2> simplified;
-  std::size_t next = 0;
+  cv::approxPolyDP(in, out, 0.05, closed);
+  int next = 0;
   for (const auto& p : out)
   {
-    for (std::size_t k = 0; k < in.size(); ++k)
+    for (int k = next; k < m; ++k)
     {
-      const std::size_t i = (next + k) % in.size();
-      if (in[i] == p)
+      if (in[std::size_t(k)] == p)
       {
-        simplified.push_back(polygon[i]);
-        next = i + 1;
+        kept.push_back(k);
+        next = k + 1;
         break;
       }
     }
   }
-  return simplified.size() >= 3 ? simplified : polygon;
+  if (!closed)
+  {
+    if (kept.empty() || kept.front() != 0)
+    {
+      kept.insert(kept.begin(), 0);
+    }
+    if (kept.back() != m - 1)
+    {
+      kept.push_back(m - 1);
+    }
+  }
+  if (kept.size() < (closed ? 3u : 2u))
+  {
+    kept.clear();
+    for (int k = 0; k < m; ++k)
+    {
+      kept.push_back(k);
+    }
+  }
+  return kept;
 }
 } // namespace
 
@@ -586,6 +783,10 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
   {
     throw SymmetryError("Samples must be at least 8");
   }
+  if (!(parameters.CornerTolerance >= 0 && parameters.CornerTolerance <= 100))
+  {
+    throw SymmetryError("CornerTolerance must be in [0, 100] pixels");
+  }
   const int n = int(curves.size());
   for (int i = 0; i < n; ++i)
   {
@@ -594,12 +795,26 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     {
       throw SymmetryError("curve " + std::to_string(i) + " is not a 2-D curve");
     }
-    if (j >= n || j == i || (j >= 0 && curves[std::size_t(j)].Partner != i))
+    if (j >= n || j < -1 || (j >= 0 && curves[std::size_t(j)].Partner != i))
     {
       throw SymmetryError("curve " + std::to_string(i) + "'s partner " + std::to_string(j) +
-        " is out of range, itself, or does not name it back");
+        " is out of range or does not name it back");
     }
   }
+  for (const auto& surface : surfaces)
+  {
+    for (int c : surface.Curves)
+    {
+      if (c < 0 || c >= n)
+      {
+        throw SymmetryError("surface " + std::to_string(surface.Id) + " names curve " +
+          std::to_string(c) + ", which does not exist");
+      }
+    }
+  }
+  const auto partnerOf = [&](int i) { return curves[std::size_t(i)].Partner; };
+  const auto paired = [&](int i) { return partnerOf(i) >= 0 && partnerOf(i) != i; };
+  const auto onPlane = [&](int i) { return partnerOf(i) == i; };
   SymmetricReconstruction result;
   if (parameters.Direction)
   {
@@ -616,38 +831,28 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     result.Direction = EstimateDirection(curves, result.DirectionResidual);
     result.DirectionEstimated = true;
   }
-  if (parameters.FlipDepth)
-  {
-    result.Direction = { -result.Direction[0], -result.Direction[1] };
-  }
-  const P2 s = result.Direction;
-  const Plane plane(s, parameters.PlaneAngle, parameters.DepthOffset);
-
-  // §4.2.2 correspondences and §4.2.1 depths
   std::vector<Sampled> samples;
   for (const auto& c : curves)
   {
     samples.push_back(Sample(c.Curve, parameters.Samples));
   }
-  std::vector<std::vector<double>> depth(static_cast<std::size_t>(n));
-  std::vector<std::vector<int>> source(static_cast<std::size_t>(n));
+  const auto point = [&](int c, std::size_t k) -> const P2&
+  { return samples[std::size_t(c)].Points[k]; };
+
+  // §4.2.2 correspondences: the lines along s do not depend on its sign
+  std::vector<std::vector<double>> match(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
   {
-    depth[std::size_t(i)].assign(samples[std::size_t(i)].Points.size(), std::nan(""));
-    source[std::size_t(i)].assign(samples[std::size_t(i)].Points.size(), -1);
-  }
-  for (int i = 0; i < n; ++i)
-  {
-    const int j = curves[std::size_t(i)].Partner;
+    const int j = partnerOf(i);
     if (j < 0)
     {
       continue;
     }
     const NurbsCurve& a = curves[std::size_t(i)].Curve;
-    if (!a.IsClosed())
+    if (j != i && !a.IsClosed())
     {
       const P2 e = EndDirection(a);
-      if (std::fabs(Dot(e, s)) > std::cos(parameters.ParallelTolerance * Degree))
+      if (std::fabs(Dot(e, result.Direction)) > std::cos(parameters.ParallelTolerance * Degree))
       {
         std::ostringstream m;
         m << "curve " << i << " runs along the symmetry direction (within "
@@ -656,27 +861,19 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
         throw SymmetryError(m.str());
       }
     }
-    const std::vector<double> partner =
-      Correspond(samples[std::size_t(i)], curves[std::size_t(j)].Curve, samples[std::size_t(j)], s);
-    int matched = 0;
-    for (std::size_t k = 0; k < partner.size(); ++k)
+    if (j == i)
     {
-      if (std::isnan(partner[k]))
-      {
-        continue;
-      }
-      const auto q = curves[std::size_t(j)].Curve.Point(partner[k]);
-      double zp, zq;
-      plane.Lift(samples[std::size_t(i)].Points[k], { q[0], q[1] }, zp, zq);
-      depth[std::size_t(i)][k] = zp;
-      source[std::size_t(i)][k] = SymmetricPoint::Paired;
-      ++matched;
+      continue; // on the symmetry plane: every point is its own mirror image
     }
-    if (matched == 0 && i < j)
+    match[std::size_t(i)] = Correspond(samples[std::size_t(i)], curves[std::size_t(j)].Curve,
+      samples[std::size_t(j)], result.Direction);
+    const bool none = std::all_of(match[std::size_t(i)].begin(), match[std::size_t(i)].end(),
+      [](double v) { return std::isnan(v); });
+    if (none && i < j)
     {
       // the other direction may still match (one curve entirely beyond the other's ends)
-      const std::vector<double> back = Correspond(
-        samples[std::size_t(j)], curves[std::size_t(i)].Curve, samples[std::size_t(i)], s);
+      const std::vector<double> back = Correspond(samples[std::size_t(j)],
+        curves[std::size_t(i)].Curve, samples[std::size_t(i)], result.Direction);
       if (std::all_of(back.begin(), back.end(), [](double v) { return std::isnan(v); }))
       {
         throw SymmetryError("curves " + std::to_string(i) + " and " + std::to_string(j) +
@@ -684,68 +881,555 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
           "correspondence");
       }
     }
-    result.Correspondences += matched;
   }
-
-  // §4.2.3 surfaces: a plane (or quadric) through the known depths, the rest of their curves
-  // onto it; then, with the occluded points the mirrors add to the partners' edges, refitted
+  std::vector<std::set<int>> members(surfaces.size());
+  for (std::size_t f = 0; f < surfaces.size(); ++f)
+  {
+    members[f].insert(surfaces[f].Curves.begin(), surfaces[f].Curves.end());
+  }
+  // a surface holding both curves of a pair holds a segment and its mirror image: a plane
+  // through them contains n and is its own mirror image (a gable, a car's bonnet)
+  std::vector<bool> across(surfaces.size(), false);
   for (std::size_t f = 0; f < surfaces.size(); ++f)
   {
     for (int c : surfaces[f].Curves)
     {
-      if (c < 0 || c >= n)
+      across[f] = across[f] || (paired(c) && members[f].count(partnerOf(c)) > 0);
+    }
+  }
+
+  // The sign of s (§4.2.1: the Necker reversal). A pair's lifted points are at signed distance
+  // (p − q)·s / (2 sin α) from the plane, positive on the viewer's side of it. A surface that
+  // is not its own mirror image and whose mirror is hidden (a car's near side, a house's near
+  // wall and roof) lies on the viewer's side: the estimated s is the one that puts its paired
+  // points there — from the hidden half towards the visible one — whatever the curves' order.
+  if (result.DirectionEstimated)
+  {
+    double vote = 0;
+    for (std::size_t f = 0; f < surfaces.size(); ++f)
+    {
+      if (across[f] || !surfaces[f].Mirror)
       {
-        throw SymmetryError("surface " + std::to_string(surfaces[f].Id) + " names curve " +
-          std::to_string(c) + ", which does not exist");
+        continue;
+      }
+      for (int i : surfaces[f].Curves)
+      {
+        if (!paired(i) || members[f].count(partnerOf(i)))
+        {
+          continue;
+        }
+        const auto& partner = curves[std::size_t(partnerOf(i))].Curve;
+        for (std::size_t k = 0; k < match[std::size_t(i)].size(); ++k)
+        {
+          if (!std::isnan(match[std::size_t(i)][k]))
+          {
+            const auto q = partner.Point(match[std::size_t(i)][k]);
+            vote += Dot(Sub(point(i, k), { q[0], q[1] }), result.Direction);
+          }
+        }
+      }
+    }
+    const P2& s = result.Direction;
+    // no such surface: an image convention (s along +x, or +y when vertical), not the curve ids
+    const bool flip = vote != 0 ? vote < 0 : (std::fabs(s[0]) > 1e-12 ? s[0] < 0 : s[1] < 0);
+    if (flip)
+    {
+      result.Direction = { -s[0], -s[1] };
+    }
+  }
+  if (parameters.FlipDepth)
+  {
+    result.Direction = { -result.Direction[0], -result.Direction[1] };
+  }
+  const P2 s = result.Direction;
+  const Plane plane(s, parameters.PlaneAngle, parameters.DepthOffset);
+  const P3 N = plane.Normal();
+
+  // §4.2.1 depths: of pairs, and of the curves on the plane
+  std::vector<std::vector<double>> depth(static_cast<std::size_t>(n)),
+    weight(static_cast<std::size_t>(n));
+  std::vector<std::vector<int>> source(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+  {
+    const std::size_t m = samples[std::size_t(i)].Points.size();
+    depth[std::size_t(i)].assign(m, std::nan(""));
+    weight[std::size_t(i)].assign(m, 1.0);
+    source[std::size_t(i)].assign(m, -1);
+    const int j = partnerOf(i);
+    if (j < 0)
+    {
+      continue;
+    }
+    int matched = 0;
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const P2& p = point(i, k);
+      P2 q = p;
+      if (j != i)
+      {
+        if (std::isnan(match[std::size_t(i)][k]))
+        {
+          continue;
+        }
+        const auto b = curves[std::size_t(j)].Curve.Point(match[std::size_t(i)][k]);
+        q = { b[0], b[1] };
+        // beyond the paper: a pixel across the edge moves the match along it by 1 / sin θ
+        // (θ between the edge and s), so such points weigh sin² θ in the surface fits
+        const P2& t = samples[std::size_t(i)].Tangents[k];
+        const double sine = std::fabs(t[0] * s[1] - t[1] * s[0]);
+        weight[std::size_t(i)][k] = std::max(1e-3, sine * sine);
+      }
+      double zp, zq;
+      plane.Lift(p, q, zp, zq);
+      depth[std::size_t(i)][k] = zp;
+      source[std::size_t(i)][k] = SymmetricPoint::Paired;
+      ++matched;
+    }
+    result.Correspondences += j != i ? matched : 0;
+  }
+
+  // corners: curve ends within CornerTolerance of each other are one corner of the model
+  std::vector<std::array<int, 2>> cornerOf(static_cast<std::size_t>(n), { -1, -1 });
+  std::vector<P2> cornerImage;
+  {
+    std::vector<std::pair<int, int>> ends; // (curve, 0 first / 1 last)
+    for (int i = 0; i < n; ++i)
+    {
+      if (!curves[std::size_t(i)].Curve.IsClosed())
+      {
+        ends.push_back({ i, 0 });
+        ends.push_back({ i, 1 });
+      }
+    }
+    const auto at = [&](const std::pair<int, int>& e) -> const P2&
+    {
+      const auto& pts = samples[std::size_t(e.first)].Points;
+      return e.second ? pts.back() : pts.front();
+    };
+    std::vector<int> root(ends.size());
+    for (std::size_t k = 0; k < ends.size(); ++k)
+    {
+      root[k] = int(k);
+    }
+    const std::function<int(int)> find = [&](int k)
+    { return root[std::size_t(k)] == k ? k : root[std::size_t(k)] = find(root[std::size_t(k)]); };
+    for (std::size_t a = 0; a < ends.size(); ++a)
+    {
+      for (std::size_t b = a + 1; b < ends.size(); ++b)
+      {
+        const P2 d = Sub(at(ends[a]), at(ends[b]));
+        if (std::hypot(d[0], d[1]) <= parameters.CornerTolerance)
+        {
+          root[std::size_t(find(int(a)))] = find(int(b));
+        }
+      }
+    }
+    std::map<int, int> cornerOfRoot;
+    std::vector<int> count;
+    for (std::size_t k = 0; k < ends.size(); ++k)
+    {
+      const int r = find(int(k));
+      if (!cornerOfRoot.count(r))
+      {
+        cornerOfRoot[r] = int(cornerImage.size());
+        cornerImage.push_back({ 0, 0 });
+        count.push_back(0);
+      }
+      const int c = cornerOfRoot[r];
+      cornerImage[std::size_t(c)][0] += at(ends[k])[0];
+      cornerImage[std::size_t(c)][1] += at(ends[k])[1];
+      ++count[std::size_t(c)];
+      cornerOf[std::size_t(ends[k].first)][std::size_t(ends[k].second)] = c;
+    }
+    for (std::size_t c = 0; c < cornerImage.size(); ++c)
+    {
+      cornerImage[c] = { cornerImage[c][0] / count[c], cornerImage[c][1] / count[c] };
+    }
+  }
+  const int corners = int(cornerImage.size());
+  // a corner's mirror image: the partner's end on the line along s through it (within twice the
+  // tolerance: both placed by hand; the 3-D test below catches the rest), the corner itself on
+  // the plane, −1 when hidden
+  std::vector<int> mirrorCorner(static_cast<std::size_t>(corners), -1);
+  for (int i = 0; i < n; ++i)
+  {
+    const int j = partnerOf(i);
+    if (j < 0 || curves[std::size_t(i)].Curve.IsClosed() || curves[std::size_t(j)].Curve.IsClosed())
+    {
+      continue;
+    }
+    int best[2] = { -1, -1 };
+    double offset[2] = { 1e300, 1e300 };
+    for (int e = 0; e < 2; ++e)
+    {
+      const int c = cornerOf[std::size_t(i)][std::size_t(e)];
+      for (int f = 0; j != i && f < 2; ++f)
+      {
+        const int d = cornerOf[std::size_t(j)][std::size_t(f)];
+        const P2 v = Sub(cornerImage[std::size_t(d)], cornerImage[std::size_t(c)]);
+        // d == c: the pair meets there, on the plane (a gable's apex)
+        const double off = d == c ? 0.0 : std::fabs(v[0] * s[1] - v[1] * s[0]);
+        if (off < offset[e])
+        {
+          offset[e] = off;
+          best[e] = d;
+        }
+      }
+    }
+    for (int e = 0; e < 2; ++e)
+    {
+      const int c = cornerOf[std::size_t(i)][std::size_t(e)];
+      if (j == i)
+      {
+        mirrorCorner[std::size_t(c)] = c;
+        continue;
+      }
+      if (offset[e] <= 2 * parameters.CornerTolerance + 1e-9 && mirrorCorner[std::size_t(c)] < 0 &&
+        mirrorCorner[std::size_t(best[e])] < 0)
+      {
+        mirrorCorner[std::size_t(c)] = best[e];
+        mirrorCorner[std::size_t(best[e])] = c;
       }
     }
   }
-  std::vector<SurfaceFit> fits(surfaces.size());
-  const auto fitSurfaces = [&](bool withOccluded)
+  std::vector<std::vector<int>> cornerCurves(
+    static_cast<std::size_t>(corners)); // curves ending there
+  for (int i = 0; i < n; ++i)
   {
-    for (std::size_t f = 0; f < surfaces.size(); ++f)
+    for (int e = 0; e < 2; ++e)
     {
-      std::vector<P3> known;
-      for (int c : surfaces[f].Curves)
+      if (cornerOf[std::size_t(i)][std::size_t(e)] >= 0)
       {
-        for (std::size_t k = 0; k < samples[std::size_t(c)].Points.size(); ++k)
+        cornerCurves[std::size_t(cornerOf[std::size_t(i)][std::size_t(e)])].push_back(i);
+      }
+    }
+  }
+  std::vector<std::set<int>> surfaceCorners(surfaces.size());
+  for (std::size_t f = 0; f < surfaces.size(); ++f)
+  {
+    for (int c : surfaces[f].Curves)
+    {
+      for (int e = 0; e < 2; ++e)
+      {
+        if (cornerOf[std::size_t(c)][std::size_t(e)] >= 0)
         {
-          if (source[std::size_t(c)][k] == SymmetricPoint::Paired)
-          {
-            known.push_back({ samples[std::size_t(c)].Points[k][0],
-              samples[std::size_t(c)].Points[k][1], depth[std::size_t(c)][k] });
-          }
+          surfaceCorners[f].insert(cornerOf[std::size_t(c)][std::size_t(e)]);
         }
-        const int j = curves[std::size_t(c)].Partner;
-        for (std::size_t k = 0; withOccluded && j >= 0 && k < samples[std::size_t(j)].Points.size();
-             ++k)
+      }
+    }
+  }
+
+  // §4.2.3 surfaces, beyond the paper's one surface at a time: depth propagates from surface to
+  // surface through the curves and corners they share (a roof takes the eave's depths from the
+  // wall under it), in rounds; every surface fitted in a round uses what the previous rounds
+  // knew, so the order of the surfaces does not matter
+  const auto modelOf = [&](std::size_t f)
+  {
+    return surfaces[f].Parallel ? SurfaceModel::Parallel
+      : surfaces[f].Quadric     ? SurfaceModel::Quadric
+      : across[f]               ? SurfaceModel::AcrossPlane
+                                : SurfaceModel::Plane;
+  };
+  std::vector<SurfaceFit> fits(surfaces.size());
+  std::vector<bool> fitted(surfaces.size(), false);
+  // the depth the fitted surfaces other than `f` give a point of curve c (NaN: none)
+  const auto neighbourDepth = [&](int c, std::size_t f, const P2& p,
+                                const std::vector<SurfaceFit>& from, const std::vector<bool>& done)
+  {
+    double sum = 0;
+    int count = 0;
+    for (std::size_t g = 0; g < surfaces.size(); ++g)
+    {
+      if (g != f && done[g] && members[g].count(c))
+      {
+        sum += from[g].Depth(p[0], p[1]);
+        ++count;
+      }
+    }
+    return count ? sum / count : std::nan("");
+  };
+  const auto cornerDepth = [&](int corner, std::size_t f, const std::vector<SurfaceFit>& from,
+                             const std::vector<bool>& done)
+  {
+    double sum = 0;
+    int count = 0;
+    const P2& x = cornerImage[std::size_t(corner)];
+    for (std::size_t g = 0; g < surfaces.size(); ++g)
+    {
+      if (g != f && done[g] && surfaceCorners[g].count(corner))
+      {
+        sum += from[g].Depth(x[0], x[1]);
+        ++count;
+      }
+    }
+    for (int c : cornerCurves[std::size_t(corner)])
+    {
+      // a paired end of a curve that does not bound f
+      const std::size_t k =
+        cornerOf[std::size_t(c)][0] == corner ? 0 : depth[std::size_t(c)].size() - 1;
+      if ((f >= surfaces.size() || !members[f].count(c)) &&
+        source[std::size_t(c)][k] == SymmetricPoint::Paired)
+      {
+        sum += depth[std::size_t(c)][k];
+        ++count;
+      }
+    }
+    return count ? sum / count : std::nan("");
+  };
+  const auto collect = [&](std::size_t f, const std::vector<SurfaceFit>& from,
+                         const std::vector<bool>& done, bool withOccluded)
+  {
+    std::vector<Known> known;
+    for (int c : surfaces[f].Curves)
+    {
+      for (std::size_t k = 0; k < samples[std::size_t(c)].Points.size(); ++k)
+      {
+        const P2& p = point(c, k);
+        if (source[std::size_t(c)][k] == SymmetricPoint::Paired)
         {
-          if (source[std::size_t(j)][k] == SymmetricPoint::Surface)
+          // a quadric needs its curvature evidence where the edges run along s (a barrel's
+          // crown): it takes every paired point at full weight
+          known.push_back({ p[0], p[1], depth[std::size_t(c)][k],
+            surfaces[f].Quadric ? 1.0 : weight[std::size_t(c)][k] });
+        }
+        else
+        {
+          const double z = neighbourDepth(c, f, p, from, done);
+          if (!std::isnan(z))
           {
-            const P2& q = samples[std::size_t(j)].Points[k];
-            known.push_back(plane.Mirror({ q[0], q[1], depth[std::size_t(j)][k] }));
+            known.push_back({ p[0], p[1], z, 1.0 });
           }
         }
       }
-      fits[f] = surfaces[f].Parallel ? FitParallelSurface(known, plane.Normal(), surfaces[f].Id)
-                                     : FitSurface(known, surfaces[f].Quadric, surfaces[f].Id);
-      for (int c : surfaces[f].Curves)
+      const int j = partnerOf(c);
+      if (!withOccluded || !paired(c))
       {
-        for (std::size_t k = 0; k < samples[std::size_t(c)].Points.size(); ++k)
+        continue;
+      }
+      // the mirrors of the partner's points that have no visible partner (§4.2.3)
+      for (std::size_t k = 0; k < samples[std::size_t(j)].Points.size(); ++k)
+      {
+        if (source[std::size_t(j)][k] != SymmetricPoint::Paired)
         {
-          if (source[std::size_t(c)][k] != SymmetricPoint::Paired)
+          const P2& q = point(j, k);
+          const double z = neighbourDepth(j, surfaces.size(), q, from, done);
+          if (!std::isnan(z))
           {
-            const P2& p = samples[std::size_t(c)].Points[k];
-            depth[std::size_t(c)][k] = fits[f].Depth(p[0], p[1]);
-            source[std::size_t(c)][k] = SymmetricPoint::Surface;
+            const P3 x = plane.Mirror({ q[0], q[1], z });
+            known.push_back({ x[0], x[1], x[2], 1.0 });
           }
         }
       }
     }
+    for (int corner : surfaceCorners[f])
+    {
+      const double z = cornerDepth(corner, f, from, done);
+      if (!std::isnan(z))
+      {
+        const P2& x = cornerImage[std::size_t(corner)];
+        known.push_back({ x[0], x[1], z, 1.0 });
+      }
+    }
+    return known;
   };
-  fitSurfaces(false);
-  fitSurfaces(true);
-
+  for (bool progress = true; progress;)
+  {
+    progress = false;
+    const std::vector<SurfaceFit> before = fits;
+    const std::vector<bool> doneBefore = fitted;
+    for (std::size_t f = 0; f < surfaces.size(); ++f)
+    {
+      if (doneBefore[f])
+      {
+        continue;
+      }
+      try
+      {
+        fits[f] = FitSurface(collect(f, before, doneBefore, false), modelOf(f), plane,
+          surfaces[f].Id, parameters.RobustFit);
+        fitted[f] = true;
+        progress = true;
+      }
+      catch (const SymmetryError&)
+      {
+        // not yet: perhaps after its neighbours
+      }
+    }
+  }
+  for (std::size_t f = 0; f < surfaces.size(); ++f)
+  {
+    if (!fitted[f])
+    {
+      // the error of the first surface that could not be fitted, in its own words
+      FitSurface(
+        collect(f, fits, fitted, false), modelOf(f), plane, surfaces[f].Id, parameters.RobustFit);
+    }
+  }
+  {
+    // refitted with the occluded points the mirrors add to their curves (§4.2.3)
+    const std::vector<SurfaceFit> before = fits;
+    for (std::size_t f = 0; f < surfaces.size(); ++f)
+    {
+      fits[f] = FitSurface(
+        collect(f, before, fitted, true), modelOf(f), plane, surfaces[f].Id, parameters.RobustFit);
+    }
+  }
+  // every point without a visible partner: on its surfaces (the mean where a curve bounds several)
+  for (int c = 0; c < n; ++c)
+  {
+    for (std::size_t k = 0; k < samples[std::size_t(c)].Points.size(); ++k)
+    {
+      if (source[std::size_t(c)][k] != SymmetricPoint::Paired)
+      {
+        const double z = neighbourDepth(c, surfaces.size(), point(c, k), fits, fitted);
+        if (!std::isnan(z))
+        {
+          depth[std::size_t(c)][k] = z;
+          source[std::size_t(c)][k] = SymmetricPoint::Surface;
+        }
+      }
+    }
+  }
+  // Seams: one 3-D position per corner, shared by every surface it bounds. Beyond the paper, for
+  // corners placed by hand: the point nearest (least squares) to the planes of the surfaces
+  // meeting there (weight 100 per pixel²) and to its image position (weight 1) — and, for a
+  // corner whose mirror image is seen, to the mirror images of that corner's planes and image
+  // position; on the symmetry plane when it is its own mirror image. Where three surfaces meet
+  // it is their intersection, which averages the error of every edge they were fitted to
+  // instead of keeping the error of one click. Its mirror is its exact mirror image.
+  std::vector<P3> cornerPosition(static_cast<std::size_t>(corners));
+  std::vector<bool> cornerKnown(static_cast<std::size_t>(corners), false);
+  {
+    const Eigen::Vector3d nn(N[0], N[1], N[2]);
+    const Eigen::Matrix3d H = Eigen::Matrix3d::Identity() - 2 * nn * nn.transpose();
+    const double e = plane.CosA * plane.D;
+    const double W = 100;
+    const auto accumulate = [&](int c, bool mirrored, Eigen::Matrix3d& AtA, Eigen::Vector3d& Atb)
+    {
+      // a row g·Y = h on Y = X, or on Y = M(X) = H X + 2 e n: (H g)·X = h − 2 e (g·n)
+      const auto add = [&](Eigen::Vector3d g, double h, double w)
+      {
+        if (mirrored)
+        {
+          h -= 2 * e * g.dot(nn);
+          g = H * g;
+        }
+        AtA += w * g * g.transpose();
+        Atb += w * h * g;
+      };
+      const P2& x = cornerImage[std::size_t(c)];
+      add(Eigen::Vector3d(1, 0, 0), x[0], 1);
+      add(Eigen::Vector3d(0, 1, 0), x[1], 1);
+      int planes = 0;
+      for (std::size_t f = 0; f < surfaces.size(); ++f)
+      {
+        if (fitted[f] && surfaceCorners[f].count(c))
+        {
+          const P3 g = fits[f].Normal(x[0], x[1]);
+          const double z = fits[f].Depth(x[0], x[1]);
+          add(Eigen::Vector3d(g[0], g[1], g[2]), g[0] * x[0] + g[1] * x[1] + g[2] * z, W);
+          ++planes;
+        }
+      }
+      return planes;
+    };
+    std::vector<bool> done(static_cast<std::size_t>(corners), false);
+    for (int c = 0; c < corners; ++c)
+    {
+      if (done[std::size_t(c)])
+      {
+        continue;
+      }
+      const int m = mirrorCorner[std::size_t(c)];
+      Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d Atb = Eigen::Vector3d::Zero();
+      int planes = accumulate(c, false, AtA, Atb);
+      if (m >= 0 && m != c)
+      {
+        planes += accumulate(m, true, AtA, Atb);
+      }
+      else if (m == c)
+      {
+        AtA += W * nn * nn.transpose();
+        Atb += W * e * nn;
+      }
+      P3 x{ cornerImage[std::size_t(c)][0], cornerImage[std::size_t(c)][1], std::nan("") };
+      if (planes > 0)
+      {
+        const Eigen::Vector3d X = AtA.ldlt().solve(Atb);
+        if (X.allFinite())
+        {
+          x = { X[0], X[1], X[2] };
+        }
+      }
+      if (std::isnan(x[2]))
+      {
+        // on no surface: the mean depth of its curves' ends
+        double sum = 0;
+        int count = 0;
+        for (int i : cornerCurves[std::size_t(c)])
+        {
+          const std::size_t k =
+            cornerOf[std::size_t(i)][0] == c ? 0 : depth[std::size_t(i)].size() - 1;
+          if (source[std::size_t(i)][k] >= 0)
+          {
+            sum += depth[std::size_t(i)][k];
+            ++count;
+          }
+        }
+        x[2] = count ? sum / count : std::nan("");
+      }
+      if (m == c && !std::isnan(x[2]))
+      {
+        const double h = N[0] * x[0] + N[1] * x[1] + N[2] * x[2] - e;
+        x = { x[0] - h * N[0], x[1] - h * N[1], x[2] - h * N[2] };
+      }
+      cornerPosition[std::size_t(c)] = x;
+      cornerKnown[std::size_t(c)] = !std::isnan(x[2]);
+      done[std::size_t(c)] = true;
+      if (m >= 0 && m != c)
+      {
+        cornerPosition[std::size_t(m)] = plane.Mirror(x);
+        cornerKnown[std::size_t(m)] = cornerKnown[std::size_t(c)];
+        done[std::size_t(m)] = true;
+      }
+    }
+    // two seen corners whose image joins missed the line along s but that are mirror images in
+    // 3-D (within three times the tolerance) are one mirror pair, met halfway
+    for (int c = 0; c < corners; ++c)
+    {
+      if (mirrorCorner[std::size_t(c)] >= 0 || !cornerKnown[std::size_t(c)])
+      {
+        continue;
+      }
+      const P3 image = plane.Mirror(cornerPosition[std::size_t(c)]);
+      int best = -1;
+      double bestDistance = 3 * parameters.CornerTolerance;
+      for (int d = 0; d < corners; ++d)
+      {
+        if (d != c && mirrorCorner[std::size_t(d)] < 0 && cornerKnown[std::size_t(d)])
+        {
+          const P3& x = cornerPosition[std::size_t(d)];
+          const double distance = std::sqrt((x[0] - image[0]) * (x[0] - image[0]) +
+            (x[1] - image[1]) * (x[1] - image[1]) + (x[2] - image[2]) * (x[2] - image[2]));
+          if (distance < bestDistance)
+          {
+            bestDistance = distance;
+            best = d;
+          }
+        }
+      }
+      if (best >= 0)
+      {
+        const P3 a = cornerPosition[std::size_t(best)];
+        cornerPosition[std::size_t(best)] = { 0.5 * (a[0] + image[0]), 0.5 * (a[1] + image[1]),
+          0.5 * (a[2] + image[2]) };
+        cornerPosition[std::size_t(c)] = plane.Mirror(cornerPosition[std::size_t(best)]);
+        mirrorCorner[std::size_t(c)] = best;
+        mirrorCorner[std::size_t(best)] = c;
+      }
+    }
+  }
   // the edges, with the occluded mirrors of the partner's unpaired points
   for (int i = 0; i < n; ++i)
   {
@@ -755,7 +1439,7 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     {
       if (source[std::size_t(i)][k] >= 0)
       {
-        const P2& p = samples[std::size_t(i)].Points[k];
+        const P2& p = point(i, k);
         edge.Points.push_back(
           { { p[0], p[1], depth[std::size_t(i)][k] }, p, source[std::size_t(i)][k] });
       }
@@ -765,14 +1449,14 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       throw SymmetryError("curve " + std::to_string(i) +
         " has no depth: no point has a visible partner and it bounds no surface");
     }
-    const int j = curves[std::size_t(i)].Partner;
-    if (j >= 0)
+    const int j = partnerOf(i);
+    if (paired(i))
     {
       for (std::size_t k = 0; k < samples[std::size_t(j)].Points.size(); ++k)
       {
         if (source[std::size_t(j)][k] == SymmetricPoint::Surface)
         {
-          const P2& p = samples[std::size_t(j)].Points[k];
+          const P2& p = point(j, k);
           edge.Points.push_back({ plane.Mirror({ p[0], p[1], depth[std::size_t(j)][k] }), p,
             SymmetricPoint::Occluded });
         }
@@ -781,8 +1465,73 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     result.Edges.push_back(std::move(edge));
   }
 
-  // the surfaces' meshes and their mirror images
-  const P3 N = plane.Normal();
+  // the model's vertices: one per corner, kept curve sample and grid vertex, and their mirrors
+  std::map<VertexKey, int> modelIndex;
+  std::map<VertexKey, P3> gridPosition;
+  const auto mirrorKey = [&](const VertexKey& key)
+  {
+    VertexKey m = key;
+    if (key.Kind == CornerKey && !key.Mirrored && mirrorCorner[std::size_t(key.A)] >= 0)
+    {
+      m.A = mirrorCorner[std::size_t(key.A)];
+    }
+    else if (!(key.Kind == SampleKey && onPlane(key.A)))
+    {
+      m.Mirrored = 1 - key.Mirrored;
+    }
+    return m;
+  };
+  const auto positionOf = [&](const VertexKey& key)
+  {
+    P3 x{};
+    switch (key.Kind)
+    {
+      case CornerKey:
+        x = cornerPosition[std::size_t(key.A)];
+        break;
+      case SampleKey:
+      {
+        const P2& p = point(key.A, std::size_t(key.B));
+        x = { p[0], p[1], depth[std::size_t(key.A)][std::size_t(key.B)] };
+        break;
+      }
+      default:
+        x = gridPosition[VertexKey{ key.Kind, key.A, key.B, 0 }];
+    }
+    return key.Mirrored ? plane.Mirror(x) : x;
+  };
+  const auto imageOf = [&](const VertexKey& key)
+  {
+    if (key.Kind == CornerKey)
+    {
+      return cornerImage[std::size_t(key.A)];
+    }
+    if (key.Kind == SampleKey)
+    {
+      return point(key.A, std::size_t(key.B));
+    }
+    const P3& x = gridPosition[VertexKey{ key.Kind, key.A, key.B, 0 }];
+    return P2{ x[0], x[1] };
+  };
+  const auto modelVertex = [&](const VertexKey& key)
+  {
+    auto it = modelIndex.find(key);
+    if (it != modelIndex.end())
+    {
+      return it->second;
+    }
+    const int index = int(result.ModelPoints.size());
+    result.ModelPoints.push_back(positionOf(key));
+    modelIndex[key] = index;
+    return index;
+  };
+  std::vector<std::vector<int>> kept(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+  {
+    kept[std::size_t(i)] =
+      KeptSamples(samples[std::size_t(i)], curves[std::size_t(i)].Curve.IsClosed());
+  }
+  std::vector<VertexKey> keyOfModel;
   for (std::size_t f = 0; f < surfaces.size(); ++f)
   {
     const auto enclosesNothing = [&]()
@@ -790,17 +1539,36 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       return SymmetryError(
         "surface " + std::to_string(surfaces[f].Id) + "'s curves do not enclose a region");
     };
-    std::vector<std::vector<P2>> pieces;
+    std::vector<std::vector<std::pair<VertexKey, P2>>> pieces;
     for (int c : surfaces[f].Curves)
     {
-      pieces.push_back(samples[std::size_t(c)].Points);
+      std::vector<std::pair<VertexKey, P2>> piece;
+      const auto& keep = kept[std::size_t(c)];
+      for (std::size_t t = 0; t < keep.size(); ++t)
+      {
+        const int k = keep[t];
+        const bool first = k == 0, last = k + 1 == int(samples[std::size_t(c)].Points.size());
+        const int corner = first ? cornerOf[std::size_t(c)][0]
+          : last                 ? cornerOf[std::size_t(c)][1]
+                                 : -1;
+        if (corner >= 0 && cornerKnown[std::size_t(corner)])
+        {
+          piece.push_back(
+            { VertexKey{ CornerKey, corner, 0, 0 }, cornerImage[std::size_t(corner)] });
+        }
+        else if (source[std::size_t(c)][std::size_t(k)] >= 0)
+        {
+          piece.push_back({ VertexKey{ SampleKey, c, k, 0 }, point(c, std::size_t(k)) });
+        }
+      }
+      pieces.push_back(piece);
     }
-    const std::vector<P2> polygon = Simplify(ChainPolygon(pieces));
+    const auto polygon = ChainPolygon(pieces);
     double area = 0; // shoelace: a polygon of (nearly) collinear corners encloses nothing
     for (std::size_t k = 0; k < polygon.size(); ++k)
     {
-      const P2& a = polygon[k];
-      const P2& b = polygon[(k + 1) % polygon.size()];
+      const P2& a = polygon[k].second;
+      const P2& b = polygon[(k + 1) % polygon.size()].second;
       area += 0.5 * (a[0] * b[1] - a[1] * b[0]);
     }
     if (polygon.size() < 3 || !(std::fabs(area) >= 0.25))
@@ -809,9 +1577,11 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     }
     CDT cdt;
     std::vector<CDT::Vertex_handle> handles;
-    for (const P2& p : polygon)
+    std::map<const void*, VertexKey> keyOfVertex;
+    for (const auto& v : polygon)
     {
-      handles.push_back(cdt.insert(CDT::Point(p[0], p[1])));
+      handles.push_back(cdt.insert(CDT::Point(v.second[0], v.second[1])));
+      keyOfVertex.insert({ &*handles.back(), v.first });
     }
     for (std::size_t k = 0; k < handles.size(); ++k)
     {
@@ -834,23 +1604,29 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       // a curved surface needs inner vertices: a grid of about 16 × 16 over the polygon
       std::vector<cv::Point2f> outline;
       double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
-      for (const P2& p : polygon)
+      for (const auto& v : polygon)
       {
-        outline.emplace_back(float(p[0]), float(p[1]));
+        outline.emplace_back(float(v.second[0]), float(v.second[1]));
         for (int k = 0; k < 2; ++k)
         {
-          lo[k] = std::min(lo[k], p[std::size_t(k)]);
-          hi[k] = std::max(hi[k], p[std::size_t(k)]);
+          lo[k] = std::min(lo[k], v.second[std::size_t(k)]);
+          hi[k] = std::max(hi[k], v.second[std::size_t(k)]);
         }
       }
       const double step = std::max(hi[0] - lo[0], hi[1] - lo[1]) / 16;
+      int grid = 0;
       for (double y = lo[1] + step / 2; step > 0 && y < hi[1]; y += step)
       {
         for (double x = lo[0] + step / 2; x < hi[0]; x += step)
         {
           if (cv::pointPolygonTest(outline, cv::Point2f(float(x), float(y)), true) > 0.25 * step)
           {
-            cdt.insert(CDT::Point(x, y));
+            const auto h = cdt.insert(CDT::Point(x, y));
+            if (keyOfVertex.insert({ &*h, VertexKey{ GridKey, int(f), grid, 0 } }).second)
+            {
+              gridPosition[VertexKey{ GridKey, int(f), grid, 0 }] = { x, y, fits[f].Depth(x, y) };
+              ++grid;
+            }
           }
         }
       }
@@ -861,13 +1637,26 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
     mesh.Model = fits[f].C;
     mesh.Quadric = surfaces[f].Quadric;
     mesh.Plane = { fits[f].C[3], fits[f].C[4], fits[f].C[5] };
+    std::vector<VertexKey> keys;
     int index = 0;
     for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
     {
       v->info() = index++;
       const double x = v->point().x(), y = v->point().y();
-      mesh.Vertices.push_back({ { x, y, fits[f].Depth(x, y) }, { x, y }, SymmetricPoint::Surface });
+      auto it = keyOfVertex.find(&*v);
+      VertexKey key{ GridKey, int(f), -1 - index, 0 }; // a vertex CGAL added: on the surface
+      if (it != keyOfVertex.end())
+      {
+        key = it->second;
+      }
+      else
+      {
+        gridPosition[key] = { x, y, fits[f].Depth(x, y) };
+      }
+      keys.push_back(key);
+      mesh.Vertices.push_back({ positionOf(key), imageOf(key), SymmetricPoint::Surface });
       mesh.Normals.push_back(fits[f].Normal(x, y));
+      mesh.ModelVertices.push_back(modelVertex(key));
     }
     for (auto face = cdt.finite_faces_begin(); face != cdt.finite_faces_end(); ++face)
     {
@@ -882,19 +1671,22 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       throw enclosesNothing();
     }
     // a (planar) surface across the symmetry plane (its normal ⟂ n) is its own mirror image
-    const P3 sn = fits[f].Normal(polygon[0][0], polygon[0][1]);
-    const bool selfSymmetric = !surfaces[f].Quadric &&
-      std::fabs(sn[0] * N[0] + sn[1] * N[1] + sn[2] * N[2]) < std::sin(1.0 * Degree);
+    const P3 sn = fits[f].Normal(polygon[0].second[0], polygon[0].second[1]);
+    const bool selfSymmetric = across[f] ||
+      (!surfaces[f].Quadric &&
+        std::fabs(sn[0] * N[0] + sn[1] * N[1] + sn[2] * N[2]) < std::sin(1.0 * Degree));
     const bool mirror = surfaces[f].Mirror && !selfSymmetric;
     result.Surfaces.push_back(mesh);
     if (mirror)
     {
       SymmetricSurfaceMesh image = mesh;
       image.Mirrored = true;
-      for (auto& v : image.Vertices)
+      for (std::size_t k = 0; k < image.Vertices.size(); ++k)
       {
-        v.Position = plane.Mirror(v.Position);
-        v.Source = SymmetricPoint::Occluded;
+        const VertexKey key = mirrorKey(keys[k]);
+        image.Vertices[k].Position = positionOf(key);
+        image.Vertices[k].Source = SymmetricPoint::Occluded;
+        image.ModelVertices[k] = modelVertex(key);
       }
       for (auto& m : image.Normals)
       {
@@ -908,6 +1700,265 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
       }
       result.Surfaces.push_back(std::move(image));
     }
+  }
+  keyOfModel.resize(modelIndex.size());
+  for (const auto& entry : modelIndex)
+  {
+    keyOfModel[std::size_t(entry.second)] = entry.first;
+  }
+  if (parameters.Closed)
+  {
+    // beyond the paper (§4.2 builds what the photo shows and its mirror): the holes left are
+    // the hidden faces that are their own mirror image (a house's back gable and floor, a car's
+    // rear and floor). Each is a boundary loop that the mirror maps onto itself; it is closed
+    // by the ladder of segments and their mirror images (the quadrilaterals a prism's faces
+    // across the plane are made of), from one fixed point of the loop (a vertex on the plane or
+    // an edge across it) to the other. A loop whose mirror is another loop is triangulated
+    // (CGAL, in its least-squares plane) and its mirror gets the mirror image.
+    const auto mu = [&](int id)
+    {
+      auto it = modelIndex.find(mirrorKey(keyOfModel[std::size_t(id)]));
+      return it == modelIndex.end() ? -1 : it->second;
+    };
+    std::map<std::pair<int, int>, int> directed;
+    const auto countEdges = [&]()
+    {
+      directed.clear();
+      for (const auto& mesh : result.Surfaces)
+      {
+        for (const auto& t : mesh.Triangles)
+        {
+          for (int e = 0; e < 3; ++e)
+          {
+            const int a = mesh.ModelVertices[std::size_t(t[std::size_t(e)])];
+            const int b = mesh.ModelVertices[std::size_t(t[std::size_t((e + 1) % 3)])];
+            if (a != b)
+            {
+              ++directed[{ a, b }];
+            }
+          }
+        }
+      }
+    };
+    const auto cannotClose = [](const std::string& why)
+    {
+      return SymmetryError("the model cannot be closed: " + why +
+        " (every surface must meet its neighbours along whole curves, through shared corners)");
+    };
+    countEdges();
+    std::map<int, int> next;
+    for (const auto& e : directed)
+    {
+      if (e.second > 1)
+      {
+        throw cannotClose("an edge is shared by more than two faces, or two surfaces overlap");
+      }
+      if (!directed.count({ e.first.second, e.first.first }))
+      {
+        if (next.count(e.first.second))
+        {
+          throw cannotClose("two holes touch at one vertex");
+        }
+        next[e.first.second] = e.first.first; // the hole runs against its rim's half-edges
+      }
+    }
+    std::vector<std::vector<int>> loops;
+    while (!next.empty())
+    {
+      std::vector<int> loop{ next.begin()->first };
+      for (;;)
+      {
+        auto it = next.find(loop.back());
+        if (it == next.end())
+        {
+          throw cannotClose("a hole's rim is not a closed loop");
+        }
+        const int v = it->second;
+        next.erase(it);
+        if (v == loop.front())
+        {
+          break;
+        }
+        loop.push_back(v);
+      }
+      loops.push_back(loop);
+    }
+    std::vector<bool> filled(loops.size(), false);
+    std::map<int, std::size_t> loopOf;
+    for (std::size_t l = 0; l < loops.size(); ++l)
+    {
+      for (int v : loops[l])
+      {
+        loopOf[v] = l;
+      }
+    }
+    for (std::size_t l = 0; l < loops.size(); ++l)
+    {
+      if (filled[l])
+      {
+        continue;
+      }
+      const auto& L = loops[l];
+      const int m = int(L.size());
+      std::vector<std::array<int, 3>> triangles;
+      int reflection = -1; // σ(i) = (k − i) mod m
+      for (int k = 0; k < m && reflection < 0; ++k)
+      {
+        bool all = true;
+        for (int i = 0; i < m && all; ++i)
+        {
+          all = mu(L[std::size_t(i)]) == L[std::size_t(((k - i) % m + m) % m)];
+        }
+        reflection = all ? k : -1;
+      }
+      const auto addQuad = [&](int a, int b, int c, int d)
+      {
+        for (const auto& t : { std::array<int, 3>{ a, b, c }, std::array<int, 3>{ a, c, d } })
+        {
+          if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+          {
+            triangles.push_back(t);
+          }
+        }
+      };
+      if (reflection >= 0)
+      {
+        const auto sigma = [&](int i) { return ((reflection - i) % m + m) % m; };
+        const auto at = [&](int i) { return L[std::size_t(((i % m) + m) % m)]; };
+        int start = -1;
+        for (int i = 0; i < m && start < 0; ++i)
+        {
+          if (sigma(i) == i || sigma(i) == (i - 1 + m) % m)
+          {
+            start = i; // a vertex on the plane, or the far end of an edge across it
+          }
+        }
+        for (int i = start, steps = 0; start >= 0 && steps < m; ++i, ++steps)
+        {
+          if (sigma(i % m) == (i + 1) % m)
+          {
+            break; // reached the edge across the plane
+          }
+          addQuad(at(i), at(i + 1), at(sigma((i + 1) % m)), at(sigma(i % m)));
+          if (sigma((i + 1) % m) == (i + 1) % m)
+          {
+            break; // reached the vertex on the plane
+          }
+        }
+        filled[l] = true;
+      }
+      else
+      {
+        // a hole and its mirror image: triangulate it in its least-squares plane
+        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        for (int v : L)
+        {
+          const P3& x = result.ModelPoints[std::size_t(v)];
+          centre += Eigen::Vector3d(x[0], x[1], x[2]) / double(m);
+        }
+        Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+        for (int v : L)
+        {
+          const P3& x = result.ModelPoints[std::size_t(v)];
+          const Eigen::Vector3d d = Eigen::Vector3d(x[0], x[1], x[2]) - centre;
+          scatter += d * d.transpose();
+        }
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+        const Eigen::Vector3d e1 = eigen.eigenvectors().col(2), e2 = eigen.eigenvectors().col(1);
+        CDT cdt;
+        std::vector<CDT::Vertex_handle> handles;
+        std::map<const void*, int> idOf;
+        double area = 0;
+        std::vector<P2> flat;
+        for (int v : L)
+        {
+          const P3& x = result.ModelPoints[std::size_t(v)];
+          const Eigen::Vector3d d = Eigen::Vector3d(x[0], x[1], x[2]) - centre;
+          flat.push_back({ d.dot(e1), d.dot(e2) });
+          handles.push_back(cdt.insert(CDT::Point(flat.back()[0], flat.back()[1])));
+          idOf.insert({ &*handles.back(), v });
+        }
+        for (int k = 0; k < m; ++k)
+        {
+          const P2& a = flat[std::size_t(k)];
+          const P2& b = flat[std::size_t((k + 1) % m)];
+          area += 0.5 * (a[0] * b[1] - a[1] * b[0]);
+          if (handles[std::size_t(k)] != handles[std::size_t((k + 1) % m)])
+          {
+            cdt.insert_constraint(handles[std::size_t(k)], handles[std::size_t((k + 1) % m)]);
+          }
+        }
+        if (cdt.dimension() < 2 || int(idOf.size()) != m ||
+          cdt.number_of_vertices() != std::size_t(m))
+        {
+          throw cannotClose("a hole's rim is degenerate");
+        }
+        MarkNesting(cdt);
+        for (auto face = cdt.finite_faces_begin(); face != cdt.finite_faces_end(); ++face)
+        {
+          if (face->info().Inside())
+          {
+            std::array<int, 3> t{ idOf[&*face->vertex(0)], idOf[&*face->vertex(1)],
+              idOf[&*face->vertex(2)] };
+            if (area < 0)
+            {
+              std::swap(t[1], t[2]); // the rim runs clockwise in that plane
+            }
+            triangles.push_back(t);
+          }
+        }
+        filled[l] = true;
+        const int image = mu(L[0]);
+        auto it = image >= 0 ? loopOf.find(image) : loopOf.end();
+        if (it != loopOf.end() && it->second != l && !filled[it->second] &&
+          std::all_of(L.begin(), L.end(), [&](int v) { return mu(v) >= 0; }))
+        {
+          filled[it->second] = true;
+          const std::size_t own = triangles.size();
+          for (std::size_t t = 0; t < own; ++t)
+          {
+            triangles.push_back({ mu(triangles[t][0]), mu(triangles[t][2]), mu(triangles[t][1]) });
+          }
+        }
+      }
+      // one flat-shaded mesh per hole: hidden, textured from the photo where its vertices show
+      SymmetricSurfaceMesh hole;
+      hole.Id = -1;
+      hole.Closing = true;
+      for (const auto& t : triangles)
+      {
+        const P3& a = result.ModelPoints[std::size_t(t[0])];
+        const P3& b = result.ModelPoints[std::size_t(t[1])];
+        const P3& c = result.ModelPoints[std::size_t(t[2])];
+        const Eigen::Vector3d u(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+        const Eigen::Vector3d v(c[0] - a[0], c[1] - a[1], c[2] - a[2]);
+        Eigen::Vector3d normal = u.cross(v);
+        normal =
+          normal.norm() > 0 ? Eigen::Vector3d(normal.normalized()) : Eigen::Vector3d(0, 0, 1);
+        const int first = int(hole.Vertices.size());
+        for (int id : t)
+        {
+          hole.Vertices.push_back({ result.ModelPoints[std::size_t(id)],
+            imageOf(keyOfModel[std::size_t(id)]), SymmetricPoint::Occluded });
+          hole.Normals.push_back({ normal[0], normal[1], normal[2] });
+          hole.ModelVertices.push_back(id);
+        }
+        hole.Triangles.push_back({ first, first + 1, first + 2 });
+      }
+      if (!hole.Triangles.empty())
+      {
+        result.Surfaces.push_back(std::move(hole));
+      }
+    }
+    countEdges();
+    for (const auto& e : directed)
+    {
+      if (e.second != 1 || !directed.count({ e.first.second, e.first.first }))
+      {
+        throw cannotClose("a hole could not be filled consistently");
+      }
+    }
+    result.Closed = true;
   }
   return result;
 }

@@ -75,7 +75,9 @@ namespace monocle
 struct SymmetricCurve
 {
   NurbsCurve Curve; ///< 2-D, the image frame
-  int Partner = -1; ///< index of the symmetric curve, −1 for a curve that only bounds surfaces
+  /// index of the symmetric curve, −1 for a curve that only bounds surfaces, its own index for
+  /// a curve on the symmetry plane (its own mirror image: a gable roof's ridge)
+  int Partner = -1;
 };
 
 struct SymmetrySurface
@@ -97,6 +99,16 @@ struct SymmetricParameters
   bool FlipDepth = false;         ///< use −s: the other (Necker-reversed) depth interpretation
   int Samples = 200;              ///< per curve, at least 8
   double ParallelTolerance = 5.0; ///< degrees
+  /// pixels, in [0, 100]: curve ends closer than this are one corner of the model (one vertex
+  /// of every surface it bounds); an end of a pair's curve is the mirror image of its partner's
+  /// end within twice this of the line along s through it, or two corners that
+  /// are mirror images in 3-D within three times this
+  double CornerTolerance = 1.5;
+  /// beyond the paper: Tukey's biweight in the surface fits (off: plain weighted least squares)
+  bool RobustFit = true;
+  /// beyond the paper: also build the hidden faces that are their own mirror image, so that the
+  /// model is a closed, consistently oriented surface (every edge of two triangles)
+  bool Closed = false;
 };
 
 /// One 3-D point of a curve: its position, its image position (for its texture) and how its depth
@@ -132,6 +144,12 @@ struct SymmetricSurfaceMesh
   std::vector<std::array<double, 3>> Normals;
   std::vector<SymmetricPoint> Vertices;
   std::vector<std::array<int, 3>> Triangles; ///< counter-clockwise seen from the viewer
+  /// per vertex, its index in SymmetricReconstruction::ModelPoints: a corner or curve point
+  /// shared by several surfaces (and their mirrors) is one vertex of the model, at one position
+  std::vector<int> ModelVertices;
+  /// beyond the paper (SymmetricParameters::Closed): a hidden face built to close the model;
+  /// Id −1, flat normals (outward), counter-clockwise seen from outside, Source Occluded
+  bool Closing = false;
 };
 
 struct SymmetricReconstruction
@@ -142,6 +160,9 @@ struct SymmetricReconstruction
   int Correspondences = 0;        ///< matched samples over all pairs
   std::vector<SymmetricEdge> Edges;
   std::vector<SymmetricSurfaceMesh> Surfaces;
+  /// the model's vertices: every mesh vertex is ModelPoints[ModelVertices[k]], bit for bit
+  std::vector<std::array<double, 3>> ModelPoints;
+  bool Closed = false; ///< Closed was asked for and every edge is shared by exactly two triangles
 };
 
 SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<SymmetricCurve>& curves,

@@ -229,6 +229,217 @@ struct ProjectedChair
 
   Point3 True(const Point3& object) const { return View.Camera(object[0], object[1], object[2]); }
 };
+
+/// A closed polyhedral object symmetric across X = 0, seen through `view`, with the edges a person
+/// would trace and the surfaces they would group — beyond the prisms above, the general case of
+/// issue 17: the faces that are their own mirror image hidden (a house's back gable and floor, a
+/// car's rear and floor), a curve on the symmetry plane (a gable roof's ridge, its own partner),
+/// hand error at the corners (Perturb) and any curve order (Renumber).
+struct SymmetricObject
+{
+  HouseView View;
+  std::vector<Point3> Corners; ///< object frame
+  std::vector<int> MirrorOf;   ///< the corner at (−X, Y, Z), possibly itself
+  std::vector<Point2> Images;  ///< where the corners are drawn (exact, or with hand error)
+  std::vector<bool> Seen;      ///< the corner shows in the photo
+  struct Edge
+  {
+    int A = 0, B = 0; ///< corners
+    double From = 1;  ///< the visible part: from A + (1 − From)(B − A)... to B (1: whole)
+  };
+  std::vector<Edge> Edges;   ///< the traced curves, in their order
+  std::vector<int> Partners; ///< per curve: −1, another curve, or itself (on the plane)
+  std::vector<std::vector<int>> Surfaces; ///< curves per surface
+  std::vector<bool> Parallel;             ///< per surface: the "parallel" model
+  std::vector<bool> Visible;              ///< per surface: drawn (false: hidden, never given)
+
+  Point3 True(int corner) const
+  {
+    const Point3& c = Corners[std::size_t(corner)];
+    return View.Camera(c[0], c[1], c[2]);
+  }
+  std::array<Point2, 2> Segment(int curve) const
+  {
+    const Edge& e = Edges[std::size_t(curve)];
+    const Point2& a = Images[std::size_t(e.A)];
+    const Point2& b = Images[std::size_t(e.B)];
+    return { Point2{ b[0] + e.From * (a[0] - b[0]), b[1] + e.From * (a[1] - b[1]) }, b };
+  }
+  /// Every seen corner drawn `pixels` off in a direction of its own (a fixed pseudo-random
+  /// sequence from `seed`): the person's hand error; the curves run between the drawn corners.
+  void Perturb(double pixels, unsigned seed)
+  {
+    unsigned state = seed * 2654435761u + 12345u;
+    for (std::size_t c = 0; c < Images.size(); ++c)
+    {
+      state = state * 1664525u + 1013904223u;
+      const double angle = 2 * M_PI * double(state >> 8) / double(1u << 24);
+      const Point3 t = True(int(c));
+      Images[c] = { t[0] + pixels * std::cos(angle), t[1] + pixels * std::sin(angle) };
+    }
+  }
+  /// Curve k becomes curve order[k] (partners and surfaces follow).
+  void Renumber(const std::vector<int>& order)
+  {
+    std::vector<Edge> edges(Edges.size());
+    std::vector<int> partners(Partners.size());
+    for (std::size_t k = 0; k < Edges.size(); ++k)
+    {
+      edges[std::size_t(order[k])] = Edges[k];
+      partners[std::size_t(order[k])] = Partners[k] < 0 ? -1 : order[std::size_t(Partners[k])];
+    }
+    for (auto& s : Surfaces)
+    {
+      for (int& c : s)
+      {
+        c = order[std::size_t(c)];
+      }
+    }
+    Edges = edges;
+    Partners = partners;
+  }
+
+protected:
+  explicit SymmetricObject(const HouseView& view)
+    : View(view)
+  {
+  }
+  int AddCorner(double X, double Y, double Z)
+  {
+    Corners.push_back({ X, Y, Z });
+    Images.push_back(View.Image(X, Y, Z));
+    return int(Corners.size()) - 1;
+  }
+  void FindMirrors()
+  {
+    MirrorOf.assign(Corners.size(), -1);
+    for (std::size_t a = 0; a < Corners.size(); ++a)
+    {
+      for (std::size_t b = 0; b < Corners.size(); ++b)
+      {
+        if (std::fabs(Corners[a][0] + Corners[b][0]) < 1e-12 &&
+          std::fabs(Corners[a][1] - Corners[b][1]) < 1e-12 &&
+          std::fabs(Corners[a][2] - Corners[b][2]) < 1e-12)
+        {
+          MirrorOf[a] = int(b);
+        }
+      }
+    }
+  }
+  int AddEdge(int a, int b, int partner = -1, double from = 1)
+  {
+    Edges.push_back({ a, b, from });
+    Partners.push_back(partner);
+    return int(Edges.size()) - 1;
+  }
+  void Pair(int i, int j)
+  {
+    Partners[std::size_t(i)] = j;
+    Partners[std::size_t(j)] = i;
+  }
+};
+
+/// A house whose symmetry plane holds its ridge: walls 40 high, 60 wide (X = ±30), 90 long
+/// (Z from 0 at the front gable to −90), the ridge at 60. Seen from the front right, above the
+/// eaves: the front gable (its own mirror image), the right wall and the right roof slope are
+/// visible; the left wall and roof, the back gable and the floor are hidden. Curves: 0 the gable's
+/// foot (across the plane), 1–2 its vertical edges (a pair), 3–4 its rakes (a pair), 5 the eave,
+/// 6 the wall's foot, 7 the wall's back edge, 8 the ridge (on the plane: its own partner), 9 the
+/// back rake. Surfaces: 0 the front gable, 1 the right wall (parallel), 2 the right roof — the
+/// roof has one visible pair (the front rake), the ridge and the eave it shares with the wall.
+struct SymmetricHouse : SymmetricObject
+{
+  enum
+  {
+    FrontFootRight,
+    FrontEaveRight,
+    FrontRidge,
+    FrontEaveLeft,
+    FrontFootLeft,
+    BackFootRight,
+    BackEaveRight,
+    BackRidge,
+    BackEaveLeft,
+    BackFootLeft
+  };
+  explicit SymmetricHouse(const HouseView& view, bool ridgeOnPlane = true)
+    : SymmetricObject(view)
+  {
+    for (const double z : { 0.0, -90.0 })
+    {
+      AddCorner(30, 0, z);
+      AddCorner(30, 40, z);
+      AddCorner(0, 60, z);
+      AddCorner(-30, 40, z);
+      AddCorner(-30, 0, z);
+    }
+    FindMirrors();
+    Seen = { true, true, true, true, true, true, true, true, false, false };
+    AddEdge(FrontFootRight, FrontFootLeft);                // 0
+    const int v = AddEdge(FrontFootRight, FrontEaveRight); // 1
+    Pair(v, AddEdge(FrontFootLeft, FrontEaveLeft));        // 2
+    const int r = AddEdge(FrontEaveRight, FrontRidge);     // 3
+    Pair(r, AddEdge(FrontEaveLeft, FrontRidge));           // 4
+    AddEdge(FrontEaveRight, BackEaveRight);                // 5
+    AddEdge(FrontFootRight, BackFootRight);                // 6
+    AddEdge(BackFootRight, BackEaveRight);                 // 7
+    const int ridge = AddEdge(FrontRidge, BackRidge);      // 8
+    Partners[std::size_t(ridge)] = ridgeOnPlane ? ridge : -1;
+    AddEdge(BackEaveRight, BackRidge); // 9
+    Surfaces = { { 0, 1, 3, 4, 2 }, { 1, 5, 7, 6 }, { 3, 8, 9, 5 } };
+    Parallel = { false, true, false };
+    Visible = { true, true, true };
+  }
+};
+
+/// The car-like prism of ProjectedCar (profile in (Y, Z), X = ±25) as a SymmetricObject: curves
+/// 0–7 the right side's edges (profile edge k from vertex k to k + 1: bumper, bonnet, windscreen,
+/// roof, rear window, boot, rear, floor), 8 the left half of the front bumper's edge, 9–13 the
+/// left side's upper edges 1–5 (pairs with 1–5; 8 with 0), 14–18 the transverse edges at the
+/// five upper corners 1–5. Surfaces: 0 the right side, 1–4 the bonnet, windscreen, roof and rear
+/// window (their own mirror images); seen from the front right above (yaw in (−180°, −90°)).
+/// Hidden: the left side and the faces
+/// that are their own mirror images below the panels: bumper, boot, rear, floor.
+struct SymmetricCar : SymmetricObject
+{
+  explicit SymmetricCar(const HouseView& view)
+    : SymmetricObject(view)
+  {
+    const std::vector<Point2> profile{ { 0, 0 }, { 14, 0 }, { 16, 25 }, { 30, 40 }, { 30, 75 },
+      { 18, 95 }, { 14, 110 }, { 0, 110 } };
+    for (const double x : { 25.0, -25.0 })
+    {
+      for (const auto& p : profile)
+      {
+        AddCorner(x, p[0], p[1]);
+      }
+    }
+    FindMirrors();
+    const int m = int(profile.size());
+    Seen.assign(Corners.size(), true);
+    Seen[std::size_t(m)] = Seen[std::size_t(2 * m - 1)] = false;
+    for (int k = 0; k < m; ++k)
+    {
+      AddEdge(k, (k + 1) % m);
+    }
+    Pair(0, AddEdge(m, m + 1, -1, 0.5));
+    for (int k = 1; k <= 5; ++k)
+    {
+      Pair(k, AddEdge(m + k, m + k + 1));
+    }
+    for (int k = 1; k <= 5; ++k)
+    {
+      AddEdge(k, m + k);
+    }
+    Surfaces = { { 0, 1, 2, 3, 4, 5, 6, 7 } };
+    for (int k = 1; k <= 4; ++k)
+    {
+      Surfaces.push_back({ k, 14 + k, 8 + k, 13 + k });
+    }
+    Parallel.assign(Surfaces.size(), false);
+    Visible.assign(Surfaces.size(), true);
+  }
+};
 } // namespace testing
 } // namespace monocle
 
