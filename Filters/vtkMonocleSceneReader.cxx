@@ -542,6 +542,7 @@ bool vtkMonocleSceneReader::ConfigureSymmetricSurfaces(vtkMonocleSymmetricSurfac
   MONOCLE_APPLY(s.PlaneAngle, symmetric->SetPlaneAngle);
   MONOCLE_APPLY(s.DepthOffset, symmetric->SetDepthOffset);
   MONOCLE_APPLY(s.FlipDepth, symmetric->SetFlipDepth);
+  MONOCLE_APPLY(s.Closed, symmetric->SetClosed);
   return true;
 }
 

@@ -327,6 +327,7 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   parameters.PlaneAngle = this->PlaneAngle;
   parameters.DepthOffset = this->DepthOffset;
   parameters.FlipDepth = this->FlipDepth;
+  parameters.Closed = this->Closed;
   parameters.Samples = this->Samples;
   monocle::SymmetricReconstruction result;
   try
@@ -366,6 +367,8 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   auto surfaceIds = NamedIntArray("SurfaceId");
   auto mirrored = NamedIntArray("Mirrored");
   auto quadric = NamedIntArray("Quadric");
+  auto closing = NamedIntArray("Closing");
+  auto modelVertex = NamedIntArray("ModelVertexId");
   for (const auto& mesh : result.Surfaces)
   {
     const vtkIdType first = points->GetNumberOfPoints();
@@ -373,6 +376,7 @@ int vtkMonocleSymmetricSurfaces::RequestData(
     {
       const auto& v = mesh.Vertices[i];
       points->InsertNextPoint(v.Position.data());
+      modelVertex->InsertNextValue(mesh.ModelVertices[i]);
       normals->InsertNextTuple(mesh.Normals[i].data());
       if (photo)
       {
@@ -387,6 +391,7 @@ int vtkMonocleSymmetricSurfaces::RequestData(
       surfaceIds->InsertNextValue(mesh.Id);
       mirrored->InsertNextValue(mesh.Mirrored ? 1 : 0);
       quadric->InsertNextValue(mesh.Quadric ? 1 : 0);
+      closing->InsertNextValue(mesh.Closing ? 1 : 0);
     }
   }
   output->SetPoints(points);
@@ -399,6 +404,14 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   output->GetCellData()->AddArray(surfaceIds);
   output->GetCellData()->AddArray(mirrored);
   output->GetCellData()->AddArray(quadric);
+  output->GetPointData()->AddArray(modelVertex);
+  if (this->Closed)
+  {
+    output->GetCellData()->AddArray(closing);
+    auto closed = NamedIntArray("Closed");
+    closed->InsertNextValue(result.Closed ? 1 : 0);
+    output->GetFieldData()->AddArray(closed);
+  }
   vtkNew<vtkDoubleArray> direction;
   direction->SetName("SymmetryDirection");
   direction->SetNumberOfComponents(2);
@@ -471,6 +484,7 @@ void vtkMonocleSymmetricSurfaces::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PlaneAngle: " << this->PlaneAngle << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << "\n";
   os << indent << "FlipDepth: " << this->FlipDepth << "\n";
+  os << indent << "Closed: " << this->Closed << "\n";
   os << indent << "Samples: " << this->Samples << "\n";
   os << indent << "SurfaceCurves: " << this->SurfaceCurves.size() << "\n";
   os << indent << "SymmetricPairs: " << this->SymmetricPairs.size() << "\n";

@@ -20,7 +20,11 @@
  * (occluded) vertex takes the texture of the visible vertex it mirrors; cell data `SurfaceId` and
  * `Mirrored` (0/1), `Quadric` (0/1); field data `SymmetryDirection` (2 components, unit),
  * `DirectionEstimated`, `DirectionResidual` (degrees), `PlaneAngle` (degrees) and
- * `Correspondences`. Output 1 ("Edges"): every curve lifted to 3-D, a polyline of its points with
+ * `Correspondences`; point data `ModelVertexId`: the vertex of the model each point is — a
+ * corner shared by several surfaces (and their mirrors) is one model vertex, at one position, in
+ * every surface it bounds (the points stay per surface for their normals and texture); with
+ * Closed, cell data `Closing` (1: a hidden face built to close the model, SurfaceId −1) and field
+ * data `Closed` (1). Output 1 ("Edges"): every curve lifted to 3-D, a polyline of its points with
  * depth, and — when its partner has points without a visible counterpart — a second polyline of
  * their mirror images (its occluded part); cell data `CurveId`, `Occluded` (0/1), point data
  * `Source` (0 paired, 1 put on its surface, 2 occluded).
@@ -28,7 +32,15 @@
  * Properties: SymmetryDirection with EstimateSymmetryDirection (default on: estimated from the
  * pairs), PlaneAngle α (default 45°, the paper's: the model's aspect ratio along/across the
  * symmetry plane), DepthOffset, FlipDepth (the other, Necker-reversed, interpretation), Samples per
- * curve. The numeric contract is in Filters/Core/SymmetricSurfaces.h.
+ * curve, Closed (beyond the paper: also build the hidden faces that are their own mirror image —
+ * a house's back gable and floor, a car's rear and floor — so that the model is closed and
+ * consistently oriented, every edge of two triangles; an error when it cannot be). A curve whose
+ * `Partner` is its own CurveId lies on the symmetry plane (a gable roof's ridge). With
+ * EstimateSymmetryDirection, the direction's sign is the one that puts the surfaces whose mirror
+ * image is hidden on the viewer's side (their triangles face the viewer, their mirrors away);
+ * a given SymmetryDirection points from the hidden half to the visible half: the curve of a pair
+ * it points to is in front of the symmetry plane, its partner behind (FlipDepth reverses it).
+ * The numeric contract is in Filters/Core/SymmetricSurfaces.h.
  *
  * Errors (vtkErrorMacro, failed request, empty outputs): no Label array, no surfaces, a partner or
  * surface naming a curve that does not exist, a partner not labelled symmetric, and the errors of
@@ -93,6 +105,15 @@ public:
   ///@}
 
   ///@{
+  /// Beyond the paper: also build the hidden faces that are their own mirror image, so that the
+  /// model is a closed, consistently oriented surface (default off; the scene's
+  /// `symmetry.closed`).
+  vtkSetMacro(Closed, bool);
+  vtkGetMacro(Closed, bool);
+  vtkBooleanMacro(Closed, bool);
+  ///@}
+
+  ///@{
   /// Relations given on the filter (ParaView's panel), added to the input's: AddSurfaceCurve puts
   /// the curve with that CurveId into that surface (field data `Surfaces`); AddSymmetricPair makes
   /// two curves partners (as cell data `Partner` does, whatever their Label).
@@ -129,6 +150,7 @@ protected:
   double PlaneAngle = 45.0;
   double DepthOffset = 0.0;
   bool FlipDepth = false;
+  bool Closed = false;
   int Samples = 200;
   std::vector<std::array<int, 2>> SurfaceCurves;
   std::vector<std::array<int, 2>> SymmetricPairs;

@@ -333,10 +333,7 @@ void CheckRelations(const Scene& scene)
       {
         Fail(p, "curve " + std::to_string(*c.Partner) + " does not exist");
       }
-      if (*c.Partner == c.Id)
-      {
-        Fail(p, "a curve cannot be its own symmetric partner");
-      }
+      // its own partner: a curve on the symmetry plane (§4.2, SymmetricSurfaces.h)
       const SceneCurve& other = scene.Curves[it->second];
       if (other.Label != SymmetricPair || other.Partner != c.Id)
       {
@@ -550,6 +547,7 @@ Scene ParseScene(const std::string& text)
     g.Number("planeAngle", scene.Symmetry.PlaneAngle, 1, 89);
     g.Number("depthOffset", scene.Symmetry.DepthOffset, -1e9, 1e9);
     g.Boolean("flipDepth", scene.Symmetry.FlipDepth);
+    g.Boolean("closed", scene.Symmetry.Closed);
     g.Finish();
   }
   const json& curves = r.Require("curves");
@@ -685,6 +683,7 @@ std::string WriteScene(const Scene& scene)
   Put(g, "planeAngle", scene.Symmetry.PlaneAngle);
   Put(g, "depthOffset", scene.Symmetry.DepthOffset);
   Put(g, "flipDepth", scene.Symmetry.FlipDepth);
+  Put(g, "closed", scene.Symmetry.Closed);
   PutGroup(root, "symmetry", g);
 
   ordered curves = ordered::array();

@@ -50,7 +50,8 @@
  * an empty seeds, fewer than two points, or `closed` on a traced curve; a click or point
  * outside the photo (when its size is given; the path names it, `curves[2].seeds[1]`); a curve in
  * a part that `parts` does not list (when `parts` is given); a partner that does not exist, is
- * itself, is not labelled symmetric or does not name this curve back; a parent that does not
+ * not labelled symmetric or does not name this curve back (a curve naming itself lies on the
+ * symmetry plane); a parent that does not
  * exist, is the part itself, or closes a cycle; a surface id defined twice, a surface without
  * curves, naming a curve that does not exist or one curve twice. ParseScene never reads the photo;
  * ReadSceneFile also checks that it exists and that its content matches `sha256`
@@ -131,6 +132,8 @@ struct SceneSymmetry
   std::optional<std::array<double, 2>> Direction;
   std::optional<double> PlaneAngle, DepthOffset;
   std::optional<bool> FlipDepth; ///< take −direction: the other depth interpretation
+  /// "closed": also build the hidden faces that are their own mirror image (a closed model)
+  std::optional<bool> Closed;
 };
 
 struct SceneCurve
@@ -148,7 +151,8 @@ struct SceneCurve
   bool SeedList = false;
   std::vector<std::array<double, 2>> Points; ///< or a drawn polyline
   std::optional<bool> Closed;                ///< drawn curves only
-  std::optional<int> Partner;                ///< the other curve of a symmetric pair (§4.2)
+  /// the other curve of a symmetric pair (§4.2); its own id: a curve on the symmetry plane
+  std::optional<int> Partner;
 
   /// Every click in order: Seed then MoreSeeds (empty for a drawn curve).
   std::vector<std::array<double, 2>> Seeds() const

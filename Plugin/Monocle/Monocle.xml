@@ -377,7 +377,7 @@
         <Documentation>Estimate the symmetry direction from the symmetric pairs (on), or use Symmetry Direction (off).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SymmetryDirection" command="SetSymmetryDirection" number_of_elements="2" default_values="1 0">
-        <Documentation>The symmetry direction in the image (world x, y; any length), used when it is not estimated. Its sign chooses between the two depth interpretations.</Documentation>
+        <Documentation>The symmetry direction in the image (world x, y; any length), used when it is not estimated. Its sign chooses between the two depth interpretations: it points from the hidden half of the object to the visible half (the curve of a pair it points to is in front of the symmetry plane). Estimated, the sign is the one that puts the surfaces whose mirror is hidden in front.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="EstimateSymmetryDirection" value="0"/>
         </Hints>
@@ -393,6 +393,10 @@
       <DoubleVectorProperty name="DepthOffset" command="SetDepthOffset" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <Documentation>The symmetry plane's depth at the image origin (free under orthography).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Closed" command="SetClosed" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also build the hidden faces that are their own mirror image (a house's back gable and floor, a car's rear and floor), so that the model is a closed, consistently oriented surface: every edge shared by exactly two triangles (point array ModelVertexId, cell array Closing). An error when the surfaces given cannot be closed so.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Samples" command="SetSamples" number_of_elements="1" default_values="200" panel_visibility="advanced">
         <IntRangeDomain name="range" min="8" max="5000"/>
         <Documentation>Points sampled on each curve for the correspondences.</Documentation>
@@ -411,6 +415,7 @@
         <Property name="PlaneAngle"/>
         <Property name="FlipDepth"/>
         <Property name="DepthOffset"/>
+        <Property name="Closed"/>
       </PropertyGroup>
       <IntVectorProperty name="QuadricSurfaces" command="AddQuadricSurface" clean_command="RemoveAllQuadricSurfaces"
         repeat_command="1" number_of_elements_per_command="1" number_of_elements="0" use_index="0" panel_visibility="advanced">

@@ -565,3 +565,23 @@ TEST(FileIO, ImageFileProblemFindsTruncatedPhotos)
   EXPECT_NE(monocle::ImageFileProblem(noHeader).find("IHDR"), std::string::npos);
   EXPECT_EQ(monocle::ImageFileProblem("GIF89a..."), ""); // other formats: their readers decide
 }
+
+// Issue 17: a curve on the symmetry plane (a gable roof's ridge) names itself as its partner,
+// and "symmetry.closed" asks for a closed model; both read and write back as given.
+TEST(Scene, CurveOnTheSymmetryPlaneAndClosedModel)
+{
+  const std::string text = Edited(R"("label": "limb")", R"("label": "symmetric", "partner": 0)");
+  const auto scene = monocle::ParseScene(text);
+  ASSERT_TRUE(scene.Curves[0].Partner.has_value());
+  EXPECT_EQ(*scene.Curves[0].Partner, scene.Curves[0].Id);
+  EXPECT_EQ(monocle::ParseScene(monocle::WriteScene(scene)), scene);
+  const std::string closed = Edited(R"("curves")", R"("symmetry": {"closed": true}, "curves")");
+  const auto withClosed = monocle::ParseScene(closed);
+  ASSERT_TRUE(withClosed.Symmetry.Closed.has_value());
+  EXPECT_TRUE(*withClosed.Symmetry.Closed);
+  EXPECT_NE(monocle::WriteScene(withClosed).find("\"closed\": true"), std::string::npos);
+  EXPECT_EQ(monocle::ParseScene(monocle::WriteScene(withClosed)), withClosed);
+  EXPECT_NE(ErrorOf(Edited(R"("curves")", R"("symmetry": {"closed": 1}, "curves")"))
+              .find("symmetry.closed"),
+    std::string::npos);
+}

@@ -23,6 +23,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace
@@ -282,4 +283,113 @@ TEST(SymmetricSurfacesFilter, ParallelSurfaceFromOneVisiblePair)
   vtkObject::GlobalWarningDisplayOff();
   EXPECT_EQ(pipeline.Symmetric->GetExecutive()->Update(), 0);
   vtkObject::GlobalWarningDisplayOn();
+}
+
+// Issue 17 through the filter: the house whose ridge lies on the symmetry plane (its Partner is
+// its own CurveId), the wall "parallel", Closed on: every edge of the model (ModelVertexId) is
+// shared by exactly two triangles, once in each direction; the hidden back gable and floor are
+// the Closing cells; the estimated direction faces the visible half towards the viewer.
+TEST(SymmetricSurfacesFilter, ClosedHouseWithTheRidgeOnThePlane)
+{
+  const monocle::testing::SymmetricHouse house(monocle::testing::MakeHouseView(-35, 15));
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> label, partner, id, surfaces, parallel;
+  label->SetName(monocle::LabelArrayName);
+  partner->SetName(monocle::PartnerArrayName);
+  id->SetName(monocle::CurveIdArrayName);
+  surfaces->SetName(monocle::SurfacesArrayName);
+  surfaces->SetNumberOfComponents(2);
+  parallel->SetName(monocle::ParallelSurfaceIdsArrayName);
+  for (std::size_t k = 0; k < house.Edges.size(); ++k)
+  {
+    const auto segment = house.Segment(int(k));
+    lines->InsertNextCell(21);
+    for (int i = 0; i <= 20; ++i)
+    {
+      const auto& a = segment[0];
+      const auto& b = segment[1];
+      lines->InsertCellPoint(
+        points->InsertNextPoint(a[0] + (b[0] - a[0]) * i / 20, a[1] + (b[1] - a[1]) * i / 20, 0));
+    }
+    const int p = house.Partners[k];
+    label->InsertNextValue(p >= 0 ? monocle::SymmetricPair : monocle::Surface);
+    partner->InsertNextValue(p >= 0 ? 100 + p : -1);
+    id->InsertNextValue(100 + int(k));
+  }
+  for (std::size_t f = 0; f < house.Surfaces.size(); ++f)
+  {
+    for (int c : house.Surfaces[f])
+    {
+      const int tuple[2] = { int(f), 100 + c };
+      surfaces->InsertNextTypedTuple(tuple);
+    }
+    if (house.Parallel[f])
+    {
+      parallel->InsertNextValue(int(f));
+    }
+  }
+  vtkNew<vtkPolyData> curves;
+  curves->SetPoints(points);
+  curves->SetLines(lines);
+  curves->GetCellData()->AddArray(label);
+  curves->GetCellData()->AddArray(partner);
+  curves->GetCellData()->AddArray(id);
+  curves->GetFieldData()->AddArray(surfaces);
+  curves->GetFieldData()->AddArray(parallel);
+  vtkNew<vtkMonocleNurbsFit> fit;
+  fit->SetInputData(curves);
+  fit->SetTolerance(0.01);
+  vtkNew<vtkMonocleSymmetricSurfaces> symmetric;
+  symmetric->SetInputConnection(fit->GetOutputPort(0));
+  monocle::testing::Point2 s;
+  double alpha;
+  house.View.Symmetry(s, alpha);
+  symmetric->SetPlaneAngle(alpha);
+  symmetric->ClosedOn();
+  ASSERT_EQ(symmetric->GetExecutive()->Update(), 1);
+  vtkPolyData* out = symmetric->GetOutput(0);
+  auto* model = out->GetPointData()->GetArray("ModelVertexId");
+  auto* closing = out->GetCellData()->GetArray("Closing");
+  auto* direction = out->GetFieldData()->GetArray("SymmetryDirection");
+  auto* closed = out->GetFieldData()->GetArray("Closed");
+  ASSERT_TRUE(model && closing && direction && closed);
+  EXPECT_EQ(closed->GetComponent(0, 0), 1);
+  EXPECT_GT(direction->GetComponent(0, 0) * s[0] + direction->GetComponent(0, 1) * s[1], 0.9999);
+  std::map<std::pair<int, int>, int> directed;
+  std::set<int> vertices;
+  int closingCells = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    vtkCell* cell = out->GetCell(c);
+    ASSERT_EQ(cell->GetNumberOfPoints(), 3);
+    closingCells += int(closing->GetComponent(c, 0));
+    for (int e = 0; e < 3; ++e)
+    {
+      const int a = int(model->GetComponent(cell->GetPointId(e), 0));
+      const int b = int(model->GetComponent(cell->GetPointId((e + 1) % 3), 0));
+      ++directed[{ a, b }];
+      vertices.insert(a);
+    }
+  }
+  EXPECT_GT(closingCells, 0);
+  EXPECT_EQ(vertices.size(), 10u); // the house's ten corners, each once
+  for (const auto& e : directed)
+  {
+    EXPECT_EQ(e.second, 1);
+    EXPECT_EQ(directed.count({ e.first.second, e.first.first }), 1u);
+  }
+  // the points of one model vertex coincide exactly (no seam)
+  std::map<int, std::array<double, 3>> at;
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    std::array<double, 3> x;
+    out->GetPoint(p, x.data());
+    const int v = int(model->GetComponent(p, 0));
+    if (at.count(v))
+    {
+      EXPECT_EQ(at[v], x);
+    }
+    at[v] = x;
+  }
 }
