@@ -337,7 +337,7 @@ enum class SurfaceModel
 
 /// Weighted least squares (Eigen) through `known` in centred and scaled coordinates, then —
 /// beyond the paper, for hand-placed corners — Tukey's biweight on the residuals (scale: 1.4826 ×
-/// their weighted median), five reweightings: a few points off the others' surface (the ends of
+/// their median), five reweightings: a few points off the others' surface (the ends of
 /// an edge drawn from a corner clicked a pixel off) stop pulling it. Refuses too few points, or
 /// points that do not fix the model: within a pixel (or 2 % of their extent) of one image line
 /// (for AcrossPlane: of one line along s), or a rank-deficient system.
@@ -481,8 +481,7 @@ SurfaceFit FitSurface(
   }
   for (int iteration = 0; robust && iteration < 5 && int(known.size()) > 2 * unknowns; ++iteration)
   {
-    std::vector<std::pair<double, double>> residuals; // (|r|, weight)
-    std::vector<double> r(known.size());
+    std::vector<double> r(known.size()), magnitude(known.size());
     double phi[6], target = 0;
     for (std::size_t k = 0; k < known.size(); ++k)
     {
@@ -493,19 +492,12 @@ SurfaceFit FitSurface(
         value += phi[u] * c[u];
       }
       r[k] = target - value;
-      residuals.push_back({ std::fabs(r[k]), known[k].W });
+      magnitude[k] = std::fabs(r[k]);
     }
-    std::sort(residuals.begin(), residuals.end());
-    double half = 0, median = 0;
-    for (const auto& e : residuals)
-    {
-      half += e.second;
-      if (half >= 0.5 * total)
-      {
-        median = e.first;
-        break;
-      }
-    }
+    // the median residual (nth_element: linear, the fits run for every surface and round)
+    auto middle = magnitude.begin() + long(magnitude.size() / 2);
+    std::nth_element(magnitude.begin(), middle, magnitude.end());
+    const double median = *middle;
     const double sigma = 1.4826 * median;
     if (!(sigma > 1e-9 * scale))
     {

@@ -3,7 +3,9 @@
 // monocle::ReconstructSymmetricSurfaces (correspondences, depths, surface planes, CGAL
 // triangulation, mirrored halves) — goal ≤ 5 ms for an object of 10–20 edges — beside a reference
 // measured in the same process: one 256² complex cv::dft. Objects: the ground-truth house (10
-// edges, 2 surfaces) and car (19 edges, 5 surfaces) of SymmetricTruth.h, their exact projections
+// edges, 2 surfaces) and car (19 edges, 5 surfaces) of SymmetricTruth.h, and (issue 17) the
+// house whose ridge is on the symmetry plane (10 edges, 3 surfaces) and the car with its rear and
+// floor (19 edges, 5 surfaces), both built closed (objects 2 and 3); their exact projections
 // fitted at 0.05 px, Samples 100 and 200 (the default). Counters:
 //   x_dft256       time per object / the reference's time
 //   ref_dft256_us  the reference's time
@@ -27,7 +29,40 @@ struct Object
 {
   std::vector<monocle::SymmetricCurve> Curves;
   std::vector<monocle::SymmetrySurface> Surfaces;
+  bool Closed = false;
 };
+
+monocle::NurbsCurve FitSegment(const std::array<monocle::testing::Point2, 2>& segment)
+{
+  monocle::NurbsFitParameters p;
+  p.Tolerance = 0.05;
+  std::vector<double> xy;
+  for (int i = 0; i <= 40; ++i)
+  {
+    xy.push_back(segment[0][0] + (segment[1][0] - segment[0][0]) * i / 40);
+    xy.push_back(segment[0][1] + (segment[1][1] - segment[0][1]) * i / 40);
+  }
+  return monocle::FitNurbs(xy.data(), int(xy.size() / 2), false, p).Curve;
+}
+
+Object FitClosed(const monocle::testing::SymmetricObject& truth)
+{
+  Object object;
+  object.Closed = true;
+  for (std::size_t k = 0; k < truth.Edges.size(); ++k)
+  {
+    object.Curves.push_back({ FitSegment(truth.Segment(int(k))), truth.Partners[k] });
+  }
+  for (std::size_t f = 0; f < truth.Surfaces.size(); ++f)
+  {
+    monocle::SymmetrySurface s;
+    s.Id = int(f);
+    s.Curves = truth.Surfaces[f];
+    s.Parallel = truth.Parallel[f];
+    object.Surfaces.push_back(s);
+  }
+  return object;
+}
 
 Object Fit(const monocle::testing::ProjectedPrism& prism)
 {
@@ -60,7 +95,12 @@ const Object& TheObject(int which)
     Fit(monocle::testing::ProjectedHouse(monocle::testing::MakeHouseView(35, 40)));
   static const Object car =
     Fit(monocle::testing::ProjectedCar(monocle::testing::MakeHouseView(20, 25)));
-  return which == 0 ? house : car;
+  static const Object gable =
+    FitClosed(monocle::testing::SymmetricHouse(monocle::testing::MakeHouseView(-35, 15)));
+  static const Object closedCar =
+    FitClosed(monocle::testing::SymmetricCar(monocle::testing::MakeHouseView(-140, 30)));
+  const Object* objects[] = { &house, &car, &gable, &closedCar };
+  return *objects[which];
 }
 
 double ReferenceSeconds()
@@ -86,6 +126,7 @@ void BM_SymmetricObject(benchmark::State& state)
   const Object& object = TheObject(int(state.range(0)));
   monocle::SymmetricParameters parameters;
   parameters.Samples = int(state.range(1));
+  parameters.Closed = object.Closed;
   std::size_t triangles = 0;
   for (auto _ : state)
   {
@@ -111,6 +152,8 @@ BENCHMARK(BM_SymmetricObject)
   ->Args({ 0, 200 })
   ->Args({ 1, 100 })
   ->Args({ 1, 200 })
+  ->Args({ 2, 200 })
+  ->Args({ 3, 200 })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 } // namespace
