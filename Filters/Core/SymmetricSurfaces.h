@@ -15,9 +15,15 @@
  *    ends that makes them most parallel; closed curves: their centroids). A partly hidden edge
  *    joins one end to a point that is not its mirror, so the axis is the join most others agree
  *    with (within 2°), refined as the principal eigenvector of Σ v vᵀ over those (Eigen); the
- *    result reports the RMS angle between them and s (DirectionResidual, degrees). s is oriented
- *    along the first agreeing join, from the lower-index curve to its partner: the sign of s
- *    chooses between the two depth interpretations (a Necker reversal); FlipDepth takes −s.
+ *    result reports the RMS angle between them and s (DirectionResidual, degrees). The sign of s
+ *    chooses between the two depth interpretations (a Necker reversal): a pair's point p (partner
+ *    q) lies at (p − q)·s / (2 sin α) in front of the plane, so s points from the hidden half to
+ *    the visible half. Estimated, s is signed so that the paired points of the surfaces whose
+ *    mirror image is hidden (Mirror, not holding both curves of a pair: a car's near side, a
+ *    house's near wall and roof) are in front — their triangles face the viewer and their mirrors
+ *    away — whatever the curves' order; without such a surface, s along +x (+y if vertical). A
+ *    given Direction keeps its sign. FlipDepth takes −s. A curve whose Partner is itself lies on
+ *    the symmetry plane: every point's depth is the plane's there.
  * 2. Correspondences (§4.2.2): every curve of a pair is sampled at Samples parameters; for each
  *    sample p the line through p along s meets the partner at the zero crossings of s × l
  *    (NurbsCurve::IntersectLine); of several, the one continuing the previous match (smoothness)
@@ -36,6 +42,19 @@
  *    squares, Eigen) to the samples of its curves whose depth is known, and the samples without a
  *    partner are put onto it; then the plane is refitted with the occluded points the mirrors add
  *    to its curves (step 5's points) and those samples are put onto the refitted plane. Beyond the
+ *    paper: known are also the points of its curves that bound a surface already fitted, and its
+ *    corners that such a surface (or a paired curve) reaches — depth propagates from surface to
+ *    surface in rounds, each round from what the previous knew (order-free); a surface holding
+ *    both curves of a pair is its own mirror image and its plane is fitted containing n (two
+ *    unknowns); paired points weigh sin² θ (θ between the edge and s: the match along s moves by
+ *    1/sin θ per pixel across the edge) and Tukey's biweight (scale 1.4826 × the median residual,
+ *    five reweightings) stops a few bad points pulling the plane (RobustFit). Curve ends within
+ *    CornerTolerance are one corner: one vertex of the model, shared by every surface it bounds,
+ *    at the least-squares point of those surfaces' planes (weight 100) and of its image position
+ *    (weight 1) — with the mirrored planes and image of its mirror corner when that is seen, on
+ *    the plane when it is its own — its mirror at its exact mirror image. A curve's kept samples
+ *    are chosen once (cv::approxPolyDP per curve), so surfaces sharing it share its vertices.
+ *    Beyond the
  *    paper, SymmetrySurface::Quadric fits z = M0 x² + M1 xy + M2 y² + M3 x + M4 y + M5 instead (a
  *    curved panel; at least six points of known depth), and SymmetrySurface::Parallel a plane
  *    parallel to the symmetry plane, n·X = mean of n·X over the known points (a car's side, a
@@ -49,13 +68,20 @@
  * half — whose vertices keep the image positions of the visible vertices they mirror (their
  * texture). Every curve's points without a visible partner are mirrored too and reported as the
  * partner's occluded points (Edge::Occluded).
+ * 5. Closed (beyond the paper): the boundary loops left are the hidden faces; a loop the mirror
+ *    maps onto itself (a house's back gable and floor, a car's rear, floor, boot and bumper) is
+ *    closed by the ladder of its segments and their mirror images, from one fixed point (a vertex
+ *    on the plane or an edge across it) to the other — planar quadrilaterals across the plane; a
+ *    loop whose mirror is another loop is triangulated in its least-squares plane (CGAL) and its
+ *    mirror gets the mirror image. The result is checked: every directed edge once, its reverse
+ *    once (SymmetryError "the model cannot be closed: …" otherwise).
  *
  * Errors (SymmetryError, SmoothLocalSymmetry.h): fewer than one pair when the direction is to be
  * estimated; a partner index out of range or not naming the curve back; a symmetric pair with no
  * correspondence; a symmetry direction within ParallelTolerance of a pair's mean edge direction
  * (the lines along s would run along the edges); a surface with fewer than three points of known
- * depth or with them on one image line (within half a pixel, or 1 % of their extent); a parallel
- * surface without any; a surface whose curves enclose less than a quarter of a pixel (all on one
+ * depth or with them on one image line (none a pixel, or 2 % of their extent, off it) after
+ * propagation; a parallel surface without any; a surface whose curves enclose less than a quarter of a pixel (all on one
  * line); a surface curve that has no depth at all; α outside (0°, 90°).
  */
 #ifndef monocle_SymmetricSurfaces_h
