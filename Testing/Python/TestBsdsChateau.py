@@ -50,7 +50,11 @@ def depth_at(ids, x, y=480 - 220):
     """the depth of the (planar) surface through these vertices at image point (x, y), y up"""
     a = np.c_[points[ids, :2], np.ones(len(ids))]
     plane, residual = np.linalg.lstsq(a, points[ids, 2], rcond=None)[:2]
-    assert np.abs(a @ plane - points[ids, 2]).max() < 1e-6  # a plane indeed
+    # a plane up to its shared corners, each one vertex of the model where the surfaces meeting
+    # there meet (issue 17: no seam), so a hair off each surface's own plane
+    off = np.abs(a @ plane - points[ids, 2]).max()
+    print("surface vertices off their plane: %.3f px" % off)
+    assert off < 0.05, off
     return plane @ [x, y, 1]
 
 
