@@ -30,7 +30,8 @@ scene = {
     "format": "monocle-scene", "version": 1,
     "photo": {"path": "blox.jpg"},
     "saliency": {"scale": 2}, "tracing": {"searchRadius": 3}, "fitting": {"tolerance": 0.3},
-    "symmetry": {"planeAngle": 36.5, "flipDepth": True},
+    # the estimated direction puts the visible end (surface 2, mirrored) in front: no flip needed
+    "symmetry": {"planeAngle": 36.5},
     "curves": [
         {"id": 0, "label": "symmetric", "partner": 1, "points": drawn(T1, T4)},
         {"id": 1, "label": "symmetric", "partner": 0, "seed": [141.1, 65.9]},   # a click
