@@ -549,10 +549,15 @@ TEST(SceneReconstruction, KeepPartialModelLeavesOutAFailingSurface)
     folder + "/blox.jpg", monocle::ReadFile(MONOCLE_DATA_DIR "/blox.jpg"));
   const std::string good = folder + "/blox.monocle.json";
   monocle::WriteFileAtomically(good, monocle::ReadFile(MONOCLE_DATA_DIR "/blox.monocle.json"));
-  // surface 3 of surface-labelled curves only: no point of its plane has a known depth
+  // surface 3 of one surface-labelled curve that shares nothing with the other surfaces (a
+  // scribble in the photo's corner): no point of its plane has a known depth. (Surfaces that share
+  // curves or corners with built ones take their depths: SymmetricSurfaces.h.)
   const std::string bad = folder + "/bad.monocle.json";
+  const std::string scribble =
+    R"({"id": 9, "label": "surface", "points": [[12, 12], [40, 14], [38, 40], [14, 36]]}, )";
+  monocle::WriteFileAtomically(bad + ".1", WithInserted(good, "\"curves\": [", scribble));
   monocle::WriteFileAtomically(
-    bad, WithInserted(good, "\"surfaces\": [", R"({"id": 3, "curves": [4, 5, 6]}, )"));
+    bad, WithInserted(bad + ".1", "\"surfaces\": [", R"({"id": 3, "curves": [9]}, )"));
   vtkNew<vtkMonocleSceneReconstruction> r;
   int errors = 0;
   const vtkIdType whole = Polygons(r, good, &errors);
@@ -568,16 +573,15 @@ TEST(SceneReconstruction, KeepPartialModelLeavesOutAFailingSurface)
   EXPECT_EQ(r->GetOmissionId(0), 3);
   vtkNew<vtkIdList> ids;
   r->GetOmissionCurveIds(0, ids);
-  ASSERT_EQ(ids->GetNumberOfIds(), 3);
-  EXPECT_EQ(ids->GetId(0), 4);
-  EXPECT_EQ(ids->GetId(2), 6);
+  ASSERT_EQ(ids->GetNumberOfIds(), 1);
+  EXPECT_EQ(ids->GetId(0), 9);
   const std::string message = r->GetOmissionMessage(0);
   EXPECT_EQ(message.rfind("surface 3 needs a symmetric pair", 0), 0u) << message;
   EXPECT_EQ(message.find("vtk"), std::string::npos) << message;
   EXPECT_EQ(message.find("CurveId"), std::string::npos) << message;
   vtkDataArray* omitted = r->GetModelOutput()->GetFieldData()->GetArray("OmittedCurveIds");
   ASSERT_NE(omitted, nullptr);
-  EXPECT_EQ(omitted->GetNumberOfTuples(), 3);
+  EXPECT_EQ(omitted->GetNumberOfTuples(), 1);
   // the good scene again: no omission left from the last update
   EXPECT_EQ(Polygons(r, good, &errors), whole);
   EXPECT_EQ(r->GetNumberOfOmissions(), 0);

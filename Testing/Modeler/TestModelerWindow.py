@@ -242,7 +242,10 @@ shutil.copy(os.path.join(data, "blox.jpg"), folder)
 with open(os.path.join(data, "blox.monocle.json")) as f:
     blox = json.load(f)
 good_surfaces = len(blox["surfaces"])
-blox["surfaces"].append({"id": 3, "curves": [4, 5, 6]})  # surface curves only: no depth known
+# a surface of one scribble that shares no curve or corner with the others: no depth known
+blox["curves"].append({"id": 9, "label": "surface",
+                       "points": [[12, 12], [40, 14], [38, 40], [14, 36]]})
+blox["surfaces"].append({"id": 3, "curves": [9]})
 with open(os.path.join(folder, "blox.monocle.json"), "w") as f:
     json.dump(blox, f)
 code, err = run(os.path.join(folder, "blox.monocle.json"), "--window-screenshot",
@@ -253,7 +256,7 @@ full = run(os.path.join(data, "blox.monocle.json"), "--window-screenshot",
 polys = [int(e.split(" model ")[1].split(" polygons")[0]) for e in (err, full)]
 check(code == 0 and polys[0] > 0 and polys[0] == polys[1],
       f"the {good_surfaces} surfaces that build stay in the model ({polys[0]} of {polys[1]} polygons)")
-check("3 curves marked failed" in err, "the failing surface's three curves are marked on the photo")
+check("1 curves marked failed" in err, "the failing surface's curve is marked on the photo")
 check("Surface 3 needs a symmetric pair" in err, "the message names surface 3 in plain words")
 info = err.split("model info:")[1]
 check("vtk" not in info and "CurveId" not in info, "no class names or CurveId lists in it")
