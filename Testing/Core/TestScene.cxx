@@ -266,18 +266,26 @@ TEST(Scene, ExistingScenesRoundTripByteForByte)
 )";
   EXPECT_EQ(monocle::WriteScene(monocle::ParseScene(Minimal)), minimal);
   EXPECT_EQ(monocle::WriteScene(monocle::ParseScene(minimal)), minimal);
-  for (const char* name : { "coffee.monocle.json", "blox.monocle.json" })
+  for (const char* name :
+    { "coffee.monocle.json", "blox.monocle.json", "coffee-clicks.monocle.json" })
   {
     // the bundled files are hand-edited (key order): their canonical text round-trips exactly
     const monocle::Scene s =
       monocle::ParseScene(monocle::ReadFile(std::string(MONOCLE_DATA_DIR "/") + name));
     const std::string canonical = monocle::WriteScene(s);
     EXPECT_EQ(monocle::WriteScene(monocle::ParseScene(canonical)), canonical) << name;
-    EXPECT_EQ(canonical.find("\"seeds\""), std::string::npos) << name;
+    // the cup of coffee-clicks is given by clicks only (each curve "seeds": several clicks); the
+    // other two are drawn or of single clicks
+    const bool cup = std::string(name) == "coffee-clicks.monocle.json";
+    EXPECT_EQ(canonical.find("\"seeds\"") != std::string::npos, cup) << name;
     for (const auto& c : s.Curves)
     {
-      EXPECT_FALSE(c.SeedList) << name;
-      EXPECT_TRUE(c.MoreSeeds.empty()) << name;
+      EXPECT_EQ(c.SeedList, cup) << name;
+      EXPECT_EQ(c.MoreSeeds.empty(), !cup) << name;
+      if (cup)
+      {
+        EXPECT_TRUE(c.Points.empty()) << name << ": a drawn curve in the cup";
+      }
     }
   }
   const monocle::Scene full = monocle::ParseScene(monocle::WriteScene(FullScene()));
