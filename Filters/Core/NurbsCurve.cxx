@@ -18,8 +18,13 @@ namespace
 constexpr int MaximumOrder = 10;
 
 // Nonzero basis functions N_{i−p..i, p}(u) of degree p at span i (The NURBS Book, A2.2).
-void BasisFunctions(const std::vector<double>& U, int i, double u, int p, double* N)
+// P > 0: the degree known at compile time, so that the loops unroll (the fit's trials spend most
+// of their time here); P == 0: p at run time. The same operations in the same order either way,
+// so the values are bit-identical.
+template <int P>
+inline void BasisFunctionsT(const std::vector<double>& U, int i, double u, int pRun, double* N)
 {
+  const int p = P > 0 ? P : pRun;
   double left[MaximumOrder + 1], right[MaximumOrder + 1];
   N[0] = 1.0;
   for (int j = 1; j <= p; ++j)
@@ -39,9 +44,12 @@ void BasisFunctions(const std::vector<double>& U, int i, double u, int p, double
 }
 
 // Basis functions and their derivatives up to n at span i (A2.3): ders[k][j].
-void BasisDerivatives(
-  const std::vector<double>& U, int i, double u, int p, int n, double ders[3][MaximumOrder + 1])
+template <int P, int Nd>
+inline void BasisDerivativesT(const std::vector<double>& U, int i, double u, int pRun, int nRun,
+  double ders[3][MaximumOrder + 1])
 {
+  const int p = P > 0 ? P : pRun;
+  const int n = Nd > 0 ? Nd : nRun;
   double ndu[MaximumOrder + 1][MaximumOrder + 1], a[2][MaximumOrder + 1] = {};
   double left[MaximumOrder + 1], right[MaximumOrder + 1];
   ndu[0][0] = 1.0;
@@ -104,6 +112,41 @@ void BasisDerivatives(
   }
 }
 
+void BasisFunctions(const std::vector<double>& U, int i, double u, int p, double* N)
+{
+  switch (p)
+  {
+    case 1:
+      BasisFunctionsT<1>(U, i, u, p, N);
+      break;
+    case 2:
+      BasisFunctionsT<2>(U, i, u, p, N);
+      break;
+    case 3:
+      BasisFunctionsT<3>(U, i, u, p, N);
+      break;
+    default:
+      BasisFunctionsT<0>(U, i, u, p, N);
+  }
+}
+
+void BasisDerivatives(
+  const std::vector<double>& U, int i, double u, int p, int n, double ders[3][MaximumOrder + 1])
+{
+  if (n == 1 && p == 2)
+  {
+    BasisDerivativesT<2, 1>(U, i, u, p, n, ders);
+  }
+  else if (n == 1 && p == 3)
+  {
+    BasisDerivativesT<3, 1>(U, i, u, p, n, ders);
+  }
+  else
+  {
+    BasisDerivativesT<0, 0>(U, i, u, p, n, ders);
+  }
+}
+
 int Span(const std::vector<double>& U, int p, int lastControl, double u)
 {
   if (u >= U[lastControl + 1])
@@ -140,6 +183,33 @@ int Span(const std::vector<double>& U, int p, int lastControl, double u)
     mid = (low + high) / 2;
   }
   return mid;
+}
+
+// Span() started from `hint` (the span of a nearby parameter: the fit visits its parameters in
+// order): inside the domain the span is the unique non-empty one holding u, which this walk
+// finds as the bisection does; at or beyond the domain's ends the bisection's rules apply.
+inline int SpanNear(const std::vector<double>& U, int p, int lastControl, double u, int hint)
+{
+  if (!(u > U[std::size_t(p)] && u < U[std::size_t(lastControl) + 1]))
+  {
+    return Span(U, p, lastControl, u);
+  }
+  int i = std::min(std::max(hint, p), lastControl);
+  if (U[std::size_t(i)] <= u)
+  {
+    while (u >= U[std::size_t(i) + 1])
+    {
+      ++i;
+    }
+  }
+  else
+  {
+    while (u < U[std::size_t(i)])
+    {
+      --i;
+    }
+  }
+  return i;
 }
 } // namespace
 
@@ -627,7 +697,7 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
   std::vector<int> spans(n);
   for (int i = 0; i < n; ++i)
   {
-    spans[i] = Span(knots, p, lastControl, s[i]);
+    spans[i] = SpanNear(knots, p, lastControl, s[i], i ? spans[i - 1] : p);
     BasisFunctions(knots, spans[i], s[i], p, &basis[std::size_t(i) * order]);
   }
   if (unknowns > 0)
@@ -1036,12 +1106,17 @@ double CurveToPolyline(const Chain& c, bool closed, const std::vector<double>& s
 }
 
 /// Position and first derivative of a non-rational 2-D spline at u in its domain.
+/// `hint` (if given): a nearby parameter's span on entry, u's on return.
 inline void SplineDerivative(const std::vector<double>& knots, const std::vector<double>& control,
-  int order, double u, double* out)
+  int order, double u, double* out, int* hint = nullptr)
 {
   const int p = order - 1;
   const int last = int(control.size() / 2) - 1;
-  const int span = Span(knots, p, last, u);
+  const int span = hint ? SpanNear(knots, p, last, u, *hint) : Span(knots, p, last, u);
+  if (hint)
+  {
+    *hint = span;
+  }
   double ders[3][MaximumOrder + 1];
   BasisDerivatives(knots, span, u, p, 1, ders);
   out[0] = out[1] = out[2] = out[3] = 0;
@@ -1538,7 +1613,7 @@ NurbsFitResult FitNurbs(
       const int N = closed ? int(tau.size()) : int(tau.size()) + order;
       const std::vector<double> knots = KnotsFromBreakpoints(tau, order, closed);
       std::vector<double> deviations;
-      NurbsCurve curve = Solve(c, s, knots, order, N, closed, &deviations);
+      NurbsCurve curve = Solve(c, s, knots, order, N, closed); // its deviations are not needed
       // one parameter correction (Hoschek): every inner point's parameter moves to its
       // projection on the curve (two Gauss–Newton steps), and the control points are refitted;
       // the chord-length parameters tie points to places along the curve that a curve within
@@ -1547,12 +1622,13 @@ NurbsFitResult FitNurbs(
       {
         const int n = c.Size();
         const std::vector<double>& P = curve.GetControlPoints();
+        int hint = p;
         for (int i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
         {
           double u = sc[std::size_t(i)], d[4];
           for (int k = 0; k < 2; ++k)
           {
-            SplineDerivative(knots, P, order, u, d);
+            SplineDerivative(knots, P, order, u, d, &hint);
             const double speed2 = d[2] * d[2] + d[3] * d[3];
             if (!(speed2 > 1e-300))
             {

@@ -21,7 +21,9 @@
 //   --no-compare: only the Google Benchmark timings below (the smoke test).
 // Then Google Benchmark: one 1000-point chain at 0.5 px, tolerance mode and the paper's fixed
 // count, beside cv::approxPolyDP (the paper's §3.1.1 step alone) and, with OpenCASCADE, its fit.
-// Run: build/bin/MonocleBenchmarkNurbsFit [--check] [--max-photos=N]
+//   --dump=FILE: writes every fitted curve (order, knots, control points, weights in %a), to
+//     check that a change to the fit leaves its curves bit-identical.
+// Run: build/bin/MonocleBenchmarkNurbsFit [--check] [--max-photos=N] [--dump=FILE]
 #include "EdgeTracer.h"
 #include "NurbsCurve.h"
 #include "Saliency.h"
@@ -272,6 +274,22 @@ struct SetResult
   long Points = 0;
 };
 
+// Where --dump=FILE writes every fitted curve exactly (%a), to compare two builds' curves.
+std::FILE* dumpFile = nullptr;
+
+void Dump(const monocle::NurbsCurve& curve)
+{
+  if (!dumpFile)
+    return;
+  std::fprintf(dumpFile, "order %d\n", curve.GetOrder());
+  for (const auto* v : { &curve.GetKnots(), &curve.GetControlPoints(), &curve.GetWeights() })
+  {
+    for (double x : *v)
+      std::fprintf(dumpFile, " %a", x);
+    std::fprintf(dumpFile, "\n");
+  }
+}
+
 SetResult RunSet(const std::vector<Chain>& chains, double tolerance)
 {
   SetResult r;
@@ -287,6 +305,7 @@ SetResult RunSet(const std::vector<Chain>& chains, double tolerance)
       fit = monocle::FitNurbs(chain.XY.data(), n, chain.Closed, parameters);
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count() / repeats;
     const double twoSided = TwoSided(fit.Curve, chain);
+    Dump(fit.Curve);
     ++r.Curves;
     r.WorstTwoSided = std::max(r.WorstTwoSided, twoSided);
     r.Outside += twoSided > tolerance + 1e-9;
@@ -468,6 +487,8 @@ int main(int argc, char** argv)
       check = true;
     else if (arg == "--no-compare")
       compare = false;
+    else if (arg.rfind("--dump=", 0) == 0)
+      dumpFile = std::fopen(arg.c_str() + 7, "w");
     else if (arg.rfind("--max-photos=", 0) == 0)
       maxPhotos = std::atoi(arg.c_str() + 13);
     else
