@@ -605,9 +605,11 @@ std::vector<double> Parameters(
 // Banded Cholesky solve of the normal equations of an open curve (half-bandwidth p): the matrix
 // is assembled as rows of p + 1 entries, L[i][m] = A(i, i − p + m). Returns false if not
 // positive definite.
+template <int P>
 bool SolveBanded(
-  std::vector<double>& band, int size, int p, std::vector<double>& bx, std::vector<double>& by)
+  std::vector<double>& band, int size, int pRun, std::vector<double>& bx, std::vector<double>& by)
 {
+  const int p = P > 0 ? P : pRun; // P > 0: known at compile time (see BasisFunctionsT)
   const int w = p + 1;
   for (int i = 0; i < size; ++i)
   {
@@ -667,10 +669,13 @@ bool SolveBanded(
 // (N distinct control points, wrapped, so the matrix has corner blocks) through Eigen's sparse
 // LDLᵀ. When `deviations` is given it receives |P(s_i) − c_i| for every chain point, from the
 // same basis values.
-NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector<double>& knots,
-  int order, int distinct, bool closed, std::vector<double>* deviations = nullptr)
+// P > 0: the degree order − 1 known at compile time (see BasisFunctionsT); the same values.
+template <int P>
+NurbsCurve SolveT(const Chain& c, const std::vector<double>& s, const std::vector<double>& knots,
+  int order, int distinct, bool closed, std::vector<double>* deviations)
 {
-  const int p = order - 1;
+  const int p = P > 0 ? P : order - 1;
+  order = p + 1; // a constant too when P > 0
   const int n = c.Size();
   const int total = closed ? distinct + p : distinct; // control points of the stored curve
   const int lastControl = total - 1;
@@ -698,7 +703,7 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
   for (int i = 0; i < n; ++i)
   {
     spans[i] = SpanNear(knots, p, lastControl, s[i], i ? spans[i - 1] : p);
-    BasisFunctions(knots, spans[i], s[i], p, &basis[std::size_t(i) * order]);
+    BasisFunctionsT<P>(knots, spans[i], s[i], p, &basis[std::size_t(i) * order]);
   }
   if (unknowns > 0)
   {
@@ -783,7 +788,7 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
       {
         band[std::size_t(j) * order + p] += ridge;
       }
-      solved = SolveBanded(band, unknowns, p, bx, by);
+      solved = SolveBanded<P>(band, unknowns, p, bx, by);
     }
     if (!solved)
     {
@@ -821,6 +826,22 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
     }
   }
   return NurbsCurve(order, 2, knots, control, {}, closed);
+}
+
+NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector<double>& knots,
+  int order, int distinct, bool closed, std::vector<double>* deviations = nullptr)
+{
+  switch (order)
+  {
+    case 2:
+      return SolveT<1>(c, s, knots, order, distinct, closed, deviations);
+    case 3:
+      return SolveT<2>(c, s, knots, order, distinct, closed, deviations);
+    case 4:
+      return SolveT<3>(c, s, knots, order, distinct, closed, deviations);
+    default:
+      return SolveT<0>(c, s, knots, order, distinct, closed, deviations);
+  }
 }
 
 std::vector<double> UniformKnots(int order, int distinct, bool closed)
