@@ -1127,11 +1127,13 @@ double CurveToPolyline(const Chain& c, bool closed, const std::vector<double>& s
 }
 
 /// Position and first derivative of a non-rational 2-D spline at u in its domain.
-/// `hint` (if given): a nearby parameter's span on entry, u's on return.
+/// `hint` (if given): a nearby parameter's span on entry, u's on return. P > 0: the degree
+/// order − 1 known at compile time (see BasisFunctionsT).
+template <int P = 0>
 inline void SplineDerivative(const std::vector<double>& knots, const std::vector<double>& control,
   int order, double u, double* out, int* hint = nullptr)
 {
-  const int p = order - 1;
+  const int p = P > 0 ? P : order - 1;
   const int last = int(control.size() / 2) - 1;
   const int span = hint ? SpanNear(knots, p, last, u, *hint) : Span(knots, p, last, u);
   if (hint)
@@ -1139,7 +1141,14 @@ inline void SplineDerivative(const std::vector<double>& knots, const std::vector
     *hint = span;
   }
   double ders[3][MaximumOrder + 1];
-  BasisDerivatives(knots, span, u, p, 1, ders);
+  if (P > 0)
+  {
+    BasisDerivativesT<P, 1>(knots, span, u, p, 1, ders);
+  }
+  else
+  {
+    BasisDerivatives(knots, span, u, p, 1, ders);
+  }
   out[0] = out[1] = out[2] = out[3] = 0;
   for (int j = 0; j <= p; ++j)
   {
@@ -1148,6 +1157,51 @@ inline void SplineDerivative(const std::vector<double>& knots, const std::vector
     out[1] += ders[0][j] * cy;
     out[2] += ders[1][j] * cx;
     out[3] += ders[1][j] * cy;
+  }
+}
+
+/// One parameter correction (see FitNurbs): every inner point's parameter in *sc moved to its
+/// projection on the spline (two Gauss–Newton steps), clamped to the domain [0, 1] (closed: below
+/// 1) and kept non-decreasing.
+template <int P>
+void CorrectParametersT(const Chain& c, const std::vector<double>& knots,
+  const std::vector<double>& control, int order, bool closed, std::vector<double>* parameters)
+{
+  std::vector<double>& sc = *parameters;
+  const int n = c.Size();
+  const double top = closed ? std::nextafter(1.0, 0.0) : 1.0;
+  int hint = P > 0 ? P : order - 1;
+  for (int i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
+  {
+    double u = sc[std::size_t(i)], d[4];
+    for (int k = 0; k < 2; ++k)
+    {
+      SplineDerivative<P>(knots, control, order, u, d, &hint);
+      const double speed2 = d[2] * d[2] + d[3] * d[3];
+      if (!(speed2 > 1e-300))
+      {
+        break;
+      }
+      u -= (d[2] * (d[0] - c.X[i]) + d[3] * (d[1] - c.Y[i])) / speed2;
+      u = std::min(std::max(u, 0.0), top);
+    }
+    sc[std::size_t(i)] = std::max(u, i ? sc[std::size_t(i - 1)] : 0.0);
+  }
+}
+
+void CorrectParameters(const Chain& c, const std::vector<double>& knots,
+  const std::vector<double>& control, int order, bool closed, std::vector<double>* parameters)
+{
+  switch (order)
+  {
+    case 3:
+      CorrectParametersT<2>(c, knots, control, order, closed, parameters);
+      break;
+    case 4:
+      CorrectParametersT<3>(c, knots, control, order, closed, parameters);
+      break;
+    default:
+      CorrectParametersT<0>(c, knots, control, order, closed, parameters);
   }
 }
 
@@ -1641,32 +1695,15 @@ NurbsFitResult FitNurbs(
       // the tolerance need not keep, and costs control points (about 6 % on the analytic chains)
       std::vector<double> sc = s;
       {
-        const int n = c.Size();
-        const std::vector<double>& P = curve.GetControlPoints();
-        int hint = p;
-        for (int i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
-        {
-          double u = sc[std::size_t(i)], d[4];
-          for (int k = 0; k < 2; ++k)
-          {
-            SplineDerivative(knots, P, order, u, d, &hint);
-            const double speed2 = d[2] * d[2] + d[3] * d[3];
-            if (!(speed2 > 1e-300))
-            {
-              break;
-            }
-            u -= (d[2] * (d[0] - c.X[i]) + d[3] * (d[1] - c.Y[i])) / speed2;
-            u = std::min(std::max(u, 0.0), closed ? std::nextafter(1.0, 0.0) : 1.0);
-          }
-          sc[std::size_t(i)] = std::max(u, i ? sc[std::size_t(i - 1)] : 0.0);
-        }
+        CorrectParameters(c, knots, curve.GetControlPoints(), order, closed, &sc);
         curve = Solve(c, sc, knots, order, N, closed, &deviations);
       }
       bool within = true;
       for (int i = 0; i < c.Size() && (within || failing); ++i)
       {
-        if (PointDistance(curve, c, sc, i, deviations[i], tolerance, 1.0,
-              failing ? 3 * tolerance : 0) > tolerance)
+        if (deviations[i] > tolerance && // (PointDistance returns it when it is not)
+          PointDistance(curve, c, sc, i, deviations[i], tolerance, 1.0,
+            failing ? 3 * tolerance : 0) > tolerance)
         {
           within = false;
           if (failing)
