@@ -726,6 +726,23 @@ NurbsCurve SolveT(const Chain& c, const std::vector<double>& s, const std::vecto
       const double* N = &basis[std::size_t(i) * order];
       const int span = spans[i];
       double rx = c.X[i], ry = c.Y[i];
+      if (!closed && span - p >= 1 && span <= distinct - 2)
+      {
+        // every control point of the span unknown (index cp − 1): what the general loop below
+        // does, in the same order, without its index tests
+        const int u0 = span - p - 1;
+        double* row = &band[std::size_t(u0) * order];
+        for (int j = 0; j <= p; ++j)
+        {
+          bx[std::size_t(u0 + j)] += N[j] * rx;
+          by[std::size_t(u0 + j)] += N[j] * ry;
+          for (int k = 0; k <= j; ++k)
+          {
+            row[std::size_t(j) * order + (k - j + p)] += N[j] * N[k];
+          }
+        }
+        continue;
+      }
       int index[MaximumOrder + 1];
       for (int j = 0; j <= p; ++j)
       {
