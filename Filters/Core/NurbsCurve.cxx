@@ -698,8 +698,11 @@ NurbsCurve SolveT(const Chain& c, const std::vector<double>& s, const std::vecto
     control[2 * (distinct - 1) + 1] = c.Y[n - 1];
   }
   // the basis of every chain point, kept for the deviations
-  std::vector<double> basis(std::size_t(n) * order);
-  std::vector<int> spans(n);
+  // (scratch kept per thread: a fit solves a dozen times, every value is written before it is read)
+  thread_local std::vector<double> basis;
+  thread_local std::vector<int> spans;
+  basis.resize(std::size_t(n) * order);
+  spans.resize(std::size_t(n));
   for (int i = 0; i < n; ++i)
   {
     spans[i] = SpanNear(knots, p, lastControl, s[i], i ? spans[i - 1] : p);
