@@ -716,7 +716,21 @@ NurbsCurve SolveT(const Chain& c, const std::vector<double>& s, const std::vecto
     const double ridge = 1e-9 * double(n) / unknowns;
     std::vector<Eigen::Triplet<double>> triplets;
     std::vector<double> band;
-    if (closed)
+    // A closed curve with at least 2p + 1 distinct control points: its matrix entries summed
+    // here, per row over the 2p + 1 cyclic columns about the diagonal, in the order Eigen's
+    // setFromTriplets sums duplicates (insertion order), and handed over once each — the same
+    // matrix and sparsity, without a triplet per point and pair.
+    const bool cyclicBand = closed && distinct >= 2 * p + 1;
+    const int cw = 2 * p + 1;
+    thread_local std::vector<double> cyclicSum;
+    thread_local std::vector<char> cyclicUsed;
+    if (cyclicBand)
+    {
+      cyclicSum.assign(std::size_t(unknowns) * cw, 0.0);
+      cyclicUsed.assign(std::size_t(unknowns) * cw, 0);
+      triplets.reserve(std::size_t(unknowns) * (cw + 1));
+    }
+    else if (closed)
     {
       triplets.reserve(std::size_t(n) * order * order + unknowns);
     }
@@ -771,7 +785,15 @@ NurbsCurve SolveT(const Chain& c, const std::vector<double>& s, const std::vecto
           {
             continue;
           }
-          if (closed)
+          if (cyclicBand)
+          {
+            int offset = index[k] - index[j];
+            offset += offset > p ? -distinct : offset < -p ? distinct : 0;
+            const std::size_t slot = std::size_t(index[j]) * cw + std::size_t(offset + p);
+            cyclicSum[slot] += N[j] * N[k];
+            cyclicUsed[slot] = 1;
+          }
+          else if (closed)
           {
             triplets.emplace_back(index[j], index[k], N[j] * N[k]);
           }
@@ -785,6 +807,17 @@ NurbsCurve SolveT(const Chain& c, const std::vector<double>& s, const std::vecto
     bool solved;
     if (closed)
     {
+      for (int r = 0; cyclicBand && r < unknowns; ++r)
+      {
+        for (int o = 0; o < cw; ++o)
+        {
+          const std::size_t slot = std::size_t(r) * cw + std::size_t(o);
+          if (cyclicUsed[slot])
+          {
+            triplets.emplace_back(r, (r + o - p + distinct) % distinct, cyclicSum[slot]);
+          }
+        }
+      }
       for (int j = 0; j < unknowns; ++j)
       {
         triplets.emplace_back(j, j, ridge);
