@@ -18,8 +18,13 @@ namespace
 constexpr int MaximumOrder = 10;
 
 // Nonzero basis functions N_{i−p..i, p}(u) of degree p at span i (The NURBS Book, A2.2).
-void BasisFunctions(const std::vector<double>& U, int i, double u, int p, double* N)
+// P > 0: the degree known at compile time, so that the loops unroll (the fit's trials spend most
+// of their time here); P == 0: p at run time. The same operations in the same order either way,
+// so the values are bit-identical.
+template <int P>
+inline void BasisFunctionsT(const std::vector<double>& U, int i, double u, int pRun, double* N)
 {
+  const int p = P > 0 ? P : pRun;
   double left[MaximumOrder + 1], right[MaximumOrder + 1];
   N[0] = 1.0;
   for (int j = 1; j <= p; ++j)
@@ -39,9 +44,12 @@ void BasisFunctions(const std::vector<double>& U, int i, double u, int p, double
 }
 
 // Basis functions and their derivatives up to n at span i (A2.3): ders[k][j].
-void BasisDerivatives(
-  const std::vector<double>& U, int i, double u, int p, int n, double ders[3][MaximumOrder + 1])
+template <int P, int Nd>
+inline void BasisDerivativesT(const std::vector<double>& U, int i, double u, int pRun, int nRun,
+  double ders[3][MaximumOrder + 1])
 {
+  const int p = P > 0 ? P : pRun;
+  const int n = Nd > 0 ? Nd : nRun;
   double ndu[MaximumOrder + 1][MaximumOrder + 1], a[2][MaximumOrder + 1] = {};
   double left[MaximumOrder + 1], right[MaximumOrder + 1];
   ndu[0][0] = 1.0;
@@ -104,6 +112,41 @@ void BasisDerivatives(
   }
 }
 
+void BasisFunctions(const std::vector<double>& U, int i, double u, int p, double* N)
+{
+  switch (p)
+  {
+    case 1:
+      BasisFunctionsT<1>(U, i, u, p, N);
+      break;
+    case 2:
+      BasisFunctionsT<2>(U, i, u, p, N);
+      break;
+    case 3:
+      BasisFunctionsT<3>(U, i, u, p, N);
+      break;
+    default:
+      BasisFunctionsT<0>(U, i, u, p, N);
+  }
+}
+
+void BasisDerivatives(
+  const std::vector<double>& U, int i, double u, int p, int n, double ders[3][MaximumOrder + 1])
+{
+  if (n == 1 && p == 2)
+  {
+    BasisDerivativesT<2, 1>(U, i, u, p, n, ders);
+  }
+  else if (n == 1 && p == 3)
+  {
+    BasisDerivativesT<3, 1>(U, i, u, p, n, ders);
+  }
+  else
+  {
+    BasisDerivativesT<0, 0>(U, i, u, p, n, ders);
+  }
+}
+
 int Span(const std::vector<double>& U, int p, int lastControl, double u)
 {
   if (u >= U[lastControl + 1])
@@ -140,6 +183,33 @@ int Span(const std::vector<double>& U, int p, int lastControl, double u)
     mid = (low + high) / 2;
   }
   return mid;
+}
+
+// Span() started from `hint` (the span of a nearby parameter: the fit visits its parameters in
+// order): inside the domain the span is the unique non-empty one holding u, which this walk
+// finds as the bisection does; at or beyond the domain's ends the bisection's rules apply.
+inline int SpanNear(const std::vector<double>& U, int p, int lastControl, double u, int hint)
+{
+  if (!(u > U[std::size_t(p)] && u < U[std::size_t(lastControl) + 1]))
+  {
+    return Span(U, p, lastControl, u);
+  }
+  int i = std::min(std::max(hint, p), lastControl);
+  if (U[std::size_t(i)] <= u)
+  {
+    while (u >= U[std::size_t(i) + 1])
+    {
+      ++i;
+    }
+  }
+  else
+  {
+    while (u < U[std::size_t(i)])
+    {
+      --i;
+    }
+  }
+  return i;
 }
 } // namespace
 
@@ -535,9 +605,11 @@ std::vector<double> Parameters(
 // Banded Cholesky solve of the normal equations of an open curve (half-bandwidth p): the matrix
 // is assembled as rows of p + 1 entries, L[i][m] = A(i, i − p + m). Returns false if not
 // positive definite.
+template <int P>
 bool SolveBanded(
-  std::vector<double>& band, int size, int p, std::vector<double>& bx, std::vector<double>& by)
+  std::vector<double>& band, int size, int pRun, std::vector<double>& bx, std::vector<double>& by)
 {
+  const int p = P > 0 ? P : pRun; // P > 0: known at compile time (see BasisFunctionsT)
   const int w = p + 1;
   for (int i = 0; i < size; ++i)
   {
@@ -597,10 +669,13 @@ bool SolveBanded(
 // (N distinct control points, wrapped, so the matrix has corner blocks) through Eigen's sparse
 // LDLᵀ. When `deviations` is given it receives |P(s_i) − c_i| for every chain point, from the
 // same basis values.
-NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector<double>& knots,
-  int order, int distinct, bool closed, std::vector<double>* deviations = nullptr)
+// P > 0: the degree order − 1 known at compile time (see BasisFunctionsT); the same values.
+template <int P>
+NurbsCurve SolveT(const Chain& c, const std::vector<double>& s, const std::vector<double>& knots,
+  int order, int distinct, bool closed, std::vector<double>* deviations)
 {
-  const int p = order - 1;
+  const int p = P > 0 ? P : order - 1;
+  order = p + 1; // a constant too when P > 0
   const int n = c.Size();
   const int total = closed ? distinct + p : distinct; // control points of the stored curve
   const int lastControl = total - 1;
@@ -623,12 +698,15 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
     control[2 * (distinct - 1) + 1] = c.Y[n - 1];
   }
   // the basis of every chain point, kept for the deviations
-  std::vector<double> basis(std::size_t(n) * order);
-  std::vector<int> spans(n);
+  // (scratch kept per thread: a fit solves a dozen times, every value is written before it is read)
+  thread_local std::vector<double> basis;
+  thread_local std::vector<int> spans;
+  basis.resize(std::size_t(n) * order);
+  spans.resize(std::size_t(n));
   for (int i = 0; i < n; ++i)
   {
-    spans[i] = Span(knots, p, lastControl, s[i]);
-    BasisFunctions(knots, spans[i], s[i], p, &basis[std::size_t(i) * order]);
+    spans[i] = SpanNear(knots, p, lastControl, s[i], i ? spans[i - 1] : p);
+    BasisFunctionsT<P>(knots, spans[i], s[i], p, &basis[std::size_t(i) * order]);
   }
   if (unknowns > 0)
   {
@@ -638,7 +716,21 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
     const double ridge = 1e-9 * double(n) / unknowns;
     std::vector<Eigen::Triplet<double>> triplets;
     std::vector<double> band;
-    if (closed)
+    // A closed curve with at least 2p + 1 distinct control points: its matrix entries summed
+    // here, per row over the 2p + 1 cyclic columns about the diagonal, in the order Eigen's
+    // setFromTriplets sums duplicates (insertion order), and handed over once each — the same
+    // matrix and sparsity, without a triplet per point and pair.
+    const bool cyclicBand = closed && distinct >= 2 * p + 1;
+    const int cw = 2 * p + 1;
+    thread_local std::vector<double> cyclicSum;
+    thread_local std::vector<char> cyclicUsed;
+    if (cyclicBand)
+    {
+      cyclicSum.assign(std::size_t(unknowns) * cw, 0.0);
+      cyclicUsed.assign(std::size_t(unknowns) * cw, 0);
+      triplets.reserve(std::size_t(unknowns) * (cw + 1));
+    }
+    else if (closed)
     {
       triplets.reserve(std::size_t(n) * order * order + unknowns);
     }
@@ -651,6 +743,23 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
       const double* N = &basis[std::size_t(i) * order];
       const int span = spans[i];
       double rx = c.X[i], ry = c.Y[i];
+      if (!closed && span - p >= 1 && span <= distinct - 2)
+      {
+        // every control point of the span unknown (index cp − 1): what the general loop below
+        // does, in the same order, without its index tests
+        const int u0 = span - p - 1;
+        double* row = &band[std::size_t(u0) * order];
+        for (int j = 0; j <= p; ++j)
+        {
+          bx[std::size_t(u0 + j)] += N[j] * rx;
+          by[std::size_t(u0 + j)] += N[j] * ry;
+          for (int k = 0; k <= j; ++k)
+          {
+            row[std::size_t(j) * order + (k - j + p)] += N[j] * N[k];
+          }
+        }
+        continue;
+      }
       int index[MaximumOrder + 1];
       for (int j = 0; j <= p; ++j)
       {
@@ -676,7 +785,15 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
           {
             continue;
           }
-          if (closed)
+          if (cyclicBand)
+          {
+            int offset = index[k] - index[j];
+            offset += offset > p ? -distinct : offset < -p ? distinct : 0;
+            const std::size_t slot = std::size_t(index[j]) * cw + std::size_t(offset + p);
+            cyclicSum[slot] += N[j] * N[k];
+            cyclicUsed[slot] = 1;
+          }
+          else if (closed)
           {
             triplets.emplace_back(index[j], index[k], N[j] * N[k]);
           }
@@ -690,6 +807,17 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
     bool solved;
     if (closed)
     {
+      for (int r = 0; cyclicBand && r < unknowns; ++r)
+      {
+        for (int o = 0; o < cw; ++o)
+        {
+          const std::size_t slot = std::size_t(r) * cw + std::size_t(o);
+          if (cyclicUsed[slot])
+          {
+            triplets.emplace_back(r, (r + o - p + distinct) % distinct, cyclicSum[slot]);
+          }
+        }
+      }
       for (int j = 0; j < unknowns; ++j)
       {
         triplets.emplace_back(j, j, ridge);
@@ -713,7 +841,7 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
       {
         band[std::size_t(j) * order + p] += ridge;
       }
-      solved = SolveBanded(band, unknowns, p, bx, by);
+      solved = SolveBanded<P>(band, unknowns, p, bx, by);
     }
     if (!solved)
     {
@@ -751,6 +879,22 @@ NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector
     }
   }
   return NurbsCurve(order, 2, knots, control, {}, closed);
+}
+
+NurbsCurve Solve(const Chain& c, const std::vector<double>& s, const std::vector<double>& knots,
+  int order, int distinct, bool closed, std::vector<double>* deviations = nullptr)
+{
+  switch (order)
+  {
+    case 2:
+      return SolveT<1>(c, s, knots, order, distinct, closed, deviations);
+    case 3:
+      return SolveT<2>(c, s, knots, order, distinct, closed, deviations);
+    case 4:
+      return SolveT<3>(c, s, knots, order, distinct, closed, deviations);
+    default:
+      return SolveT<0>(c, s, knots, order, distinct, closed, deviations);
+  }
 }
 
 std::vector<double> UniformKnots(int order, int distinct, bool closed)
@@ -1036,14 +1180,28 @@ double CurveToPolyline(const Chain& c, bool closed, const std::vector<double>& s
 }
 
 /// Position and first derivative of a non-rational 2-D spline at u in its domain.
+/// `hint` (if given): a nearby parameter's span on entry, u's on return. P > 0: the degree
+/// order − 1 known at compile time (see BasisFunctionsT).
+template <int P = 0>
 inline void SplineDerivative(const std::vector<double>& knots, const std::vector<double>& control,
-  int order, double u, double* out)
+  int order, double u, double* out, int* hint = nullptr)
 {
-  const int p = order - 1;
+  const int p = P > 0 ? P : order - 1;
   const int last = int(control.size() / 2) - 1;
-  const int span = Span(knots, p, last, u);
+  const int span = hint ? SpanNear(knots, p, last, u, *hint) : Span(knots, p, last, u);
+  if (hint)
+  {
+    *hint = span;
+  }
   double ders[3][MaximumOrder + 1];
-  BasisDerivatives(knots, span, u, p, 1, ders);
+  if (P > 0)
+  {
+    BasisDerivativesT<P, 1>(knots, span, u, p, 1, ders);
+  }
+  else
+  {
+    BasisDerivatives(knots, span, u, p, 1, ders);
+  }
   out[0] = out[1] = out[2] = out[3] = 0;
   for (int j = 0; j <= p; ++j)
   {
@@ -1052,6 +1210,51 @@ inline void SplineDerivative(const std::vector<double>& knots, const std::vector
     out[1] += ders[0][j] * cy;
     out[2] += ders[1][j] * cx;
     out[3] += ders[1][j] * cy;
+  }
+}
+
+/// One parameter correction (see FitNurbs): every inner point's parameter in *sc moved to its
+/// projection on the spline (two Gauss–Newton steps), clamped to the domain [0, 1] (closed: below
+/// 1) and kept non-decreasing.
+template <int P>
+void CorrectParametersT(const Chain& c, const std::vector<double>& knots,
+  const std::vector<double>& control, int order, bool closed, std::vector<double>* parameters)
+{
+  std::vector<double>& sc = *parameters;
+  const int n = c.Size();
+  const double top = closed ? std::nextafter(1.0, 0.0) : 1.0;
+  int hint = P > 0 ? P : order - 1;
+  for (int i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
+  {
+    double u = sc[std::size_t(i)], d[4];
+    for (int k = 0; k < 2; ++k)
+    {
+      SplineDerivative<P>(knots, control, order, u, d, &hint);
+      const double speed2 = d[2] * d[2] + d[3] * d[3];
+      if (!(speed2 > 1e-300))
+      {
+        break;
+      }
+      u -= (d[2] * (d[0] - c.X[i]) + d[3] * (d[1] - c.Y[i])) / speed2;
+      u = std::min(std::max(u, 0.0), top);
+    }
+    sc[std::size_t(i)] = std::max(u, i ? sc[std::size_t(i - 1)] : 0.0);
+  }
+}
+
+void CorrectParameters(const Chain& c, const std::vector<double>& knots,
+  const std::vector<double>& control, int order, bool closed, std::vector<double>* parameters)
+{
+  switch (order)
+  {
+    case 3:
+      CorrectParametersT<2>(c, knots, control, order, closed, parameters);
+      break;
+    case 4:
+      CorrectParametersT<3>(c, knots, control, order, closed, parameters);
+      break;
+    default:
+      CorrectParametersT<0>(c, knots, control, order, closed, parameters);
   }
 }
 
@@ -1538,38 +1741,22 @@ NurbsFitResult FitNurbs(
       const int N = closed ? int(tau.size()) : int(tau.size()) + order;
       const std::vector<double> knots = KnotsFromBreakpoints(tau, order, closed);
       std::vector<double> deviations;
-      NurbsCurve curve = Solve(c, s, knots, order, N, closed, &deviations);
+      NurbsCurve curve = Solve(c, s, knots, order, N, closed); // its deviations are not needed
       // one parameter correction (Hoschek): every inner point's parameter moves to its
       // projection on the curve (two Gauss–Newton steps), and the control points are refitted;
       // the chord-length parameters tie points to places along the curve that a curve within
       // the tolerance need not keep, and costs control points (about 6 % on the analytic chains)
       std::vector<double> sc = s;
       {
-        const int n = c.Size();
-        const std::vector<double>& P = curve.GetControlPoints();
-        for (int i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
-        {
-          double u = sc[std::size_t(i)], d[4];
-          for (int k = 0; k < 2; ++k)
-          {
-            SplineDerivative(knots, P, order, u, d);
-            const double speed2 = d[2] * d[2] + d[3] * d[3];
-            if (!(speed2 > 1e-300))
-            {
-              break;
-            }
-            u -= (d[2] * (d[0] - c.X[i]) + d[3] * (d[1] - c.Y[i])) / speed2;
-            u = std::min(std::max(u, 0.0), closed ? std::nextafter(1.0, 0.0) : 1.0);
-          }
-          sc[std::size_t(i)] = std::max(u, i ? sc[std::size_t(i - 1)] : 0.0);
-        }
+        CorrectParameters(c, knots, curve.GetControlPoints(), order, closed, &sc);
         curve = Solve(c, sc, knots, order, N, closed, &deviations);
       }
       bool within = true;
       for (int i = 0; i < c.Size() && (within || failing); ++i)
       {
-        if (PointDistance(curve, c, sc, i, deviations[i], tolerance, 1.0,
-              failing ? 3 * tolerance : 0) > tolerance)
+        if (deviations[i] > tolerance && // (PointDistance returns it when it is not)
+          PointDistance(curve, c, sc, i, deviations[i], tolerance, 1.0,
+            failing ? 3 * tolerance : 0) > tolerance)
         {
           within = false;
           if (failing)
