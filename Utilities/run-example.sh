@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # The main job on the bundled example, from a fresh Debian 12 machine: installs what is missing
 # (as root), builds Monocle against the system VTK, and runs monocle-modeler on the bundled scene
-# Examples/Data/coffee.monocle.json (the coffee cup, a generalized cylinder, §4.1). It writes the
-# textured model to OUTPUT_DIR (default build/example/) as coffee.gltf, coffee.obj (+ .mtl, coffee-texture.png),
-# coffee.ply and coffee.vtp, and two screenshots, coffee-original.png (the photo's viewpoint) and
-# coffee-orbit.png (turned), rendered under xvfb-run when there is no X display.
+# Examples/Data/coffee-clicks.monocle.json (the coffee cup, a generalized cylinder, §4.1, from ten
+# clicks: every curve traced, none drawn). It writes the textured model to OUTPUT_DIR (default
+# build/example/) as coffee-clicks.gltf, .obj (+ .mtl, coffee-clicks-texture.png), .ply and .vtp,
+# and two screenshots, coffee-clicks-original.png (the photo's viewpoint) and
+# coffee-clicks-orbit.png (turned), rendered under xvfb-run when there is no X display.
 #
 #   bash Utilities/run-example.sh [SCENE.json] [OUTPUT_DIR]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$root/build
-scene=${1:-$root/Examples/Data/coffee.monocle.json}
+scene=${1:-$root/Examples/Data/coffee-clicks.monocle.json}
 out=${2:-$build/example}
 bash "$root/Utilities/setup-debian.sh"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
