@@ -132,11 +132,11 @@ add_test(NAME Benchmarks.WholeEdges.OutlineFloors
   COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --minimum-edge-length=15
     --follow-corners --max-median-clicks=3 --min-within-two=0.34 --min-on-boundary=0.77)
 # the photo settings: Gaussian-derivative tokens (DerivativeScale 2, thresholds 0.15/0.4) with
-# the crossing and the corners (measured 2.0 clicks, 52 % within two, 83 % on a boundary)
+# the crossing and the corners (measured 2.0 clicks, 52 % = 44 of 85 within two, 83 % on a boundary)
 add_test(NAME Benchmarks.WholeEdges.PhotoFloors
   COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --follow-corners
     --derivative-scale=2 --low-threshold=0.15 --high-threshold=0.4 --max-median-clicks=2
-    --min-within-two=0.50 --min-on-boundary=0.80)
+    --min-within-two=0.517 --min-on-boundary=0.80)
 set_tests_properties(Benchmarks.WholeEdges.Floors Benchmarks.WholeEdges.CrossingFloors
   Benchmarks.WholeEdges.OutlineFloors Benchmarks.WholeEdges.PhotoFloors PROPERTIES
   LABELS "benchmark" TIMEOUT 300 SKIP_RETURN_CODE 77)
