@@ -45,6 +45,12 @@
 #include <limits>
 #include <map>
 #include <optional>
+// GCC 12 at -O1 with the sanitizers (the test command's ASan + UBSan build) reports std::regex's
+// own std::function members as maybe uninitialized, a false positive inside libstdc++ (GCC bug
+// 105562); warnings are errors there, so it is off for this file.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <regex>
 #include <set>
 #include <string>
