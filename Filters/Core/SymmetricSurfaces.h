@@ -81,8 +81,8 @@
  * correspondence; a symmetry direction within ParallelTolerance of a pair's mean edge direction
  * (the lines along s would run along the edges); a surface with fewer than three points of known
  * depth or with them on one image line (none a pixel, or 2 % of their extent, off it) after
- * propagation; a parallel surface without any; a surface whose curves enclose less than a quarter of a pixel (all on one
- * line); a surface curve that has no depth at all; α outside (0°, 90°).
+ * propagation; a parallel surface without any; a surface whose curves enclose less than a quarter
+ * of a pixel (all on one line); a surface curve that has no depth at all; α outside (0°, 90°).
  */
 #ifndef monocle_SymmetricSurfaces_h
 #define monocle_SymmetricSurfaces_h

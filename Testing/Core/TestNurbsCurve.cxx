@@ -132,17 +132,23 @@ TEST(NurbsCurve, KnownBSplineIsRecovered)
     EXPECT_NEAR(fit.GetControlPoints()[i], c.GetControlPoints()[i], 1e-6) << i;
 }
 
+namespace
+{
+// An analytic plane curve (X(t), Y(t)) for t in [T0, T1], named, closed or open.
+struct AnalyticCase
+{
+  const char* Name;
+  double (*X)(double);
+  double (*Y)(double);
+  double T0, T1;
+  bool Closed;
+};
+} // namespace
+
 // Analytic curves at pixel density, clean and with ±0.3 px noise: always within tolerance.
 TEST(NurbsCurve, ToleranceIsGuaranteedOnAnalyticCurves)
 {
-  struct Case
-  {
-    const char* Name;
-    double (*X)(double);
-    double (*Y)(double);
-    double T0, T1;
-    bool Closed;
-  };
+  using Case = AnalyticCase;
   const Case cases[] = {
     { "circle", [](double t) { return 100 + 40 * std::cos(t); },
       [](double t) { return 100 + 40 * std::sin(t); }, 0, 2 * M_PI - 0.02, true },
@@ -577,14 +583,7 @@ std::vector<double> Pixels(const std::vector<double>& xy)
 // control points than input points, and below 0.1 px an arc length within 1 % of the polyline's.
 TEST(NurbsCurve, TheToleranceBoundsBothWays)
 {
-  struct Case
-  {
-    const char* Name;
-    double (*X)(double);
-    double (*Y)(double);
-    double T0, T1;
-    bool Closed;
-  };
+  using Case = AnalyticCase;
   const Case cases[] = {
     { "ellipse", [](double t) { return 100 + 60 * std::cos(t); },
       [](double t) { return 100 + 40 * std::sin(t); }, 0, 2 * M_PI - 0.02, true },
