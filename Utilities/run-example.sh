@@ -21,7 +21,7 @@ name=$(basename "$scene" .json)
 name=${name%.monocle}
 display=()
 if [ -z "${DISPLAY:-}" ]; then
-  display=(xvfb-run -a -s "-screen 0 1024x768x24")
+  display=(xvfb-run -a -s "-screen 0 1024x768x24 -noreset") # -noreset: see run-tests.sh
 fi
 modeler=$build/bin/monocle-modeler
 "$modeler" "$scene" --verbose --export "$out/$name.gltf" --export "$out/$name.obj" \

@@ -47,7 +47,10 @@ cmake -S "$root" -B "$asanbuild" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBU
 cmake --build "$asanbuild" -j "$jobs" --target MonocleCoreTests MonocleFilterTests TestTraceWidget
 
 # Rendering needs an X server; both Debian VTK builds are X-only, so use a virtual one.
-xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
+# -noreset: by default Xvfb resets when its last client disconnects, and a client that connects
+# during the reset gets no display (XOpenDisplay returns NULL: VTK's "bad X server connection").
+# The ParaView tests, one pvbatch after another, hit that race in CI.
+xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24 -noreset")
 status=0
 runs=() # one "LOG|label" per ctest run
 # run_ctest LABEL HEADING BUILD_DIR [VAR=VALUE ...] -- CTEST_COMMAND...: the run's output to the
