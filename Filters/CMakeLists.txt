@@ -8,6 +8,7 @@ set(classes
   vtkMonocleNurbsFit
   vtkMonocleNurbsReader
   vtkMonocleNurbsWriter
+  vtkMonocleParameters
   vtkMonocleSaliency
   vtkMonocleSceneCurves
   vtkMonocleSceneReader

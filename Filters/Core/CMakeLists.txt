@@ -15,6 +15,7 @@ set(monocle_core_sources
   LargeBuffer.cxx
   NurbsCurve.cxx
   NurbsIO.cxx
+  Parameters.cxx
   Saliency.cxx
   Scene.cxx
   SceneEditor.cxx
@@ -30,6 +31,7 @@ set(monocle_core_headers
   LargeBuffer.h
   NurbsCurve.h
   NurbsIO.h
+  Parameters.h
   Roots.h
   Saliency.h
   Scene.h

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Scene.h"
 
+#include "Parameters.h"
+
 #include "FileIO.h"
 
 #include <nlohmann/json.hpp>
@@ -489,67 +491,46 @@ Scene ParseScene(const std::string& text)
   }
   Scene scene;
   scene.Photo = ReadPhoto(r.Require("photo"));
-  if (const json* j = r.Find("saliency"))
+  // Every group's parameters, their keys and ranges from the one table (Parameters.h).
+  for (const std::string& group : ParameterGroups())
   {
-    ObjectReader g(*j, "saliency");
-    g.Number("scale", scene.Saliency.Scale, 0.5, 200);
-    g.Number("lowThreshold", scene.Saliency.LowThreshold, 0, 1e6);
-    g.Number("highThreshold", scene.Saliency.HighThreshold, 0, 1e6);
-    g.Number("contrastReference", scene.Saliency.ContrastReference, 0, 1e6);
-    g.Number("derivativeScale", scene.Saliency.DerivativeScale, 0, 20);
-    g.Integer("angularExponent", scene.Saliency.AngularExponent, 1, 8);
-    g.Finish();
-  }
-  if (const json* j = r.Find("tracing"))
-  {
-    ObjectReader g(*j, "tracing");
-    g.Number("searchRadius", scene.Tracing.SearchRadius, 0.5, 1000);
-    g.Number("minimumSaliency", scene.Tracing.MinimumSaliency, 1e-6, 1e6);
-    g.Number("junctionThreshold", scene.Tracing.JunctionThreshold, 1e-6, 0.25);
-    g.Number("junctionMinimumLambda2", scene.Tracing.JunctionMinimumLambda2, 0, 1e6);
-    g.Number("junctionRadius", scene.Tracing.JunctionRadius, 0.5, 100);
-    g.Integer("maximumLength", scene.Tracing.MaximumLength, 2, INT_MAX);
-    g.Number("bridgeLength", scene.Tracing.BridgeLength, 0, 100);
-    g.Number("bridgeAngle", scene.Tracing.BridgeAngle, 1, 60);
-    g.Integer("minimumEdgeLength", scene.Tracing.MinimumEdgeLength, 2, 1000);
-    g.Boolean("followCorners", scene.Tracing.FollowCorners);
-    g.Boolean("endsAtClicks", scene.Tracing.EndsAtClicks);
-    g.Finish();
-  }
-  if (const json* j = r.Find("fitting"))
-  {
-    ObjectReader g(*j, "fitting");
-    g.Integer("order", scene.Fitting.Order, 2, 10);
-    g.Number("tolerance", scene.Fitting.Tolerance, 1e-6, 1e6);
-    g.Finish();
-  }
-  if (const json* j = r.Find("cylinders"))
-  {
-    ObjectReader g(*j, "cylinders");
-    g.Integer("ringResolution", scene.Cylinders.RingResolution, 3, 4096);
-    g.Integer("samples", scene.Cylinders.Samples, 10, 100000);
-    g.Boolean("flipDepth", scene.Cylinders.FlipDepth);
-    g.Number("depthOffset", scene.Cylinders.DepthOffset, -1e9, 1e9);
-    g.Boolean("capping", scene.Cylinders.Capping);
-    g.Boolean("mirrorBackTexture", scene.Cylinders.MirrorBackTexture);
-    g.Finish();
-  }
-  if (const json* j = r.Find("symmetry"))
-  {
-    ObjectReader g(*j, "symmetry");
-    if (const json* d = g.Find("direction"))
+    const json* j = r.Find(group);
+    if (!j)
     {
-      const auto v = ObjectReader::ReadPoint(*d, "symmetry.direction");
-      if (std::hypot(v[0], v[1]) < 1e-12)
-      {
-        Fail("symmetry.direction", "must not be the zero vector");
-      }
-      scene.Symmetry.Direction = v;
+      continue;
     }
-    g.Number("planeAngle", scene.Symmetry.PlaneAngle, 1, 89);
-    g.Number("depthOffset", scene.Symmetry.DepthOffset, -1e9, 1e9);
-    g.Boolean("flipDepth", scene.Symmetry.FlipDepth);
-    g.Boolean("closed", scene.Symmetry.Closed);
+    ObjectReader g(*j, group);
+    if (group == "symmetry")
+    {
+      if (const json* d = g.Find("direction"))
+      {
+        const auto v = ObjectReader::ReadPoint(*d, "symmetry.direction");
+        if (std::hypot(v[0], v[1]) < 1e-12)
+        {
+          Fail("symmetry.direction", "must not be the zero vector");
+        }
+        scene.Symmetry.Direction = v;
+      }
+    }
+    for (const ParameterSpec& p : ParameterTable())
+    {
+      if (group != p.Group || !*p.Key)
+      {
+        continue;
+      }
+      if (p.RealField)
+      {
+        g.Number(p.Key, *p.RealField(scene), p.Minimum, p.Maximum);
+      }
+      else if (p.IntegerField)
+      {
+        g.Integer(p.Key, *p.IntegerField(scene), int(p.Minimum), int(p.Maximum));
+      }
+      else
+      {
+        g.Boolean(p.Key, *p.BooleanField(scene));
+      }
+    }
     g.Finish();
   }
   const json& curves = r.Require("curves");
@@ -646,49 +627,37 @@ std::string WriteScene(const Scene& scene)
   Put(photo, "sha256", scene.Photo.Sha256);
   root["photo"] = photo;
 
-  ordered g = ordered::object();
-  Put(g, "scale", scene.Saliency.Scale);
-  Put(g, "lowThreshold", scene.Saliency.LowThreshold);
-  Put(g, "highThreshold", scene.Saliency.HighThreshold);
-  Put(g, "contrastReference", scene.Saliency.ContrastReference);
-  Put(g, "derivativeScale", scene.Saliency.DerivativeScale);
-  Put(g, "angularExponent", scene.Saliency.AngularExponent);
-  PutGroup(root, "saliency", g);
-  g = ordered::object();
-  Put(g, "searchRadius", scene.Tracing.SearchRadius);
-  Put(g, "minimumSaliency", scene.Tracing.MinimumSaliency);
-  Put(g, "junctionThreshold", scene.Tracing.JunctionThreshold);
-  Put(g, "junctionMinimumLambda2", scene.Tracing.JunctionMinimumLambda2);
-  Put(g, "junctionRadius", scene.Tracing.JunctionRadius);
-  Put(g, "maximumLength", scene.Tracing.MaximumLength);
-  Put(g, "bridgeLength", scene.Tracing.BridgeLength);
-  Put(g, "bridgeAngle", scene.Tracing.BridgeAngle);
-  Put(g, "minimumEdgeLength", scene.Tracing.MinimumEdgeLength);
-  Put(g, "followCorners", scene.Tracing.FollowCorners);
-  Put(g, "endsAtClicks", scene.Tracing.EndsAtClicks);
-  PutGroup(root, "tracing", g);
-  g = ordered::object();
-  Put(g, "order", scene.Fitting.Order);
-  Put(g, "tolerance", scene.Fitting.Tolerance);
-  PutGroup(root, "fitting", g);
-  g = ordered::object();
-  Put(g, "ringResolution", scene.Cylinders.RingResolution);
-  Put(g, "samples", scene.Cylinders.Samples);
-  Put(g, "flipDepth", scene.Cylinders.FlipDepth);
-  Put(g, "depthOffset", scene.Cylinders.DepthOffset);
-  Put(g, "capping", scene.Cylinders.Capping);
-  Put(g, "mirrorBackTexture", scene.Cylinders.MirrorBackTexture);
-  PutGroup(root, "cylinders", g);
-  g = ordered::object();
-  if (scene.Symmetry.Direction)
+  // The parameter groups in the table's order (Parameters.h); the table's accessors take a
+  // mutable scene, and only read here.
+  Scene& fields = const_cast<Scene&>(scene);
+  for (const std::string& group : ParameterGroups())
   {
-    g["direction"] = Point(*scene.Symmetry.Direction);
+    ordered g = ordered::object();
+    if (group == "symmetry" && scene.Symmetry.Direction)
+    {
+      g["direction"] = Point(*scene.Symmetry.Direction);
+    }
+    for (const ParameterSpec& p : ParameterTable())
+    {
+      if (group != p.Group || !*p.Key)
+      {
+        continue;
+      }
+      if (p.RealField)
+      {
+        Put(g, p.Key, *p.RealField(fields));
+      }
+      else if (p.IntegerField)
+      {
+        Put(g, p.Key, *p.IntegerField(fields));
+      }
+      else
+      {
+        Put(g, p.Key, *p.BooleanField(fields));
+      }
+    }
+    PutGroup(root, group.c_str(), g);
   }
-  Put(g, "planeAngle", scene.Symmetry.PlaneAngle);
-  Put(g, "depthOffset", scene.Symmetry.DepthOffset);
-  Put(g, "flipDepth", scene.Symmetry.FlipDepth);
-  Put(g, "closed", scene.Symmetry.Closed);
-  PutGroup(root, "symmetry", g);
 
   ordered curves = ordered::array();
   for (const SceneCurve& c : scene.Curves)

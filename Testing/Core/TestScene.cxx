@@ -3,16 +3,21 @@
 // scene matrix (each case asserts the field its message names), the photo check, and a writer
 // killed mid-save that must leave the previous scene intact.
 #include "FileIO.h"
+#include "Parameters.h"
 #include "Scene.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <dirent.h>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
@@ -592,4 +597,123 @@ TEST(Scene, CurveOnTheSymmetryPlaneAndClosedModel)
   EXPECT_NE(ErrorOf(Edited(R"("curves")", R"("symmetry": {"closed": 1}, "curves")"))
               .find("symmetry.closed"),
     std::string::npos);
+}
+
+// The one parameter table (Parameters.h): its contract, and the scene file reading and writing
+// every stored parameter through it — each key's range refused outside, kept inside, by name.
+TEST(Parameters, TableKeepsItsContract)
+{
+  std::set<std::string> keys, properties;
+  for (const monocle::ParameterSpec& p : monocle::ParameterTable())
+  {
+    const std::string where = std::string(p.VtkClass) + "::" + p.Property;
+    EXPECT_LE(p.Minimum, p.Default) << where;
+    EXPECT_LE(p.Default, p.Maximum) << where;
+    EXPECT_TRUE(properties.insert(where).second) << where << " twice";
+    EXPECT_NE(std::string(p.Description), "") << where;
+    if (p.Kind != monocle::ParameterKind::Real)
+    {
+      EXPECT_EQ(p.Minimum, std::floor(p.Minimum)) << where;
+      EXPECT_EQ(p.Maximum, std::floor(p.Maximum)) << where;
+      EXPECT_EQ(p.Default, std::floor(p.Default)) << where;
+    }
+    if (p.Kind == monocle::ParameterKind::Boolean)
+    {
+      EXPECT_EQ(p.Minimum, 0) << where;
+      EXPECT_EQ(p.Maximum, 1) << where;
+    }
+    const int fields =
+      int(p.RealField != nullptr) + int(p.IntegerField != nullptr) + int(p.BooleanField != nullptr);
+    if (*p.Key)
+    {
+      EXPECT_TRUE(keys.insert(std::string(p.Group) + "." + p.Key).second) << p.Key << " twice";
+      EXPECT_EQ(fields, 1) << where;
+      EXPECT_EQ(&monocle::FindParameterByKey(p.Group, p.Key), &p);
+      EXPECT_EQ(p.RealField != nullptr, p.Kind == monocle::ParameterKind::Real) << where;
+      EXPECT_EQ(p.IntegerField != nullptr, p.Kind == monocle::ParameterKind::Integer) << where;
+    }
+    else
+    {
+      EXPECT_EQ(fields, 0) << where;
+    }
+    EXPECT_EQ(&monocle::FindParameterByProperty(p.VtkClass, p.Property), &p);
+    EXPECT_NE(
+      std::find(monocle::ParameterGroups().begin(), monocle::ParameterGroups().end(), p.Group),
+      monocle::ParameterGroups().end())
+      << p.Group;
+  }
+  EXPECT_GE(keys.size(), 29u); // every key the scene format had before the table
+  EXPECT_THROW(monocle::FindParameterByKey("tracing", "noSuchKey"), std::out_of_range);
+  EXPECT_THROW(monocle::FindParameterByKey("saliency", ""), std::out_of_range);
+}
+
+TEST(Parameters, SceneReadsAndWritesEveryKeyByTheTable)
+{
+  for (const monocle::ParameterSpec& p : monocle::ParameterTable())
+  {
+    if (!*p.Key)
+    {
+      continue;
+    }
+    const std::string name = std::string(p.Group) + "." + p.Key;
+    const auto withValue = [&](const std::string& value)
+    {
+      return Edited(R"("curves")",
+        "\"" + std::string(p.Group) + "\": {\"" + p.Key + "\": " + value + "}, \"curves\"");
+    };
+    // inside the range: read into the scene's field, written back under the same key
+    std::string inside;
+    if (p.Kind == monocle::ParameterKind::Boolean)
+    {
+      inside = p.Default != 0 ? "false" : "true";
+    }
+    else
+    {
+      const double v = p.Kind == monocle::ParameterKind::Integer
+        ? std::floor(0.5 * (p.Minimum + std::min(p.Maximum, p.Minimum + 100)))
+        : p.Minimum + 0.25 * (std::min(p.Maximum, p.Minimum + 100) - p.Minimum);
+      std::ostringstream o;
+      o.precision(17);
+      o << v;
+      inside = o.str();
+    }
+    const monocle::Scene s = monocle::ParseScene(withValue(inside));
+    monocle::Scene& m = const_cast<monocle::Scene&>(s);
+    if (p.RealField)
+    {
+      ASSERT_TRUE(p.RealField(m)->has_value()) << name;
+      EXPECT_EQ(**p.RealField(m), std::stod(inside)) << name;
+    }
+    else if (p.IntegerField)
+    {
+      ASSERT_TRUE(p.IntegerField(m)->has_value()) << name;
+      EXPECT_EQ(**p.IntegerField(m), std::stoi(inside)) << name;
+    }
+    else
+    {
+      ASSERT_TRUE(p.BooleanField(m)->has_value()) << name;
+      EXPECT_EQ(**p.BooleanField(m), inside == "true") << name;
+    }
+    const std::string written = monocle::WriteScene(s);
+    EXPECT_NE(written.find("\"" + std::string(p.Key) + "\": "), std::string::npos) << name;
+    EXPECT_EQ(monocle::WriteScene(monocle::ParseScene(written)), written) << name;
+    // outside: refused, the message names the key
+    if (p.Kind != monocle::ParameterKind::Boolean)
+    {
+      std::ostringstream below, above;
+      below.precision(17);
+      above.precision(17);
+      below << p.Minimum - (p.Kind == monocle::ParameterKind::Integer ? 1 : 1e-3);
+      above << (p.Maximum >= 2147483647 ? 1e12 : p.Maximum + 1);
+      for (const std::string& bad : { below.str(), above.str() })
+      {
+        EXPECT_EQ(ErrorOf(withValue(bad)).rfind(name + ": ", 0), 0u)
+          << name << " = " << bad << ": " << ErrorOf(withValue(bad));
+      }
+    }
+    else
+    {
+      EXPECT_EQ(ErrorOf(withValue("1")).rfind(name + ": expected true or false", 0), 0u) << name;
+    }
+  }
 }

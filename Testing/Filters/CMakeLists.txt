@@ -8,7 +8,8 @@ target_link_libraries(MonocleFilterTests PRIVATE
 target_compile_definitions(MonocleFilterTests PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\""
   "MONOCLE_TEST_PHOTOS_DIR=\"${MONOCLE_TEST_PHOTOS_DIR}\""
   "MONOCLE_SHARED_DATA_DIR=\"${MONOCLE_SHARED_DATA_DIR}\""
-  "MONOCLE_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/Output\"")
+  "MONOCLE_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/Output\""
+  "MONOCLE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 # the tests rebuild curves from the output arrays with Core
 target_link_libraries(MonocleFilterTests PRIVATE Monocle::Core)
 # the §4.1 ground-truth harness (Testing/Core/GeneralizedCylinderTruth.h)

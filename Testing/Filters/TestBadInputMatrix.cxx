@@ -31,6 +31,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -481,4 +482,40 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
   EXPECT_GE(number, 30);
   std::cout << table.str();
   std::ofstream(MONOCLE_TEST_OUTPUT_DIR "/bad-input-matrix.md") << table.str();
+
+  // docs/RELIABILITY.md's table is this one, case by case and message by message: so each
+  // case's whole message is asserted, and the document cannot drift from the code.
+  // MONOCLE_WRITE_DOCS=1 in the environment rewrites the document's table (review the diff).
+  const std::string doc = MONOCLE_SOURCE_DIR "/docs/RELIABILITY.md";
+  std::ifstream in(doc);
+  ASSERT_TRUE(in) << doc;
+  std::stringstream whole;
+  whole << in.rdbuf();
+  std::string text = whole.str();
+  const std::string head = "| # | case | outcome and message |\n";
+  const auto begin = text.find(head);
+  ASSERT_NE(begin, std::string::npos) << doc << " has no bad-input table";
+  auto end = text.find("\n\n", begin);
+  end = end == std::string::npos ? text.size() : end + 1;
+  const std::string documented = text.substr(begin, end - begin);
+  if (const char* w = std::getenv("MONOCLE_WRITE_DOCS"); w && std::string(w) == "1")
+  {
+    text.replace(begin, end - begin, table.str());
+    std::ofstream(doc) << text;
+    std::cout << "wrote the table into " << doc << "\n";
+    return;
+  }
+  std::istringstream want(documented), got(table.str());
+  for (int row = 1;; ++row)
+  {
+    std::string a, b;
+    const bool moreDocumented = bool(std::getline(want, a));
+    const bool moreMeasured = bool(std::getline(got, b));
+    if (!moreDocumented && !moreMeasured)
+    {
+      break;
+    }
+    EXPECT_EQ(b, a) << doc << ", line " << row
+                    << " of its table (MONOCLE_WRITE_DOCS=1 rewrites it)";
+  }
 }

@@ -232,11 +232,22 @@ TEST(vtkMonocleSaliency, StreamedPiecesEqualTheWholeImage)
       vtkNew<vtkImageData> whole;
       whole->DeepCopy(s->GetOutput());
 
-      // vtkImageDataStreamer assembles the active scalars (CurveSaliency) of its pieces.
+      // vtkImageDataStreamer assembles the active scalars (CurveSaliency) of its pieces. The
+      // filter is modified first: else the whole image computed above covers every piece, VTK
+      // does not re-execute, and the streamed image is the whole one compared with itself.
       vtkNew<vtkImageDataStreamer> streamer;
       streamer->SetInputConnection(s->GetOutputPort());
       streamer->SetNumberOfStreamDivisions(6);
+      int executions = 0;
+      vtkNew<vtkCallbackCommand> counter;
+      counter->SetClientData(&executions);
+      counter->SetCallback(
+        [](vtkObject*, unsigned long, void* count, void*) { ++*static_cast<int*>(count); });
+      s->AddObserver(vtkCommand::EndEvent, counter);
+      s->Modified();
       streamer->Update();
+      s->RemoveObserver(counter);
+      ASSERT_GE(executions, 6) << "the streamer's pieces were not computed piece by piece";
       vtkImageData* streamed = streamer->GetOutput();
       ASSERT_EQ(streamed->GetNumberOfPoints(), whole->GetNumberOfPoints());
       vtkDataArray* assembled = streamed->GetPointData()->GetScalars();

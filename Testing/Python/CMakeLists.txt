@@ -38,3 +38,12 @@ foreach (name IN LISTS MONOCLE_REAL_PHOTO_CASES)
   set_tests_properties(Python.${name} Rendering.${name} PROPERTIES TIMEOUT 120
     SKIP_RETURN_CODE 77 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
 endforeach ()
+
+# Each parameter written once (Filters/Core/Parameters.h): the VTK filters, the plug-in XML, the
+# scene file and docs/PARAMETERS.md against the table.
+add_test(NAME Python.ParametersAgree
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestParameters.py"
+          "${PROJECT_SOURCE_DIR}/Plugin/Monocle/Monocle.xml" "${PROJECT_SOURCE_DIR}/docs/PARAMETERS.md"
+          "${PROJECT_SOURCE_DIR}/docs/FILTERS.md" "${MONOCLE_DATA_DIR}/coffee.png" "${CMAKE_CURRENT_BINARY_DIR}/parameters")
+set_tests_properties(Python.ParametersAgree PROPERTIES
+  LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
