@@ -702,9 +702,9 @@ TEST(EdgeTracer, TracedPointsLieOnHumanBoundaries)
     GTEST_SKIP() << monocle::testing::ResearchSetAbsent("BSDS500", dir + "*_boundaries.png");
   const double mean = sum / images;
   std::cout << "BSDS mean: " << 100.0 * mean << " %\n";
-  // Measured 96.9 % at the default σ = 2.5 (goal 95 %); the floor leaves room for rounding only.
+  // 96.9 % at the default σ = 2.5 (goal 95 %), the figure docs/FILTERS.md quotes: asserted so.
   // (With BridgeLength = 8 edges are longer and 89.0 %: MonocleBenchmarkWholeEdges.)
-  EXPECT_GE(mean, 0.93);
+  EXPECT_GE(mean, 0.969);
 }
 
 // Arbitrary fields (noise, NaN, Inf) and clicks (anywhere, non-finite): every call returns, no

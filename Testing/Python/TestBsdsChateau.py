@@ -73,9 +73,9 @@ assert abs(z["corner"] - z["corner (long façade)"]) < 2.0  # the façades meet 
 for name, ids in (("short façade", short), ("long façade", near)):
     tilt = np.degrees(np.arcsin(min(1.0, abs(normals[ids, 1].mean()))))
     print("%s: normal %.1f° from level" % (name, tilt))
-    assert tilt < 10, (name, tilt)
+    assert tilt < 6, (name, tilt)  # quoted: within 6° of upright
 
 rms, used, chains = realphotos.reprojection(
     scene.path, model, ((145, 169), (200, 166), (80, 270), (110, 273), (140, 276), (200, 277),
                         (230, 277), (250, 277)), 481)
-assert chains >= 3 and used > 100 and rms <= 1.5, rms
+assert chains >= 3 and used > 100 and rms <= 0.70, rms  # quoted: 0.70 px

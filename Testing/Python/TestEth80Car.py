@@ -85,11 +85,11 @@ print("plane angle %.2f° (from the camera's tilt %.2f°); symmetry plane %.2f°
                           ratio, BOXSTER_WIDTH_OVER_LENGTH))
 # (the scene took s from the front corners' join; the filter estimates it from every agreeing join)
 assert abs(from_view - alpha) < 0.1, (from_view, alpha)
-assert m["plane from vertical"] < 1.0
-assert m["top from level"] < 8.0
-assert m["side from vertical"] < 3.0 and m["far side from vertical"] < 3.0
+assert m["plane from vertical"] < 0.1  # quoted: 0.05°
+assert m["top from level"] < 4.2  # quoted: 4.1°
+assert m["side from vertical"] < 1.25 and m["far side from vertical"] < 1.25  # quoted: within 1.25°
 assert m["sides apart"] > 0.6 * m["width"]
-assert abs(ratio / BOXSTER_WIDTH_OVER_LENGTH - 1) < 0.05, ratio
+assert abs(ratio / BOXSTER_WIDTH_OVER_LENGTH - 1) < 0.015, ratio  # quoted: 0.407, within 1.5 %
 
 # the Necker-reversed interpretation fits none of it
 flipped = scene.variant("eth80-car-flipped.monocle.json", {"flipDepth": True})
@@ -102,4 +102,4 @@ assert other["plane from vertical"] > 20 and other["top from level"] > 45
 rms, used, chains = realphotos.reprojection(
     scene.path, model, ((122, 67), (181, 116), (92, 149), (44, 95), (200, 188), (213, 165),
                         (60, 131), (150, 198)), 256)
-assert chains == 8 and used > 150 and rms <= 1.5, rms
+assert chains == 8 and used > 150 and rms <= 0.85, rms  # quoted: 0.85 px

@@ -286,14 +286,18 @@ int main(int argc, char* argv[])
             << "radius " << radius << " (true " << R << ", " << 100 * std::fabs(radius - R) / R
             << " %), axis RMS " << axisRms << " px = " << 100 * axisRms / L << " % of its length, "
             << part.Axis.size() << " axis points\n";
-  // the low-contrast case is held to the goal, 1 % of the axis (measured 0.81 %)
-  const double axisBound = soft ? 0.01 : 0.03;
-  const bool ok =
-    std::fabs(tilt - 60) < 5 && std::fabs(radius - R) < 0.05 * R && axisRms < axisBound * L;
+  // The bounds are the figures docs/FILTERS.md quotes: the flat cylinder's tilt 63.4° for 60°,
+  // radius within 0.01 %, axis within 1.8 % of its length; the low-contrast one is held to the
+  // issue's goal, 1 % of the axis (measured 0.81 %; its radius 1.25 %, tilt 61.5°).
+  const double axisBound = soft ? 0.01 : 0.018;
+  const double radiusBound = soft ? 0.0125 : 1e-4;
+  const double tiltBound = soft ? 1.6 : 3.4;
+  const bool ok = std::fabs(tilt - 60) < tiltBound && std::fabs(radius - R) < radiusBound * R &&
+    axisRms < axisBound * L;
   if (!ok)
   {
-    std::cerr << "outside the bounds checked here (tilt ±5°, radius ±5 %, axis " << 100 * axisBound
-              << " %)\n";
+    std::cerr << "outside the bounds checked here (tilt ±" << tiltBound << "°, radius ±"
+              << 100 * radiusBound << " %, axis " << 100 * axisBound << " %)\n";
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -263,9 +263,10 @@ int main(int, char*[])
             << result.DirectionResidual << " degrees, corner RMS " << rms
             << " px = " << 100 * rms / diagonal << " % of the diagonal (" << diagonal
             << " px), worst " << worst << " px\n";
-  if (!(rms < 0.05 * diagonal))
+  // the figures docs/FILTERS.md quotes: corners within 1.5 % of the diagonal, α within 1.7°
+  if (!(rms < 0.015 * diagonal) || !(std::fabs(parameters.PlaneAngle - trueAlpha) < 1.7))
   {
-    std::cerr << "the corners are more than 5 % of the diagonal off\n";
+    std::cerr << "the corners are more than 1.5 % of the diagonal off, or α more than 1.7°\n";
     return EXIT_FAILURE;
   }
   return EXIT_SUCCESS;
