@@ -2,8 +2,14 @@
 add_test(NAME Python.Saliency
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSaliencyPython.py"
           "${MONOCLE_DATA_DIR}/coffee.png")
-set_tests_properties(Python.Saliency PROPERTIES
-  LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
+# the later stages from Python, one file per paper section
+foreach (stage IN ITEMS Tracing Cylinder Symmetry Package)
+  add_test(NAME Python.${stage}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Test${stage}Python.py"
+            "${MONOCLE_DATA_DIR}/coffee.png")
+endforeach ()
+set_tests_properties(Python.Saliency Python.Tracing Python.Cylinder Python.Symmetry Python.Package
+  PROPERTIES LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
 
 # Examples/Python, one per paradigm, run as tests: photo + clicks to an exported model
 foreach (example IN ITEMS cylinder_from_clicks symmetric_from_clicks)
