@@ -119,18 +119,19 @@ add_test(NAME Benchmarks.WholeEdges.Smoke
   COMMAND MonocleBenchmarkWholeEdges --max-photos=1)
 set_tests_properties(Benchmarks.WholeEdges.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300
   SKIP_RETURN_CODE 77)
-# Floors: the figures measured now (Testing/Benchmarks/RESULTS.md), a regression guard, not the
+# Floors: the figures quoted (docs/FILTERS.md, RESULTS.md: 9, 32, 36 % within two = 8, 27, 31 of
+# 85 edges; 88, 84, 80 % on a boundary), a regression guard, not the
 # issue's goals (median <= 1.5 clicks, >= 80 % within two, >= 95 % on a boundary, >= 90 %
 # reproducible), which are not met yet; the benchmark prints them beside the figures.
 add_test(NAME Benchmarks.WholeEdges.Floors
-  COMMAND MonocleBenchmarkWholeEdges --check --max-median-clicks=5 --min-within-two=0.07
-    --min-on-boundary=0.87)
+  COMMAND MonocleBenchmarkWholeEdges --check --max-median-clicks=5 --min-within-two=0.094
+    --min-on-boundary=0.875)
 add_test(NAME Benchmarks.WholeEdges.CrossingFloors
   COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --max-median-clicks=4
-    --min-within-two=0.30 --min-on-boundary=0.81)
+    --min-within-two=0.317 --min-on-boundary=0.835)
 add_test(NAME Benchmarks.WholeEdges.OutlineFloors
   COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --minimum-edge-length=15
-    --follow-corners --max-median-clicks=3 --min-within-two=0.34 --min-on-boundary=0.77)
+    --follow-corners --max-median-clicks=3 --min-within-two=0.364 --min-on-boundary=0.795)
 # the photo settings: Gaussian-derivative tokens (DerivativeScale 2, thresholds 0.15/0.4) with
 # the crossing and the corners (measured 2.0 clicks, 52 % = 44 of 85 within two, 83 % on a boundary)
 add_test(NAME Benchmarks.WholeEdges.PhotoFloors

@@ -634,7 +634,8 @@ TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
     std::cout << path << ": " << tested << " edges x 20 coarse clicks tested\n";
   }
   // real photos are always there (bundled copies in Testing/Data/Photos when ../shared is absent)
-  EXPECT_GE(total, 10);
+  // RESULTS.md quotes 20 edges with the shared photos (9), 17 with the bundled copies alone (6)
+  EXPECT_GE(total, photos.size() >= 9 ? 20 : 17) << photos.size() << " photos";
 }
 
 // Accuracy against human boundaries (BSDS500, research use: read from ../shared/data, skipped

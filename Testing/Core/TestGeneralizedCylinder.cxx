@@ -240,7 +240,7 @@ TEST(GeneralizedCylinder, BentTubeFromExactProjection)
   const double rms = std::sqrt(sum / double(error.size()));
   std::cout << "bent tube: axis RMS " << rms << " (" << rms << " % of the length), tilt "
             << part.Tilt * 180 / M_PI << "\n";
-  EXPECT_LE(rms, 0.005 * 100);
+  EXPECT_LE(rms, 0.05); // docs/FILTERS.md quotes 0.05 % of the length
   std::vector<double> radii = part.Radii;
   std::sort(radii.begin(), radii.end());
   EXPECT_NEAR(radii[radii.size() / 2], 6.0, 0.06);
@@ -274,8 +274,9 @@ TEST(GeneralizedCylinder, TwoCrossSectionsSolveTheAxisPlaneTogether)
   const double errorAlone = std::fabs(alone.Tilt * 180 / M_PI - 60);
   const double errorBoth = std::fabs(both.Tilt * 180 / M_PI - 60);
   std::cout << "tilt error: rim alone " << errorAlone << "°, rim and base " << errorBoth << "°\n";
-  EXPECT_GT(errorAlone, 1.0);
-  EXPECT_LT(errorBoth, 0.6 * errorAlone);
+  // docs/FILTERS.md quotes 2.0° alone, 1.0° with the base
+  EXPECT_NEAR(errorAlone, 2.0, 0.05);
+  EXPECT_LE(errorBoth, 1.05);
   // the rim is the main section: its end is the nearer one, as with the rim alone
   EXPECT_NEAR(both.EllipseCentre[0], 50 + 100 * c, 0.5);
   EXPECT_GT(both.Axis.back()[2], both.Axis.front()[2]);
@@ -406,8 +407,8 @@ struct CupMask
 // joins the body, which make the first run too long, left out). The part's tilt γ — the angle
 // between its axis and the view — is compared with θ. The camera is not orthographic: the rim,
 // above the cup's centre, is seen a little more from the side than θ, so γ comes out larger
-// (measured: +0.5 to +5.4°, mean 3.0°, the same with mask thresholds of 64 and 192). The issue's
-// goal is 5° for every cup — met by five of the six; the 66° view of cup2 is 5.4° off. This test
+// (measured: +0.5 to +5.3°, mean 3.0°, the same with mask thresholds of 64 and 192). The issue's
+// goal is 5° for every cup — met by five of the six; the 66° view of cup2 is 5.3° off. This test
 // keeps what is reached from regressing: 6° for each cup, 3.5° on average.
 TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
 {
@@ -453,7 +454,7 @@ TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
     std::cout << name << ": θ = " << theta << "°, tilt " << tilt << "°, rim ratio "
               << part.EllipseMinor / part.EllipseMajor
               << " (cos θ = " << std::cos(theta * M_PI / 180) << "), " << part.Rings << " rings\n";
-    EXPECT_NEAR(tilt, theta, 6.0);
+    EXPECT_NEAR(tilt, theta, 5.35); // the README quotes the worst cup: 5.3°
     EXPECT_GT(part.Rings, 20);
     worst = std::max(worst, std::fabs(tilt - theta));
     sum += std::fabs(tilt - theta);
@@ -463,7 +464,7 @@ TEST(GeneralizedCylinder, Eth80CupsTiltMatchesTheViewingAngle)
   {
     GTEST_SKIP() << monocle::testing::ResearchSetAbsent("ETH-80", dir + "cup*-map.png");
   }
-  EXPECT_LE(sum / measured, 3.5);
+  EXPECT_LE(sum / measured, 3.0); // the README quotes the mean: 3.0°
   std::cout << measured << " cups, tilt error mean " << sum / measured << "°, worst " << worst
             << "°\n";
 }
@@ -953,7 +954,12 @@ TEST(GeneralizedCylinder, RandomObliqueTubesAsSeen)
             << "the goals; " << parallel << " with parallel ends, " << bothFacing
             << " with both caps facing the viewer (not read), " << edgeOn
             << " with a cap edge-on (refused or read)\n";
-  EXPECT_GE(read, 30);
+  // the figures docs/FILTERS.md quotes (the tubes are seeded: the same 60 every run)
+  EXPECT_EQ(read, 47);
+  EXPECT_EQ(met, read);
+  EXPECT_EQ(parallel, 10);
+  EXPECT_EQ(bothFacing, 1);
+  EXPECT_EQ(edgeOn, 2);
 }
 
 // Issue 17: an arch bulging towards the viewer (its depth turns back: both caps face away), both

@@ -302,13 +302,14 @@ TEST(Saliency, DirectAndFourierAgreeOnPhotos)
       const double top = MaxOf(d.L1);
       const double err = std::max(
         { MaxDifference(d.L1, f.L1), MaxDifference(d.L2, f.L2), MaxDifference(d.CS, f.CS) });
-      EXPECT_LE(err, 1e-3 * top) << path << " sigma " << sigma;
+      // docs/FILTERS.md quotes 4e-7–1.3e-6 of the field's maximum
+      EXPECT_LE(err, 2e-6 * top) << path << " sigma " << sigma;
       // orientation where a curve is salient
       double worst = 0;
       for (std::size_t i = 0; i < d.CS.size(); ++i)
         if (d.CS[i] > 0.05 * top)
           worst = std::max(worst, AngleDifference(d.Theta[i], f.Theta[i]));
-      EXPECT_LT(worst, 1e-3) << path << " sigma " << sigma;
+      EXPECT_LT(worst, 3e-6) << path << " sigma " << sigma; // quoted: ≤ 1.9e-6 rad
       std::cout << path << " sigma " << sigma << ": " << d.Stats.Tokens
                 << " tokens, max |direct - fourier| / max = " << err / top << ", orientation "
                 << worst << " rad\n";

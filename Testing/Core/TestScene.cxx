@@ -447,7 +447,7 @@ TEST(Scene, MalformedScenesNameTheirField)
     { "plane angle of 90°", Edited(R"("curves")", R"("symmetry": {"planeAngle": 90}, "curves")"),
       "symmetry.planeAngle: must be a number in [1.0, 89.0]" },
   };
-  EXPECT_GE(cases.size(), 15u);
+  EXPECT_GE(cases.size(), 58u); // docs/RELIABILITY.md counts 58
   for (const Case& c : cases)
   {
     const std::string message = ErrorOf(c.Text);

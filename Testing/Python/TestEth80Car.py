@@ -85,18 +85,18 @@ print("plane angle %.2f° (from the camera's tilt %.2f°); symmetry plane %.2f°
                           ratio, BOXSTER_WIDTH_OVER_LENGTH))
 # (the scene took s from the front corners' join; the filter estimates it from every agreeing join)
 assert abs(from_view - alpha) < 0.1, (from_view, alpha)
-assert m["plane from vertical"] < 0.1  # quoted: 0.05°
+assert m["plane from vertical"] < 0.06  # quoted: 0.05°
 assert m["top from level"] < 4.2  # quoted: 4.1°
 assert m["side from vertical"] < 1.25 and m["far side from vertical"] < 1.25  # quoted: within 1.25°
 assert m["sides apart"] > 0.6 * m["width"]
-assert abs(ratio / BOXSTER_WIDTH_OVER_LENGTH - 1) < 0.015, ratio  # quoted: 0.407, within 1.5 %
+assert abs(ratio / BOXSTER_WIDTH_OVER_LENGTH - 1) < 0.0135, ratio  # quoted: 0.407, 1.3 % short
 
 # the Necker-reversed interpretation fits none of it
 flipped = scene.variant("eth80-car-flipped.monocle.json", {"flipDepth": True})
 other = measure(monocle.reconstruct(flipped)[0])
 print("flipped: symmetry plane %.1f° from vertical, top %.1f° from level, width / length %.3f"
       % (other["plane from vertical"], other["top from level"], other["width"] / other["length"]))
-assert other["plane from vertical"] > 20 and other["top from level"] > 45
+assert other["plane from vertical"] > 39 and other["top from level"] > 45  # quoted: 39° off
 
 # reprojection onto edges traced from eight clicks of their own
 rms, used, chains = realphotos.reprojection(

@@ -59,7 +59,7 @@ def render(scene, name, modeler, compare, mask=None):
     """Renderings of the model checked without baselines: the textured model from the photo's view
     shows the photo itself over the model (textured_matches_photo); the clay (untextured) model's
     footprint from the photo's view covers the object's mask, when the data set has one
-    (intersection over union ≥ 0.85); the turned clay view differs from the original one (the
+    (intersection over union ≥ 0.95, the figure docs/FILTERS.md quotes); the turned clay view differs from the original one (the
     comparison can fail)."""
     shots = {}
     for look in ("textured", "clay"):
@@ -77,7 +77,7 @@ def render(scene, name, modeler, compare, mask=None):
         m = read_png(mask)[:, :, 0] >= 128
         iou = (footprint & m).sum() / max((footprint | m).sum(), 1)
         print("%s: the clay model's footprint against the object mask: IoU %.3f" % (name, iou))
-        assert iou >= 0.85, iou
+        assert iou >= 0.95, iou
     textured_matches_photo(scene, name, read_png(shots["textured", "original"]), footprint)
 
 
