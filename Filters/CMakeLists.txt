@@ -17,8 +17,8 @@ set(classes
 
 vtk_module_add_module(Monocle::Filters
   CLASSES ${classes}
-  SOURCES MonocleNurbsPolyData.cxx
-  PRIVATE_HEADERS MonocleNurbsPolyData.h)
+  SOURCES MonocleFilterParameters.cxx MonocleNurbsPolyData.cxx
+  PRIVATE_HEADERS MonocleFilterParameters.h MonocleNurbsPolyData.h)
 
 # Core is static and private: consumers of the module never see OpenCV or Core.
 vtk_module_link(Monocle::Filters PRIVATE $<BUILD_INTERFACE:Monocle::Core>)

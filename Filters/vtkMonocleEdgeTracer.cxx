@@ -2,6 +2,7 @@
 #include "vtkMonocleEdgeTracer.h"
 
 #include "EdgeTracer.h"
+#include "MonocleFilterParameters.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -252,18 +253,7 @@ int vtkMonocleEdgeTracer::RequestData(
     pixels[i + 1] = (seeds[i + 1] - oy) / spacing[1];
   }
 
-  monocle::EdgeTracerParameters parameters;
-  parameters.SearchRadius = this->SearchRadius;
-  parameters.MinimumSaliency = this->MinimumSaliency;
-  parameters.JunctionThreshold = this->JunctionThreshold;
-  parameters.JunctionMinimumLambda2 = this->JunctionMinimumLambda2;
-  parameters.JunctionRadius = this->JunctionRadius;
-  parameters.MaximumLength = this->MaximumLength;
-  parameters.BridgeLength = this->BridgeLength;
-  parameters.BridgeAngle = this->BridgeAngle;
-  parameters.MinimumEdgeLength = this->MinimumEdgeLength;
-  parameters.FollowCorners = this->FollowCorners;
-  parameters.EndsAtClicks = this->EndsAtClicks;
+  const monocle::EdgeTracerParameters parameters = monocle::TracingParameters(this);
   monocle::TraceResult result;
   try
   {

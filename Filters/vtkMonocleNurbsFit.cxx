@@ -2,6 +2,7 @@
 #include "vtkMonocleNurbsFit.h"
 
 #include "Labels.h"
+#include "MonocleFilterParameters.h"
 #include "MonocleNurbsPolyData.h"
 #include "NurbsCurve.h"
 #include "NurbsIO.h"
@@ -78,11 +79,7 @@ int vtkMonocleNurbsFit::RequestData(
     vtkErrorMacro("No input polylines.");
     return 0;
   }
-  monocle::NurbsFitParameters parameters;
-  parameters.Order = this->Order;
-  parameters.Tolerance = this->Tolerance;
-  parameters.Mode = static_cast<monocle::NurbsFitMode>(this->FitMode);
-  parameters.Parameterization = static_cast<monocle::NurbsParameterization>(this->Parameterization);
+  const monocle::NurbsFitParameters parameters = monocle::FittingParameters(this);
 
   vtkDataArray* closedIn = input->GetCellData()->GetArray("Closed");
   vtkCellArray* lines = input->GetLines();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleTraceRepresentation.h"
 
+#include "MonocleFilterParameters.h"
 #include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleNurbsFit.h"
 #include "vtkMonocleSceneReader.h"
@@ -16,6 +17,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCoordinate.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
@@ -69,6 +71,7 @@ struct CurveGeometry
   std::vector<Point2> Drawn;  // drawn points this geometry was made from (scene frame)
   std::vector<Point2> Chain;  // traced edge or drawn points, world frame
   std::vector<Point2> Fitted; // its NURBS fit (§3), sampled, world frame
+  std::optional<monocle::NurbsCurve> Curve; // that fit (none: the chain could not be fitted)
   bool Closed = false;
   bool Traced = false; // false: the seed traced nothing (Reason says why)
   std::string Reason;
@@ -213,22 +216,11 @@ struct vtkMonocleTraceRepresentation::Internals
   }
 
   // ---------------------------------------------------------------- parameters
+  // the one copy of the holders' values into Core's structs, the filters' own (the preview is
+  // what the reconstruction of the saved scene traces and fits)
   monocle::EdgeTracerParameters TracingParameters() const
   {
-    monocle::EdgeTracerParameters p;
-    vtkMonocleEdgeTracer* t = this->TracerParameters;
-    p.SearchRadius = t->GetSearchRadius();
-    p.MinimumSaliency = t->GetMinimumSaliency();
-    p.JunctionThreshold = t->GetJunctionThreshold();
-    p.JunctionMinimumLambda2 = t->GetJunctionMinimumLambda2();
-    p.JunctionRadius = t->GetJunctionRadius();
-    p.MaximumLength = t->GetMaximumLength();
-    p.BridgeLength = t->GetBridgeLength();
-    p.BridgeAngle = t->GetBridgeAngle();
-    p.MinimumEdgeLength = t->GetMinimumEdgeLength();
-    p.FollowCorners = t->GetFollowCorners();
-    p.EndsAtClicks = t->GetEndsAtClicks();
-    return p;
+    return monocle::TracingParameters(this->TracerParameters.Get());
   }
 
   // the scene's tracing and fitting onto the holders (absent: the filters' defaults)
@@ -373,39 +365,39 @@ struct vtkMonocleTraceRepresentation::Internals
     return { edge.Points.front().X, edge.Points.front().Y, int(edge.Points.size()) };
   }
 
-  /// §3: the NURBS fit of a chain, sampled (the chain itself when it cannot be fitted).
-  std::vector<Point2> Fit(const std::vector<Point2>& chain, bool closed) const
+  /// §3: the NURBS fit of a chain as vtkMonocleNurbsFit fits the reconstruction's curves (world
+  /// frame, GetNurbsFit()'s parameters, the same Core call), into g.Curve and sampled into
+  /// g.Fitted (the chain itself when it cannot be fitted).
+  void Fit(CurveGeometry& g) const
   {
-    if (chain.size() < 2)
+    g.Fitted = g.Chain;
+    g.Curve.reset();
+    if (g.Chain.size() < 2)
     {
-      return chain;
+      return;
     }
     std::vector<double> xy;
-    for (const auto& p : chain)
+    for (const auto& p : g.Chain)
     {
-      const Point2 ij = this->WorldToPixel(p[0], p[1]);
-      xy.push_back(ij[0]);
-      xy.push_back(ij[1]);
+      xy.push_back(p[0]);
+      xy.push_back(p[1]);
     }
     try
     {
-      monocle::NurbsFitParameters parameters;
-      parameters.Order = this->FitParameters->GetOrder();
-      parameters.Tolerance = this->FitParameters->GetTolerance();
-      const auto fit = monocle::FitNurbs(xy.data(), int(chain.size()), closed, parameters);
+      const auto fit = monocle::FitNurbs(xy.data(), int(g.Chain.size()), g.Closed,
+        monocle::FittingParameters(this->FitParameters.Get()));
       const double a = fit.Curve.GetFirstParameter(), b = fit.Curve.GetLastParameter();
-      const int samples = int(std::min<std::size_t>(2000, 2 * chain.size() + 8));
-      std::vector<Point2> sampled;
+      const int samples = int(std::min<std::size_t>(2000, 2 * g.Chain.size() + 8));
+      g.Fitted.clear();
       for (int i = 0; i <= samples; ++i)
       {
         const auto q = fit.Curve.Point(a + (b - a) * i / samples);
-        sampled.push_back(this->PixelToWorld(q[0], q[1]));
+        g.Fitted.push_back({ q[0], q[1] });
       }
-      return sampled;
+      g.Curve = fit.Curve;
     }
     catch (const std::exception&)
     {
-      return chain;
     }
   }
 
@@ -459,7 +451,7 @@ struct vtkMonocleTraceRepresentation::Internals
           g.Chain.push_back(this->SceneToWorld(p));
         }
       }
-      g.Fitted = this->Fit(g.Chain, g.Closed);
+      this->Fit(g);
       next[c.Id] = g;
     }
     this->Geometry.swap(next);
@@ -474,6 +466,7 @@ struct vtkMonocleTraceRepresentation::Internals
     const std::vector<bool>& closed, vtkPolyData* data) const
   {
     vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble(); // the preview is exactly the edge the scene traces
     vtkNew<vtkCellArray> cells;
     const double z = this->Origin[2];
     for (std::size_t k = 0; k < lines.size(); ++k)
@@ -1646,6 +1639,56 @@ void vtkMonocleTraceRepresentation::GetCurves(vtkPolyData* curves)
     curves->GetCellData()->AddArray(a);
   }
   vtkMonocleSceneReader::AddSceneFieldData(this->GetSceneJSON(), curves->GetFieldData());
+}
+
+int vtkMonocleTraceRepresentation::GetCurveNurbs(
+  int curveId, vtkPoints* controlPoints, vtkDoubleArray* knots, vtkDoubleArray* weights)
+{
+  Internals& impl = *this->Impl;
+  impl.UpdateGeometry();
+  const auto g = impl.Geometry.find(curveId);
+  const monocle::NurbsCurve* curve =
+    g != impl.Geometry.end() && g->second.Curve ? &*g->second.Curve : nullptr;
+  if (controlPoints)
+  {
+    controlPoints->SetDataTypeToDouble();
+    controlPoints->SetNumberOfPoints(0);
+  }
+  for (vtkDoubleArray* a : { knots, weights })
+  {
+    if (a)
+    {
+      a->SetNumberOfComponents(1);
+      a->SetNumberOfTuples(0);
+    }
+  }
+  if (!curve)
+  {
+    return 0;
+  }
+  // as vtkMonocleNurbsFit writes them (MonocleNurbsPolyData): 2-D points at the photo's height
+  const std::vector<double>& c = curve->GetControlPoints();
+  const int dimension = curve->GetDimension();
+  for (int k = 0; controlPoints && k < curve->GetNumberOfControlPoints(); ++k)
+  {
+    controlPoints->InsertNextPoint(c[std::size_t(k * dimension)], c[std::size_t(k * dimension + 1)],
+      dimension > 2 ? c[std::size_t(k * dimension + 2)] : impl.Origin[2]);
+  }
+  for (double u : curve->GetKnots())
+  {
+    if (knots)
+    {
+      knots->InsertNextValue(u);
+    }
+  }
+  for (double w : curve->GetWeights())
+  {
+    if (weights)
+    {
+      weights->InsertNextValue(w);
+    }
+  }
+  return curve->GetOrder();
 }
 
 //------------------------------------------------------------------------------

@@ -49,11 +49,13 @@
 #include <memory> // for std::unique_ptr
 #include <string> // for the scene's text
 
+class vtkDoubleArray;
 class vtkIdList;
 class vtkImageData;
 class vtkRenderer;
 class vtkMonocleEdgeTracer;
 class vtkMonocleNurbsFit;
+class vtkPoints;
 class vtkPolyData;
 
 class MONOCLEWIDGETS_EXPORT vtkMonocleTraceRepresentation : public vtkWidgetRepresentation
@@ -164,6 +166,15 @@ public:
   /// The labelled curves (see above).
   void GetCurves(vtkPolyData* curves);
   int GetNumberOfCurves();
+
+  /// The NURBS fit (§3) drawn for curve `curveId`: the curve the reconstruction of the saved
+  /// scene fits (the same tracing and fitting code, vtkMonocleEdgeTracer's and
+  /// vtkMonocleNurbsFit's, with GetEdgeTracer()'s and GetNurbsFit()'s parameters, world frame).
+  /// Its control points (z the photo's plane), knots and weights — vtkMonocleNurbsFit's
+  /// `ControlPoints`, `Knots`, `Weights` of that curve; any of them may be nullptr. Returns its
+  /// order, or 0 (outputs emptied) when there is no such curve or it could not be fitted.
+  int GetCurveNurbs(
+    int curveId, vtkPoints* controlPoints, vtkDoubleArray* knots, vtkDoubleArray* weights);
 
   ///@{
   /// Pixels between a click and a curve that selects it.

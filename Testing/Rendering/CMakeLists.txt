@@ -106,8 +106,9 @@ endforeach ()
 # vtkMonocleTraceWidget from a recorded event log (Testing/Data/TraceWidget-coffee.log).
 add_executable(TestTraceWidget TestTraceWidget.cxx)
 target_link_libraries(TestTraceWidget PRIVATE MonocleImageComparison Monocle::Filters
-  Monocle::Widgets VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
-  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::InteractionWidgets)
+  Monocle::Widgets VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::ImagingCore
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle
+  VTK::InteractionWidgets)
 target_compile_definitions(TestTraceWidget PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\""
   "TEMPORARY_DIR=\"${monocle_rendering_tmp}\"")
 vtk_module_autoinit(TARGETS TestTraceWidget MODULES Monocle::Filters Monocle::Widgets
@@ -116,4 +117,9 @@ monocle_set_warnings(TestTraceWidget)
 add_test(NAME Rendering.TraceWidget
   COMMAND TestTraceWidget "${CMAKE_SOURCE_DIR}/Testing/Data/TraceWidget-coffee.log"
     -V "${MONOCLE_BASELINE_DIR}/TestTraceWidget.png" -T "${monocle_rendering_tmp}")
-set_tests_properties(Rendering.TraceWidget PROPERTIES LABELS "rendering" TIMEOUT 120)
+# its changed-scene twin: the same events on the photo mirrored left to right must not match
+add_test(NAME Rendering.TraceWidget.ChangedSceneMustFail
+  COMMAND TestTraceWidget "${CMAKE_SOURCE_DIR}/Testing/Data/TraceWidget-coffee.log" --change
+    --expect-mismatch -V "${MONOCLE_BASELINE_DIR}/TestTraceWidget.png" -T "${monocle_rendering_tmp}")
+set_tests_properties(Rendering.TraceWidget Rendering.TraceWidget.ChangedSceneMustFail PROPERTIES
+  LABELS "rendering" TIMEOUT 120)

@@ -3,26 +3,39 @@
 // offscreen: trace three edges of the coffee photo with three clicks, select the two sides
 // (click, shift-click) and label them limb, label the rim cross-section, undo, redo, show the
 // help. Asserts the curves, their labels, the events, the scene the widget saves and reloads,
-// and the rendered window against a baseline.
+// that the scene rebuilds the widget's curves bit for bit (one tracing and fitting path), and
+// the rendered window against a baseline.
 //
 //   TestTraceWidget LOG -V BASELINE.png -T TMPDIR   replay LOG and check
+//   TestTraceWidget LOG --change --expect-mismatch -V BASELINE.png -T TMPDIR
+//                    the same events on the photo mirrored left to right: the widget answers
+//                    every event, and the window must not match the baseline
 //   TestTraceWidget --record LOG                    write LOG from the scripted session
 #include "MonocleImageComparison.h"
 
+#include "vtkMonocleEdgeTracer.h"
+#include "vtkMonocleNurbsFit.h"
 #include "vtkMonocleSaliency.h"
+#include "vtkMonocleSceneCurves.h"
+#include "vtkMonocleSceneReader.h"
 #include "vtkMonocleTraceRepresentation.h"
 #include "vtkMonocleTraceWidget.h"
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageActor.h"
 #include "vtkImageData.h"
+#include "vtkImageFlip.h"
 #include "vtkImageMapper3D.h"
 #include "vtkInteractorEventRecorder.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -94,6 +107,107 @@ void Key(vtkRenderWindowInteractor* iren, char code, const char* sym, bool contr
   iren->InvokeEvent(vtkCommand::CharEvent);
   iren->InvokeEvent(vtkCommand::KeyReleaseEvent);
 }
+
+// One tracing and fitting path (§2.2–3): the scene file `scene` rebuilt as the reconstruction
+// does (vtkMonocleSceneReader → vtkMonocleSaliency → vtkMonocleEdgeTracer → vtkMonocleSceneCurves
+// → vtkMonocleNurbsFit, each configured from the scene) gives, bit for bit, the NURBS curves the
+// widget draws and, for a preview from a curve's click, the edge the preview showed.
+void CheckSceneRebuildsWidgetCurves(vtkMonocleTraceRepresentation* rep, const std::string& scene)
+{
+  vtkNew<vtkMonocleSceneReader> reader;
+  reader->SetFileName(scene.c_str());
+  vtkNew<vtkMonocleSaliency> saliency;
+  saliency->SetInputConnection(reader->GetOutputPort(0));
+  vtkNew<vtkMonocleEdgeTracer> tracer;
+  tracer->SetInputConnection(saliency->GetOutputPort());
+  tracer->SetSeedConnection(reader->GetOutputPort(1));
+  vtkNew<vtkMonocleSceneCurves> curves;
+  curves->SetInputConnection(0, tracer->GetOutputPort(0));
+  curves->SetSeedConnection(reader->GetOutputPort(1));
+  curves->SetDrawnCurvesConnection(reader->GetOutputPort(2));
+  vtkNew<vtkMonocleNurbsFit> fit;
+  fit->SetInputConnection(curves->GetOutputPort());
+  CHECK(reader->ConfigureSaliency(saliency) && reader->ConfigureEdgeTracer(tracer) &&
+    reader->ConfigureNurbsFit(fit));
+  fit->Update();
+  vtkPolyData* fitted = fit->GetOutput();
+  vtkDataArray* ids = fitted->GetCellData()->GetArray("CurveId");
+  vtkDataArray* offsets = fitted->GetCellData()->GetArray("ControlPointOffset");
+  vtkDataArray* counts = fitted->GetCellData()->GetArray("NumberOfControlPoints");
+  vtkDataArray* knotOffsets = fitted->GetCellData()->GetArray("KnotOffset");
+  vtkDataArray* control = fitted->GetFieldData()->GetArray("ControlPoints");
+  vtkDataArray* knots = fitted->GetFieldData()->GetArray("Knots");
+  CHECK(ids && offsets && counts && knotOffsets && control && knots);
+  CHECK(fitted->GetNumberOfCells() == rep->GetNumberOfCurves());
+  if (!(ids && offsets && counts && knotOffsets && control && knots))
+  {
+    return;
+  }
+  // the widget's fits equal to the rebuilt ones, bit for bit
+  const auto equalFits = [&]
+  {
+    int equal = 0;
+    for (vtkIdType c = 0; c < fitted->GetNumberOfCells(); ++c)
+    {
+      vtkNew<vtkPoints> points;
+      vtkNew<vtkDoubleArray> widgetKnots;
+      rep->GetCurveNurbs(int(ids->GetTuple1(c)), points, widgetKnots, nullptr);
+      const vtkIdType n = vtkIdType(counts->GetTuple1(c)), first = vtkIdType(offsets->GetTuple1(c));
+      bool same = points->GetNumberOfPoints() == n && n > 0;
+      for (vtkIdType k = 0; same && k < n; ++k)
+      {
+        double p[3], q[3];
+        points->GetPoint(k, p);
+        control->GetTuple(first + k, q);
+        same = std::memcmp(p, q, sizeof p) == 0; // not within a tolerance
+      }
+      const vtkIdType knot0 = vtkIdType(knotOffsets->GetTuple1(c));
+      for (vtkIdType k = 0; same && k < widgetKnots->GetNumberOfTuples(); ++k)
+      {
+        same = widgetKnots->GetValue(k) == knots->GetTuple1(knot0 + k);
+      }
+      equal += same ? 1 : 0;
+    }
+    return equal;
+  };
+  const int compared = equalFits();
+  std::cout << compared << " curve(s) rebuilt from the scene equal the widget's fits\n";
+  CHECK(compared == 3);
+  // and the comparison can fail: a tolerance the saved scene does not have gives other curves
+  const double tolerance = rep->GetNurbsFit()->GetTolerance();
+  rep->GetNurbsFit()->SetTolerance(4 * tolerance);
+  const int withOtherTolerance = equalFits();
+  std::cout << withOtherTolerance << " equal with 4 times the tolerance\n";
+  CHECK(withOtherTolerance < compared);
+  rep->GetNurbsFit()->SetTolerance(tolerance);
+  CHECK(equalFits() == compared);
+
+  // the preview from the first curve's click (the reader's first seed, world frame) is the edge
+  // the scene's first curve traces
+  double click[3] = { 0, 0, 0 };
+  CHECK(vtkPolyData::SafeDownCast(reader->GetOutputDataObject(1))->GetNumberOfPoints() > 0);
+  if (vtkPolyData::SafeDownCast(reader->GetOutputDataObject(1))->GetNumberOfPoints() > 0)
+  {
+    vtkPolyData::SafeDownCast(reader->GetOutputDataObject(1))->GetPoint(0, click);
+  }
+  CHECK(rep->Preview(click[0], click[1]) == 1);
+  vtkPolyData* preview = rep->GetPreviewPolyData();
+  vtkPolyData* traced = curves->GetOutput();
+  vtkNew<vtkIdList> line;
+  traced->GetCellPoints(0, line);
+  bool same = preview->GetNumberOfPoints() == line->GetNumberOfIds() && line->GetNumberOfIds() > 0;
+  for (vtkIdType k = 0; same && k < line->GetNumberOfIds(); ++k)
+  {
+    double p[3], q[3];
+    preview->GetPoint(k, p);
+    traced->GetPoint(line->GetId(k), q);
+    same = p[0] == q[0] && p[1] == q[1]; // bit for bit
+  }
+  std::cout << "preview: " << preview->GetNumberOfPoints()
+            << " points, scene's curve 0: " << line->GetNumberOfIds() << "\n";
+  CHECK(same);
+  rep->ClearPreview();
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -105,10 +219,16 @@ int main(int argc, char* argv[])
     std::cerr << "usage: TestTraceWidget LOG -V BASELINE -T TMP | --record LOG\n";
     return 2;
   }
-  vtkNew<vtkPNGReader> photo;
-  photo->SetFileName(MONOCLE_DATA_DIR "/coffee.png");
+  const bool change = monocle::testing::HasFlag(argc, argv, "--change");
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(MONOCLE_DATA_DIR "/coffee.png");
+  vtkNew<vtkImageFlip> mirrored; // --change: the photo mirrored left to right (the same extent)
+  mirrored->SetInputConnection(reader->GetOutputPort());
+  mirrored->SetFilteredAxis(0);
+  mirrored->PreserveImageExtentOn();
+  vtkAlgorithmOutput* photo = change ? mirrored->GetOutputPort() : reader->GetOutputPort();
   vtkNew<vtkMonocleSaliency> saliency;
-  saliency->SetInputConnection(photo->GetOutputPort());
+  saliency->SetInputConnection(photo);
   saliency->Update();
   const int width = 600, height = 400;
 
@@ -116,7 +236,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderWindow> window;
   monocle::testing::FramePhoto(window, renderer, width, height);
   vtkNew<vtkImageActor> image;
-  image->GetMapper()->SetInputConnection(photo->GetOutputPort());
+  image->GetMapper()->SetInputConnection(photo);
   renderer->AddActor(image);
   vtkNew<vtkRenderWindowInteractor> iren;
   iren->SetRenderWindow(window);
@@ -172,6 +292,18 @@ int main(int argc, char* argv[])
 
   recorder->Play();
   std::cout << "status: " << rep->GetStatusText() << "\n";
+  if (change)
+  {
+    // the same events reached the widget; what they made on the mirrored photo differs
+    std::cout << "changed scene: " << rep->GetNumberOfCurves() << " curves, edits " << Edits
+              << ", changes " << Changes << "\n";
+    CHECK(Changes >= 14);
+    CHECK(rep->GetHelpVisibility() == 1);
+    rep->SetHelpVisibility(0);
+    rep->ClearPreview();
+    rep->SetStatusText("3 curves: limb, limb, cross-section");
+    return Failures ? 1 : monocle::testing::CompareWithBaseline(window, argc - 1, argv + 1);
+  }
   // three clicks, three curves; labels as keyed after the undo and redo
   CHECK(rep->GetNumberOfCurves() == 3);
   vtkNew<vtkPolyData> curves;
@@ -226,6 +358,7 @@ int main(int argc, char* argv[])
   CHECK(widget->ProcessKey("Return") == 1 && rep->GetDrawing() == 0);
   CHECK(rep->GetNumberOfCurves() == 4);
   CHECK(widget->ProcessKey("z") == 1 && rep->GetNumberOfCurves() == 3);
+  CheckSceneRebuildsWidgetCurves(rep, scene);
   rep->SelectCurve(2);
   rep->ClearPreview();
   rep->SetStatusText("3 curves: limb, limb, cross-section");
