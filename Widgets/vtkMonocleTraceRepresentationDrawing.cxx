@@ -127,7 +127,10 @@ void vtkMonocleTraceRepresentation::Internals::Polylines(
   vtkPolyData* data) const
 {
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble(); // the preview is exactly the edge the scene traces
+  if (data == this->PreviewData.Get())
+  {
+    points->SetDataTypeToDouble(); // GetPreviewPolyData: exactly the edge the scene traces
+  }
   vtkNew<vtkCellArray> cells;
   const double z = this->Origin[2];
   for (std::size_t k = 0; k < lines.size(); ++k)

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The Modeler window (monocle-modeler without --export), driven by recorded event logs under
 Xvfb: a model half built (the bundled coffee scene plus one traced curve) rendered and compared
-with its baseline; the autosave restores the last edit after the process is killed (SIGKILL);
+with its baseline, and the same events on a changed scene (6-sided rings) that must not match it; the autosave restores the last edit after the process is killed (SIGKILL);
 Ctrl+S saves and removes the autosave, Ctrl+E exports glTF, OBJ and PLY; a bare photo starts a
 new scene; a missing input is a clear error. Issue 21 (the window as a person meets it): a new
 scene's first model is in view; one failing surface leaves the others, marked and said in plain
@@ -110,6 +110,26 @@ p = subprocess.run([compare, shot, "-V", os.path.join(baseline, "Modeler-window.
                     "-T", folder], capture_output=True, text=True)
 print(p.stdout.strip(), p.stderr.strip())
 check(p.returncode == 0, "the window matches Baseline/Modeler-window.png")
+
+# 1b. its changed-scene twin: the same events on the scene with 6-sided rings instead of 48 — the
+# comparison above must fail on it (or it would pass whatever the window shows)
+folder = fresh("half-built-changed")
+scene = os.path.join(folder, "coffee.monocle.json")
+with open(scene) as f:
+    changed = json.load(f)
+changed["cylinders"]["ringResolution"] = 6
+with open(scene, "w") as f:
+    json.dump(changed, f, indent=2)
+shot = os.path.join(folder, "window.png")
+code, err = run(scene, "--play", add, "--window-screenshot", shot, *size)
+print(err.strip())
+check(code == 0 and "4 curves, model " in err and "4 curves, model 11568 polygons" not in err,
+      "the changed scene: the same 4 curves, a model of other polygons")
+p = subprocess.run([compare, shot, "--expect-mismatch", "-V",
+                    os.path.join(baseline, "Modeler-window.png"), "-T", folder],
+                   capture_output=True, text=True)
+print(p.stdout.strip(), p.stderr.strip())
+check(p.returncode == 0, "the changed scene's window does not match Baseline/Modeler-window.png")
 
 # 2. killed after an edit: the next start restores it
 folder = fresh("killed")

@@ -19,6 +19,13 @@ add_test(NAME Python.Widget
           "${MONOCLE_DATA_DIR}/coffee.png" "${CMAKE_CURRENT_BINARY_DIR}/widget")
 set_tests_properties(Python.Widget PROPERTIES
   LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
+# the same widget through a real interactor (events, not method calls): needs X
+add_test(NAME Python.WidgetInteractor
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestWidgetPython.py"
+          "${MONOCLE_DATA_DIR}/coffee.png" "${CMAKE_CURRENT_BINARY_DIR}/widget-interactor"
+          --interactor)
+set_tests_properties(Python.WidgetInteractor PROPERTIES
+  LABELS "python;rendering" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
 
 # §4.2 on real photos of research sets (read from MONOCLE_SHARED_DATA_DIR, skipped without it;
 # the environment variable of that name, when set, overrides the path passed here):

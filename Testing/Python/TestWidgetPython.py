@@ -1,8 +1,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""vtkMonocleTraceRepresentation from Python, without a window: the widget's model of a session
-(preview, accept, select, label, pair, undo, redo, save, curves) as a script would drive it.
+"""vtkMonocleTraceRepresentation from Python: the widget's model of a session (preview, accept,
+select, label, pair, undo, redo, save, curves) as a script would drive it; with --interactor
+(needs X: ctest's Python.WidgetInteractor, under xvfb-run), the same first steps through a real
+vtkRenderWindowInteractor and vtkMonocleTraceWidget: pointer moves, clicks and keys as events
+(SetEventInformation + InvokeEvent), each checked on the scene the widget edits.
 
-    python3 TestWidgetPython.py COFFEE.png WORKDIR
+    python3 TestWidgetPython.py COFFEE.png WORKDIR [--interactor]
 """
 import json
 import os
@@ -13,6 +16,7 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 photo, work = sys.argv[1:3]
+interactor = "--interactor" in sys.argv[3:]
 os.makedirs(work, exist_ok=True)
 failures = []
 
@@ -21,6 +25,126 @@ def check(condition, what):
     print(("ok   " if condition else "FAIL ") + what)
     if not condition:
         failures.append(what)
+
+
+def run_interactor():
+    """The widget in an offscreen window, driven by interactor events only."""
+    from vtkmodules.vtkCommonCore import vtkCommand
+    from vtkmodules.vtkRenderingCore import (vtkImageActor, vtkRenderer, vtkRenderWindow,
+                                             vtkRenderWindowInteractor)
+    import vtkmodules.vtkInteractionStyle  # noqa: F401 (the interactor's default style)
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the render window's factory)
+
+    reader = vtkPNGReader()
+    reader.SetFileName(photo)
+    saliency = monocle.vtkMonocleSaliency()
+    saliency.SetInputConnection(reader.GetOutputPort())
+    saliency.Update()
+    width, height = 600, 400
+    renderer = vtkRenderer()
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(width, height)
+    window.AddRenderer(renderer)
+    image = vtkImageActor()
+    image.GetMapper().SetInputConnection(reader.GetOutputPort())
+    renderer.AddActor(image)
+    camera = renderer.GetActiveCamera()  # one display pixel per photo pixel
+    camera.ParallelProjectionOn()
+    camera.SetFocalPoint(0.5 * (width - 1), 0.5 * (height - 1), 0)
+    camera.SetPosition(0.5 * (width - 1), 0.5 * (height - 1), 1000)
+    camera.SetParallelScale(0.5 * height)
+    renderer.ResetCameraClippingRange()
+    iren = vtkRenderWindowInteractor()
+    iren.SetRenderWindow(window)
+    iren.Initialize()
+    rep = monocle.vtkMonocleTraceRepresentation()
+    rep.SetSaliency(saliency.GetOutput())
+    scene = os.path.join(work, "interactor.monocle.json")
+    check(rep.NewScene(photo, scene) == 1, "a new scene for the photo")
+    widget = monocle.vtkMonocleTraceWidget()
+    widget.SetInteractor(iren)
+    widget.SetDefaultRenderer(renderer)
+    widget.SetRepresentation(rep)
+    widget.On()
+    edits = []
+    widget.AddObserver(vtkCommand.EndInteractionEvent, lambda *_: edits.append(1))
+    window.Render()
+
+    def display(x, y_down):  # photo pixel (y down) -> display position
+        renderer.SetWorldPoint(x, (height - 1) - y_down, 0, 1)
+        renderer.WorldToDisplay()
+        d = renderer.GetDisplayPoint()
+        return int(round(d[0])), int(round(d[1]))
+
+    def move(x, y, shift=0):
+        iren.SetEventInformation(x, y, 0, shift)
+        iren.InvokeEvent(vtkCommand.MouseMoveEvent)
+
+    def click(x, y, shift=0):
+        move(x, y, shift)
+        iren.InvokeEvent(vtkCommand.LeftButtonPressEvent)
+        iren.InvokeEvent(vtkCommand.LeftButtonReleaseEvent)
+
+    def key(sym):
+        x, y = iren.GetEventPosition()
+        iren.SetEventInformation(x, y, 0, 0, sym[0] if len(sym) == 1 else "\0", 1, sym)
+        iren.InvokeEvent(vtkCommand.KeyPressEvent)
+        iren.InvokeEvent(vtkCommand.CharEvent)
+        iren.InvokeEvent(vtkCommand.KeyReleaseEvent)
+
+    # a pointer move previews the edge (nothing added yet); a click adds it
+    move(*display(183, 150))
+    check(rep.GetPreviewPolyData().GetNumberOfPoints() >= 20 and rep.GetNumberOfCurves() == 0,
+          f"a pointer move previews the cup's left side: {rep.GetStatusText()}")
+    for x, y in ((183, 150), (400, 150), (291, 14)):
+        click(*display(x, y))
+    check(rep.GetNumberOfCurves() == 3 and len(edits) == 3,
+          f"three clicks, three curves, three edits ({rep.GetNumberOfCurves()}, {len(edits)})")
+    # click the first curve, shift-click the second, key l: two limbs
+    curves = vtkPolyData()
+    rep.GetCurves(curves)
+
+    def on_curve(index):
+        ids = curves.GetCell(index).GetPointIds()
+        p = curves.GetPoint(ids.GetId(ids.GetNumberOfIds() // 2))
+        return display(p[0], (height - 1) - p[1])
+
+    click(*on_curve(0))
+    click(*on_curve(1), shift=1)
+    check(rep.GetNumberOfSelectedCurves() == 2, "a click and a shift-click select two curves")
+    key("l")
+    labels = [c.get("label", "unlabelled") for c in json.loads(rep.GetSceneJSON())["curves"]]
+    check(labels == ["limb", "limb", "unlabelled"], f"key l labels them limb: {labels}")
+    key("z")
+    labels = [c.get("label", "unlabelled") for c in json.loads(rep.GetSceneJSON())["curves"]]
+    check("limb" not in labels, f"key z undoes the labels: {labels}")
+    key("y")
+    labels = [c.get("label", "unlabelled") for c in json.loads(rep.GetSceneJSON())["curves"]]
+    check(labels == ["limb", "limb", "unlabelled"], f"key y redoes them: {labels}")
+    click(*on_curve(2))
+    key("c")
+    check(json.loads(rep.GetSceneJSON())["curves"][2].get("label") == "cross-section",
+          "a click on the rim and key c: a cross-section")
+    check(len(edits) == 7, f"3 adds, 2 labels, an undo and a redo: {len(edits)} edits")
+    # a pointer move far from any edge previews nothing, and a click there adds nothing
+    click(*display(5, 5))
+    check(rep.GetNumberOfCurves() == 3 and "No edge" in rep.GetStatusText(),
+          f"a click on plain wood adds nothing: {rep.GetStatusText()}")
+    check(rep.SaveScene(scene) == 1, "the interactor's scene saves")
+    try:
+        model, _ = monocle.reconstruct(scene)
+        check(model.GetNumberOfPolys() > 0,
+              f"… and reconstructs ({model.GetNumberOfPolys()} polygons)")
+    except monocle.MonocleError as e:
+        check(False, f"the interactor's scene reconstructs: {e}")
+    widget.Off()
+
+
+if interactor:
+    run_interactor()
+    print(f"{len(failures)} failure(s)")
+    sys.exit(1 if failures else 0)
 
 
 check(hasattr(monocle, "vtkMonocleTraceWidget"), "monocle exports the widget")
