@@ -53,9 +53,13 @@ using monocle::widget::Apply;
 
 namespace
 {
-/// What turned scene `a` into scene `b`, in a person's words ("curve 3 added", "the label of
-/// curve 2"): what an undo or a redo says it did.
-std::string DescribeEdit(const monocle::Scene& a, const monocle::Scene& b)
+/// The curves that differ between scenes `a` and `b`, by what changed.
+struct CurveChanges
+{
+  std::vector<int> Added, Removed, Labelled, Paired, Clicked, Drawn, Moved;
+};
+
+CurveChanges CompareCurves(const monocle::Scene& a, const monocle::Scene& b)
 {
   std::map<int, const monocle::SceneCurve*> ca, cb;
   for (const auto& c : a.Curves)
@@ -66,12 +70,12 @@ std::string DescribeEdit(const monocle::Scene& a, const monocle::Scene& b)
   {
     cb[c.Id] = &c;
   }
-  std::vector<int> added, removed, labelled, paired, clicked, drawn, moved;
+  CurveChanges changes;
   for (const auto& e : cb)
   {
     if (!ca.count(e.first))
     {
-      added.push_back(e.first);
+      changes.Added.push_back(e.first);
     }
   }
   for (const auto& e : ca)
@@ -79,31 +83,37 @@ std::string DescribeEdit(const monocle::Scene& a, const monocle::Scene& b)
     const auto other = cb.find(e.first);
     if (other == cb.end())
     {
-      removed.push_back(e.first);
+      changes.Removed.push_back(e.first);
       continue;
     }
     const monocle::SceneCurve &x = *e.second, &y = *other->second;
     if (x.Partner != y.Partner)
     {
-      paired.push_back(e.first);
+      changes.Paired.push_back(e.first);
     }
     else if (x.Label != y.Label)
     {
-      labelled.push_back(e.first);
+      changes.Labelled.push_back(e.first);
     }
     if (x.Seeds() != y.Seeds())
     {
-      clicked.push_back(e.first);
+      changes.Clicked.push_back(e.first);
     }
     if (x.Points != y.Points || x.Closed != y.Closed)
     {
-      drawn.push_back(e.first);
+      changes.Drawn.push_back(e.first);
     }
     if (x.Part != y.Part)
     {
-      moved.push_back(e.first);
+      changes.Moved.push_back(e.first);
     }
   }
+  return changes;
+}
+
+/// The curve changes in words, in the order a person reads them.
+std::vector<std::string> DescribeCurveChanges(const CurveChanges& c)
+{
   const auto list = [](const std::vector<int>& ids)
   {
     std::string text = ids.size() == 1 ? "curve " : "curves ";
@@ -113,35 +123,38 @@ std::string DescribeEdit(const monocle::Scene& a, const monocle::Scene& b)
     }
     return text;
   };
+  const std::pair<const std::vector<int>*, std::string> kinds[] = { { &c.Added, " added" },
+    { &c.Removed, " deleted" } };
   std::vector<std::string> what;
-  if (!added.empty())
+  for (const auto& k : kinds)
   {
-    what.push_back(list(added) + " added");
+    if (!k.first->empty())
+    {
+      what.push_back(list(*k.first) + k.second);
+    }
   }
-  if (!removed.empty())
+  const std::pair<const std::vector<int>*, std::string> ofs[] = {
+    { &c.Paired, "the symmetric pair of " }, { &c.Labelled, "the label of " },
+    { &c.Clicked, "a click of " }, { &c.Drawn, "the points of " }
+  };
+  for (const auto& k : ofs)
   {
-    what.push_back(list(removed) + " deleted");
+    if (!k.first->empty())
+    {
+      what.push_back(k.second + list(*k.first));
+    }
   }
-  if (!paired.empty())
+  if (!c.Moved.empty() && c.Added.empty())
   {
-    what.push_back("the symmetric pair of " + list(paired));
+    what.push_back("the part of " + list(c.Moved));
   }
-  if (!labelled.empty())
-  {
-    what.push_back("the label of " + list(labelled));
-  }
-  if (!clicked.empty())
-  {
-    what.push_back("a click of " + list(clicked));
-  }
-  if (!drawn.empty())
-  {
-    what.push_back("the points of " + list(drawn));
-  }
-  if (!moved.empty() && added.empty())
-  {
-    what.push_back("the part of " + list(moved));
-  }
+  return what;
+}
+
+/// The surfaces, parts and symmetry that differ between `a` and `b`, appended to `what`.
+void DescribeOtherChanges(const monocle::Scene& a, const monocle::Scene& b,
+  const CurveChanges& curves, std::vector<std::string>& what)
+{
   const auto surfaces = [](const monocle::Scene& s)
   {
     std::vector<std::pair<int, std::vector<int>>> out;
@@ -162,7 +175,7 @@ std::string DescribeEdit(const monocle::Scene& a, const monocle::Scene& b)
     }
     return out;
   };
-  if (surfaces(a) != surfaces(b) && added.empty() && removed.empty())
+  if (surfaces(a) != surfaces(b) && curves.Added.empty() && curves.Removed.empty())
   {
     what.push_back("a surface");
   }
@@ -181,6 +194,15 @@ std::string DescribeEdit(const monocle::Scene& a, const monocle::Scene& b)
   {
     what.push_back("the symmetry direction");
   }
+}
+
+/// What turned scene `a` into scene `b`, in a person's words ("curve 3 added", "the label of
+/// curve 2"): what an undo or a redo says it did.
+std::string DescribeEdit(const monocle::Scene& a, const monocle::Scene& b)
+{
+  const CurveChanges curves = CompareCurves(a, b);
+  std::vector<std::string> what = DescribeCurveChanges(curves);
+  DescribeOtherChanges(a, b, curves, what);
   std::string text;
   for (std::size_t i = 0; i < what.size(); ++i)
   {

@@ -220,6 +220,51 @@ const KeyRow* FindKey(const std::string& key, bool control, bool drawing)
   }
   return nullptr;
 }
+/// RunEditKey's answer for a key that is not an edit of the scene.
+constexpr int NotAnEdit = -2;
+
+/// The keys that edit the scene through the representation alone: 1 when the scene changed, 0
+/// when the edit was refused (the status says why), NotAnEdit for the other keys.
+int RunEditKey(Act action, vtkMonocleTraceRepresentation* rep)
+{
+  switch (action)
+  {
+    case Act::Limb:
+    case Act::CrossSection:
+    case Act::Unlabel:
+      return rep->LabelSelection(action == Act::Limb ? 1 : action == Act::CrossSection ? 2 : 0);
+    case Act::Pair:
+      return rep->PairSelection();
+    case Act::Surface:
+    case Act::CurvedSurface:
+      return rep->SurfaceFromSelection(action == Act::CurvedSurface);
+    case Act::SideSurface:
+      return rep->SideSurfaceFromSelection();
+    case Act::NewPart:
+      return rep->NewPart();
+    case Act::Attach:
+      return rep->AttachSelection();
+    case Act::Flip:
+      return rep->FlipSelectedParts();
+    case Act::EstimateDirection:
+      return rep->ClearSymmetryDirection();
+    case Act::AngleDown:
+    case Act::AngleUp:
+    {
+      const double now = rep->GetPlaneAngle() > 0 ? rep->GetPlaneAngle() : 45.0;
+      const double step = action == Act::AngleDown ? -1 : 1;
+      return rep->SetPlaneAngle(std::min(89.0, std::max(1.0, now + step)));
+    }
+    case Act::Delete:
+      return rep->DeleteSelection();
+    case Act::Undo:
+      return rep->Undo();
+    case Act::Redo:
+      return rep->Redo();
+    default:
+      return NotAnEdit;
+  }
+}
 } // namespace
 
 int vtkMonocleTraceWidget::GetNumberOfKeys()
@@ -304,96 +349,56 @@ int vtkMonocleTraceWidget::ProcessKey(const char* keySym, bool control)
   {
     return 0; // not the widget's: the application's, or unknown
   }
-  int edited = -1; // −1: not done; 0: handled, nothing edited; 1: the scene changed
-  switch (row->Action)
+  // −1: not done; 0: handled, nothing edited; 1: the scene changed
+  int edited = RunEditKey(row->Action, rep);
+  if (edited == NotAnEdit)
   {
-    case Act::Help:
-      rep->SetHelpVisibility(!rep->GetHelpVisibility());
-      edited = 0;
-      break;
-    case Act::EndDrawing:
-    case Act::CloseDrawing:
-      edited = rep->EndDrawing(
-        row->Action == Act::CloseDrawing || (this->Interactor && this->Interactor->GetShiftKey()));
-      break;
-    case Act::RemovePoint:
-      rep->RemoveLastDrawnPoint();
-      edited = 0;
-      break;
-    case Act::CancelDrawing:
-      rep->CancelDrawing();
-      edited = 0;
-      break;
-    case Act::Draw:
-      edited = rep->BeginDrawing() ? 0 : -1;
-      break;
-    case Act::Limb:
-    case Act::CrossSection:
-    case Act::Unlabel:
-      edited = rep->LabelSelection(row->Action == Act::Limb ? 1
-          : row->Action == Act::CrossSection                ? 2
-                                                            : 0);
-      break;
-    case Act::Pair:
-      edited = rep->PairSelection();
-      break;
-    case Act::Surface:
-    case Act::CurvedSurface:
-      edited = rep->SurfaceFromSelection(row->Action == Act::CurvedSurface);
-      break;
-    case Act::SideSurface:
-      edited = rep->SideSurfaceFromSelection();
-      break;
-    case Act::NewPart:
-      edited = rep->NewPart();
-      break;
-    case Act::Attach:
-      edited = rep->AttachSelection();
-      break;
-    case Act::Flip:
-      edited = rep->FlipSelectedParts();
-      break;
-    case Act::Direction:
-      if (!this->DirectionPending)
-      {
-        this->DirectionPending = true;
-        std::copy(this->LastPointer, this->LastPointer + 2, this->DirectionStart);
-        rep->SetStatusText("Symmetry direction: move along it and press d again.");
-        edited = 0;
-      }
-      else
-      {
-        this->DirectionPending = false;
-        edited = rep->SetSymmetryDirection(this->DirectionStart[0], this->DirectionStart[1],
-          this->LastPointer[0], this->LastPointer[1]);
-      }
-      break;
-    case Act::EstimateDirection:
-      edited = rep->ClearSymmetryDirection();
-      break;
-    case Act::AngleDown:
-    case Act::AngleUp:
+    switch (row->Action)
     {
-      const double now = rep->GetPlaneAngle() > 0 ? rep->GetPlaneAngle() : 45.0;
-      const double step = row->Action == Act::AngleDown ? -1 : 1;
-      edited = rep->SetPlaneAngle(std::min(89.0, std::max(1.0, now + step)));
-      break;
+      case Act::Help:
+        rep->SetHelpVisibility(!rep->GetHelpVisibility());
+        edited = 0;
+        break;
+      case Act::EndDrawing:
+      case Act::CloseDrawing:
+        edited = rep->EndDrawing(row->Action == Act::CloseDrawing ||
+          (this->Interactor && this->Interactor->GetShiftKey()));
+        break;
+      case Act::RemovePoint:
+        rep->RemoveLastDrawnPoint();
+        edited = 0;
+        break;
+      case Act::CancelDrawing:
+        rep->CancelDrawing();
+        edited = 0;
+        break;
+      case Act::Draw:
+        edited = rep->BeginDrawing() ? 0 : -1;
+        break;
+      case Act::Direction:
+        if (!this->DirectionPending)
+        {
+          this->DirectionPending = true;
+          std::copy(this->LastPointer, this->LastPointer + 2, this->DirectionStart);
+          rep->SetStatusText("Symmetry direction: move along it and press d again.");
+          edited = 0;
+        }
+        else
+        {
+          this->DirectionPending = false;
+          edited = rep->SetSymmetryDirection(this->DirectionStart[0], this->DirectionStart[1],
+            this->LastPointer[0], this->LastPointer[1]);
+        }
+        break;
+      case Act::ClearSelection:
+        rep->ClearSelection();
+        this->DirectionPending = false;
+        rep->SetStatusText("Selection cleared.");
+        edited = 0;
+        break;
+      default: // RunEditKey did it
+        break;
     }
-    case Act::Delete:
-      edited = rep->DeleteSelection();
-      break;
-    case Act::Undo:
-      edited = rep->Undo();
-      break;
-    case Act::Redo:
-      edited = rep->Redo();
-      break;
-    case Act::ClearSelection:
-      rep->ClearSelection();
-      this->DirectionPending = false;
-      rep->SetStatusText("Selection cleared.");
-      edited = 0;
-      break;
   }
   if (edited < 0)
   {
