@@ -1,7 +1,7 @@
 # monocle-modeler: the main job, headless — a scene file becomes a textured model (glTF, OBJ,
 # PLY, VTP) and, on request, a screenshot — and the Modeler window (ModelerWindow.cxx, a static
 # library so that the window's hover benchmark drives the same window).
-add_library(MonocleModelerWindow STATIC ModelerWindow.cxx)
+add_library(MonocleModelerWindow STATIC ModelerWindow.cxx ModelerWindowKeys.cxx ModelerWindowModel.cxx)
 target_include_directories(MonocleModelerWindow PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MonocleModelerWindow PUBLIC
   Monocle::Filters Monocle::Widgets VTK::InteractionWidgets VTK::RenderingFreeType VTK::CommonCore
