@@ -234,33 +234,9 @@ bool ModelerWindow::Open(const std::string& input)
     image = reader->GetPhotoOutput();
     reader->ConfigureSaliency(saliency);
   }
-  else
+  else if (!(image = this->ReadPhoto(input, photo)))
   {
-    const std::string problem = vtkMonocleSceneReader::CheckPhotoFile(photo);
-    if (!problem.empty()) // VTK's readers crash on a PNG cut short
-    {
-      this->Trace->SetStatusText(
-        "Cannot open " + photo + ": " + problem + ". Give a PNG or JPEG photo, or a scene.");
-      return false;
-    }
-    vtkNew<vtkImageReader2Factory> factory;
-    vtkSmartPointer<vtkImageReader2> png;
-    png.TakeReference(factory->CreateImageReader2(photo.c_str()));
-    if (!png)
-    {
-      this->Trace->SetStatusText("Cannot open " + input +
-        ": not a scene (.json) nor a photo VTK can read. Give a PNG or JPEG photo, or a scene.");
-      return false;
-    }
-    png->SetFileName(photo.c_str());
-    png->Update();
-    image = png->GetOutput();
-    if (image->GetNumberOfPoints() == 0)
-    {
-      this->Trace->SetStatusText(
-        "Cannot read the photo " + photo + ". Give a PNG or JPEG photo, or a scene.");
-      return false;
-    }
+    return false;
   }
   this->SceneFile = scene;
   this->Autosave = autosave;
@@ -294,6 +270,37 @@ bool ModelerWindow::Open(const std::string& input)
       : "Opened " + BaseName(load.empty() ? photo : load) + ". Press h for help.");
   this->UpdateTitle();
   return true;
+}
+
+vtkSmartPointer<vtkImageData> ModelerWindow::ReadPhoto(
+  const std::string& input, const std::string& photo)
+{
+  const std::string problem = vtkMonocleSceneReader::CheckPhotoFile(photo);
+  if (!problem.empty()) // VTK's readers crash on a PNG cut short
+  {
+    this->Trace->SetStatusText(
+      "Cannot open " + photo + ": " + problem + ". Give a PNG or JPEG photo, or a scene.");
+    return nullptr;
+  }
+  vtkNew<vtkImageReader2Factory> factory;
+  vtkSmartPointer<vtkImageReader2> png;
+  png.TakeReference(factory->CreateImageReader2(photo.c_str()));
+  if (!png)
+  {
+    this->Trace->SetStatusText("Cannot open " + input +
+      ": not a scene (.json) nor a photo VTK can read. Give a PNG or JPEG photo, or a scene.");
+    return nullptr;
+  }
+  png->SetFileName(photo.c_str());
+  png->Update();
+  vtkSmartPointer<vtkImageData> image = png->GetOutput();
+  if (image->GetNumberOfPoints() == 0)
+  {
+    this->Trace->SetStatusText(
+      "Cannot read the photo " + photo + ". Give a PNG or JPEG photo, or a scene.");
+    return nullptr;
+  }
+  return image;
 }
 
 void ModelerWindow::Export()

@@ -236,6 +236,8 @@ private:
 
   /// Opens a photo or a scene (restoring a newer autosave); false with the status saying why.
   bool Open(const std::string& input);
+  /// The photo file `photo` (given as `input`) read; nullptr with the status saying why.
+  vtkSmartPointer<vtkImageData> ReadPhoto(const std::string& input, const std::string& photo);
 
   void FramePhoto();
 

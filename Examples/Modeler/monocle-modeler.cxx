@@ -282,13 +282,25 @@ bool Screenshot(vtkPolyData* model, vtkImageData* photo, const std::string& view
 }
 } // namespace
 
-int main(int argc, char* argv[])
+/// The command line.
+struct Arguments
 {
-  std::string scene, screenshot, view = "original", look = "textured";
-  ModelerWindowOptions window;
-  std::vector<std::string> exports;
-  bool quiet = false, verbose = false;
-  int width = 0, height = 0, threads = 0;
+  std::string Scene, Screenshot, View = "original", Look = "textured";
+  ModelerWindowOptions Window;
+  std::vector<std::string> Exports;
+  bool Quiet = false, Verbose = false;
+  int Width = 0, Height = 0, Threads = 0;
+};
+
+/// The command line into `args`: −1 to go on, or the exit code (a usage error, --help, --keys).
+int ParseArguments(int argc, char* argv[], Arguments& args)
+{
+  std::string &scene = args.Scene, &view = args.View, &look = args.Look;
+  std::string& screenshot = args.Screenshot;
+  ModelerWindowOptions& window = args.Window;
+  std::vector<std::string>& exports = args.Exports;
+  bool &quiet = args.Quiet, &verbose = args.Verbose;
+  int &width = args.Width, &height = args.Height, &threads = args.Threads;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -369,28 +381,18 @@ int main(int argc, char* argv[])
       return Usage("unexpected argument '" + a + "'");
     }
   }
-  if (scene.empty())
-  {
-    return Usage("no scene file or photo");
-  }
-  if (exports.empty() && screenshot.empty())
-  {
-    // the Modeler window
-    if (!std::getenv("DISPLAY"))
-    {
-      std::cerr << "monocle-modeler: the Modeler window needs an X display (on a server: "
-                   "xvfb-run); without one, give --export\n";
-      return 1;
-    }
-    window.Input = scene;
-    window.Threads = threads;
-    if (width)
-    {
-      window.Width = width;
-      window.Height = height;
-    }
-    return RunModelerWindow(window);
-  }
+  return -1;
+}
+
+/// --export and --screenshot: the reconstruction, its exports and its screenshot; the exit code.
+int RunHeadless(const Arguments& args)
+{
+  const std::string &scene = args.Scene, &screenshot = args.Screenshot, &view = args.View;
+  const std::string& look = args.Look;
+  const ModelerWindowOptions& window = args.Window;
+  const std::vector<std::string>& exports = args.Exports;
+  const bool quiet = args.Quiet, verbose = args.Verbose;
+  const int width = args.Width, height = args.Height, threads = args.Threads;
   if (!window.Play.empty() || !window.Record.empty() || !window.Screenshot.empty())
   {
     return Usage("--play, --record and --window-screenshot are for the Modeler window, not "
@@ -484,4 +486,40 @@ int main(int argc, char* argv[])
               << reader->GetNumberOfCurves() << " curves in " << s << " s\n";
   }
   return 0;
+}
+
+int main(int argc, char* argv[])
+{
+  Arguments args;
+  const int parsed = ParseArguments(argc, argv, args);
+  if (parsed >= 0)
+  {
+    return parsed;
+  }
+  const std::string& scene = args.Scene;
+  ModelerWindowOptions& window = args.Window;
+  const int width = args.Width, height = args.Height, threads = args.Threads;
+  if (scene.empty())
+  {
+    return Usage("no scene file or photo");
+  }
+  if (args.Exports.empty() && args.Screenshot.empty())
+  {
+    // the Modeler window
+    if (!std::getenv("DISPLAY"))
+    {
+      std::cerr << "monocle-modeler: the Modeler window needs an X display (on a server: "
+                   "xvfb-run); without one, give --export\n";
+      return 1;
+    }
+    window.Input = scene;
+    window.Threads = threads;
+    if (width)
+    {
+      window.Width = width;
+      window.Height = height;
+    }
+    return RunModelerWindow(window);
+  }
+  return RunHeadless(args);
 }
