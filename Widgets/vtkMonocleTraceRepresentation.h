@@ -49,11 +49,13 @@
 #include <memory> // for std::unique_ptr
 #include <string> // for the scene's text
 
+class vtkDoubleArray;
 class vtkIdList;
 class vtkImageData;
 class vtkRenderer;
 class vtkMonocleEdgeTracer;
 class vtkMonocleNurbsFit;
+class vtkPoints;
 class vtkPolyData;
 
 class MONOCLEWIDGETS_EXPORT vtkMonocleTraceRepresentation : public vtkWidgetRepresentation
@@ -77,7 +79,11 @@ public:
   vtkImageData* GetSaliency();
   ///@}
 
-  /// Holders of the tracing (§2.2–2.3) and fitting (§3) parameters.
+  /// Holders of the tracing (§2.2–2.3) and fitting (§3) parameters, copied into Core by the
+  /// filters' own function (Filters/MonocleFilterParameters.h). The scene file records the
+  /// tracer's parameters and the fit's Order and Tolerance (SaveScene); it has no FitMode or
+  /// Parameterization, so the reconstruction fits with vtkMonocleNurbsFit's defaults of those:
+  /// leave them at their defaults here for the drawn fits to be the reconstruction's.
   vtkMonocleEdgeTracer* GetEdgeTracer();
   vtkMonocleNurbsFit* GetNurbsFit();
 
@@ -164,6 +170,15 @@ public:
   /// The labelled curves (see above).
   void GetCurves(vtkPolyData* curves);
   int GetNumberOfCurves();
+
+  /// The NURBS fit (§3) drawn for curve `curveId`: the curve the reconstruction of the saved
+  /// scene fits (the same tracing and fitting code, vtkMonocleEdgeTracer's and
+  /// vtkMonocleNurbsFit's, with GetEdgeTracer()'s and GetNurbsFit()'s parameters, world frame).
+  /// Its control points (z the photo's plane), knots and weights — vtkMonocleNurbsFit's
+  /// `ControlPoints`, `Knots`, `Weights` of that curve; any of them may be nullptr. Returns its
+  /// order, or 0 (outputs emptied) when there is no such curve or it could not be fitted.
+  int GetCurveNurbs(
+    int curveId, vtkPoints* controlPoints, vtkDoubleArray* knots, vtkDoubleArray* weights);
 
   ///@{
   /// Pixels between a click and a curve that selects it.
