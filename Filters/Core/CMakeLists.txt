@@ -14,7 +14,11 @@ set(monocle_core_sources
   Gltf.cxx
   LargeBuffer.cxx
   NurbsCurve.cxx
+  NurbsFit.cxx
   NurbsIO.cxx
+  NurbsKnots.cxx
+  NurbsSolve.cxx
+  NurbsTwoSided.cxx
   Saliency.cxx
   Scene.cxx
   SceneEditor.cxx
