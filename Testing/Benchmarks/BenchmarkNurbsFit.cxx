@@ -18,6 +18,10 @@
 //     two-sided error ≤ the tolerance (1e-9 px of rounding). Without OpenCASCADE (an optional
 //     dependency of this benchmark only) the counts cannot be compared: it says so, checks the
 //     two-sided errors and exits 77 (skipped).
+//   --check-speed: --check, and exits 1 unless on every set the fit takes ≤ 100 µs of thread
+//     CPU per 1000 points, the fastest of 5 repetitions per chain (CPU time and the minimum: a
+//     loaded machine slows neither much). cv::approxPolyDP on the same chains, timed the same way
+//     in the same run, is printed beside it as the reference.
 //   --no-compare: only the Google Benchmark timings below (the smoke test).
 // Then Google Benchmark: one 1000-point chain at 0.5 px, tolerance mode and the paper's fixed
 // count, beside cv::approxPolyDP (the paper's §3.1.1 step alone) and, with OpenCASCADE, its fit.
@@ -42,6 +46,7 @@
 #endif
 
 #include <sys/stat.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -58,6 +63,19 @@
 namespace
 {
 using Clock = std::chrono::steady_clock;
+
+// This thread's CPU time, seconds: unlike the wall clock it does not count the time the thread
+// waits for a core, so a loaded machine (2 cores shared by many builds) slows it far less.
+double ThreadSeconds()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// The goal of issue 20, µs of fit per 1000 chain points (tolerance mode), asserted by
+// --check-speed on the min-of-repetitions thread CPU time.
+constexpr double SpeedGoalMicroseconds = 100;
 
 struct Chain
 {
@@ -272,6 +290,10 @@ struct SetResult
   double WorstTwoSided = 0;
   double MonocleSeconds = 0, OpenCascadeSeconds = 0;
   long Points = 0;
+  // every chain, OpenCASCADE's failures too: the sum over chains of the fastest of `repeats`
+  // fits (thread CPU), and of cv::approxPolyDP on the same chain (the reference, same run)
+  double MinCpuSeconds = 0, ReferenceCpuSeconds = 0;
+  long AllPoints = 0;
 };
 
 // Where --dump=FILE writes every fitted curve exactly (%a), to compare two builds' curves.
@@ -301,9 +323,31 @@ SetResult RunSet(const std::vector<Chain>& chains, double tolerance)
     const int repeats = 5;
     monocle::NurbsFitResult fit;
     const auto t0 = Clock::now();
+    double fastest = 1e300;
     for (int k = 0; k < repeats; ++k)
+    {
+      const double c0 = ThreadSeconds();
       fit = monocle::FitNurbs(chain.XY.data(), n, chain.Closed, parameters);
+      fastest = std::min(fastest, ThreadSeconds() - c0);
+    }
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count() / repeats;
+    r.MinCpuSeconds += fastest;
+    r.AllPoints += n;
+    {
+      std::vector<cv::Point2f> points, polygon;
+      for (int i = 0; i < n; ++i)
+        points.emplace_back(
+          float(chain.XY[2 * std::size_t(i)]), float(chain.XY[2 * std::size_t(i) + 1]));
+      double reference = 1e300;
+      for (int k = 0; k < repeats; ++k)
+      {
+        const double c0 = ThreadSeconds();
+        cv::approxPolyDP(points, polygon, tolerance, chain.Closed);
+        benchmark::DoNotOptimize(polygon.data());
+        reference = std::min(reference, ThreadSeconds() - c0);
+      }
+      r.ReferenceCpuSeconds += reference;
+    }
     const double twoSided = TwoSided(fit.Curve, chain);
     Dump(fit.Curve);
     ++r.Curves;
@@ -337,7 +381,7 @@ SetResult RunSet(const std::vector<Chain>& chains, double tolerance)
   return r;
 }
 
-bool Compare(bool check, int maxPhotos)
+bool Compare(bool checkSpeed, int maxPhotos)
 {
 #ifdef MONOCLE_HAVE_OPENCASCADE
   const bool reference = true;
@@ -365,7 +409,8 @@ bool Compare(bool check, int maxPhotos)
   traced.Name +=
     " (" + std::to_string(photos) + " photos, " + std::to_string(traced.Chains.size()) + " edges)";
   sets.push_back(std::move(traced));
-  bool ok = true;
+  bool ok = true, fast = true;
+  std::vector<std::string> speedLines;
   std::printf("%-44s %5s %9s %12s %7s %11s %8s %9s %11s %9s\n", "set", "tol", "Monocle",
     "OpenCASCADE", "ratio", "worst 2-sided", "outside", "fallbacks", "us/1000 pts", "x faster");
   for (const Set& set : sets)
@@ -393,9 +438,27 @@ bool Compare(bool check, int maxPhotos)
       }
       if (set.Chains.empty())
         std::printf("  (no photos found)\n");
+      const double cpuUs = 1e6 * r.MinCpuSeconds / double(std::max(1L, r.AllPoints)) * 1000;
+      const double referenceUs =
+        1e6 * r.ReferenceCpuSeconds / double(std::max(1L, r.AllPoints)) * 1000;
+      char line[256];
+      std::snprintf(line, sizeof(line), "%-44s %5.2f %12.1f %14.1f %9.1f %s", set.Name.c_str(),
+        tolerance, cpuUs, referenceUs, referenceUs > 0 ? cpuUs / referenceUs : 0.0,
+        cpuUs <= SpeedGoalMicroseconds ? "ok" : "SLOWER THAN THE GOAL");
+      speedLines.push_back(line);
+      fast = fast && !set.Chains.empty() && cpuUs <= SpeedGoalMicroseconds;
     }
-  std::printf("goal: ≤ 100 us per 1000 points (not asserted: timing is not a test)\n");
-  (void)check;
+  std::printf("\nspeed, thread CPU, the fastest of 5 fits per chain (goal ≤ %.0f us per 1000 "
+              "points, asserted by --check-speed), beside cv::approxPolyDP on the same chains:\n",
+    SpeedGoalMicroseconds);
+  std::printf("%-44s %5s %12s %14s %9s\n", "set", "tol", "us/1000 pts", "approxPolyDP", "ratio");
+  for (const std::string& line : speedLines)
+    std::printf("%s\n", line.c_str());
+  if (checkSpeed && !fast)
+  {
+    std::printf("  FAIL: slower than %.0f us per 1000 points\n", SpeedGoalMicroseconds);
+    ok = false;
+  }
   return ok;
 }
 
@@ -477,7 +540,7 @@ BENCHMARK(BM_FitNurbs)->ArgNames({ "mode" })->Arg(0)->Arg(1)->Unit(benchmark::kM
 
 int main(int argc, char** argv)
 {
-  bool check = false, compare = true;
+  bool check = false, checkSpeed = false, compare = true;
   int maxPhotos = 0;
   std::vector<char*> rest{ argv[0] };
   for (int i = 1; i < argc; ++i)
@@ -485,6 +548,8 @@ int main(int argc, char** argv)
     const std::string arg = argv[i];
     if (arg == "--check")
       check = true;
+    else if (arg == "--check-speed")
+      check = checkSpeed = true;
     else if (arg == "--no-compare")
       compare = false;
     else if (arg.rfind("--dump=", 0) == 0)
@@ -496,7 +561,7 @@ int main(int argc, char** argv)
   }
   if (compare)
   {
-    const bool ok = Compare(check, maxPhotos);
+    const bool ok = Compare(checkSpeed, maxPhotos);
     if (check)
     {
 #ifdef MONOCLE_HAVE_OPENCASCADE
