@@ -19,6 +19,11 @@ set(monocle_core_sources
   Scene.cxx
   SceneEditor.cxx
   SmoothLocalSymmetry.cxx
+  SymmetricClosing.cxx
+  SymmetricCorners.cxx
+  SymmetricMeshing.cxx
+  SymmetricPairs.cxx
+  SymmetricSurfaceFit.cxx
   SymmetricSurfaces.cxx
   WorkQueue.cxx)
 set(monocle_core_headers
