@@ -16,6 +16,10 @@ set(monocle_core_sources
   NurbsCurve.cxx
   NurbsIO.cxx
   Saliency.cxx
+  SaliencyEigen.cxx
+  SaliencyTokens.cxx
+  SaliencyVoteDirect.cxx
+  SaliencyVoteFourier.cxx
   Scene.cxx
   SceneEditor.cxx
   SmoothLocalSymmetry.cxx

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// §2.1 — the Fourier tile work of Saliency.cxx, included there twice (baseline and AVX2 builds of
-// the same code, each in a namespace of its own). Not a public header.
+// §2.1 — the Fourier tile work of SaliencyVoteFourier.cxx, included there twice (baseline and AVX2
+// builds of the same code, each in a namespace of its own). Not a public header.
 
 // The transforms of a tile, on row-major buffers of fh rows: unscaled forward (e^{−iωx}), scaled
 // inverse. A Hermitian spectrum (that of a real image) is kept as its half-plane (see HalfWidth).
