@@ -9,6 +9,10 @@ find_package(CGAL 5 REQUIRED)
 
 set(monocle_core_sources
   EdgeTracer.cxx
+  EdgeTracerGrowth.cxx
+  EdgeTracerJunctions.cxx
+  EdgeTracerLiveWire.cxx
+  EdgeTracerTrace.cxx
   FileIO.cxx
   GeneralizedCylinder.cxx
   Gltf.cxx
