@@ -9,6 +9,10 @@ find_package(CGAL 5 REQUIRED)
 
 set(monocle_core_sources
   EdgeTracer.cxx
+  EdgeTracerGrowth.cxx
+  EdgeTracerJunctions.cxx
+  EdgeTracerLiveWire.cxx
+  EdgeTracerTrace.cxx
   FileIO.cxx
   GeneralizedCylinder.cxx
   Gltf.cxx
@@ -21,9 +25,18 @@ set(monocle_core_sources
   NurbsTwoSided.cxx
   Parameters.cxx
   Saliency.cxx
+  SaliencyEigen.cxx
+  SaliencyTokens.cxx
+  SaliencyVoteDirect.cxx
+  SaliencyVoteFourier.cxx
   Scene.cxx
   SceneEditor.cxx
   SmoothLocalSymmetry.cxx
+  SymmetricClosing.cxx
+  SymmetricCorners.cxx
+  SymmetricMeshing.cxx
+  SymmetricPairs.cxx
+  SymmetricSurfaceFit.cxx
   SymmetricSurfaces.cxx
   WorkQueue.cxx)
 set(monocle_core_headers
