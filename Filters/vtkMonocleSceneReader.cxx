@@ -507,6 +507,8 @@ bool vtkMonocleSceneReader::ConfigureNurbsFit(vtkMonocleNurbsFit* fit)
   const auto& f = this->Impl->Scene.Fitting;
   MONOCLE_APPLY(f.Order, fit->SetOrder);
   MONOCLE_APPLY(f.Tolerance, fit->SetTolerance);
+  MONOCLE_APPLY(f.Mode, fit->SetFitMode);
+  MONOCLE_APPLY(f.Parameterization, fit->SetParameterization);
   return true;
 }
 

@@ -80,6 +80,9 @@ void vtkMonocleTraceRepresentation::Internals::ApplySceneParameters(const monocl
   t->SetEndsAtClicks(s.Tracing.EndsAtClicks.value_or(d->GetEndsAtClicks()));
   this->FitParameters->SetOrder(s.Fitting.Order.value_or(f->GetOrder()));
   this->FitParameters->SetTolerance(s.Fitting.Tolerance.value_or(f->GetTolerance()));
+  this->FitParameters->SetFitMode(s.Fitting.Mode.value_or(f->GetFitMode()));
+  this->FitParameters->SetParameterization(
+    s.Fitting.Parameterization.value_or(f->GetParameterization()));
 }
 
 template <typename T>
@@ -120,6 +123,9 @@ monocle::Scene vtkMonocleTraceRepresentation::Internals::SceneWithParameters() c
   Record(s.Tracing.EndsAtClicks, t->GetEndsAtClicks(), d->GetEndsAtClicks());
   Record(s.Fitting.Order, this->FitParameters->GetOrder(), f->GetOrder());
   Record(s.Fitting.Tolerance, this->FitParameters->GetTolerance(), f->GetTolerance());
+  Record(s.Fitting.Mode, this->FitParameters->GetFitMode(), f->GetFitMode());
+  Record(s.Fitting.Parameterization, this->FitParameters->GetParameterization(),
+    f->GetParameterization());
   return s;
 }
 

@@ -81,9 +81,8 @@ public:
 
   /// Holders of the tracing (§2.2–2.3) and fitting (§3) parameters, copied into Core by the
   /// filters' own function (Filters/MonocleFilterParameters.h). The scene file records the
-  /// tracer's parameters and the fit's Order and Tolerance (SaveScene); it has no FitMode or
-  /// Parameterization, so the reconstruction fits with vtkMonocleNurbsFit's defaults of those:
-  /// leave them at their defaults here for the drawn fits to be the reconstruction's.
+  /// tracer's parameters and the fit's Order, Tolerance, FitMode and Parameterization
+  /// (SaveScene, `fitting.*`), so the reconstruction fits as the preview does.
   vtkMonocleEdgeTracer* GetEdgeTracer();
   vtkMonocleNurbsFit* GetNurbsFit();
 

@@ -115,6 +115,8 @@ struct SceneFitting
 {
   std::optional<int> Order;
   std::optional<double> Tolerance;
+  std::optional<int> Mode;             ///< "mode": 0 tolerance, 1 the paper's fixed count
+  std::optional<int> Parameterization; ///< 0 chord length, 1 centripetal
 };
 
 /// §4.1, vtkMonocleGeneralizedCylinder's properties of the same names

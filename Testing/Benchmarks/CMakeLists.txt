@@ -59,11 +59,9 @@ add_test(NAME Benchmarks.NurbsFit.Check COMMAND MonocleBenchmarkNurbsFit --check
 set_tests_properties(Benchmarks.NurbsFit.Check PROPERTIES LABELS "benchmark" TIMEOUT 900
   SKIP_RETURN_CODE 77)
 # Issue 20's speed goal, ≤ 100 µs of thread CPU per 1000 points (the fastest of 5 fits per chain,
-# cv::approxPolyDP beside it in the same run). Disabled: the fit does not meet it yet (1.2–4.5 ms
-# per 1000 points, Testing/Benchmarks/RESULTS.md); enable it when it does.
-add_test(NAME Benchmarks.NurbsFit.Speed COMMAND MonocleBenchmarkNurbsFit --check-speed)
-set_tests_properties(Benchmarks.NurbsFit.Speed PROPERTIES LABELS "benchmark" TIMEOUT 900
-  SKIP_RETURN_CODE 77 DISABLED TRUE)
+# cv::approxPolyDP beside it in the same run): `MonocleBenchmarkNurbsFit --check-speed`. Not a
+# ctest test yet: the fit does not meet it (1.2–4.5 ms per 1000 points, RESULTS.md); register it
+# (label benchmark) when it does. A disabled test would only show as a skip of every run.
 
 add_executable(MonocleBenchmarkGeneralizedCylinder BenchmarkGeneralizedCylinder.cxx)
 target_link_libraries(MonocleBenchmarkGeneralizedCylinder PRIVATE Monocle::Core

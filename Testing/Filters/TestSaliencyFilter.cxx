@@ -34,6 +34,24 @@
 namespace
 {
 const std::string Coffee = std::string(MONOCLE_DATA_DIR) + "/coffee.png";
+
+// How often `object` invokes `event` while this lives.
+struct EventCount
+{
+  int Count = 0;
+  vtkObject* Object;
+  unsigned long Tag;
+  EventCount(vtkObject* object, unsigned long event)
+    : Object(object)
+  {
+    vtkNew<vtkCallbackCommand> command;
+    command->SetClientData(&this->Count);
+    command->SetCallback(
+      [](vtkObject*, unsigned long, void* count, void*) { ++*static_cast<int*>(count); });
+    this->Tag = object->AddObserver(event, command);
+  }
+  ~EventCount() { this->Object->RemoveObserver(this->Tag); }
+};
 const char* const Maps[] = { "Lambda1", "Lambda2", "Orientation", "CurveSaliency",
   "JunctionSaliency" };
 
@@ -238,16 +256,12 @@ TEST(vtkMonocleSaliency, StreamedPiecesEqualTheWholeImage)
       vtkNew<vtkImageDataStreamer> streamer;
       streamer->SetInputConnection(s->GetOutputPort());
       streamer->SetNumberOfStreamDivisions(6);
-      int executions = 0;
-      vtkNew<vtkCallbackCommand> counter;
-      counter->SetClientData(&executions);
-      counter->SetCallback(
-        [](vtkObject*, unsigned long, void* count, void*) { ++*static_cast<int*>(count); });
-      s->AddObserver(vtkCommand::EndEvent, counter);
-      s->Modified();
-      streamer->Update();
-      s->RemoveObserver(counter);
-      ASSERT_GE(executions, 6) << "the streamer's pieces were not computed piece by piece";
+      {
+        const EventCount executions(s, vtkCommand::EndEvent);
+        s->Modified();
+        streamer->Update();
+        ASSERT_GE(executions.Count, 6) << "the streamer's pieces were not computed piece by piece";
+      }
       vtkImageData* streamed = streamer->GetOutput();
       ASSERT_EQ(streamed->GetNumberOfPoints(), whole->GetNumberOfPoints());
       vtkDataArray* assembled = streamed->GetPointData()->GetScalars();
@@ -395,14 +409,9 @@ TEST(vtkMonocleSaliency, ProgressAndAbort)
   s->SetInputData(photo);
   s->SetVotingMethodToFourier();
   s->SetNumberOfThreads(1);
-  int events = 0;
-  vtkNew<vtkCallbackCommand> progress;
-  progress->SetClientData(&events);
-  progress->SetCallback(
-    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
-  s->AddObserver(vtkCommand::ProgressEvent, progress);
+  const EventCount events(s, vtkCommand::ProgressEvent);
   s->Update();
-  EXPECT_GT(events, 2);
+  EXPECT_GT(events.Count, 2);
   EXPECT_GT(s->GetOutput()->GetNumberOfPoints(), 0);
 
   vtkNew<vtkCallbackCommand> abort;
