@@ -11,6 +11,8 @@ set(monocle_core_sources
   EdgeTracer.cxx
   FileIO.cxx
   GeneralizedCylinder.cxx
+  Camera.cxx
+  Perspective.cxx
   Gltf.cxx
   LargeBuffer.cxx
   NurbsCurve.cxx
@@ -25,6 +27,8 @@ set(monocle_core_headers
   EdgeTracer.h
   FileIO.h
   GeneralizedCylinder.h
+  Camera.h
+  Perspective.h
   Gltf.h
   Labels.h
   LargeBuffer.h

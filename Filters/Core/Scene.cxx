@@ -552,6 +552,39 @@ Scene ParseScene(const std::string& text)
     g.Boolean("closed", scene.Symmetry.Closed);
     g.Finish();
   }
+  if (const json* j = r.Find("camera"))
+  {
+    ObjectReader g(*j, "camera");
+    const json& model = g.Require("model");
+    if (model != "orthographic" && model != "perspective")
+    {
+      Fail("camera.model", "expected \"orthographic\" or \"perspective\", found " + model.dump());
+    }
+    scene.Camera.Perspective = model == "perspective";
+    g.Number("focalLength", scene.Camera.FocalLength, 1e-3, 1e9);
+    g.Number("focalLength35mm", scene.Camera.FocalLength35mm, 1e-3, 1e6);
+    if (const json* p = g.Find("principalPoint"))
+    {
+      scene.Camera.PrincipalPoint = ObjectReader::ReadPoint(*p, "camera.principalPoint");
+    }
+    g.Finish();
+    if (!*scene.Camera.Perspective)
+    {
+      for (const char* key : { "focalLength", "focalLength35mm", "principalPoint" })
+      {
+        if (j->contains(key))
+        {
+          Fail(std::string("camera.") + key, "only with \"model\": \"perspective\"");
+        }
+      }
+    }
+    else if (scene.Camera.FocalLength.has_value() == scene.Camera.FocalLength35mm.has_value())
+    {
+      Fail("camera",
+        "a perspective camera needs exactly one of focalLength (pixels) and "
+        "focalLength35mm (mm)");
+    }
+  }
   const json& curves = r.Require("curves");
   if (!curves.is_array())
   {
@@ -689,6 +722,18 @@ std::string WriteScene(const Scene& scene)
   Put(g, "flipDepth", scene.Symmetry.FlipDepth);
   Put(g, "closed", scene.Symmetry.Closed);
   PutGroup(root, "symmetry", g);
+  if (scene.Camera.Perspective)
+  {
+    g = ordered::object();
+    g["model"] = *scene.Camera.Perspective ? "perspective" : "orthographic";
+    Put(g, "focalLength", scene.Camera.FocalLength);
+    Put(g, "focalLength35mm", scene.Camera.FocalLength35mm);
+    if (scene.Camera.PrincipalPoint)
+    {
+      g["principalPoint"] = Point(*scene.Camera.PrincipalPoint);
+    }
+    root["camera"] = g;
+  }
 
   ordered curves = ordered::array();
   for (const SceneCurve& c : scene.Curves)

@@ -18,6 +18,7 @@
  *   "cylinders": { "ringResolution": 48, "samples": 100, "flipDepth": false, "depthOffset": 0,
  *                  "capping": false, "mirrorBackTexture": false },
  *   "symmetry":  { "direction": [1, 0], "planeAngle": 45, "depthOffset": 0 },
+ *   "camera":    { "model": "perspective", "focalLength35mm": 50, "principalPoint": [300, 200] },
  *   "curves": [ { "id": 0, "label": "limb", "part": 0, "seed": [190, 185] },
  *               { "id": 2, "label": "cross-section", "part": 0, "closed": true,
  *                 "points": [[176, 110], [201, 260], …] },
@@ -36,6 +37,13 @@
  * a photo's edge is too weak to trace. `"seeds": [[x, y]]` is one click, as `"seed": [x, y]`,
  * and is written back as it was given.
  * Labels (Labels.h): "unlabelled", "limb", "cross-section", "symmetric", "surface".
+ *
+ * The camera (Camera.h; issue 18): absent, or `"model": "orthographic"`, is today's orthographic
+ * projection. `"model": "perspective"` needs exactly one of `focalLength` (pixels, > 0) and
+ * `focalLength35mm` (the 35 mm-equivalent focal length in mm, by the diagonal: resolved against
+ * the photo's size, FocalLengthFrom35mm); `principalPoint` is optional (default the photo's
+ * centre) and in the scene's pixel frame (y down) like every other point. A focal length or a
+ * principal point with the orthographic model is refused, not ignored.
  *
  * Every parameter group and every parameter in it is optional: absent means the filter's
  * default. Writing keeps exactly what was given, so ParseScene(WriteScene(s)) == s and
@@ -136,6 +144,15 @@ struct SceneSymmetry
   std::optional<bool> Closed;
 };
 
+/// The camera (Camera.h, issue 18): absent (every field unset) or "orthographic" is today's
+/// model; "perspective" with one of FocalLength (pixels) or FocalLength35mm (mm).
+struct SceneCamera
+{
+  std::optional<bool> Perspective; ///< "model": true "perspective", false "orthographic"
+  std::optional<double> FocalLength, FocalLength35mm;
+  std::optional<std::array<double, 2>> PrincipalPoint; ///< scene frame (y down)
+};
+
 struct SceneCurve
 {
   int Id = 0;
@@ -194,6 +211,7 @@ struct Scene
   SceneFitting Fitting;
   SceneCylinders Cylinders;
   SceneSymmetry Symmetry;
+  SceneCamera Camera;
   std::vector<SceneCurve> Curves;
   std::optional<std::vector<ScenePart>> Parts;
   std::optional<std::vector<SceneSurface>> Surfaces;
