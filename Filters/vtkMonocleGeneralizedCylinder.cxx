@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleGeneralizedCylinder.h"
 
+#include "Camera.h"
 #include "GeneralizedCylinder.h"
 #include "Labels.h"
 #include "MonocleNurbsPolyData.h"
+#include "Perspective.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -123,6 +125,53 @@ int vtkMonocleGeneralizedCylinder::RequestData(
     return 0;
   }
 
+  // the camera (issue 18), in the photo's world frame: pixels scaled by the spacing
+  monocle::Camera camera;
+  if (this->Camera == PERSPECTIVE)
+  {
+    double spacing[3] = { 1, 1, 1 }, origin[3] = { 0, 0, 0 };
+    int dimensions[3] = { 0, 0, 0 };
+    if (photo)
+    {
+      photo->GetSpacing(spacing);
+      photo->GetOrigin(origin);
+      photo->GetDimensions(dimensions);
+    }
+    double principal[2] = { this->PrincipalPoint[0], this->PrincipalPoint[1] };
+    if (std::isnan(principal[0]) || std::isnan(principal[1]))
+    {
+      if (!photo)
+      {
+        vtkErrorMacro("A perspective camera needs the photo (input 1) or a PrincipalPoint.");
+        return 0;
+      }
+      principal[0] = 0.5 * (dimensions[0] - 1);
+      principal[1] = 0.5 * (dimensions[1] - 1);
+    }
+    if (std::fabs(spacing[0] - spacing[1]) > 1e-9 * std::fabs(spacing[0]))
+    {
+      vtkErrorMacro("A perspective camera needs square pixels (the photo's x and y spacing "
+                    "differ).");
+      return 0;
+    }
+    if (this->FlipDepth || this->DepthOffset != 0)
+    {
+      vtkErrorMacro("FlipDepth and DepthOffset are orthographic freedoms: a perspective camera "
+                    "fixes the depth (leave them off and 0).");
+      return 0;
+    }
+    try
+    {
+      camera = monocle::Camera::Perspective(this->FocalLength * spacing[0],
+        origin[0] + principal[0] * spacing[0], origin[1] + principal[1] * spacing[1]);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("Camera: " << e.what());
+      return 0;
+    }
+  }
+
   monocle::GeneralizedCylinderParameters parameters;
   parameters.DepthOffset = this->DepthOffset;
   parameters.FlipDepth = this->FlipDepth;
@@ -206,8 +255,23 @@ int vtkMonocleGeneralizedCylinder::RequestData(
       {
         sections.push_back(curves[std::size_t(c)]);
       }
-      reconstructed.push_back(monocle::ReconstructGeneralizedCylinder(
-        curves[part.Limbs[0]], curves[part.Limbs[1]], sections, partParameters));
+      if (camera.IsPerspective())
+      {
+        if (partParameters.FlipDepth || partParameters.DepthOffset != 0)
+        {
+          throw monocle::PerspectiveError(
+            "a per-part FlipDepth or depth offset is orthographic; a perspective camera fixes "
+            "the depth");
+        }
+        reconstructed.push_back(monocle::ReconstructPerspectiveGeneralizedCylinder(
+          curves[part.Limbs[0]], curves[part.Limbs[1]], sections, camera, partParameters)
+                                  .Part);
+      }
+      else
+      {
+        reconstructed.push_back(monocle::ReconstructGeneralizedCylinder(
+          curves[part.Limbs[0]], curves[part.Limbs[1]], sections, partParameters));
+      }
     }
     catch (const std::exception& e)
     {
@@ -243,6 +307,12 @@ int vtkMonocleGeneralizedCylinder::RequestData(
     {
       relations.push_back({ int(field->GetComponent(t, 0)), int(field->GetComponent(t, 1)) });
     }
+  }
+  if (camera.IsPerspective() && !relations.empty())
+  {
+    vtkErrorMacro("Attachments under a perspective camera are not supported yet (the part "
+                  "graph's depth shift is orthographic).");
+    return 0;
   }
   std::vector<monocle::PartAttachment> attachments;
   for (const auto& relation : relations)
@@ -317,8 +387,10 @@ int vtkMonocleGeneralizedCylinder::RequestData(
       {
         nxyz[3 * point + c] = float(n[c]);
       }
-      uv[2 * point] = float((seen[0] - textureOrigin[0]) / textureSize[0]);
-      uv[2 * point + 1] = float((seen[1] - textureOrigin[1]) / textureSize[1]);
+      // the photo's pixel that saw it: its projection through the camera (orthographic: x, y)
+      const std::array<double, 2> image = camera.Project(seen);
+      uv[2 * point] = float((image[0] - textureOrigin[0]) / textureSize[0]);
+      uv[2 * point + 1] = float((image[1] - textureOrigin[1]) / textureSize[1]);
       ++point;
     };
     // cells wound counter-clockwise seen from their vertices' normals, so that renderers'
@@ -460,6 +532,11 @@ void vtkMonocleGeneralizedCylinder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DepthOffset: " << this->DepthOffset << "\n";
   os << indent << "Capping: " << this->Capping << "\n";
   os << indent << "MirrorBackTexture: " << this->MirrorBackTexture << "\n";
+  os << indent << "Camera: " << (this->Camera == PERSPECTIVE ? "perspective" : "orthographic")
+     << "\n";
+  os << indent << "FocalLength: " << this->FocalLength << "\n";
+  os << indent << "PrincipalPoint: " << this->PrincipalPoint[0] << ", " << this->PrincipalPoint[1]
+     << "\n";
   os << indent << "Attachments:";
   for (const auto& a : this->Attachments)
   {

@@ -36,6 +36,17 @@
  * (vtkErrorMacro, failed request, empty output): a part without two limbs and one cross-section, an
  * unknown label, limbs without symmetry lines, a degenerate or nearly circular cross-section, an
  * attachment naming a missing part, a part with two parents, a cyclic part graph.
+ *
+ * Camera (issue 18, Filters/Core/Camera.h): orthographic by default (all of the above). With
+ * SetCameraToPerspective, a FocalLength in pixels and a PrincipalPoint in the photo's pixel
+ * indices (i, j; default the photo's centre), each part is reconstructed under perspective
+ * (Filters/Core/Perspective.h, contract 3: camera centre at the origin looking down −z, a
+ * straight axis, circular sections, the facing section's centre at distance f) and the
+ * TextureCoordinates are the vertices projected through the camera. The camera is converted to
+ * the photo's world frame by its origin and (isotropic) spacing. Errors: a perspective camera
+ * without a FocalLength > 0, without a photo or a PrincipalPoint, with attachments (AttachParts'
+ * depth shift is orthographic), or FlipDepth / DepthOffset, which perspective does not leave
+ * free.
  */
 #ifndef vtkMonocleGeneralizedCylinder_h
 #define vtkMonocleGeneralizedCylinder_h
@@ -44,6 +55,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <array>  // for Attachments
+#include <cmath>  // for NAN
 #include <vector> // for Attachments
 
 class MONOCLEFILTERS_EXPORT vtkMonocleGeneralizedCylinder : public vtkPolyDataAlgorithm
@@ -99,6 +111,33 @@ public:
   ///@}
 
   ///@{
+  /// The camera model (issue 18): 0 orthographic (default), 1 perspective.
+  enum CameraModels
+  {
+    ORTHOGRAPHIC = 0,
+    PERSPECTIVE = 1
+  };
+  vtkSetClampMacro(Camera, int, ORTHOGRAPHIC, PERSPECTIVE);
+  vtkGetMacro(Camera, int);
+  void SetCameraToOrthographic() { this->SetCamera(ORTHOGRAPHIC); }
+  void SetCameraToPerspective() { this->SetCamera(PERSPECTIVE); }
+  ///@}
+
+  ///@{
+  /// Perspective only: the focal length in pixels (monocle::FocalLengthFrom35mm converts a 35
+  /// mm-equivalent one; default 0, which a perspective camera refuses).
+  vtkSetMacro(FocalLength, double);
+  vtkGetMacro(FocalLength, double);
+  ///@}
+
+  ///@{
+  /// Perspective only: the principal point in the photo's pixel indices (i, j, VTK's rows from
+  /// the bottom); default (NaN, NaN): the photo's centre ((width − 1)/2, (height − 1)/2).
+  vtkSetVector2Macro(PrincipalPoint, double);
+  vtkGetVector2Macro(PrincipalPoint, double);
+  ///@}
+
+  ///@{
   /// The part graph: part childPartId (e.g. a mug's handle) is attached to parentPartId (its
   /// body), which fixes the child's depth (see monocle::AttachParts). Added to the relations of
   /// the input's field data `Attachments` (Filters/Core/Labels.h).
@@ -120,6 +159,9 @@ protected:
   double DepthOffset = 0.0;
   bool Capping = true;
   bool MirrorBackTexture = false;
+  int Camera = ORTHOGRAPHIC;
+  double FocalLength = 0.0;
+  double PrincipalPoint[2] = { NAN, NAN };
   std::vector<std::array<int, 2>> Attachments;
 
 private:

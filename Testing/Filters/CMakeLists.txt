@@ -1,7 +1,7 @@
 # Tests of the VTK filters (system VTK build; no X server needed).
 add_executable(MonocleFilterTests TestSaliencyFilter.cxx TestEdgeTracerFilter.cxx
   TestNurbsFitFilter.cxx TestGeneralizedCylinderFilter.cxx TestSceneFilters.cxx
-  TestSymmetricSurfacesFilter.cxx TestBadInputMatrix.cxx)
+  TestSymmetricSurfacesFilter.cxx TestBadInputMatrix.cxx TestPerspectiveFilter.cxx)
 target_link_libraries(MonocleFilterTests PRIVATE
   Monocle::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::IOImage VTK::ImagingCore VTK::ImagingColor VTK::TestingRendering GTest::gtest_main)
@@ -14,6 +14,9 @@ target_link_libraries(MonocleFilterTests PRIVATE Monocle::Core)
 # the §4.1 ground-truth harness (Testing/Core/GeneralizedCylinderTruth.h)
 target_include_directories(MonocleFilterTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core")
 vtk_module_autoinit(TARGETS MonocleFilterTests MODULES Monocle::Filters VTK::IOImage)
+# the perspective truth harness (PerspectiveTruth.h) does its geometry with Eigen
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+target_link_libraries(MonocleFilterTests PRIVATE Eigen3::Eigen)
 monocle_set_warnings(MonocleFilterTests)
 gtest_discover_tests(MonocleFilterTests DISCOVERY_TIMEOUT 60 TEST_PREFIX "Filters."
   PROPERTIES LABELS "filters")

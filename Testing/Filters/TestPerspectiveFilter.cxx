@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkMonocleGeneralizedCylinder under a perspective camera (issue 18): the cup of the perspective
+// truth harness (Testing/Core/PerspectiveTruth.h) through vtkMonocleNurbsFit and the filter with
+// Camera = perspective comes back with the true tilt, texture coordinates projected through the
+// camera; the orthographic default is unchanged; bad camera settings fail clearly.
+#include "vtkMonocleGeneralizedCylinder.h"
+#include "vtkMonocleNurbsFit.h"
+
+#include "Labels.h"
+#include "PerspectiveTruth.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTestErrorObserver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace
+{
+using namespace monocle::testing;
+
+struct CupPipeline
+{
+  vtkNew<vtkPolyData> Curves;
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkCellArray> Lines;
+  vtkNew<vtkIntArray> Labels;
+  vtkNew<vtkIntArray> Parts;
+  vtkNew<vtkMonocleNurbsFit> Fit;
+  vtkNew<vtkMonocleGeneralizedCylinder> Cylinder;
+  vtkNew<vtkImageData> Photo;
+  monocle::Camera Camera;
+  Truth Cup;
+
+  explicit CupPipeline(double mm)
+    : Camera(LensCamera(mm))
+    , Cup(TruthScene(true, LensCamera(mm).FocalLength))
+  {
+    this->Labels->SetName(monocle::LabelArrayName);
+    this->Parts->SetName(monocle::PartIdArrayName);
+    this->Curves->SetPoints(this->Points);
+    this->Curves->SetLines(this->Lines);
+    this->Curves->GetCellData()->AddArray(this->Labels);
+    this->Curves->GetCellData()->AddArray(this->Parts);
+    const RevolutionImage image = ProjectRevolution(this->Camera, this->Cup.Start,
+      this->Cup.Direction, this->Cup.Radius, this->Cup.Slope, this->Cup.Length);
+    this->Add(image.Limb1, false, monocle::LimbEdge);
+    this->Add(image.Limb2, false, monocle::LimbEdge);
+    this->Add(image.Rim, true, monocle::CrossSection);
+    this->Add(image.Base, false, monocle::CrossSection);
+    this->Fit->SetInputData(this->Curves);
+    this->Fit->SetTolerance(0.01);
+    this->Photo->SetDimensions(Width, Height, 1);
+    this->Photo->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    this->Cylinder->SetInputConnection(this->Fit->GetOutputPort(0));
+    this->Cylinder->SetInputData(1, this->Photo);
+  }
+
+  void Add(const std::vector<double>& xy, bool closed, int label)
+  {
+    const vtkIdType n = vtkIdType(xy.size() / 2);
+    this->Lines->InsertNextCell(closed ? n + 1 : n);
+    for (vtkIdType i = 0; i < (closed ? n + 1 : n); ++i)
+    {
+      this->Lines->InsertCellPoint(
+        this->Points->InsertNextPoint(xy[2 * (i % n)], xy[2 * (i % n) + 1], 0));
+    }
+    this->Labels->InsertNextValue(label);
+    this->Parts->InsertNextValue(0);
+  }
+};
+
+std::string ErrorOf(vtkMonocleGeneralizedCylinder* cylinder)
+{
+  vtkNew<vtkTest::ErrorObserver> errors;
+  cylinder->AddObserver(vtkCommand::ErrorEvent, errors);
+  cylinder->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  EXPECT_EQ(cylinder->GetExecutive()->Update(), 0);
+  EXPECT_EQ(cylinder->GetOutput()->GetNumberOfPoints(), 0);
+  return errors->GetErrorMessage();
+}
+} // namespace
+
+TEST(PerspectiveFilter, CupThroughAPerspectiveCamera)
+{
+  for (double mm : { 24.0, 50.0 })
+  {
+    CupPipeline p(mm);
+    p.Cylinder->SetCameraToPerspective();
+    p.Cylinder->SetFocalLength(p.Camera.FocalLength); // principal point: the photo's centre
+    p.Cylinder->Update();
+    vtkPolyData* out = p.Cylinder->GetOutput();
+    ASSERT_GT(out->GetNumberOfPoints(), 0);
+    const double trueTilt = std::acos(std::fabs(p.Cup.Direction[2])) * 180 / M_PI;
+    const double tilt = out->GetFieldData()->GetArray("Tilt")->GetComponent(0, 0);
+    EXPECT_NEAR(tilt, trueTilt, 1.0) << mm;
+    // texture coordinates: every vertex's projection through the camera, in the photo's
+    // [0, 1]² (pixel centres at (i + 0.5) / n)
+    vtkDataArray* uv = out->GetPointData()->GetTCoords();
+    ASSERT_NE(uv, nullptr);
+    double worst = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      out->GetPoint(i, x);
+      const auto image = p.Camera.Project({ x[0], x[1], x[2] });
+      worst = std::max(worst,
+        std::hypot(uv->GetComponent(i, 0) * Width - 0.5 - image[0],
+          uv->GetComponent(i, 1) * Height - 0.5 - image[1]));
+    }
+    EXPECT_LT(worst, 1e-3) << "pixels";
+    // and not the orthographic lookup: the model lies at depth about −f, far from z = 0
+    double x[3];
+    out->GetPoint(0, x);
+    EXPECT_LT(x[2], -0.5 * p.Camera.FocalLength);
+  }
+}
+
+TEST(PerspectiveFilter, OrthographicIsTheDefaultAndUnchanged)
+{
+  CupPipeline a(35), b(35);
+  EXPECT_EQ(a.Cylinder->GetCamera(), vtkMonocleGeneralizedCylinder::ORTHOGRAPHIC);
+  b.Cylinder->SetCameraToPerspective();
+  b.Cylinder->SetFocalLength(1234); // ignored once orthographic again
+  b.Cylinder->SetCameraToOrthographic();
+  a.Cylinder->Update();
+  b.Cylinder->Update();
+  vtkPolyData* pa = a.Cylinder->GetOutput();
+  vtkPolyData* pb = b.Cylinder->GetOutput();
+  ASSERT_GT(pa->GetNumberOfPoints(), 0);
+  ASSERT_EQ(pa->GetNumberOfPoints(), pb->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < pa->GetNumberOfPoints(); ++i)
+  {
+    double x[3], y[3];
+    pa->GetPoint(i, x);
+    pb->GetPoint(i, y);
+    ASSERT_EQ(x[0], y[0]);
+    ASSERT_EQ(x[1], y[1]);
+    ASSERT_EQ(x[2], y[2]);
+    // orthographic texture: the vertex's own x, y
+    EXPECT_NEAR(pa->GetPointData()->GetTCoords()->GetComponent(i, 0) * Width - 0.5, x[0], 1e-3);
+  }
+}
+
+TEST(PerspectiveFilter, BadCamerasFailClearly)
+{
+  {
+    CupPipeline p(35);
+    p.Cylinder->SetCameraToPerspective(); // no focal length
+    EXPECT_NE(ErrorOf(p.Cylinder).find("focal length"), std::string::npos);
+  }
+  {
+    CupPipeline p(35);
+    p.Cylinder->SetCameraToPerspective();
+    p.Cylinder->SetFocalLength(800);
+    p.Cylinder->SetInputData(1, nullptr);
+    p.Cylinder->RemoveAllInputConnections(1);
+    EXPECT_NE(ErrorOf(p.Cylinder).find("PrincipalPoint"), std::string::npos);
+  }
+  {
+    CupPipeline p(35);
+    p.Cylinder->SetCameraToPerspective();
+    p.Cylinder->SetFocalLength(800);
+    p.Cylinder->SetFlipDepth(true);
+    EXPECT_NE(ErrorOf(p.Cylinder).find("FlipDepth"), std::string::npos);
+  }
+  {
+    CupPipeline p(35);
+    p.Cylinder->SetCameraToPerspective();
+    p.Cylinder->SetFocalLength(800);
+    p.Cylinder->AddAttachment(0, 0);
+    EXPECT_NE(
+      ErrorOf(p.Cylinder).find("Attachments under a perspective camera"), std::string::npos);
+  }
+}
