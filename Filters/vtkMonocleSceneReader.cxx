@@ -3,6 +3,7 @@
 
 #include "FileIO.h"
 
+#include "Camera.h"
 #include "Labels.h"
 #include "Scene.h"
 #include "vtkMonocleEdgeTracer.h"
@@ -524,6 +525,27 @@ bool vtkMonocleSceneReader::ConfigureGeneralizedCylinder(vtkMonocleGeneralizedCy
   MONOCLE_APPLY(g.DepthOffset, cylinder->SetDepthOffset);
   MONOCLE_APPLY(g.Capping, cylinder->SetCapping);
   MONOCLE_APPLY(g.MirrorBackTexture, cylinder->SetMirrorBackTexture);
+  // the camera (issue 18): absent or orthographic leaves the filter's orthographic default
+  const monocle::SceneCamera& camera = this->Impl->Scene.Camera;
+  if (camera.Perspective && *camera.Perspective && this->Impl->PhotoReader)
+  {
+    int extent[6];
+    this->Impl->PhotoReader->GetOutputInformation(0)->Get(
+      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+    try
+    {
+      const monocle::Camera c =
+        monocle::CameraFromScene(camera, extent[1] - extent[0] + 1, extent[3] - extent[2] + 1);
+      cylinder->SetCameraToPerspective();
+      cylinder->SetFocalLength(c.FocalLength);
+      cylinder->SetPrincipalPoint(c.PrincipalPoint[0], c.PrincipalPoint[1]);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< this->FileName << ": camera: " << e.what());
+      return false;
+    }
+  }
   return true;
 }
 

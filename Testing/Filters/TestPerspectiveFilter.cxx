@@ -5,6 +5,9 @@
 // camera; the orthographic default is unchanged; bad camera settings fail clearly.
 #include "vtkMonocleGeneralizedCylinder.h"
 #include "vtkMonocleNurbsFit.h"
+#include "vtkMonocleSceneReader.h"
+
+#include "FileIO.h"
 
 #include "Labels.h"
 #include "PerspectiveTruth.h"
@@ -26,6 +29,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -186,4 +190,34 @@ TEST(PerspectiveFilter, BadCamerasFailClearly)
     EXPECT_NE(
       ErrorOf(p.Cylinder).find("Attachments under a perspective camera"), std::string::npos);
   }
+}
+
+TEST(PerspectiveFilter, SceneReaderPassesTheCameraOn)
+{
+  char pattern[] = "/tmp/monocle-perspective-XXXXXX";
+  const char* made = ::mkdtemp(pattern);
+  ASSERT_NE(made, nullptr);
+  const std::string folder = made;
+  const std::string photo = monocle::ReadFile(MONOCLE_DATA_DIR "/coffee.png");
+  monocle::WriteFileAtomically(folder + "/coffee.png", photo);
+  const auto configure = [&](const std::string& camera, vtkMonocleGeneralizedCylinder* cylinder)
+  {
+    const std::string path = folder + "/scene.monocle.json";
+    monocle::WriteFileAtomically(path,
+      R"({"format": "monocle-scene", "version": 1, "photo": {"path": "coffee.png"}, )" + camera +
+        R"("curves": [{"id": 0, "label": "limb", "points": [[10, 10], [50, 60]]}]})");
+    vtkNew<vtkMonocleSceneReader> reader;
+    reader->SetFileName(path.c_str());
+    return reader->ConfigureGeneralizedCylinder(cylinder);
+  };
+  vtkNew<vtkMonocleGeneralizedCylinder> plain, perspective;
+  ASSERT_TRUE(configure("", plain));
+  EXPECT_EQ(plain->GetCamera(), vtkMonocleGeneralizedCylinder::ORTHOGRAPHIC);
+  ASSERT_TRUE(configure(
+    R"("camera": {"model": "perspective", "focalLength": 700, "principalPoint": [310, 190]}, )",
+    perspective));
+  EXPECT_EQ(perspective->GetCamera(), vtkMonocleGeneralizedCylinder::PERSPECTIVE);
+  EXPECT_EQ(perspective->GetFocalLength(), 700);
+  EXPECT_EQ(perspective->GetPrincipalPoint()[0], 310);
+  EXPECT_EQ(perspective->GetPrincipalPoint()[1], 399 - 190); // the coffee photo is 400 high
 }
