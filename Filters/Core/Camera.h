@@ -18,7 +18,7 @@
  *   centre ((width − 1)/2, (height − 1)/2), as pixel centres are at integers). The ray through
  *   (x, y) starts at the origin with direction ((x − pₓ)/f, (y − p_y)/f, −1), normalised. A
  *   reconstruction is known up to one scale; Monocle's convention
- * (PerspectiveGeneralizedCylinder.h) puts the model at depth about −f, where one model unit is one
+ * (Perspective.h, contract 3) puts the model at depth about −f, where one model unit is one
  * pixel, as under orthography. Focal lengths are in the image frame's units: pixels for spacing 1
  * (a VTK filter multiplies by the spacing).
  *

@@ -47,7 +47,8 @@
  *    distance f from the camera, where one model unit is one pixel (about the orthographic
  *    scale). Tilt is the angle between the axis and the optical axis (−z).
  *    The mesh: rings of RingResolution vertices, circles orthogonal to the axis at each
- *    symmetry line's station with its radius, ImagePositions the vertices projected (texture).
+ *    symmetry line's station with its radius, ImagePositions the vertices projected (texture),
+ *    Normals radial (exact for a cylinder; a tapered part's lean along the axis is left out).
  *    Errors: GeneralizedCylinderError (its messages, as the orthographic path) and
  *    PerspectiveError for an orthographic camera, an ellipse that is not one under the camera
  *    (the cone's eigenvalues not of signature (2, 1)), or an axis seen end on.
