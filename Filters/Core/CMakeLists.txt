@@ -15,6 +15,8 @@ set(monocle_core_sources
   EdgeTracerTrace.cxx
   FileIO.cxx
   GeneralizedCylinder.cxx
+  Camera.cxx
+  Perspective.cxx
   Gltf.cxx
   LargeBuffer.cxx
   NurbsCurve.cxx
@@ -43,6 +45,8 @@ set(monocle_core_headers
   EdgeTracer.h
   FileIO.h
   GeneralizedCylinder.h
+  Camera.h
+  Perspective.h
   Gltf.h
   Labels.h
   LargeBuffer.h
