@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleEdgeTracer.h"
 
+#include "MonocleSerialPieces.h"
+
 #include "EdgeTracer.h"
 
 #include "vtkCellArray.h"
@@ -112,11 +114,17 @@ int vtkMonocleEdgeTracer::FillInputPortInformation(int port, vtkInformation* inf
 
 //------------------------------------------------------------------------------
 int vtkMonocleEdgeTracer::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // An edge may run anywhere in the photo: the whole saliency image, in one piece.
+  // An edge may run anywhere in the photo: the whole saliency image, in one piece. Under a piece
+  // request the tracing runs on piece 0 only (MonocleSerialPieces.h), which asks for all of it;
+  // the other pieces ask for their own piece of the whole extent (what the view shows anyway).
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  if (monocle_vtk::RequestedPiece(outputVector) == 0)
+  {
+    monocle_vtk::RequestEverything(inInfo);
+  }
+  else if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     int whole[6];
     inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
@@ -142,6 +150,10 @@ int vtkMonocleEdgeTracer::RequestData(
   edges->Initialize();
   junctions->Initialize();
   this->NumberOfRefusedSeeds = 0;
+  if (monocle_vtk::RequestedPiece(outputVector) > 0)
+  {
+    return 1; // serial: the edges are traced on piece 0 (MonocleSerialPieces.h)
+  }
   if (!image)
   {
     vtkErrorMacro("No saliency image on input 0.");

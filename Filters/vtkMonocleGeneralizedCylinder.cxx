@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleGeneralizedCylinder.h"
 
+#include "MonocleSerialPieces.h"
+
 #include "GeneralizedCylinder.h"
 #include "Labels.h"
 #include "MonocleNurbsPolyData.h"
@@ -57,12 +59,27 @@ int ValueOf(vtkDataArray* array, vtkIdType cell, int fallback)
 } // namespace
 
 //------------------------------------------------------------------------------
+int vtkMonocleGeneralizedCylinder::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // serial: all the curves (and the whole photo) on piece 0, nothing on the others
+  monocle_vtk::RequestEverythingOnPieceZero(
+    inputVector, this->GetNumberOfInputPorts(), outputVector);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkMonocleGeneralizedCylinder::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkImageData* photo = vtkImageData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (output && monocle_vtk::RequestedPiece(outputVector) > 0)
+  {
+    output->Initialize();
+    return 1; // serial: the cylinders are built on piece 0 (MonocleSerialPieces.h)
+  }
   if (!input || !output)
   {
     vtkErrorMacro("No input curves.");

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleNurbsFit.h"
 
+#include "MonocleSerialPieces.h"
+
 #include "Labels.h"
 #include "MonocleNurbsPolyData.h"
 #include "NurbsCurve.h"
@@ -64,6 +66,16 @@ bool vtkMonocleNurbsFit::WriteJSON(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
+int vtkMonocleNurbsFit::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // serial: all the curves (and the whole photo) on piece 0, nothing on the others
+  monocle_vtk::RequestEverythingOnPieceZero(
+    inputVector, this->GetNumberOfInputPorts(), outputVector);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkMonocleNurbsFit::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -73,6 +85,10 @@ int vtkMonocleNurbsFit::RequestData(
   this->Impl->Curves.clear();
   curvesOut->Initialize();
   polygonsOut->Initialize();
+  if (monocle_vtk::RequestedPiece(outputVector) > 0)
+  {
+    return 1; // serial: the curves are fitted on piece 0 (MonocleSerialPieces.h)
+  }
   if (!input)
   {
     vtkErrorMacro("No input polylines.");

@@ -97,6 +97,7 @@ protected:
   vtkMonocleNurbsFit();
   ~vtkMonocleNurbsFit() override;
 
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Order = 3;

@@ -6,10 +6,14 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkExtentTranslator.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerRequestKey.h" // UPDATE_SPLIT_MODE
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -57,6 +61,31 @@ vtkSmartPointer<vtkFloatArray> NewMap(
   // The maps are written once, in full: huge pages spare most page faults (LargeBuffer.h).
   monocle::AdviseHugePages(a->GetPointer(0), std::size_t(count) * sizeof(float));
   return a;
+}
+
+// The extent RequestData will be asked for. Under a piece request (UpdatePiece(p, n, ghost), how
+// ParaView and pvserver ask) the executive splits UPDATE_EXTENT into piece p, grown by the ghost
+// levels, only just before RequestData (vtkStreamingDemandDrivenPipeline::ExecuteDataStart):
+// the same split here, so the input asked for covers that piece and its margin.
+void PieceExtent(vtkInformation* outInfo, int ext[6])
+{
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
+  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  if (pieces <= 1)
+  {
+    return;
+  }
+  const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+  const int ghost = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  int splitMode = vtkExtentTranslator::BLOCK_MODE;
+  if (outInfo->Has(vtkExtentTranslator::UPDATE_SPLIT_MODE()))
+  {
+    splitMode = outInfo->Get(vtkExtentTranslator::UPDATE_SPLIT_MODE());
+  }
+  int all[6];
+  std::copy(ext, ext + 6, all);
+  vtkNew<vtkExtentTranslator> translator;
+  translator->PieceToExtentThreadSafe(piece, pieces, ghost, all, ext, splitMode, 0);
 }
 } // namespace
 
@@ -132,7 +161,7 @@ int vtkMonocleSaliency::RequestUpdateExtent(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   int whole[6], ext[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
+  PieceExtent(outInfo, ext);
   const monocle::SaliencyParameters p = Parameters(this);
   if (!monocle::IsLocalDetector(p) || ext[0] > ext[1] || ext[2] > ext[3])
   {
@@ -151,6 +180,13 @@ int vtkMonocleSaliency::RequestUpdateExtent(
     ext[5] = whole[5];
   }
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext, 6);
+  // The input is asked by extent alone. The executive copies our piece request upstream, and a
+  // reader that splits its image would then give only its own piece of that extent (no voting
+  // margin, not the whole photo for the hysteresis); a reader that cannot split (ParaView's GDAL
+  // reader) would give nothing on pieces > 0.
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   return 1;
 }
 
@@ -163,6 +199,7 @@ int vtkMonocleSaliency::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   this->NumberOfTokens = 0;
   this->NumberOfNonFinitePixels = 0;
+  this->FlippedRows = 0;
   output->Initialize();
   if (!input)
   {
@@ -246,8 +283,28 @@ int vtkMonocleSaliency::RequestData(
   outExt[4] = outExt[5] = inExt[4];
   if (outExt[1] - outExt[0] + 1 - shrink <= 0 || outExt[3] - outExt[2] + 1 - shrink <= 0)
   {
+    if (outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+    {
+      return 1; // more pieces than pixels to split: this piece is empty, as it should be
+    }
     vtkErrorMacro("The requested extent has no pixel of the input image.");
     return 0;
+  }
+
+  // ParaView's GDAL raster reader: the photo's top row first (y down; see the header).
+  const bool yDown = cells && input->GetFieldData() &&
+    input->GetFieldData()->GetAbstractArray("MAP_PROJECTION") != nullptr;
+  if (yDown)
+  {
+    int whole[6];
+    inputVector[0]->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    if (inExt[2] != whole[2] || inExt[3] != whole[3])
+    {
+      vtkErrorMacro("The input is a y-down raster (ParaView's GDAL reader) and not whole: its rows "
+                    "cannot be flipped into the image frame.");
+      return 0;
+    }
   }
 
   std::vector<float> grey(static_cast<std::size_t>(pixels));
@@ -269,6 +326,16 @@ int vtkMonocleSaliency::RequestData(
   {
     vtkErrorMacro(<< e.what());
     return 0;
+  }
+  if (yDown)
+  {
+    for (int row = 0; row < height / 2; ++row)
+    {
+      std::swap_ranges(grey.begin() + std::ptrdiff_t(row) * width,
+        grey.begin() + std::ptrdiff_t(row + 1) * width,
+        grey.begin() + std::ptrdiff_t(height - 1 - row) * width);
+    }
+    this->FlippedRows = 1;
   }
 
   monocle::PixelRegion region;
@@ -378,5 +445,6 @@ void vtkMonocleSaliency::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "NumberOfNonFinitePixels: " << this->NumberOfNonFinitePixels << "\n";
   os << indent << "ThresholdScale: " << this->ThresholdScale << "\n";
+  os << indent << "FlippedRows: " << this->FlippedRows << "\n";
   os << indent << "WorkspaceSize: " << this->Workspace->GetBytes() << "\n";
 }

@@ -25,11 +25,23 @@
  * exp(−r²/2σ²)·cos^{2n}(angle) with σ = Scale pixels, evaluated either directly or with FFTs
  * (VotingMethod); both give the same field to float rounding and Automatic picks the faster.
  *
- * Streaming: the filter answers update-extent requests for a piece with the piece grown by the
- * voting radius plus the detector's support (GetInputMargin()), so vtkImageDataStreamer or
+ * Streaming and MPI: the filter answers update-extent requests for a piece with the piece grown
+ * by the voting radius plus the detector's support (GetInputMargin()), so vtkImageDataStreamer or
  * ParaView's parallel pieces give the same field as one whole-image pass. Canny's hysteresis is
  * global: when LowThreshold < HighThreshold the filter asks for the whole input image (the voting,
- * the expensive part, is still done only for the requested piece).
+ * the expensive part, is still done only for the requested piece). Piece requests
+ * (UpdatePiece(p, n, ghost), how ParaView and pvserver on n ranks ask) are answered the same way:
+ * the input is asked for that extent as piece 0 of 1, so a reader that splits its image by pieces
+ * still gives the margin, and one that cannot split (ParaView's GDAL reader) gives the photo on
+ * every rank; the output is piece p (with its ghost levels) of the whole-image field.
+ *
+ * Photo frame: the field is in VTK's image frame, y up (the PNG/JPEG readers': row 0 is the
+ * photo's bottom row; a scene file's y-down point (x, y) is (x, H − 1 − y) here). ParaView's GDAL
+ * raster reader (File › Open of a PNG or JPEG) gives the top row first, y down; its output — cell
+ * data with the field array MAP_PROJECTION that reader always adds — is recognised and its rows
+ * are flipped, so the field, seeds, edges and models are the same whichever reader opened the
+ * photo (GetFlippedRows() tells). Such an input must be whole (that reader always gives all of
+ * it).
  *
  * Threads: NumberOfThreads std::threads (0 = all cores) in both VTK builds; the result is
  * bit-identical for any thread count. Progress is reported during voting and AbortExecute is
@@ -172,6 +184,9 @@ public:
   vtkGetMacro(NumberOfNonFinitePixels, vtkIdType);
   /// The factor the Canny thresholds were multiplied by (1 unless the photo's contrast is low).
   vtkGetMacro(ThresholdScale, double);
+  /// 1 when the input was recognised as a y-down raster (ParaView's GDAL reader, see the class
+  /// documentation) and its rows were flipped into VTK's image frame.
+  vtkGetMacro(FlippedRows, vtkTypeBool);
   ///@}
 
 protected:
@@ -196,6 +211,7 @@ protected:
   int VotingMethodUsed = DIRECT;
   vtkIdType NumberOfNonFinitePixels = 0;
   double ThresholdScale = 1.0;
+  vtkTypeBool FlippedRows = 0;
 
 private:
   monocle::SaliencyWorkspace* Workspace;

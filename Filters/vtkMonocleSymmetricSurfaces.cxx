@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleSymmetricSurfaces.h"
 
+#include "MonocleSerialPieces.h"
+
 #include "Labels.h"
 #include "MonocleNurbsPolyData.h"
 #include "SymmetricSurfaces.h"
@@ -148,6 +150,16 @@ vtkSmartPointer<vtkIntArray> NamedIntArray(const char* name, int components = 1)
 } // namespace
 
 //------------------------------------------------------------------------------
+int vtkMonocleSymmetricSurfaces::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // serial: all the curves (and the whole photo) on piece 0, nothing on the others
+  monocle_vtk::RequestEverythingOnPieceZero(
+    inputVector, this->GetNumberOfInputPorts(), outputVector);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkMonocleSymmetricSurfaces::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -157,6 +169,10 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   vtkPolyData* edgesOut = vtkPolyData::GetData(outputVector, 1);
   output->Initialize();
   edgesOut->Initialize();
+  if (monocle_vtk::RequestedPiece(outputVector) > 0)
+  {
+    return 1; // serial: the surfaces are built on piece 0 (MonocleSerialPieces.h)
+  }
   if (!input)
   {
     vtkErrorMacro("No input curves.");

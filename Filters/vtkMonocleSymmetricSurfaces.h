@@ -143,6 +143,7 @@ protected:
   ~vtkMonocleSymmetricSurfaces() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double SymmetryDirection[2] = { 1, 0 };

@@ -1,7 +1,7 @@
 # Tests of the VTK filters (system VTK build; no X server needed).
 add_executable(MonocleFilterTests TestSaliencyFilter.cxx TestEdgeTracerFilter.cxx
   TestNurbsFitFilter.cxx TestGeneralizedCylinderFilter.cxx TestSceneFilters.cxx
-  TestSymmetricSurfacesFilter.cxx TestBadInputMatrix.cxx)
+  TestSymmetricSurfacesFilter.cxx TestBadInputMatrix.cxx TestPieceRequests.cxx)
 target_link_libraries(MonocleFilterTests PRIVATE
   Monocle::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::IOImage VTK::ImagingCore VTK::ImagingColor VTK::TestingRendering GTest::gtest_main)
