@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake git ca-certificates
   libvtk9-dev python3-vtk9 python3-numpy
-  paraview paraview-dev
+  paraview paraview-dev openmpi-bin
   libopencv-dev libeigen3-dev libcgal-dev nlohmann-json3-dev python3-pythran
   libgtest-dev libbenchmark-dev
   libocct-modeling-algorithms-dev libocct-foundation-dev libocct-modeling-data-dev

@@ -497,6 +497,46 @@
         <ShowInMenu category="Monocle"/>
       </Hints>
     </SourceProxy>
+    <!-- Photos in the scene frame. ParaView also opens PNG/JPEG with its GDAL raster reader,
+         whose rows run top first (y down): the photo then shows upside down, though Saliency
+         recognises that reader's output and flips it (vtkMonocleSaliency.h). These readers are
+         VTK's PNG/JPEG readers under a name that says which one to pick in File > Open. -->
+    <SourceProxy name="MonoclePNGPhotoReader" class="vtkPNGReader" label="Monocle Photo (PNG)">
+      <Documentation short_help="Read a PNG photo the right way up for Monocle (y up, one point per pixel)."
+        long_help="Reads a PNG photo in the frame of the Monocle filters and scene files.">
+        VTK's PNG reader: one point per pixel, the photo's bottom row at y = 0, the frame of the
+        Monocle filters and of scene files (a scene's y-down point (x, y) is (x, H - 1 - y)).
+        Pick it in File > Open rather than the GDAL reader, whose photo shows upside down.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The .png photo.</Documentation>
+        <Hints>
+          <FileChooser extensions="png" file_description="PNG photo"/>
+        </Hints>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="png" file_description="Monocle Photo, right way up (PNG)"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="MonocleJPEGPhotoReader" class="vtkJPEGReader" label="Monocle Photo (JPEG)">
+      <Documentation short_help="Read a JPEG photo the right way up for Monocle (y up, one point per pixel)."
+        long_help="Reads a JPEG photo in the frame of the Monocle filters and scene files.">
+        VTK's JPEG reader: one point per pixel, the photo's bottom row at y = 0, the frame of the
+        Monocle filters and of scene files (a scene's y-down point (x, y) is (x, H - 1 - y)).
+        Pick it in File > Open rather than the GDAL reader, whose photo shows upside down.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The .jpg or .jpeg photo.</Documentation>
+        <Hints>
+          <FileChooser extensions="jpg jpeg" file_description="JPEG photo"/>
+        </Hints>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="jpg jpeg" file_description="Monocle Photo, right way up (JPEG)"/>
+      </Hints>
+    </SourceProxy>
     <!-- NURBS curves from free-form OBJ or JSON -->
     <SourceProxy name="MonocleNurbsReader" class="vtkMonocleNurbsReader" label="Monocle NURBS Reader">
       <Documentation short_help="Read NURBS curves (free-form OBJ or Monocle JSON)."
@@ -508,7 +548,7 @@
         <FileListDomain name="files"/>
         <Documentation>The .obj or .json file.</Documentation>
         <Hints>
-          <FileChooser extensions="obj json" file_description="NURBS curves"/>
+          <FileChooser extensions="nurbs obj json" file_description="NURBS curves"/>
         </Hints>
       </StringVectorProperty>
       <IntVectorProperty name="SamplesPerSpan" command="SetSamplesPerSpan" number_of_elements="1" default_values="10">
@@ -518,6 +558,7 @@
       <OutputPort name="Curves" index="0"/>
       <OutputPort name="ControlPolygons" index="1"/>
       <Hints>
+        <ReaderFactory extensions="nurbs" file_description="Monocle NURBS curves"/>
         <ShowInMenu category="Monocle"/>
       </Hints>
     </SourceProxy>
@@ -525,9 +566,11 @@
   <ProxyGroup name="writers">
     <!-- NURBS curves to free-form OBJ or JSON -->
     <WriterProxy name="MonocleNurbsWriter" class="vtkMonocleNurbsWriter" label="Monocle NURBS curves">
-      <Documentation short_help="Write the NURBS curves of NURBS Fit as free-form OBJ or JSON.">
+      <Documentation short_help="Write the NURBS curves of NURBS Fit as free-form OBJ (.nurbs) or JSON.">
         Writes the exact curves (not their samples) described by the arrays of NURBS Fit's
-        Curves output: a .json name gives Monocle's JSON, any other free-form OBJ.
+        Curves output: a .json name gives Monocle's JSON, a .nurbs name free-form OBJ (save as
+        .nurbs and rename to .obj if another program wants that extension; .obj itself is left
+        to ParaView's OBJ writer, for any polydata).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type">
@@ -541,7 +584,11 @@
       <Hints>
         <Property name="Input" show="0"/>
         <Property name="FileName" show="0"/>
-        <WriterFactory extensions="obj json" file_description="Monocle NURBS curves"/>
+        <!-- Not "obj": ParaView picks the first writer (by proxy name) whose extension and
+             input domain match, and a domain cannot ask for named arrays, so an "obj" here took
+             Save Data as .obj of every polydata away from ParaView's OBJ writer. A .nurbs file
+             is free-form OBJ (the writer writes OBJ for any name but .json). -->
+        <WriterFactory extensions="nurbs json" file_description="Monocle NURBS curves"/>
       </Hints>
     </WriterProxy>
   </ProxyGroup>

@@ -39,6 +39,42 @@ add_test(NAME Plugin.Remote.pvserver
   COMMAND "${monocle_pvpython}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginRemote.py" "${monocle_pvserver}"
           "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/blox.monocle.json")
+# The launchers of Utilities/pvpython.sh and pvbatch.sh (ParaView's Python on Debian 12): the SDK
+# they run is the one this build uses.
+get_filename_component(monocle_pvsdk "${ParaView_PREFIX_PATH}" DIRECTORY)
+set(monocle_launcher_env "MONOCLE_PARAVIEW_SDK=${monocle_pvsdk}")
+add_test(NAME Plugin.PhotoFrame.pvbatch.sh
+  COMMAND bash "${PROJECT_SOURCE_DIR}/Utilities/pvbatch.sh" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginPhotoFrame.py"
+          "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png" "${monocle_pvsdk}")
+add_test(NAME Plugin.ObjWriter.pvbatch
+  COMMAND "${monocle_pvbatch}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginObjWriter.py"
+          "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.monocle.json"
+          "${MONOCLE_DATA_DIR}/coffee.png" "${CMAKE_CURRENT_BINARY_DIR}/Output")
+# the GUI's Python Shell, through Utilities/paraview.sh
+set(monocle_gui_out "${CMAKE_CURRENT_BINARY_DIR}/Output/gui-python.txt")
+add_test(NAME Plugin.GuiPython.paraview.sh
+  COMMAND sh -c "rm -f \"$2\" && bash \"$0\" --script=\"$1\" --exit && grep -q \"/paraview/__init__.py Saliency\" \"$2\" && cat \"$2\""
+          "${PROJECT_SOURCE_DIR}/Utilities/paraview.sh"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginGuiPython.py" "${monocle_gui_out}")
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Output")
+set_tests_properties(Plugin.GuiPython.paraview.sh PROPERTIES LABELS "plugin" TIMEOUT 300
+  ENVIRONMENT "${monocle_launcher_env};MONOCLE_GUI_PLUGIN=$<TARGET_FILE:Monocle>;MONOCLE_GUI_OUT=${monocle_gui_out}")
+# 1, 2 and 4 MPI ranks (mpirun from openmpi-bin, Utilities/setup-debian.sh), through the launcher
+find_program(MONOCLE_MPIEXEC NAMES mpirun mpiexec)
+if (NOT MONOCLE_MPIEXEC)
+  message(FATAL_ERROR "mpirun not found: install openmpi-bin (Utilities/setup-debian.sh)")
+endif ()
+add_test(NAME Plugin.Parallel.mpirun
+  COMMAND bash "${PROJECT_SOURCE_DIR}/Utilities/pvpython.sh" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginParallel.py" "${MONOCLE_MPIEXEC}"
+          "${monocle_pvserver}" "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png"
+          "${MONOCLE_DATA_DIR}/coffee.monocle.json")
+set_tests_properties(Plugin.PhotoFrame.pvbatch.sh Plugin.ObjWriter.pvbatch Plugin.Parallel.mpirun
+  PROPERTIES LABELS "plugin" ENVIRONMENT "${monocle_launcher_env}")
+set_tests_properties(Plugin.PhotoFrame.pvbatch.sh Plugin.ObjWriter.pvbatch PROPERTIES TIMEOUT 300)
+set_tests_properties(Plugin.Parallel.mpirun PROPERTIES TIMEOUT 1200 RUN_SERIAL ON)
 # The scripts assert; ctest uses their exit code (no PASS_REGULAR_EXPRESSION, which would
 # ignore it).
 set_tests_properties(Plugin.Saliency.pvbatch Plugin.EdgeTracer.pvbatch Plugin.NurbsFit.pvbatch

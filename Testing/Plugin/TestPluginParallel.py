@@ -1,0 +1,255 @@
+"""pvpython test: the plug-in on `mpirun -np N pvserver` for N = 1, 2 and 4 gives the same results.
+
+Saliency of coffee.png opened with the PNG reader (point data, split by ranks) and with the GDAL
+reader (cell data, cannot be split), each rank's piece fetched on its own: within 1e-5 of the
+field's maximum of the 1-rank field. Edge Tracer, NURBS Fit, Generalized Cylinder, Symmetric
+Surfaces and Monocle Scene Model (serial filters: they run on rank 0 with all the data, empty on
+the other ranks, ParaView's convention): the same points, bit for bit, and nothing on rank 1.
+
+usage: pvpython TestPluginParallel.py MPIEXEC PVSERVER PLUGIN.so PHOTO.png SCENE.json
+"""
+import math
+import os
+import socket
+import subprocess
+import sys
+import time
+
+from paraview import servermanager as sm
+from paraview.simple import (Connect, Delete, Disconnect, GetSources, LoadPlugin, OpenDataFile,
+                             PNGSeriesReader, ProgrammableSource)
+
+mpiexec, pvserver, plugin, photo, scene = sys.argv[1:6]
+SEEDS = [300, 16, 290, 381, 80, 169, 478, 169]  # README's clicks on the coffee photo
+# not JunctionSaliency: a ratio λ1λ2/(λ1+λ2)² that float rounding moves anywhere in [0, 1/4]
+# where both eigenvalues are near 0
+MAPS = ("Lambda1", "Lambda2", "CurveSaliency")
+
+CYLINDER_SCRIPT = """
+import math
+from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+out = self.GetPolyDataOutput()
+points, lines = vtkPoints(), vtkCellArray()
+label, part = vtkIntArray(), vtkIntArray()
+label.SetName("Label")
+part.SetName("PartId")
+def cylinder(pid, x0, y0, e, L, r):
+    for side in (1, -1):
+        lines.InsertNextCell(201)
+        for i in range(201):
+            lines.InsertCellPoint(points.InsertNextPoint(
+                x0 + i / 200 * L * math.cos(e), y0 + side * r, 0))
+        label.InsertNextValue(1)
+        part.InsertNextValue(pid)
+    lines.InsertNextCell(181)
+    for k in range(181):
+        phi = 2 * math.pi * (k % 180) / 180
+        lines.InsertCellPoint(points.InsertNextPoint(
+            x0 + L * math.cos(e) - r * math.sin(phi) * math.sin(e), y0 + r * math.cos(phi), 0))
+    label.InsertNextValue(2)
+    part.InsertNextValue(pid)
+cylinder(0, 50.0, 100.0, math.radians(30), 100.0, 10.0)
+cylinder(1, 52.0 + 100 * math.cos(math.radians(30)), 100.0, math.radians(45), 60.0, 5.0)
+out.SetPoints(points)
+out.SetLines(lines)
+out.GetCellData().AddArray(label)
+out.GetCellData().AddArray(part)
+"""
+
+HOUSE_SCRIPT = """
+import math
+from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+out = self.GetPolyDataOutput()
+yaw, pitch = math.radians(35), math.radians(40)
+def camera(X, Y, Z):
+    x = math.cos(yaw) * X + math.sin(yaw) * Z
+    z1 = -math.sin(yaw) * X + math.cos(yaw) * Z
+    y = math.cos(pitch) * Y - math.sin(pitch) * z1
+    return (x + 150, y + 100)
+profile = [(0, 0), (40, 0), (60, 40), (40, 80), (0, 80)]
+R = [camera(30, *p) for p in profile]
+L = [camera(-30, *p) for p in profile]
+hidden = (L[0][0] + 0.6 * (L[1][0] - L[0][0]), L[0][1] + 0.6 * (L[1][1] - L[0][1]))
+segments = [(R[k], R[(k + 1) % 5]) for k in range(5)] + [
+    (hidden, L[1]), (L[1], L[2]), (L[2], L[3]), (R[1], L[1]), (R[2], L[2])]
+points, lines, label = vtkPoints(), vtkCellArray(), vtkIntArray()
+label.SetName("Label")
+for a, b in segments:
+    lines.InsertNextCell(21)
+    for i in range(21):
+        lines.InsertCellPoint(points.InsertNextPoint(
+            a[0] + (b[0] - a[0]) * i / 20, a[1] + (b[1] - a[1]) * i / 20, 0))
+    label.InsertNextValue(4)
+out.SetPoints(points)
+out.SetLines(lines)
+out.GetCellData().AddArray(label)
+"""
+
+
+def start_server(ranks):
+    with socket.socket() as s:  # a free port on loopback
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    command = [mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), pvserver,
+               "--force-offscreen-rendering", "--server-port=%d" % port]
+    # pvpython is an MPI singleton itself: its Open MPI variables would make mpirun fail
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_", "HYDRA_", "PMI_"))}
+    server = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                              text=True, env=env)
+    deadline = time.time() + 120
+    output = []
+    while time.time() < deadline:
+        line = server.stdout.readline()
+        output.append(line)
+        if "Accepting connection" in line or not line and server.poll() is not None:
+            break
+    assert server.poll() is None, "mpirun -np %d pvserver did not start:\n%s" % (
+        ranks, "".join(output))
+    return server, port
+
+
+def stop_server(server):
+    server.terminate()
+    try:
+        server.wait(timeout=30)
+    except subprocess.TimeoutExpired:
+        server.kill()
+        server.wait()
+
+
+def image_field(proxy, ranks):
+    """The whole field assembled from each rank's piece: {name: {(i, j): value}}, the pieces'
+    extents, and the grid's kind (points or cells)."""
+    field = {name: {} for name in MAPS}
+    extents = []
+    for rank in range(ranks):
+        piece = sm.Fetch(proxy, rank) if ranks > 1 else sm.Fetch(proxy)
+        ext = piece.GetExtent()
+        extents.append(ext)
+        cells = piece.GetCellData().GetArray("CurveSaliency") is not None
+        data = piece.GetCellData() if cells else piece.GetPointData()
+        shrink = 1 if cells else 0
+        width = ext[1] - ext[0] + 1 - shrink
+        for name in MAPS:
+            array = data.GetArray(name)
+            assert array is not None, (rank, name, ext)
+            target = field[name]
+            for k in range(array.GetNumberOfTuples()):
+                target[(ext[0] + k % width, ext[2] + k // width)] = array.GetValue(k)
+    return field, extents
+
+
+def points_of(data):
+    p = data.GetPoints()
+    return [] if p is None else [p.GetPoint(i) for i in range(p.GetNumberOfPoints())]
+
+
+def polydata(proxy, ranks, port=0):
+    """All the points (gathered from every rank) and, on N > 1 ranks, rank 1's point count."""
+    whole = sm.Fetch(proxy, idx=port)
+    others = sm.Fetch(proxy, 1, idx=port).GetNumberOfPoints() if ranks > 1 else 0
+    return points_of(whole), others
+
+
+def run(ranks):
+    server, port = start_server(ranks)
+    try:
+        connection = Connect("localhost", port)
+        assert connection is not None and sm.ActiveConnection.IsRemote()
+        pieces = sm.ActiveConnection.GetNumberOfDataPartitions()
+        assert pieces == ranks, (pieces, ranks)
+        LoadPlugin(plugin, remote=True, ns=globals())
+        results = {}
+        png = PNGSeriesReader(FileNames=[photo])
+        gdal = OpenDataFile(photo)
+        assert gdal.GetXMLName() == "GDALRasterReader", gdal.GetXMLName()
+        for name, reader in (("png", png), ("gdal", gdal)):
+            saliency = Saliency(Input=reader)  # noqa: F821 (defined by LoadPlugin)
+            if name == "png":
+                saliency.PhotoArray = ["POINTS", "PNGImage"]
+            saliency.UpdatePipeline()
+            results["saliency " + name] = image_field(saliency, ranks)
+        saliency = Saliency(Input=png)  # noqa: F821
+        saliency.PhotoArray = ["POINTS", "PNGImage"]
+        tracer = EdgeTracer(Input=saliency)  # noqa: F821
+        tracer.SeedPoints = SEEDS
+        tracer.UpdatePipeline()
+        results["Edge Tracer"] = polydata(tracer, ranks)
+        fit = NURBSFit(Input=tracer)  # noqa: F821
+        fit.Tolerance = 0.5
+        fit.UpdatePipeline()
+        results["NURBS Fit"] = polydata(fit, ranks)
+        curves = ProgrammableSource()
+        curves.OutputDataSetType = "vtkPolyData"
+        curves.Script = CYLINDER_SCRIPT
+        cfit = NURBSFit(Input=curves)  # noqa: F821
+        cfit.Tolerance = 0.05
+        cylinder = GeneralizedCylinder(Input=cfit, Photo=png)  # noqa: F821
+        cylinder.RingResolution = 24
+        cylinder.Attachments = [1, 0]
+        cylinder.UpdatePipeline()
+        results["Generalized Cylinder"] = polydata(cylinder, ranks)
+        house = ProgrammableSource()
+        house.OutputDataSetType = "vtkPolyData"
+        house.Script = HOUSE_SCRIPT
+        hfit = NURBSFit(Input=house)  # noqa: F821
+        hfit.Tolerance = 0.01
+        symmetric = SymmetricSurfaces(Input=hfit)  # noqa: F821
+        symmetric.SymmetricPairs = [0, 5, 1, 6, 2, 7]
+        symmetric.SurfaceCurves = [0, 0, 0, 1, 0, 2, 0, 3, 0, 4, 1, 1, 1, 8, 1, 6, 1, 9]
+        symmetric.PlaneAngle = 45
+        symmetric.UpdatePipeline()
+        results["Symmetric Surfaces"] = polydata(symmetric, ranks)
+        model = MonocleSceneModel(FileName=scene)  # noqa: F821
+        model.UpdatePipeline()
+        results["Scene Model"] = polydata(model, ranks)
+        for proxy in list(GetSources().values()):
+            Delete(proxy)
+        Disconnect()
+        return results
+    finally:
+        stop_server(server)
+
+
+reference = run(1)
+for name in ("Edge Tracer", "NURBS Fit", "Generalized Cylinder", "Symmetric Surfaces",
+             "Scene Model"):
+    assert len(reference[name][0]) > 0, name
+print("1 rank: %d traced points, %d model points" % (len(reference["Edge Tracer"][0]),
+                                                     len(reference["Scene Model"][0])))
+failures = []
+for ranks in (2, 4):
+    results = run(ranks)
+    for name in ("saliency png", "saliency gdal"):
+        whole, _ = reference[name]
+        field, extents = results[name]
+        top = max(abs(v) for v in whole["Lambda1"].values())
+        worst = 0.0
+        for m in MAPS:
+            if set(field[m]) != set(whole[m]):
+                failures.append("%s, %d ranks: %s covers %d pixels, not %d (pieces %s)" % (
+                    name, ranks, m, len(field[m]), len(whole[m]), extents))
+                worst = math.inf
+                break
+            worst = max(worst, max(abs(field[m][k] - v) for k, v in whole[m].items()))
+        print("%s, %d ranks: pieces %s, max |difference| %.3g (field max %.3g)" % (
+            name, ranks, extents, worst, top))
+        if not worst <= 1e-5 * top:
+            failures.append("%s, %d ranks: max difference %g > 1e-5 x %g" % (
+                name, ranks, worst, top))
+    for name in ("Edge Tracer", "NURBS Fit", "Generalized Cylinder", "Symmetric Surfaces",
+                 "Scene Model"):
+        points, on_rank_1 = results[name]
+        same = points == reference[name][0]
+        print("%s, %d ranks: %d points (1 rank: %d), identical: %s, on rank 1: %d" % (
+            name, ranks, len(points), len(reference[name][0]), same, on_rank_1))
+        if not same:
+            failures.append("%s, %d ranks: not the 1-rank result" % (name, ranks))
+        if on_rank_1:
+            failures.append("%s, %d ranks: %d points on rank 1 (serial: rank 0 only)" % (
+                name, ranks, on_rank_1))
+assert not failures, "\n".join(failures)
+print("1, 2 and 4 ranks agree")
