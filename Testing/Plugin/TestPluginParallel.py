@@ -154,6 +154,10 @@ def polydata(proxy, ranks, port=0):
     return points_of(whole), others
 
 
+def log(*args):
+    print(*args, flush=True)
+
+
 def run(ranks):
     server, port = start_server(ranks)
     try:
@@ -168,20 +172,23 @@ def run(ranks):
         assert gdal.GetXMLName() == "GDALRasterReader", gdal.GetXMLName()
         for name, reader in (("png", png), ("gdal", gdal)):
             saliency = Saliency(Input=reader)  # noqa: F821 (defined by LoadPlugin)
-            if name == "png":
-                saliency.PhotoArray = ["POINTS", "PNGImage"]
+            # explicit: a new filter's default array may come from the active source's output
+            saliency.PhotoArray = ["POINTS", "PNGImage"] if name == "png" else ["CELLS", "Elevation"]
             saliency.UpdatePipeline()
             results["saliency " + name] = image_field(saliency, ranks)
+            log("%d ranks: saliency of the %s reader fetched" % (ranks, name))
         saliency = Saliency(Input=png)  # noqa: F821
         saliency.PhotoArray = ["POINTS", "PNGImage"]
         tracer = EdgeTracer(Input=saliency)  # noqa: F821
         tracer.SeedPoints = SEEDS
         tracer.UpdatePipeline()
         results["Edge Tracer"] = polydata(tracer, ranks)
+        log("%d ranks: Edge Tracer fetched" % ranks)
         fit = NURBSFit(Input=tracer)  # noqa: F821
         fit.Tolerance = 0.5
         fit.UpdatePipeline()
         results["NURBS Fit"] = polydata(fit, ranks)
+        log("%d ranks: NURBS Fit fetched" % ranks)
         curves = ProgrammableSource()
         curves.OutputDataSetType = "vtkPolyData"
         curves.Script = CYLINDER_SCRIPT
@@ -192,6 +199,7 @@ def run(ranks):
         cylinder.Attachments = [1, 0]
         cylinder.UpdatePipeline()
         results["Generalized Cylinder"] = polydata(cylinder, ranks)
+        log("%d ranks: Generalized Cylinder fetched" % ranks)
         house = ProgrammableSource()
         house.OutputDataSetType = "vtkPolyData"
         house.Script = HOUSE_SCRIPT
@@ -203,9 +211,11 @@ def run(ranks):
         symmetric.PlaneAngle = 45
         symmetric.UpdatePipeline()
         results["Symmetric Surfaces"] = polydata(symmetric, ranks)
+        log("%d ranks: Symmetric Surfaces fetched" % ranks)
         model = MonocleSceneModel(FileName=scene)  # noqa: F821
         model.UpdatePipeline()
         results["Scene Model"] = polydata(model, ranks)
+        log("%d ranks: Scene Model fetched" % ranks)
         for proxy in list(GetSources().values()):
             Delete(proxy)
         Disconnect()
