@@ -30,6 +30,12 @@ add_test(NAME Plugin.SceneModel.pvbatch
           "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSceneModel.py"
           "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.monocle.json"
           "${MONOCLE_BASELINE_DIR}/ParaView-coffee.png" "${CMAKE_CURRENT_BINARY_DIR}/ParaView-coffee.png")
+add_test(NAME Plugin.SceneModel.ChangedSceneMustFail.pvbatch
+  COMMAND "${monocle_pvbatch}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSceneModel.py"
+          "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.monocle.json"
+          "${MONOCLE_BASELINE_DIR}/ParaView-coffee.png"
+          "${CMAKE_CURRENT_BINARY_DIR}/ParaView-coffee-changed.png" --changed-scene)
 set(monocle_pvpython "${ParaView_PREFIX_PATH}/bin/pvpython")
 set(monocle_pvserver "${ParaView_PREFIX_PATH}/bin/pvserver")
 if (NOT EXISTS "${monocle_pvserver}")
@@ -79,6 +85,7 @@ set_tests_properties(Plugin.Parallel.mpirun PROPERTIES TIMEOUT 1200 RUN_SERIAL O
 # ignore it).
 set_tests_properties(Plugin.Saliency.pvbatch Plugin.EdgeTracer.pvbatch Plugin.NurbsFit.pvbatch
   Plugin.GeneralizedCylinder.pvbatch Plugin.SymmetricSurfaces.pvbatch Plugin.SceneModel.pvbatch
+  Plugin.SceneModel.ChangedSceneMustFail.pvbatch
   Plugin.Remote.pvserver
   PROPERTIES
   TIMEOUT 300 LABELS "plugin"
