@@ -134,20 +134,17 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
     limb1, limb2, std::vector<NurbsCurve>{ crossSection }, parameters);
 }
 
-GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
-  const NurbsCurve& limb2, const std::vector<NurbsCurve>& crossSections,
-  const GeneralizedCylinderParameters& parameters)
+SymmetryAxis LimbSymmetryAxis(const NurbsCurve& limb1, const NurbsCurve& limb2,
+  std::size_t crossSections, const GeneralizedCylinderParameters& parameters)
 {
   if (parameters.RingResolution < 3 || parameters.Samples < 8)
   {
     throw GeneralizedCylinderError("RingResolution must be at least 3 and Samples at least 8");
   }
-  if (crossSections.empty() || crossSections.size() > 2)
+  if (crossSections == 0 || crossSections > 2)
   {
     throw GeneralizedCylinderError("a part needs one or two cross-sections");
   }
-  GeneralizedCylinderPart part;
-  // 1. the projected axis and the sweep function from the limbs' symmetry lines (§4.1.1)
   SymmetryAxis symmetry;
   try
   {
@@ -165,6 +162,16 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
                                    "the limb edges too short, or not facing each other? add "
                                    "clicks along them)");
   }
+  return symmetry;
+}
+
+GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
+  const NurbsCurve& limb2, const std::vector<NurbsCurve>& crossSections,
+  const GeneralizedCylinderParameters& parameters)
+{
+  GeneralizedCylinderPart part;
+  // 1. the projected axis and the sweep function from the limbs' symmetry lines (§4.1.1)
+  const SymmetryAxis symmetry = LimbSymmetryAxis(limb1, limb2, crossSections.size(), parameters);
   // 2. the cross-sections' ellipses, each at the axis end nearest its centre
   std::vector<FittedSection> sections;
   for (const NurbsCurve& c : crossSections)

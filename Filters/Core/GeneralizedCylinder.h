@@ -66,6 +66,7 @@
 #define monocle_GeneralizedCylinder_h
 
 #include "NurbsCurve.h"
+#include "SmoothLocalSymmetry.h"
 
 #include <array>
 #include <stdexcept>
@@ -116,6 +117,12 @@ struct GeneralizedCylinderPart
   std::vector<std::array<double, 3>> Normals;        ///< unit, outward, one per vertex
   int Rings = 0;
 };
+
+/// §4.1.1's first step, the same under every camera: checks the parameters (RingResolution ≥ 3,
+/// Samples ≥ 8) and the number of cross-sections (one or two), and gives the limbs' smooth local
+/// symmetry (at least two symmetry lines). Throws GeneralizedCylinderError saying what is missing.
+SymmetryAxis LimbSymmetryAxis(const NurbsCurve& limb1, const NurbsCurve& limb2,
+  std::size_t crossSections, const GeneralizedCylinderParameters& parameters);
 
 /// §4.1.2 for one part. Throws GeneralizedCylinderError.
 GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,

@@ -415,31 +415,10 @@ PerspectiveGeneralizedCylinder ReconstructPerspectiveGeneralizedCylinder(const N
   {
     throw PerspectiveError("the perspective reconstruction needs a perspective camera");
   }
-  if (parameters.RingResolution < 3 || parameters.Samples < 8)
-  {
-    throw GeneralizedCylinderError("RingResolution must be at least 3 and Samples at least 8");
-  }
-  if (crossSections.empty() || crossSections.size() > 2)
-  {
-    throw GeneralizedCylinderError("a part needs one or two cross-sections");
-  }
   const double f = camera.FocalLength;
   const std::array<double, 2> p = camera.PrincipalPoint;
-  SymmetryAxis symmetry;
-  try
-  {
-    SymmetryParameters sp;
-    sp.Samples = parameters.Samples;
-    symmetry = ComputeSmoothLocalSymmetry(limb1, limb2, sp);
-  }
-  catch (const SymmetryError& e)
-  {
-    throw GeneralizedCylinderError(std::string("no symmetry between the limbs: ") + e.what());
-  }
-  if (symmetry.Lines.size() < 2)
-  {
-    throw GeneralizedCylinderError("the limbs have fewer than two symmetry lines");
-  }
+  // §4.1.1's symmetry of the limbs, as under orthography (the image curves are the same)
+  const SymmetryAxis symmetry = LimbSymmetryAxis(limb1, limb2, crossSections.size(), parameters);
   std::vector<ImageEllipse> ellipses;
   std::vector<double> coverages;
   for (const NurbsCurve& c : crossSections)

@@ -4,6 +4,7 @@
 // file's `camera` key (round trip, defaults, refusals).
 #include "Camera.h"
 #include "Scene.h"
+#include "SceneErrors.h"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,8 @@
 
 namespace
 {
+using monocle::testing::SceneErrorOf;
+
 const char* Minimal = R"({"format": "monocle-scene", "version": 1,
   "photo": {"path": "p.png", "width": 600, "height": 400},
   "curves": [{"id": 0, "label": "limb", "seed": [10, 20]}]})";
@@ -20,19 +23,6 @@ std::string WithCamera(const std::string& camera)
 {
   std::string s = Minimal;
   return s.insert(s.find(R"("curves")"), R"("camera": )" + camera + ", ");
-}
-
-std::string ErrorOf(const std::string& text)
-{
-  try
-  {
-    monocle::ParseScene(text);
-  }
-  catch (const monocle::SceneError& e)
-  {
-    return e.what();
-  }
-  return "(accepted)";
 }
 
 /// A JPEG's first bytes with one APP1 Exif segment holding FocalLengthIn35mmFilm = mm.
@@ -232,7 +222,7 @@ TEST(Camera, SceneKeyRefusesBadValues)
   };
   for (const auto& c : cases)
   {
-    const std::string message = ErrorOf(WithCamera(c.Camera));
+    const std::string message = SceneErrorOf(WithCamera(c.Camera));
     EXPECT_EQ(message.rfind(c.Message, 0), 0u) << c.Camera << " gave: " << message;
   }
 }

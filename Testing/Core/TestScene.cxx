@@ -5,6 +5,7 @@
 #include "FileIO.h"
 #include "Parameters.h"
 #include "Scene.h"
+#include "SceneErrors.h"
 
 #include <gtest/gtest.h>
 
@@ -26,6 +27,8 @@
 
 namespace
 {
+using monocle::testing::SceneErrorOf;
+
 std::string TemporaryDirectory()
 {
   char pattern[] = "/tmp/monocle-scene-XXXXXX";
@@ -115,18 +118,6 @@ std::string Edited(const std::string& from, const std::string& to)
   return at == std::string::npos ? s : s.replace(at, from.size(), to);
 }
 
-std::string ErrorOf(const std::string& text)
-{
-  try
-  {
-    monocle::ParseScene(text);
-  }
-  catch (const monocle::SceneError& e)
-  {
-    return e.what();
-  }
-  return "(accepted)";
-}
 } // namespace
 
 TEST(FileIO, Sha256KnownAnswers)
@@ -240,7 +231,7 @@ TEST(Scene, CurveOfSeveralClicks)
   // further clicks without a first one are not a curve: the text does not parse
   monocle::Scene headless = built;
   headless.Curves[0].Seed.reset();
-  EXPECT_NE(ErrorOf(monocle::WriteScene(headless)).find("curves[0].seeds[0]: expected [x, y]"),
+  EXPECT_NE(SceneErrorOf(monocle::WriteScene(headless)).find("curves[0].seeds[0]: expected [x, y]"),
     std::string::npos);
 }
 
@@ -450,7 +441,7 @@ TEST(Scene, MalformedScenesNameTheirField)
   EXPECT_GE(cases.size(), 58u); // docs/RELIABILITY.md counts 58
   for (const Case& c : cases)
   {
-    const std::string message = ErrorOf(c.Text);
+    const std::string message = SceneErrorOf(c.Text);
     EXPECT_NE(message.find(c.Expected), std::string::npos)
       << c.Name << ": expected \"" << c.Expected << "\", got \"" << message << "\"";
   }
@@ -594,7 +585,7 @@ TEST(Scene, CurveOnTheSymmetryPlaneAndClosedModel)
   EXPECT_TRUE(*withClosed.Symmetry.Closed);
   EXPECT_NE(monocle::WriteScene(withClosed).find("\"closed\": true"), std::string::npos);
   EXPECT_EQ(monocle::ParseScene(monocle::WriteScene(withClosed)), withClosed);
-  EXPECT_NE(ErrorOf(Edited(R"("curves")", R"("symmetry": {"closed": 1}, "curves")"))
+  EXPECT_NE(SceneErrorOf(Edited(R"("curves")", R"("symmetry": {"closed": 1}, "curves")"))
               .find("symmetry.closed"),
     std::string::npos);
 }
@@ -707,13 +698,14 @@ TEST(Parameters, SceneReadsAndWritesEveryKeyByTheTable)
       above << (p.Maximum >= 2147483647 ? 1e12 : p.Maximum + 1);
       for (const std::string& bad : { below.str(), above.str() })
       {
-        EXPECT_EQ(ErrorOf(withValue(bad)).rfind(name + ": ", 0), 0u)
-          << name << " = " << bad << ": " << ErrorOf(withValue(bad));
+        EXPECT_EQ(SceneErrorOf(withValue(bad)).rfind(name + ": ", 0), 0u)
+          << name << " = " << bad << ": " << SceneErrorOf(withValue(bad));
       }
     }
     else
     {
-      EXPECT_EQ(ErrorOf(withValue("1")).rfind(name + ": expected true or false", 0), 0u) << name;
+      EXPECT_EQ(SceneErrorOf(withValue("1")).rfind(name + ": expected true or false", 0), 0u)
+        << name;
     }
   }
 }

@@ -5,10 +5,14 @@ as the optional second input.
 
 usage: pvbatch --force-offscreen-rendering TestPluginGeneralizedCylinder.py PLUGIN.so PHOTO.png
 """
+import os
 import sys
 
 from paraview import servermanager as sm
 from paraview.simple import LoadPlugin, PNGSeriesReader, ProgrammableSource
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plugincurves  # noqa: E402 (the shared curves, beside this script)
 
 plugin, photo = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -18,38 +22,7 @@ assert pxm.GetPrototypeProxy("filters", "MonocleGeneralizedCylinder").GetXMLLabe
 
 curves = ProgrammableSource()
 curves.OutputDataSetType = "vtkPolyData"
-curves.Script = """
-import math
-from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray
-out = self.GetPolyDataOutput()
-points, lines = vtkPoints(), vtkCellArray()
-label, part = vtkIntArray(), vtkIntArray()
-label.SetName("Label")
-part.SetName("PartId")
-def cylinder(pid, x0, y0, e, L, r):
-    for side in (1, -1):
-        lines.InsertNextCell(201)
-        for i in range(201):
-            lines.InsertCellPoint(points.InsertNextPoint(
-                x0 + i / 200 * L * math.cos(e), y0 + side * r, 0))
-        label.InsertNextValue(1)
-        part.InsertNextValue(pid)
-    lines.InsertNextCell(181)
-    for k in range(181):
-        phi = 2 * math.pi * (k % 180) / 180
-        lines.InsertCellPoint(points.InsertNextPoint(
-            x0 + L * math.cos(e) - r * math.sin(phi) * math.sin(e), y0 + r * math.cos(phi), 0))
-    label.InsertNextValue(2)
-    part.InsertNextValue(pid)
-cylinder(0, 50.0, 100.0, math.radians(30), 100.0, 10.0)
-# part 1 continues part 0 in the image from where it ends
-cylinder(1, 52.0 + 100 * math.cos(math.radians(30)), 100.0, math.radians(45), 60.0, 5.0)
-out.SetPoints(points)
-out.SetLines(lines)
-out.GetCellData().AddArray(label)
-out.GetCellData().AddArray(part)
-"""
+curves.Script = plugincurves.CYLINDER_SCRIPT
 fit = NURBSFit(Input=curves)  # noqa: F821 (defined by LoadPlugin)
 fit.Tolerance = 0.05
 reader = PNGSeriesReader(FileNames=[photo])

@@ -19,73 +19,18 @@ from paraview import servermanager as sm
 from paraview.simple import (Connect, Delete, Disconnect, GetSources, LoadPlugin, OpenDataFile,
                              PNGSeriesReader, ProgrammableSource)
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plugincurves  # noqa: E402 (the shared curves, beside this script)
+
 mpiexec, pvserver, plugin, photo, scene = sys.argv[1:6]
 SEEDS = [300, 16, 290, 381, 80, 169, 478, 169]  # README's clicks on the coffee photo
 # not JunctionSaliency: a ratio λ1λ2/(λ1+λ2)² that float rounding moves anywhere in [0, 1/4]
 # where both eigenvalues are near 0
 MAPS = ("Lambda1", "Lambda2", "CurveSaliency")
 
-CYLINDER_SCRIPT = """
-import math
-from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray
-out = self.GetPolyDataOutput()
-points, lines = vtkPoints(), vtkCellArray()
-label, part = vtkIntArray(), vtkIntArray()
-label.SetName("Label")
-part.SetName("PartId")
-def cylinder(pid, x0, y0, e, L, r):
-    for side in (1, -1):
-        lines.InsertNextCell(201)
-        for i in range(201):
-            lines.InsertCellPoint(points.InsertNextPoint(
-                x0 + i / 200 * L * math.cos(e), y0 + side * r, 0))
-        label.InsertNextValue(1)
-        part.InsertNextValue(pid)
-    lines.InsertNextCell(181)
-    for k in range(181):
-        phi = 2 * math.pi * (k % 180) / 180
-        lines.InsertCellPoint(points.InsertNextPoint(
-            x0 + L * math.cos(e) - r * math.sin(phi) * math.sin(e), y0 + r * math.cos(phi), 0))
-    label.InsertNextValue(2)
-    part.InsertNextValue(pid)
-cylinder(0, 50.0, 100.0, math.radians(30), 100.0, 10.0)
-cylinder(1, 52.0 + 100 * math.cos(math.radians(30)), 100.0, math.radians(45), 60.0, 5.0)
-out.SetPoints(points)
-out.SetLines(lines)
-out.GetCellData().AddArray(label)
-out.GetCellData().AddArray(part)
-"""
 
-HOUSE_SCRIPT = """
-import math
-from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray
-out = self.GetPolyDataOutput()
-yaw, pitch = math.radians(35), math.radians(40)
-def camera(X, Y, Z):
-    x = math.cos(yaw) * X + math.sin(yaw) * Z
-    z1 = -math.sin(yaw) * X + math.cos(yaw) * Z
-    y = math.cos(pitch) * Y - math.sin(pitch) * z1
-    return (x + 150, y + 100)
-profile = [(0, 0), (40, 0), (60, 40), (40, 80), (0, 80)]
-R = [camera(30, *p) for p in profile]
-L = [camera(-30, *p) for p in profile]
-hidden = (L[0][0] + 0.6 * (L[1][0] - L[0][0]), L[0][1] + 0.6 * (L[1][1] - L[0][1]))
-segments = [(R[k], R[(k + 1) % 5]) for k in range(5)] + [
-    (hidden, L[1]), (L[1], L[2]), (L[2], L[3]), (R[1], L[1]), (R[2], L[2])]
-points, lines, label = vtkPoints(), vtkCellArray(), vtkIntArray()
-label.SetName("Label")
-for a, b in segments:
-    lines.InsertNextCell(21)
-    for i in range(21):
-        lines.InsertCellPoint(points.InsertNextPoint(
-            a[0] + (b[0] - a[0]) * i / 20, a[1] + (b[1] - a[1]) * i / 20, 0))
-    label.InsertNextValue(4)
-out.SetPoints(points)
-out.SetLines(lines)
-out.GetCellData().AddArray(label)
-"""
+
+
 
 
 def start_server(ranks):
@@ -191,7 +136,7 @@ def run(ranks):
         log("%d ranks: NURBS Fit fetched" % ranks)
         curves = ProgrammableSource()
         curves.OutputDataSetType = "vtkPolyData"
-        curves.Script = CYLINDER_SCRIPT
+        curves.Script = plugincurves.CYLINDER_SCRIPT
         cfit = NURBSFit(Input=curves)  # noqa: F821
         cfit.Tolerance = 0.05
         cylinder = GeneralizedCylinder(Input=cfit, Photo=png)  # noqa: F821
@@ -202,7 +147,7 @@ def run(ranks):
         log("%d ranks: Generalized Cylinder fetched" % ranks)
         house = ProgrammableSource()
         house.OutputDataSetType = "vtkPolyData"
-        house.Script = HOUSE_SCRIPT
+        house.Script = plugincurves.HOUSE_SCRIPT
         hfit = NURBSFit(Input=house)  # noqa: F821
         hfit.Tolerance = 0.01
         symmetric = SymmetricSurfaces(Input=hfit)  # noqa: F821

@@ -5,10 +5,14 @@ ParaView user would; and "Monocle Scene Reader" opens the bundled blox scene.
 
 usage: pvbatch --force-offscreen-rendering TestPluginSymmetricSurfaces.py PLUGIN.so SCENE.json
 """
+import os
 import sys
 
 from paraview import servermanager as sm
 from paraview.simple import LoadPlugin, ProgrammableSource
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plugincurves  # noqa: E402 (the shared curves, beside this script)
 
 plugin, scene = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -18,35 +22,7 @@ assert pxm.GetPrototypeProxy("filters", "MonocleSymmetricSurfaces").GetXMLLabel(
 
 curves = ProgrammableSource()
 curves.OutputDataSetType = "vtkPolyData"
-curves.Script = """
-import math
-from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray
-out = self.GetPolyDataOutput()
-yaw, pitch = math.radians(35), math.radians(40)
-def camera(X, Y, Z):
-    x = math.cos(yaw) * X + math.sin(yaw) * Z
-    z1 = -math.sin(yaw) * X + math.cos(yaw) * Z
-    y = math.cos(pitch) * Y - math.sin(pitch) * z1
-    return (x + 150, y + 100)
-profile = [(0, 0), (40, 0), (60, 40), (40, 80), (0, 80)]
-R = [camera(30, *p) for p in profile]
-L = [camera(-30, *p) for p in profile]
-hidden = (L[0][0] + 0.6 * (L[1][0] - L[0][0]), L[0][1] + 0.6 * (L[1][1] - L[0][1]))
-segments = [(R[k], R[(k + 1) % 5]) for k in range(5)] + [
-    (hidden, L[1]), (L[1], L[2]), (L[2], L[3]), (R[1], L[1]), (R[2], L[2])]
-points, lines, label = vtkPoints(), vtkCellArray(), vtkIntArray()
-label.SetName("Label")
-for a, b in segments:
-    lines.InsertNextCell(21)
-    for i in range(21):
-        lines.InsertCellPoint(points.InsertNextPoint(
-            a[0] + (b[0] - a[0]) * i / 20, a[1] + (b[1] - a[1]) * i / 20, 0))
-    label.InsertNextValue(4)
-out.SetPoints(points)
-out.SetLines(lines)
-out.GetCellData().AddArray(label)
-"""
+curves.Script = plugincurves.HOUSE_SCRIPT
 fit = NURBSFit(Input=curves)  # noqa: F821 (defined by LoadPlugin)
 fit.Tolerance = 0.01
 symmetric = SymmetricSurfaces(Input=fit)  # noqa: F821
