@@ -3,6 +3,8 @@
 // cylinders, through vtkMonocleNurbsFit, become two parts with the right tilt, radius, normals
 // and texture coordinates; mislabelled input fails with a clear error.
 #include "vtkMonocleGeneralizedCylinder.h"
+
+#include "FailedUpdate.h"
 #include "vtkMonocleNurbsFit.h"
 
 #include "GeneralizedCylinderTruth.h"
@@ -215,12 +217,7 @@ namespace
 {
 std::string ErrorOf(vtkMonocleGeneralizedCylinder* cylinder)
 {
-  vtkNew<vtkTest::ErrorObserver> errors;
-  cylinder->AddObserver(vtkCommand::ErrorEvent, errors);
-  cylinder->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-  EXPECT_EQ(cylinder->GetExecutive()->Update(), 0);
-  EXPECT_EQ(cylinder->GetOutput()->GetNumberOfPoints(), 0);
-  return errors->GetErrorMessage();
+  return monocle::testing::FailedUpdateError(cylinder);
 }
 } // namespace
 

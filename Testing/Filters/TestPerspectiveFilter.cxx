@@ -4,6 +4,8 @@
 // Camera = perspective comes back with the true tilt, texture coordinates projected through the
 // camera; the orthographic default is unchanged; bad camera settings fail clearly.
 #include "vtkMonocleGeneralizedCylinder.h"
+
+#include "FailedUpdate.h"
 #include "vtkMonocleNurbsFit.h"
 #include "vtkMonocleSceneReader.h"
 
@@ -90,12 +92,7 @@ struct CupPipeline
 
 std::string ErrorOf(vtkMonocleGeneralizedCylinder* cylinder)
 {
-  vtkNew<vtkTest::ErrorObserver> errors;
-  cylinder->AddObserver(vtkCommand::ErrorEvent, errors);
-  cylinder->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
-  EXPECT_EQ(cylinder->GetExecutive()->Update(), 0);
-  EXPECT_EQ(cylinder->GetOutput()->GetNumberOfPoints(), 0);
-  return errors->GetErrorMessage();
+  return monocle::testing::FailedUpdateError(cylinder);
 }
 } // namespace
 
