@@ -5,6 +5,7 @@
 #include "vtkMonocleGeneralizedCylinder.h"
 
 #include "FailedUpdate.h"
+#include "LabelledCurves.h"
 #include "vtkMonocleNurbsFit.h"
 
 #include "GeneralizedCylinderTruth.h"
@@ -38,41 +39,16 @@ namespace
 {
 // Labelled curves (cell data Label, PartId) and the NURBS fit → generalized cylinder pipeline
 // on them.
-struct Pipeline
+struct Pipeline : monocle::testing::LabelledCurves
 {
-  vtkNew<vtkPolyData> Curves;
-  vtkNew<vtkPoints> Points;
-  vtkNew<vtkCellArray> Lines;
-  vtkNew<vtkIntArray> Labels;
-  vtkNew<vtkIntArray> Parts;
   vtkNew<vtkMonocleNurbsFit> Fit;
   vtkNew<vtkMonocleGeneralizedCylinder> Cylinder;
 
   Pipeline()
   {
-    this->Labels->SetName(monocle::LabelArrayName);
-    this->Parts->SetName(monocle::PartIdArrayName);
-    this->Curves->SetPoints(this->Points);
-    this->Curves->SetLines(this->Lines);
-    this->Curves->GetCellData()->AddArray(this->Labels);
-    this->Curves->GetCellData()->AddArray(this->Parts);
     this->Fit->SetInputData(this->Curves);
     this->Fit->SetTolerance(0.05);
     this->Cylinder->SetInputConnection(this->Fit->GetOutputPort(0));
-  }
-
-  // one polyline of x y pairs; closed ones repeat their first point
-  void AddCurve(const std::vector<double>& xy, bool closed, int label, int part)
-  {
-    const vtkIdType n = vtkIdType(xy.size() / 2);
-    this->Lines->InsertNextCell(closed ? n + 1 : n);
-    for (vtkIdType i = 0; i < (closed ? n + 1 : n); ++i)
-    {
-      this->Lines->InsertCellPoint(
-        this->Points->InsertNextPoint(xy[2 * (i % n)], xy[2 * (i % n) + 1], 0));
-    }
-    this->Labels->InsertNextValue(label);
-    this->Parts->InsertNextValue(part);
   }
 
   // the exact projection of a cylinder of radius r (GeneralizedCylinderTruth.h): its two limbs

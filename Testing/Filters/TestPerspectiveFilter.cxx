@@ -6,6 +6,7 @@
 #include "vtkMonocleGeneralizedCylinder.h"
 
 #include "FailedUpdate.h"
+#include "LabelledCurves.h"
 #include "vtkMonocleNurbsFit.h"
 #include "vtkMonocleSceneReader.h"
 
@@ -39,13 +40,8 @@ namespace
 {
 using namespace monocle::testing;
 
-struct CupPipeline
+struct CupPipeline : LabelledCurves
 {
-  vtkNew<vtkPolyData> Curves;
-  vtkNew<vtkPoints> Points;
-  vtkNew<vtkCellArray> Lines;
-  vtkNew<vtkIntArray> Labels;
-  vtkNew<vtkIntArray> Parts;
   vtkNew<vtkMonocleNurbsFit> Fit;
   vtkNew<vtkMonocleGeneralizedCylinder> Cylinder;
   vtkNew<vtkImageData> Photo;
@@ -56,12 +52,6 @@ struct CupPipeline
     : Camera(LensCamera(mm))
     , Cup(TruthScene(true, LensCamera(mm).FocalLength))
   {
-    this->Labels->SetName(monocle::LabelArrayName);
-    this->Parts->SetName(monocle::PartIdArrayName);
-    this->Curves->SetPoints(this->Points);
-    this->Curves->SetLines(this->Lines);
-    this->Curves->GetCellData()->AddArray(this->Labels);
-    this->Curves->GetCellData()->AddArray(this->Parts);
     const RevolutionImage image = ProjectRevolution(this->Camera, this->Cup.Start,
       this->Cup.Direction, this->Cup.Radius, this->Cup.Slope, this->Cup.Length);
     this->Add(image.Limb1, false, monocle::LimbEdge);
@@ -78,15 +68,7 @@ struct CupPipeline
 
   void Add(const std::vector<double>& xy, bool closed, int label)
   {
-    const vtkIdType n = vtkIdType(xy.size() / 2);
-    this->Lines->InsertNextCell(closed ? n + 1 : n);
-    for (vtkIdType i = 0; i < (closed ? n + 1 : n); ++i)
-    {
-      this->Lines->InsertCellPoint(
-        this->Points->InsertNextPoint(xy[2 * (i % n)], xy[2 * (i % n) + 1], 0));
-    }
-    this->Labels->InsertNextValue(label);
-    this->Parts->InsertNextValue(0);
+    this->AddCurve(xy, closed, label, 0);
   }
 };
 
