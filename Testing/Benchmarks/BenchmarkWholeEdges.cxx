@@ -50,7 +50,9 @@
 //    each free end of the edge it gave that lies inside the human edge (within 4 px of it, more
 //    than 4 px from its ends): "fade" (CurveSaliency one step ahead below MinimumSaliency),
 //    "corner/branch" (a crest pixel off the chain among the end's 8 neighbours: growth refused
-//    it), "crest break" (salient ahead but no crest pixel); ends at a junction are counted apart.
+//    it), "crest break" (salient ahead but no crest pixel); ends at a junction are counted apart;
+//    an end off the human edge is "past the human edge's end" when the chain, walked from the
+//    click, leaves the human edge within 2 × 4 px of one of its ends, else "left midway".
 //  Every random draw comes from std::mt19937 seeded by (photo, edge, measure): results do not
 //  depend on timing or order.
 //
@@ -60,7 +62,11 @@
 //        runs the protocol once, prints the table, and exits 1 naming every goal missed.
 // Other options: --max-photos=N (the first N photos, in name order); --bridge-length=L and
 //   --minimum-edge-length=N (the tracer's BridgeLength and MinimumEdgeLength; default the
-//   library's, 0 and 2); --follow-corners (FollowCorners on);
+//   library's, 0 and 2); --follow-corners (FollowCorners on); --bridge-angle=A, --maximum-turn=A,
+//   --junction-threshold=J, --junction-minimum-lambda2=L, --minimum-saliency=M (the tracer's);
+//   --derivative-scale=S (the saliency's DerivativeScale);
+//   --per-edge prints one line per click of the simulated person (the edge, the click, the share
+//   of the edge covered so far, the points traced, the clicks refused);
 //   --scale=S (the saliency's σ, default the library's); --low-threshold=T, --high-threshold=T
 //   (the saliency's Canny thresholds, default the library's);
 //   --photos=DIR [--annotations=DIR2]: every `<stem>.jpg` / `<stem>.png` in DIR (names ending in
@@ -413,14 +419,21 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
 
 // The tracer's parameters: the library's defaults, but for --bridge-length=L (BridgeLength; the
 // default 0 is the paper's §2.3, 8 lets curves go on through junctions where they continue).
+bool PerEdge = false; // --per-edge: one line per click of the simulated person
 double BridgeLength = monocle::EdgeTracerParameters().BridgeLength;
 int MinimumEdgeLength = monocle::EdgeTracerParameters().MinimumEdgeLength;
 bool FollowCorners = monocle::EdgeTracerParameters().FollowCorners;
 double MinimumSaliency = monocle::EdgeTracerParameters().MinimumSaliency;
 double JunctionMinimumLambda2 = monocle::EdgeTracerParameters().JunctionMinimumLambda2;
+double BridgeAngle = monocle::EdgeTracerParameters().BridgeAngle;
+double MaximumTurn = monocle::EdgeTracerParameters().MaximumTurn;
+double JunctionThreshold = monocle::EdgeTracerParameters().JunctionThreshold;
 monocle::EdgeTracerParameters TracerParameters()
 {
   monocle::EdgeTracerParameters p;
+  p.BridgeAngle = BridgeAngle;
+  p.MaximumTurn = MaximumTurn;
+  p.JunctionThreshold = JunctionThreshold;
   p.MinimumSaliency = MinimumSaliency;
   p.JunctionMinimumLambda2 = JunctionMinimumLambda2;
   p.BridgeLength = BridgeLength;
@@ -660,7 +673,42 @@ void FirstClickStops(const monocle::EdgeTracer& tracer, const Photo& ph, const H
       (human.Closed || (at > std::size_t(Tolerance) && at + Tolerance < human.Pixels.size() - 1));
     if (!inside)
     {
-      stops["end off or past the human edge"]++;
+      // where the chain, walked from the click towards this end, leaves the human edge: past
+      // its end (the whole side traced) or midway (it turned onto another crest)
+      std::size_t seedAt = 0;
+      double seedBest = 1e9;
+      for (std::size_t k = 0; k < edge.Points.size(); ++k)
+      {
+        const double d = std::hypot(edge.Points[k].X - seed.CrestX, edge.Points[k].Y - seed.CrestY);
+        if (d < seedBest)
+        {
+          seedBest = d;
+          seedAt = k;
+        }
+      }
+      long last = -1; // the human edge's pixel nearest the last chain point still on it
+      for (long k = long(seedAt); k >= 0 && k < long(edge.Points.size()); k += back ? 1 : -1)
+      {
+        double d = 1e9;
+        long near = -1;
+        for (std::size_t i = 0; i < human.Pixels.size(); ++i)
+        {
+          const double di = std::hypot(
+            human.Pixels[i].x - edge.Points[k].SubX, human.Pixels[i].y - edge.Points[k].SubY);
+          if (di < d)
+          {
+            d = di;
+            near = long(i);
+          }
+        }
+        if (d > Tolerance)
+          break;
+        last = near;
+      }
+      const long n = long(human.Pixels.size());
+      const bool pastEnd = !human.Closed && last >= 0 &&
+        (last <= long(2 * Tolerance) || last >= n - 1 - long(2 * Tolerance));
+      stops[pastEnd ? "end past the human edge's end" : "end off: left the human edge midway"]++;
       continue;
     }
     const int junction = back ? edge.EndJunction : edge.StartJunction;
@@ -718,6 +766,16 @@ Figures RunPerson(std::size_t index)
       const double covered = Covered(e, mask);
       if (clicks == 1)
         f.FirstCoverage.push_back(covered);
+      if (PerEdge)
+      {
+        std::printf("%s edge %zu (%zu px%s) click %d at (%.1f, %.1f): covered %.0f %%, %zu points",
+          ph.Name.c_str(), i, e.Pixels.size(), e.Closed ? ", closed" : "", clicks, c.x, c.y,
+          100 * covered, traced.size());
+        for (const monocle::SeedResult& s : r.Seeds)
+          if (s.Status != monocle::SeedStatus::Traced)
+            std::printf("; a click refused: %s", s.Reason.c_str());
+        std::printf("\n");
+      }
       done = covered >= TracedShare;
       if (!done)
         target = LongestUntracedMiddle(e, mask);
@@ -977,6 +1035,8 @@ int main(int argc, char** argv)
       BridgeLength = std::atof(value.c_str());
     else if (Option(arg, "--minimum-edge-length", &value))
       MinimumEdgeLength = std::atoi(value.c_str());
+    else if (arg == "--per-edge")
+      PerEdge = true;
     else if (arg == "--follow-corners")
       FollowCorners = true;
     else if (Option(arg, "--scale", &value))
@@ -989,6 +1049,12 @@ int main(int argc, char** argv)
       MinimumSaliency = std::atof(value.c_str());
     else if (Option(arg, "--junction-minimum-lambda2", &value))
       JunctionMinimumLambda2 = std::atof(value.c_str());
+    else if (Option(arg, "--bridge-angle", &value))
+      BridgeAngle = std::atof(value.c_str());
+    else if (Option(arg, "--maximum-turn", &value))
+      MaximumTurn = std::atof(value.c_str());
+    else if (Option(arg, "--junction-threshold", &value))
+      JunctionThreshold = std::atof(value.c_str());
     else if (Option(arg, "--derivative-scale", &value))
       DerivativeScale = std::atof(value.c_str());
     else if (Option(arg, "--max-median-clicks", &value) ||
