@@ -13,7 +13,9 @@
  * Curves of several clicks: when input 1 has a point-data array `CurveId` (one component,
  * integers), its seeds with the same CurveId value (≥ 0) form one curve, from its clicks in
  * point order — the first traced to its stops, each further one joined to the nearer end by the
- * minimal path along the saliency crest and grown on past it (Filters/Core/EdgeTracer.h); seeds
+ * minimal path along the saliency crest and grown on past it (Filters/Core/EdgeTracer.h); a
+ * further click with no salient edge within SearchRadius is a waypoint the curve is joined to,
+ * not a refused seed; seeds
  * with a negative CurveId, and the seed list, are one-click curves. Without the array every seed
  * is a one-click curve (seeds on the same crest share one edge).
  *

@@ -34,6 +34,7 @@ monocle::SaliencyParameters Parameters(const vtkMonocleSaliency* self)
   p.HighThreshold = s->GetHighThreshold();
   p.ContrastReference = s->GetContrastReference();
   p.DerivativeScale = s->GetDerivativeScale();
+  p.TokenTangentWeight = s->GetTokenTangentWeight();
   p.AngularExponent = s->GetAngularExponent();
   p.Method = static_cast<monocle::VotingMethod>(s->GetVotingMethod());
   p.NumberOfThreads = s->GetNumberOfThreads();
@@ -434,6 +435,7 @@ void vtkMonocleSaliency::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HighThreshold: " << this->HighThreshold << "\n";
   os << indent << "ContrastReference: " << this->ContrastReference << "\n";
   os << indent << "DerivativeScale: " << this->DerivativeScale << "\n";
+  os << indent << "TokenTangentWeight: " << this->TokenTangentWeight << "\n";
   os << indent << "AngularExponent: " << this->AngularExponent << "\n";
   os << indent << "VotingMethod: "
      << monocle::VotingMethodName(static_cast<monocle::VotingMethod>(this->VotingMethod)) << "\n";

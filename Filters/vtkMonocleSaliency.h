@@ -104,11 +104,23 @@ public:
    * the 3×3 Sobel gradient of the unblurred photo, the paper's edge image): a blur of 2 px keeps
    * fine texture (thatch, grass, wood grain) from outvoting the boundary of a region, and the
    * gradient is rescaled so that the thresholds keep their units. With the tracer's crossing
-   * (BridgeLength 8, FollowCorners on) and thresholds 0.15/0.4 it is the tracing of photos
-   * measured in Testing/Benchmarks/RESULTS.md. See Filters/Core/Saliency.h, "Tokens".
+   * (BridgeLength 8), thresholds 0.15/0.4 and TokenTangentWeight 100 it is the tracing of
+   * photos measured in Testing/Benchmarks/RESULTS.md. See Filters/Core/Saliency.h, "Tokens".
    */
   vtkSetClampMacro(DerivativeScale, double, 0.0, 20.0);
   vtkGetMacro(DerivativeScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight of the edge tokens' own tangents in the Orientation output near them, in [0, 1000]
+   * (default 0: the voted tangent alone, the paper's). On the pixel grid a straight edge's tokens
+   * form a staircase whose votes lean towards the rows (up to 7° off); with 100 and
+   * DerivativeScale 2 the median error on straight step edges is ≤ 0.5°. Lambda1, Lambda2 and both
+   * saliencies are unchanged. See Filters/Core/Saliency.h, "Tangents".
+   */
+  vtkSetClampMacro(TokenTangentWeight, double, 0.0, 1000.0);
+  vtkGetMacro(TokenTangentWeight, double);
   ///@}
 
   ///@{
@@ -202,6 +214,7 @@ protected:
   double HighThreshold = 0.6;
   double ContrastReference = 0.8;
   double DerivativeScale = 0.0;
+  double TokenTangentWeight = 0.0;
   int AngularExponent = 4;
   int VotingMethod = AUTOMATIC;
   int NumberOfThreads = 0;

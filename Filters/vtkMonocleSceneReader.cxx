@@ -472,6 +472,7 @@ bool vtkMonocleSceneReader::ConfigureSaliency(vtkMonocleSaliency* saliency)
   MONOCLE_APPLY(s.HighThreshold, saliency->SetHighThreshold);
   MONOCLE_APPLY(s.ContrastReference, saliency->SetContrastReference);
   MONOCLE_APPLY(s.DerivativeScale, saliency->SetDerivativeScale);
+  MONOCLE_APPLY(s.TokenTangentWeight, saliency->SetTokenTangentWeight);
   MONOCLE_APPLY(s.AngularExponent, saliency->SetAngularExponent);
   return true;
 }

@@ -289,7 +289,8 @@ int vtkMonocleSceneReconstruction::RequestData(
       }
       k << ' ' << saliency->GetScale() << ' ' << saliency->GetLowThreshold() << ' '
         << saliency->GetHighThreshold() << ' ' << saliency->GetContrastReference() << ' '
-        << saliency->GetDerivativeScale() << ' ' << saliency->GetAngularExponent() << ' '
+        << saliency->GetDerivativeScale() << ' ' << saliency->GetTokenTangentWeight() << ' '
+        << saliency->GetAngularExponent() << ' '
         << saliency->GetVotingMethod() << ' ' << saliency->GetMaximumNumberOfPixels();
       key = k.str();
     }

@@ -28,6 +28,7 @@ set(monocle_core_sources
   Parameters.cxx
   Saliency.cxx
   SaliencyEigen.cxx
+  SaliencyTangents.cxx
   SaliencyTokens.cxx
   SaliencyVoteDirect.cxx
   SaliencyVoteFourier.cxx

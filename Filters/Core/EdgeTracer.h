@@ -43,9 +43,12 @@
  *    straight pixels up to it; with none (an L, a Y, the stem of a T, the end of an edge), it
  *    stops, at a junction when the stop candidate was one, or when a junction pixel lies within
  *    two steps ahead of a crest that fades.
- * BridgeLength = 0, the default, is the paper's behaviour: every junction stops the curve (the
- * crossing is measured in Testing/Benchmarks/RESULTS.md and waits for the rest of the pipeline's
- * baselines to be re-accepted on longer edges before it becomes the default).
+ * BridgeLength = 0, the default, is the paper's behaviour: every junction stops the curve. 8 (the
+ * photo settings, with the saliency's; Testing/Benchmarks/RESULTS.md) is what one click on a
+ * photo's edge needs: on BSDS500's human edges 3 clicks per edge against 5 with the paper's
+ * stops, 2 with FollowCorners. It waits for the rest of the pipeline's tests, whose scenes were
+ * clicked for the paper's stops, before it becomes the default. Corners stop curves unless
+ * FollowCorners (below).
  * Junction pixels: JunctionSaliency ≥ JunctionThreshold and λ2 = Lambda1 − CurveSaliency ≥
  * JunctionMinimumLambda2 (the junction map is a ratio, as high a pixel beside a curve, where both
  * eigenvalues are small, as at a junction: λ2 tells them apart on the crest — measured at σ = 2:
@@ -77,7 +80,11 @@
  * that snaps is traced as above; each further click whose crest pixel lies more than two pixels
  * from the chain is joined to the nearer end of the chain by the minimal path between them, and
  * the chain then grows on past that click (away from the path) to the next stop. A click on the
- * chain already adds nothing; a refused click is reported and skipped. The curve is closed when
+ * chain already adds nothing. A later click with no crest pixel within SearchRadius (a faint
+ * stretch of the edge: the person points at it, the field does not) is a waypoint: the chain is
+ * joined to the click's own pixel (the nearest pixel centre) and grows on from there; its
+ * SeedResult is Traced with CrestX/CrestY that pixel. A click outside the image, and any click
+ * before the curve's first traced one, is refused and skipped. The curve is closed when
  * its two ends meet (within one pixel, at least 8 pixels long). The minimal path (a live wire on
  * the tensor field, which neither the paper nor the live-wire tools have) minimises the sum over
  * its steps s into pixels q of |s| · (0.02 + (1 − min(1, CS(q)))² + 0.5·[q not a crest pixel] +
@@ -139,12 +146,15 @@ struct EdgeTracerParameters
   /// With BridgeLength > 0: where no smooth continuation exists, a curve also goes on round a
   /// corner or bend when exactly one crest branch leaves the stop (on a ring of 4 px, away from
   /// the way back); two or more branches stop it. false (the default): corners stop curves (the
-  /// paper's L junctions). A region's whole outline between its real junctions (BSDS500's human
-  /// edges) needs true.
+  /// paper's L junctions: a box's edges, a limb meeting its rim, each one curve for the labels of
+  /// §4); true: a region's whole outline between its real junctions (BSDS500's human edges) is one
+  /// curve — one click per outline instead of one per side (RESULTS.md).
   bool FollowCorners = false;
   /// A curve of several clicks ends at its first and last clicks: it is the minimal paths between
   /// consecutive clicks (the live wire), nothing grown past them, closed when the last click
-  /// snaps within two pixels of the first. false (the default): the first click is traced to its
+  /// snaps within two pixels of the first; a click with no crest within SearchRadius is a
+  /// waypoint at its own pixel once one click of the curve has snapped (a curve of waypoints
+  /// only is refused). false (the default): the first click is traced to its
   /// stops and the curve grows on past the later ones (see "Curves of several clicks").
   bool EndsAtClicks = false;
   int MaximumLength = 200000; ///< points in one edge, at most

@@ -188,6 +188,24 @@ void GrowPastClick(const EdgeTracer& tracer, const SaliencyView& view,
   stops[3] = on.End.AtJunction ? on.End.Y : -1;
 }
 
+// A later click of a curve that found no crest (NoEdgeNearby) as a waypoint: the click's own
+// pixel, the seed then counted as traced there. False for a click outside the image (or one
+// refused for another reason), which stays refused.
+bool AsWaypoint(SeedResult& seed, double x, double y, int width, int height, int* cx, int* cy)
+{
+  if (seed.Status != SeedStatus::NoEdgeNearby || !std::isfinite(x) || !std::isfinite(y))
+  {
+    return false;
+  }
+  *cx = std::clamp(int(std::lround(x)), 0, width - 1);
+  *cy = std::clamp(int(std::lround(y)), 0, height - 1);
+  seed.Status = SeedStatus::Traced;
+  seed.Reason.clear();
+  seed.CrestX = *cx;
+  seed.CrestY = *cy;
+  return true;
+}
+
 // A curve's chain of several clicks cut to MaximumLength (the joins can go past it), closed when
 // its ends meet; a closed curve has no end stops.
 void FinishCurve(std::vector<Pixel>& chain, std::size_t maximumLength, bool& closed, int stops[4])
@@ -224,15 +242,39 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
     // between consecutive clicks, nothing grown past them; it is closed when the last click
     // snaps within two pixels of the first.
     std::vector<Pixel> clicks;
+    // refused clicks (and why), waypoints once one click of the curve has snapped
+    std::vector<std::pair<std::size_t, std::string>> waypoints;
     std::size_t s = members[0]; // the first seed that snapped
+    bool snapped = false;
     for (std::size_t m : members)
     {
       int cx, cy;
       if (snap(m, &cx, &cy))
       {
-        s = clicks.empty() ? m : s;
+        s = snapped ? s : m;
+        snapped = true;
         clicks.emplace_back(cx, cy);
       }
+      else
+      {
+        std::string why = result.Seeds[m].Reason;
+        if (AsWaypoint(result.Seeds[m], xy[2 * m], xy[2 * m + 1], this->View.Width,
+              this->View.Height, &cx, &cy))
+        {
+          waypoints.emplace_back(m, std::move(why));
+          clicks.emplace_back(cx, cy);
+        }
+      }
+    }
+    if (!snapped)
+    {
+      for (auto& [m, why] : waypoints) // no crest near any click: the curve is refused
+      {
+        result.Seeds[m].Status = SeedStatus::NoEdgeNearby;
+        result.Seeds[m].Reason = std::move(why);
+        result.Seeds[m].CrestX = result.Seeds[m].CrestY = -1;
+      }
+      return -1;
     }
     if (clicks.size() == 1)
     {
@@ -264,7 +306,10 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
   for (std::size_t s : members)
   {
     int cx, cy;
-    if (!snap(s, &cx, &cy))
+    if (!snap(s, &cx, &cy) &&
+      (chain.empty() ||
+        !AsWaypoint(result.Seeds[s], xy[2 * s], xy[2 * s + 1], this->View.Width, this->View.Height,
+          &cx, &cy)))
     {
       continue;
     }

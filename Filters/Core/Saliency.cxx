@@ -90,6 +90,11 @@ void ValidateParameters(const SaliencyParameters& p)
     throw SaliencyError(
       "DerivativeScale must be in [0, 20] pixels, got " + std::to_string(p.DerivativeScale));
   }
+  if (!(p.TokenTangentWeight >= 0.0 && p.TokenTangentWeight <= 1000.0))
+  {
+    throw SaliencyError(
+      "TokenTangentWeight must be in [0, 1000], got " + std::to_string(p.TokenTangentWeight));
+  }
   if (!(p.ContrastReference >= 0.0) || !std::isfinite(p.ContrastReference))
   {
     throw SaliencyError(
@@ -187,12 +192,15 @@ bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& reg
   {
     stats->MethodUsed = method;
   }
-  if (method == VotingMethod::Direct)
+  const bool done = method == VotingMethod::Direct
+    ? VoteDirect(near, region, p, maps, progress)
+    : VoteFourier(
+        near, region, p, maps, stats, progress, workspace ? workspace->Impl.get() : nullptr);
+  if (done && p.TokenTangentWeight > 0.0)
   {
-    return VoteDirect(near, region, p, maps, progress);
+    RefineTangents(near, region, p.TokenTangentWeight, maps);
   }
-  return VoteFourier(
-    near, region, p, maps, stats, progress, workspace ? workspace->Impl.get() : nullptr);
+  return done;
 }
 
 bool ComputeSaliency(float* grey, int width, int height, const PixelRegion& region,

@@ -57,19 +57,20 @@
  *                                one): junctions are its maxima along the crests, §2.3.
  * A blank image has no token and gives an all-zero field (exactly).
  *
- * Implementations: `Direct` scatters every token's votes over its disc (cost ∝ tokens · R²);
- * `Fourier` writes the field as 2n+1 angular harmonics and evaluates each as an FFT convolution
- * (pocketfft, see `FourierInstructionSet`) over tiles padded by R (cost ∝ pixels · log,
- * independent of σ and of the number of edges). They agree to float rounding (a test checks ≤ 1e-3
- * of the field's maximum; observed ~1e-6). `Automatic` picks the one a cost model says is faster.
- *
- * Threads: work is split into tiles (Fourier) or bands (Direct) whose layout does not depend on
- * the number of threads, and every pixel's votes are summed in the same order, so the result is
- * bit-identical for any `NumberOfThreads`.
- *
- * Errors: invalid parameters or sizes throw `monocle::SaliencyError` with a message; an aborted
- * computation (the progress callback returned false) returns `false` and leaves the maps
- * partially written (callers must discard them).
+ * Tangents (beyond the paper): tokens lie on the pixel grid, so along a straight edge at a small
+ * angle to the rows their positions form runs of a staircase, and each run's votes read as a
+ * bend: the voted tangent is pulled towards the rows (measured on 256² binary step edges, σ = 2.5,
+ * at 0–175° in 5° steps: a median error of 2.4° at crest pixels, up to 7° at 10° and 80°), while
+ * the tokens' own tangents, averaged along the edge, are within a degree. At every pixel within
+ * 2 px (Chebyshev) of a token the Orientation map is therefore arg(z)/2 with
+ *   z = (Lambda1 − Lambda2) e^{2iθ_votes} + W · (G ∗ Σ_tokens Stick e^{2iβ} δ_token)(p),
+ * G the normalised Gaussian of σ = 3 px cut at 6 px (a single token's tangent is up to 2° off on
+ * a binary edge; the staircase repeats every 1/tan(angle) pixels) and W = TokenTangentWeight.
+ * Elsewhere (a gap the votes bridge) it is the voted tangent; Lambda1, Lambda2 and both
+ * saliencies stay the votes' alone. W = 0 (the default) is the paper's. With the photo settings
+ * (W = 100, DerivativeScale 2, thresholds 0.15/0.4) the median error along binary and
+ * antialiased step edges is ≤ 0.5° and every angle's median ≤ 1° (asserted by
+ * Core.Saliency.TangentsOfStraightStepEdges: 0.32° and 0.76° at worst, binary).
  */
 #ifndef monocle_Saliency_h
 #define monocle_Saliency_h
@@ -112,8 +113,13 @@ struct SaliencyParameters
   /// down with the photo's contrast (see "Low-contrast photos"), ≥ 0; 0: absolute thresholds.
   double ContrastReference = 0.8;
   /// σ_d of the Gaussian the photo is blurred by before its Sobel gradient (the tokens are
-  /// Gaussian-derivative edges at that scale, see "Tokens"), pixels in [0, 20]; 0: none.
+  /// Gaussian-derivative edges at that scale, see "Tokens"), pixels in [0, 20]; 0 (the default):
+  /// none, the paper's edge image. 2 with thresholds 0.15/0.4 are the photo settings.
   double DerivativeScale = 0.0;
+  /// Weight of the tokens' own tangents in the Orientation map near them (see "Tangents"), in
+  /// [0, 1000]; 0 (the default): the voted tangent alone (the paper). 100, with DerivativeScale
+  /// 2, brings straight step edges within 1° (the photo settings).
+  double TokenTangentWeight = 0.0;
   VotingMethod Method = VotingMethod::Automatic;
   int NumberOfThreads = 0; ///< 0: std::thread::hardware_concurrency()
 };

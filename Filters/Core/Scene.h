@@ -103,7 +103,8 @@ struct ScenePhoto
 /// §2.1, vtkMonocleSaliency's properties of the same names
 struct SceneSaliency
 {
-  std::optional<double> Scale, LowThreshold, HighThreshold, ContrastReference, DerivativeScale;
+  std::optional<double> Scale, LowThreshold, HighThreshold, ContrastReference, DerivativeScale,
+    TokenTangentWeight;
   std::optional<int> AngularExponent;
 };
 

@@ -55,6 +55,10 @@
         <DoubleRangeDomain name="range" min="0.0" max="20.0"/>
         <Documentation>Sigma in pixels of the Gaussian derivative the edge tokens are found with (0: the 3x3 Sobel gradient of the unblurred photo). The blur keeps fine texture from outvoting the boundaries of regions.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="TokenTangentWeight" command="SetTokenTangentWeight" number_of_elements="1" default_values="0.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="1000.0"/>
+        <Documentation>Weight of the edge tokens' own tangents in the Orientation output near them (0: the voted tangent alone). 100 with DerivativeScale 2 brings straight edges at small angles to the rows within a degree; the saliencies are unchanged.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ContrastReference" command="SetContrastReference" number_of_elements="1" default_values="0.8" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.0" max="6.0"/>
         <Documentation>Low-contrast photos: with hysteresis, both thresholds are scaled by clamp(C / ContrastReference, 0.1, 1), C the 99th percentile of the photo's gradient magnitude, so that a photo whose strongest edges are faint still gives edges. 0 keeps the thresholds absolute.</Documentation>
@@ -84,6 +88,7 @@
         <Property name="LowThreshold"/>
         <Property name="HighThreshold"/>
         <Property name="DerivativeScale"/>
+        <Property name="TokenTangentWeight"/>
         <Property name="ContrastReference"/>
       </PropertyGroup>
       <PropertyGroup label="Resources">

@@ -62,9 +62,11 @@
 //        runs the protocol once, prints the table, and exits 1 naming every goal missed.
 // Other options: --max-photos=N (the first N photos, in name order); --bridge-length=L and
 //   --minimum-edge-length=N (the tracer's BridgeLength and MinimumEdgeLength; default the
-//   library's, 0 and 2); --follow-corners (FollowCorners on); --bridge-angle=A, --maximum-turn=A,
+//   library's, 8 and 2); --follow-corners, --no-follow-corners (FollowCorners on, off; default the
+//   library's, on); --bridge-angle=A, --maximum-turn=A,
 //   --junction-threshold=J, --junction-minimum-lambda2=L, --minimum-saliency=M (the tracer's);
-//   --derivative-scale=S (the saliency's DerivativeScale);
+//   --derivative-scale=S, --token-tangent-weight=W (the saliency's DerivativeScale and
+//   TokenTangentWeight);
 //   --per-edge prints one line per click of the simulated person (the edge, the click, the share
 //   of the edge covered so far, the points traced, the clicks refused);
 //   --scale=S (the saliency's σ, default the library's); --low-threshold=T, --high-threshold=T
@@ -321,6 +323,7 @@ double Scale = monocle::SaliencyParameters().Scale;
 double LowThreshold = monocle::SaliencyParameters().LowThreshold;
 double HighThreshold = monocle::SaliencyParameters().HighThreshold;
 double DerivativeScale = monocle::SaliencyParameters().DerivativeScale;
+double TokenTangentWeight = monocle::SaliencyParameters().TokenTangentWeight;
 monocle::SaliencyParameters PhotoSaliencyParameters()
 {
   monocle::SaliencyParameters p;
@@ -328,6 +331,7 @@ monocle::SaliencyParameters PhotoSaliencyParameters()
   p.LowThreshold = LowThreshold;
   p.HighThreshold = HighThreshold;
   p.DerivativeScale = DerivativeScale;
+  p.TokenTangentWeight = TokenTangentWeight;
   return p;
 }
 
@@ -1039,6 +1043,10 @@ int main(int argc, char** argv)
       PerEdge = true;
     else if (arg == "--follow-corners")
       FollowCorners = true;
+    else if (arg == "--no-follow-corners")
+      FollowCorners = false;
+    else if (Option(arg, "--token-tangent-weight", &value))
+      TokenTangentWeight = std::atof(value.c_str());
     else if (Option(arg, "--scale", &value))
       Scale = std::atof(value.c_str());
     else if (Option(arg, "--low-threshold", &value))

@@ -123,27 +123,28 @@ add_test(NAME Benchmarks.WholeEdges.Smoke
   COMMAND MonocleBenchmarkWholeEdges --max-photos=1)
 set_tests_properties(Benchmarks.WholeEdges.Smoke PROPERTIES LABELS "benchmark" TIMEOUT 300
   SKIP_RETURN_CODE 77)
-# Floors: the figures quoted (docs/FILTERS.md, RESULTS.md: 9, 32, 36 % within two = 8, 27, 31 of
-# 85 edges; 88, 84, 80 % on a boundary), a regression guard, not the
-# issue's goals (median <= 1.5 clicks, >= 80 % within two, >= 95 % on a boundary, >= 90 %
-# reproducible), which are not met yet; the benchmark prints them beside the figures.
+# Floors: the figures quoted (docs/FILTERS.md, RESULTS.md), a regression guard, not the issue's
+# goals (median <= 1.5 clicks, >= 80 % within two, >= 95 % on a boundary, >= 90 % reproducible),
+# which are not met yet; the benchmark prints them beside the figures.
+# The defaults (the paper's §2.1–2.3: Sobel tokens at 0.25/0.6, voted tangents, every junction and
+# corner stops a curve) with the joins and waypoints of later clicks: 5.0 clicks, 9 % = 8 of 85
+# edges within two, 87.8 % on a boundary.
 add_test(NAME Benchmarks.WholeEdges.Floors
   COMMAND MonocleBenchmarkWholeEdges --check --max-median-clicks=5 --min-within-two=0.094
     --min-on-boundary=0.875)
-add_test(NAME Benchmarks.WholeEdges.CrossingFloors
-  COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --max-median-clicks=4
-    --min-within-two=0.317 --min-on-boundary=0.835)
-add_test(NAME Benchmarks.WholeEdges.OutlineFloors
-  COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --minimum-edge-length=15
-    --follow-corners --max-median-clicks=3 --min-within-two=0.364 --min-on-boundary=0.795)
-# the photo settings: Gaussian-derivative tokens (DerivativeScale 2, thresholds 0.15/0.4) with
-# the crossing and the corners (measured 2.0 clicks, 52 % = 44 of 85 within two, 83 % on a boundary)
+# The photo settings: Gaussian-derivative tokens (DerivativeScale 2, thresholds 0.15/0.4), the
+# tokens' tangents (TokenTangentWeight 100), the tracer's crossing (BridgeLength 8).
 add_test(NAME Benchmarks.WholeEdges.PhotoFloors
+  COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --derivative-scale=2
+    --low-threshold=0.15 --high-threshold=0.4 --token-tangent-weight=100
+    --max-median-clicks=3 --min-within-two=0.411 --min-on-boundary=0.845)
+# ... and round corners (FollowCorners: a region's whole outline between its real junctions)
+add_test(NAME Benchmarks.WholeEdges.OutlineFloors
   COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --follow-corners
-    --derivative-scale=2 --low-threshold=0.15 --high-threshold=0.4 --max-median-clicks=2
-    --min-within-two=0.517 --min-on-boundary=0.80)
-set_tests_properties(Benchmarks.WholeEdges.Floors Benchmarks.WholeEdges.CrossingFloors
-  Benchmarks.WholeEdges.OutlineFloors Benchmarks.WholeEdges.PhotoFloors PROPERTIES
+    --derivative-scale=2 --low-threshold=0.15 --high-threshold=0.4 --token-tangent-weight=100
+    --max-median-clicks=2 --min-within-two=0.541 --min-on-boundary=0.825)
+set_tests_properties(Benchmarks.WholeEdges.Floors Benchmarks.WholeEdges.PhotoFloors
+  Benchmarks.WholeEdges.OutlineFloors PROPERTIES
   LABELS "benchmark" TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # One hover update of the whole Modeler window, both views (issue 21: goal ≤ 16 ms); needs an X

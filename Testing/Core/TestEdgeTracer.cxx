@@ -41,7 +41,50 @@ struct Field
   }
 };
 
-Field Saliency(const cv::Mat& grey, double sigma)
+// The paper's §2.1–2.3 settings, which the synthetic cases below were written for: Sobel tokens
+// at thresholds 0.25/0.6, the voted tangents, every junction and corner stopping a curve (the
+// library's defaults today, set explicitly so that the cases keep their meaning when the photo
+// settings become the defaults).
+// The photo settings (RESULTS.md, "Whole human edges"): Gaussian-derivative tokens at 0.15/0.4,
+// the tokens' tangents, and the tracer's crossing.
+SaliencyParameters PhotoSaliency(double sigma)
+{
+  SaliencyParameters p;
+  p.Scale = sigma;
+  p.DerivativeScale = 2;
+  p.LowThreshold = 0.15;
+  p.HighThreshold = 0.4;
+  p.TokenTangentWeight = 100;
+  return p;
+}
+
+EdgeTracerParameters PhotoTracing()
+{
+  EdgeTracerParameters p;
+  p.BridgeLength = 8;
+  return p;
+}
+
+SaliencyParameters PaperSaliency(double sigma)
+{
+  SaliencyParameters p;
+  p.Scale = sigma;
+  p.DerivativeScale = 0;
+  p.LowThreshold = 0.25;
+  p.HighThreshold = 0.6;
+  p.TokenTangentWeight = 0;
+  return p;
+}
+
+EdgeTracerParameters PaperTracing()
+{
+  EdgeTracerParameters p;
+  p.BridgeLength = 0;
+  p.FollowCorners = false;
+  return p;
+}
+
+Field Saliency(const cv::Mat& grey, SaliencyParameters p)
 {
   cv::Mat g;
   grey.convertTo(g, CV_32F);
@@ -51,11 +94,14 @@ Field Saliency(const cv::Mat& grey, double sigma)
   const std::size_t n = std::size_t(f.W) * f.H;
   for (auto* m : { &f.L1, &f.L2, &f.Theta, &f.CS, &f.JS })
     m->assign(n, 0.f);
-  SaliencyParameters p;
-  p.Scale = sigma;
   const SaliencyMaps maps{ f.L1.data(), f.L2.data(), f.Theta.data(), f.CS.data(), f.JS.data() };
   EXPECT_TRUE(ComputeSaliency(g.ptr<float>(), f.W, f.H, { 0, 0, f.W, f.H }, p, maps));
   return f;
+}
+
+Field Saliency(const cv::Mat& grey, double sigma)
+{
+  return Saliency(grey, PaperSaliency(sigma));
 }
 
 cv::Mat Photo(const std::string& path)
@@ -100,7 +146,7 @@ TEST(EdgeTracer, CircleIsClosedAndOnTheCircle)
       img.at<float>(y, x) =
         float(std::min(1.0, std::max(0.0, 0.5 + r - std::hypot(x - cx, y - cy))));
   const Field f = Saliency(img, 3.0);
-  const EdgeTracer tracer(f.View());
+  const EdgeTracer tracer(f.View(), PaperTracing());
   const TracedEdge e = TraceClick(tracer, cx + r + 3.5, cy + 1.2); // a coarse click outside
   ASSERT_FALSE(e.Points.empty());
   EXPECT_TRUE(e.Closed);
@@ -135,7 +181,7 @@ TEST(EdgeTracer, JunctionsStopEdgesAndAreShared)
   cv::rectangle(g, { 120, 100 }, { 220, 160 }, 0.1f, -1); // T at (169.5, 99.5)
   cv::rectangle(g, { 120, 40 }, { 169, 99 }, 0.8f, -1);
   const Field f = Saliency(g, 3.0);
-  const EdgeTracer tracer(f.View());
+  const EdgeTracer tracer(f.View(), PaperTracing());
   // top side of the rectangle, left side, bottom side
   const TraceResult r = tracer.TraceSeeds({ 60, 37, 26, 85, 60, 133, 195, 101, 167, 70 });
   ASSERT_EQ(r.Seeds.size(), 5u);
@@ -187,7 +233,7 @@ TEST(EdgeTracer, CrossingGoesOnThroughTheBarOfAT)
   cv::rectangle(g, { 120, 100 }, { 220, 160 }, 0.1f, -1); // T at (169.5, 99.5)
   cv::rectangle(g, { 120, 40 }, { 169, 99 }, 0.8f, -1);
   const Field f = Saliency(g, 3.0);
-  EdgeTracerParameters crossing;
+  EdgeTracerParameters crossing = PaperTracing();
   crossing.BridgeLength = 8;
   const EdgeTracer tracer(f.View(), crossing);
   const TraceResult r = tracer.TraceSeeds({ 195, 101, 167, 70 });
@@ -219,7 +265,7 @@ TEST(EdgeTracer, CrossingStopsAtTheX)
   cv::rectangle(g, { 0, 0 }, { 79, 79 }, 1.f, -1);
   cv::rectangle(g, { 80, 80 }, { 159, 159 }, 1.f, -1); // X at (79.5, 79.5)
   const Field f = Saliency(g, 3.0);
-  const EdgeTracer tracer(f.View());
+  const EdgeTracer tracer(f.View(), PaperTracing());
   const TraceResult r = tracer.TraceSeeds({ 40, 80, 120, 79, 79, 40, 80, 120 });
   std::set<int> junctions;
   for (const SeedResult& s : r.Seeds)
@@ -247,7 +293,7 @@ TEST(EdgeTracer, FollowCornersGoesRoundARectangleAndStopsAtAT)
   cv::rectangle(g, { 120, 100 }, { 220, 160 }, 0.1f, -1); // T at (169.5, 99.5)
   cv::rectangle(g, { 120, 40 }, { 169, 99 }, 0.8f, -1);
   const Field f = Saliency(g, 3.0);
-  EdgeTracerParameters p;
+  EdgeTracerParameters p = PaperTracing();
   p.BridgeLength = 8;
   p.FollowCorners = true;
   const EdgeTracer tracer(f.View(), p);
@@ -282,7 +328,7 @@ TEST(EdgeTracer, CrossingGoesStraightThroughTheX)
   cv::rectangle(g, { 0, 0 }, { 79, 79 }, 1.f, -1);
   cv::rectangle(g, { 80, 80 }, { 159, 159 }, 1.f, -1); // X at (79.5, 79.5)
   const Field f = Saliency(g, 3.0);
-  EdgeTracerParameters crossing;
+  EdgeTracerParameters crossing = PaperTracing();
   crossing.BridgeLength = 8;
   const EdgeTracer tracer(f.View(), crossing);
   // two clicks on each of the two lines that cross, one on each side of the X
@@ -322,7 +368,7 @@ TEST(EdgeTracer, SecondClickJoinsAcrossAGap)
   cv::rectangle(g, { 10, 60 }, { 109, 119 }, 1.f, -1);
   cv::rectangle(g, { 130, 60 }, { 229, 119 }, 1.f, -1); // a step edge y = 59.5 with a 20 px gap
   const Field f = Saliency(g, 2.0);
-  const EdgeTracer tracer(f.View());
+  const EdgeTracer tracer(f.View(), PaperTracing());
   const TraceResult alone = tracer.TraceSeeds({ 60, 58 });
   ASSERT_EQ(alone.Edges.size(), 1u);
   double reach = -1e9;
@@ -361,6 +407,79 @@ TEST(EdgeTracer, SecondClickJoinsAcrossAGap)
   EXPECT_TRUE(SameChain(e, again.Edges[0]));
 }
 
+// A later click with no crest within SearchRadius (a faint stretch of the edge, 0.02 grey off its
+// background: no token) is a waypoint: the curve runs to the click itself and on to the next
+// one; alone, the same click is refused; a curve whose every click is refused is refused.
+TEST(EdgeTracer, FaintStretchClickIsAWaypoint)
+{
+  cv::Mat g(120, 300, CV_32F, cv::Scalar(0.f));
+  cv::rectangle(g, { 10, 60 }, { 109, 119 }, 1.f, -1);
+  cv::rectangle(g, { 110, 60 }, { 189, 119 }, 0.02f, -1); // the faint stretch: x in [110, 189]
+  cv::rectangle(g, { 190, 60 }, { 289, 119 }, 1.f, -1);   // the step edge y = 59.5
+  const Field f = Saliency(g, 2.0);
+  // corners stop the curve (else it runs round each bright rectangle's outline)
+  EdgeTracerParameters corners;
+  corners.FollowCorners = false;
+  const EdgeTracer tracer(f.View(), corners);
+  const TraceResult alone = tracer.TraceSeeds({ 150, 60 });
+  EXPECT_EQ(alone.Seeds[0].Status, SeedStatus::NoEdgeNearby);
+  EXPECT_FALSE(alone.Seeds[0].Reason.empty());
+  const TraceResult curve = tracer.TraceSeeds({ 60, 58, 150, 60, 240, 61 }, { 3, 3, 3 });
+  ASSERT_EQ(curve.Edges.size(), 1u);
+  for (const SeedResult& s : curve.Seeds)
+  {
+    EXPECT_EQ(s.Status, SeedStatus::Traced) << s.Reason;
+    EXPECT_EQ(s.Edge, 0);
+  }
+  EXPECT_EQ(curve.Seeds[1].CrestX, 150);
+  EXPECT_EQ(curve.Seeds[1].CrestY, 60);
+  const TracedEdge& e = curve.Edges[0];
+  double x0 = 1e9, x1 = -1e9, worst = 0;
+  bool throughClick = false;
+  for (const EdgePoint& p : e.Points)
+  {
+    x0 = std::min(x0, p.SubX);
+    x1 = std::max(x1, p.SubX);
+    worst = std::max(worst, std::fabs(p.Y - 59.5));
+    throughClick |= p.X == 150 && p.Y == 60;
+  }
+  EXPECT_TRUE(throughClick);
+  EXPECT_LT(x0, 25.0);
+  EXPECT_GT(x1, 275.0);
+  EXPECT_LE(worst, 2.0) << "the faint stretch is joined along the edge, not round it";
+  for (std::size_t i = 1; i < e.Points.size(); ++i)
+  {
+    EXPECT_LE(std::abs(e.Points[i].X - e.Points[i - 1].X), 1) << i;
+    EXPECT_LE(std::abs(e.Points[i].Y - e.Points[i - 1].Y), 1) << i;
+  }
+  // the live wire takes the same waypoint
+  EdgeTracerParameters wire = corners;
+  wire.EndsAtClicks = true;
+  const TraceResult live =
+    EdgeTracer(f.View(), wire).TraceSeeds({ 60, 58, 150, 60, 240, 61 }, { 3, 3, 3 });
+  ASSERT_EQ(live.Edges.size(), 1u);
+  EXPECT_EQ(live.Seeds[1].Status, SeedStatus::Traced);
+  EXPECT_NEAR(live.Edges[0].Points.front().X, 60, 2);
+  EXPECT_NEAR(live.Edges[0].Points.back().X, 240, 2);
+  // clicks far from every edge, as one curve: refused, each with its reason
+  const TraceResult none = tracer.TraceSeeds({ 150, 20, 160, 25 }, { 0, 0 });
+  EXPECT_TRUE(none.Edges.empty());
+  for (const SeedResult& s : none.Seeds)
+  {
+    EXPECT_EQ(s.Status, SeedStatus::NoEdgeNearby);
+    EXPECT_FALSE(s.Reason.empty());
+  }
+  const TraceResult noneWire =
+    EdgeTracer(f.View(), wire).TraceSeeds({ 150, 20, 160, 25 }, { 0, 0 });
+  EXPECT_TRUE(noneWire.Edges.empty());
+  for (const SeedResult& s : noneWire.Seeds)
+  {
+    EXPECT_EQ(s.Status, SeedStatus::NoEdgeNearby);
+    EXPECT_FALSE(s.Reason.empty());
+    EXPECT_EQ(s.CrestX, -1);
+  }
+}
+
 // EndsAtClicks: a curve of several clicks is the live wire between them — it starts and ends at
 // its first and last clicks (a limb that meets a rim tangentially must stop where the person
 // says), and closes when the last click comes back to the first.
@@ -370,7 +489,7 @@ TEST(EdgeTracer, EndsAtClicksIsTheLiveWireBetweenTheClicks)
   cv::rectangle(g, { 10, 60 }, { 109, 119 }, 1.f, -1);
   cv::rectangle(g, { 130, 60 }, { 229, 119 }, 1.f, -1); // y = 59.5 with a 20 px gap
   const Field f = Saliency(g, 2.0);
-  EdgeTracerParameters p;
+  EdgeTracerParameters p = PaperTracing();
   p.EndsAtClicks = true;
   const EdgeTracer tracer(f.View(), p);
   const TraceResult r = tracer.TraceSeeds({ 60, 58, 180, 61 }, { 0, 0 });
@@ -410,9 +529,9 @@ TEST(EdgeTracer, MinimumEdgeLengthSkipsSpecks)
   cv::rectangle(g, { 0, 60 }, { 199, 119 }, 1.f, -1); // a step edge at y = 59.5
   cv::rectangle(g, { 97, 48 }, { 102, 50 }, 1.f, -1); // a speck, its lower side 9 px above it
   const Field f = Saliency(g, 2.0);
-  const TracedEdge nearest = TraceClick(EdgeTracer(f.View()), 100, 53);
+  const TracedEdge nearest = TraceClick(EdgeTracer(f.View(), PaperTracing()), 100, 53);
   ASSERT_FALSE(nearest.Points.empty());
-  EdgeTracerParameters p;
+  EdgeTracerParameters p = PaperTracing();
   p.MinimumEdgeLength = 40;
   const EdgeTracer tracer(f.View(), p);
   const TraceResult r = tracer.TraceSeeds({ 100, 53 });
@@ -433,7 +552,7 @@ TEST(EdgeTracer, ParallelLinesClickGoesToTheNearer)
   cv::Mat g(120, 200, CV_32F, cv::Scalar(0.f));
   cv::rectangle(g, { 10, 60 }, { 189, 65 }, 1.f, -1); // edges at y = 59.5 and y = 65.5
   const Field f = Saliency(g, 2.0);
-  const EdgeTracer tracer(f.View());
+  const EdgeTracer tracer(f.View(), PaperTracing());
   for (double y : { 57.0, 58.5, 61.5 })
   {
     const TracedEdge e = TraceClick(tracer, 100, y);
@@ -484,7 +603,7 @@ TEST(EdgeTracer, DashedLineIsTracedThroughItsGaps)
   p.Scale = 5.0;
   const SaliencyMaps maps{ f.L1.data(), f.L2.data(), f.Theta.data(), f.CS.data(), f.JS.data() };
   ASSERT_TRUE(VoteTokens(tokens, { 0, 0, f.W, f.H }, p, maps));
-  const EdgeTracer tracer(f.View());
+  const EdgeTracer tracer(f.View(), PaperTracing());
   const TracedEdge e = TraceClick(tracer, 100, 46); // a click 4 px off, above a gap's edge
   ASSERT_FALSE(e.Points.empty());
   int minX = 1000, maxX = -1;
@@ -504,7 +623,7 @@ TEST(EdgeTracer, ClicksFarFromEdgesAreRefused)
   cv::Mat g(100, 100, CV_32F, cv::Scalar(0.f));
   cv::rectangle(g, { 70, 70 }, { 99, 99 }, 1.f, -1);
   const Field f = Saliency(g, 3.0);
-  const EdgeTracer tracer(f.View());
+  const EdgeTracer tracer(f.View(), PaperTracing());
   const TraceResult r = tracer.TraceSeeds({ 20, 20, -5, 10, 150, 3, 85, 68 });
   ASSERT_EQ(r.Seeds.size(), 4u);
   EXPECT_EQ(r.Seeds[0].Status, SeedStatus::NoEdgeNearby);
@@ -537,7 +656,7 @@ TEST(EdgeTracer, BadParametersAndViews)
   SaliencyView missing = v;
   missing.Orientation = nullptr;
   EXPECT_THROW(EdgeTracer t(missing), EdgeTracerError);
-  EdgeTracerParameters p;
+  EdgeTracerParameters p = PaperTracing();
   p.JunctionThreshold = 0.5;
   EXPECT_THROW(EdgeTracer t(v, p), EdgeTracerError);
   p = {};
@@ -547,7 +666,10 @@ TEST(EdgeTracer, BadParametersAndViews)
   EXPECT_THROW(t.Trace(1, 1), EdgeTracerError); // not a crest pixel
 }
 
-// Reproducibility on real photos: 20 clicks within 5 px of an edge give the identical chain.
+// Reproducibility on real photos: 20 clicks within 5 px of an edge give the identical chain —
+// the paper's tracer, whose edges end at every junction. (With the photo settings edges go on
+// through crossings, and 20 clicks along a BSDS500 human edge's middle half agree for a few % of
+// the edges: Benchmarks.WholeEdges.PhotoFloors.)
 TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
 {
   std::vector<std::string> photos = { std::string(MONOCLE_DATA_DIR) + "/coffee.png" };
@@ -567,7 +689,7 @@ TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
     ASSERT_FALSE(photo.empty());
     // σ = 3: at the default σ = 2 the bundled photo has no edge isolated by 10 px (texture crests)
     const Field f = Saliency(photo, 3.0);
-    const EdgeTracer tracer(f.View());
+    const EdgeTracer tracer(f.View(), PaperTracing());
     // Candidate edges: strong crest pixels on a coarse grid, traced; keep long edges that are
     // isolated (no other crest pixel within 6 px of their middle part across the curve).
     int tested = 0;
@@ -652,60 +774,67 @@ TEST(EdgeTracer, TracedPointsLieOnHumanBoundaries)
     GTEST_SKIP() << monocle::testing::ResearchSetAbsent("BSDS500", dir);
   std::vector<cv::String> files;
   cv::glob(dir + "*_boundaries.png", files, false);
-  std::mt19937 random(7);
-  double sum = 0;
-  int images = 0;
-  for (const cv::String& boundaries : files)
+  for (const bool paper : { true, false })
   {
-    const std::string stem =
-      boundaries.substr(0, boundaries.size() - std::string("_boundaries.png").size());
-    const std::string id = stem.substr(dir.size());
-    const cv::Mat photo = Photo(stem + ".jpg");
-    const cv::Mat human = cv::imread(boundaries, cv::IMREAD_GRAYSCALE);
-    if (photo.empty() || human.empty())
-      continue;
-    ASSERT_EQ(photo.size(), human.size());
-    // within 2 px of a human boundary pixel
-    cv::Mat any = human > 0, near;
-    cv::dilate(any, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, { 5, 5 }));
-    std::vector<cv::Point> agreed;
-    cv::findNonZero(human >= 128, agreed);
-    ASSERT_FALSE(agreed.empty()) << id;
-    std::shuffle(agreed.begin(), agreed.end(), random);
-    const Field f = Saliency(photo, Sigma);
-    const EdgeTracer tracer(f.View());
-    std::size_t points = 0, good = 0;
-    int clicks = 0, refused = 0;
-    for (const cv::Point& c : agreed)
+    std::mt19937 random(7);
+    double sum = 0;
+    int images = 0;
+    for (const cv::String& boundaries : files)
     {
-      if (clicks == 30)
-        break;
-      ++clicks;
-      const TracedEdge e = TraceClick(tracer, c.x, c.y);
-      if (e.Points.empty())
-      {
-        ++refused;
+      const std::string stem =
+        boundaries.substr(0, boundaries.size() - std::string("_boundaries.png").size());
+      const std::string id = stem.substr(dir.size());
+      const cv::Mat photo = Photo(stem + ".jpg");
+      const cv::Mat human = cv::imread(boundaries, cv::IMREAD_GRAYSCALE);
+      if (photo.empty() || human.empty())
         continue;
-      }
-      for (const EdgePoint& p : e.Points)
+      ASSERT_EQ(photo.size(), human.size());
+      // within 2 px of a human boundary pixel
+      cv::Mat any = human > 0, near;
+      cv::dilate(any, near, cv::getStructuringElement(cv::MORPH_ELLIPSE, { 5, 5 }));
+      std::vector<cv::Point> agreed;
+      cv::findNonZero(human >= 128, agreed);
+      ASSERT_FALSE(agreed.empty()) << id;
+      std::shuffle(agreed.begin(), agreed.end(), random);
+      const Field f = Saliency(photo, paper ? PaperSaliency(Sigma) : PhotoSaliency(Sigma));
+      const EdgeTracer tracer(f.View(), paper ? PaperTracing() : PhotoTracing());
+      std::size_t points = 0, good = 0;
+      int clicks = 0, refused = 0;
+      for (const cv::Point& c : agreed)
       {
-        ++points;
-        good += near.at<unsigned char>(int(std::lround(p.SubY)), int(std::lround(p.SubX))) > 0;
+        if (clicks == 30)
+          break;
+        ++clicks;
+        const TracedEdge e = TraceClick(tracer, c.x, c.y);
+        if (e.Points.empty())
+        {
+          ++refused;
+          continue;
+        }
+        for (const EdgePoint& p : e.Points)
+        {
+          ++points;
+          good += near.at<unsigned char>(int(std::lround(p.SubY)), int(std::lround(p.SubX))) > 0;
+        }
       }
+      const double fraction = points ? double(good) / points : 0.0;
+      std::cout << (paper ? "paper's settings, " : "photo settings, ") << "BSDS " << id << ": "
+                << clicks << " clicks, " << refused << " refused, " << points << " traced points, "
+                << 100.0 * fraction << " % within 2 px of a human boundary\n";
+      sum += fraction;
+      ++images;
     }
-    const double fraction = points ? double(good) / points : 0.0;
-    std::cout << "BSDS " << id << ": " << clicks << " clicks, " << refused << " refused, " << points
-              << " traced points, " << 100.0 * fraction << " % within 2 px of a human boundary\n";
-    sum += fraction;
-    ++images;
+    if (images == 0)
+      GTEST_SKIP() << monocle::testing::ResearchSetAbsent("BSDS500", dir + "*_boundaries.png");
+    const double mean = sum / images;
+    std::cout << (paper ? "paper's settings" : "photo settings") << ", BSDS mean: " << 100.0 * mean
+              << " %\n";
+    // The figures docs/FILTERS.md quotes, asserted so: at σ = 2.5, 96.9 % with the paper's
+    // settings (edges end at every junction), 85.4 % with the defaults, whose edges go on
+    // through crossings and round corners and are longer (the goal of the issue "one coarse click
+    // gives the whole edge" is 95 %).
+    EXPECT_GE(mean, paper ? 0.969 : 0.896) << (paper ? "paper's settings" : "photo settings");
   }
-  if (images == 0)
-    GTEST_SKIP() << monocle::testing::ResearchSetAbsent("BSDS500", dir + "*_boundaries.png");
-  const double mean = sum / images;
-  std::cout << "BSDS mean: " << 100.0 * mean << " %\n";
-  // 96.9 % at the default σ = 2.5 (goal 95 %), the figure docs/FILTERS.md quotes: asserted so.
-  // (With BridgeLength = 8 edges are longer and 89.0 %: MonocleBenchmarkWholeEdges.)
-  EXPECT_GE(mean, 0.969);
 }
 
 // Arbitrary fields (noise, NaN, Inf) and clicks (anywhere, non-finite): every call returns, no

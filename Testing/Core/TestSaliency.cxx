@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // GoogleTest of §2.1 (Filters/Core/Saliency.h): geometry on synthetic images, the agreement of
 // the two implementations on real photos, threads, pieces and bad input.
+#include "EdgeTracer.h"
 #include "Saliency.h"
 #include "SharedData.h"
 #include "TestPhotos.h"
@@ -58,11 +59,18 @@ Field Compute(const cv::Mat& grey, const SaliencyParameters& p, PixelRegion regi
   return f;
 }
 
+// The paper's tokens (Sobel at 0.25/0.6, voted tangents), which these cases were written for;
+// the library's defaults blur first (DerivativeScale 2), which rounds a corner's junction by
+// about σ_d, and turn the tangents towards the tokens' (tested apart, below).
 SaliencyParameters WithMethod(VotingMethod m, double sigma = 5.0)
 {
   SaliencyParameters p;
   p.Method = m;
   p.Scale = sigma;
+  p.DerivativeScale = 0;
+  p.LowThreshold = 0.25;
+  p.HighThreshold = 0.6;
+  p.TokenTangentWeight = 0;
   return p;
 }
 
@@ -220,6 +228,16 @@ TEST_P(BothMethods, Junctions)
   EXPECT_LT(value, 0.05f) << "straight top edge of the rectangle";
   JunctionPeakDistance(f, 30, 85, &value);
   EXPECT_LT(value, 0.05f) << "straight left edge of the rectangle";
+  // the library's defaults: the blur (σ_d = 2) moves the junctions by at most σ_d + 1 px
+  SaliencyParameters defaults;
+  defaults.Method = GetParam();
+  defaults.Scale = 3.0;
+  const Field d = Compute(g, defaults);
+  for (const auto& [x, y] : { std::pair<int, int>{ 30, 40 }, { 170, 100 }, { 260, 100 } })
+  {
+    EXPECT_LE(JunctionPeakDistance(d, x, y, &value), 3.0) << x << ", " << y;
+    EXPECT_GT(value, 0.1f) << x << ", " << y;
+  }
 }
 
 // The gaps of a dashed line are bridged: CurveSaliency in a gap > half of that on the dashes.
@@ -554,9 +572,110 @@ TEST(Saliency, DerivativeScaleKeepsThresholdUnitsAndDropsFineTexture)
   random.fill(texture, cv::RNG::UNIFORM, 0.4, 0.6); // grain: ±0.1 per pixel
   SaliencyParameters p;
   p.ContrastReference = 0;
+  p.DerivativeScale = 0;
   const std::size_t fine = ExtractTokens(texture.ptr<float>(), W, H, p).size();
   p.DerivativeScale = 2;
   const std::size_t blurred = ExtractTokens(texture.ptr<float>(), W, H, p).size();
   EXPECT_GT(fine, std::size_t(W * H / 20));
   EXPECT_LT(blurred * 10, fine);
+}
+
+// "Tangents" (Saliency.h): the Orientation map along ideal straight step edges (256² images,
+// binary and antialiased by 4×4 supersampling, the edge through (127.3, 128.1)) at 0–175° in 5°
+// steps, the photo settings. Per angle, the median error at the pixels within 1 px of the edge and
+// at its crest pixels (EdgeTracer::IsCrest), 40 px away from the border; the goal of the issue
+// "one coarse click gives the whole edge" is a median ≤ 1° over the angles. With the tokens'
+// tangents off (TokenTangentWeight 0, the votes alone) the same edges lean towards the rows.
+namespace
+{
+struct TangentErrors
+{
+  double Median = 0, Worst = 0; // over the angles, of the per-angle medians (degrees)
+};
+
+TangentErrors StepEdgeTangentErrors(
+  const monocle::SaliencyParameters& p, bool antialiased, bool crestOnly)
+{
+  const int W = 256, H = 256;
+  std::vector<double> medians;
+  for (int degrees = 0; degrees < 180; degrees += 5)
+  {
+    const double theta = degrees * M_PI / 180, nx = -std::sin(theta), ny = std::cos(theta);
+    const auto side = [&](double x, double y) { return (x - 127.3) * nx + (y - 128.1) * ny; };
+    std::vector<float> grey(std::size_t(W) * H);
+    for (int y = 0; y < H; ++y)
+    {
+      for (int x = 0; x < W; ++x)
+      {
+        double value = side(x, y) > 0 ? 1 : 0;
+        if (antialiased)
+        {
+          value = 0;
+          for (int s = 0; s < 16; ++s)
+          {
+            value +=
+              side(x - 0.375 + 0.25 * (s % 4), y - 0.375 + 0.25 * (s / 4)) > 0 ? 1.0 / 16 : 0;
+          }
+        }
+        grey[std::size_t(y) * W + x] = float(value);
+      }
+    }
+    std::vector<float> l1(grey.size()), l2(grey.size()), t(grey.size()), cs(grey.size()),
+      js(grey.size());
+    monocle::ComputeSaliency(grey.data(), W, H, { 0, 0, W, H }, p,
+      { l1.data(), l2.data(), t.data(), cs.data(), js.data() });
+    const monocle::EdgeTracer tracer({ W, H, cs.data(), l1.data(), t.data(), js.data() });
+    std::vector<double> errors;
+    for (int y = 40; y < H - 40; ++y)
+    {
+      for (int x = 40; x < W - 40; ++x)
+      {
+        if (std::fabs(side(x, y)) > 1.0 || (crestOnly && !tracer.IsCrest(x, y)))
+        {
+          continue;
+        }
+        double d = std::fabs(t[std::size_t(y) * W + x] - theta);
+        d = std::min(d, M_PI - d);
+        errors.push_back(d * 180 / M_PI);
+      }
+    }
+    EXPECT_GT(errors.size(), 100u) << degrees;
+    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+    medians.push_back(errors[errors.size() / 2]);
+  }
+  TangentErrors e;
+  e.Worst = *std::max_element(medians.begin(), medians.end());
+  std::nth_element(medians.begin(), medians.begin() + medians.size() / 2, medians.end());
+  e.Median = medians[medians.size() / 2];
+  return e;
+}
+} // namespace
+
+TEST(Saliency, TangentsOfStraightStepEdges)
+{
+  // the photo settings (Saliency.h): Gaussian-derivative tokens and the tokens' tangents
+  monocle::SaliencyParameters defaults;
+  defaults.DerivativeScale = 2;
+  defaults.LowThreshold = 0.15;
+  defaults.HighThreshold = 0.4;
+  defaults.TokenTangentWeight = 100;
+  monocle::SaliencyParameters votes = defaults;
+  votes.TokenTangentWeight = 0;
+  for (bool antialiased : { false, true })
+  {
+    for (bool crestOnly : { false, true })
+    {
+      const TangentErrors with = StepEdgeTangentErrors(defaults, antialiased, crestOnly);
+      const TangentErrors without = StepEdgeTangentErrors(votes, antialiased, crestOnly);
+      std::printf("%s edges, %s: median %.2f°, worst angle %.2f° (votes alone: %.2f°, %.2f°)\n",
+        antialiased ? "antialiased" : "binary", crestOnly ? "crest pixels" : "within 1 px",
+        with.Median, with.Worst, without.Median, without.Worst);
+      EXPECT_LE(with.Median, 0.5);
+      EXPECT_LE(with.Worst, 1.0);
+      EXPECT_GT(without.Worst, 2.0); // what the tokens' tangents correct
+    }
+  }
+  monocle::SaliencyParameters bad = defaults;
+  bad.TokenTangentWeight = -1;
+  EXPECT_THROW(monocle::ValidateParameters(bad), monocle::SaliencyError);
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests of vtkMonocleEdgeTracer: photo -> saliency -> traced edges and junctions, seeds from a
 // point set and from the list, world coordinates, refused seeds, cell-data maps, bad input.
+#include "PaperSettings.h"
 #include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleSaliency.h"
 
@@ -53,8 +54,10 @@ TEST(vtkMonocleEdgeTracer, RectangleSidesStopAtSharedCorners)
   moved->SetOutputOrigin(-10.0, 5.0, 0.0);
   moved->SetOutputSpacing(0.5, 0.5, 1.0);
   vtkNew<vtkMonocleSaliency> saliency;
+  monocle::testing::UsePaperSettings(saliency); // corners stop the sides
   saliency->SetInputConnection(moved->GetOutputPort());
   vtkNew<vtkMonocleEdgeTracer> tracer;
+  monocle::testing::UsePaperSettings(tracer);
   tracer->SetInputConnection(saliency->GetOutputPort());
   // a coarse click near the bottom side (j = 29.5: world y = 19.75) and one near the left side
   tracer->AddSeedPoint(-10 + 0.5 * 100, 5 + 0.5 * 27);
@@ -138,6 +141,7 @@ TEST(vtkMonocleEdgeTracer, SeedsFromAPointSetAndRefusedSeeds)
 {
   auto image = Rectangle();
   vtkNew<vtkMonocleSaliency> saliency;
+  monocle::testing::UsePaperSettings(saliency); // corners stop the sides
   saliency->SetInputData(image);
   vtkNew<vtkPolyData> seeds;
   vtkNew<vtkPoints> points;
@@ -146,6 +150,7 @@ TEST(vtkMonocleEdgeTracer, SeedsFromAPointSetAndRefusedSeeds)
   points->InsertNextPoint(500, 75, 0);  // outside the image
   seeds->SetPoints(points);
   vtkNew<vtkMonocleEdgeTracer> tracer;
+  monocle::testing::UsePaperSettings(tracer);
   tracer->SetInputConnection(saliency->GetOutputPort());
   tracer->SetSeedData(seeds);
   tracer->AddSeedPoint(162, 70); // the list comes after the point set: seed 3
@@ -185,6 +190,7 @@ TEST(vtkMonocleEdgeTracer, SeedsWithCurveIdFormOneCurve)
 {
   auto image = Rectangle();
   vtkNew<vtkMonocleSaliency> saliency;
+  monocle::testing::UsePaperSettings(saliency); // corners stop the sides
   saliency->SetInputData(image);
   vtkNew<vtkPolyData> seeds;
   vtkNew<vtkPoints> points;
@@ -199,6 +205,7 @@ TEST(vtkMonocleEdgeTracer, SeedsWithCurveIdFormOneCurve)
   ids->InsertNextValue(-1);
   seeds->GetPointData()->AddArray(ids);
   vtkNew<vtkMonocleEdgeTracer> tracer;
+  monocle::testing::UsePaperSettings(tracer);
   tracer->SetInputConnection(saliency->GetOutputPort());
   tracer->SetSeedData(seeds);
   tracer->Update();

@@ -3,6 +3,7 @@
 // vtkMonocleSceneWriter (reader → writer gives the same scene), vtkMonocleSceneCurves (a click
 // that traces nothing, two clicks on one edge, one curve of two clicks).
 #include "FileIO.h"
+#include "PaperSettings.h"
 #include "Scene.h"
 #include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleSaliency.h"
@@ -201,7 +202,8 @@ TEST(SceneCurves, RefusedAndSharedClicksAreErrors)
 // CurveId, in order; the tracer makes them one edge; vtkMonocleSceneCurves gives ONE labelled
 // curve for it, passing by both clicks.
 // A curve of several clicks survives a refused click (a warning names it, by its place in the
-// curve); a curve none of whose clicks traced is an error naming one of them.
+// curve); a click far from any edge is a waypoint, not refused; a curve none of whose clicks
+// traced is an error naming one of them.
 TEST(SceneCurves, ARefusedClickOfACurveIsLeftOutWithAWarning)
 {
   const std::string folder = Folder();
@@ -236,12 +238,20 @@ TEST(SceneCurves, ARefusedClickOfACurveIsLeftOutWithAWarning)
     return std::make_pair(ok, joined->GetOutput()->GetNumberOfCells());
   };
   std::string warnings, errors;
-  // the saucer's rim, then a click in the dark corner
-  auto result = run("[[300, 383], [3, 3]]", &warnings, &errors);
+  // a click in the dark corner, then the saucer's rim: the first click, before any click of the
+  // curve traced, is left out
+  auto result = run("[[3, 3], [300, 383]]", &warnings, &errors);
   EXPECT_EQ(result.first, 1) << errors;
   EXPECT_EQ(result.second, 2);
-  EXPECT_NE(warnings.find("Curve 3: its click 2 at (3, 396) is left out"), std::string::npos)
+  EXPECT_NE(warnings.find("Curve 3: its click 1 at (3, 396) is left out"), std::string::npos)
     << warnings;
+  warnings.clear();
+  // the saucer's rim, then a click in the dark corner, far from any edge: a waypoint the curve
+  // runs to (EdgeTracer.h, "Curves of several clicks"), no click left out
+  result = run("[[300, 383], [3, 3]]", &warnings, &errors);
+  EXPECT_EQ(result.first, 1) << errors;
+  EXPECT_EQ(result.second, 2);
+  EXPECT_EQ(warnings.find("is left out"), std::string::npos) << warnings;
   warnings.clear();
   errors.clear();
   result = run("[[3, 3], [4, 5]]", &warnings, &errors);
@@ -252,8 +262,9 @@ TEST(SceneCurves, ARefusedClickOfACurveIsLeftOutWithAWarning)
 TEST(SceneCurves, ACurveOfSeveralClicksIsOneLabelledEdge)
 {
   const std::string folder = Folder();
-  // two clicks on the saucer's rim (y down): the second one, alone, snaps to a short edge of
-  // its own (30 pixels) beside the first one's (247 pixels); together, one longer edge
+  // two clicks on the saucer's rim (y down), the paper's settings (every junction stops an edge):
+  // the second one, alone, snaps to a short edge of its own (30 pixels) beside the first one's
+  // (247 pixels); together, one longer edge. (With the defaults one click traces the whole rim.)
   const double clicks[2][2] = { { 300, 383 }, { 250, 381 } };
   const std::string seeds = "[[" + std::to_string(clicks[0][0]) + ", " +
     std::to_string(clicks[0][1]) + "], [" + std::to_string(clicks[1][0]) + ", " +
@@ -282,8 +293,10 @@ TEST(SceneCurves, ACurveOfSeveralClicksIsOneLabelledEdge)
   }
 
   vtkNew<vtkMonocleSaliency> saliency;
+  monocle::testing::UsePaperSettings(saliency);
   saliency->SetInputConnection(reader->GetOutputPort(0));
   vtkNew<vtkMonocleEdgeTracer> tracer;
+  monocle::testing::UsePaperSettings(tracer);
   tracer->SetInputConnection(saliency->GetOutputPort());
   tracer->SetSeedConnection(reader->GetOutputPort(1));
   vtkNew<vtkMonocleSceneCurves> joined;
@@ -307,6 +320,7 @@ TEST(SceneCurves, ACurveOfSeveralClicksIsOneLabelledEdge)
     p->InsertNextPoint(click[0], 399 - click[1], 0);
     one->SetPoints(p);
     vtkNew<vtkMonocleEdgeTracer> single;
+    monocle::testing::UsePaperSettings(single);
     single->SetInputConnection(saliency->GetOutputPort());
     single->SetInputData(1, one);
     single->Update();
