@@ -17,6 +17,7 @@ set(monocle_core_sources
   GeneralizedCylinder.cxx
   Camera.cxx
   Perspective.cxx
+  PerspectiveSymmetry.cxx
   Gltf.cxx
   LargeBuffer.cxx
   NurbsCurve.cxx
@@ -47,6 +48,7 @@ set(monocle_core_headers
   GeneralizedCylinder.h
   Camera.h
   Perspective.h
+  PerspectiveSymmetry.h
   Gltf.h
   Labels.h
   LargeBuffer.h

@@ -1,7 +1,8 @@
 # GoogleTest of the VTK-free Core (no X, fast).
 add_executable(MonocleCoreTests TestSaliency.cxx TestEdgeTracer.cxx TestNurbsCurve.cxx
   TestSmoothLocalSymmetry.cxx TestGeneralizedCylinder.cxx TestScene.cxx
-  TestSymmetricSurfaces.cxx TestSceneEditor.cxx TestCamera.cxx TestPerspective.cxx)
+  TestSymmetricSurfaces.cxx TestSceneEditor.cxx TestCamera.cxx TestPerspective.cxx
+  TestPerspectiveSymmetry.cxx)
 target_link_libraries(MonocleCoreTests PRIVATE Monocle::Core GTest::gtest_main)
 target_compile_definitions(MonocleCoreTests PRIVATE
   "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\""
