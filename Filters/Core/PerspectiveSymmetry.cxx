@@ -5,8 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <string>
 
@@ -106,6 +104,37 @@ Vector3 Consensus(const std::vector<Join>& joins, int& kept, double& residualDeg
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(m);
   Vector3 v = solver.eigenvectors().col(0);
+  // then the joins far beyond the others' agreement (> 5 × their median angle, and 0.02°: a
+  // partly hidden edge's join that happened to pass within 2°) are dropped, and v refitted
+  for (int round = 0; round < 3 && inliers.size() > 2; ++round)
+  {
+    std::vector<double> angles;
+    for (const Join* j : inliers)
+    {
+      angles.push_back(AngleTo(*j, v));
+    }
+    std::vector<double> sorted = angles;
+    std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+    const double limit = std::max(5 * sorted[sorted.size() / 2], 0.02 * M_PI / 180);
+    std::vector<const Join*> kept;
+    m.setZero();
+    for (std::size_t k = 0; k < inliers.size(); ++k)
+    {
+      if (angles[k] <= limit)
+      {
+        const Vector3 l = inliers[k]->Line / inliers[k]->Line.head<2>().norm();
+        m += l * l.transpose();
+        kept.push_back(inliers[k]);
+      }
+    }
+    if (kept.size() == inliers.size() || kept.size() < 2)
+    {
+      break;
+    }
+    inliers = kept;
+    solver.compute(m);
+    v = solver.eigenvectors().col(0);
+  }
   double sum2 = 0;
   for (const Join* j : inliers)
   {
@@ -146,7 +175,9 @@ P2 FindVanishingPoint(const std::vector<SymmetricCurve>& curves, const P2& centr
     {
       const double ux = q[0] - p[0], uy = q[1] - p[1], vx = s[0] - r[0], vy = s[1] - r[1];
       const double n = std::hypot(ux, uy) * std::hypot(vx, vy);
-      return n > 0 ? std::fabs(ux * vy - uy * vx) / n : 1.0;
+      // an end joined to itself (two rakes meeting at the ridge, on the plane) is its own
+      // mirror: that pairing is the right one
+      return n > 0 ? std::fabs(ux * vy - uy * vx) / n : 0.0;
     };
     if (sine(a0, b0, a1, b1) <= sine(a0, b1, a1, b0))
     {
@@ -225,6 +256,10 @@ PerspectiveSymmetricReconstruction ReconstructPerspectiveSymmetricSurfaces(
   {
     throw PerspectiveError("MaxIterations must be at least 1");
   }
+  if (!(parameters.StallTolerance >= 0) || !std::isfinite(parameters.StallTolerance))
+  {
+    throw PerspectiveError("StallTolerance must be finite and at least 0");
+  }
   const double f = camera.FocalLength;
   const P2 p = camera.PrincipalPoint;
   out.Perspective = true;
@@ -300,7 +335,8 @@ PerspectiveSymmetricReconstruction ReconstructPerspectiveSymmetricSurfaces(
     }
   }
   SymmetricReconstruction model;
-  double meanDepth = 0;
+  double meanDepth = 0, previousChange = INFINITY;
+  bool damped = false;
   for (int iteration = 1;; ++iteration)
   {
     out.Change = 0;
@@ -325,10 +361,6 @@ PerspectiveSymmetricReconstruction ReconstructPerspectiveSymmetricSurfaces(
     // the rounds before the fixed point only need the depths: the image is not yet one in which
     // the mirror corners line up along s, so the closing (which needs them) waits for the last
     const bool last = iteration > 1 && out.Change <= 1e-8 * extent;
-    if (std::getenv("MONOCLE_DEBUG_PERSPECTIVE"))
-    {
-      std::fprintf(stderr, "round %d change %g\n", iteration, out.Change);
-    }
     SymmetricParameters round = symmetry;
     round.Closed = symmetry.Closed && last;
     // an edge may pass within ParallelTolerance of s in the rounds' images and not in the last
@@ -347,7 +379,7 @@ PerspectiveSymmetricReconstruction ReconstructPerspectiveSymmetricSurfaces(
     }
     if (iteration >= parameters.MaxIterations)
     {
-      if (out.Change > 1e-6)
+      if (out.Change > parameters.StallTolerance)
       {
         throw PerspectiveError("the perspective symmetric reconstruction did not converge in " +
           std::to_string(parameters.MaxIterations) + " rounds (last change " +
@@ -364,6 +396,8 @@ PerspectiveSymmetricReconstruction ReconstructPerspectiveSymmetricSurfaces(
       }
       break;
     }
+    damped = damped || (iteration > 2 && out.Change > 0.9 * previousChange);
+    previousChange = out.Change;
     // the depth at each control point's Greville abscissa: of the curve's nearest visible point
     for (const SymmetricEdge& edge : model.Edges)
     {
@@ -382,9 +416,9 @@ PerspectiveSymmetricReconstruction ReconstructPerspectiveSymmetricSurfaces(
             z = q.Position[2] - meanDepth;
           }
         }
-        // halfway after the first rounds: the nearest point can alternate between two (a
-        // corner's samples), a two-cycle the plain iteration never leaves
-        depth[k][i] = iteration > 4 ? 0.5 * (depth[k][i] + z) : z;
+        // halfway once the iteration stalls: the nearest point can alternate between two (a
+        // corner's samples, the car's), a two-cycle the plain iteration never leaves
+        depth[k][i] = damped ? 0.5 * (depth[k][i] + z) : z;
       }
     }
   }

@@ -14,11 +14,15 @@
  * 1. The vanishing point v (unless given): every symmetric pair of open curves (not a curve on
  *    the plane, not closed) gives the two lines joining its corresponding ends (the pairing of
  *    ends whose joins are nearer parallel, as SymmetricSurfaces.h's step 1; for the moderate
- *    perspective of a photo the other pairing crosses). Partly hidden edges join one end to a
+ *    perspective of a photo the other pairing crosses; an end shared by both curves — two rakes
+ *    meeting at the ridge — is its own mirror image and chooses its pairing). Partly hidden
+ *    edges join one end to a
  *    point that is not its mirror, so v is the meeting point most joins agree with: the
  *    candidate of every two joins, the one with the most joins passing within 2° of it (ties:
  *    the smaller sum of angles), refined over those joins as the smallest eigenvector of
- *    Σ l lᵀ (lines in centred, scaled homogeneous coordinates). VanishingResidual: their RMS
+ *    Σ l lᵀ (lines in centred, scaled homogeneous coordinates), then refitted without the joins
+ *    more than 5 × the median angle (and 0.02°) off it (a hidden end's join that passed within
+ *    2°), at most three times. VanishingResidual: their RMS
  *    angle to v, degrees.
  * 2. The symmetry plane's normal is the direction of the ray through v, turned to face the
  *    camera: n ∝ (pₓ − vₓ, p_y − v_y, f) (p the principal point). Under perspective it is fixed
@@ -28,14 +32,23 @@
  * 3. Depths: the image is taken, by a fixed-point iteration, to the scaled-orthographic image in
  *    which §4.2 is exact: each curve's control points x go to u = p + (x − p)(f − z)/f, z the
  *    depth (relative to the model's mean, towards the camera) that the previous reconstruction
- *    gives the curve's point at the control point's Greville abscissa (0 at first), and
- *    ReconstructSymmetricSurfaces runs on the u-curves with (s, α) of 2. At the fixed point every
+ *    gives the curve's point at the control point's Greville abscissa, and
+ *    ReconstructSymmetricSurfaces runs on the u-curves with (s, α) of 2. The first round's
+ *    depths are those of the homography that fixes p and sends v to infinity (u − p =
+ *    (x − p)/(1 + k·(x − p)), k = −(v − p)/|v − p|²): its joins are parallel to s, as §4.2's
+ *    correspondences need (depth 0 would leave them converging). At the fixed point every
  *    3-D point (u − p, z − f) projects through the camera onto the photo's curve: the joins are
  *    the rays' mirror pairs and the surfaces' points lie on their rays. Exact for straight edges
  *    (order-2 curves: a 3-D segment's image is a segment); for curved edges the control points'
  *    warp approximates the curve's (the error shrinks with the control polygon). Up to
- *    MaxIterations (default 50) rounds, until no control point moves more than 10⁻⁹ of the
- *    curves' extent; Iterations and the last round's largest move (Change, pixels) are reported.
+ *    MaxIterations (default 100) rounds, until no control point moves more than 10⁻⁸ of the
+ *    curves' extent. Once a round moves them more than 0.9 × the round before (a two-cycle: the
+ *    nearest curve point, whose depth is read, can alternate between two samples of a corner
+ *    when the corners are drawn with error), each depth moves halfway to the new one. A stall
+ *    below StallTolerance (default 0.05 px, below any hand's error) at MaxIterations is accepted;
+ *    Iterations and the last round's largest move (Change, pixels) are reported. The last round
+ *    alone builds the closing faces and checks ParallelTolerance (the rounds before use 0.01°:
+ *    an edge may pass near s in a round's image and not in the fixed point's).
  * 4. The result: SymmetricReconstruction in Camera.h's frame (a translation of the u-frame: the
  *    normals, triangles and model vertices are the orthographic run's), the surfaces' Model and
  *    Plane rewritten for it, every point's Image its projection through the camera (a mirrored
@@ -46,8 +59,8 @@
  *
  * Errors (PerspectiveError): fewer than two joins (or none agreeing) when v is to be found; v at
  * infinity or at the principal point (the plane seen edge-on or face-on: α not in (0°, 90°));
- * FlipDepth under perspective; no convergence within MaxIterations (the rounds' change not
- * falling below 10⁻⁶ px); a point behind the camera; plus SymmetricSurfaces.h's SymmetryError.
+ * FlipDepth under perspective; no convergence within MaxIterations (the last change above
+ * StallTolerance); a point behind the camera; plus SymmetricSurfaces.h's SymmetryError.
  */
 #ifndef monocle_PerspectiveSymmetry_h
 #define monocle_PerspectiveSymmetry_h
@@ -67,7 +80,8 @@ struct PerspectiveSymmetricParameters
   SymmetricParameters Symmetry; ///< PlaneAngle, Direction ignored under perspective (contract 2)
   /// the symmetry lines' vanishing point (image frame); absent: found from the pairs (1.)
   std::optional<std::array<double, 2>> VanishingPoint;
-  int MaxIterations = 100; ///< of contract 3's fixed point, at least 1
+  int MaxIterations = 100;      ///< of contract 3's fixed point, at least 1
+  double StallTolerance = 0.05; ///< pixels: a stalled iteration's change accepted (contract 3)
 };
 
 struct PerspectiveSymmetricReconstruction

@@ -199,7 +199,6 @@ const std::array<std::array<double, 2>, 3> CarViews{ { { -150, 35 }, { -140, 30 
 // true plane angle, a best scale and translation) printed beside.
 TEST(PerspectiveSymmetry, HouseAndCarThroughPerspectiveCameras)
 {
-  int refused = 0;
   for (int which = 0; which < 2; ++which)
   {
     for (const auto& angles : which ? CarViews : HouseViews)
@@ -230,16 +229,7 @@ TEST(PerspectiveSymmetry, HouseAndCarThroughPerspectiveCameras)
         }
         catch (const std::exception& e)
         {
-          // known, not solved: in five of the 24 views a round's image is not one §4.2 accepts
-          // (a rake pair's mean direction along s, or a two-cycle of the car's corners at 24 and
-          // 35 mm); they are refused with a reason, never built wrong
-          const bool known = (!which &&
-                               ((angles[0] == -35 && focal35 == 35) ||
-                                 (angles[0] == -50 && (focal35 == 24 || focal35 == 50)))) ||
-            (which && angles[0] == -120 && focal35 <= 35);
-          EXPECT_TRUE(known) << what << ": " << e.what();
-          ++refused;
-          std::cout << what << ": refused: " << e.what() << "\n";
+          ADD_FAILURE() << what << ": " << e.what();
           continue;
         }
         ASSERT_TRUE(result.Perspective);
@@ -251,7 +241,7 @@ TEST(PerspectiveSymmetry, HouseAndCarThroughPerspectiveCameras)
         EXPECT_TRUE(result.Model.Closed) << what;
         const Errors perspective = Compare(*object, view, result.Model, true);
         EXPECT_EQ(perspective.Matched, perspective.Vertices) << what;
-        EXPECT_LE(perspective.Median, 0.01) << what;
+        EXPECT_LE(perspective.Median, 1e-6) << what; // the goal: 1 %
 
         // the orthographic reconstruction of the same image, with the true plane angle
         monocle::SymmetricParameters orthographic;
@@ -288,7 +278,6 @@ TEST(PerspectiveSymmetry, HouseAndCarThroughPerspectiveCameras)
       }
     }
   }
-  EXPECT_LE(refused, 5);
 }
 
 // With an orthographic camera the result is ReconstructSymmetricSurfaces's, bit for bit.
@@ -340,5 +329,89 @@ TEST(PerspectiveSymmetry, RefusesWhatPerspectiveCannotSolve)
   catch (const monocle::PerspectiveError& e)
   {
     EXPECT_NE(std::string(e.what()).find("at least two joins"), std::string::npos) << e.what();
+  }
+}
+
+// Hand error under perspective: every seen corner drawn 1 px off (a direction of its own per
+// seed, as SymmetricObject::Perturb), the house and the car at 35 mm, four seeds per view, the
+// vanishing point given (from CalibrateFromVanishingPoints or the person: the orthographic
+// harness is given the true α the same way); the median vertex error (scale about the camera
+// centre) asserted against the orthographic harness's bounds (each draw ≤ 1.5 %, the mean ≤ 1 %
+// of the diagonal: TestSymmetricSurfaces' OnePixelCornerError…). The same draws with v found
+// from the noisy joins are printed beside (measured, not asserted: the house's two distinct
+// joins, both on its front gable, leave v ill-conditioned).
+TEST(PerspectiveSymmetry, OnePixelCornerErrorUnderPerspective)
+{
+  for (int which = 0; which < 2; ++which)
+  {
+    double sum[2] = { 0, 0 }, worst[2] = { 0, 0 };
+    int runs[2] = { 0, 0 }, refused[2] = { 0, 0 };
+    for (const auto& angles : which ? CarViews : HouseViews)
+    {
+      for (unsigned seed = 1; seed <= 4; ++seed)
+      {
+        std::unique_ptr<monocle::testing::SymmetricObject> object;
+        const auto houseView = monocle::testing::MakeHouseView(angles[0], angles[1]);
+        if (which)
+        {
+          object = std::make_unique<monocle::testing::SymmetricCar>(houseView);
+        }
+        else
+        {
+          object = std::make_unique<monocle::testing::SymmetricHouse>(houseView);
+        }
+        const PerspectiveView view = Render(*object, 35);
+        unsigned state = seed * 2654435761u + 12345u;
+        for (auto& image : object->Images)
+        {
+          state = state * 1664525u + 1013904223u;
+          const double angle = 2 * M_PI * double(state >> 8) / double(1u << 24);
+          image = { image[0] + std::cos(angle), image[1] + std::sin(angle) };
+        }
+        for (int given = 1; given >= 0; --given)
+        {
+          monocle::PerspectiveSymmetricParameters parameters;
+          parameters.Symmetry.Closed = true;
+          if (given)
+          {
+            const auto& n = view.Normal;
+            const double f = view.Camera.FocalLength;
+            parameters.VanishingPoint = P2{ view.Camera.PrincipalPoint[0] - f * n[0] / n[2],
+              view.Camera.PrincipalPoint[1] - f * n[1] / n[2] };
+          }
+          try
+          {
+            const auto result = monocle::ReconstructPerspectiveSymmetricSurfaces(
+              CurvesOf(*object), SurfacesOf(*object), view.Camera, parameters);
+            const Errors e = Compare(*object, view, result.Model, true);
+            if (given)
+            {
+              EXPECT_LE(e.Median, 0.02) << which << " " << angles[0] << " seed " << seed;
+            }
+            sum[given] += e.Median;
+            worst[given] = std::max(worst[given], e.Median);
+            ++runs[given];
+          }
+          catch (const std::exception& e)
+          {
+            std::cout << (which ? "car " : "house ") << angles[0] << " seed " << seed
+                      << (given ? " (v given)" : " (v found)") << ": refused: " << e.what() << "\n";
+            ++refused[given];
+          }
+        }
+      }
+    }
+    ASSERT_GT(runs[1], 0);
+    EXPECT_LE(sum[1] / runs[1], 0.01) << (which ? "car" : "house");
+    // refused with a reason (SymmetryError, PerspectiveError): three car draws of twelve (a
+    // round's image with the hand error fails §4.2's checks) — known, not solved
+    EXPECT_LE(refused[1], which ? 3 : 0);
+    for (int given = 1; given >= 0; --given)
+    {
+      std::cout << (which ? "car" : "house") << ", 35 mm, 1 px at the corners, v "
+                << (given ? "given" : "found") << ", median vertex error / diagonal over "
+                << runs[given] << " draws: mean " << 100 * sum[given] / std::max(1, runs[given])
+                << " %, worst " << 100 * worst[given] << " % (" << refused[given] << " refused)\n";
+    }
   }
 }

@@ -930,7 +930,7 @@ TEST(SymmetricSurfaces, OnePixelCornerErrorKeepsTheVerticesWithinOnePercent)
 {
   for (int which = 0; which < 2; ++which)
   {
-    double worst[2] = { 0, 0 }, sum[2] = { 0, 0 };
+    double worst[2] = { 0, 0 }, sum[2] = { 0, 0 }, floor = 0;
     int runs[2] = { 0, 0 }, refused = 0;
     for (const auto& angles : which ? CarViews : HouseViews)
     {
@@ -979,6 +979,7 @@ TEST(SymmetricSurfaces, OnePixelCornerErrorKeepsTheVerticesWithinOnePercent)
             EXPECT_EQ(check.Seams, 0);
             EXPECT_GT(Agreement(*object, result.Direction), 0.99);
           }
+          floor += robust ? 1 / check.Diagonal : 0; // what 1 px of the drawn image alone costs
           worst[robust] = std::max(worst[robust], relative);
           sum[robust] += relative;
           ++runs[robust];
@@ -991,6 +992,7 @@ TEST(SymmetricSurfaces, OnePixelCornerErrorKeepsTheVerticesWithinOnePercent)
     std::cout << (which ? "car" : "house") << ", 1 px at the corners, median vertex error / "
               << "diagonal over " << runs[1] << " draws: robust mean " << 100 * sum[1] / runs[1]
               << " %, worst " << 100 * worst[1] << " %; plain least squares mean "
-              << 100 * sum[0] / runs[0] << " %, worst " << 100 * worst[0] << " %\n";
+              << 100 * sum[0] / runs[0] << " %, worst " << 100 * worst[0] << " %; 1 px is "
+              << 100 * floor / runs[1] << " % of the diagonal\n";
   }
 }
