@@ -5,6 +5,7 @@
 
 #include "Labels.h"
 #include "MonocleNurbsPolyData.h"
+#include "PerspectiveSymmetry.h"
 #include "SymmetricSurfaces.h"
 
 #include "vtkCellArray.h"
@@ -345,10 +346,75 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   parameters.FlipDepth = this->FlipDepth;
   parameters.Closed = this->Closed;
   parameters.Samples = this->Samples;
+  // the camera (issue 18), in the photo's world frame: pixels scaled by the spacing
+  monocle::Camera camera;
+  monocle::PerspectiveSymmetricParameters perspective;
+  perspective.Symmetry = parameters;
+  if (this->Camera == PERSPECTIVE)
+  {
+    double spacing[3] = { 1, 1, 1 }, origin[3] = { 0, 0, 0 };
+    int dimensions[3] = { 0, 0, 0 };
+    if (photo)
+    {
+      photo->GetSpacing(spacing);
+      photo->GetOrigin(origin);
+      photo->GetDimensions(dimensions);
+    }
+    double principal[2] = { this->PrincipalPoint[0], this->PrincipalPoint[1] };
+    if (std::isnan(principal[0]) || std::isnan(principal[1]))
+    {
+      if (!photo)
+      {
+        vtkErrorMacro("A perspective camera needs the photo (input 1) or a PrincipalPoint.");
+        return 0;
+      }
+      principal[0] = 0.5 * (dimensions[0] - 1);
+      principal[1] = 0.5 * (dimensions[1] - 1);
+    }
+    if (std::fabs(spacing[0] - spacing[1]) > 1e-9 * std::fabs(spacing[0]))
+    {
+      vtkErrorMacro("A perspective camera needs square pixels (the photo's x and y spacing "
+                    "differ).");
+      return 0;
+    }
+    if (this->FlipDepth || this->DepthOffset != 0 || !this->EstimateSymmetryDirection)
+    {
+      vtkErrorMacro("FlipDepth, DepthOffset and a given SymmetryDirection are orthographic "
+                    "freedoms: under a perspective camera the vanishing point of the symmetry "
+                    "lines fixes the plane (leave them off, 0 and estimated; give VanishingPoint "
+                    "instead).");
+      return 0;
+    }
+    try
+    {
+      camera = monocle::Camera::Perspective(this->FocalLength * spacing[0],
+        origin[0] + principal[0] * spacing[0], origin[1] + principal[1] * spacing[1]);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("Camera: " << e.what());
+      return 0;
+    }
+    if (!std::isnan(this->VanishingPoint[0]) && !std::isnan(this->VanishingPoint[1]))
+    {
+      perspective.VanishingPoint =
+        std::array<double, 2>{ origin[0] + this->VanishingPoint[0] * spacing[0],
+          origin[1] + this->VanishingPoint[1] * spacing[1] };
+    }
+  }
   monocle::SymmetricReconstruction result;
+  monocle::PerspectiveSymmetricReconstruction seen;
   try
   {
-    result = monocle::ReconstructSymmetricSurfaces(curves, groups, parameters);
+    if (camera.IsPerspective())
+    {
+      seen = monocle::ReconstructPerspectiveSymmetricSurfaces(curves, groups, camera, perspective);
+      result = std::move(seen.Model);
+    }
+    else
+    {
+      result = monocle::ReconstructSymmetricSurfaces(curves, groups, parameters);
+    }
   }
   catch (const std::exception& e)
   {
@@ -439,7 +505,20 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   estimated->InsertNextValue(result.DirectionEstimated ? 1 : 0);
   vtkNew<vtkDoubleArray> angle;
   angle->SetName("PlaneAngle");
-  angle->InsertNextValue(this->PlaneAngle);
+  angle->InsertNextValue(seen.Perspective ? seen.PlaneAngle : this->PlaneAngle);
+  if (seen.Perspective)
+  {
+    vtkNew<vtkDoubleArray> vanishing;
+    vanishing->SetName("VanishingPoint");
+    vanishing->SetNumberOfComponents(2);
+    vanishing->InsertNextTuple2(seen.VanishingPoint[0], seen.VanishingPoint[1]);
+    vtkNew<vtkDoubleArray> normal;
+    normal->SetName("SymmetryPlaneNormal");
+    normal->SetNumberOfComponents(3);
+    normal->InsertNextTuple3(seen.Normal[0], seen.Normal[1], seen.Normal[2]);
+    output->GetFieldData()->AddArray(vanishing);
+    output->GetFieldData()->AddArray(normal);
+  }
   auto correspondences = NamedIntArray("Correspondences");
   correspondences->InsertNextValue(result.Correspondences);
   for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{
@@ -502,6 +581,13 @@ void vtkMonocleSymmetricSurfaces::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FlipDepth: " << this->FlipDepth << "\n";
   os << indent << "Closed: " << this->Closed << "\n";
   os << indent << "Samples: " << this->Samples << "\n";
+  os << indent << "Camera: " << (this->Camera == PERSPECTIVE ? "perspective" : "orthographic")
+     << "\n";
+  os << indent << "FocalLength: " << this->FocalLength << "\n";
+  os << indent << "PrincipalPoint: " << this->PrincipalPoint[0] << ", " << this->PrincipalPoint[1]
+     << "\n";
+  os << indent << "VanishingPoint: " << this->VanishingPoint[0] << ", " << this->VanishingPoint[1]
+     << "\n";
   os << indent << "SurfaceCurves: " << this->SurfaceCurves.size() << "\n";
   os << indent << "SymmetricPairs: " << this->SymmetricPairs.size() << "\n";
   os << indent << "QuadricSurfaces: " << this->QuadricSurfaces.size() << "\n";

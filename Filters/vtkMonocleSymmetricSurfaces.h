@@ -46,6 +46,19 @@
  * surface naming a curve that does not exist, a partner not labelled symmetric, and the errors of
  * the reconstruction (a pair with no correspondence, a surface with fewer than three points of
  * known depth, a symmetry direction along a pair's edges, …).
+ *
+ * Camera (issue 18, Filters/Core/Camera.h): orthographic by default (all of the above). With
+ * SetCameraToPerspective, a FocalLength in pixels and a PrincipalPoint in the photo's pixel
+ * indices (default the photo's centre), §4.2 runs under perspective
+ * (Filters/Core/PerspectiveSymmetry.h: the symmetry plane's normal is the ray through the
+ * vanishing point of the lines joining symmetric ends — VanishingPoint in the photo's pixel
+ * indices, default (NaN, NaN): found from the pairs — so PlaneAngle and SymmetryDirection are
+ * not used; the model in the camera's frame, camera centre at the origin looking down −z, the
+ * vertices' mean depth −f). Field data then also holds `VanishingPoint` (2 components, the
+ * photo's world frame), `SymmetryPlaneNormal` (3) and `PlaneAngle` is the one v gives. Errors: a
+ * perspective camera without a FocalLength > 0, without a photo or a PrincipalPoint, with
+ * non-square pixels, with FlipDepth, a DepthOffset ≠ 0 or a given SymmetryDirection
+ * (EstimateSymmetryDirection off), which perspective does not leave free.
  */
 #ifndef vtkMonocleSymmetricSurfaces_h
 #define vtkMonocleSymmetricSurfaces_h
@@ -53,7 +66,8 @@
 #include "MonocleFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <array>  // for the relations
+#include <array>
+#include <cmath>  // for NAN
 #include <vector> // for the relations
 
 class MONOCLEFILTERS_EXPORT vtkMonocleSymmetricSurfaces : public vtkPolyDataAlgorithm
@@ -133,6 +147,41 @@ public:
   ///@}
 
   ///@{
+  /// The camera model (issue 18): 0 orthographic (default), 1 perspective.
+  enum CameraModels
+  {
+    ORTHOGRAPHIC = 0,
+    PERSPECTIVE = 1
+  };
+  vtkSetClampMacro(Camera, int, ORTHOGRAPHIC, PERSPECTIVE);
+  vtkGetMacro(Camera, int);
+  void SetCameraToOrthographic() { this->SetCamera(ORTHOGRAPHIC); }
+  void SetCameraToPerspective() { this->SetCamera(PERSPECTIVE); }
+  ///@}
+
+  ///@{
+  /// Perspective only: the focal length in pixels (default 0, which a perspective camera
+  /// refuses).
+  vtkSetMacro(FocalLength, double);
+  vtkGetMacro(FocalLength, double);
+  ///@}
+
+  ///@{
+  /// Perspective only: the principal point in the photo's pixel indices (i, j); default
+  /// (NaN, NaN): the photo's centre ((width − 1)/2, (height − 1)/2).
+  vtkSetVector2Macro(PrincipalPoint, double);
+  vtkGetVector2Macro(PrincipalPoint, double);
+  ///@}
+
+  ///@{
+  /// Perspective only: the vanishing point of the symmetry lines in the photo's pixel indices;
+  /// default (NaN, NaN): found from the pairs (PerspectiveSymmetry.h, contract 1). Give it when
+  /// the pairs are few and drawn by hand (CalibrateFromVanishingPoints, or the person).
+  vtkSetVector2Macro(VanishingPoint, double);
+  vtkGetVector2Macro(VanishingPoint, double);
+  ///@}
+
+  ///@{
   /// Points sampled on each curve (default 200).
   vtkSetClampMacro(Samples, int, 8, 100000);
   vtkGetMacro(Samples, int);
@@ -153,6 +202,10 @@ protected:
   bool FlipDepth = false;
   bool Closed = false;
   int Samples = 200;
+  int Camera = ORTHOGRAPHIC;
+  double FocalLength = 0.0;
+  double PrincipalPoint[2] = { NAN, NAN };
+  double VanishingPoint[2] = { NAN, NAN };
   std::vector<std::array<int, 2>> SurfaceCurves;
   std::vector<std::array<int, 2>> SymmetricPairs;
   std::vector<int> QuadricSurfaces;

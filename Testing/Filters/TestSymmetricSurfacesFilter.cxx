@@ -2,6 +2,8 @@
 // vtkMonocleSymmetricSurfaces (§4.2) on the ground-truth house of SymmetricTruth.h: polylines →
 // vtkMonocleNurbsFit → the filter, with the labelling contract of Labels.h; outputs, texture,
 // normals, the hidden gable against the truth, and clear errors with empty outputs.
+#include "Camera.h"
+#include "FailedUpdate.h"
 #include "Labels.h"
 #include "SymmetricTruth.h"
 #include "vtkMonocleNurbsFit.h"
@@ -19,9 +21,11 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -289,9 +293,12 @@ TEST(SymmetricSurfacesFilter, ParallelSurfaceFromOneVisiblePair)
 // its own CurveId), the wall "parallel", Closed on: every edge of the model (ModelVertexId) is
 // shared by exactly two triangles, once in each direction; the hidden back gable and floor are
 // the Closing cells; the estimated direction faces the visible half towards the viewer.
-TEST(SymmetricSurfacesFilter, ClosedHouseWithTheRidgeOnThePlane)
+namespace
 {
-  const monocle::testing::SymmetricHouse house(monocle::testing::MakeHouseView(-35, 15));
+/// A SymmetricObject's curves as the filter takes them: polylines of 21 points, cell data Label,
+/// Partner and CurveId (100 + the curve), field data Surfaces and ParallelSurfaceIds.
+vtkSmartPointer<vtkPolyData> CurvesOf(const monocle::testing::SymmetricObject& house)
+{
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkIntArray> label, partner, id, surfaces, parallel;
@@ -329,7 +336,7 @@ TEST(SymmetricSurfacesFilter, ClosedHouseWithTheRidgeOnThePlane)
       parallel->InsertNextValue(int(f));
     }
   }
-  vtkNew<vtkPolyData> curves;
+  auto curves = vtkSmartPointer<vtkPolyData>::New();
   curves->SetPoints(points);
   curves->SetLines(lines);
   curves->GetCellData()->AddArray(label);
@@ -337,6 +344,14 @@ TEST(SymmetricSurfacesFilter, ClosedHouseWithTheRidgeOnThePlane)
   curves->GetCellData()->AddArray(id);
   curves->GetFieldData()->AddArray(surfaces);
   curves->GetFieldData()->AddArray(parallel);
+  return curves;
+}
+} // namespace
+
+TEST(SymmetricSurfacesFilter, ClosedHouseWithTheRidgeOnThePlane)
+{
+  const monocle::testing::SymmetricHouse house(monocle::testing::MakeHouseView(-35, 15));
+  const auto curves = CurvesOf(house);
   vtkNew<vtkMonocleNurbsFit> fit;
   fit->SetInputData(curves);
   fit->SetTolerance(0.01);
@@ -392,4 +407,97 @@ TEST(SymmetricSurfacesFilter, ClosedHouseWithTheRidgeOnThePlane)
     }
     at[v] = x;
   }
+}
+
+// Issue 18: the gable house through a 35 mm camera (PerspectiveSymmetry.h) on a 300 × 200 photo:
+// the filter's model is Core's, point for point, closed; its field data names the vanishing
+// point and the plane; a given SymmetryDirection or FlipDepth is refused under perspective.
+TEST(SymmetricSurfacesFilter, PerspectiveCamera)
+{
+  monocle::testing::SymmetricHouse house(monocle::testing::MakeHouseView(-35, 15));
+  const double f = monocle::FocalLengthFrom35mm(35, 300, 200);
+  const auto camera = monocle::Camera::Perspective(f, 149.5, 99.5);
+  for (std::size_t c = 0; c < house.Corners.size(); ++c)
+  {
+    const auto t = house.True(int(c)); // centred on the optical axis, at distance f
+    house.Images[c] = camera.Project({ t[0] - 150, t[1] - 100, t[2] - f });
+  }
+  const auto curves = CurvesOf(house);
+  vtkNew<vtkMonocleNurbsFit> fit;
+  fit->SetInputData(curves);
+  fit->SetTolerance(0.01);
+  vtkNew<vtkImageData> photo;
+  photo->SetDimensions(300, 200, 1);
+  photo->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  vtkNew<vtkMonocleSymmetricSurfaces> symmetric;
+  symmetric->SetInputConnection(0, fit->GetOutputPort(0));
+  symmetric->SetInputData(1, photo);
+  symmetric->SetCameraToPerspective();
+  symmetric->SetFocalLength(f);
+  symmetric->ClosedOn();
+  ASSERT_EQ(symmetric->GetExecutive()->Update(), 1);
+  vtkPolyData* out = symmetric->GetOutput(0);
+  auto* closed = out->GetFieldData()->GetArray("Closed");
+  auto* vanishing = out->GetFieldData()->GetArray("VanishingPoint");
+  auto* normal = out->GetFieldData()->GetArray("SymmetryPlaneNormal");
+  auto* angle = out->GetFieldData()->GetArray("PlaneAngle");
+  ASSERT_TRUE(closed && vanishing && normal && angle);
+  EXPECT_EQ(closed->GetComponent(0, 0), 1);
+  // the true plane normal R e_x, facing the camera
+  double n[3] = { house.View.R[0][0], house.View.R[1][0], house.View.R[2][0] };
+  const double sign = n[2] < 0 ? -1 : 1;
+  double cosine = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    cosine += sign * n[k] * normal->GetComponent(0, k);
+  }
+  EXPECT_GT(cosine, std::cos(0.1 * M_PI / 180));
+  EXPECT_NEAR(angle->GetComponent(0, 0), std::acos(sign * n[2]) * 180 / M_PI, 0.1);
+  // every visible point on its ray: in front of the camera, projected onto the drawn edges
+  auto* mirrored = out->GetCellData()->GetArray("Mirrored");
+  auto* closing = out->GetCellData()->GetArray("Closing");
+  ASSERT_TRUE(mirrored && closing);
+  int checked = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (mirrored->GetComponent(c, 0) != 0 || closing->GetComponent(c, 0) != 0)
+    {
+      continue;
+    }
+    vtkCell* cell = out->GetCell(c);
+    for (int e = 0; e < 3; ++e)
+    {
+      double x[3];
+      out->GetPoint(cell->GetPointId(e), x);
+      ASSERT_LT(x[2], 0);
+      const auto image = camera.Project({ x[0], x[1], x[2] });
+      double best = 1e9; // to the nearest drawn edge
+      for (std::size_t k = 0; k < house.Edges.size(); ++k)
+      {
+        const auto seg = house.Segment(int(k));
+        const double dx = seg[1][0] - seg[0][0], dy = seg[1][1] - seg[0][1];
+        const double t = std::clamp(
+          ((image[0] - seg[0][0]) * dx + (image[1] - seg[0][1]) * dy) / (dx * dx + dy * dy), 0.0,
+          1.0);
+        best =
+          std::min(best, std::hypot(image[0] - seg[0][0] - t * dx, image[1] - seg[0][1] - t * dy));
+      }
+      // the fit's curves are of order 3: their control points' warp approximates the curve's
+      // (PerspectiveSymmetry.h, contract 3; measured: up to 0.1 px)
+      EXPECT_LT(best, 0.2);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+
+  symmetric->EstimateSymmetryDirectionOff();
+  EXPECT_NE(monocle::testing::FailedUpdateError(symmetric).find("orthographic freedoms"),
+    std::string::npos);
+  symmetric->EstimateSymmetryDirectionOn();
+  symmetric->FlipDepthOn();
+  EXPECT_NE(monocle::testing::FailedUpdateError(symmetric).find("orthographic freedoms"),
+    std::string::npos);
+  symmetric->FlipDepthOff();
+  symmetric->SetFocalLength(0);
+  EXPECT_NE(monocle::testing::FailedUpdateError(symmetric).find("Camera:"), std::string::npos);
 }
