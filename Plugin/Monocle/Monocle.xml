@@ -327,6 +327,17 @@
         <BooleanDomain name="bool"/>
         <Documentation>Back-facing vertices take the texture of their mirror image through the plane of the axis and the limbs (the photo never saw them), instead of the pixel in front of them.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Camera" command="SetCamera" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Orthographic"/>
+          <Entry value="1" text="Perspective"/>
+        </EnumerationDomain>
+        <Documentation>The camera the photo was taken with (issue 18): orthographic, the paper's model, or perspective — a pinhole at the origin looking down −z with the FocalLength below and the principal point at the photo's centre (Python: SetPrincipalPoint). Under perspective each part has a straight axis and circular sections, and FlipDepth, DepthOffset and Attachments are refused.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FocalLength" command="SetFocalLength" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Perspective only: the focal length in pixels (a 35 mm-equivalent f35 is f35 × the photo's diagonal in pixels / 43.27 mm); 0 is refused under perspective.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Attachments" command="AddAttachment" clean_command="RemoveAllAttachments"
         repeat_command="1" number_of_elements_per_command="2" number_of_elements="0" use_index="0">
         <Documentation>The part graph: pairs (child PartId, parent PartId), e.g. a mug's handle attached to its body; each attached part is moved in depth so that its joint lies on its parent. Added to the curves' field data Attachments.</Documentation>
@@ -343,6 +354,10 @@
       </PropertyGroup>
       <PropertyGroup label="Parts">
         <Property name="Attachments"/>
+      </PropertyGroup>
+      <PropertyGroup label="Camera">
+        <Property name="Camera"/>
+        <Property name="FocalLength"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Monocle"/>
@@ -411,6 +426,17 @@
         <IntRangeDomain name="range" min="8" max="5000"/>
         <Documentation>Points sampled on each curve for the correspondences.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Camera" command="SetCamera" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Orthographic"/>
+          <Entry value="1" text="Perspective"/>
+        </EnumerationDomain>
+        <Documentation>The camera the photo was taken with (issue 18): orthographic, the paper's model, or perspective — a pinhole at the origin looking down −z with the FocalLength below and the principal point at the photo's centre (Python: SetPrincipalPoint). Under perspective the symmetry plane comes from the vanishing point of the lines joining symmetric ends (found from the pairs; Python: SetVanishingPoint), so PlaneAngle and SymmetryDirection are not used, and FlipDepth, DepthOffset and a given direction are refused; field data VanishingPoint and SymmetryPlaneNormal report it.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FocalLength" command="SetFocalLength" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Perspective only: the focal length in pixels (a 35 mm-equivalent f35 is f35 × the photo's diagonal in pixels / 43.27 mm); 0 is refused under perspective.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SurfaceCurves" command="AddSurfaceCurve" clean_command="RemoveAllSurfaceCurves"
         repeat_command="1" number_of_elements_per_command="2" number_of_elements="0" use_index="0">
         <Documentation>Pairs (SurfaceId, CurveId): the curves bounding each surface, added to the input's field array Surfaces.</Documentation>
@@ -426,6 +452,10 @@
         <Property name="FlipDepth"/>
         <Property name="DepthOffset"/>
         <Property name="Closed"/>
+      </PropertyGroup>
+      <PropertyGroup label="Camera">
+        <Property name="Camera"/>
+        <Property name="FocalLength"/>
       </PropertyGroup>
       <IntVectorProperty name="QuadricSurfaces" command="AddQuadricSurface" clean_command="RemoveAllQuadricSurfaces"
         repeat_command="1" number_of_elements_per_command="1" number_of_elements="0" use_index="0" panel_visibility="advanced">

@@ -33,6 +33,10 @@ NOT_IN_TABLE = {
     ("vtkMonocleSymmetricSurfaces", "SymmetryDirection"): "a 2-vector: the scene's symmetry.direction",
     ("vtkMonocleSceneReconstruction", "NumberOfThreads"): "threads of the whole rebuild; no Core default",
     ("vtkMonocleNurbsReader", "SamplesPerSpan"): "the reader's sampling, the same meaning as the fit's",
+    ("vtkMonocleGeneralizedCylinder", "Camera"): "the scene's camera object (Camera.h), not a Core parameter",
+    ("vtkMonocleGeneralizedCylinder", "FocalLength"): "the scene's camera object (Camera.h), not a Core parameter",
+    ("vtkMonocleSymmetricSurfaces", "Camera"): "the scene's camera object (Camera.h), not a Core parameter",
+    ("vtkMonocleSymmetricSurfaces", "FocalLength"): "the scene's camera object (Camera.h), not a Core parameter",
 }
 CONFIGURE = {
     "saliency": "ConfigureSaliency",
