@@ -513,6 +513,36 @@ bool vtkMonocleSceneReader::ConfigureNurbsFit(vtkMonocleNurbsFit* fit)
   return true;
 }
 
+namespace
+{
+// the camera (issue 18): absent or orthographic leaves the filter's orthographic default; the
+// cylinders and the symmetric surfaces take the same three properties. Empty, or the error.
+template <class Filter>
+std::string ApplySceneCamera(
+  const monocle::SceneCamera& camera, vtkImageReader2* photoReader, Filter* filter)
+{
+  if (camera.Perspective && *camera.Perspective && photoReader)
+  {
+    int extent[6];
+    photoReader->GetOutputInformation(0)->Get(
+      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+    try
+    {
+      const monocle::Camera c =
+        monocle::CameraFromScene(camera, extent[1] - extent[0] + 1, extent[3] - extent[2] + 1);
+      filter->SetCameraToPerspective();
+      filter->SetFocalLength(c.FocalLength);
+      filter->SetPrincipalPoint(c.PrincipalPoint[0], c.PrincipalPoint[1]);
+    }
+    catch (const std::exception& e)
+    {
+      return e.what();
+    }
+  }
+  return {};
+}
+} // namespace
+
 bool vtkMonocleSceneReader::ConfigureGeneralizedCylinder(vtkMonocleGeneralizedCylinder* cylinder)
 {
   this->UpdateInformation();
@@ -527,26 +557,12 @@ bool vtkMonocleSceneReader::ConfigureGeneralizedCylinder(vtkMonocleGeneralizedCy
   MONOCLE_APPLY(g.DepthOffset, cylinder->SetDepthOffset);
   MONOCLE_APPLY(g.Capping, cylinder->SetCapping);
   MONOCLE_APPLY(g.MirrorBackTexture, cylinder->SetMirrorBackTexture);
-  // the camera (issue 18): absent or orthographic leaves the filter's orthographic default
-  const monocle::SceneCamera& camera = this->Impl->Scene.Camera;
-  if (camera.Perspective && *camera.Perspective && this->Impl->PhotoReader)
+  const std::string error =
+    ApplySceneCamera(this->Impl->Scene.Camera, this->Impl->PhotoReader, cylinder);
+  if (!error.empty())
   {
-    int extent[6];
-    this->Impl->PhotoReader->GetOutputInformation(0)->Get(
-      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-    try
-    {
-      const monocle::Camera c =
-        monocle::CameraFromScene(camera, extent[1] - extent[0] + 1, extent[3] - extent[2] + 1);
-      cylinder->SetCameraToPerspective();
-      cylinder->SetFocalLength(c.FocalLength);
-      cylinder->SetPrincipalPoint(c.PrincipalPoint[0], c.PrincipalPoint[1]);
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro(<< this->FileName << ": camera: " << e.what());
-      return false;
-    }
+    vtkErrorMacro(<< this->FileName << ": camera: " << error);
+    return false;
   }
   return true;
 }
@@ -569,6 +585,13 @@ bool vtkMonocleSceneReader::ConfigureSymmetricSurfaces(vtkMonocleSymmetricSurfac
   MONOCLE_APPLY(s.DepthOffset, symmetric->SetDepthOffset);
   MONOCLE_APPLY(s.FlipDepth, symmetric->SetFlipDepth);
   MONOCLE_APPLY(s.Closed, symmetric->SetClosed);
+  const std::string error =
+    ApplySceneCamera(this->Impl->Scene.Camera, this->Impl->PhotoReader, symmetric);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< this->FileName << ": camera: " << error);
+    return false;
+  }
   return true;
 }
 

@@ -88,7 +88,9 @@ public:
   ///@}
 
   ///@{
-  /// Set on a filter the parameters the scene gives; false if the scene could not be read.
+  /// Set on a filter the parameters the scene gives; false if the scene could not be read. A
+  /// perspective `camera` (issue 18) reaches the cylinders and the symmetric surfaces alike
+  /// (Camera, FocalLength, PrincipalPoint).
   bool ConfigureSaliency(vtkMonocleSaliency* saliency);
   bool ConfigureEdgeTracer(vtkMonocleEdgeTracer* tracer);
   bool ConfigureNurbsFit(vtkMonocleNurbsFit* fit);

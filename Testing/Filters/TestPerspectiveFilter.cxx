@@ -9,6 +9,7 @@
 #include "LabelledCurves.h"
 #include "vtkMonocleNurbsFit.h"
 #include "vtkMonocleSceneReader.h"
+#include "vtkMonocleSymmetricSurfaces.h"
 
 #include "FileIO.h"
 
@@ -199,4 +200,21 @@ TEST(PerspectiveFilter, SceneReaderPassesTheCameraOn)
   EXPECT_EQ(perspective->GetFocalLength(), 700);
   EXPECT_EQ(perspective->GetPrincipalPoint()[0], 310);
   EXPECT_EQ(perspective->GetPrincipalPoint()[1], 399 - 190); // the coffee photo is 400 high
+
+  // the symmetric surfaces take the same camera (§4.2 under perspective)
+  const std::string path = folder + "/scene.monocle.json";
+  vtkNew<vtkMonocleSceneReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkMonocleSymmetricSurfaces> symmetric;
+  ASSERT_TRUE(reader->ConfigureSymmetricSurfaces(symmetric));
+  EXPECT_EQ(symmetric->GetCamera(), vtkMonocleSymmetricSurfaces::PERSPECTIVE);
+  EXPECT_EQ(symmetric->GetFocalLength(), 700);
+  EXPECT_EQ(symmetric->GetPrincipalPoint()[0], 310);
+  EXPECT_EQ(symmetric->GetPrincipalPoint()[1], 399 - 190);
+  vtkNew<vtkMonocleSymmetricSurfaces> orthographic;
+  ASSERT_TRUE(configure("", plain));
+  vtkNew<vtkMonocleSceneReader> plainReader;
+  plainReader->SetFileName(path.c_str());
+  ASSERT_TRUE(plainReader->ConfigureSymmetricSurfaces(orthographic));
+  EXPECT_EQ(orthographic->GetCamera(), vtkMonocleSymmetricSurfaces::ORTHOGRAPHIC);
 }
