@@ -337,6 +337,7 @@ PerspectiveSymmetricReconstruction ReconstructPerspectiveSymmetricSurfaces(
   SymmetricReconstruction model;
   double meanDepth = 0, previousChange = INFINITY;
   bool damped = false;
+  std::vector<double> changes; // per round, once damped
   for (int iteration = 1;; ++iteration)
   {
     out.Change = 0;
@@ -377,7 +378,11 @@ PerspectiveSymmetricReconstruction ReconstructPerspectiveSymmetricSurfaces(
     {
       break;
     }
-    if (iteration >= parameters.MaxIterations)
+    // damped for ten rounds without halving the change: a stall, which more rounds do not end
+    changes.push_back(out.Change);
+    const bool stalled = damped && changes.size() > 10 &&
+      out.Change > 0.5 * changes[changes.size() - 11] && out.Change <= parameters.StallTolerance;
+    if (stalled || iteration >= parameters.MaxIterations)
     {
       if (out.Change > parameters.StallTolerance)
       {
@@ -397,6 +402,10 @@ PerspectiveSymmetricReconstruction ReconstructPerspectiveSymmetricSurfaces(
       break;
     }
     damped = damped || (iteration > 2 && out.Change > 0.9 * previousChange);
+    if (!damped)
+    {
+      changes.clear();
+    }
     previousChange = out.Change;
     // the depth at each control point's Greville abscissa: of the curve's nearest visible point
     for (const SymmetricEdge& edge : model.Edges)

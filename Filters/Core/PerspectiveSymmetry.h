@@ -45,7 +45,8 @@
  *    curves' extent. Once a round moves them more than 0.9 × the round before (a two-cycle: the
  *    nearest curve point, whose depth is read, can alternate between two samples of a corner
  *    when the corners are drawn with error), each depth moves halfway to the new one. A stall
- *    below StallTolerance (default 0.05 px, below any hand's error) at MaxIterations is accepted;
+ *    below StallTolerance (default 0.05 px, below any hand's error) is accepted at MaxIterations
+ *    or once ten damped rounds have not halved the change;
  *    Iterations and the last round's largest move (Change, pixels) are reported. The last round
  *    alone builds the closing faces and checks ParallelTolerance (the rounds before use 0.01°:
  *    an edge may pass near s in a round's image and not in the fixed point's).
