@@ -299,7 +299,7 @@ TEST(PerspectiveSymmetry, OrthographicCameraIsTodaysReconstruction)
   EXPECT_EQ(a.Model.Direction, b.Direction);
 }
 
-// Bad input: FlipDepth under perspective, a vanishing point at the principal point, one join.
+// Bad input: FlipDepth under perspective, a vanishing point at the principal point, no joins.
 TEST(PerspectiveSymmetry, RefusesWhatPerspectiveCannotSolve)
 {
   monocle::testing::SymmetricHouse house(monocle::testing::MakeHouseView(-35, 15));
@@ -314,8 +314,7 @@ TEST(PerspectiveSymmetry, RefusesWhatPerspectiveCannotSolve)
   EXPECT_THROW(monocle::ReconstructPerspectiveSymmetricSurfaces(
                  CurvesOf(house), SurfacesOf(house), view.Camera, faceOn),
     monocle::PerspectiveError);
-  // one pair only: two joins meet anywhere, but a single open pair's two joins are too few to be
-  // checked against each other — with none at all, the error names the missing input
+  // no pairs at all: no join to find v from, and the error names the missing input
   std::vector<monocle::SymmetricCurve> unpaired = CurvesOf(house);
   for (auto& c : unpaired)
   {
