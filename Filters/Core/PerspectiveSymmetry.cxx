@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace monocle
@@ -50,7 +51,8 @@ double AngleTo(const Join& j, const Vector3& v)
 }
 
 /// contract 1 in the centred, scaled frame of the joins (homogeneous result in that frame)
-Vector3 Consensus(const std::vector<Join>& joins, int& kept, double& residualDegrees)
+Vector3 Consensus(
+  const std::vector<Join>& joins, int& kept, double& residualDegrees, std::vector<Join>& agreeing)
 {
   const double tolerance = 2 * M_PI / 180;
   std::size_t bestCount = 0;
@@ -141,13 +143,18 @@ Vector3 Consensus(const std::vector<Join>& joins, int& kept, double& residualDeg
     sum2 += std::pow(AngleTo(*j, v), 2);
   }
   kept = int(inliers.size());
+  agreeing.clear();
+  for (const Join* j : inliers)
+  {
+    agreeing.push_back(*j);
+  }
   residualDegrees = std::sqrt(sum2 / double(inliers.size())) * 180 / M_PI;
   return v;
 }
 
 /// Contract 1 on the photo's curves: v in the image frame; throws when at infinity.
 P2 FindVanishingPoint(const std::vector<SymmetricCurve>& curves, const P2& centre, double scale,
-  int& kept, double& residualDegrees)
+  int& kept, double& residualDegrees, const P2& principal, std::optional<double> radius)
 {
   std::vector<Join> joins;
   const auto add = [&](const P2& a, const P2& b)
@@ -196,7 +203,54 @@ P2 FindVanishingPoint(const std::vector<SymmetricCurve>& curves, const P2& centr
                            "of symmetric ends (one open pair), or PerspectiveSymmetricParameters::"
                            "VanishingPoint");
   }
-  const Vector3 v = Consensus(joins, kept, residualDegrees);
+  std::vector<Join> agreeing;
+  const Vector3 v = Consensus(joins, kept, residualDegrees, agreeing);
+  if (radius)
+  {
+    // the plane angle known: v on the circle |v − p| = f tan α, at the azimuth the agreeing
+    // joins fit best (a scan of 3600 azimuths, then golden section in the best one's step)
+    const P2 c{ (principal[0] - centre[0]) / scale, (principal[1] - centre[1]) / scale };
+    const double r = *radius / scale;
+    const auto cost = [&](double phi)
+    {
+      const Vector3 at(c[0] + r * std::cos(phi), c[1] + r * std::sin(phi), 1);
+      double sum = 0;
+      for (const Join& j : agreeing)
+      {
+        sum += std::pow(AngleTo(j, at), 2);
+      }
+      return sum;
+    };
+    const int steps = 3600;
+    double best = 0, bestCost = INFINITY;
+    for (int i = 0; i < steps; ++i)
+    {
+      const double phi = 2 * M_PI * i / steps;
+      const double value = cost(phi);
+      if (value < bestCost)
+      {
+        bestCost = value;
+        best = phi;
+      }
+    }
+    double a = best - 2 * M_PI / steps, b = best + 2 * M_PI / steps;
+    const double g = 0.5 * (std::sqrt(5.0) - 1);
+    for (int i = 0; i < 60; ++i)
+    {
+      const double x = b - g * (b - a), y = a + g * (b - a);
+      if (cost(x) < cost(y))
+      {
+        b = y;
+      }
+      else
+      {
+        a = x;
+      }
+    }
+    const double phi = 0.5 * (a + b);
+    residualDegrees = std::sqrt(cost(phi) / double(agreeing.size())) * 180 / M_PI;
+    return { principal[0] + *radius * std::cos(phi), principal[1] + *radius * std::sin(phi) };
+  }
   if (std::fabs(v[2]) <= 1e-9 * v.head<2>().norm())
   {
     throw PerspectiveError("the symmetry lines are parallel in the photo (their vanishing point "
@@ -291,8 +345,17 @@ PerspectiveSymmetricReconstruction ReconstructPerspectiveSymmetricSurfaces(
   }
   else
   {
-    out.VanishingPoint =
-      FindVanishingPoint(curves, centre, extent, out.Joins, out.VanishingResidual);
+    std::optional<double> radius;
+    if (parameters.PlaneAngle)
+    {
+      if (!(*parameters.PlaneAngle > 0 && *parameters.PlaneAngle < 90))
+      {
+        throw PerspectiveError("PlaneAngle must be in (0°, 90°)");
+      }
+      radius = camera.FocalLength * std::tan(*parameters.PlaneAngle * M_PI / 180);
+    }
+    out.VanishingPoint = FindVanishingPoint(
+      curves, centre, extent, out.Joins, out.VanishingResidual, camera.PrincipalPoint, radius);
     out.VanishingPointEstimated = true;
   }
   // contract 2: n is the ray through v, facing the camera

@@ -22,7 +22,10 @@
  *    the smaller sum of angles), refined over those joins as the smallest eigenvector of
  *    Σ l lᵀ (lines in centred, scaled homogeneous coordinates), then refitted without the joins
  *    more than 5 × the median angle (and 0.02°) off it (a hidden end's join that passed within
- *    2°), at most three times. VanishingResidual: their RMS
+ *    2°), at most three times. With PlaneAngle α known, v is the point of the circle
+ *    |v − p| = f tan α (contract 2's α) whose azimuth minimises the squared angles of those joins
+ *    (a scan of 3600 azimuths, then golden section): the orthographic harness's "true α",
+ *    under perspective. VanishingResidual: their RMS
  *    angle to v, degrees.
  * 2. The symmetry plane's normal is the direction of the ray through v, turned to face the
  *    camera: n ∝ (pₓ − vₓ, p_y − v_y, f) (p the principal point). Under perspective it is fixed
@@ -81,6 +84,9 @@ struct PerspectiveSymmetricParameters
   SymmetricParameters Symmetry; ///< PlaneAngle, Direction ignored under perspective (contract 2)
   /// the symmetry lines' vanishing point (image frame); absent: found from the pairs (1.)
   std::optional<std::array<double, 2>> VanishingPoint;
+  /// the symmetry plane's angle to the image plane when known (degrees, in (0, 90): e.g.
+  /// PlaneAngleFromCameraPolarAngle's): v is then found on the circle |v − p| = f tan α (1.)
+  std::optional<double> PlaneAngle;
   int MaxIterations = 100;      ///< of contract 3's fixed point, at least 1
   double StallTolerance = 0.05; ///< pixels: a stalled iteration's change accepted (contract 3)
 };

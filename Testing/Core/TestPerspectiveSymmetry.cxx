@@ -334,17 +334,19 @@ TEST(PerspectiveSymmetry, RefusesWhatPerspectiveCannotSolve)
 // Hand error under perspective: every seen corner drawn 1 px off (a direction of its own per
 // seed, as SymmetricObject::Perturb), the house and the car at 35 mm, four seeds per view, the
 // vanishing point given (from CalibrateFromVanishingPoints or the person: the orthographic
-// harness is given the true α the same way); the median vertex error (scale about the camera
-// centre) asserted against the orthographic harness's bounds (each draw ≤ 1.5 %, the mean ≤ 1 %
-// of the diagonal: TestSymmetricSurfaces' OnePixelCornerError…). The same draws with v found
-// from the noisy joins are printed beside (measured, not asserted: the house's two distinct
-// joins, both on its front gable, leave v ill-conditioned).
+// harness is given the true α the same way) or the true plane angle alone (v found on its
+// circle, PerspectiveSymmetricParameters::PlaneAngle: the orthographic harness's own setting);
+// the median vertex error (scale about the camera centre): each draw ≤ 2 %, the mean ≤ 1 % of
+// the diagonal (the orthographic harness: ≤ 1.5 % and ≤ 1 %, TestSymmetricSurfaces'
+// OnePixelCornerError…). The same draws with v found from the noisy joins alone are printed
+// beside (measured, not asserted: v's distance is α, which the joins of short, hand-drawn pairs
+// fix badly — the house has two distinct joins, both on its front gable).
 TEST(PerspectiveSymmetry, OnePixelCornerErrorUnderPerspective)
 {
   for (int which = 0; which < 2; ++which)
   {
-    double sum[2] = { 0, 0 }, worst[2] = { 0, 0 };
-    int runs[2] = { 0, 0 }, refused[2] = { 0, 0 };
+    double sum[3] = { 0, 0, 0 }, worst[3] = { 0, 0, 0 };
+    int runs[3] = { 0, 0, 0 }, refused[3] = { 0, 0, 0 };
     for (const auto& angles : which ? CarViews : HouseViews)
     {
       for (unsigned seed = 1; seed <= 4; ++seed)
@@ -367,11 +369,15 @@ TEST(PerspectiveSymmetry, OnePixelCornerErrorUnderPerspective)
           const double angle = 2 * M_PI * double(state >> 8) / double(1u << 24);
           image = { image[0] + std::cos(angle), image[1] + std::sin(angle) };
         }
-        for (int given = 1; given >= 0; --given)
+        for (int given = 2; given >= 0; --given)
         {
           monocle::PerspectiveSymmetricParameters parameters;
           parameters.Symmetry.Closed = true;
-          if (given)
+          if (given == 1)
+          {
+            parameters.PlaneAngle = std::acos(view.Normal[2]) * 180 / M_PI;
+          }
+          if (given == 2)
           {
             const auto& n = view.Normal;
             const double f = view.Camera.FocalLength;
@@ -383,7 +389,7 @@ TEST(PerspectiveSymmetry, OnePixelCornerErrorUnderPerspective)
             const auto result = monocle::ReconstructPerspectiveSymmetricSurfaces(
               CurvesOf(*object), SurfacesOf(*object), view.Camera, parameters);
             const Errors e = Compare(*object, view, result.Model, true);
-            if (given)
+            if (given >= 1)
             {
               EXPECT_LE(e.Median, 0.02) << which << " " << angles[0] << " seed " << seed;
             }
@@ -394,23 +400,33 @@ TEST(PerspectiveSymmetry, OnePixelCornerErrorUnderPerspective)
           catch (const std::exception& e)
           {
             std::cout << (which ? "car " : "house ") << angles[0] << " seed " << seed
-                      << (given ? " (v given)" : " (v found)") << ": refused: " << e.what() << "\n";
+                      << (given == 2 ? " (v given)"
+                             : given ? " (α given)"
+                                     : " (v found)")
+                      << ": refused: " << e.what() << "\n";
             ++refused[given];
           }
         }
       }
     }
-    ASSERT_GT(runs[1], 0);
-    EXPECT_LE(sum[1] / runs[1], 0.01) << (which ? "car" : "house");
+    ASSERT_GT(runs[2], 0);
+    EXPECT_LE(sum[2] / runs[2], 0.01) << (which ? "car" : "house");
     // refused with a reason (SymmetryError, PerspectiveError): three car draws of twelve (a
     // round's image with the hand error fails §4.2's checks) — known, not solved
-    EXPECT_LE(refused[1], which ? 3 : 0);
-    for (int given = 1; given >= 0; --given)
+    EXPECT_LE(refused[2], which ? 3 : 0);
+    // the plane angle given and v found on its circle: the orthographic harness's setting
+    ASSERT_GT(runs[1], 0);
+    EXPECT_LE(sum[1] / runs[1], 0.01) << (which ? "car" : "house");
+    EXPECT_LE(refused[1], which ? 1 : 0);
+    for (int given = 2; given >= 0; --given)
     {
-      std::cout << (which ? "car" : "house") << ", 35 mm, 1 px at the corners, v "
-                << (given ? "given" : "found") << ", median vertex error / diagonal over "
-                << runs[given] << " draws: mean " << 100 * sum[given] / std::max(1, runs[given])
-                << " %, worst " << 100 * worst[given] << " % (" << refused[given] << " refused)\n";
+      std::cout << (which ? "car" : "house") << ", 35 mm, 1 px at the corners, "
+                << (given == 2 ? "v given"
+                       : given ? "α given, v found"
+                               : "v found")
+                << ", median vertex error / diagonal over " << runs[given] << " draws: mean "
+                << 100 * sum[given] / std::max(1, runs[given]) << " %, worst " << 100 * worst[given]
+                << " % (" << refused[given] << " refused)\n";
     }
   }
 }
