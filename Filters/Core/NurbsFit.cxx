@@ -148,7 +148,7 @@ struct TrialFit
     std::vector<double> deviations;
     if (start)
     {
-      return this->Warm(knots, N, *start, out, failing);
+      return this->Warm(knots, N, *start, out);
     }
     NurbsCurve curve = Solve(c, this->S, knots, order, N, closed); // its deviations are not needed
     // one parameter correction (Hoschek): every inner point's parameter moves to its
@@ -186,52 +186,42 @@ struct TrialFit
       out->Curve = std::move(curve);
       out->Errors = std::move(deviations);
       out->Count = N;
-    }
-    if (out)
-    {
-      out->Params = std::move(sc); // (held or not: the start of a warm trial)
+      out->Params = std::move(sc);
     }
     return within;
   }
 
-  // The trial from `start`, the parameters an earlier trial corrected (the projections of the
-  // points on its curve, one with nearly the same knots): one least-squares solve, no parameter
-  // correction — a third of the cost of a trial from the chord-length parameters.
-  bool Warm(const std::vector<double>& knots, int N, const std::vector<double>& start,
-    Candidate* out, std::vector<double>* failing) const
+  // The trial from `start`, the parameters of a curve already within the tolerance (the
+  // projections of the points on it): one least-squares solve, no parameter correction —
+  // a third of the cost of a trial from the chord-length parameters.
+  bool Warm(
+    const std::vector<double>& knots, int N, const std::vector<double>& start, Candidate* out) const
   {
     const Chain& c = this->C;
     const double tolerance = this->Tolerance;
     std::vector<double> deviations;
     NurbsCurve curve = Solve(c, start, knots, this->Order, N, this->Closed, &deviations);
-    bool within = true;
-    for (int i = 0; i < c.Size() && (within || failing); ++i)
+    for (int i = 0; i < c.Size(); ++i)
     {
       if (deviations[i] > tolerance &&
-        PointDistance(curve, c, start, i, deviations[i], tolerance, 1.0,
-          failing ? 3 * tolerance : 0) > tolerance)
+        PointDistance(curve, c, start, i, deviations[i], tolerance, 1.0) > tolerance)
       {
-        within = false;
-        if (failing)
-        {
-          failing->push_back(start[i]);
-        }
+        return false;
       }
     }
-    if (within || failing)
+    if (CurveToPolyline(c, this->Closed, start, knots, curve.GetControlPoints(), this->Order, 1.0,
+          deviations, tolerance, true) > tolerance)
     {
-      within = CurveToPolyline(c, this->Closed, start, knots, curve.GetControlPoints(), this->Order,
-                 1.0, deviations, tolerance, !failing, failing) <= tolerance &&
-        within;
+      return false;
     }
-    if (within && out)
+    if (out)
     {
       out->Curve = std::move(curve);
       out->Errors = std::move(deviations);
       out->Count = N;
       out->Params = start;
     }
-    return within;
+    return true;
   }
 };
 
@@ -327,48 +317,36 @@ bool SearchKnots(const TrialFit& fit, const std::function<std::vector<double>(in
   // 1. error-driven knots (the refinement of Piegl and Tiller's error-bounded approximation):
   // from a fifth of the dominant points on the density's knots, a knot in every span where the
   // curve is beyond the tolerance (at the mean of the places where it is, kept a quarter span
-  // from the span's ends), refitted until it holds or reaches the cap. The rounds after the first
-  // are warm (TrialFit::Warm: one solve at the last cold round's projected parameters, no
-  // correction); when they reach the cap without holding, the rounds are run again cold (one
-  // analytic chain at 1 px needed that: its warm rounds ended in the fallback). Measured, not
-  // asserted (RESULTS.md): half the time at 0.5 px on the analytic chains, 15–20 % less on the
-  // photo edges, fewer control points on the analytic chains and no fallback on the benchmark.
+  // from the span's ends), refitted until it holds or reaches the cap
   const int start = std::min(cap, std::max(order, dominantCount / 5));
   int lo = order - 1; // the density's count below which nothing was found to hold
-  for (int pass = 0; pass < 2 && !found; ++pass)
+  std::vector<double> tau = density(start);
+  for (int round = 0; round < 200; ++round)
   {
-    const bool warmRounds = pass == 0;
-    std::vector<double> tau = density(start);
-    std::vector<double> params;
-    for (int round = 0; round < 200; ++round)
+    const int N = closed ? int(tau.size()) : int(tau.size()) + order;
+    if (N > cap)
     {
-      const int N = closed ? int(tau.size()) : int(tau.size()) + order;
-      if (N > cap)
-      {
-        break;
-      }
-      std::vector<double> failing;
-      Candidate candidate;
-      const bool warm = round > 0 && warmRounds;
-      if (fit(tau, &candidate, &failing, warm ? &params : nullptr))
-      {
-        *best = std::move(candidate);
-        found = true;
-        break;
-      }
-      if (round == 0)
-      {
-        lo = N;
-        params = std::move(candidate.Params);
-      }
-      const std::vector<double> added = KnotsForFailures(tau, std::move(failing), closed, N, cap);
-      if (added.empty())
-      {
-        break;
-      }
-      tau.insert(tau.end(), added.begin(), added.end());
-      std::sort(tau.begin(), tau.end());
+      break;
     }
+    std::vector<double> failing;
+    Candidate candidate;
+    if (fit(tau, &candidate, &failing))
+    {
+      *best = std::move(candidate);
+      found = true;
+      break;
+    }
+    if (round == 0)
+    {
+      lo = N;
+    }
+    const std::vector<double> added = KnotsForFailures(tau, std::move(failing), closed, N, cap);
+    if (added.empty())
+    {
+      break;
+    }
+    tau.insert(tau.end(), added.begin(), added.end());
+    std::sort(tau.begin(), tau.end());
   }
   if (!found)
   {
