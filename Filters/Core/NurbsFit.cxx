@@ -268,11 +268,12 @@ std::vector<double> KnotsForFailures(
 // 3. knot removal (after Tiller): each interior knot of the result in turn is taken out and the
 // curve refitted, and kept out when the fit still holds — the insertion rounds put knots in
 // every failing span at once, some of which the others made unneeded. At most eight trials, each
-// warm (TrialFit::Warm): from the parameters of the curve that holds, projections of the points
-// on a curve that differs from the trial's only near the knot taken out, so one solve without a
-// parameter correction (a third of a trial from the chord-length parameters; 11–25 % less time
-// for the whole fit on the benchmark's sets, one control point more on its analytic chains at
-// each tolerance and none on the photo edges: measured, not asserted, see RESULTS.md).
+// screened warm first (TrialFit::Warm: from the parameters of the curve that holds, projections
+// of the points on a curve that differs from the trial's only near the knot taken out, so one
+// solve without a parameter correction, a third of a trial): most removals fail, and fail
+// there; one that holds warm is fitted cold, so that a knot comes out with the same curve as
+// without the screen. ≈ 10 % less time for the whole fit on the benchmark's sets, three control
+// points more in 2411 (a removal that held only cold): measured, not asserted, RESULTS.md.
 void RemoveKnots(const TrialFit& fit, Candidate* best)
 {
   const int order = fit.Order, p = order - 1;
@@ -294,7 +295,7 @@ void RemoveKnots(const TrialFit& fit, Candidate* best)
     std::vector<double> fewer = tau;
     fewer.erase(fewer.begin() + std::ptrdiff_t(k));
     Candidate candidate;
-    if (fit(fewer, &candidate, nullptr, &best->Params))
+    if (fit(fewer, nullptr, nullptr, &best->Params) && fit(fewer, &candidate, nullptr))
     {
       tau.swap(fewer);
       *best = std::move(candidate);
