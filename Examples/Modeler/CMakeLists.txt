@@ -1,12 +1,13 @@
 # monocle-modeler: the main job, headless — a scene file becomes a textured model (glTF, OBJ,
 # PLY, VTP) and, on request, a screenshot — and the Modeler window (ModelerWindow.cxx, a static
 # library so that the window's hover benchmark drives the same window).
-add_library(MonocleModelerWindow STATIC ModelerWindow.cxx ModelerWindowKeys.cxx ModelerWindowModel.cxx)
+add_library(MonocleModelerWindow STATIC ModelerWindow.cxx ModelerWindowFrame.cxx ModelerWindowKeys.cxx
+  ModelerWindowModel.cxx)
 target_include_directories(MonocleModelerWindow PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(MonocleModelerWindow PUBLIC
   Monocle::Filters Monocle::Widgets VTK::InteractionWidgets VTK::RenderingFreeType VTK::CommonCore
   VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::RenderingCore
-  VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  VTK::RenderingOpenGL2 VTK::InteractionStyle ${CMAKE_DL_LIBS})
 monocle_set_warnings(MonocleModelerWindow)
 
 add_executable(monocle-modeler monocle-modeler.cxx)

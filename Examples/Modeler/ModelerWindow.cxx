@@ -19,7 +19,8 @@
 //
 // Frames: a frame draws the model view only when something in it changed (its camera, the
 // model, its texts, the slider); a hover over the photo redraws the photo view alone (VTK 9.1
-// keeps the other view's pixels in its render framebuffer).
+// keeps the other view's pixels in its render framebuffer), and only the photo view's rectangle
+// is copied to the screen (ModelerWindowFrame.h).
 #include "ModelerWindowInternals.h"
 
 using namespace modeler;
@@ -62,6 +63,21 @@ int ModelerWindow::Run()
     png->SetFileName(this->Options.Screenshot.c_str());
     png->SetInputConnection(grab->GetOutputPort());
     png->Write();
+    // the display framebuffer (what a person sees) against the frame rendered: a frame copied
+    // in part (ModelerWindowFrame.h) must leave them equal
+    const int* size = this->Window->GetSize();
+    vtkNew<vtkUnsignedCharArray> shown, rendered;
+    this->Window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 1, shown);
+    this->Window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, rendered);
+    vtkIdType unlike = 0;
+    for (vtkIdType i = 0; i < shown->GetNumberOfTuples(); ++i)
+    {
+      unlike += shown->GetValue(3 * i) != rendered->GetValue(3 * i) ||
+          shown->GetValue(3 * i + 1) != rendered->GetValue(3 * i + 1) ||
+          shown->GetValue(3 * i + 2) != rendered->GetValue(3 * i + 2)
+        ? 1
+        : 0;
+    }
     std::string status = this->Trace->GetStatusText();
     std::replace(status.begin(), status.end(), '\n', ' ');
     std::cerr << "monocle-modeler: " << this->Trace->GetNumberOfCurves() << " curves, model "
@@ -71,7 +87,9 @@ int ModelerWindow::Run()
               << this->Interactor->GetInteractorStyle()->GetClassName() << ", "
               << this->Trace->GetNumberOfFailedCurves() << " curves marked failed, help "
               << (this->Trace->GetHelpVisibility() ? "shown" : "hidden") << ", " << this->Frames
-              << " frames, the model view drawn in " << this->ModelFrames << ", camera distance "
+              << " frames, the model view drawn in " << this->ModelFrames
+              << ", the photo view alone copied to the display in " << this->GetPartialFrames()
+              << ", " << unlike << " display pixels unlike the frame, camera distance "
               << std::fixed << std::setprecision(3)
               << this->ModelView->GetActiveCamera()->GetDistance() << "\n"
               << "monocle-modeler: model info: " << this->ModelInfo->GetInput() << "\n";
@@ -96,6 +114,10 @@ bool ModelerWindow::Setup()
   this->Window->SetSize(this->Options.Width, this->Options.Height);
   this->Window->SetWindowName("Monocle Modeler");
   this->Window->SetMultiSamples(0);
+  // MONOCLE_MODELER_COPY_WHOLE=1: every frame copies the whole window to the display, as VTK
+  // does (the reference of Utilities/x-hover-latency.sh, ModelerWindowFrame.h)
+  const char* whole = std::getenv("MONOCLE_MODELER_COPY_WHOLE");
+  this->SetCopyInPart(!(whole && std::string(whole) == "1"));
   const bool offscreen = !this->Options.Screenshot.empty() || this->Options.Offscreen;
   this->Window->SetOffScreenRendering(offscreen ? 1 : 0);
   this->PhotoView->SetViewport(0, 0, 0.5, 1);
@@ -388,4 +410,17 @@ vtkRenderWindowInteractor* GetModelerWindowInteractor(ModelerWindow* window)
 int GetModelerWindowModelFrames(ModelerWindow* window)
 {
   return window ? window->GetModelFrames() : 0;
+}
+
+int GetModelerWindowPartialFrames(ModelerWindow* window)
+{
+  return window ? window->GetPartialFrames() : 0;
+}
+
+void SetModelerWindowCopyInPart(ModelerWindow* window, bool on)
+{
+  if (window)
+  {
+    window->SetCopyInPart(on);
+  }
 }

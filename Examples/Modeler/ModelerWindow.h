@@ -33,6 +33,12 @@ void CloseModelerWindow(ModelerWindow* window);
 vtkRenderWindowInteractor* GetModelerWindowInteractor(ModelerWindow* window);
 /// Frames that drew the model view (a frame that changed only the photo view does not).
 int GetModelerWindowModelFrames(ModelerWindow* window);
+/// Frames that copied only the views they drew (the photo view's rectangle) to the display
+/// instead of the whole window (ModelerWindowFrame.h).
+int GetModelerWindowPartialFrames(ModelerWindow* window);
+/// On by default; off, every frame copies the whole window to the display as VTK 9.1 does (the
+/// hover benchmark's reference).
+void SetModelerWindowCopyInPart(ModelerWindow* window, bool on);
 
 /// The help the window shows with `h`: the widget's key table and the window's own keys.
 std::string GetModelerWindowHelp();

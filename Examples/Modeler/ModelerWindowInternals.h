@@ -3,10 +3,12 @@
 //   ModelerWindow.cxx       opening, the event loop, saving and exporting, the public functions
 //   ModelerWindowModel.cxx  the model view: reconstruction, framing, which frames draw it
 //   ModelerWindowKeys.cxx   the window's keys and its help
+//   ModelerWindowFrame.cxx  its render window: a hover copies only the photo view to the screen
 #ifndef ModelerWindowInternals_h
 #define ModelerWindowInternals_h
 
 #include "ModelerWindow.h"
+#include "ModelerWindowFrame.h"
 
 #include "vtkMonocleModelWriter.h"
 #include "vtkMonocleSaliency.h"
@@ -44,6 +46,7 @@
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 #include "vtkTexture.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
@@ -204,6 +207,8 @@ public:
 
   vtkRenderWindowInteractor* GetInteractor() { return this->Interactor; }
   int GetModelFrames() const { return this->ModelFrames; }
+  int GetPartialFrames() const { return modeler::GetPartialFrames(this->Window); }
+  void SetCopyInPart(bool on) { modeler::SetCopyInPart(this->Window, on); }
   const std::string& GetError() const { return this->OpenError; }
 
   /// Everything but the event loop: false (and the error printed) when the input cannot open.
@@ -319,7 +324,8 @@ private:
   // true when box a is disjoint from box b or its diagonal is over 3 times larger or smaller
   static bool Elsewhere(const double a[6], const double b[6]);
   vtkSmartPointer<vtkImageData> PhotoImage;
-  vtkNew<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderWindow> Window =
+    vtkSmartPointer<vtkRenderWindow>::Take(modeler::NewModelerRenderWindow());
   vtkNew<vtkRenderWindowInteractor> Interactor;
   vtkNew<modeler::MonocleStyle> Style;
   vtkNew<vtkRenderer> PhotoView, ModelView;

@@ -5,8 +5,10 @@
 // widget's snap + trace (§2.2–2.3) → the frame → one pixel read back from the window (the frame
 // finished: what a person sees). Goal ≤ 16 ms (a 60 Hz frame), both views included: the window
 // draws the model view only when something in it changed, so a hover draws the photo view alone.
-// The reference, measured in the same run: the same move with both views drawn (the model's
-// camera touched each time, what every hover cost before: the whole window re-rendered).
+// The references, measured in the same run: the same move with both views drawn (the model's
+// camera touched each time, what every hover cost before: the whole window re-rendered), and
+// with the photo view drawn alone but the whole window copied to the display (VTK 9.1's frame,
+// before ModelerWindowFrame.h copied only the photo view's rectangle).
 //
 //   MonocleBenchmarkWindowHover [--offscreen] [benchmark options]   (needs an X server)
 #include "ModelerWindow.h"
@@ -31,6 +33,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <time.h>
 #include <vector>
 
 namespace
@@ -106,13 +109,31 @@ double Median(std::vector<double> v)
   return v[v.size() / 2];
 }
 
-/// Milliseconds of `n` moves each, the median of `runs`: with both views drawn or not.
-double Time(Session& s, bool both, int n = 20, int runs = 5)
+/// CPU time of the whole process (every thread: Mesa's rasterizer threads too), ms.
+double ProcessCpuMs()
 {
-  std::vector<double> ms;
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
+struct Timing
+{
+  double Wall = 0; // ms per move, the median of the runs
+  double Cpu = 0;  // the process's CPU ms per move (all threads), the median of the runs
+};
+
+/// `n` moves each, the median of `runs`: with both views drawn or not, the window copied to the
+/// display in part or whole.
+Timing Time(Session& s, bool both, bool inPart = true, int n = 20, int runs = 5)
+{
+  std::vector<double> wall, cpu;
+  SetModelerWindowCopyInPart(s.Window, inPart);
+  s.Move(); // the first frame after a switch copies the whole window
   for (int r = 0; r < runs; ++r)
   {
     const auto start = std::chrono::steady_clock::now();
+    const double cpuStart = ProcessCpuMs();
     for (int i = 0; i < n; ++i)
     {
       if (both)
@@ -121,11 +142,13 @@ double Time(Session& s, bool both, int n = 20, int runs = 5)
       }
       s.Move();
     }
-    ms.push_back(
+    cpu.push_back((ProcessCpuMs() - cpuStart) / n);
+    wall.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
       n);
   }
-  return Median(ms);
+  SetModelerWindowCopyInPart(s.Window, true);
+  return { Median(wall), Median(cpu) };
 }
 
 void BM_WindowHover(benchmark::State& state)
@@ -133,6 +156,7 @@ void BM_WindowHover(benchmark::State& state)
   Session& s = TheSession();
   s.Move(); // the frame after the last run's reference (which turned the model's camera)
   const int before = GetModelerWindowModelFrames(s.Window);
+  const int partialBefore = GetModelerWindowPartialFrames(s.Window);
   std::size_t moves = 0;
   for (auto _ : state)
   {
@@ -140,12 +164,31 @@ void BM_WindowHover(benchmark::State& state)
     ++moves;
   }
   const int modelFrames = GetModelerWindowModelFrames(s.Window) - before;
-  const double hover = Time(s, false), both = Time(s, true);
+  const int partialFrames = GetModelerWindowPartialFrames(s.Window) - partialBefore;
+  const Timing hover = Time(s, false), whole = Time(s, false, false), both = Time(s, true);
   state.counters["model_frames_per_move"] = double(modelFrames) / double(moves);
-  state.counters["ratio_to_both_views"] = hover / both;
-  state.counters["ratio_to_16ms"] = hover / 16.0;
+  state.counters["partial_frames_per_move"] = double(partialFrames) / double(moves);
+  state.counters["ratio_to_whole_copy"] = hover.Wall / whole.Wall;
+  state.counters["ratio_to_both_views"] = hover.Wall / both.Wall;
+  state.counters["ratio_to_16ms"] = hover.Wall / 16.0;
+  // the work itself, less sensitive than wall time to the other processes on the machine
+  state.counters["process_cpu_ms"] = hover.Cpu;
+  state.counters["process_cpu_ms_whole_copy"] = whole.Cpu;
+  state.counters["process_cpu_ms_both_views"] = both.Cpu;
 }
 BENCHMARK(BM_WindowHover)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_WindowHoverWholeCopy(benchmark::State& state)
+{
+  Session& s = TheSession();
+  SetModelerWindowCopyInPart(s.Window, false); // the photo view drawn, the whole window copied
+  for (auto _ : state)
+  {
+    s.Move();
+  }
+  SetModelerWindowCopyInPart(s.Window, true);
+}
+BENCHMARK(BM_WindowHoverWholeCopy)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_WindowHoverBothViews(benchmark::State& state)
 {

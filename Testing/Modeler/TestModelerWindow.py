@@ -292,6 +292,11 @@ frames = err.split(" frames, the model view drawn in ")
 check(len(frames) == 2 and
       int(frames[0].rsplit(" ", 1)[1]) - int(frames[1].split(",")[0]) >= 3,
       "two pointer moves over the photo and the screenshot's frame draw the photo view alone")
+copied = err.split("the photo view alone copied to the display in ")
+check(len(copied) == 2 and int(copied[1].split(",")[0]) >= 3,
+      "those frames copy only the photo view's rectangle to the display (ModelerWindowFrame.h)")
+check(len(copied) == 2 and copied[1].split(", ")[1].startswith("0 display pixels unlike"),
+      "after them the display shows exactly the frame rendered (both views)")
 
 # 11. undo says what it undid; 12. q with unsaved edits says where they are kept
 folder = fresh("undo")

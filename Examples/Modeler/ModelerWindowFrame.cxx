@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The Modeler window's render window: a frame that drew only some views copies only their
+// rectangle to the screen (see ModelerWindowFrame.h for why).
+#include "vtk_glew.h" // before GL/glx.h (which includes GL/gl.h)
+
+#include "ModelerWindowFrame.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLState.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkXOpenGLRenderWindow.h"
+
+#include <GL/glx.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <dlfcn.h>
+
+namespace modeler
+{
+class ModelerRenderWindow : public vtkXOpenGLRenderWindow
+{
+public:
+  static ModelerRenderWindow* New();
+  vtkTypeMacro(ModelerRenderWindow, vtkXOpenGLRenderWindow);
+
+  /// Copies the whole window, or only the drawn views' rectangle when the other views kept
+  /// their pixels (see ModelerWindowFrame.h).
+  void Frame() override;
+
+  void SetCopyInPart(bool on) { this->CopyInPart = on; }
+  int GetPartialFrames() const { return this->PartialFrames; }
+
+protected:
+  ModelerRenderWindow() = default;
+  ~ModelerRenderWindow() override = default;
+
+private:
+  ModelerRenderWindow(const ModelerRenderWindow&) = delete;
+  void operator=(const ModelerRenderWindow&) = delete;
+
+  /// The pixel rectangle of the renderers that drew this frame; false when it is the whole
+  /// window or when a partial copy would be wrong (first frame, new size, stereo, multisamples,
+  /// a GLX without GLX_MESA_copy_sub_buffer).
+  bool DrawnRect(std::array<int, 4>& rect);
+
+  bool CopyInPart = true;
+  int PartialFrames = 0;
+  int WholeSize[2] = { 0, 0 }; // the size of the last whole frame
+  int CopySubBuffer = -1;      // GLX_MESA_copy_sub_buffer: -1 not asked yet, 0 no, 1 yes
+  void* CopySubBufferFunction = nullptr;
+};
+
+vtkStandardNewMacro(ModelerRenderWindow);
+
+namespace
+{
+using CopySubBufferType = void (*)(Display*, GLXDrawable, int, int, int, int);
+using GetProcAddressType = void (*(*)(const GLubyte*))();
+using QueryExtensionsType = const char* (*)(Display*, int);
+}
+
+bool ModelerRenderWindow::DrawnRect(std::array<int, 4>& rect)
+{
+  const int* fb = this->DisplayFramebuffer ? this->DisplayFramebuffer->GetLastSize() : nullptr;
+  if (!this->CopyInPart || !this->SwapBuffers || this->StereoRender || this->MultiSamples > 1 ||
+    !fb || fb[0] != this->Size[0] || fb[1] != this->Size[1] ||
+    this->WholeSize[0] != this->Size[0] || this->WholeSize[1] != this->Size[1])
+  {
+    return false; // the display framebuffer does not hold the last frame's whole window
+  }
+  const bool screen = !this->UseOffScreenBuffers;
+  if (screen)
+  {
+    if (this->FrameBlitMode != BlitToHardware || !this->DoubleBuffer || !this->WindowId ||
+      !this->DisplayId)
+    {
+      return false;
+    }
+    if (this->CopySubBuffer < 0)
+    {
+      // looked up at run time: the window works (whole frames) with a GLX that lacks it
+      this->CopySubBuffer = 0;
+      auto query =
+        reinterpret_cast<QueryExtensionsType>(::dlsym(RTLD_DEFAULT, "glXQueryExtensionsString"));
+      auto getProc =
+        reinterpret_cast<GetProcAddressType>(::dlsym(RTLD_DEFAULT, "glXGetProcAddressARB"));
+      const char* extensions = query ? query(this->DisplayId, DefaultScreen(this->DisplayId)) : "";
+      if (getProc && extensions && std::strstr(extensions, "GLX_MESA_copy_sub_buffer"))
+      {
+        this->CopySubBufferFunction = reinterpret_cast<void*>(
+          getProc(reinterpret_cast<const GLubyte*>("glXCopySubBufferMESA")));
+        this->CopySubBuffer = this->CopySubBufferFunction ? 1 : 0;
+      }
+    }
+    if (this->CopySubBuffer != 1)
+    {
+      return false;
+    }
+  }
+  int x0 = this->Size[0], y0 = this->Size[1], x1 = 0, y1 = 0;
+  vtkCollectionSimpleIterator it;
+  this->Renderers->InitTraversal(it);
+  while (vtkRenderer* renderer = this->Renderers->GetNextRenderer(it))
+  {
+    if (!renderer->GetDraw())
+    {
+      continue;
+    }
+    int w, h, x, y;
+    renderer->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x + w);
+    y1 = std::max(y1, y + h);
+  }
+  x0 = std::max(x0, 0);
+  y0 = std::max(y0, 0);
+  x1 = std::min(x1, this->Size[0]);
+  y1 = std::min(y1, this->Size[1]);
+  if (x1 <= x0 || y1 <= y0 || (x0 == 0 && y0 == 0 && x1 == this->Size[0] && y1 == this->Size[1]))
+  {
+    return false; // nothing drawn, or the whole window
+  }
+  rect = { { x0, y0, x1 - x0, y1 - y0 } };
+  return true;
+}
+
+void ModelerRenderWindow::Frame()
+{
+  std::array<int, 4> r;
+  if (!this->DrawnRect(r))
+  {
+    this->Superclass::Frame();
+    if (this->SwapBuffers)
+    {
+      this->WholeSize[0] = this->Size[0];
+      this->WholeSize[1] = this->Size[1];
+    }
+    return;
+  }
+  this->MakeCurrent();
+  vtkOpenGLState* state = this->GetState();
+  state->PushFramebufferBindings();
+  {
+    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
+    state->vtkglScissor(0, 0, this->Size[0], this->Size[1]);
+    // the rectangle, colour and depth, into the display framebuffer (what GetPixelData reads)
+    this->DisplayFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+    this->DisplayFramebuffer->ActivateDrawBuffer(0);
+    this->RenderFramebuffer->Bind(GL_READ_FRAMEBUFFER);
+    this->RenderFramebuffer->ActivateReadBuffer(0);
+    state->vtkglBlitFramebuffer(r[0], r[1], r[0] + r[2], r[1] + r[3], r[0], r[1], r[0] + r[2],
+      r[1] + r[3], GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    if (!this->UseOffScreenBuffers)
+    {
+      // its colour into the X window's back buffer (the superclass's depth pass is skipped:
+      // VTK reads depth from its own framebuffers, never from the X window)
+      state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+      state->vtkglDrawBuffer(GL_BACK_LEFT);
+      this->DisplayFramebuffer->Bind(GL_READ_FRAMEBUFFER);
+      this->DisplayFramebuffer->ActivateReadBuffer(0);
+      state->vtkglBlitFramebuffer(r[0], r[1], r[0] + r[2], r[1] + r[3], r[0], r[1], r[0] + r[2],
+        r[1] + r[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+  }
+  state->PopFramebufferBindings();
+  if (!this->UseOffScreenBuffers)
+  {
+    // the rectangle to the screen (x, y from the lower left corner, as GL's); an implicit
+    // glFlush (GLX_MESA_copy_sub_buffer)
+    reinterpret_cast<CopySubBufferType>(this->CopySubBufferFunction)(
+      this->DisplayId, this->WindowId, r[0], r[1], r[2], r[3]);
+  }
+  ++this->PartialFrames;
+}
+
+vtkRenderWindow* NewModelerRenderWindow()
+{
+  return ModelerRenderWindow::New();
+}
+
+int GetPartialFrames(vtkRenderWindow* window)
+{
+  auto* w = ModelerRenderWindow::SafeDownCast(window);
+  return w ? w->GetPartialFrames() : 0;
+}
+
+void SetCopyInPart(vtkRenderWindow* window, bool on)
+{
+  if (auto* w = ModelerRenderWindow::SafeDownCast(window))
+  {
+    w->SetCopyInPart(on);
+  }
+}
+} // namespace modeler

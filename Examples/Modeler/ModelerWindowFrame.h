@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The Modeler window's render window (private to Examples/Modeler): VTK 9.1's X render window,
+// except that a frame in which only some views drew copies only their rectangle to the screen.
+//
+// Why (issue 21, a hover within a 60 Hz frame): VTK 9.1 ends every frame with three copies of
+// the whole window — its render framebuffer into its display framebuffer (colour and depth), a
+// shader pass writing that depth into the X window's back buffer, the colour into the back
+// buffer — and glXSwapBuffers, which under Mesa's software rasterizer is an XPutImage of all
+// 1200 × 500 pixels. A hover draws the photo view alone (the model view is kept, see
+// ModelerWindowModel.cxx), yet paid for copying the unchanged model view and a depth nobody
+// reads from the X window. Here such a frame copies the drawn views' rectangle into the display
+// framebuffer (colour and depth: GetPixelData reads it), its colour into the back buffer, and
+// that rectangle to the screen with GLX_MESA_copy_sub_buffer. Every other frame (the first, a
+// new size, both views drawn, stereo, multisampling, a GLX without that extension) is VTK's.
+// The hover benchmark measures both (Testing/Benchmarks/RESULTS.md).
+#ifndef ModelerWindowFrame_h
+#define ModelerWindowFrame_h
+
+// (the class is in ModelerWindowFrame.cxx: X11's headers define None, Bool, Status, … which the
+// window's other sources must not see)
+class vtkRenderWindow;
+
+namespace modeler
+{
+/// A new render window of the Modeler window (the caller owns the reference): VTK 9.1's X render
+/// window, copying in part the frames that drew only some views.
+vtkRenderWindow* NewModelerRenderWindow();
+
+/// Frames of `window` (made by NewModelerRenderWindow) that copied only the drawn views'
+/// rectangle to the display.
+int GetPartialFrames(vtkRenderWindow* window);
+
+/// On (the default): a frame that drew only some views copies only their rectangle. Off: every
+/// frame copies the whole window, as VTK does (the hover benchmark's reference).
+void SetCopyInPart(vtkRenderWindow* window, bool on);
+} // namespace modeler
+
+#endif
