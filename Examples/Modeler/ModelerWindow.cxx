@@ -89,9 +89,10 @@ int ModelerWindow::Run()
               << (this->Trace->GetHelpVisibility() ? "shown" : "hidden") << ", " << this->Frames
               << " frames, the model view drawn in " << this->ModelFrames
               << ", the photo view alone copied to the display in " << this->GetPartialFrames()
-              << ", " << unlike << " display pixels unlike the frame, camera distance "
-              << std::fixed << std::setprecision(3)
-              << this->ModelView->GetActiveCamera()->GetDistance() << "\n"
+              << ", " << unlike
+              << " display pixels unlike the frame, the photo copied (not drawn) in "
+              << this->GetPhotoCopies() << ", camera distance " << std::fixed
+              << std::setprecision(3) << this->ModelView->GetActiveCamera()->GetDistance() << "\n"
               << "monocle-modeler: model info: " << this->ModelInfo->GetInput() << "\n";
     return png->GetErrorCode() == 0 ? 0 : 1;
   }
@@ -128,7 +129,7 @@ bool ModelerWindow::Setup()
   this->Window->AddRenderer(this->ModelView);
   this->Interactor->SetRenderWindow(this->Window);
   this->Interactor->SetInteractorStyle(this->Style);
-  this->PhotoView->AddViewProp(this->Photo);
+  this->PhotoView->AddViewProp(this->CachedPhoto); // the photo, drawn once and then copied
   this->PhotoView->GetActiveCamera()->ParallelProjectionOn();
 
   this->ModelMapper->SetInputData(this->Model);
@@ -423,4 +424,9 @@ void SetModelerWindowCopyInPart(ModelerWindow* window, bool on)
   {
     window->SetCopyInPart(on);
   }
+}
+
+int GetModelerWindowPhotoCopies(ModelerWindow* window)
+{
+  return window ? window->GetPhotoCopies() : 0;
 }

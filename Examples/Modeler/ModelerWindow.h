@@ -39,6 +39,9 @@ int GetModelerWindowPartialFrames(ModelerWindow* window);
 /// On by default; off, every frame copies the whole window to the display as VTK 9.1 does (the
 /// hover benchmark's reference).
 void SetModelerWindowCopyInPart(ModelerWindow* window, bool on);
+/// Frames that copied the photo view's photo from the pixels kept after it was last drawn
+/// instead of drawing it again (ModelerWindowFrame.h, NewCachedPhoto).
+int GetModelerWindowPhotoCopies(ModelerWindow* window);
 
 /// The help the window shows with `h`: the widget's key table and the window's own keys.
 std::string GetModelerWindowHelp();

@@ -5,11 +5,18 @@
 
 #include "ModelerWindowFrame.h"
 
+#include "vtkCamera.h"
+#include "vtkImageActor.h"
+#include "vtkImageData.h"
+#include "vtkImageMapper3D.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
+#include "vtkSmartPointer.h"
 #include "vtkXOpenGLRenderWindow.h"
 
 #include <GL/glx.h>
@@ -180,6 +187,113 @@ void ModelerRenderWindow::Frame()
   ++this->PartialFrames;
 }
 
+/// The photo view's photo, drawn once and then copied (see ModelerWindowFrame.h).
+class CachedPhoto : public vtkProp
+{
+public:
+  static CachedPhoto* New();
+  vtkTypeMacro(CachedPhoto, vtkProp);
+
+  void SetPhoto(vtkImageActor* photo) { this->Photo = photo; }
+
+  double* GetBounds() override { return this->Photo ? this->Photo->GetBounds() : nullptr; }
+  vtkTypeBool HasTranslucentPolygonalGeometry() override { return 0; }
+  void ReleaseGraphicsResources(vtkWindow* window) override
+  {
+    if (this->Photo)
+    {
+      this->Photo->ReleaseGraphicsResources(window);
+    }
+    if (this->Cache)
+    {
+      this->Cache->ReleaseGraphicsResources(window);
+      this->Cache = nullptr;
+    }
+    this->Key = {};
+  }
+
+  int RenderOpaqueGeometry(vtkViewport* viewport) override
+  {
+    auto* renderer = vtkRenderer::SafeDownCast(viewport);
+    auto* window =
+      renderer ? vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) : nullptr;
+    if (!this->Photo || !this->Photo->GetVisibility() || !window)
+    {
+      return 0;
+    }
+    int w, h, x, y;
+    renderer->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+    vtkImageData* image = this->Photo->GetMapper() ? this->Photo->GetMapper()->GetInput() : nullptr;
+    const double* bg = renderer->GetBackground();
+    const std::array<double, 12> key = { { double(this->Photo->GetMTime()),
+      double(this->Photo->GetMapper() ? this->Photo->GetMapper()->GetMTime() : 0),
+      double(image ? image->GetMTime() : 0), double(renderer->GetActiveCamera()->GetMTime()),
+      double(w), double(h), double(x), double(y), bg[0], bg[1], bg[2],
+      double(renderer->GetRenderWindow()->GetSize()[1]) } };
+    // only into the window's own render framebuffer (not a selector's or an exporter's)
+    vtkOpenGLState* state = window->GetState();
+    unsigned int binding = 0, buffer = 0;
+    state->GetCurrentDrawFramebufferState(binding, buffer);
+    vtkOpenGLFramebufferObject* target = window->GetRenderFramebuffer();
+    const bool ours = target && binding == target->GetFBOIndex() && window->GetMultiSamples() <= 1;
+    if (ours && this->Cache && key == this->Key)
+    {
+      // the cleared view and the photo as last drawn: one copy instead of the textured quad
+      this->Blit(state, this->Cache, target, 0, 0, x, y, w, h);
+      ++this->Copies;
+      return 1;
+    }
+    const int drawn = this->Photo->RenderOpaqueGeometry(viewport);
+    if (ours)
+    {
+      if (!this->Cache)
+      {
+        this->Cache = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+        this->Cache->SetContext(window);
+      }
+      state->PushFramebufferBindings();
+      this->Cache->Bind();
+      this->Cache->PopulateFramebuffer(w, h, true, 1, VTK_UNSIGNED_CHAR, false, 0, 0);
+      state->PopFramebufferBindings();
+      this->Blit(state, target, this->Cache, x, y, 0, 0, w, h);
+      this->Key = key;
+    }
+    return drawn;
+  }
+
+  int GetCopies() const { return this->Copies; }
+
+protected:
+  CachedPhoto() = default;
+  ~CachedPhoto() override = default;
+
+private:
+  CachedPhoto(const CachedPhoto&) = delete;
+  void operator=(const CachedPhoto&) = delete;
+
+  static void Blit(vtkOpenGLState* state, vtkOpenGLFramebufferObject* from,
+    vtkOpenGLFramebufferObject* to, int fx, int fy, int tx, int ty, int w, int h)
+  {
+    state->PushFramebufferBindings();
+    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    from->Bind(GL_READ_FRAMEBUFFER);
+    from->ActivateReadBuffer(0);
+    to->Bind(GL_DRAW_FRAMEBUFFER);
+    to->ActivateDrawBuffer(0);
+    state->vtkglBlitFramebuffer(
+      fx, fy, fx + w, fy + h, tx, ty, tx + w, ty + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    state->PopFramebufferBindings();
+  }
+
+  vtkSmartPointer<vtkImageActor> Photo;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Cache;
+  std::array<double, 12> Key{};
+  int Copies = 0;
+};
+
+vtkStandardNewMacro(CachedPhoto);
+
 vtkRenderWindow* NewModelerRenderWindow()
 {
   return ModelerRenderWindow::New();
@@ -197,5 +311,18 @@ void SetCopyInPart(vtkRenderWindow* window, bool on)
   {
     w->SetCopyInPart(on);
   }
+}
+
+vtkProp* NewCachedPhoto(vtkImageActor* photo)
+{
+  CachedPhoto* cached = CachedPhoto::New();
+  cached->SetPhoto(photo);
+  return cached;
+}
+
+int GetCachedPhotoCopies(vtkProp* cached)
+{
+  auto* c = CachedPhoto::SafeDownCast(cached);
+  return c ? c->GetCopies() : 0;
 }
 } // namespace modeler

@@ -18,6 +18,8 @@
 
 // (the class is in ModelerWindowFrame.cxx: X11's headers define None, Bool, Status, … which the
 // window's other sources must not see)
+class vtkImageActor;
+class vtkProp;
 class vtkRenderWindow;
 
 namespace modeler
@@ -33,6 +35,15 @@ int GetPartialFrames(vtkRenderWindow* window);
 /// On (the default): a frame that drew only some views copies only their rectangle. Off: every
 /// frame copies the whole window, as VTK does (the hover benchmark's reference).
 void SetCopyInPart(vtkRenderWindow* window, bool on);
+
+/// A prop drawing `photo` (the caller owns the reference): the first time, and whenever the
+/// photo, its camera, the view's size or background change, as the image actor draws it; then
+/// the view's pixels as they were after it (cleared background and photo) are kept in a
+/// framebuffer of their own and copied back instead — a hover redraws the preview over the
+/// photo without rasterizing the photo again. Colour only: nothing reads the photo view's depth.
+vtkProp* NewCachedPhoto(vtkImageActor* photo);
+/// Frames in which `cached` (made by NewCachedPhoto) copied the photo instead of drawing it.
+int GetCachedPhotoCopies(vtkProp* cached);
 } // namespace modeler
 
 #endif

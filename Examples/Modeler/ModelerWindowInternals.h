@@ -209,6 +209,7 @@ public:
   int GetModelFrames() const { return this->ModelFrames; }
   int GetPartialFrames() const { return modeler::GetPartialFrames(this->Window); }
   void SetCopyInPart(bool on) { modeler::SetCopyInPart(this->Window, on); }
+  int GetPhotoCopies() const { return modeler::GetCachedPhotoCopies(this->CachedPhoto); }
   const std::string& GetError() const { return this->OpenError; }
 
   /// Everything but the event loop: false (and the error printed) when the input cannot open.
@@ -330,6 +331,8 @@ private:
   vtkNew<modeler::MonocleStyle> Style;
   vtkNew<vtkRenderer> PhotoView, ModelView;
   vtkNew<vtkImageActor> Photo;
+  vtkSmartPointer<vtkProp> CachedPhoto =
+    vtkSmartPointer<vtkProp>::Take(modeler::NewCachedPhoto(this->Photo));
   vtkNew<vtkMonocleTraceWidget> Widget;
   vtkNew<vtkMonocleTraceRepresentation> Trace;
   vtkNew<vtkMonocleSceneReconstruction> Reconstruction;

@@ -157,6 +157,7 @@ void BM_WindowHover(benchmark::State& state)
   s.Move(); // the frame after the last run's reference (which turned the model's camera)
   const int before = GetModelerWindowModelFrames(s.Window);
   const int partialBefore = GetModelerWindowPartialFrames(s.Window);
+  const int copiesBefore = GetModelerWindowPhotoCopies(s.Window);
   std::size_t moves = 0;
   for (auto _ : state)
   {
@@ -165,9 +166,11 @@ void BM_WindowHover(benchmark::State& state)
   }
   const int modelFrames = GetModelerWindowModelFrames(s.Window) - before;
   const int partialFrames = GetModelerWindowPartialFrames(s.Window) - partialBefore;
+  const int photoCopies = GetModelerWindowPhotoCopies(s.Window) - copiesBefore;
   const Timing hover = Time(s, false), whole = Time(s, false, false), both = Time(s, true);
   state.counters["model_frames_per_move"] = double(modelFrames) / double(moves);
   state.counters["partial_frames_per_move"] = double(partialFrames) / double(moves);
+  state.counters["photo_copies_per_move"] = double(photoCopies) / double(moves);
   state.counters["ratio_to_whole_copy"] = hover.Wall / whole.Wall;
   state.counters["ratio_to_both_views"] = hover.Wall / both.Wall;
   state.counters["ratio_to_16ms"] = hover.Wall / 16.0;

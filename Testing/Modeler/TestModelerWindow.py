@@ -297,6 +297,9 @@ check(len(copied) == 2 and int(copied[1].split(",")[0]) >= 3,
       "those frames copy only the photo view's rectangle to the display (ModelerWindowFrame.h)")
 check(len(copied) == 2 and copied[1].split(", ")[1].startswith("0 display pixels unlike"),
       "after them the display shows exactly the frame rendered (both views)")
+photo = err.split("the photo copied (not drawn) in ")
+check(len(photo) == 2 and int(photo[1].split(",")[0]) >= 2,
+      "a hover copies the photo kept from its last drawing instead of drawing it again")
 
 # 11. undo says what it undid; 12. q with unsaved edits says where they are kept
 folder = fresh("undo")
