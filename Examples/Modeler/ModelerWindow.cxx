@@ -163,6 +163,8 @@ bool ModelerWindow::Setup()
   // after the widgets (0.5): a key the trace widget used does not come here
   this->Observe(this->Interactor, vtkCommand::CharEvent, &ModelerWindow::OnChar, 0.25f);
   this->Observe(this->Window, vtkCommand::StartEvent, &ModelerWindow::OnRenderStart);
+  // the X server lost the window's pixels: the frame the interactor draws next copies it whole
+  this->Observe(this->Interactor, vtkCommand::ExposeEvent, &ModelerWindow::OnExpose);
   this->Observe(this->Window, vtkCommand::EndEvent, &ModelerWindow::OnRenderEnd);
   this->Reconstruction->KeepPartialModelOn();
   this->Observe(this->Interactor, vtkCommand::DropFilesEvent, &ModelerWindow::OnDrop);

@@ -39,6 +39,7 @@ public:
   void Frame() override;
 
   void SetCopyInPart(bool on) { this->CopyInPart = on; }
+  void CopyWholeNext() { this->WholeNext = true; }
   int GetPartialFrames() const { return this->PartialFrames; }
 
 protected:
@@ -55,8 +56,10 @@ private:
   bool DrawnRect(std::array<int, 4>& rect);
 
   bool CopyInPart = true;
+  bool WholeNext = false; // the screen lost pixels (an Expose): the next frame copies whole
   int PartialFrames = 0;
   int WholeSize[2] = { 0, 0 }; // the size of the last whole frame
+  int WholeFramesAtSize = 0;   // whole frames since the size last changed
   int CopySubBuffer = -1;      // GLX_MESA_copy_sub_buffer: -1 not asked yet, 0 no, 1 yes
   void* CopySubBufferFunction = nullptr;
 };
@@ -73,11 +76,15 @@ using QueryExtensionsType = const char* (*)(Display*, int);
 bool ModelerRenderWindow::DrawnRect(std::array<int, 4>& rect)
 {
   const int* fb = this->DisplayFramebuffer ? this->DisplayFramebuffer->GetLastSize() : nullptr;
-  if (!this->CopyInPart || !this->SwapBuffers || this->StereoRender || this->MultiSamples > 1 ||
-    !fb || fb[0] != this->Size[0] || fb[1] != this->Size[1] ||
-    this->WholeSize[0] != this->Size[0] || this->WholeSize[1] != this->Size[1])
+  if (!this->CopyInPart || this->WholeNext || !this->SwapBuffers || this->StereoRender ||
+    this->MultiSamples > 1 || !fb || fb[0] != this->Size[0] || fb[1] != this->Size[1] ||
+    this->WholeSize[0] != this->Size[0] || this->WholeSize[1] != this->Size[1] ||
+    this->WholeFramesAtSize < 2)
   {
-    return false; // the display framebuffer does not hold the last frame's whole window
+    // the display framebuffer or the screen may not hold the whole window: the first whole frame
+    // at a new size can reach the screen through Mesa's back buffer of the old size (it learns
+    // the new size at that frame's swap), so two whole frames before copying in part
+    return false;
   }
   const bool screen = !this->UseOffScreenBuffers;
   if (screen)
@@ -144,6 +151,9 @@ void ModelerRenderWindow::Frame()
     this->Superclass::Frame();
     if (this->SwapBuffers)
     {
+      this->WholeNext = false;
+      const bool same = this->WholeSize[0] == this->Size[0] && this->WholeSize[1] == this->Size[1];
+      this->WholeFramesAtSize = same ? this->WholeFramesAtSize + 1 : 1;
       this->WholeSize[0] = this->Size[0];
       this->WholeSize[1] = this->Size[1];
     }
@@ -246,14 +256,19 @@ public:
     const int drawn = this->Photo->RenderOpaqueGeometry(viewport);
     if (ours)
     {
+      state->PushFramebufferBindings();
       if (!this->Cache)
       {
+        // one colour texture, the render framebuffer's format (a blit of the same format is a
+        // copy, not a shader pass)
         this->Cache = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
         this->Cache->SetContext(window);
+        this->Cache->PopulateFramebuffer(w, h, true, 1, VTK_UNSIGNED_CHAR, false, 0, 0);
       }
-      state->PushFramebufferBindings();
-      this->Cache->Bind();
-      this->Cache->PopulateFramebuffer(w, h, true, 1, VTK_UNSIGNED_CHAR, false, 0, 0);
+      else if (this->Cache->GetLastSize()[0] != w || this->Cache->GetLastSize()[1] != h)
+      {
+        this->Cache->Resize(w, h); // the view changed size
+      }
       state->PopFramebufferBindings();
       this->Blit(state, target, this->Cache, x, y, 0, 0, w, h);
       this->Key = key;
@@ -310,6 +325,14 @@ void SetCopyInPart(vtkRenderWindow* window, bool on)
   if (auto* w = ModelerRenderWindow::SafeDownCast(window))
   {
     w->SetCopyInPart(on);
+  }
+}
+
+void CopyWholeNextFrame(vtkRenderWindow* window)
+{
+  if (auto* w = ModelerRenderWindow::SafeDownCast(window))
+  {
+    w->CopyWholeNext();
   }
 }
 

@@ -10,8 +10,9 @@
 // ModelerWindowModel.cxx), yet paid for copying the unchanged model view and a depth nobody
 // reads from the X window. Here such a frame copies the drawn views' rectangle into the display
 // framebuffer (colour and depth: GetPixelData reads it), its colour into the back buffer, and
-// that rectangle to the screen with GLX_MESA_copy_sub_buffer. Every other frame (the first, a
-// new size, both views drawn, stereo, multisampling, a GLX without that extension) is VTK's.
+// that rectangle to the screen with GLX_MESA_copy_sub_buffer. Every other frame (the first two
+// at a size, both views drawn, the frame after an Expose, stereo, multisampling, a GLX without
+// that extension) is VTK's.
 // The hover benchmark measures both (Testing/Benchmarks/RESULTS.md).
 #ifndef ModelerWindowFrame_h
 #define ModelerWindowFrame_h
@@ -35,6 +36,11 @@ int GetPartialFrames(vtkRenderWindow* window);
 /// On (the default): a frame that drew only some views copies only their rectangle. Off: every
 /// frame copies the whole window, as VTK does (the hover benchmark's reference).
 void SetCopyInPart(vtkRenderWindow* window, bool on);
+
+/// The next frame of `window` copies the whole window: the X server lost the window's pixels
+/// (an Expose: the window was mapped again or uncovered) and the views not drawn must reach
+/// the screen again.
+void CopyWholeNextFrame(vtkRenderWindow* window);
 
 /// A prop drawing `photo` (the caller owns the reference): the first time, and whenever the
 /// photo, its camera, the view's size or background change, as the image actor draws it; then

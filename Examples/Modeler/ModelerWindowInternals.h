@@ -272,6 +272,9 @@ private:
   /// The latest modification time of what the model view shows.
   vtkMTimeType ModelViewTime();
 
+  /// An Expose: the next frame copies the whole window to the screen (ModelerWindowFrame.h).
+  void OnExpose(void*) { modeler::CopyWholeNextFrame(this->Window); }
+
   /// Draws the model view only when something in it changed (see the top of this file).
   void OnRenderStart(void*);
 

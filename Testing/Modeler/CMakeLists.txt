@@ -12,3 +12,12 @@ add_test(NAME Modeler.Window
           "${MONOCLE_DATA_DIR}" "${CMAKE_SOURCE_DIR}/Testing/Data" "${MONOCLE_BASELINE_DIR}"
           "${CMAKE_CURRENT_BINARY_DIR}/WindowWork")
 set_tests_properties(Modeler.Window PROPERTIES LABELS "modeler;rendering" TIMEOUT 600)
+
+# The Modeler window on the X server's screen (real pointer moves, an Expose, a resize) against
+# the same session with every frame copied whole; needs xdotool and ImageMagick (skipped without).
+add_test(NAME Modeler.WindowScreen
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestModelerWindowScreen.py"
+          "$<TARGET_FILE:monocle-modeler>" "${MONOCLE_DATA_DIR}"
+          "${CMAKE_CURRENT_BINARY_DIR}/ScreenWork")
+set_tests_properties(Modeler.WindowScreen PROPERTIES LABELS "modeler;rendering" TIMEOUT 300
+  SKIP_RETURN_CODE 77)
