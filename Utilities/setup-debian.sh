@@ -9,7 +9,7 @@ packages=(
   libopencv-dev libeigen3-dev libcgal-dev nlohmann-json3-dev python3-pythran
   libgtest-dev libbenchmark-dev
   libocct-modeling-algorithms-dev libocct-foundation-dev libocct-modeling-data-dev
-  xvfb xauth
+  xvfb xauth xdotool imagemagick
   clang libclang-rt-14-dev
 )
 missing=()
