@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The Modeler window's render window: a frame that drew only some views copies only their
-// rectangle to the screen (see ModelerWindowFrame.h for why).
+// rectangle to the screen, and the photo drawn once and then copied (see ModelerWindowFrame.h).
 #include "vtk_glew.h" // before GL/glx.h (which includes GL/gl.h)
 
 #include "ModelerWindowFrame.h"

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The Modeler window's render window (private to Examples/Modeler): VTK 9.1's X render window,
-// except that a frame in which only some views drew copies only their rectangle to the screen.
+// except that a frame in which only some views drew copies only their rectangle to the screen;
+// and the photo view's photo, drawn once and then copied (NewCachedPhoto below).
 //
 // Why (issue 21, a hover within a 60 Hz frame): VTK 9.1 ends every frame with three copies of
 // the whole window — its render framebuffer into its display framebuffer (colour and depth), a
