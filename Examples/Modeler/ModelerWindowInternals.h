@@ -3,7 +3,7 @@
 //   ModelerWindow.cxx       opening, the event loop, saving and exporting, the public functions
 //   ModelerWindowModel.cxx  the model view: reconstruction, framing, which frames draw it
 //   ModelerWindowKeys.cxx   the window's keys and its help
-//   ModelerWindowFrame.cxx  its render window (a hover copies only the photo view), the cached photo
+//   ModelerWindowFrame.cxx  the render window copying views in part, the cached photo
 #ifndef ModelerWindowInternals_h
 #define ModelerWindowInternals_h
 
