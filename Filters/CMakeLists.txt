@@ -18,8 +18,8 @@ set(classes
 
 vtk_module_add_module(Monocle::Filters
   CLASSES ${classes}
-  SOURCES MonocleFilterParameters.cxx MonocleNurbsPolyData.cxx
-  PRIVATE_HEADERS MonocleFilterParameters.h MonocleNurbsPolyData.h)
+  SOURCES MonocleFilterCamera.cxx MonocleFilterParameters.cxx MonocleNurbsPolyData.cxx
+  PRIVATE_HEADERS MonocleFilterCamera.h MonocleFilterParameters.h MonocleNurbsPolyData.h)
 
 # Core is static and private: consumers of the module never see OpenCV or Core.
 vtk_module_link(Monocle::Filters PRIVATE $<BUILD_INTERFACE:Monocle::Core>)

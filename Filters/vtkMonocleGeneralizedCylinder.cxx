@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleGeneralizedCylinder.h"
 
+#include "MonocleFilterCamera.h"
+
 #include "Camera.h"
 #include "GeneralizedCylinder.h"
 #include "Labels.h"
@@ -145,45 +147,18 @@ int vtkMonocleGeneralizedCylinder::RequestData(
   monocle::Camera camera;
   if (this->Camera == PERSPECTIVE)
   {
-    double spacing[3] = { 1, 1, 1 }, origin[3] = { 0, 0, 0 };
-    int dimensions[3] = { 0, 0, 0 };
-    if (photo)
-    {
-      photo->GetSpacing(spacing);
-      photo->GetOrigin(origin);
-      photo->GetDimensions(dimensions);
-    }
-    double principal[2] = { this->PrincipalPoint[0], this->PrincipalPoint[1] };
-    if (std::isnan(principal[0]) || std::isnan(principal[1]))
-    {
-      if (!photo)
-      {
-        vtkErrorMacro("A perspective camera needs the photo (input 1) or a PrincipalPoint.");
-        return 0;
-      }
-      principal[0] = 0.5 * (dimensions[0] - 1);
-      principal[1] = 0.5 * (dimensions[1] - 1);
-    }
-    if (std::fabs(spacing[0] - spacing[1]) > 1e-9 * std::fabs(spacing[0]))
-    {
-      vtkErrorMacro("A perspective camera needs square pixels (the photo's x and y spacing "
-                    "differ).");
-      return 0;
-    }
     if (this->FlipDepth || this->DepthOffset != 0)
     {
       vtkErrorMacro("FlipDepth and DepthOffset are orthographic freedoms: a perspective camera "
                     "fixes the depth (leave them off and 0).");
       return 0;
     }
-    try
+    double spacing[3], origin[3];
+    const std::string error = monocle::PerspectiveCameraInWorld(
+      photo, this->FocalLength, this->PrincipalPoint, &camera, spacing, origin);
+    if (!error.empty())
     {
-      camera = monocle::Camera::Perspective(this->FocalLength * spacing[0],
-        origin[0] + principal[0] * spacing[0], origin[1] + principal[1] * spacing[1]);
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("Camera: " << e.what());
+      vtkErrorMacro(<< error);
       return 0;
     }
   }

@@ -290,8 +290,8 @@ int vtkMonocleSceneReconstruction::RequestData(
       k << ' ' << saliency->GetScale() << ' ' << saliency->GetLowThreshold() << ' '
         << saliency->GetHighThreshold() << ' ' << saliency->GetContrastReference() << ' '
         << saliency->GetDerivativeScale() << ' ' << saliency->GetTokenTangentWeight() << ' '
-        << saliency->GetAngularExponent() << ' '
-        << saliency->GetVotingMethod() << ' ' << saliency->GetMaximumNumberOfPixels();
+        << saliency->GetAngularExponent() << ' ' << saliency->GetVotingMethod() << ' '
+        << saliency->GetMaximumNumberOfPixels();
       key = k.str();
     }
     if (impl.SaliencyCache && key == impl.SaliencyKey)

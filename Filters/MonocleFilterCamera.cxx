@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MonocleFilterCamera.h"
+
+#include "vtkImageData.h"
+
+#include <cmath>
+#include <exception>
+
+namespace monocle
+{
+std::string PerspectiveCameraInWorld(vtkImageData* photo, double focalLength,
+  const double principalPoint[2], Camera* camera, double spacing[3], double origin[3])
+{
+  int dimensions[3] = { 0, 0, 0 };
+  for (int k = 0; k < 3; ++k)
+  {
+    spacing[k] = 1;
+    origin[k] = 0;
+  }
+  if (photo)
+  {
+    photo->GetSpacing(spacing);
+    photo->GetOrigin(origin);
+    photo->GetDimensions(dimensions);
+  }
+  double principal[2] = { principalPoint[0], principalPoint[1] };
+  if (std::isnan(principal[0]) || std::isnan(principal[1]))
+  {
+    if (!photo)
+    {
+      return "A perspective camera needs the photo (input 1) or a PrincipalPoint.";
+    }
+    principal[0] = 0.5 * (dimensions[0] - 1);
+    principal[1] = 0.5 * (dimensions[1] - 1);
+  }
+  if (std::fabs(spacing[0] - spacing[1]) > 1e-9 * std::fabs(spacing[0]))
+  {
+    return "A perspective camera needs square pixels (the photo's x and y spacing differ).";
+  }
+  try
+  {
+    *camera = Camera::Perspective(focalLength * spacing[0], origin[0] + principal[0] * spacing[0],
+      origin[1] + principal[1] * spacing[1]);
+  }
+  catch (const std::exception& e)
+  {
+    return std::string("Camera: ") + e.what();
+  }
+  return {};
+}
+} // namespace monocle
