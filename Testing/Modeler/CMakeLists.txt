@@ -19,5 +19,7 @@ add_test(NAME Modeler.WindowScreen
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestModelerWindowScreen.py"
           "$<TARGET_FILE:monocle-modeler>" "${MONOCLE_DATA_DIR}"
           "${CMAKE_CURRENT_BINARY_DIR}/ScreenWork")
+# RUN_SERIAL: it finds its window by name and reads the X server's pixels, which another test's
+# window (Modeler.Window) running beside it on the same server would disturb.
 set_tests_properties(Modeler.WindowScreen PROPERTIES LABELS "modeler;rendering" TIMEOUT 300
-  SKIP_RETURN_CODE 77)
+  SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -26,9 +26,17 @@ def xdotool(*args):
 
 
 def grab(window, path):
-    """The window's pixels as the X server holds them: (width, height, RGB rows)."""
-    subprocess.run(["import", "-window", window, "-depth", "8", "ppm:" + path], check=True,
-                   timeout=60)
+    """The window's pixels as the X server holds them: (width, height, RGB rows). import can
+    fail transiently on a busy server ("Resource temporarily unavailable"): a few tries."""
+    for attempt in range(4):
+        try:
+            subprocess.run(["import", "-window", window, "-depth", "8", "ppm:" + path],
+                           check=True, timeout=30, capture_output=True)
+            break
+        except (subprocess.CalledProcessError, subprocess.TimeoutExpired):
+            if attempt == 3:
+                raise
+            time.sleep(1.0)
     with open(path, "rb") as f:
         raw = f.read()
     # binary PPM: "P6", width, height, 255, one whitespace, then RGB rows
@@ -58,8 +66,13 @@ def session(whole):
                          env=env, stdout=log, stderr=log)
     try:
         window = ""
+        # this session's window: the newest one of that name (ctest runs this test alone,
+        # RUN_SERIAL, but a window of an earlier test may still be closing)
+        before = set(xdotool("search", "--name", "Monocle Modeler").split())
         for _ in range(150):
-            window = xdotool("search", "--name", "Monocle Modeler").split("\n")[0]
+            found = [w for w in xdotool("search", "--name", "Monocle Modeler").split()
+                     if w not in before]
+            window = found[-1] if found else ""
             if window:
                 break
             time.sleep(0.2)
