@@ -288,10 +288,6 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
       }
       return addEdge(edge, first);
     }
-    if (clicks.empty())
-    {
-      return -1;
-    }
     bool loop = false;
     chain = JoinClicks(*this, clicks, std::size_t(this->Parameters.MaximumLength), &loop);
     if (chain.size() < 2)

@@ -61,9 +61,17 @@ int VotingRadius(double scale)
   return static_cast<int>(std::ceil(3.0 * scale));
 }
 
+// A pixel's maps depend on the tokens within this many pixels: the votes', and with
+// TokenTangentWeight the tokens' tangents (TangentSpread), whichever reaches farther.
+int FieldRadius(const SaliencyParameters& p)
+{
+  const int votes = VotingRadius(p.Scale);
+  return p.TokenTangentWeight > 0.0 ? std::max(votes, TangentSpread) : votes;
+}
+
 int InputMargin(const SaliencyParameters& parameters)
 {
-  return VotingRadius(parameters.Scale) + DetectorSupport +
+  return FieldRadius(parameters) + DetectorSupport +
     (parameters.DerivativeScale > 0.0 ? DerivativeRadius(parameters.DerivativeScale) : 0);
 }
 
@@ -198,7 +206,10 @@ bool VoteTokens(const std::vector<SaliencyToken>& tokens, const PixelRegion& reg
         near, region, p, maps, stats, progress, workspace ? workspace->Impl.get() : nullptr);
   if (done && p.TokenTangentWeight > 0.0)
   {
-    RefineTangents(near, region, p.TokenTangentWeight, maps);
+    // at σ < 2 the tangents reach farther than the votes: their own tokens, then
+    RefineTangents(
+      FieldRadius(p) > VotingRadius(p.Scale) ? TokensNear(tokens, region, FieldRadius(p)) : near,
+      region, p.TokenTangentWeight, maps);
   }
   return done;
 }

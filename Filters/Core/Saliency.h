@@ -198,7 +198,8 @@ using ProgressFunction = std::function<bool(double)>;
 int VotingRadius(double scale);
 
 /// Pixels of input needed around an output region so that its field is exact (when the
-/// detector is local, i.e. LowThreshold == HighThreshold): R plus the detector's own support.
+/// detector is local, i.e. LowThreshold == HighThreshold): R (at least the tokens' tangents'
+/// reach of 6 px when TokenTangentWeight > 0) plus the detector's own support and the blur's.
 int InputMargin(const SaliencyParameters& parameters);
 
 /// True when the edge detector is local (no hysteresis), i.e. pieces may be computed from

@@ -39,6 +39,9 @@ inline int DerivativeRadius(double derivativeScale)
 /// c_m of cos^{2n} ψ = Σ_{m=-n..n} c_m e^{i 2 m ψ} (index |m|, one extra zero for |m| = n+1).
 std::vector<double> HarmonicCoefficients(int n);
 
+/// How far a token's tangent reaches in RefineTangents: its Gaussian (σ 3 px) is cut at 2σ.
+constexpr int TangentSpread = 6;
+
 /// "Tangents" of Saliency.h: the Orientation map of `region` turned towards the stick tensors of
 /// the tokens within TensorHalf pixels, with weight `weight` (`tokens` sorted by (Y, X)).
 void RefineTangents(const std::vector<SaliencyToken>& tokens, const PixelRegion& region,

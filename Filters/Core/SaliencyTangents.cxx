@@ -22,7 +22,7 @@ namespace
 // staircase repeats every 1/tan(angle) pixels, and a single token's tangent is up to 2° off
 // (measured on 256² binary step edges at 5°); the average along ±6 px is within 0.8°.
 constexpr double SpreadSigma = 3.0;
-constexpr int SpreadHalf = 6;
+constexpr int SpreadHalf = TangentSpread;
 // Only pixels within this many pixels (Chebyshev) of a token are changed: the crests.
 constexpr int NearToken = 2;
 // Rows per band: the buffers are a band's, not the region's.

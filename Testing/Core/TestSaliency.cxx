@@ -390,6 +390,23 @@ TEST(Saliency, PieceWithMarginEqualsWholeImage)
               std::fabs(part.At(part.CS, x, y) - whole.At(whole.CS, piece.X0 + x, piece.Y0 + y))));
       EXPECT_LE(err, 1e-5 * top) << VotingMethodName(method);
     }
+  // the tokens' tangents (TokenTangentWeight) reach 6 px, farther than the votes at σ = 1
+  SaliencyParameters p = WithMethod(VotingMethod::Direct, 1.0);
+  p.LowThreshold = p.HighThreshold = 0.4;
+  p.TokenTangentWeight = 100;
+  const Field whole = Compute(photo, p);
+  const PixelRegion piece{ 230, 90, 170, 140 };
+  const int m = InputMargin(p);
+  EXPECT_EQ(m, 6 + 5);
+  const cv::Rect crop(piece.X0 - m, piece.Y0 - m, piece.Width + 2 * m, piece.Height + 2 * m);
+  const Field part = Compute(photo(crop).clone(), p, { m, m, piece.Width, piece.Height });
+  double err = 0;
+  for (int y = 0; y < piece.Height; ++y)
+    for (int x = 0; x < piece.Width; ++x)
+      err = std::max(err,
+        AngleDifference(
+          part.At(part.Theta, x, y), whole.At(whole.Theta, piece.X0 + x, piece.Y0 + y)));
+  EXPECT_LE(err, 1e-5) << "Orientation of a piece with the tokens' tangents";
 }
 
 TEST(Saliency, NonFinitePixelsAreReplacedAndCounted)
