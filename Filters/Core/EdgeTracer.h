@@ -79,8 +79,11 @@
  * Curves of several clicks (beyond the paper: the person's second click joins): the first click
  * that snaps is traced as above; each further click whose crest pixel lies more than two pixels
  * from the chain is joined to the nearer end of the chain by the minimal path between them, and
- * the chain then grows on past that click (away from the path) to the next stop. A click on the
- * chain already adds nothing. A later click with no crest pixel within SearchRadius (a faint
+ * the chain then grows on past that click (away from the path) to the next stop. A click within
+ * three pixels of the chain adds nothing; a click farther from it whose crest pixel is on the
+ * chain (the curve misses the edge there: a parallel crest, a cut corner, no crest of its own) is
+ * a waypoint at its own pixel, joined and grown on from as above, its SeedResult's CrestX/CrestY
+ * that pixel. A later click with no crest pixel within SearchRadius (a faint
  * stretch of the edge: the person points at it, the field does not) is a waypoint: the chain is
  * joined to the click's own pixel (the nearest pixel centre) and grows on from there; its
  * SeedResult is Traced with CrestX/CrestY that pixel. A click outside the image, and any click

@@ -95,6 +95,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <random>
 #include <sstream>
 #include <string>
@@ -566,6 +567,10 @@ struct Figures
   std::vector<double> FirstCoverage; // share of the edge traced by the first click
   std::vector<double> Distinct;      // distinct results of the 20 reproducibility clicks
   std::size_t ReproducibilityRefused = 0, ReproducibilityClicksGiven = 0;
+  // pairs of the 20 clicks of an edge whose results differ although the second click's crest
+  // pixel lies on the first one's chain (the growth depends on where it starts), and those whose
+  // crest does not (the clicks snapped to different crests, or a trace stopped short of it)
+  std::size_t DifferOnChain = 0, DifferOffChain = 0;
   std::size_t Edges = 0;
   std::map<std::string, int> Stops; // first-click diagnostics
 
@@ -586,6 +591,8 @@ struct Figures
     FirstCoverage.insert(FirstCoverage.end(), o.FirstCoverage.begin(), o.FirstCoverage.end());
     Distinct.insert(Distinct.end(), o.Distinct.begin(), o.Distinct.end());
     ReproducibilityRefused += o.ReproducibilityRefused;
+    DifferOnChain += o.DifferOnChain;
+    DifferOffChain += o.DifferOffChain;
     ReproducibilityClicksGiven += o.ReproducibilityClicksGiven;
     Edges = std::max(Edges, o.Edges); // set per photo; overall is recomputed
     for (const auto& s : o.Stops)
@@ -778,6 +785,13 @@ Figures RunPerson(std::size_t index)
         for (const monocle::SeedResult& s : r.Seeds)
           if (s.Status != monocle::SeedStatus::Traced)
             std::printf("; a click refused: %s", s.Reason.c_str());
+        // where the last click went: its crest pixel, and how far the output passes from it
+        const monocle::SeedResult& last = r.Seeds.back();
+        double nearest = 1e9;
+        for (const cv::Point2d& p : traced)
+          nearest = std::min(nearest, std::hypot(p.x - c.x, p.y - c.y));
+        std::printf("; crest (%d, %d), %.1f px off, output %.1f px off", last.CrestX, last.CrestY,
+          std::hypot(last.CrestX - c.x, last.CrestY - c.y), nearest);
         std::printf("\n");
       }
       done = covered >= TracedShare;
@@ -849,17 +863,30 @@ Figures RunReproducibility(std::size_t index)
     std::mt19937 random = Random(index, i, 1);
     std::uniform_int_distribution<std::size_t> along(e.Pixels.size() / 4, 3 * e.Pixels.size() / 4);
     std::vector<std::vector<std::pair<double, double>>> results;
+    std::vector<std::set<std::pair<int, int>>> pixels; // each click's chain pixels
+    std::vector<std::pair<int, int>> crests;           // each click's crest pixel
     for (int k = 0; k < ReproducibilityClicks; ++k)
     {
       const cv::Point2d c = Near(e.Pixels[along(random)], ReproducibilityRadius, random);
+      const monocle::TraceResult r = TraceCurve(tracer, { c.x, c.y });
       std::vector<std::pair<double, double>> set;
-      for (const cv::Point2d& p : Points(TraceCurve(tracer, { c.x, c.y })))
+      for (const cv::Point2d& p : Points(r))
         set.emplace_back(p.x, p.y);
       std::sort(set.begin(), set.end());
       f.ReproducibilityRefused += set.empty();
       ++f.ReproducibilityClicksGiven;
+      std::set<std::pair<int, int>> on;
+      for (const monocle::TracedEdge& t : r.Edges)
+        for (const monocle::EdgePoint& p : t.Points)
+          on.emplace(p.X, p.Y);
+      pixels.push_back(std::move(on));
+      crests.emplace_back(r.Seeds[0].CrestX, r.Seeds[0].CrestY);
       results.push_back(std::move(set));
     }
+    for (std::size_t a = 0; a < results.size(); ++a)
+      for (std::size_t b = 0; b < results.size(); ++b)
+        if (a != b && results[a] != results[b] && !results[a].empty() && !results[b].empty())
+          (pixels[a].count(crests[b]) ? f.DifferOnChain : f.DifferOffChain) += 1;
     std::sort(results.begin(), results.end());
     const std::size_t distinct = std::unique(results.begin(), results.end()) - results.begin();
     f.Distinct.push_back(double(distinct));
@@ -962,7 +989,9 @@ void PrintTable()
         << Percent(all.ReproducibilityClicksGiven
                ? double(all.ReproducibilityRefused) / all.ReproducibilityClicksGiven
                : 0)
-        << "\n";
+        << "; of the ordered pairs of differing results, the second click's crest on the first's "
+           "chain: "
+        << all.DifferOnChain << ", off it: " << all.DifferOffChain << "\n";
   if (!all.Stops.empty())
   {
     out << "first-click stops (per edge end, or per refused click):\n";

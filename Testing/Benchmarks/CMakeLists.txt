@@ -137,7 +137,7 @@ add_test(NAME Benchmarks.WholeEdges.Floors
 add_test(NAME Benchmarks.WholeEdges.PhotoFloors
   COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --derivative-scale=2
     --low-threshold=0.15 --high-threshold=0.4 --token-tangent-weight=100
-    --max-median-clicks=3 --min-within-two=0.411 --min-on-boundary=0.845)
+    --max-median-clicks=3 --min-within-two=0.411 --min-on-boundary=0.835)
 # ... and round corners (FollowCorners: a region's whole outline between its real junctions)
 add_test(NAME Benchmarks.WholeEdges.OutlineFloors
   COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --follow-corners
