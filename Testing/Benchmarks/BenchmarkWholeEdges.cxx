@@ -62,8 +62,8 @@
 //        runs the protocol once, prints the table, and exits 1 naming every goal missed.
 // Other options: --max-photos=N (the first N photos, in name order); --bridge-length=L and
 //   --minimum-edge-length=N (the tracer's BridgeLength and MinimumEdgeLength; default the
-//   library's, 8 and 2); --follow-corners, --no-follow-corners (FollowCorners on, off; default the
-//   library's, on); --bridge-angle=A, --maximum-turn=A,
+//   library's, 0 and 2); --follow-corners, --no-follow-corners (FollowCorners on, off; default the
+//   library's, off); --bridge-angle=A, --maximum-turn=A,
 //   --junction-threshold=J, --junction-minimum-lambda2=L, --minimum-saliency=M (the tracer's);
 //   --derivative-scale=S, --token-tangent-weight=W (the saliency's DerivativeScale and
 //   TokenTangentWeight);

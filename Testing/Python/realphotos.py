@@ -168,6 +168,7 @@ def reprojection(scene_path, model, clicks, height):
     reader.ConfigureSaliency(saliency)
     tracer = monocle.vtkMonocleEdgeTracer()
     tracer.SetInputConnection(saliency.GetOutputPort())
+    reader.ConfigureEdgeTracer(tracer)  # the scene's stops, as its own clicks were traced
     tracer.SetSearchRadius(3)
     for x, y in clicks:
         tracer.AddSeedPoint(x, height - 1 - y)
