@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MonocleFilterCamera.h"
 
+#include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 
 #include <cmath>
@@ -47,5 +48,28 @@ std::string PerspectiveCameraInWorld(vtkImageData* photo, double focalLength,
     return std::string("Camera: ") + e.what();
   }
   return {};
+}
+
+vtkSmartPointer<vtkDoubleArray> PhotoCameraArray(vtkImageData* photo, const Camera& camera)
+{
+  if (!photo || photo->GetNumberOfPoints() == 0)
+  {
+    return nullptr;
+  }
+  double spacing[3], origin[3];
+  int dimensions[3];
+  photo->GetSpacing(spacing);
+  photo->GetOrigin(origin);
+  photo->GetDimensions(dimensions);
+  const bool perspective = camera.IsPerspective();
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(PhotoCameraArrayName);
+  array->SetNumberOfComponents(6);
+  const double tuple[6] = { perspective ? 1.0 : 0.0, perspective ? camera.FocalLength : 0.0,
+    perspective ? camera.PrincipalPoint[0] : origin[0] + 0.5 * (dimensions[0] - 1) * spacing[0],
+    perspective ? camera.PrincipalPoint[1] : origin[1] + 0.5 * (dimensions[1] - 1) * spacing[1],
+    dimensions[0] * spacing[0], dimensions[1] * spacing[1] };
+  array->InsertNextTuple(tuple);
+  return array;
 }
 } // namespace monocle

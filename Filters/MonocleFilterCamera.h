@@ -7,8 +7,12 @@
 
 #include "Camera.h"
 
+#include "vtkSmartPointer.h"
+
 #include <string>
 
+class vtkDoubleArray;
+class vtkFieldData;
 class vtkImageData;
 
 namespace monocle
@@ -21,6 +25,17 @@ namespace monocle
 /// pixels that are not square, a focal length the camera refuses.
 std::string PerspectiveCameraInWorld(vtkImageData* photo, double focalLength,
   const double principalPoint[2], Camera* camera, double spacing[3], double origin[3]);
+
+/// Field data the §4 filters give their model: the photo's camera, so that a writer can carry it
+/// (vtkMonocleGLTFWriter's glTF camera). One tuple of 6 doubles in the photo's world frame:
+/// perspective (1) or orthographic (0); the focal length (0 orthographic); the view's centre
+/// (orthographic: the photo's centre; perspective: the principal point); the photo's width and
+/// height (its dimensions × spacing).
+constexpr const char* PhotoCameraArrayName = "PhotoCamera";
+
+/// The PhotoCamera array of `camera` seen through `photo`; null without a photo (its size is
+/// unknown).
+vtkSmartPointer<vtkDoubleArray> PhotoCameraArray(vtkImageData* photo, const Camera& camera);
 } // namespace monocle
 
 #endif

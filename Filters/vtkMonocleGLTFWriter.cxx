@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMonocleGLTFWriter.h"
 
+#include "MonocleFilterCamera.h"
 #include "MonocleNurbsPolyData.h"
 
 #include "FileIO.h"
@@ -9,6 +10,7 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -56,6 +58,27 @@ void vtkMonocleGLTFWriter::WriteData()
     vtkErrorMacro("The model has no polygons to write to '" << this->FileName << "'.");
     this->SetErrorCode(vtkErrorCode::UserError);
     return;
+  }
+  // the photo's camera (Gltf.h), from the §4 filters' PhotoCamera field array
+  monocle::GltfCamera camera;
+  vtkDataArray* photoCamera =
+    this->WriteCamera ? input->GetFieldData()->GetArray(monocle::PhotoCameraArrayName) : nullptr;
+  if (photoCamera)
+  {
+    if (photoCamera->GetNumberOfComponents() != 6 || photoCamera->GetNumberOfTuples() < 1)
+    {
+      vtkErrorMacro("The model's " << monocle::PhotoCameraArrayName
+                                   << " field array needs one tuple of 6 components.");
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return;
+    }
+    const double* c = photoCamera->GetTuple(0);
+    camera.Perspective = c[0] != 0;
+    camera.FocalLength = c[1];
+    camera.CentreX = c[2];
+    camera.CentreY = c[3];
+    camera.Width = c[4];
+    camera.Height = c[5];
   }
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(input);
@@ -142,8 +165,9 @@ void vtkMonocleGLTFWriter::WriteData()
   try
   {
     // a model can be remade from its scene: atomic, but without the fsync a scene gets
-    monocle::WriteFileAtomically(
-      this->FileName, monocle::WriteGltf(out, png, "monocle-model"), /*durable=*/false);
+    monocle::WriteFileAtomically(this->FileName,
+      monocle::WriteGltf(out, png, "monocle-model", photoCamera ? &camera : nullptr),
+      /*durable=*/false);
   }
   catch (const std::exception& e)
   {
@@ -157,6 +181,7 @@ void vtkMonocleGLTFWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "WriteCamera: " << this->WriteCamera << "\n";
   os << indent << "TextureFileName: " << (this->TextureFileName ? this->TextureFileName : "(none)")
      << "\n";
 }

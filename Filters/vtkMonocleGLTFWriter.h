@@ -9,7 +9,12 @@
  * (VTK's own glTF export samples NEAREST) and the file needs no render window, so it works on a
  * server without a display. The numeric contract (coordinate conventions, accessors) is in
  * Filters/Core/Gltf.h. The file is written atomically; the same input gives the same bytes.
- * Errors: no file name, no polygons, a texture that is not 8-bit, an unwritable file.
+ * The photo's camera (issue 18): when the model carries the field array `PhotoCamera` (the §4
+ * filters and vtkMonocleSceneReconstruction give it one when they have the photo: perspective
+ * 0/1, focal length, the view's centre, the photo's width and height, world units), the file
+ * gets a "photo camera" node through which a viewer shows the photo's view (WriteCamera).
+ * Errors: no file name, no polygons, a texture that is not 8-bit, a PhotoCamera that is not 6
+ * finite components with a positive size (and focal length, perspective), an unwritable file.
  */
 #ifndef vtkMonocleGLTFWriter_h
 #define vtkMonocleGLTFWriter_h
@@ -40,6 +45,14 @@ public:
   ///@}
   void SetTextureData(vtkDataObject* image) { this->SetInputData(1, image); }
 
+  ///@{
+  /// Write the model's `PhotoCamera` as the file's camera (default on; off: no camera, the file
+  /// as before issue 18).
+  vtkSetMacro(WriteCamera, vtkTypeBool);
+  vtkGetMacro(WriteCamera, vtkTypeBool);
+  vtkBooleanMacro(WriteCamera, vtkTypeBool);
+  ///@}
+
 protected:
   vtkMonocleGLTFWriter();
   ~vtkMonocleGLTFWriter() override;
@@ -49,6 +62,7 @@ protected:
 
   char* FileName = nullptr;
   char* TextureFileName = nullptr;
+  vtkTypeBool WriteCamera = 1;
 
 private:
   vtkMonocleGLTFWriter(const vtkMonocleGLTFWriter&) = delete;

@@ -487,6 +487,10 @@ int vtkMonocleGeneralizedCylinder::RequestData(
   output->GetFieldData()->AddArray(tilt);
   output->GetFieldData()->AddArray(depthEvidence);
   output->GetFieldData()->AddArray(axisPlaneAssumed);
+  if (auto photoCamera = monocle::PhotoCameraArray(photo, camera))
+  {
+    output->GetFieldData()->AddArray(photoCamera); // for the writers (vtkMonocleGLTFWriter)
+  }
   return 1;
 }
 

@@ -501,6 +501,10 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   {
     output->GetFieldData()->AddArray(a);
   }
+  if (auto photoCamera = monocle::PhotoCameraArray(photo, camera))
+  {
+    output->GetFieldData()->AddArray(photoCamera); // for the writers (vtkMonocleGLTFWriter)
+  }
 
   // output 1: the 3-D edges, visible and occluded parts as separate polylines
   vtkNew<vtkPoints> edgePoints;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -37,7 +38,8 @@ std::string Base64(const std::string& bytes)
   return out;
 }
 
-std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const std::string& name)
+std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const std::string& name,
+  const GltfCamera* camera)
 {
   const bool isPNG = png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
   const bool isJPEG = png.size() > 3 && png.compare(0, 3, "\xff\xd8\xff") == 0;
@@ -57,6 +59,16 @@ std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const st
   if (*std::max_element(mesh.Triangles.begin(), mesh.Triangles.end()) >= n)
   {
     throw std::invalid_argument("WriteGltf: a triangle index is out of range");
+  }
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (camera &&
+    (!positive(camera->Width) || !positive(camera->Height) ||
+      (camera->Perspective && !positive(camera->FocalLength)) ||
+      (!camera->Perspective &&
+        (!std::isfinite(camera->CentreX) || !std::isfinite(camera->CentreY)))))
+  {
+    throw std::invalid_argument("WriteGltf: the camera needs a finite positive photo size and "
+                                "focal length (perspective) or a finite centre (orthographic)");
   }
   std::string buffer;
   json views = json::array(), accessors = json::array(), attributes;
@@ -127,8 +139,36 @@ std::string WriteGltf(const TexturedMesh& mesh, const std::string& png, const st
   json root;
   root["asset"] = { { "version", "2.0" }, { "generator", "Monocle" } };
   root["scene"] = 0;
-  root["scenes"] = json::array({ { { "nodes", { 0 } } } });
+  root["scenes"] = json::array({ { { "nodes", camera ? json{ 0, 1 } : json{ 0 } } } });
   root["nodes"] = json::array({ { { "mesh", 0 }, { "name", name } } });
+  if (camera)
+  {
+    // the photo's view (Gltf.h): glTF cameras look down their node's −Z with +Y up, like the
+    // photo's, so the node is only translated
+    const double nearest = -double(hi[2]), farthest = -double(lo[2]);
+    json node = { { "name", "photo camera" }, { "camera", 0 } };
+    json description;
+    if (camera->Perspective)
+    {
+      const double znear = nearest > 0 ? 0.5 * nearest : 1e-3 * std::max(farthest, 1.0);
+      description = { { "type", "perspective" },
+        { "perspective",
+          { { "yfov", 2 * std::atan(camera->Height / (2 * camera->FocalLength)) },
+            { "aspectRatio", camera->Width / camera->Height }, { "znear", znear },
+            { "zfar", std::max(2 * farthest, 4 * znear) } } } };
+    }
+    else
+    {
+      const double d = std::max(camera->Width, camera->Height);
+      node["translation"] = { camera->CentreX, camera->CentreY, double(hi[2]) + d };
+      description = { { "type", "orthographic" },
+        { "orthographic",
+          { { "xmag", 0.5 * camera->Width }, { "ymag", 0.5 * camera->Height }, { "znear", 0.5 * d },
+            { "zfar", 2 * d + double(hi[2] - lo[2]) } } } };
+    }
+    root["nodes"].push_back(node);
+    root["cameras"] = json::array({ description });
+  }
   json primitive;
   primitive["attributes"] = attributes;
   primitive["indices"] = indices;

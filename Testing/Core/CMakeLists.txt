@@ -2,7 +2,7 @@
 add_executable(MonocleCoreTests TestSaliency.cxx TestEdgeTracer.cxx TestNurbsCurve.cxx
   TestSmoothLocalSymmetry.cxx TestGeneralizedCylinder.cxx TestScene.cxx
   TestSymmetricSurfaces.cxx TestSceneEditor.cxx TestCamera.cxx TestPerspective.cxx
-  TestPerspectiveSymmetry.cxx)
+  TestPerspectiveSymmetry.cxx TestGltf.cxx)
 target_link_libraries(MonocleCoreTests PRIVATE Monocle::Core GTest::gtest_main)
 target_compile_definitions(MonocleCoreTests PRIVATE
   "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\""

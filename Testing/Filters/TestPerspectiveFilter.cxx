@@ -2,11 +2,13 @@
 // vtkMonocleGeneralizedCylinder under a perspective camera (issue 18): the cup of the perspective
 // truth harness (Testing/Core/PerspectiveTruth.h) through vtkMonocleNurbsFit and the filter with
 // Camera = perspective comes back with the true tilt, texture coordinates projected through the
-// camera; the orthographic default is unchanged; bad camera settings fail clearly.
+// camera; the orthographic default is unchanged; bad camera settings fail clearly; the glTF
+// export carries the photo's camera.
 #include "vtkMonocleGeneralizedCylinder.h"
 
 #include "FailedUpdate.h"
 #include "LabelledCurves.h"
+#include "vtkMonocleGLTFWriter.h"
 #include "vtkMonocleNurbsFit.h"
 #include "vtkMonocleSceneReader.h"
 #include "vtkMonocleSymmetricSurfaces.h"
@@ -217,4 +219,61 @@ TEST(PerspectiveFilter, SceneReaderPassesTheCameraOn)
   plainReader->SetFileName(path.c_str());
   ASSERT_TRUE(plainReader->ConfigureSymmetricSurfaces(orthographic));
   EXPECT_EQ(orthographic->GetCamera(), vtkMonocleSymmetricSurfaces::ORTHOGRAPHIC);
+}
+
+// The photo's camera reaches the glTF file (issue 18: "the exports carry the camera"): the
+// cylinder gives its model a PhotoCamera field array, and vtkMonocleGLTFWriter turns it into the
+// file's "photo camera" (whose view is the photo's: Core.Gltf checks the projection) — the
+// perspective yfov from the focal length, the orthographic one over the photo's centre; with
+// WriteCamera off the file has none.
+TEST(PerspectiveFilter, GltfCarriesThePhotoCamera)
+{
+  char pattern[] = "/tmp/monocle-gltf-camera-XXXXXX";
+  const char* made = ::mkdtemp(pattern);
+  ASSERT_NE(made, nullptr);
+  const std::string file = std::string(made) + "/cup.gltf";
+  const auto number = [](const std::string& text, const std::string& key)
+  {
+    const auto at = text.find("\"" + key + "\":");
+    return at == std::string::npos ? std::nan("") : std::atof(text.c_str() + at + key.size() + 3);
+  };
+  for (const bool perspective : { true, false })
+  {
+    CupPipeline p(35);
+    if (perspective)
+    {
+      p.Cylinder->SetCameraToPerspective();
+      p.Cylinder->SetFocalLength(p.Camera.FocalLength);
+    }
+    p.Cylinder->Update();
+    vtkDataArray* photoCamera = p.Cylinder->GetOutput()->GetFieldData()->GetArray("PhotoCamera");
+    ASSERT_NE(photoCamera, nullptr);
+    ASSERT_EQ(photoCamera->GetNumberOfComponents(), 6);
+    EXPECT_EQ(photoCamera->GetComponent(0, 0), perspective ? 1 : 0);
+    EXPECT_EQ(photoCamera->GetComponent(0, 4), Width);
+    EXPECT_EQ(photoCamera->GetComponent(0, 5), Height);
+    vtkNew<vtkMonocleGLTFWriter> writer;
+    writer->SetInputConnection(p.Cylinder->GetOutputPort());
+    writer->SetFileName(file.c_str());
+    ASSERT_EQ(writer->Write(), 1);
+    const std::string text = monocle::ReadFile(file);
+    EXPECT_NE(text.find("\"photo camera\""), std::string::npos);
+    if (perspective)
+    {
+      EXPECT_NEAR(number(text, "yfov"), 2 * std::atan(Height / (2 * p.Camera.FocalLength)), 1e-9);
+      EXPECT_NEAR(number(text, "aspectRatio"), double(Width) / Height, 1e-12);
+      EXPECT_EQ(text.find("\"translation\""), std::string::npos);
+    }
+    else
+    {
+      EXPECT_NEAR(number(text, "xmag"), 0.5 * Width, 1e-12);
+      EXPECT_NEAR(number(text, "ymag"), 0.5 * Height, 1e-12);
+      const auto at = text.find("\"translation\":");
+      ASSERT_NE(at, std::string::npos);
+      EXPECT_NEAR(std::atof(text.c_str() + text.find('[', at) + 1), 0.5 * (Width - 1), 1e-9);
+    }
+    writer->WriteCameraOff();
+    ASSERT_EQ(writer->Write(), 1);
+    EXPECT_EQ(monocle::ReadFile(file).find("\"cameras\""), std::string::npos);
+  }
 }
