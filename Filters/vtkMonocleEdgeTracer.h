@@ -96,9 +96,9 @@ public:
   ///@}
 
   ///@{
-  /// Pixels a stop may be crossed to a smooth continuation (default 0: every junction stops the
-  /// curve, the paper's §2.3; 8 lets a curve go on through junctions where it continues
-  /// smoothly, within BridgeAngle degrees of its course, default 20). See
+  /// Pixels a stop may be crossed to a smooth continuation (default 8, the photo settings: a
+  /// curve goes on through junctions where it continues smoothly, within BridgeAngle degrees of
+  /// its course, default 20; 0: every junction stops the curve, the paper's §2.3). See
   /// Filters/Core/EdgeTracer.h.
   vtkSetClampMacro(BridgeLength, double, 0.0, 100.0);
   vtkGetMacro(BridgeLength, double);
@@ -151,7 +151,7 @@ protected:
   double JunctionMinimumLambda2 = 0.15;
   double JunctionRadius = 3.0;
   int MaximumLength = 200000;
-  double BridgeLength = 0.0;
+  double BridgeLength = 8.0;
   double BridgeAngle = 20.0;
   int MinimumEdgeLength = 2;
   bool FollowCorners = false;

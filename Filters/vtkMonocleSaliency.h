@@ -89,8 +89,10 @@ public:
   ///@{
   /**
    * Canny thresholds on the L2 Sobel gradient magnitude of the grey image in [0, 1] (a unit step
-   * gives 4). Defaults 0.25 and 0.6, i.e. about 16 and 38 grey levels of an 8-bit photo per pixel.
-   * Equal values disable hysteresis, which makes the detector local (smaller streamed pieces).
+   * gives 4). Defaults 0.15 and 0.4 (the photo settings, with DerivativeScale 2), i.e. about 10
+   * and 26 grey levels of an 8-bit photo per pixel; the paper's edge image is 0.25 and 0.6 with
+   * DerivativeScale 0. Equal values disable hysteresis, which makes the detector local (smaller
+   * streamed pieces).
    */
   vtkSetClampMacro(LowThreshold, double, 0.0, 1.0e6);
   vtkGetMacro(LowThreshold, double);
@@ -100,12 +102,13 @@ public:
 
   ///@{
   /**
-   * σ_d of the Gaussian derivative the edge tokens are found with, pixels in [0, 20] (default 0:
-   * the 3×3 Sobel gradient of the unblurred photo, the paper's edge image): a blur of 2 px keeps
-   * fine texture (thatch, grass, wood grain) from outvoting the boundary of a region, and the
-   * gradient is rescaled so that the thresholds keep their units. With the tracer's crossing
-   * (BridgeLength 8), thresholds 0.15/0.4 and TokenTangentWeight 100 it is the tracing of
-   * photos measured in Testing/Benchmarks/RESULTS.md. See Filters/Core/Saliency.h, "Tokens".
+   * σ_d of the Gaussian derivative the edge tokens are found with, pixels in [0, 20] (default 2;
+   * 0 is the 3×3 Sobel gradient of the unblurred photo, the paper's edge image): a blur of 2 px
+   * keeps fine texture (thatch, grass, wood grain) from outvoting the boundary of a region, and
+   * the gradient is rescaled so that the thresholds keep their units. With the tracer's crossing
+   * (BridgeLength 8), thresholds 0.15/0.4 and TokenTangentWeight 100 (all the defaults: the photo
+   * settings) it is the tracing of photos measured in Testing/Benchmarks/RESULTS.md. See
+   * Filters/Core/Saliency.h, "Tokens" and "Defaults".
    */
   vtkSetClampMacro(DerivativeScale, double, 0.0, 20.0);
   vtkGetMacro(DerivativeScale, double);
@@ -114,8 +117,8 @@ public:
   ///@{
   /**
    * Weight of the edge tokens' own tangents in the Orientation output near them, in [0, 1000]
-   * (default 0: the voted tangent alone, the paper's). On the pixel grid a straight edge's tokens
-   * form a staircase whose votes lean towards the rows (up to 7° off); with 100 and
+   * (default 100; 0: the voted tangent alone, the paper's). On the pixel grid a straight edge's
+   * tokens form a staircase whose votes lean towards the rows (up to 7° off); with 100 and
    * DerivativeScale 2 the median error on straight step edges is ≤ 0.5°. Lambda1, Lambda2 and both
    * saliencies are unchanged. See Filters/Core/Saliency.h, "Tangents".
    */
@@ -210,11 +213,11 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Scale = 2.5;
-  double LowThreshold = 0.25;
-  double HighThreshold = 0.6;
+  double LowThreshold = 0.15;
+  double HighThreshold = 0.4;
   double ContrastReference = 0.8;
-  double DerivativeScale = 0.0;
-  double TokenTangentWeight = 0.0;
+  double DerivativeScale = 2.0;
+  double TokenTangentWeight = 100.0;
   int AngularExponent = 4;
   int VotingMethod = AUTOMATIC;
   int NumberOfThreads = 0;

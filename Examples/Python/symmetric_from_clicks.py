@@ -29,7 +29,13 @@ def drawn(a, b):
 scene = {
     "format": "monocle-scene", "version": 1,
     "photo": {"path": "blox.jpg"},
-    "saliency": {"scale": 2}, "tracing": {"searchRadius": 3}, "fitting": {"tolerance": 0.3},
+    # the paper's §2.1–2.3 for a box's sharp edges: Sobel tokens at 0.25/0.6 with the voted
+    # tangents, and every junction stops a curve (the defaults, the photo settings, let a curve go
+    # on through a junction where it continues, which joins a box's edges met in line)
+    "saliency": {"scale": 2, "lowThreshold": 0.25, "highThreshold": 0.6, "derivativeScale": 0,
+                 "tokenTangentWeight": 0},
+    "tracing": {"searchRadius": 3, "bridgeLength": 0},
+    "fitting": {"tolerance": 0.3},
     # the estimated direction puts the visible end (surface 2, mirrored) in front: no flip needed
     "symmetry": {"planeAngle": 36.5},
     "curves": [

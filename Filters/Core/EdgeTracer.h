@@ -43,12 +43,13 @@
  *    straight pixels up to it; with none (an L, a Y, the stem of a T, the end of an edge), it
  *    stops, at a junction when the stop candidate was one, or when a junction pixel lies within
  *    two steps ahead of a crest that fades.
- * BridgeLength = 0, the default, is the paper's behaviour: every junction stops the curve. 8 (the
- * photo settings, with the saliency's; Testing/Benchmarks/RESULTS.md) is what one click on a
- * photo's edge needs: on BSDS500's human edges 3 clicks per edge against 5 with the paper's
- * stops, 2 with FollowCorners. It waits for the rest of the pipeline's tests, whose scenes were
- * clicked for the paper's stops, before it becomes the default. Corners stop curves unless
- * FollowCorners (below).
+ * BridgeLength = 8, the default (the photo settings, with the saliency's;
+ * Testing/Benchmarks/RESULTS.md), is what one click on a photo's edge needs: on BSDS500's human
+ * edges 3 clicks per edge against 5 with the paper's stops, 2 with FollowCorners; the bundled
+ * cup's rim outline is one closed curve from one click, where the paper's stops break it in three.
+ * BridgeLength = 0 is the paper's behaviour, every junction stops the curve
+ * (PaperEdgeTracerParameters(); scenes clicked for it say so in their "tracing" section). Corners
+ * stop curves unless FollowCorners (below).
  * Junction pixels: JunctionSaliency ≥ JunctionThreshold and λ2 = Lambda1 − CurveSaliency ≥
  * JunctionMinimumLambda2 (the junction map is a ratio, as high a pixel beside a curve, where both
  * eigenvalues are small, as at a junction: λ2 tells them apart on the crest — measured at σ = 2:
@@ -138,9 +139,10 @@ struct EdgeTracerParameters
   double JunctionMinimumLambda2 = 0.15; ///< λ2 a junction needs, at least (0.18–0.8 at junctions)
   double MaximumTurn = 45.0;            ///< degrees the tangent may turn over two steps
   double JunctionRadius = 3.0;          ///< pixels: junction refinement and merging
-  /// pixels a stop may be crossed to a smooth continuation; 0 (the default, the paper's §2.3):
-  /// every junction stops the curve. 8 crosses junctions where the curve goes on (see above).
-  double BridgeLength = 0.0;
+  /// pixels a stop may be crossed to a smooth continuation; 8 (the default, the photo settings)
+  /// crosses junctions where the curve goes on (see above); 0 (the paper's §2.3): every junction
+  /// stops the curve.
+  double BridgeLength = 8.0;
   double BridgeAngle = 20.0; ///< degrees a continuation may deviate from the chain's course
   /// Points a one-click edge should have: when the nearest crest pixel traces fewer, the next
   /// nearest crest pixels (up to 24, not on a fragment already tried) are traced and the first
@@ -162,6 +164,15 @@ struct EdgeTracerParameters
   bool EndsAtClicks = false;
   int MaximumLength = 200000; ///< points in one edge, at most
 };
+
+/// The paper's §2.3 stops: every junction stops a curve (the defaults cross where it goes on).
+inline EdgeTracerParameters PaperEdgeTracerParameters()
+{
+  EdgeTracerParameters p;
+  p.BridgeLength = 0.0;
+  p.FollowCorners = false;
+  return p;
+}
 
 struct EdgePoint
 {

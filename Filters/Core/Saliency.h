@@ -67,10 +67,17 @@
  * G the normalised Gaussian of σ = 3 px cut at 6 px (a single token's tangent is up to 2° off on
  * a binary edge; the staircase repeats every 1/tan(angle) pixels) and W = TokenTangentWeight.
  * Elsewhere (a gap the votes bridge) it is the voted tangent; Lambda1, Lambda2 and both
- * saliencies stay the votes' alone. W = 0 (the default) is the paper's. With the photo settings
- * (W = 100, DerivativeScale 2, thresholds 0.15/0.4) the median error along binary and
- * antialiased step edges is ≤ 0.5° and every angle's median ≤ 1° (asserted by
+ * saliencies stay the votes' alone. W = 0 is the paper's. With the photo settings (the defaults:
+ * W = 100, DerivativeScale 2, thresholds 0.15/0.4) the median error along binary and antialiased
+ * step edges is ≤ 0.5° and every angle's median ≤ 1° (asserted by
  * Core.Saliency.TangentsOfStraightStepEdges: 0.32° and 0.76° at worst, binary).
+ *
+ * Defaults: the photo settings (DerivativeScale 2, thresholds 0.15/0.4, TokenTangentWeight 100),
+ * with EdgeTracerParameters' BridgeLength 8 what one click on a photograph needs (on BSDS500's
+ * human edges 3 clicks per edge and 41 % of them within two, against the paper's 5 and 9 %,
+ * Testing/Benchmarks/RESULTS.md). The paper's §2.1 exactly is DerivativeScale 0, thresholds
+ * 0.25/0.6, TokenTangentWeight 0 (PaperSaliencyParameters()); scenes clicked for it say so in
+ * their "saliency" section.
  */
 #ifndef monocle_Saliency_h
 #define monocle_Saliency_h
@@ -105,24 +112,40 @@ enum class VotingMethod
 /// Parameters of §2.1. All lengths in pixels.
 struct SaliencyParameters
 {
-  double Scale = 2.5;         ///< σ of the voting field, pixels, in [0.5, 200]
-  double LowThreshold = 0.25; ///< Canny low threshold (Sobel L2 magnitude, intensities in [0,1])
-  double HighThreshold = 0.6; ///< Canny high threshold; == LowThreshold disables hysteresis
-  int AngularExponent = 4;    ///< n of cos^{2n}: angular selectivity of the stick field, 1..8
+  double Scale = 2.5; ///< σ of the voting field, pixels, in [0.5, 200]
+  /// Canny low threshold (Sobel L2 magnitude, intensities in [0,1]); 0.15, the photo settings
+  /// (the paper's edge image: 0.25)
+  double LowThreshold = 0.15;
+  /// Canny high threshold; == LowThreshold disables hysteresis; 0.4 (the paper's: 0.6)
+  double HighThreshold = 0.4;
+  int AngularExponent = 4; ///< n of cos^{2n}: angular selectivity of the stick field, 1..8
   /// Sobel magnitude of a photo's strong edges below which the hysteresis thresholds are scaled
   /// down with the photo's contrast (see "Low-contrast photos"), ≥ 0; 0: absolute thresholds.
   double ContrastReference = 0.8;
   /// σ_d of the Gaussian the photo is blurred by before its Sobel gradient (the tokens are
-  /// Gaussian-derivative edges at that scale, see "Tokens"), pixels in [0, 20]; 0 (the default):
-  /// none, the paper's edge image. 2 with thresholds 0.15/0.4 are the photo settings.
-  double DerivativeScale = 0.0;
+  /// Gaussian-derivative edges at that scale, see "Tokens"), pixels in [0, 20]; 2 (the default,
+  /// with thresholds 0.15/0.4: the photo settings, see "Defaults"); 0: none, the paper's edge
+  /// image.
+  double DerivativeScale = 2.0;
   /// Weight of the tokens' own tangents in the Orientation map near them (see "Tangents"), in
-  /// [0, 1000]; 0 (the default): the voted tangent alone (the paper). 100, with DerivativeScale
-  /// 2, brings straight step edges within 1° (the photo settings).
-  double TokenTangentWeight = 0.0;
+  /// [0, 1000]; 100 (the default, with DerivativeScale 2: straight step edges within 1°, the photo
+  /// settings); 0: the voted tangent alone (the paper).
+  double TokenTangentWeight = 100.0;
   VotingMethod Method = VotingMethod::Automatic;
   int NumberOfThreads = 0; ///< 0: std::thread::hardware_concurrency()
 };
+
+/// The paper's §2.1 exactly: Sobel edges at 0.25/0.6, no derivative blur, the voted tangent alone
+/// (the defaults are the photo settings, see "Defaults").
+inline SaliencyParameters PaperSaliencyParameters()
+{
+  SaliencyParameters p;
+  p.LowThreshold = 0.25;
+  p.HighThreshold = 0.6;
+  p.DerivativeScale = 0.0;
+  p.TokenTangentWeight = 0.0;
+  return p;
+}
 
 /// A rectangle of pixels, in the pixel frame of the input grey image.
 struct PixelRegion

@@ -43,19 +43,19 @@
         <IntRangeDomain name="range" min="1" max="8"/>
         <Documentation>n in the angular profile cos^(2n) of the stick voting field: higher is more selective in direction.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="LowThreshold" command="SetLowThreshold" number_of_elements="1" default_values="0.25">
+      <DoubleVectorProperty name="LowThreshold" command="SetLowThreshold" number_of_elements="1" default_values="0.15">
         <DoubleRangeDomain name="range" min="0.0" max="6.0"/>
         <Documentation>Canny low threshold on the Sobel gradient magnitude of the grey image scaled to [0, 1] (a unit step gives 4).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="HighThreshold" command="SetHighThreshold" number_of_elements="1" default_values="0.6">
+      <DoubleVectorProperty name="HighThreshold" command="SetHighThreshold" number_of_elements="1" default_values="0.4">
         <DoubleRangeDomain name="range" min="0.0" max="6.0"/>
         <Documentation>Canny high threshold. Equal to LowThreshold, hysteresis is off and the detector is local, so parallel pieces need less input.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="DerivativeScale" command="SetDerivativeScale" number_of_elements="1" default_values="0.0">
+      <DoubleVectorProperty name="DerivativeScale" command="SetDerivativeScale" number_of_elements="1" default_values="2.0">
         <DoubleRangeDomain name="range" min="0.0" max="20.0"/>
         <Documentation>Sigma in pixels of the Gaussian derivative the edge tokens are found with (0: the 3x3 Sobel gradient of the unblurred photo). The blur keeps fine texture from outvoting the boundaries of regions.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TokenTangentWeight" command="SetTokenTangentWeight" number_of_elements="1" default_values="0.0" panel_visibility="advanced">
+      <DoubleVectorProperty name="TokenTangentWeight" command="SetTokenTangentWeight" number_of_elements="1" default_values="100.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.0" max="1000.0"/>
         <Documentation>Weight of the edge tokens' own tangents in the Orientation output near them (0: the voted tangent alone). 100 with DerivativeScale 2 brings straight edges at small angles to the rows within a degree; the saliencies are unchanged.</Documentation>
       </DoubleVectorProperty>
@@ -167,7 +167,7 @@
         <IntRangeDomain name="range" min="2"/>
         <Documentation>Points of one edge, at most.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="BridgeLength" command="SetBridgeLength" number_of_elements="1" default_values="0.0">
+      <DoubleVectorProperty name="BridgeLength" command="SetBridgeLength" number_of_elements="1" default_values="8.0">
         <DoubleRangeDomain name="range" min="0.0" max="100.0"/>
         <Documentation>Pixels a stop may be crossed to a smooth continuation: 0 (the paper) stops an edge at every junction; 8 lets it go on through junctions where it continues smoothly (the bar of a T, an X, a textured edge).</Documentation>
       </DoubleVectorProperty>

@@ -60,9 +60,11 @@
 // Check: build/bin/MonocleBenchmarkWholeEdges --check --max-median-clicks=1.5 --min-within-two=0.8
 //          --min-on-boundary=0.95 --min-reproducible=0.9
 //        runs the protocol once, prints the table, and exits 1 naming every goal missed.
-// Other options: --max-photos=N (the first N photos, in name order); --bridge-length=L and
+// Other options: --paper (the paper's §2.1–2.3 settings: PaperSaliencyParameters() and
+//   PaperEdgeTracerParameters(), before the options that follow it; default the library's, the
+//   photo settings); --max-photos=N (the first N photos, in name order); --bridge-length=L and
 //   --minimum-edge-length=N (the tracer's BridgeLength and MinimumEdgeLength; default the
-//   library's, 0 and 2); --follow-corners, --no-follow-corners (FollowCorners on, off; default the
+//   library's, 8 and 2); --follow-corners, --no-follow-corners (FollowCorners on, off; default the
 //   library's, off); --bridge-angle=A, --maximum-turn=A,
 //   --junction-threshold=J, --junction-minimum-lambda2=L, --minimum-saliency=M (the tracer's);
 //   --derivative-scale=S, --token-tangent-weight=W (the saliency's DerivativeScale and
@@ -422,8 +424,9 @@ bool Load(std::string photos, std::string annotations, int maxPhotos)
   return true;
 }
 
-// The tracer's parameters: the library's defaults, but for --bridge-length=L (BridgeLength; the
-// default 0 is the paper's §2.3, 8 lets curves go on through junctions where they continue).
+// The tracer's parameters: the library's defaults, but for the options (--bridge-length=L:
+// BridgeLength; 0 is the paper's §2.3, 8, the default, lets curves go on through junctions where
+// they continue).
 bool PerEdge = false; // --per-edge: one line per click of the simulated person
 double BridgeLength = monocle::EdgeTracerParameters().BridgeLength;
 int MinimumEdgeLength = monocle::EdgeTracerParameters().MinimumEdgeLength;
@@ -1058,6 +1061,16 @@ int main(int argc, char** argv)
     const std::string arg = argv[i];
     if (arg == "--check")
       check = true;
+    else if (arg == "--paper")
+    {
+      const monocle::SaliencyParameters s = monocle::PaperSaliencyParameters();
+      LowThreshold = s.LowThreshold;
+      HighThreshold = s.HighThreshold;
+      DerivativeScale = s.DerivativeScale;
+      TokenTangentWeight = s.TokenTangentWeight;
+      BridgeLength = monocle::PaperEdgeTracerParameters().BridgeLength;
+      FollowCorners = monocle::PaperEdgeTracerParameters().FollowCorners;
+    }
     else if (Option(arg, "--photos", &photos) || Option(arg, "--annotations", &annotations))
       continue;
     else if (Option(arg, "--overlays", &OverlayDir))

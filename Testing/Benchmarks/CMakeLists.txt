@@ -126,22 +126,20 @@ set_tests_properties(Benchmarks.WholeEdges.Smoke PROPERTIES LABELS "benchmark" T
 # Floors: the figures quoted (docs/FILTERS.md, RESULTS.md), a regression guard, not the issue's
 # goals (median <= 1.5 clicks, >= 80 % within two, >= 95 % on a boundary, >= 90 % reproducible),
 # which are not met yet; the benchmark prints them beside the figures.
-# The defaults (the paper's §2.1–2.3: Sobel tokens at 0.25/0.6, voted tangents, every junction and
-# corner stops a curve) with the joins and waypoints of later clicks: 5.0 clicks, 9 % = 8 of 85
-# edges within two, 87.8 % on a boundary.
+# The paper's §2.1–2.3 (Sobel tokens at 0.25/0.6, voted tangents, every junction and corner stops
+# a curve) with the joins and waypoints of later clicks: 5.0 clicks, 9 % = 8 of 85 edges within
+# two, 87.5 % on a boundary.
 add_test(NAME Benchmarks.WholeEdges.Floors
-  COMMAND MonocleBenchmarkWholeEdges --check --max-median-clicks=5 --min-within-two=0.094
+  COMMAND MonocleBenchmarkWholeEdges --check --paper --max-median-clicks=5 --min-within-two=0.094
     --min-on-boundary=0.875)
-# The photo settings: Gaussian-derivative tokens (DerivativeScale 2, thresholds 0.15/0.4), the
-# tokens' tangents (TokenTangentWeight 100), the tracer's crossing (BridgeLength 8).
+# The defaults, the photo settings: Gaussian-derivative tokens (DerivativeScale 2, thresholds
+# 0.15/0.4), the tokens' tangents (TokenTangentWeight 100), the tracer's crossing (BridgeLength 8).
 add_test(NAME Benchmarks.WholeEdges.PhotoFloors
-  COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --derivative-scale=2
-    --low-threshold=0.15 --high-threshold=0.4 --token-tangent-weight=100
+  COMMAND MonocleBenchmarkWholeEdges --check
     --max-median-clicks=3 --min-within-two=0.411 --min-on-boundary=0.835)
 # ... and round corners (FollowCorners: a region's whole outline between its real junctions)
 add_test(NAME Benchmarks.WholeEdges.OutlineFloors
-  COMMAND MonocleBenchmarkWholeEdges --check --bridge-length=8 --follow-corners
-    --derivative-scale=2 --low-threshold=0.15 --high-threshold=0.4 --token-tangent-weight=100
+  COMMAND MonocleBenchmarkWholeEdges --check --follow-corners
     --max-median-clicks=2 --min-within-two=0.541 --min-on-boundary=0.825)
 set_tests_properties(Benchmarks.WholeEdges.Floors Benchmarks.WholeEdges.PhotoFloors
   Benchmarks.WholeEdges.OutlineFloors PROPERTIES

@@ -325,7 +325,7 @@ TEST(vtkMonocleSaliency, UpdateExtentHasAGhostMargin)
   const int piece[6] = { 200, 299, 100, 199, 0, 0 };
   s->UpdateExtent(piece);
   const int m = s->GetInputMargin();
-  EXPECT_EQ(m, 9 + 5);
+  EXPECT_EQ(m, 9 + 5 + 6); // the votes' reach 3σ, the tokens' windows, the blur's ceil(3σ_d)
   int ext[6];
   reader->GetOutput()->GetExtent(ext);
   EXPECT_EQ(ext[0], 200 - m);

@@ -55,7 +55,7 @@ def make(data, out):
     scene = {
         "format": "monocle-scene", "version": 1,
         "photo": {"path": photo, "width": w, "height": h},
-        "saliency": {"scale": 2}, "tracing": {"searchRadius": 3}, "fitting": {"tolerance": 0.3},
+        "saliency": {"scale": 2, **realphotos.PAPER_SALIENCY}, "tracing": {"searchRadius": 3, **realphotos.PAPER_TRACING}, "fitting": {"tolerance": 0.3},
         "symmetry": {"direction": [0.9968, 0.0794], "planeAngle": 56, "flipDepth": True},
         "curves": [
             {"id": 0, "label": "symmetric", "partner": 1,

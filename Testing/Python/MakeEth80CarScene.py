@@ -97,7 +97,7 @@ def make(data, out):
         "format": "monocle-scene", "version": 1,
         "photo": {"path": os.path.abspath(photo), "width": 256, "height": 256,
                   "sha256": digest},
-        "saliency": {"scale": 2}, "tracing": {"searchRadius": 3}, "fitting": {"tolerance": 0.3},
+        "saliency": {"scale": 2, **realphotos.PAPER_SALIENCY}, "tracing": {"searchRadius": 3, **realphotos.PAPER_TRACING}, "fitting": {"tolerance": 0.3},
         "symmetry": {"planeAngle": round(alpha, 2), "flipDepth": False},
         "curves": [
             {"id": 0, "label": "symmetric", "partner": 1, "points": piece(split, far_front)},

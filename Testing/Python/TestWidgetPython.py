@@ -27,6 +27,33 @@ def check(condition, what):
         failures.append(what)
 
 
+PAPER_SALIENCY = {"lowThreshold": 0.25, "highThreshold": 0.6, "derivativeScale": 0.0,
+                  "tokenTangentWeight": 0.0}
+
+
+def paper_saliency(reader):
+    """The photo's saliency with the paper's §2.1 settings (Sobel tokens at 0.25/0.6, the voted
+    tangents), for which the clicks here were chosen (with the defaults, the photo settings, the
+    cup's rim outline is one curve, and the clicks on its sides and top trace it three times)."""
+    saliency = monocle.vtkMonocleSaliency()
+    saliency.SetInputConnection(reader.GetOutputPort())
+    saliency.SetLowThreshold(PAPER_SALIENCY["lowThreshold"])
+    saliency.SetHighThreshold(PAPER_SALIENCY["highThreshold"])
+    saliency.SetDerivativeScale(PAPER_SALIENCY["derivativeScale"])
+    saliency.SetTokenTangentWeight(PAPER_SALIENCY["tokenTangentWeight"])
+    saliency.Update()
+    return saliency
+
+
+def use_paper_settings(rep):
+    """The new scene records the paper's saliency and stops (so that it rebuilds what the widget
+    shows), and the widget traces with the paper's stops."""
+    settings = json.loads(rep.GetSceneJSON())
+    settings["saliency"] = dict(settings.get("saliency", {}), **PAPER_SALIENCY)
+    settings["tracing"] = dict(settings.get("tracing", {}), bridgeLength=0.0)
+    check(rep.SetSceneJSON(json.dumps(settings)) == 1, "the paper's settings in the scene")
+
+
 def run_interactor():
     """The widget in an offscreen window, driven by interactor events only."""
     from vtkmodules.vtkCommonCore import vtkCommand
@@ -37,9 +64,7 @@ def run_interactor():
 
     reader = vtkPNGReader()
     reader.SetFileName(photo)
-    saliency = monocle.vtkMonocleSaliency()
-    saliency.SetInputConnection(reader.GetOutputPort())
-    saliency.Update()
+    saliency = paper_saliency(reader)
     width, height = 600, 400
     renderer = vtkRenderer()
     window = vtkRenderWindow()
@@ -62,6 +87,7 @@ def run_interactor():
     rep.SetSaliency(saliency.GetOutput())
     scene = os.path.join(work, "interactor.monocle.json")
     check(rep.NewScene(photo, scene) == 1, "a new scene for the photo")
+    use_paper_settings(rep)
     widget = monocle.vtkMonocleTraceWidget()
     widget.SetInteractor(iren)
     widget.SetDefaultRenderer(renderer)
@@ -150,13 +176,12 @@ if interactor:
 check(hasattr(monocle, "vtkMonocleTraceWidget"), "monocle exports the widget")
 reader = vtkPNGReader()
 reader.SetFileName(photo)
-saliency = monocle.vtkMonocleSaliency()
-saliency.SetInputConnection(reader.GetOutputPort())
-saliency.Update()
+saliency = paper_saliency(reader)
 rep = monocle.vtkMonocleTraceRepresentation()
 rep.SetSaliency(saliency.GetOutput())
 scene = os.path.join(work, "session.monocle.json")
 check(rep.NewScene(photo, scene) == 1, "a new scene for the photo")
+use_paper_settings(rep)
 
 # the cup's two sides and its rim (image frame, y up: 399 - y of the photo)
 ids = []

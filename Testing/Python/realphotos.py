@@ -17,6 +17,13 @@ import monocle
 
 SKIP = 77
 
+# The paper's §2.1–2.3 settings as scene sections (Sobel tokens at 0.25/0.6, the voted tangents,
+# every junction stops a curve): the scenes of real photos here were clicked for them; the
+# library's defaults are the photo settings (Filters/Core/Saliency.h, "Defaults").
+PAPER_SALIENCY = {"lowThreshold": 0.25, "highThreshold": 0.6, "derivativeScale": 0.0,
+                  "tokenTangentWeight": 0.0}
+PAPER_TRACING = {"bridgeLength": 0.0}
+
 
 def shared_dir(configured):
     """The shared data folder: the environment variable MONOCLE_SHARED_DATA_DIR when set and not
@@ -91,6 +98,10 @@ def crest_sampler(photo, scale):
     saliency = monocle.vtkMonocleSaliency()
     saliency.SetInputConnection(reader.GetOutputPort())
     saliency.SetScale(scale)
+    saliency.SetLowThreshold(PAPER_SALIENCY["lowThreshold"])  # the scenes' own saliency
+    saliency.SetHighThreshold(PAPER_SALIENCY["highThreshold"])
+    saliency.SetDerivativeScale(PAPER_SALIENCY["derivativeScale"])
+    saliency.SetTokenTangentWeight(PAPER_SALIENCY["tokenTangentWeight"])
     saliency.Update()
     w, h = saliency.GetOutput().GetDimensions()[:2]
     crest = vtk_to_numpy(saliency.GetOutput().GetPointData().GetArray("CurveSaliency"))

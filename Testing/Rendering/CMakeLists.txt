@@ -105,7 +105,7 @@ endforeach ()
 
 # vtkMonocleTraceWidget from a recorded event log (Testing/Data/TraceWidget-coffee.log).
 add_executable(TestTraceWidget TestTraceWidget.cxx)
-target_link_libraries(TestTraceWidget PRIVATE MonocleImageComparison Monocle::Filters
+target_link_libraries(TestTraceWidget PRIVATE MonocleImageComparison Monocle::Filters Monocle::Core
   Monocle::Widgets VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::ImagingCore
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle
   VTK::InteractionWidgets)

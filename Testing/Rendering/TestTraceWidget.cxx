@@ -11,7 +11,10 @@
 //                    the same events on the photo mirrored left to right: the widget answers
 //                    every event, and the window must not match the baseline
 //   TestTraceWidget --record LOG                    write LOG from the scripted session
+#include "EdgeTracer.h"
 #include "MonocleImageComparison.h"
+#include "Saliency.h"
+#include "Scene.h"
 
 #include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleNurbsFit.h"
@@ -227,8 +230,17 @@ int main(int argc, char* argv[])
   mirrored->SetFilteredAxis(0);
   mirrored->PreserveImageExtentOn();
   vtkAlgorithmOutput* photo = change ? mirrored->GetOutputPort() : reader->GetOutputPort();
+  // The recorded clicks were made for the paper's §2.1–2.3 settings (Sobel tokens at 0.25/0.6, the
+  // voted tangents, every junction stops a curve; with the defaults, the photo settings, the
+  // cup's rim outline is one curve); the scene records them (below), so that it rebuilds what the
+  // widget showed.
+  const monocle::SaliencyParameters paper = monocle::PaperSaliencyParameters();
   vtkNew<vtkMonocleSaliency> saliency;
   saliency->SetInputConnection(photo);
+  saliency->SetLowThreshold(paper.LowThreshold);
+  saliency->SetHighThreshold(paper.HighThreshold);
+  saliency->SetDerivativeScale(paper.DerivativeScale);
+  saliency->SetTokenTangentWeight(paper.TokenTangentWeight);
   saliency->Update();
   const int width = 600, height = 400;
 
@@ -246,6 +258,15 @@ int main(int argc, char* argv[])
   rep->SetSaliency(saliency->GetOutput());
   const std::string scene = std::string(TEMPORARY_DIR) + "/TraceWidget.monocle.json";
   CHECK(rep->NewScene(MONOCLE_DATA_DIR "/coffee.png", scene.c_str()) == 1);
+  {
+    monocle::Scene settings = monocle::ParseScene(rep->GetSceneJSON());
+    settings.Saliency.LowThreshold = paper.LowThreshold;
+    settings.Saliency.HighThreshold = paper.HighThreshold;
+    settings.Saliency.DerivativeScale = paper.DerivativeScale;
+    settings.Saliency.TokenTangentWeight = paper.TokenTangentWeight;
+    settings.Tracing.BridgeLength = monocle::PaperEdgeTracerParameters().BridgeLength;
+    CHECK(rep->SetSceneJSON(monocle::WriteScene(settings)) == 1);
+  }
   vtkNew<vtkMonocleTraceWidget> widget;
   widget->SetInteractor(iren);
   widget->SetDefaultRenderer(renderer);
