@@ -85,23 +85,25 @@ void RefineTangents(const std::vector<SaliencyToken>& tokens, const PixelRegion&
         {
           continue;
         }
+        // single precision: the maps are floats, and the trigonometry of the near pixels
+        // (a third of a photo's) was a third of the saliency's time in double
         const std::size_t m = std::size_t(j) * w + i;
-        const double theta = maps.Orientation[m];
-        const double deviator = double(maps.Lambda1[m]) - double(maps.Lambda2[m]);
-        const double re = deviator * std::cos(2.0 * theta) + weight * double(z[i][0]);
-        const double im = deviator * std::sin(2.0 * theta) + weight * double(z[i][1]);
-        if (re == 0.0 && im == 0.0)
+        const float twoTheta = 2.f * maps.Orientation[m];
+        const float deviator = maps.Lambda1[m] - maps.Lambda2[m];
+        const float re = deviator * std::cos(twoTheta) + float(weight) * z[i][0];
+        const float im = deviator * std::sin(twoTheta) + float(weight) * z[i][1];
+        if (re == 0.f && im == 0.f)
         {
           continue;
         }
-        double t = 0.5 * std::atan2(im, re);
-        if (t < 0.0)
+        float t = 0.5f * std::atan2(im, re);
+        if (t < 0.f)
         {
-          t += M_PI;
+          t += float(M_PI);
         }
         // [0, π): a rounding up to π is the same tangent as 0
         maps.Orientation[m] =
-          t >= M_PI ? 0.f : std::min(float(t), std::nextafter(float(M_PI), 0.f));
+          t >= float(M_PI) ? 0.f : std::min(t, std::nextafter(float(M_PI), 0.f));
       }
     }
   }
