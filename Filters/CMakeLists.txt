@@ -10,6 +10,7 @@ set(classes
   vtkMonocleNurbsWriter
   vtkMonocleParameters
   vtkMonocleSaliency
+  vtkMonocleSceneClicks
   vtkMonocleSceneCurves
   vtkMonocleSceneReader
   vtkMonocleSceneReconstruction

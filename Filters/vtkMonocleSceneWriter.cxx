@@ -21,6 +21,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <map>
 #include <set>
 
@@ -100,10 +102,13 @@ void vtkMonocleSceneWriter::WriteData()
     }
     if (this->PhotoFileName && *this->PhotoFileName)
     {
-      // relative to the scene's folder when the photo is inside it
-      std::string photo = this->PhotoFileName;
-      const auto slash = fileName.find_last_of('/');
-      const std::string folder = slash == std::string::npos ? "" : fileName.substr(0, slash + 1);
+      // relative to the scene's folder when the photo is inside it; both names made absolute
+      // first (a photo named relative to the working directory would otherwise be written as
+      // if relative to the scene's folder)
+      std::string photo = vtksys::SystemTools::CollapseFullPath(this->PhotoFileName);
+      const std::string scenePath = vtksys::SystemTools::CollapseFullPath(fileName);
+      const auto slash = scenePath.find_last_of('/');
+      const std::string folder = slash == std::string::npos ? "" : scenePath.substr(0, slash + 1);
       if (!folder.empty() && photo.rfind(folder, 0) == 0)
       {
         photo = photo.substr(folder.size());

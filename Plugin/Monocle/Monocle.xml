@@ -508,6 +508,72 @@
         <ShowInMenu category="Monocle"/>
       </Hints>
     </SourceProxy>
+    <!-- the clicks of a scene, placed in the render view: vtkMonocleSceneClicks -->
+    <SourceProxy name="MonocleSceneClicks" class="vtkMonocleSceneClicks" label="Monocle Clicks">
+      <Documentation short_help="Place, move, group and label seed clicks on the photo (Edge Tracer's Seeds, the scene file's curves)."
+        long_help="The paper's interaction (§2.2 coarse clicks, §4 labels) in the render view: ParaView's poly-line widget places and moves the clicks on the photo; the Curves table groups and labels them.">
+        Points: the clicks, in the photo's frame (the Monocle photo readers' and Saliency's;
+        z is dropped). In the render view (the widget shown while the source is selected):
+        drag a handle to move a click, Alt+Click to add a click after the selected end one,
+        Ctrl+Click to insert one on the line, Shift+Click to remove one, P to put the selected
+        click on the photo under the cursor; or type them into the table. The line between the
+        handles only shows their order. Click Curve Ids: the curve (CurveId) of each click, in
+        click order; a click beyond the list is a curve of its own, CurveId = its index. Curves:
+        per curve its CurveId, Label (0 Unlabelled, 1 LimbEdge, 2 CrossSection, 3 SymmetricPair,
+        4 Surface), PartId and Partner (the CurveId of its symmetric partner, −1 for none;
+        partners name each other). Attachments: (child PartId, parent PartId). The output (one
+        vertex per click, point arrays CurveId, Label, PartId, Partner) goes to the Edge
+        Tracer's Seeds input (clicks sharing a CurveId are one curve) and is saved as a scene
+        file with File › Save Data (Monocle scene, .monocle.json). Base Scene (optional): the
+        Seeds output of a Monocle Scene Reader, whose photo, parameters and parts the saved scene
+        keeps.
+      </Documentation>
+      <InputProperty name="BaseScene" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataObject"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: data with the field array SceneJSON (the Seeds output of Monocle Scene Reader); the saved scene keeps its photo, parameters, parts and surfaces.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Points" command="SetPoint" set_number_command="SetNumberOfPoints"
+                            repeat_command="1" use_index="1" number_of_elements_per_command="3"
+                            number_of_elements="0" default_values="none">
+        <Documentation>The clicks, x y z in the photo's frame (z is dropped): the handles of the render view's poly-line widget.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ClickCurveIds" label="Click Curve Ids" command="SetClickCurveId"
+                         set_number_command="SetNumberOfClickCurveIds" repeat_command="1"
+                         use_index="1" number_of_elements_per_command="1"
+                         number_of_elements="0" default_values="none">
+        <Documentation>The CurveId of each click, in click order (clicks sharing one are one curve); a click beyond the list: CurveId = its index.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Curves" command="AddCurve" clean_command="RemoveAllCurves"
+                         repeat_command="1" number_of_elements_per_command="4"
+                         number_of_elements="0" default_values="none">
+        <Documentation>Per curve: CurveId, Label (0 Unlabelled, 1 LimbEdge, 2 CrossSection, 3 SymmetricPair, 4 Surface), PartId, Partner (CurveId or −1).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Attachments" command="AddAttachment" clean_command="RemoveAllAttachments"
+                         repeat_command="1" number_of_elements_per_command="2"
+                         number_of_elements="0" default_values="none">
+        <Documentation>(child PartId, parent PartId): the child part is attached to its parent (§4.1).</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Clicks" panel_widget="InteractivePolyLine">
+        <Property name="Points" function="HandlePositions"/>
+      </PropertyGroup>
+      <PropertyGroup label="Curves and labels">
+        <Property name="ClickCurveIds"/>
+        <Property name="Curves"/>
+        <Property name="Attachments"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Monocle"/>
+      </Hints>
+    </SourceProxy>
     <!-- the scene file: File > Open on a .monocle.json -->
     <SourceProxy name="MonocleSceneReader" class="vtkMonocleSceneReader" label="Monocle Scene Reader">
       <Documentation short_help="Read a Monocle scene file (photo, labelled clicks and drawn curves)."
@@ -599,6 +665,39 @@
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="writers">
+    <!-- the scene file from the clicks: vtkMonocleSceneWriter -->
+    <WriterProxy name="MonocleSceneWriter" class="vtkMonocleSceneWriter" label="Monocle scene">
+      <Documentation short_help="Save clicks with their curves and labels as a Monocle scene file (.monocle.json).">
+        Writes the output of Monocle Clicks (or the Seeds output of the Monocle Scene Reader):
+        one curve per CurveId with its Label, PartId and Partner (docs/scene-format.md). The
+        photo, parameters and parts come from the base scene (field array SceneJSON) or else
+        from Photo File Name.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="curve_ids" attribute_type="point" number_of_components="1"/>
+        <Documentation>Clicks with point arrays CurveId, Label, PartId, Partner (Monocle Clicks).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The scene file to write (.monocle.json).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="PhotoFileName" command="SetPhotoFileName" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>The photo, when the clicks have no base scene (or to point the scene at another photo); written relative to the scene's folder when inside it.</Documentation>
+        <Hints>
+          <FileChooser extensions="png jpg jpeg" file_description="Photo"/>
+        </Hints>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <!-- .json is also the NURBS writer's, which ParaView picks first for data it accepts
+             (by proxy name); its input domain leaves it out for clicks (no cell arrays) -->
+        <WriterFactory extensions="json" file_description="Monocle scene"/>
+      </Hints>
+    </WriterProxy>
     <!-- NURBS curves to free-form OBJ or JSON -->
     <WriterProxy name="MonocleNurbsWriter" class="vtkMonocleNurbsWriter" label="Monocle NURBS curves">
       <Documentation short_help="Write the NURBS curves of NURBS Fit as free-form OBJ (.nurbs) or JSON.">
@@ -611,6 +710,9 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
+        <!-- NURBS curves carry cell arrays (Order, NumberOfControlPoints...): data without any,
+             such as Monocle Clicks, is left to the scene writer under .json -->
+        <InputArrayDomain name="nurbs_cells" attribute_type="cell" number_of_components="1"/>
         <Documentation>The Curves output of NURBS Fit (or of the Monocle NURBS Reader).</Documentation>
       </InputProperty>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">

@@ -77,6 +77,14 @@ add_test(NAME Plugin.Parallel.mpirun
           "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginParallel.py" "${MONOCLE_MPIEXEC}"
           "${monocle_pvserver}" "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png"
           "${MONOCLE_DATA_DIR}/coffee.monocle.json")
+# seeds placed and moved by mouse events through ParaView's poly-line widget (Monocle Clicks),
+# traced, labelled and saved as a scene (a render view with an interactor: pvpython under xvfb)
+add_test(NAME Plugin.Clicks.pvpython
+  COMMAND "${monocle_pvpython}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginClicks.py"
+          "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png"
+          "${CMAKE_CURRENT_BINARY_DIR}/Output")
+set_tests_properties(Plugin.Clicks.pvpython PROPERTIES TIMEOUT 300 LABELS "plugin"
+  ENVIRONMENT "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
 set_tests_properties(Plugin.PhotoFrame.pvbatch.sh Plugin.ObjWriter.pvbatch Plugin.Parallel.mpirun
   PROPERTIES LABELS "plugin" ENVIRONMENT "${monocle_launcher_env}")
 set_tests_properties(Plugin.PhotoFrame.pvbatch.sh Plugin.ObjWriter.pvbatch PROPERTIES TIMEOUT 300)
