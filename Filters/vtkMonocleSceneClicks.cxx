@@ -21,36 +21,26 @@ vtkStandardNewMacro(vtkMonocleSceneClicks);
 
 //------------------------------------------------------------------------------
 vtkMonocleSceneClicks::vtkMonocleSceneClicks()
-  : Points(vtkPoints::New(VTK_DOUBLE))
 {
   this->SetNumberOfInputPorts(1);
 }
 
-vtkMonocleSceneClicks::~vtkMonocleSceneClicks()
-{
-  this->Points->Delete();
-}
+vtkMonocleSceneClicks::~vtkMonocleSceneClicks() = default;
 
 //------------------------------------------------------------------------------
 void vtkMonocleSceneClicks::SetNumberOfPoints(vtkIdType n)
 {
-  if (n < 0 || n == this->Points->GetNumberOfPoints())
+  // the clicks already placed stay (ParaView sets the count, then each point)
+  if (n >= 0 && static_cast<size_t>(n) != this->Points.size())
   {
-    return;
+    this->Points.resize(static_cast<size_t>(n), { 0.0, 0.0, 0.0 });
+    this->Modified();
   }
-  // keep the clicks already placed: ParaView sets the count, then each point
-  const vtkIdType old = this->Points->GetNumberOfPoints();
-  this->Points->SetNumberOfPoints(n);
-  for (vtkIdType i = old; i < n; ++i)
-  {
-    this->Points->SetPoint(i, 0.0, 0.0, 0.0);
-  }
-  this->Modified();
 }
 
 vtkIdType vtkMonocleSceneClicks::GetNumberOfPoints() const
 {
-  return this->Points->GetNumberOfPoints();
+  return static_cast<vtkIdType>(this->Points.size());
 }
 
 void vtkMonocleSceneClicks::SetPoint(vtkIdType i, double x, double y, double z)
@@ -60,17 +50,12 @@ void vtkMonocleSceneClicks::SetPoint(vtkIdType i, double x, double y, double z)
     vtkErrorMacro("SetPoint: negative index " << i << ".");
     return;
   }
-  if (i >= this->Points->GetNumberOfPoints())
+  if (static_cast<size_t>(i) >= this->Points.size())
   {
-    this->SetNumberOfPoints(i + 1);
+    this->Points.resize(static_cast<size_t>(i) + 1, { 0.0, 0.0, 0.0 });
   }
-  double old[3];
-  this->Points->GetPoint(i, old);
-  if (old[0] != x || old[1] != y || old[2] != z)
-  {
-    this->Points->SetPoint(i, x, y, z);
-    this->Modified();
-  }
+  this->Points[static_cast<size_t>(i)] = { x, y, z };
+  this->Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -145,7 +130,7 @@ int vtkMonocleSceneClicks::RequestData(
   vtkDataObject* base = inputVector[0]->GetNumberOfInformationObjects() > 0
     ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;
-  const vtkIdType n = this->Points->GetNumberOfPoints();
+  const vtkIdType n = this->GetNumberOfPoints();
 
   // the curves each click belongs to (one curve per click unless grouped)
   std::vector<int> curveOf(static_cast<size_t>(n));
@@ -226,8 +211,7 @@ int vtkMonocleSceneClicks::RequestData(
   vtkIntArray* partners = array(monocle::PartnerArrayName);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    double x[3];
-    this->Points->GetPoint(i, x);
+    const auto& x = this->Points[static_cast<size_t>(i)];
     points->SetPoint(i, x[0], x[1], 0.0); // the photo's plane
     verts->InsertNextCell(1, &i);
     const int id = curveOf[static_cast<size_t>(i)];
@@ -263,7 +247,7 @@ int vtkMonocleSceneClicks::RequestData(
 void vtkMonocleSceneClicks::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfPoints: " << this->Points->GetNumberOfPoints() << "\n";
+  os << indent << "NumberOfPoints: " << this->Points.size() << "\n";
   os << indent << "ClickCurveIds: " << this->ClickCurveIds.size() << "\n";
   os << indent << "Curves: " << this->Curves.size() << "\n";
   os << indent << "Attachments: " << this->Attachments.size() << "\n";

@@ -40,8 +40,6 @@
 #include <array>  // for the curve rows
 #include <vector> // for the lists
 
-class vtkPoints;
-
 class MONOCLEFILTERS_EXPORT vtkMonocleSceneClicks : public vtkPolyDataAlgorithm
 {
 public:
@@ -85,7 +83,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  vtkPoints* Points;
+  std::vector<std::array<double, 3>> Points;
   std::vector<int> ClickCurveIds;
   std::vector<std::array<int, 4>> Curves;
   std::vector<std::array<int, 2>> Attachments;

@@ -2,7 +2,7 @@
 add_executable(MonocleFilterTests TestSaliencyFilter.cxx TestEdgeTracerFilter.cxx
   TestNurbsFitFilter.cxx TestGeneralizedCylinderFilter.cxx TestSceneFilters.cxx
   TestSymmetricSurfacesFilter.cxx TestBadInputMatrix.cxx TestPerspectiveFilter.cxx
-  TestPieceRequests.cxx)
+  TestPieceRequests.cxx TestSceneClicksFilter.cxx)
 target_link_libraries(MonocleFilterTests PRIVATE
   Monocle::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::IOImage VTK::ImagingCore VTK::ImagingColor VTK::TestingRendering GTest::gtest_main)

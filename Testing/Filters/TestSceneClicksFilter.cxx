@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkMonocleSceneClicks (the clicks ParaView's poly-line widget places, grouped and labelled):
+// its output arrays, its errors, and clicks → vtkMonocleSceneWriter → vtkMonocleSceneReader
+// giving the same curves, labels and positions.
+#include "FailedUpdate.h"
+#include "FileIO.h"
+#include "Labels.h"
+#include "vtkMonocleSceneClicks.h"
+#include "vtkMonocleSceneReader.h"
+#include "vtkMonocleSceneWriter.h"
+
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+std::vector<int> Values(vtkPolyData* data, const char* name)
+{
+  std::vector<int> values;
+  vtkDataArray* a = data->GetPointData()->GetArray(name);
+  for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+  {
+    values.push_back(static_cast<int>(a->GetComponent(i, 0)));
+  }
+  return values;
+}
+
+// four clicks: two of curve 5 (a limb), one of curve 7 (its partner), one ungrouped (curve 3)
+void FourClicks(vtkMonocleSceneClicks* clicks)
+{
+  clicks->SetNumberOfPoints(4);
+  clicks->SetPoint(0, 191.0, 200.0, 0.0);
+  clicks->SetPoint(1, 183.5, 246.25, 2.0); // z is dropped
+  clicks->SetPoint(2, 395.0, 218.0, 0.0);
+  clicks->SetPoint(3, 300.0, 16.0, 0.0);
+  clicks->SetNumberOfClickCurveIds(3);
+  clicks->SetClickCurveId(0, 5);
+  clicks->SetClickCurveId(1, 5);
+  clicks->SetClickCurveId(2, 7);
+  clicks->AddCurve(5, monocle::SymmetricPair, 1, 7);
+  clicks->AddCurve(7, monocle::SymmetricPair, 1, 5);
+  clicks->AddAttachment(0, 1);
+}
+} // namespace
+
+TEST(SceneClicks, ClicksAreGroupedAndLabelled)
+{
+  vtkNew<vtkMonocleSceneClicks> clicks;
+  FourClicks(clicks);
+  ASSERT_EQ(clicks->GetExecutive()->Update(), 1);
+  vtkPolyData* out = clicks->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), 4);
+  EXPECT_EQ(out->GetNumberOfVerts(), 4);
+  EXPECT_EQ(Values(out, "CurveId"), (std::vector<int>{ 5, 5, 7, 3 }));
+  EXPECT_EQ(Values(out, "Label"), (std::vector<int>{ 3, 3, 3, 0 }));
+  EXPECT_EQ(Values(out, "PartId"), (std::vector<int>{ 1, 1, 1, 0 }));
+  EXPECT_EQ(Values(out, "Partner"), (std::vector<int>{ 7, 7, 5, -1 }));
+  double x[3];
+  out->GetPoint(1, x);
+  EXPECT_EQ(x[0], 183.5);
+  EXPECT_EQ(x[1], 246.25);
+  EXPECT_EQ(x[2], 0.0);
+  vtkDataArray* attachments = out->GetFieldData()->GetArray("Attachments");
+  ASSERT_NE(attachments, nullptr);
+  ASSERT_EQ(attachments->GetNumberOfTuples(), 1);
+  EXPECT_EQ(attachments->GetComponent(0, 0), 0.0);
+  EXPECT_EQ(attachments->GetComponent(0, 1), 1.0);
+
+  // ParaView sets the count, then every point: the clicks already placed stay
+  clicks->SetNumberOfPoints(5);
+  clicks->SetPoint(4, 10.0, 20.0, 0.0);
+  ASSERT_EQ(clicks->GetExecutive()->Update(), 1);
+  ASSERT_EQ(out->GetNumberOfPoints(), 5);
+  out->GetPoint(3, x);
+  EXPECT_EQ(x[0], 300.0);
+  EXPECT_EQ(Values(out, "CurveId").back(), 4);
+  clicks->SetNumberOfPoints(0);
+  clicks->RemoveAllCurves(); // (labels of curves without clicks are an error)
+  ASSERT_EQ(clicks->GetExecutive()->Update(), 1);
+  EXPECT_EQ(out->GetNumberOfPoints(), 0);
+}
+
+TEST(SceneClicks, BadGroupsAndLabelsAreErrors)
+{
+  struct Case
+  {
+    const char* Expected;
+    void (*Spoil)(vtkMonocleSceneClicks*);
+  };
+  const Case cases[] = {
+    { "negative CurveId", [](vtkMonocleSceneClicks* c) { c->SetClickCurveId(3, -2); } },
+    { "unknown Label",
+      [](vtkMonocleSceneClicks* c)
+      {
+        c->RemoveAllCurves();
+        c->AddCurve(5, monocle::CurveLabelCount, 0, -1);
+      } },
+    { "negative PartId",
+      [](vtkMonocleSceneClicks* c)
+      {
+        c->RemoveAllCurves();
+        c->AddCurve(5, monocle::LimbEdge, -1, -1);
+      } },
+    { "labelled twice",
+      [](vtkMonocleSceneClicks* c) { c->AddCurve(5, monocle::LimbEdge, 1, -1); } },
+    { "no click has that CurveId",
+      [](vtkMonocleSceneClicks* c) { c->AddCurve(9, monocle::LimbEdge, 1, -1); } },
+    { "does not name it back",
+      [](vtkMonocleSceneClicks* c)
+      {
+        c->RemoveAllCurves();
+        c->AddCurve(5, monocle::SymmetricPair, 1, 7);
+        c->AddCurve(7, monocle::SymmetricPair, 1, -1);
+      } },
+  };
+  for (const auto& test : cases)
+  {
+    vtkNew<vtkMonocleSceneClicks> clicks;
+    FourClicks(clicks);
+    ASSERT_EQ(clicks->GetExecutive()->Update(), 1);
+    test.Spoil(clicks);
+    const std::string error = monocle::testing::FailedUpdateError(clicks);
+    EXPECT_NE(error.find(test.Expected), std::string::npos) << test.Expected << ": " << error;
+  }
+}
+
+TEST(SceneClicks, SavedSceneReadsBackWithTheLabels)
+{
+  char pattern[] = "/tmp/monocle-scene-clicks-XXXXXX";
+  const char* made = ::mkdtemp(pattern);
+  ASSERT_NE(made, nullptr);
+  const std::string scene = std::string(made) + "/clicks.monocle.json";
+  vtkNew<vtkMonocleSceneClicks> clicks;
+  FourClicks(clicks);
+  vtkNew<vtkMonocleSceneWriter> writer;
+  writer->SetInputConnection(clicks->GetOutputPort());
+  writer->SetFileName(scene.c_str());
+  // the photo named relative to the working directory, as a user types it: the scene (in
+  // another folder) must still find it
+  char cwd[4096];
+  ASSERT_NE(::getcwd(cwd, sizeof(cwd)), nullptr);
+  ASSERT_EQ(::chdir(MONOCLE_DATA_DIR), 0);
+  writer->SetPhotoFileName("coffee.png");
+  const int written = writer->Write();
+  ASSERT_EQ(::chdir(cwd), 0);
+  ASSERT_EQ(written, 1);
+
+  vtkNew<vtkMonocleSceneReader> reader;
+  reader->SetFileName(scene.c_str());
+  ASSERT_EQ(reader->GetExecutive()->Update(), 1);
+  vtkPolyData* seeds = reader->GetSeedsOutput();
+  ASSERT_EQ(seeds->GetNumberOfPoints(), 4);
+  // the reader gives the curves in CurveId order, each curve's clicks in click order
+  EXPECT_EQ(Values(seeds, "CurveId"), (std::vector<int>{ 3, 5, 5, 7 }));
+  EXPECT_EQ(Values(seeds, "Label"), (std::vector<int>{ 0, 3, 3, 3 }));
+  EXPECT_EQ(Values(seeds, "PartId"), (std::vector<int>{ 0, 1, 1, 1 }));
+  EXPECT_EQ(Values(seeds, "Partner"), (std::vector<int>{ -1, 7, 7, 5 }));
+  const double expected[4][2] = { { 300.0, 16.0 }, { 191.0, 200.0 }, { 183.5, 246.25 },
+    { 395.0, 218.0 } };
+  for (vtkIdType i = 0; i < 4; ++i)
+  {
+    double x[3];
+    seeds->GetPoint(i, x);
+    EXPECT_EQ(x[0], expected[i][0]) << i; // integer and half-pixel positions survive exactly
+    EXPECT_EQ(x[1], expected[i][1]) << i;
+  }
+  vtkDataArray* attachments = seeds->GetFieldData()->GetArray("Attachments");
+  ASSERT_NE(attachments, nullptr);
+  ASSERT_EQ(attachments->GetNumberOfTuples(), 1);
+  EXPECT_EQ(attachments->GetComponent(0, 0), 0.0);
+  EXPECT_EQ(attachments->GetComponent(0, 1), 1.0);
+
+  // edited on the base scene (the reader's Seeds as BaseScene): the photo comes from it
+  vtkNew<vtkMonocleSceneClicks> edited;
+  edited->SetBaseSceneConnection(reader->GetOutputPort(1));
+  edited->SetNumberOfPoints(1);
+  edited->SetPoint(0, 300.0, 16.0, 0.0);
+  edited->AddCurve(0, monocle::CrossSection, 0, -1);
+  const std::string again = std::string(made) + "/edited.monocle.json";
+  vtkNew<vtkMonocleSceneWriter> rewriter;
+  rewriter->SetInputConnection(edited->GetOutputPort());
+  rewriter->SetFileName(again.c_str());
+  ASSERT_EQ(rewriter->Write(), 1);
+  reader->SetFileName(again.c_str());
+  ASSERT_EQ(reader->GetExecutive()->Update(), 1);
+  EXPECT_EQ(Values(reader->GetSeedsOutput(), "Label"), (std::vector<int>{ 2 }));
+  EXPECT_GT(reader->GetPhotoOutput()->GetNumberOfPoints(), 0);
+}
