@@ -514,9 +514,10 @@
         long_help="The paper's interaction (§2.2 coarse clicks, §4 labels) in the render view: ParaView's poly-line widget places and moves the clicks on the photo; the Curves table groups and labels them.">
         Points: the clicks, in the photo's frame (the Monocle photo readers' and Saliency's;
         z is dropped). In the render view (the widget shown while the source is selected):
-        drag a handle to move a click, Alt+Click to add a click after the selected end one,
-        Ctrl+Click to insert one on the line, Shift+Click to remove one, P to put the selected
-        click on the photo under the cursor; or type them into the table. The line between the
+        tick Show Spline, then drag a handle to move a click, Alt+Click to add a click beyond
+        the selected end click (before it when that is the first), Ctrl+Click to insert one on
+        the line, Shift+Click to remove one, P to put the selected click on the photo under the
+        cursor; or type them into the table; Apply traces them. The line between the
         handles only shows their order. Click Curve Ids: the curve (CurveId) of each click, in
         click order; a click beyond the list is a curve of its own, CurveId = its index. Curves:
         per curve its CurveId, Label (0 Unlabelled, 1 LimbEdge, 2 CrossSection, 3 SymmetricPair,

@@ -11,7 +11,7 @@ import os
 import sys
 
 from paraview import servermanager as sm
-from paraview.simple import CreateRenderView, CreateWriter, LoadPlugin, Render, ResetCamera, Show
+from paraview.simple import CreateRenderView, LoadPlugin, Render, ResetCamera, SaveData, Show
 
 plugin, photo, outdir = sys.argv[1], sys.argv[2], sys.argv[3]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -165,10 +165,7 @@ chosen = factory.CreateWriter(scene, clicks.SMProxy, 0)
 print("Save Data picks", chosen.GetXMLName() if chosen else None)
 assert chosen is not None and chosen.GetXMLName() == "MonocleSceneWriter"
 chosen.UnRegister(None)
-writer = CreateWriter(scene, clicks)
-assert writer.GetXMLName() == "MonocleSceneWriter", writer.GetXMLName()
-writer.PhotoFileName = os.path.relpath(photo)  # relative to the working directory
-writer.UpdatePipeline()
+SaveData(scene, clicks, PhotoFileName=os.path.relpath(photo))  # relative to the working dir
 assert os.path.exists(scene), "no scene file written"
 back = MonocleSceneReader(FileName=scene)  # noqa: F821
 back.UpdatePipeline()
