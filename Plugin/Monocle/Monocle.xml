@@ -542,10 +542,12 @@
         </Hints>
         <Documentation>Optional: data with the field array SceneJSON (the Seeds output of Monocle Scene Reader); the saved scene keeps its photo, parameters, parts and surfaces.</Documentation>
       </InputProperty>
+      <!-- one click to start with: ParaView's poly-line widget needs a handle, and with none it
+           keeps two hidden ones of its own that Apply would add as clicks -->
       <DoubleVectorProperty name="Points" command="SetPoint" set_number_command="SetNumberOfPoints"
                             repeat_command="1" use_index="1" number_of_elements_per_command="3"
-                            number_of_elements="0" default_values="none">
-        <Documentation>The clicks, x y z in the photo's frame (z is dropped): the handles of the render view's poly-line widget.</Documentation>
+                            number_of_elements="3" default_values="0 0 0">
+        <Documentation>The clicks, x y z in the photo's frame (z is dropped): the handles of the render view's poly-line widget. One click at the photo's origin to start with, to drag where it belongs.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ClickCurveIds" label="Click Curve Ids" command="SetClickCurveId"
                          set_number_command="SetNumberOfClickCurveIds" repeat_command="1"
