@@ -67,15 +67,20 @@ add_test(NAME Plugin.GuiPython.paraview.sh
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Output")
 set_tests_properties(Plugin.GuiPython.paraview.sh PROPERTIES LABELS "plugin" TIMEOUT 300
   ENVIRONMENT "${monocle_launcher_env};MONOCLE_GUI_PLUGIN=$<TARGET_FILE:Monocle>;MONOCLE_GUI_OUT=${monocle_gui_out}")
-# the GUI itself: recorded mouse events drag and Alt+Click seeds with the Monocle Clicks widget
-# and press Apply; the setup script traces the clicks when Apply sets them (--dr: no welcome
-# dialog, which would wait for a click)
+# the GUI itself: recorded events drag and Alt+Click seeds with the Monocle Clicks widget, group
+# and label them in the panel, press Apply and save the scene (File > Save Data); the setup
+# script traces the clicks when Apply sets them, then pvpython reloads the saved scene (--dr: no
+# welcome dialog, which would wait for a click)
 set(monocle_clicks_out "${CMAKE_CURRENT_BINARY_DIR}/Output/gui-clicks.txt")
+set(monocle_clicks_scene "${CMAKE_CURRENT_BINARY_DIR}/Output/gui-clicks.monocle.json")
 add_test(NAME Plugin.ClicksGui.paraview.sh
-  COMMAND sh -c "rm -f \"$3\" && bash \"$0\" --dr --script=\"$1\" --test-script=\"$2\" --exit && cat \"$3\" && grep -q \"CLICKS GUI OK\" \"$3\""
+  COMMAND sh -c "rm -f \"$3\" \"$4\" && bash \"$0\" --dr --script=\"$1\" --test-script=\"$2\" --test-directory=\"$5\" --data-directory=\"$6\" --exit && cat \"$3\" && grep -q \"CLICKS GUI OK\" \"$3\" && bash \"$9\" \"$7\" \"$8\" \"$4\""
           "${PROJECT_SOURCE_DIR}/Utilities/paraview.sh"
           "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginClicksGui.py"
-          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginClicksGui.xml" "${monocle_clicks_out}")
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginClicksGui.xml" "${monocle_clicks_out}"
+          "${monocle_clicks_scene}" "${CMAKE_CURRENT_BINARY_DIR}/Output" "${MONOCLE_DATA_DIR}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginClicksGuiScene.py" "$<TARGET_FILE:Monocle>"
+          "${PROJECT_SOURCE_DIR}/Utilities/pvpython.sh")
 set_tests_properties(Plugin.ClicksGui.paraview.sh PROPERTIES LABELS "plugin" TIMEOUT 300
   ENVIRONMENT "${monocle_launcher_env};MONOCLE_GUI_PLUGIN=$<TARGET_FILE:Monocle>;MONOCLE_GUI_OUT=${monocle_clicks_out};MONOCLE_GUI_PHOTO=${MONOCLE_DATA_DIR}/coffee.png")
 # 1, 2 and 4 MPI ranks (mpirun from openmpi-bin, Utilities/setup-debian.sh), through the launcher

@@ -1,15 +1,18 @@
-"""GUI test of the paper's interaction (§2.2 coarse clicks), with TestPluginClicksGui.xml: this
-script (paraview --script) builds photo → Saliency → Edge Tracer with a "Monocle Clicks" source
-as its Seeds and frames the photo; the recorded events then show the clicks' poly-line widget
-(the panel's "Show Spline"), drag the one click from (300, 116) onto the saucer's rim, Alt+Click
-a second click on the cup's rim and press Apply, as a user does. When Apply sets the clicks'
-Points, this script traces them and writes what it found to OUT; the test command checks it.
+"""GUI test of the paper's interaction (§2.2 coarse clicks, §4 labels), with
+TestPluginClicksGui.xml: this script (paraview --script) builds photo → Saliency → Edge Tracer
+with a "Monocle Clicks" source as its Seeds and frames the photo; the recorded events then show
+the clicks' poly-line widget (the panel's "Show Spline"), drag the one click from (300, 116)
+onto the saucer's rim, Alt+Click a second click on the cup's rim, group and label the clicks in
+the panel's tables, press Apply and save the scene with File > Save Data, as a user does. When
+Apply sets the clicks' Points, this script traces them and writes what it found to OUT; the test
+command checks it, then TestPluginClicksGuiScene.py reloads the saved scene.
 The event coordinates are relative to the view (0..1, y down): the camera set here puts the
 photo point (300, 116) at the view's centre and shows 300 px of the photo's height, so points
 straight above or below the centre do not depend on the window's size.
 
-usage: paraview --dr --script=TestPluginClicksGui.py --test-script=TestPluginClicksGui.xml --exit,
-with MONOCLE_GUI_PLUGIN=PLUGIN.so, MONOCLE_GUI_PHOTO=coffee.png and MONOCLE_GUI_OUT=OUT
+usage: paraview --dr --script=TestPluginClicksGui.py --test-script=TestPluginClicksGui.xml
+       --test-directory=OUTDIR --data-directory=DATADIR --exit, with MONOCLE_GUI_PLUGIN=PLUGIN.so,
+       MONOCLE_GUI_PHOTO=DATADIR/coffee.png and MONOCLE_GUI_OUT=OUT
 """
 import math
 import os
