@@ -60,7 +60,8 @@ def applied(caller, event):
         if not ok:
             break
         px, py = points[3 * k], points[3 * k + 1]
-        edge = int(seed_edges.GetValue(k)) if seed_edges and k < seed_edges.GetNumberOfTuples() else -1
+        known = seed_edges is not None and k < seed_edges.GetNumberOfTuples()
+        edge = int(seed_edges.GetValue(k)) if known else -1
         near = float("inf")
         if edge >= 0:
             ids = edges.GetCell(edge).GetPointIds()
