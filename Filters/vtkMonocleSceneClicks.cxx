@@ -2,6 +2,7 @@
 #include "vtkMonocleSceneClicks.h"
 
 #include "Labels.h"
+#include "Scene.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
@@ -14,8 +15,11 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
+#include <exception>
 #include <map>
+#include <string>
 
 vtkStandardNewMacro(vtkMonocleSceneClicks);
 
@@ -238,6 +242,35 @@ int vtkMonocleSceneClicks::RequestData(
   if (vtkAbstractArray* scene =
         base ? base->GetFieldData()->GetAbstractArray("SceneJSON") : nullptr)
   {
+    // the base scene's drawn curves are not clicks: a scene saved from this output alone
+    // leaves them out, which the user should hear of before saving
+    auto* text = vtkStringArray::SafeDownCast(scene);
+    std::string drawn;
+    try
+    {
+      const monocle::Scene parsed =
+        monocle::ParseScene(text && text->GetNumberOfValues() > 0 ? text->GetValue(0) : "");
+      for (const auto& c : parsed.Curves)
+      {
+        if (!c.Seed && !clicks.count(c.Id))
+        {
+          drawn += (drawn.empty() ? "" : ", ") + std::to_string(c.Id);
+        }
+      }
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("The base scene (field data 'SceneJSON') is not a scene: " << e.what());
+      output->Initialize();
+      return 0;
+    }
+    if (!drawn.empty())
+    {
+      vtkWarningMacro("The base scene's drawn curves "
+        << drawn
+        << " are not clicks: a scene saved from these clicks leaves them out (the scene "
+           "writer's input 1 keeps them).");
+    }
     output->GetFieldData()->AddArray(scene);
   }
   return 1;

@@ -25,7 +25,11 @@
  * Output (vtkPolyData): one vertex per click, point data `CurveId`, `Label`, `PartId`, `Partner`
  * (int), field data `Attachments` when given, and the field data `SceneJSON` of the optional
  * input ("BaseScene", e.g. the Seeds output of vtkMonocleSceneReader), so that
- * vtkMonocleSceneWriter keeps that scene's photo, parameters, parts and surfaces.
+ * vtkMonocleSceneWriter keeps that scene's photo, parameters, parts and surfaces. The base
+ * scene's drawn curves (polylines, not clicks) are not in the output: a warning names them (a
+ * scene saved from the clicks alone leaves them out; the writer's input 1,
+ * SetDrawnCurvesConnection, keeps them — not offered by ParaView's Save Data), and a `SceneJSON`
+ * that is not a scene is an error.
  *
  * Errors (vtkErrorMacro, failed request, empty output): a click with a negative CurveId, a
  * Curves row with an unknown Label, a negative PartId or a CurveId listed twice or without any

@@ -16,6 +16,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
 #include <gtest/gtest.h>
 
@@ -197,4 +198,20 @@ TEST(SceneClicks, SavedSceneReadsBackWithTheLabels)
   ASSERT_EQ(reader->GetExecutive()->Update(), 1);
   EXPECT_EQ(Values(reader->GetSeedsOutput(), "Label"), (std::vector<int>{ 2 }));
   EXPECT_GT(reader->GetPhotoOutput()->GetNumberOfPoints(), 0);
+  // a base scene with drawn curves: the clicks warn that saving them alone leaves those out
+  reader->SetFileName(MONOCLE_DATA_DIR "/coffee.monocle.json");
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  edited->AddObserver(vtkCommand::WarningEvent, warnings);
+  ASSERT_EQ(edited->GetExecutive()->Update(), 1);
+  ASSERT_TRUE(warnings->GetWarning());
+  EXPECT_NE(warnings->GetWarningMessage().find("drawn curves 1, 2"), std::string::npos)
+    << warnings->GetWarningMessage();
+  // and field data SceneJSON that is not a scene is an error
+  vtkNew<vtkPolyData> notAScene;
+  vtkNew<vtkStringArray> text;
+  text->SetName("SceneJSON");
+  text->InsertNextValue("{\"format\": \"something else\"}");
+  notAScene->GetFieldData()->AddArray(text);
+  edited->SetInputData(0, notAScene);
+  EXPECT_NE(monocle::testing::FailedUpdateError(edited).find("is not a scene"), std::string::npos);
 }
