@@ -686,7 +686,7 @@
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
         <Documentation>The scene file to write (.monocle.json).</Documentation>
       </StringVectorProperty>
-      <StringVectorProperty name="PhotoFileName" command="SetPhotoFileName" number_of_elements="1" default_values="">
+      <StringVectorProperty name="PhotoFileName" command="SetPhotoFileName" number_of_elements="1">
         <FileListDomain name="files"/>
         <Documentation>The photo, when the clicks have no base scene (or to point the scene at another photo); written relative to the scene's folder when inside it.</Documentation>
         <Hints>

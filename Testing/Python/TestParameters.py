@@ -29,6 +29,10 @@ failures = []
 NOT_IN_TABLE = {
     ("vtkMonocleSaliency", "MaximumNumberOfPixels"): "a resource cap (vtkIdType), not a model parameter",
     ("vtkMonocleEdgeTracer", "SeedPoints"): "the clicks: data, not a parameter",
+    ("vtkMonocleSceneClicks", "Points"): "the clicks: data, not a parameter",
+    ("vtkMonocleSceneClicks", "ClickCurveIds"): "the clicks' grouping: data, not a parameter",
+    ("vtkMonocleSceneClicks", "Curves"): "the curves' labels: data, not a parameter",
+    ("vtkMonocleSceneClicks", "Attachments"): "the parts' relations: data, not a parameter",
     ("vtkMonocleSymmetricSurfaces", "EstimateSymmetryDirection"): "the scene's symmetry.direction is present or not",
     ("vtkMonocleSymmetricSurfaces", "SymmetryDirection"): "a 2-vector: the scene's symmetry.direction",
     ("vtkMonocleSceneReconstruction", "NumberOfThreads"): "threads of the whole rebuild; no Core default",
