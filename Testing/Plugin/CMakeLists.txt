@@ -67,6 +67,22 @@ add_test(NAME Plugin.GuiPython.paraview.sh
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Output")
 set_tests_properties(Plugin.GuiPython.paraview.sh PROPERTIES LABELS "plugin" TIMEOUT 300
   ENVIRONMENT "${monocle_launcher_env};MONOCLE_GUI_PLUGIN=$<TARGET_FILE:Monocle>;MONOCLE_GUI_OUT=${monocle_gui_out}")
+# the GUI itself: recorded events drag and Alt+Click seeds with the Monocle Clicks widget, group
+# and label them in the panel, press Apply and save the scene (File > Save Data); the setup
+# script traces the clicks when Apply sets them, then pvpython reloads the saved scene (--dr: no
+# welcome dialog, which would wait for a click)
+set(monocle_clicks_out "${CMAKE_CURRENT_BINARY_DIR}/Output/gui-clicks.txt")
+set(monocle_clicks_scene "${CMAKE_CURRENT_BINARY_DIR}/Output/gui-clicks.monocle.json")
+add_test(NAME Plugin.ClicksGui.paraview.sh
+  COMMAND sh -c "rm -f \"$3\" \"$4\" && bash \"$0\" --dr --script=\"$1\" --test-script=\"$2\" --test-directory=\"$5\" --data-directory=\"$6\" --exit && cat \"$3\" && grep -q \"CLICKS GUI OK\" \"$3\" && bash \"$9\" \"$7\" \"$8\" \"$4\""
+          "${PROJECT_SOURCE_DIR}/Utilities/paraview.sh"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginClicksGui.py"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginClicksGui.xml" "${monocle_clicks_out}"
+          "${monocle_clicks_scene}" "${CMAKE_CURRENT_BINARY_DIR}/Output" "${MONOCLE_DATA_DIR}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginClicksGuiScene.py" "$<TARGET_FILE:Monocle>"
+          "${PROJECT_SOURCE_DIR}/Utilities/pvpython.sh")
+set_tests_properties(Plugin.ClicksGui.paraview.sh PROPERTIES LABELS "plugin" TIMEOUT 300
+  ENVIRONMENT "${monocle_launcher_env};MONOCLE_GUI_PLUGIN=$<TARGET_FILE:Monocle>;MONOCLE_GUI_OUT=${monocle_clicks_out};MONOCLE_GUI_PHOTO=${MONOCLE_DATA_DIR}/coffee.png")
 # 1, 2 and 4 MPI ranks (mpirun from openmpi-bin, Utilities/setup-debian.sh), through the launcher
 find_program(MONOCLE_MPIEXEC NAMES mpirun mpiexec)
 if (NOT MONOCLE_MPIEXEC)
@@ -77,6 +93,14 @@ add_test(NAME Plugin.Parallel.mpirun
           "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginParallel.py" "${MONOCLE_MPIEXEC}"
           "${monocle_pvserver}" "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png"
           "${MONOCLE_DATA_DIR}/coffee.monocle.json")
+# seeds placed and moved by mouse events through ParaView's poly-line widget (Monocle Clicks),
+# traced, labelled and saved as a scene (a render view with an interactor: pvpython under xvfb)
+add_test(NAME Plugin.Clicks.pvpython
+  COMMAND "${monocle_pvpython}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginClicks.py"
+          "$<TARGET_FILE:Monocle>" "${MONOCLE_DATA_DIR}/coffee.png"
+          "${CMAKE_CURRENT_BINARY_DIR}/Output")
+set_tests_properties(Plugin.Clicks.pvpython PROPERTIES TIMEOUT 300 LABELS "plugin"
+  ENVIRONMENT "PYTHONPATH=${ParaView_PREFIX_PATH}/${PARAVIEW_PYTHONPATH}")
 set_tests_properties(Plugin.PhotoFrame.pvbatch.sh Plugin.ObjWriter.pvbatch Plugin.Parallel.mpirun
   PROPERTIES LABELS "plugin" ENVIRONMENT "${monocle_launcher_env}")
 set_tests_properties(Plugin.PhotoFrame.pvbatch.sh Plugin.ObjWriter.pvbatch PROPERTIES TIMEOUT 300)
