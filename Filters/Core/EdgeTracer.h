@@ -45,8 +45,9 @@
  *    two steps ahead of a crest that fades.
  * BridgeLength = 8, the default (the photo settings, with the saliency's;
  * Testing/Benchmarks/RESULTS.md), is what one click on a photo's edge needs: on BSDS500's human
- * edges 3 clicks per edge against 5 with the paper's stops, 2 with FollowCorners; the bundled
- * cup's rim outline is one closed curve from one click, where the paper's stops break it in three.
+ * edges 3 clicks per edge against 5 with the paper's stops, 2 with FollowCorners; a click on the
+ * top of the bundled cup's rim outline traces it closed, where the paper's stops break it in
+ * three (Rendering.TestEdgeTracerRender's picture).
  * BridgeLength = 0 is the paper's behaviour, every junction stops the curve
  * (PaperEdgeTracerParameters(); scenes clicked for it say so in their "tracing" section). Corners
  * stop curves unless FollowCorners (below).
