@@ -72,4 +72,21 @@ vtkSmartPointer<vtkDoubleArray> PhotoCameraArray(vtkImageData* photo, const Came
   array->InsertNextTuple(tuple);
   return array;
 }
+
+std::string PhotoCameraFromArray(vtkDataArray* array, GltfCamera* camera)
+{
+  if (array->GetNumberOfComponents() != 6 || array->GetNumberOfTuples() < 1)
+  {
+    return std::string("The model's ") + PhotoCameraArrayName +
+      " field array needs one tuple of 6 components.";
+  }
+  const double* c = array->GetTuple(0);
+  camera->Perspective = c[0] != 0;
+  camera->FocalLength = c[1];
+  camera->CentreX = c[2];
+  camera->CentreY = c[3];
+  camera->Width = c[4];
+  camera->Height = c[5];
+  return {};
+}
 } // namespace monocle

@@ -6,11 +6,13 @@
 #define MonocleFilterCamera_h
 
 #include "Camera.h"
+#include "Gltf.h"
 
 #include "vtkSmartPointer.h"
 
 #include <string>
 
+class vtkDataArray;
 class vtkDoubleArray;
 class vtkFieldData;
 class vtkImageData;
@@ -36,6 +38,10 @@ constexpr const char* PhotoCameraArrayName = "PhotoCamera";
 /// The PhotoCamera array of `camera` seen through `photo`; null without a photo (its size is
 /// unknown).
 vtkSmartPointer<vtkDoubleArray> PhotoCameraArray(vtkImageData* photo, const Camera& camera);
+
+/// The glTF camera a PhotoCamera array describes; an empty string on success, else the error a
+/// writer reports (not one tuple of 6 components).
+std::string PhotoCameraFromArray(vtkDataArray* array, GltfCamera* camera);
 } // namespace monocle
 
 #endif

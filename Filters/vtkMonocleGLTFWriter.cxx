@@ -65,20 +65,13 @@ void vtkMonocleGLTFWriter::WriteData()
     this->WriteCamera ? input->GetFieldData()->GetArray(monocle::PhotoCameraArrayName) : nullptr;
   if (photoCamera)
   {
-    if (photoCamera->GetNumberOfComponents() != 6 || photoCamera->GetNumberOfTuples() < 1)
+    const std::string error = monocle::PhotoCameraFromArray(photoCamera, &camera);
+    if (!error.empty())
     {
-      vtkErrorMacro("The model's " << monocle::PhotoCameraArrayName
-                                   << " field array needs one tuple of 6 components.");
+      vtkErrorMacro(<< error);
       this->SetErrorCode(vtkErrorCode::UserError);
       return;
     }
-    const double* c = photoCamera->GetTuple(0);
-    camera.Perspective = c[0] != 0;
-    camera.FocalLength = c[1];
-    camera.CentreX = c[2];
-    camera.CentreY = c[3];
-    camera.Width = c[4];
-    camera.Height = c[5];
   }
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(input);

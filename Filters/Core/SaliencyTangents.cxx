@@ -85,8 +85,8 @@ void RefineTangents(const std::vector<SaliencyToken>& tokens, const PixelRegion&
         {
           continue;
         }
-        // single precision: the maps are floats, and the trigonometry of the near pixels
-        // (a third of a photo's) was a third of the saliency's time in double
+        // single precision: the maps are floats, and this trigonometry in double was 12 % of the
+        // saliency's time (perf, 1024² coffee photo)
         const std::size_t m = std::size_t(j) * w + i;
         const float twoTheta = 2.f * maps.Orientation[m];
         const float deviator = maps.Lambda1[m] - maps.Lambda2[m];

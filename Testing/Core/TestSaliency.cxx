@@ -369,6 +369,14 @@ TEST(Saliency, PieceWithMarginEqualsWholeImage)
 {
   const cv::Mat photo = Photo(std::string(MONOCLE_DATA_DIR) + "/coffee.png");
   ASSERT_FALSE(photo.empty());
+  const PixelRegion piece{ 230, 90, 170, 140 };
+  // the piece computed from the photo cropped to it plus InputMargin()
+  const auto pieceOf = [&](const SaliencyParameters& p)
+  {
+    const int m = InputMargin(p);
+    const cv::Rect crop(piece.X0 - m, piece.Y0 - m, piece.Width + 2 * m, piece.Height + 2 * m);
+    return Compute(photo(crop).clone(), p, { m, m, piece.Width, piece.Height });
+  };
   for (VotingMethod method : { VotingMethod::Direct, VotingMethod::Fourier })
     for (double derivativeScale : { 0.0, 2.0 }) // the blur widens the margin by its radius
     {
@@ -378,10 +386,7 @@ TEST(Saliency, PieceWithMarginEqualsWholeImage)
       ASSERT_TRUE(IsLocalDetector(p));
       const Field whole = Compute(photo, p);
       const double top = MaxOf(whole.L1);
-      const PixelRegion piece{ 230, 90, 170, 140 };
-      const int m = InputMargin(p);
-      const cv::Rect crop(piece.X0 - m, piece.Y0 - m, piece.Width + 2 * m, piece.Height + 2 * m);
-      const Field part = Compute(photo(crop).clone(), p, { m, m, piece.Width, piece.Height });
+      const Field part = pieceOf(p);
       double err = 0;
       for (int y = 0; y < piece.Height; ++y)
         for (int x = 0; x < piece.Width; ++x)
@@ -395,11 +400,8 @@ TEST(Saliency, PieceWithMarginEqualsWholeImage)
   p.LowThreshold = p.HighThreshold = 0.4;
   p.TokenTangentWeight = 100;
   const Field whole = Compute(photo, p);
-  const PixelRegion piece{ 230, 90, 170, 140 };
-  const int m = InputMargin(p);
-  EXPECT_EQ(m, 6 + 5);
-  const cv::Rect crop(piece.X0 - m, piece.Y0 - m, piece.Width + 2 * m, piece.Height + 2 * m);
-  const Field part = Compute(photo(crop).clone(), p, { m, m, piece.Width, piece.Height });
+  EXPECT_EQ(InputMargin(p), 6 + 5);
+  const Field part = pieceOf(p);
   double err = 0;
   for (int y = 0; y < piece.Height; ++y)
     for (int x = 0; x < piece.Width; ++x)

@@ -6,6 +6,8 @@
 #ifndef monocle_testing_PaperSettings_h
 #define monocle_testing_PaperSettings_h
 
+#include "EdgeTracer.h"
+#include "Saliency.h"
 #include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleSaliency.h"
 
@@ -15,16 +17,18 @@ namespace testing
 {
 inline void UsePaperSettings(vtkMonocleSaliency* saliency)
 {
-  saliency->SetDerivativeScale(0.0);
-  saliency->SetLowThreshold(0.25);
-  saliency->SetHighThreshold(0.6);
-  saliency->SetTokenTangentWeight(0.0);
+  const SaliencyParameters paper = PaperSaliencyParameters();
+  saliency->SetDerivativeScale(paper.DerivativeScale);
+  saliency->SetLowThreshold(paper.LowThreshold);
+  saliency->SetHighThreshold(paper.HighThreshold);
+  saliency->SetTokenTangentWeight(paper.TokenTangentWeight);
 }
 
 inline void UsePaperSettings(vtkMonocleEdgeTracer* tracer)
 {
-  tracer->SetBridgeLength(0.0);
-  tracer->SetFollowCorners(false);
+  const EdgeTracerParameters paper = PaperEdgeTracerParameters();
+  tracer->SetBridgeLength(paper.BridgeLength);
+  tracer->SetFollowCorners(paper.FollowCorners);
 }
 } // namespace testing
 } // namespace monocle

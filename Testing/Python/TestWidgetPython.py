@@ -12,6 +12,7 @@ import os
 import sys
 
 import monocle
+import realphotos  # the paper's settings (PAPER_SALIENCY, use_paper_saliency)
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -27,20 +28,13 @@ def check(condition, what):
         failures.append(what)
 
 
-PAPER_SALIENCY = {"lowThreshold": 0.25, "highThreshold": 0.6, "derivativeScale": 0.0,
-                  "tokenTangentWeight": 0.0}
-
-
 def paper_saliency(reader):
     """The photo's saliency with the paper's §2.1 settings (Sobel tokens at 0.25/0.6, the voted
     tangents), for which the clicks here were chosen (with the defaults, the photo settings, the
     cup's rim outline is one curve, and the clicks on its sides and top trace it three times)."""
     saliency = monocle.vtkMonocleSaliency()
     saliency.SetInputConnection(reader.GetOutputPort())
-    saliency.SetLowThreshold(PAPER_SALIENCY["lowThreshold"])
-    saliency.SetHighThreshold(PAPER_SALIENCY["highThreshold"])
-    saliency.SetDerivativeScale(PAPER_SALIENCY["derivativeScale"])
-    saliency.SetTokenTangentWeight(PAPER_SALIENCY["tokenTangentWeight"])
+    realphotos.use_paper_saliency(saliency)
     saliency.Update()
     return saliency
 
@@ -49,8 +43,8 @@ def use_paper_settings(rep):
     """The new scene records the paper's saliency and stops (so that it rebuilds what the widget
     shows), and the widget traces with the paper's stops."""
     settings = json.loads(rep.GetSceneJSON())
-    settings["saliency"] = dict(settings.get("saliency", {}), **PAPER_SALIENCY)
-    settings["tracing"] = dict(settings.get("tracing", {}), bridgeLength=0.0)
+    settings["saliency"] = dict(settings.get("saliency", {}), **realphotos.PAPER_SALIENCY)
+    settings["tracing"] = dict(settings.get("tracing", {}), **realphotos.PAPER_TRACING)
     check(rep.SetSceneJSON(json.dumps(settings)) == 1, "the paper's settings in the scene")
 
 

@@ -25,6 +25,14 @@ PAPER_SALIENCY = {"lowThreshold": 0.25, "highThreshold": 0.6, "derivativeScale":
 PAPER_TRACING = {"bridgeLength": 0.0}
 
 
+def use_paper_saliency(saliency):
+    """PAPER_SALIENCY on a vtkMonocleSaliency."""
+    saliency.SetLowThreshold(PAPER_SALIENCY["lowThreshold"])
+    saliency.SetHighThreshold(PAPER_SALIENCY["highThreshold"])
+    saliency.SetDerivativeScale(PAPER_SALIENCY["derivativeScale"])
+    saliency.SetTokenTangentWeight(PAPER_SALIENCY["tokenTangentWeight"])
+
+
 def shared_dir(configured):
     """The shared data folder: the environment variable MONOCLE_SHARED_DATA_DIR when set and not
     empty (so one build runs with and without it), else `configured` (CMake's
@@ -98,10 +106,7 @@ def crest_sampler(photo, scale):
     saliency = monocle.vtkMonocleSaliency()
     saliency.SetInputConnection(reader.GetOutputPort())
     saliency.SetScale(scale)
-    saliency.SetLowThreshold(PAPER_SALIENCY["lowThreshold"])  # the scenes' own saliency
-    saliency.SetHighThreshold(PAPER_SALIENCY["highThreshold"])
-    saliency.SetDerivativeScale(PAPER_SALIENCY["derivativeScale"])
-    saliency.SetTokenTangentWeight(PAPER_SALIENCY["tokenTangentWeight"])
+    use_paper_saliency(saliency)  # the scenes' own saliency
     saliency.Update()
     w, h = saliency.GetOutput().GetDimensions()[:2]
     crest = vtk_to_numpy(saliency.GetOutput().GetPointData().GetArray("CurveSaliency"))

@@ -56,6 +56,9 @@ target_link_libraries(TestGeneralizedCylinderEndToEnd PRIVATE MonocleImageCompar
 vtk_module_autoinit(TARGETS TestGeneralizedCylinderEndToEnd
   MODULES Monocle::Filters VTK::RenderingOpenGL2 VTK::RenderingCore)
 monocle_set_warnings(TestGeneralizedCylinderEndToEnd)
+# the paper's settings for its clicks (Testing/Filters/PaperSettings.h)
+target_include_directories(TestGeneralizedCylinderEndToEnd PRIVATE
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Filters")
 add_test(NAME Rendering.GeneralizedCylinderEndToEnd COMMAND TestGeneralizedCylinderEndToEnd)
 set_tests_properties(Rendering.GeneralizedCylinderEndToEnd PROPERTIES LABELS "rendering" TIMEOUT 120)
 # the same cylinder softly shaded, 0.05 grey levels off its background (the low-contrast case)
@@ -114,6 +117,7 @@ target_compile_definitions(TestTraceWidget PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE
 vtk_module_autoinit(TARGETS TestTraceWidget MODULES Monocle::Filters Monocle::Widgets
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
 monocle_set_warnings(TestTraceWidget)
+target_include_directories(TestTraceWidget PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Filters")
 add_test(NAME Rendering.TraceWidget
   COMMAND TestTraceWidget "${CMAKE_SOURCE_DIR}/Testing/Data/TraceWidget-coffee.log"
     -V "${MONOCLE_BASELINE_DIR}/TestTraceWidget.png" -T "${monocle_rendering_tmp}")

@@ -13,11 +13,10 @@
 // background of 0.50, so that its limbs are 0.05 grey levels off the background — no edge token
 // at the absolute Canny thresholds; the saliency's contrast-relative thresholds (Saliency.h,
 // "Low-contrast photos") find them, from the same four clicks.
-#include "EdgeTracer.h"
 #include "GeneralizedCylinder.h"
 #include "MonocleEndToEnd.h"
 #include "NurbsCurve.h"
-#include "Saliency.h"
+#include "PaperSettings.h"
 #include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleSaliency.h"
 
@@ -178,22 +177,14 @@ int main(int argc, char* argv[])
   // The paper's §2.1–2.3 settings (Sobel tokens at 0.25/0.6, voted tangents, every junction
   // stops a curve), for which the clicks and the bounds below were made; the defaults are the
   // photo settings, whose lower thresholds find the soft limbs without the contrast scaling.
-  const auto usePaperSaliency = [](vtkMonocleSaliency* s)
-  {
-    const monocle::SaliencyParameters paper = monocle::PaperSaliencyParameters();
-    s->SetScale(2);
-    s->SetLowThreshold(paper.LowThreshold);
-    s->SetHighThreshold(paper.HighThreshold);
-    s->SetDerivativeScale(paper.DerivativeScale);
-    s->SetTokenTangentWeight(paper.TokenTangentWeight);
-  };
   vtkNew<vtkMonocleSaliency> saliency;
   saliency->SetInputData(image);
-  usePaperSaliency(saliency);
+  saliency->SetScale(2);
+  monocle::testing::UsePaperSettings(saliency);
   vtkNew<vtkMonocleEdgeTracer> tracer;
   tracer->SetInputConnection(saliency->GetOutputPort());
   tracer->SetSearchRadius(6);
-  tracer->SetBridgeLength(monocle::PaperEdgeTracerParameters().BridgeLength);
+  monocle::testing::UsePaperSettings(tracer);
   for (const auto& c : clicks)
   {
     tracer->AddSeedPoint(c.x, c.y);
@@ -204,7 +195,8 @@ int main(int argc, char* argv[])
     // the case is only a low-contrast one if the absolute thresholds would have found nothing
     vtkNew<vtkMonocleSaliency> absolute;
     absolute->SetInputData(image);
-    usePaperSaliency(absolute);
+    absolute->SetScale(2);
+    monocle::testing::UsePaperSettings(absolute);
     absolute->SetContrastReference(0);
     absolute->Update();
     std::cout << "soft shading: " << absolute->GetNumberOfTokens()

@@ -13,6 +13,7 @@
 //   TestTraceWidget --record LOG                    write LOG from the scripted session
 #include "EdgeTracer.h"
 #include "MonocleImageComparison.h"
+#include "PaperSettings.h"
 #include "Saliency.h"
 #include "Scene.h"
 
@@ -237,10 +238,7 @@ int main(int argc, char* argv[])
   const monocle::SaliencyParameters paper = monocle::PaperSaliencyParameters();
   vtkNew<vtkMonocleSaliency> saliency;
   saliency->SetInputConnection(photo);
-  saliency->SetLowThreshold(paper.LowThreshold);
-  saliency->SetHighThreshold(paper.HighThreshold);
-  saliency->SetDerivativeScale(paper.DerivativeScale);
-  saliency->SetTokenTangentWeight(paper.TokenTangentWeight);
+  monocle::testing::UsePaperSettings(saliency);
   saliency->Update();
   const int width = 600, height = 400;
 
