@@ -417,7 +417,7 @@ int RunHeadless(const Arguments& args)
   monitor.Bar = !quiet && ::isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
 
-  // the whole pipeline (Filters/vtkMonocleSceneReconstruction.h), its stages timed
+  // the whole pipeline (Filters/Scene/vtkMonocleSceneReconstruction.h), its stages timed
   vtkNew<vtkMonocleSceneReconstruction> reconstruction;
   reconstruction->SetFileName(scene.c_str());
   reconstruction->SetNumberOfThreads(threads);
@@ -449,7 +449,7 @@ int RunHeadless(const Arguments& args)
     const std::string ext = vtkMonocleModelWriter::GetFileFormat(path);
     const auto write = [&]() -> bool
     {
-      vtkNew<vtkMonocleModelWriter> writer; // Filters/vtkMonocleModelWriter.h: the formats
+      vtkNew<vtkMonocleModelWriter> writer; // Filters/Export/vtkMonocleModelWriter.h: the formats
       monitor.Watch(writer);
       writer->SetFileName(path.c_str());
       writer->SetInputData(model);

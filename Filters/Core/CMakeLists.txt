@@ -7,62 +7,65 @@ find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CGAL 5 REQUIRED)
 
+# One folder per paper section (Filters/<Section>/Core/, docs/ARCHITECTURE.md); this folder holds
+# what every section shares (files, buffers, the work queue, roots, the parameter table, labels).
+set(monocle_core_sections Saliency Tracing Nurbs Cylinders Symmetry Camera Scene Export)
 set(monocle_core_sources
-  EdgeTracer.cxx
-  EdgeTracerGrowth.cxx
-  EdgeTracerJunctions.cxx
-  EdgeTracerLiveWire.cxx
-  EdgeTracerTrace.cxx
   FileIO.cxx
-  GeneralizedCylinder.cxx
-  Camera.cxx
-  Perspective.cxx
-  PerspectiveSymmetry.cxx
-  Gltf.cxx
   LargeBuffer.cxx
-  NurbsCurve.cxx
-  NurbsFit.cxx
-  NurbsIO.cxx
-  NurbsKnots.cxx
-  NurbsSolve.cxx
-  NurbsTwoSided.cxx
   Parameters.cxx
-  Saliency.cxx
-  SaliencyEigen.cxx
-  SaliencyTangents.cxx
-  SaliencyTokens.cxx
-  SaliencyVoteDirect.cxx
-  SaliencyVoteFourier.cxx
-  Scene.cxx
-  SceneEditor.cxx
-  SmoothLocalSymmetry.cxx
-  SymmetricClosing.cxx
-  SymmetricCorners.cxx
-  SymmetricMeshing.cxx
-  SymmetricPairs.cxx
-  SymmetricSurfaceFit.cxx
-  SymmetricSurfaces.cxx
-  WorkQueue.cxx)
+  WorkQueue.cxx
+  ../Saliency/Core/Saliency.cxx
+  ../Saliency/Core/SaliencyEigen.cxx
+  ../Saliency/Core/SaliencyTangents.cxx
+  ../Saliency/Core/SaliencyTokens.cxx
+  ../Saliency/Core/SaliencyVoteDirect.cxx
+  ../Saliency/Core/SaliencyVoteFourier.cxx
+  ../Tracing/Core/EdgeTracer.cxx
+  ../Tracing/Core/EdgeTracerGrowth.cxx
+  ../Tracing/Core/EdgeTracerJunctions.cxx
+  ../Tracing/Core/EdgeTracerLiveWire.cxx
+  ../Tracing/Core/EdgeTracerTrace.cxx
+  ../Nurbs/Core/NurbsCurve.cxx
+  ../Nurbs/Core/NurbsFit.cxx
+  ../Nurbs/Core/NurbsIO.cxx
+  ../Nurbs/Core/NurbsKnots.cxx
+  ../Nurbs/Core/NurbsSolve.cxx
+  ../Nurbs/Core/NurbsTwoSided.cxx
+  ../Cylinders/Core/GeneralizedCylinder.cxx
+  ../Cylinders/Core/SmoothLocalSymmetry.cxx
+  ../Symmetry/Core/PerspectiveSymmetry.cxx
+  ../Symmetry/Core/SymmetricClosing.cxx
+  ../Symmetry/Core/SymmetricCorners.cxx
+  ../Symmetry/Core/SymmetricMeshing.cxx
+  ../Symmetry/Core/SymmetricPairs.cxx
+  ../Symmetry/Core/SymmetricSurfaceFit.cxx
+  ../Symmetry/Core/SymmetricSurfaces.cxx
+  ../Camera/Core/Camera.cxx
+  ../Camera/Core/Perspective.cxx
+  ../Scene/Core/Scene.cxx
+  ../Scene/Core/SceneEditor.cxx
+  ../Export/Core/Gltf.cxx)
 set(monocle_core_headers
-  EdgeTracer.h
   FileIO.h
-  GeneralizedCylinder.h
-  Camera.h
-  Perspective.h
-  PerspectiveSymmetry.h
-  Gltf.h
   Labels.h
   LargeBuffer.h
-  NurbsCurve.h
-  NurbsIO.h
   Parameters.h
   Roots.h
-  Saliency.h
-  Scene.h
-  SceneEditor.h
-  SmoothLocalSymmetry.h
-  SymmetricSurfaces.h
-  WorkQueue.h)
+  WorkQueue.h
+  ../Saliency/Core/Saliency.h
+  ../Tracing/Core/EdgeTracer.h
+  ../Nurbs/Core/NurbsCurve.h
+  ../Nurbs/Core/NurbsIO.h
+  ../Cylinders/Core/GeneralizedCylinder.h
+  ../Cylinders/Core/SmoothLocalSymmetry.h
+  ../Symmetry/Core/PerspectiveSymmetry.h
+  ../Symmetry/Core/SymmetricSurfaces.h
+  ../Camera/Core/Camera.h
+  ../Camera/Core/Perspective.h
+  ../Scene/Core/Scene.h
+  ../Scene/Core/SceneEditor.h
+  ../Export/Core/Gltf.h)
 
 add_library(MonocleCore STATIC ${monocle_core_sources})
 add_library(Monocle::Core ALIAS MonocleCore)
@@ -70,8 +73,12 @@ set_target_properties(MonocleCore PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME Core)
 target_compile_features(MonocleCore PUBLIC cxx_std_17)
+set(monocle_core_include_dirs "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+foreach (section IN LISTS monocle_core_sections)
+  list(APPEND monocle_core_include_dirs "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../${section}/Core>")
+endforeach ()
 target_include_directories(MonocleCore PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  ${monocle_core_include_dirs}
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/monocle/core>")
 # Only the OpenCV components used: opencv_viz would drag the system VTK into the plug-in.
 target_link_libraries(MonocleCore PUBLIC opencv_core opencv_imgproc Threads::Threads)

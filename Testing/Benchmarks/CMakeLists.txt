@@ -68,8 +68,6 @@ target_link_libraries(MonocleBenchmarkGeneralizedCylinder PRIVATE Monocle::Core
   Monocle::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   benchmark::benchmark)
 vtk_module_autoinit(TARGETS MonocleBenchmarkGeneralizedCylinder MODULES Monocle::Filters)
-target_include_directories(MonocleBenchmarkGeneralizedCylinder PRIVATE
-  "${CMAKE_CURRENT_SOURCE_DIR}/../Core") # the §4.1 ground-truth harness
 monocle_set_warnings(MonocleBenchmarkGeneralizedCylinder)
 add_test(NAME Benchmarks.GeneralizedCylinder.Smoke
   COMMAND MonocleBenchmarkGeneralizedCylinder --benchmark_min_time=0.01)
@@ -90,8 +88,6 @@ set_tests_properties(Benchmarks.Modeler.Smoke PROPERTIES LABELS "benchmark" TIME
 add_executable(MonocleBenchmarkSymmetricSurfaces BenchmarkSymmetricSurfaces.cxx)
 target_link_libraries(MonocleBenchmarkSymmetricSurfaces PRIVATE Monocle::Core opencv_core
   benchmark::benchmark)
-target_include_directories(MonocleBenchmarkSymmetricSurfaces PRIVATE
-  "${CMAKE_CURRENT_SOURCE_DIR}/../Core") # the §4.2 ground-truth harness
 monocle_set_warnings(MonocleBenchmarkSymmetricSurfaces)
 add_test(NAME Benchmarks.SymmetricSurfaces.Smoke
   COMMAND MonocleBenchmarkSymmetricSurfaces --benchmark_min_time=0.01)

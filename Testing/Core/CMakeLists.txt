@@ -1,8 +1,19 @@
 # GoogleTest of the VTK-free Core (no X, fast).
-add_executable(MonocleCoreTests TestSaliency.cxx TestEdgeTracer.cxx TestNurbsCurve.cxx
-  TestSmoothLocalSymmetry.cxx TestGeneralizedCylinder.cxx TestScene.cxx
-  TestSymmetricSurfaces.cxx TestSceneEditor.cxx TestCamera.cxx TestPerspective.cxx
-  TestPerspectiveSymmetry.cxx TestGltf.cxx)
+# The tests are the sections' own (Filters/<Section>/Testing/); this folder keeps what they share.
+set(s "${MONOCLE_SECTIONS_DIR}")
+add_executable(MonocleCoreTests
+  ${s}/Saliency/Testing/TestSaliency.cxx
+  ${s}/Tracing/Testing/TestEdgeTracer.cxx
+  ${s}/Nurbs/Testing/TestNurbsCurve.cxx
+  ${s}/Cylinders/Testing/TestSmoothLocalSymmetry.cxx
+  ${s}/Cylinders/Testing/TestGeneralizedCylinder.cxx
+  ${s}/Symmetry/Testing/TestSymmetricSurfaces.cxx
+  ${s}/Symmetry/Testing/TestPerspectiveSymmetry.cxx
+  ${s}/Camera/Testing/TestCamera.cxx
+  ${s}/Camera/Testing/TestPerspective.cxx
+  ${s}/Scene/Testing/TestScene.cxx
+  ${s}/Scene/Testing/TestSceneEditor.cxx
+  ${s}/Export/Testing/TestGltf.cxx)
 target_link_libraries(MonocleCoreTests PRIVATE Monocle::Core GTest::gtest_main)
 target_compile_definitions(MonocleCoreTests PRIVATE
   "MONOCLE_DATA_DIR=\"${MONOCLE_DATA_DIR}\""

@@ -1,8 +1,16 @@
 # Tests of the VTK filters (system VTK build; no X server needed).
-add_executable(MonocleFilterTests TestSaliencyFilter.cxx TestEdgeTracerFilter.cxx
-  TestNurbsFitFilter.cxx TestGeneralizedCylinderFilter.cxx TestSceneFilters.cxx
-  TestSymmetricSurfacesFilter.cxx TestBadInputMatrix.cxx TestPerspectiveFilter.cxx
-  TestPieceRequests.cxx TestSceneClicksFilter.cxx)
+# The sections' filter tests (Filters/<Section>/Testing/) and the ones across sections (here).
+set(s "${MONOCLE_SECTIONS_DIR}")
+add_executable(MonocleFilterTests
+  ${s}/Saliency/Testing/TestSaliencyFilter.cxx
+  ${s}/Tracing/Testing/TestEdgeTracerFilter.cxx
+  ${s}/Nurbs/Testing/TestNurbsFitFilter.cxx
+  ${s}/Cylinders/Testing/TestGeneralizedCylinderFilter.cxx
+  ${s}/Symmetry/Testing/TestSymmetricSurfacesFilter.cxx
+  ${s}/Camera/Testing/TestPerspectiveFilter.cxx
+  ${s}/Scene/Testing/TestSceneFilters.cxx
+  ${s}/Scene/Testing/TestSceneClicksFilter.cxx
+  TestBadInputMatrix.cxx TestPieceRequests.cxx)
 target_link_libraries(MonocleFilterTests PRIVATE
   Monocle::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::IOImage VTK::ImagingCore VTK::ImagingColor VTK::TestingRendering GTest::gtest_main)
@@ -13,8 +21,6 @@ target_compile_definitions(MonocleFilterTests PRIVATE "MONOCLE_DATA_DIR=\"${MONO
   "MONOCLE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 # the tests rebuild curves from the output arrays with Core
 target_link_libraries(MonocleFilterTests PRIVATE Monocle::Core)
-# the §4.1 ground-truth harness (Testing/Core/GeneralizedCylinderTruth.h)
-target_include_directories(MonocleFilterTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core")
 vtk_module_autoinit(TARGETS MonocleFilterTests MODULES Monocle::Filters VTK::IOImage)
 # the perspective truth harness (PerspectiveTruth.h) does its geometry with Eigen
 find_package(Eigen3 3.3 REQUIRED CONFIG)
@@ -25,7 +31,7 @@ gtest_discover_tests(MonocleFilterTests DISCOVERY_TIMEOUT 60 TEST_PREFIX "Filter
 
 # Resource limits: the saliency filter on the largest image it accepts (2^26 pixels) and its peak
 # memory against the documented bound (docs/RELIABILITY.md).
-add_executable(TestSaliencyMemory TestSaliencyMemory.cxx)
+add_executable(TestSaliencyMemory ${s}/Saliency/Testing/TestSaliencyMemory.cxx)
 target_link_libraries(TestSaliencyMemory PRIVATE Monocle::Filters VTK::CommonCore
   VTK::CommonDataModel VTK::CommonExecutionModel)
 vtk_module_autoinit(TARGETS TestSaliencyMemory MODULES Monocle::Filters)

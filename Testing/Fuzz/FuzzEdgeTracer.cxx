@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target: §2.2–2.3 (Filters/Core/EdgeTracer.h) on random saliency fields and clicks —
+// libFuzzer target: §2.2–2.3 (Filters/Tracing/Core/EdgeTracer.h) on random saliency fields and clicks —
 // maps of 1–48 × 1–48 pixels from the input bytes (with zeros, plateaus, NaN and ±∞ among the
 // values), parameters in and out of range, clicks inside and outside the image. The tracer
 // throws EdgeTracerError for bad parameters; otherwise every seed has a status, every traced

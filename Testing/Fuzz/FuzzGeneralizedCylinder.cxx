@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target: §4.1 (Filters/Core/GeneralizedCylinder.h) on random labelled curves — two
+// libFuzzer target: §4.1 (Filters/Cylinders/Core/GeneralizedCylinder.h) on random labelled curves — two
 // limb polylines (straight, bent, crossing, touching, degenerate) and one or two cross-section
 // polylines (ellipse arcs with noise, lines, points), parameters from the input bytes, then
 // AttachParts on random part graphs. It returns a finite mesh of Rings × RingResolution vertices

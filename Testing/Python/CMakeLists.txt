@@ -1,15 +1,18 @@
 # Python tests: always /usr/bin/python3 (the interpreter of the system VTK's vtkmodules).
-add_test(NAME Python.Saliency
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSaliencyPython.py"
-          "${MONOCLE_DATA_DIR}/coffee.png")
-# the later stages from Python, one file per paper section
-foreach (stage IN ITEMS Tracing Cylinder Symmetry Package)
+# The stages from Python, one file per paper section, each in its section's Testing/ folder
+# (realphotos.py, the helpers they share, stays here: it is on their PYTHONPATH).
+set(python_stage_Saliency "${MONOCLE_SECTIONS_DIR}/Saliency/Testing")
+set(python_stage_Tracing "${MONOCLE_SECTIONS_DIR}/Tracing/Testing")
+set(python_stage_Cylinder "${MONOCLE_SECTIONS_DIR}/Cylinders/Testing")
+set(python_stage_Symmetry "${MONOCLE_SECTIONS_DIR}/Symmetry/Testing")
+set(python_stage_Package "${CMAKE_CURRENT_SOURCE_DIR}")
+foreach (stage IN ITEMS Saliency Tracing Cylinder Symmetry Package)
   add_test(NAME Python.${stage}
-    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Test${stage}Python.py"
+    COMMAND "${Python3_EXECUTABLE}" "${python_stage_${stage}}/Test${stage}Python.py"
             "${MONOCLE_DATA_DIR}/coffee.png")
+  set_tests_properties(Python.${stage} PROPERTIES LABELS "python" TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach ()
-set_tests_properties(Python.Saliency Python.Tracing Python.Cylinder Python.Symmetry Python.Package
-  PROPERTIES LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")
 
 # Examples/Python, one per paradigm, run as tests: photo + clicks to an exported model
 foreach (example IN ITEMS cylinder_from_clicks symmetric_from_clicks)

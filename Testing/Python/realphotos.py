@@ -19,7 +19,7 @@ SKIP = 77
 
 # The paper's §2.1–2.3 settings as scene sections (Sobel tokens at 0.25/0.6, the voted tangents,
 # every junction stops a curve): the scenes of real photos here were clicked for them; the
-# library's defaults are the photo settings (Filters/Core/Saliency.h, "Defaults").
+# library's defaults are the photo settings (Filters/Saliency/Core/Saliency.h, "Defaults").
 PAPER_SALIENCY = {"lowThreshold": 0.25, "highThreshold": 0.6, "derivativeScale": 0.0,
                   "tokenTangentWeight": 0.0}
 PAPER_TRACING = {"bridgeLength": 0.0}

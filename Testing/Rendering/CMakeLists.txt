@@ -30,17 +30,16 @@ function (monocle_add_rendering_test name source)
     LABELS "rendering" TIMEOUT 120)
 endfunction ()
 
-monocle_add_rendering_test(TestSaliencyRender TestSaliencyRender.cxx)
-monocle_add_rendering_test(TestEdgeTracerRender TestEdgeTracerRender.cxx)
-monocle_add_rendering_test(TestNurbsFitRender TestNurbsFitRender.cxx)
-monocle_add_rendering_test(TestGeneralizedCylinderRender TestGeneralizedCylinderRender.cxx)
+monocle_add_rendering_test(TestSaliencyRender ${MONOCLE_SECTIONS_DIR}/Saliency/Testing/TestSaliencyRender.cxx)
+monocle_add_rendering_test(TestEdgeTracerRender ${MONOCLE_SECTIONS_DIR}/Tracing/Testing/TestEdgeTracerRender.cxx)
+monocle_add_rendering_test(TestNurbsFitRender ${MONOCLE_SECTIONS_DIR}/Nurbs/Testing/TestNurbsFitRender.cxx)
+monocle_add_rendering_test(TestGeneralizedCylinderRender ${MONOCLE_SECTIONS_DIR}/Cylinders/Testing/TestGeneralizedCylinderRender.cxx)
 
 # §4.2 end to end from a rendered image: reports its figures and checks them (no baseline).
-add_executable(TestSymmetricEndToEnd TestSymmetricEndToEnd.cxx)
+add_executable(TestSymmetricEndToEnd ${MONOCLE_SECTIONS_DIR}/Symmetry/Testing/TestSymmetricEndToEnd.cxx)
 target_link_libraries(TestSymmetricEndToEnd PRIVATE MonocleImageComparison Monocle::Filters
   Monocle::Core VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
   VTK::RenderingOpenGL2)
-target_include_directories(TestSymmetricEndToEnd PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core")
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 target_link_libraries(TestSymmetricEndToEnd PRIVATE opencv_core opencv_imgproc)
 vtk_module_autoinit(TARGETS TestSymmetricEndToEnd
@@ -49,16 +48,14 @@ monocle_set_warnings(TestSymmetricEndToEnd)
 add_test(NAME Rendering.SymmetricEndToEnd COMMAND TestSymmetricEndToEnd)
 set_tests_properties(Rendering.SymmetricEndToEnd PROPERTIES LABELS "rendering" TIMEOUT 120)
 
-add_executable(TestGeneralizedCylinderEndToEnd TestGeneralizedCylinderEndToEnd.cxx)
+add_executable(TestGeneralizedCylinderEndToEnd
+  ${MONOCLE_SECTIONS_DIR}/Cylinders/Testing/TestGeneralizedCylinderEndToEnd.cxx)
 target_link_libraries(TestGeneralizedCylinderEndToEnd PRIVATE MonocleImageComparison
   Monocle::Filters Monocle::Core VTK::CommonCore VTK::CommonDataModel VTK::IOImage
   VTK::RenderingCore VTK::RenderingOpenGL2 opencv_core opencv_imgproc)
 vtk_module_autoinit(TARGETS TestGeneralizedCylinderEndToEnd
   MODULES Monocle::Filters VTK::RenderingOpenGL2 VTK::RenderingCore)
 monocle_set_warnings(TestGeneralizedCylinderEndToEnd)
-# the paper's settings for its clicks (Testing/Filters/PaperSettings.h)
-target_include_directories(TestGeneralizedCylinderEndToEnd PRIVATE
-  "${CMAKE_CURRENT_SOURCE_DIR}/../Filters")
 add_test(NAME Rendering.GeneralizedCylinderEndToEnd COMMAND TestGeneralizedCylinderEndToEnd)
 set_tests_properties(Rendering.GeneralizedCylinderEndToEnd PROPERTIES LABELS "rendering" TIMEOUT 120)
 # the same cylinder softly shaded, 0.05 grey levels off its background (the low-contrast case)
@@ -117,7 +114,6 @@ target_compile_definitions(TestTraceWidget PRIVATE "MONOCLE_DATA_DIR=\"${MONOCLE
 vtk_module_autoinit(TARGETS TestTraceWidget MODULES Monocle::Filters Monocle::Widgets
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingCore)
 monocle_set_warnings(TestTraceWidget)
-target_include_directories(TestTraceWidget PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Filters")
 add_test(NAME Rendering.TraceWidget
   COMMAND TestTraceWidget "${CMAKE_SOURCE_DIR}/Testing/Data/TraceWidget-coffee.log"
     -V "${MONOCLE_BASELINE_DIR}/TestTraceWidget.png" -T "${monocle_rendering_tmp}")

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// GoogleTest of §2.1 (Filters/Core/Saliency.h): geometry on synthetic images, the agreement of
+// GoogleTest of §2.1 (Filters/Saliency/Core/Saliency.h): geometry on synthetic images, the agreement of
 // the two implementations on real photos, threads, pieces and bad input.
 #include "EdgeTracer.h"
 #include "Saliency.h"

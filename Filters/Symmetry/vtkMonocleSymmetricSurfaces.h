@@ -40,17 +40,17 @@
  * image is hidden on the viewer's side (their triangles face the viewer, their mirrors away);
  * a given SymmetryDirection points from the hidden half to the visible half: the curve of a pair
  * it points to is in front of the symmetry plane, its partner behind (FlipDepth reverses it).
- * The numeric contract is in Filters/Core/SymmetricSurfaces.h.
+ * The numeric contract is in Filters/Symmetry/Core/SymmetricSurfaces.h.
  *
  * Errors (vtkErrorMacro, failed request, empty outputs): no Label array, no surfaces, a partner or
  * surface naming a curve that does not exist, a partner not labelled symmetric, and the errors of
  * the reconstruction (a pair with no correspondence, a surface with fewer than three points of
  * known depth, a symmetry direction along a pair's edges, …).
  *
- * Camera (issue 18, Filters/Core/Camera.h): orthographic by default (all of the above). With
+ * Camera (issue 18, Filters/Camera/Core/Camera.h): orthographic by default (all of the above). With
  * SetCameraToPerspective, a FocalLength in pixels and a PrincipalPoint in the photo's pixel
  * indices (default the photo's centre), §4.2 runs under perspective
- * (Filters/Core/PerspectiveSymmetry.h: the symmetry plane's normal is the ray through the
+ * (Filters/Symmetry/Core/PerspectiveSymmetry.h: the symmetry plane's normal is the ray through the
  * vanishing point of the lines joining symmetric ends — VanishingPoint in the photo's pixel
  * indices, default (NaN, NaN): found from the pairs — so PlaneAngle and SymmetryDirection are
  * not used; the model in the camera's frame, camera centre at the origin looking down −z, the
@@ -97,7 +97,7 @@ public:
   ///@}
 
   ///@{
-  /// α from a metric (Filters/Core/SymmetricSurfaces.h has the formulas): from the camera's tilt
+  /// α from a metric (Filters/Symmetry/Core/SymmetricSurfaces.h has the formulas): from the camera's tilt
   /// over level ground — the symmetry plane vertical (a car, a house), `polarAngle` the viewing
   /// direction's angle to the vertical in degrees (0 straight down, 90 level), (sx, sy) the image
   /// symmetry direction (SymmetryDirection, or the output's field data `SymmetryDirection`) — or

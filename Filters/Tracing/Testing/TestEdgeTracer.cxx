@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// GoogleTest of §2.2–2.3 (Filters/Core/EdgeTracer.h) on synthetic images and real photos.
+// GoogleTest of §2.2–2.3 (Filters/Tracing/Core/EdgeTracer.h) on synthetic images and real photos.
 #include "EdgeTracer.h"
 #include "Saliency.h"
 #include "SharedData.h"

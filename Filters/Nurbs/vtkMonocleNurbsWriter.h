@@ -8,7 +8,7 @@
  * NumberOfControlPoints, Closed, KnotOffset, ControlPointOffset; field data Knots, Weights,
  * ControlPoints; see vtkMonocleNurbsFit.h), so the file holds the exact curves, not their
  * samples. The file name's extension picks the format: `.json`, else OBJ (see
- * Filters/Core/NurbsIO.h). The file is written to a temporary name first and renamed, so a
+ * Filters/Nurbs/Core/NurbsIO.h). The file is written to a temporary name first and renamed, so a
  * failed write never leaves half a file. Errors: an input without the arrays, an unwritable file.
  */
 #ifndef vtkMonocleNurbsWriter_h

@@ -8,7 +8,7 @@
  * point scalars (grey, grey+alpha, RGB, RGBA), embedded as PNG. The sampler filters linearly
  * (VTK's own glTF export samples NEAREST) and the file needs no render window, so it works on a
  * server without a display. The numeric contract (coordinate conventions, accessors) is in
- * Filters/Core/Gltf.h. The file is written atomically; the same input gives the same bytes.
+ * Filters/Export/Core/Gltf.h. The file is written atomically; the same input gives the same bytes.
  * The photo's camera (issue 18): when the model carries the field array `PhotoCamera` (the §4
  * filters and vtkMonocleSceneReconstruction give it one when they have the photo: perspective
  * 0/1, focal length, the view's centre, the photo's width and height, world units), the file

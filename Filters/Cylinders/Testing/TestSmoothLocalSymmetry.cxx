@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// GoogleTest of §4.1.1 (Filters/Core/SmoothLocalSymmetry.h).
+// GoogleTest of §4.1.1 (Filters/Cylinders/Core/SmoothLocalSymmetry.h).
 #include "NurbsCurve.h"
 #include "SmoothLocalSymmetry.h"
 

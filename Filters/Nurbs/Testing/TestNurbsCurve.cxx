@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// GoogleTest of §3 (Filters/Core/NurbsCurve.h): evaluation, geometry queries and fitting.
+// GoogleTest of §3 (Filters/Nurbs/Core/NurbsCurve.h): evaluation, geometry queries and fitting.
 #include "NurbsCurve.h"
 #include "NurbsIO.h"
 

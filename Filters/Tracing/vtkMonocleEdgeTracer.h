@@ -13,7 +13,7 @@
  * Curves of several clicks: when input 1 has a point-data array `CurveId` (one component,
  * integers), its seeds with the same CurveId value (≥ 0) form one curve, from its clicks in
  * point order — the first traced to its stops, each further one joined to the nearer end by the
- * minimal path along the saliency crest and grown on past it (Filters/Core/EdgeTracer.h); a
+ * minimal path along the saliency crest and grown on past it (Filters/Tracing/Core/EdgeTracer.h); a
  * further click with no salient edge within SearchRadius is a waypoint the curve is joined to,
  * not a refused seed; seeds
  * with a negative CurveId, and the seed list, are one-click curves. Without the array every seed
@@ -21,7 +21,7 @@
  *
  * Output 0 (vtkPolyData, "Edges"): one polyline cell per distinct traced edge (seeds on the same
  * crest share one; a closed edge repeats its first point at the end), points at the sub-pixel
- * crest positions in world coordinates, canonically ordered (see Filters/Core/EdgeTracer.h).
+ * crest positions in world coordinates, canonically ordered (see Filters/Tracing/Core/EdgeTracer.h).
  *   point data  `Tangent` (unit, 3 components, along the chain), `Saliency` (CurveSaliency),
  *               `PixelIndex` (2 ints: the integer pixel chain i, j)
  *   cell data   `SeedId` (the first seed giving the edge), `CurveId` (its seeds' CurveId, −1 for
@@ -99,7 +99,7 @@ public:
   /// Pixels a stop may be crossed to a smooth continuation (default 8, the photo settings: a
   /// curve goes on through junctions where it continues smoothly, within BridgeAngle degrees of
   /// its course, default 20; 0: every junction stops the curve, the paper's §2.3). See
-  /// Filters/Core/EdgeTracer.h.
+  /// Filters/Tracing/Core/EdgeTracer.h.
   vtkSetClampMacro(BridgeLength, double, 0.0, 100.0);
   vtkGetMacro(BridgeLength, double);
   vtkSetClampMacro(BridgeAngle, double, 1.0, 60.0);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// §4 under a perspective camera (Filters/Core/Perspective.h, issue 18): calibration from the
+// §4 under a perspective camera (Filters/Camera/Core/Perspective.h, issue 18): calibration from the
 // vanishing points of a projected box, a circle's two poses, and the truth harness of a tilted
 // cylinder and a cup (rim and base) projected analytically through cameras of 35 mm-equivalent
 // 24, 35, 50 and 85 mm, with the orthographic reconstruction of the same images beside it.

@@ -18,7 +18,7 @@
  * - `CurveSaliency` = λ1 − λ2 (active scalars): salient curves are its crest lines;
  * - `JunctionSaliency` = λ1λ2/(λ1+λ2)² ∈ [0, 1/4]: junctions are its local maxima.
  * Values are normalised so that a long straight edge scores CurveSaliency ≈ 1 along itself.
- * The numeric contract (field, tokens, units) is in Filters/Core/Saliency.h.
+ * The numeric contract (field, tokens, units) is in Filters/Saliency/Core/Saliency.h.
  *
  * Tokens come from cv::Canny (LowThreshold/HighThreshold on the Sobel gradient magnitude of the
  * [0, 1] grey image; equal thresholds turn hysteresis off). Votes use Franken's steerable field
@@ -108,7 +108,7 @@ public:
    * the gradient is rescaled so that the thresholds keep their units. With the tracer's crossing
    * (BridgeLength 8), thresholds 0.15/0.4 and TokenTangentWeight 100 (all the defaults: the photo
    * settings) it is the tracing of photos measured in Testing/Benchmarks/RESULTS.md. See
-   * Filters/Core/Saliency.h, "Tokens" and "Defaults".
+   * Filters/Saliency/Core/Saliency.h, "Tokens" and "Defaults".
    */
   vtkSetClampMacro(DerivativeScale, double, 0.0, 20.0);
   vtkGetMacro(DerivativeScale, double);
@@ -120,7 +120,7 @@ public:
    * (default 100; 0: the voted tangent alone, the paper's). On the pixel grid a straight edge's
    * tokens form a staircase whose votes lean towards the rows (up to 7° off); with 100 and
    * DerivativeScale 2 the median error on straight step edges is ≤ 0.5°. Lambda1, Lambda2 and both
-   * saliencies are unchanged. See Filters/Core/Saliency.h, "Tangents".
+   * saliencies are unchanged. See Filters/Saliency/Core/Saliency.h, "Tangents".
    */
   vtkSetClampMacro(TokenTangentWeight, double, 0.0, 1000.0);
   vtkGetMacro(TokenTangentWeight, double);
@@ -133,7 +133,7 @@ public:
    * photo's gradient magnitude, so that a photo whose strongest edges are faint (a limb 0.05 grey
    * levels off its background) still gives tokens; photos with C ≥ ContrastReference (every
    * bundled and BSDS500 photo: C = 0.98–2.9) keep the absolute thresholds. GetThresholdScale() is
-   * the s of the last execution. See Filters/Core/Saliency.h, "Low-contrast photos".
+   * the s of the last execution. See Filters/Saliency/Core/Saliency.h, "Low-contrast photos".
    */
   vtkSetClampMacro(ContrastReference, double, 0.0, 1.0e6);
   vtkGetMacro(ContrastReference, double);
@@ -186,7 +186,7 @@ public:
 
   /**
    * "AVX2" or "baseline": the instruction set the FOURIER method's tile work runs with on this
-   * processor (monocle::FourierInstructionSet in Filters/Core/Saliency.h). Both give the same
+   * processor (monocle::FourierInstructionSet in Filters/Saliency/Core/Saliency.h). Both give the same
    * field bit for bit; the environment variable MONOCLE_SALIENCY_BASELINE=1 forces "baseline".
    */
   static const char* GetFourierInstructionSet();

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// GoogleTest of §4.1.2 (Filters/Core/GeneralizedCylinder.h) on exact orthographic projections of
+// GoogleTest of §4.1.2 (Filters/Cylinders/Core/GeneralizedCylinder.h) on exact orthographic projections of
 // known generalized cylinders (the ground-truth harness's case (a)).
 #include "GeneralizedCylinder.h"
 #include "GeneralizedCylinderTruth.h"

@@ -31,7 +31,7 @@
  *
  * The curves can be saved as free-form OBJ (`cstype bspline` / `curv`) or JSON with WriteOBJ /
  * WriteJSON after an update, and read back with vtkMonocleNurbsReader. The numeric contract is
- * in Filters/Core/NurbsCurve.h.
+ * in Filters/Nurbs/Core/NurbsCurve.h.
  */
 #ifndef vtkMonocleNurbsFit_h
 #define vtkMonocleNurbsFit_h

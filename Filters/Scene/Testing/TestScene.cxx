@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The scene file (Filters/Core/Scene.h) and its file I/O (FileIO.h): round trips, the malformed
+// The scene file (Filters/Scene/Core/Scene.h) and its file I/O (FileIO.h): round trips, the malformed
 // scene matrix (each case asserts the field its message names), the photo check, and a writer
 // killed mid-save that must leave the previous scene intact.
 #include "FileIO.h"

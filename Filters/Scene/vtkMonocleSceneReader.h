@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMonocleSceneReader
- * @brief   reads a Monocle scene file (Filters/Core/Scene.h, docs/scene-format.md): the photo and
+ * @brief   reads a Monocle scene file (Filters/Scene/Core/Scene.h, docs/scene-format.md): the photo and
  *          the person's labelled clicks and drawn curves, ready for the pipeline.
  *
  * Outputs:
