@@ -61,71 +61,18 @@ vtkStandardNewMacro(vtkMonocleTraceRepresentation);
 
 using monocle::widget::Apply;
 
+// a loaded scene replaces the settings: what it leaves out is back at its default
 void vtkMonocleTraceRepresentation::Internals::ApplySceneParameters(const monocle::Scene& s)
 {
-  vtkNew<vtkMonocleEdgeTracer> d;
-  vtkNew<vtkMonocleNurbsFit> f;
-  vtkMonocleEdgeTracer* t = this->TracerParameters;
-  t->SetSearchRadius(s.Tracing.SearchRadius.value_or(d->GetSearchRadius()));
-  t->SetMinimumSaliency(s.Tracing.MinimumSaliency.value_or(d->GetMinimumSaliency()));
-  t->SetJunctionThreshold(s.Tracing.JunctionThreshold.value_or(d->GetJunctionThreshold()));
-  t->SetJunctionMinimumLambda2(
-    s.Tracing.JunctionMinimumLambda2.value_or(d->GetJunctionMinimumLambda2()));
-  t->SetJunctionRadius(s.Tracing.JunctionRadius.value_or(d->GetJunctionRadius()));
-  t->SetMaximumLength(s.Tracing.MaximumLength.value_or(d->GetMaximumLength()));
-  t->SetBridgeLength(s.Tracing.BridgeLength.value_or(d->GetBridgeLength()));
-  t->SetBridgeAngle(s.Tracing.BridgeAngle.value_or(d->GetBridgeAngle()));
-  t->SetMinimumEdgeLength(s.Tracing.MinimumEdgeLength.value_or(d->GetMinimumEdgeLength()));
-  t->SetFollowCorners(s.Tracing.FollowCorners.value_or(d->GetFollowCorners()));
-  t->SetEndsAtClicks(s.Tracing.EndsAtClicks.value_or(d->GetEndsAtClicks()));
-  this->FitParameters->SetOrder(s.Fitting.Order.value_or(f->GetOrder()));
-  this->FitParameters->SetTolerance(s.Fitting.Tolerance.value_or(f->GetTolerance()));
-  this->FitParameters->SetFitMode(s.Fitting.Mode.value_or(f->GetFitMode()));
-  this->FitParameters->SetParameterization(
-    s.Fitting.Parameterization.value_or(f->GetParameterization()));
-}
-
-template <typename T>
-void vtkMonocleTraceRepresentation::Internals::Record(
-  std::optional<T>& field, T value, T defaultValue)
-{
-  if (field && *field == value)
-  {
-    return;
-  }
-  if (value == defaultValue)
-  {
-    field.reset();
-  }
-  else
-  {
-    field = value;
-  }
+  monocle::ApplyScene(s.Tracing, this->TracerParameters, true);
+  monocle::ApplyScene(s.Fitting, this->FitParameters, true);
 }
 
 monocle::Scene vtkMonocleTraceRepresentation::Internals::SceneWithParameters() const
 {
   monocle::Scene s = this->Editor.GetScene();
-  vtkNew<vtkMonocleEdgeTracer> d;
-  vtkNew<vtkMonocleNurbsFit> f;
-  vtkMonocleEdgeTracer* t = this->TracerParameters;
-  Record(s.Tracing.SearchRadius, t->GetSearchRadius(), d->GetSearchRadius());
-  Record(s.Tracing.MinimumSaliency, t->GetMinimumSaliency(), d->GetMinimumSaliency());
-  Record(s.Tracing.JunctionThreshold, t->GetJunctionThreshold(), d->GetJunctionThreshold());
-  Record(s.Tracing.JunctionMinimumLambda2, t->GetJunctionMinimumLambda2(),
-    d->GetJunctionMinimumLambda2());
-  Record(s.Tracing.JunctionRadius, t->GetJunctionRadius(), d->GetJunctionRadius());
-  Record(s.Tracing.MaximumLength, t->GetMaximumLength(), d->GetMaximumLength());
-  Record(s.Tracing.BridgeLength, t->GetBridgeLength(), d->GetBridgeLength());
-  Record(s.Tracing.BridgeAngle, t->GetBridgeAngle(), d->GetBridgeAngle());
-  Record(s.Tracing.MinimumEdgeLength, t->GetMinimumEdgeLength(), d->GetMinimumEdgeLength());
-  Record(s.Tracing.FollowCorners, t->GetFollowCorners(), d->GetFollowCorners());
-  Record(s.Tracing.EndsAtClicks, t->GetEndsAtClicks(), d->GetEndsAtClicks());
-  Record(s.Fitting.Order, this->FitParameters->GetOrder(), f->GetOrder());
-  Record(s.Fitting.Tolerance, this->FitParameters->GetTolerance(), f->GetTolerance());
-  Record(s.Fitting.Mode, this->FitParameters->GetFitMode(), f->GetFitMode());
-  Record(s.Fitting.Parameterization, this->FitParameters->GetParameterization(),
-    f->GetParameterization());
+  monocle::RecordScene(this->TracerParameters, s.Tracing);
+  monocle::RecordScene(this->FitParameters, s.Fitting);
   return s;
 }
 

@@ -156,8 +156,6 @@ struct vtkMonocleTraceRepresentation::Internals
 
   // the holders' values into a copy of the scene: kept as written when equal, absent when the
   // default, written otherwise — what the reconstruction must trace and fit with
-  template <typename T>
-  static void Record(std::optional<T>& field, T value, T defaultValue);
   monocle::Scene SceneWithParameters() const;
 
   // ---------------------------------------------------------------- tracing

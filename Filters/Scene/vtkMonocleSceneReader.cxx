@@ -5,6 +5,7 @@
 
 #include "Camera.h"
 #include "Labels.h"
+#include "MonocleFilterParameters.h"
 #include "Scene.h"
 #include "vtkMonocleEdgeTracer.h"
 #include "vtkMonocleGeneralizedCylinder.h"
@@ -466,14 +467,7 @@ bool vtkMonocleSceneReader::ConfigureSaliency(vtkMonocleSaliency* saliency)
   {
     return false;
   }
-  const auto& s = this->Impl->Scene.Saliency;
-  MONOCLE_APPLY(s.Scale, saliency->SetScale);
-  MONOCLE_APPLY(s.LowThreshold, saliency->SetLowThreshold);
-  MONOCLE_APPLY(s.HighThreshold, saliency->SetHighThreshold);
-  MONOCLE_APPLY(s.ContrastReference, saliency->SetContrastReference);
-  MONOCLE_APPLY(s.DerivativeScale, saliency->SetDerivativeScale);
-  MONOCLE_APPLY(s.TokenTangentWeight, saliency->SetTokenTangentWeight);
-  MONOCLE_APPLY(s.AngularExponent, saliency->SetAngularExponent);
+  monocle::ApplyScene(this->Impl->Scene.Saliency, saliency);
   return true;
 }
 
@@ -484,18 +478,7 @@ bool vtkMonocleSceneReader::ConfigureEdgeTracer(vtkMonocleEdgeTracer* tracer)
   {
     return false;
   }
-  const auto& t = this->Impl->Scene.Tracing;
-  MONOCLE_APPLY(t.SearchRadius, tracer->SetSearchRadius);
-  MONOCLE_APPLY(t.MinimumSaliency, tracer->SetMinimumSaliency);
-  MONOCLE_APPLY(t.JunctionThreshold, tracer->SetJunctionThreshold);
-  MONOCLE_APPLY(t.JunctionMinimumLambda2, tracer->SetJunctionMinimumLambda2);
-  MONOCLE_APPLY(t.JunctionRadius, tracer->SetJunctionRadius);
-  MONOCLE_APPLY(t.MaximumLength, tracer->SetMaximumLength);
-  MONOCLE_APPLY(t.BridgeLength, tracer->SetBridgeLength);
-  MONOCLE_APPLY(t.BridgeAngle, tracer->SetBridgeAngle);
-  MONOCLE_APPLY(t.MinimumEdgeLength, tracer->SetMinimumEdgeLength);
-  MONOCLE_APPLY(t.FollowCorners, tracer->SetFollowCorners);
-  MONOCLE_APPLY(t.EndsAtClicks, tracer->SetEndsAtClicks);
+  monocle::ApplyScene(this->Impl->Scene.Tracing, tracer);
   return true;
 }
 
@@ -506,11 +489,7 @@ bool vtkMonocleSceneReader::ConfigureNurbsFit(vtkMonocleNurbsFit* fit)
   {
     return false;
   }
-  const auto& f = this->Impl->Scene.Fitting;
-  MONOCLE_APPLY(f.Order, fit->SetOrder);
-  MONOCLE_APPLY(f.Tolerance, fit->SetTolerance);
-  MONOCLE_APPLY(f.Mode, fit->SetFitMode);
-  MONOCLE_APPLY(f.Parameterization, fit->SetParameterization);
+  monocle::ApplyScene(this->Impl->Scene.Fitting, fit);
   return true;
 }
 
