@@ -99,6 +99,82 @@ void vtkMonocleEdgeTracer::SetSeedPoints(const double* xy, int count)
 }
 
 //------------------------------------------------------------------------------
+void vtkMonocleEdgeTracer::SetNumberOfSeedClicks(int n)
+{
+  // the clicks already placed stay (ParaView sets the count, then each click)
+  if (n >= 0 && n != this->GetNumberOfSeedClicks())
+  {
+    this->SeedClicks.resize(3 * static_cast<std::size_t>(n), 0.0);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleEdgeTracer::SetSeedClick(int i, double x, double y, double z)
+{
+  if (i < 0)
+  {
+    vtkErrorMacro("SetSeedClick: negative index " << i << ".");
+    return;
+  }
+  if (i >= this->GetNumberOfSeedClicks())
+  {
+    this->SeedClicks.resize(3 * (static_cast<std::size_t>(i) + 1), 0.0);
+  }
+  double* xyz = this->SeedClicks.data() + 3 * static_cast<std::size_t>(i);
+  xyz[0] = x;
+  xyz[1] = y;
+  xyz[2] = z;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleEdgeTracer::GetSeedClick(int i, double xyz[3]) const
+{
+  if (i < 0 || i >= this->GetNumberOfSeedClicks())
+  {
+    vtkErrorMacro("Seed click " << i << " does not exist.");
+    xyz[0] = xyz[1] = xyz[2] = 0.0;
+    return;
+  }
+  std::copy_n(this->SeedClicks.data() + 3 * static_cast<std::size_t>(i), 3, xyz);
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleEdgeTracer::SetNumberOfSeedClickCurveIds(int n)
+{
+  if (n >= 0 && n != this->GetNumberOfSeedClickCurveIds())
+  {
+    this->SeedClickCurveIds.resize(static_cast<std::size_t>(n), -1);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMonocleEdgeTracer::SetSeedClickCurveId(int i, int curveId)
+{
+  if (i < 0)
+  {
+    vtkErrorMacro("SetSeedClickCurveId: negative index " << i << ".");
+    return;
+  }
+  if (i >= this->GetNumberOfSeedClickCurveIds())
+  {
+    this->SeedClickCurveIds.resize(static_cast<std::size_t>(i) + 1, -1);
+  }
+  this->SeedClickCurveIds[static_cast<std::size_t>(i)] = curveId;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleEdgeTracer::GetSeedClickCurveId(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfSeedClickCurveIds()
+    ? this->SeedClickCurveIds[static_cast<std::size_t>(i)]
+    : -1;
+}
+
+//------------------------------------------------------------------------------
 int vtkMonocleEdgeTracer::FillInputPortInformation(int port, vtkInformation* info)
 {
   if (port == 0)
@@ -253,11 +329,26 @@ int vtkMonocleEdgeTracer::RequestData(
       }
     }
   }
-  if (!curveIds.empty())
-  {
-    curveIds.resize(curveIds.size() + this->SeedPoints.size() / 2, -1);
-  }
+  // then the seed list (one-click curves), then the seed clicks with their own CurveIds
+  const std::size_t listed = seeds.size() / 2;
   seeds.insert(seeds.end(), this->SeedPoints.begin(), this->SeedPoints.end());
+  const int clicks = this->GetNumberOfSeedClicks();
+  bool clickCurves = false;
+  for (int c = 0; c < clicks; ++c)
+  {
+    seeds.push_back(this->SeedClicks[3 * static_cast<std::size_t>(c)]);
+    seeds.push_back(this->SeedClicks[3 * static_cast<std::size_t>(c) + 1]); // z: the photo's plane
+    clickCurves = clickCurves || this->GetSeedClickCurveId(c) >= 0;
+  }
+  if (!curveIds.empty() || clickCurves)
+  {
+    curveIds.resize(listed, -1); // input 1 without a CurveId array: one-click curves
+    curveIds.resize(seeds.size() / 2 - static_cast<std::size_t>(clicks), -1);
+    for (int c = 0; c < clicks; ++c)
+    {
+      curveIds.push_back(std::max(this->GetSeedClickCurveId(c), -1));
+    }
+  }
   std::vector<double> pixels(seeds.size());
   for (std::size_t i = 0; i < seeds.size(); i += 2)
   {
@@ -444,5 +535,7 @@ void vtkMonocleEdgeTracer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FollowCorners: " << (this->FollowCorners ? "on" : "off") << "\n";
   os << indent << "EndsAtClicks: " << (this->EndsAtClicks ? "on" : "off") << "\n";
   os << indent << "NumberOfSeedPoints: " << this->GetNumberOfSeedPoints() << "\n";
+  os << indent << "NumberOfSeedClicks: " << this->GetNumberOfSeedClicks() << "\n";
+  os << indent << "NumberOfSeedClickCurveIds: " << this->GetNumberOfSeedClickCurveIds() << "\n";
   os << indent << "NumberOfRefusedSeeds: " << this->NumberOfRefusedSeeds << "\n";
 }

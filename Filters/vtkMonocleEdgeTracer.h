@@ -7,8 +7,11 @@
  * Input 0: the saliency image of vtkMonocleSaliency (point or cell arrays CurveSaliency,
  * Lambda1, Orientation, JunctionSaliency). Input 1 (optional): seed points, any vtkPointSet, in
  * the image's world coordinates (x = origin + i·spacing; only x and y are used). Seeds can also
- * be given as a list (AddSeedPoint / SetSeedPoints, the ParaView "Seed Points" property); the
- * points of input 1 come first, then the list. A seed's id is its index in that order.
+ * be given as a list (AddSeedPoint / SetSeedPoints, the ParaView "Seed Points" property, x y
+ * pairs) and as seed clicks (SetNumberOfSeedClicks / SetSeedClick, x y z: the ParaView "Seed
+ * Clicks" property, the handles of the render view's poly-line widget, which need three
+ * components; z is ignored). The points of input 1 come first, then the list, then the seed
+ * clicks. A seed's id is its index in that order.
  *
  * Curves of several clicks: when input 1 has a point-data array `CurveId` (one component,
  * integers), its seeds with the same CurveId value (≥ 0) form one curve, from its clicks in
@@ -16,8 +19,10 @@
  * minimal path along the saliency crest and grown on past it (Filters/Core/EdgeTracer.h); a
  * further click with no salient edge within SearchRadius is a waypoint the curve is joined to,
  * not a refused seed; seeds
- * with a negative CurveId, and the seed list, are one-click curves. Without the array every seed
- * is a one-click curve (seeds on the same crest share one edge).
+ * with a negative CurveId, and the seed list, are one-click curves. The seed clicks have their
+ * own CurveIds (SetSeedClickCurveId, ParaView's "Seed Click Curve Ids"; a click beyond that list
+ * has −1, a one-click curve); a CurveId names one curve whichever seeds carry it. Without any
+ * CurveId every seed is a one-click curve (seeds on the same crest share one edge).
  *
  * Output 0 (vtkPolyData, "Edges"): one polyline cell per distinct traced edge (seeds on the same
  * crest share one; a closed edge repeats its first point at the end), points at the sub-pixel
@@ -66,6 +71,30 @@ public:
   void GetSeedPoint(int i, double xy[2]) const;
   /// Replaces the list by `count` x y pairs.
   void SetSeedPoints(const double* xy, int count);
+  ///@}
+
+  ///@{
+  /// The seed clicks, x y z in world coordinates (z is ignored), after the seed list: the handles
+  /// of ParaView's poly-line widget (the "Seed Clicks" property). SetNumberOfSeedClicks keeps the
+  /// clicks already set (ParaView sets the count, then each click); SetSeedClick beyond the count
+  /// extends it.
+  void SetNumberOfSeedClicks(int n);
+  int GetNumberOfSeedClicks() const { return static_cast<int>(this->SeedClicks.size() / 3); }
+  void SetSeedClick(int i, double x, double y, double z);
+  void GetSeedClick(int i, double xyz[3]) const;
+  ///@}
+
+  ///@{
+  /// The CurveId of each seed click (ParaView's "Seed Click Curve Ids"): seed clicks sharing a
+  /// CurveId ≥ 0 are one curve's clicks, in click order (see EndsAtClicks); a click beyond the
+  /// list, or with a negative CurveId, is a one-click curve.
+  void SetNumberOfSeedClickCurveIds(int n);
+  int GetNumberOfSeedClickCurveIds() const
+  {
+    return static_cast<int>(this->SeedClickCurveIds.size());
+  }
+  void SetSeedClickCurveId(int i, int curveId);
+  int GetSeedClickCurveId(int i) const;
   ///@}
 
   ///@{
@@ -158,6 +187,8 @@ protected:
   bool EndsAtClicks = false;
   int NumberOfRefusedSeeds = 0;
   std::vector<double> SeedPoints;
+  std::vector<double> SeedClicks; // x y z per click
+  std::vector<int> SeedClickCurveIds;
 
 private:
   vtkMonocleEdgeTracer(const vtkMonocleEdgeTracer&) = delete;

@@ -17,11 +17,81 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
 #include <exception>
 #include <map>
 #include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkMonocleSceneClicks);
+
+namespace
+{
+// Labels.h's CurveLabel values by their C++ names, the names the panel shows
+const char* const CurveLabelNames[monocle::CurveLabelCount] = { "Unlabelled", "LimbEdge",
+  "CrossSection", "SymmetricPair", "Surface" };
+
+std::string Trimmed(const std::string& text)
+{
+  const auto first = text.find_first_not_of(" \t");
+  const auto last = text.find_last_not_of(" \t");
+  return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+}
+
+bool ParseInteger(const std::string& text, int& value)
+{
+  const std::string t = Trimmed(text);
+  if (t.empty())
+  {
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(t.c_str(), &end, 10);
+  if (errno != 0 || *end != '\0' || v < INT_MIN || v > INT_MAX)
+  {
+    return false;
+  }
+  value = static_cast<int>(v);
+  return true;
+}
+
+// a CurveLabel name of Labels.h or the scene file's name of it (Scene.h)
+bool LabelFromName(const std::string& text, int& label)
+{
+  const std::string name = Trimmed(text);
+  for (int i = 0; i < monocle::CurveLabelCount; ++i)
+  {
+    if (name == CurveLabelNames[i])
+    {
+      label = i;
+      return true;
+    }
+  }
+  try
+  {
+    label = static_cast<int>(monocle::SceneLabelFromName(name));
+    return true;
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
+}
+
+std::string KnownLabelNames()
+{
+  std::string known;
+  for (int i = 0; i < monocle::CurveLabelCount; ++i)
+  {
+    known += std::string(i ? ", " : "") + CurveLabelNames[i] + " or " +
+      monocle::SceneLabelName(static_cast<monocle::CurveLabel>(i));
+  }
+  return known;
+}
+} // namespace
 
 //------------------------------------------------------------------------------
 vtkMonocleSceneClicks::vtkMonocleSceneClicks()
@@ -103,6 +173,23 @@ void vtkMonocleSceneClicks::RemoveAllCurves()
   }
 }
 
+void vtkMonocleSceneClicks::AddCurveLabel(
+  const char* curveId, const char* label, const char* partId, const char* partner)
+{
+  const auto text = [](const char* t) { return std::string(t ? t : ""); };
+  this->CurveLabels.push_back({ text(curveId), text(label), text(partId), text(partner) });
+  this->Modified();
+}
+
+void vtkMonocleSceneClicks::RemoveAllCurveLabels()
+{
+  if (!this->CurveLabels.empty())
+  {
+    this->CurveLabels.clear();
+    this->Modified();
+  }
+}
+
 void vtkMonocleSceneClicks::AddAttachment(int childPartId, int parentPartId)
 {
   this->Attachments.push_back({ childPartId, parentPartId });
@@ -152,43 +239,125 @@ int vtkMonocleSceneClicks::RequestData(
     curveOf[k] = id;
     ++clicks[id];
   }
-  // the labels of each curve (Labels.h); unlisted curves: Unlabelled, part 0, no partner
-  std::map<int, std::array<int, 4>> rows;
-  for (const auto& row : this->Curves)
+
+  // the base scene: its drawn curves (polylines, not clicks) stay in the saved scene unless
+  // clicks take their CurveId
+  vtkAbstractArray* sceneArray =
+    base ? base->GetFieldData()->GetAbstractArray("SceneJSON") : nullptr;
+  monocle::Scene scene;
+  std::map<int, monocle::SceneCurve*> drawn; // kept drawn curves by CurveId
+  std::string replaced;
+  if (sceneArray)
   {
-    const int id = row[0];
-    if (!clicks.count(id))
+    auto* text = vtkStringArray::SafeDownCast(sceneArray);
+    try
     {
-      vtkErrorMacro("Curve " << id << " is labelled but no click has that CurveId.");
+      scene = monocle::ParseScene(text && text->GetNumberOfValues() > 0 ? text->GetValue(0) : "");
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("The base scene (field data 'SceneJSON') is not a scene: " << e.what());
+      output->Initialize();
+      return 0;
+    }
+    for (auto& c : scene.Curves)
+    {
+      if (c.Seed)
+      {
+        continue; // a curve of clicks: the clicks here are the scene's clicks now
+      }
+      if (clicks.count(c.Id))
+      {
+        replaced += (replaced.empty() ? "" : ", ") + std::to_string(c.Id);
+      }
+      else
+      {
+        drawn[c.Id] = &c;
+      }
+    }
+  }
+
+  // the labels of each curve (Labels.h): the numeric rows, then the named ones
+  std::vector<std::pair<std::array<int, 4>, std::string>> given; // row, where it was given
+  for (size_t r = 0; r < this->Curves.size(); ++r)
+  {
+    given.emplace_back(this->Curves[r], "Curves row " + std::to_string(r));
+  }
+  for (size_t r = 0; r < this->CurveLabels.size(); ++r)
+  {
+    const auto& text = this->CurveLabels[r];
+    const std::string where = "Curve Labels row " + std::to_string(r);
+    std::array<int, 4> row{};
+    const char* what[4] = { "CurveId", "Label", "PartId", "Partner" };
+    for (int k : { 0, 2, 3 })
+    {
+      if (!ParseInteger(text[k], row[k]))
+      {
+        vtkErrorMacro(<< where << ": the " << what[k] << " '" << text[k] << "' is not an integer.");
+        return 0;
+      }
+    }
+    if (!LabelFromName(text[1], row[1]))
+    {
+      vtkErrorMacro(<< where << ": unknown Label '" << text[1]
+                    << "' (the names of Labels.h: " << KnownLabelNames() << ").");
+      return 0;
+    }
+    given.emplace_back(row, where);
+  }
+  std::map<int, std::array<int, 4>> rows;
+  for (const auto& entry : given)
+  {
+    const auto& row = entry.first;
+    const int id = row[0];
+    if (!clicks.count(id) && !drawn.count(id))
+    {
+      vtkErrorMacro(
+        "Curve " << id << " is labelled (" << entry.second << ") but no click has that CurveId"
+                 << (sceneArray ? " and the base scene has no drawn curve of it." : "."));
       return 0;
     }
     if (rows.count(id))
     {
-      vtkErrorMacro("Curve " << id << " is labelled twice.");
+      vtkErrorMacro("Curve " << id << " is labelled twice (again in " << entry.second << ").");
       return 0;
     }
     if (row[1] < 0 || row[1] >= monocle::CurveLabelCount)
     {
-      vtkErrorMacro("Curve " << id << ": unknown Label " << row[1] << " (0 Unlabelled, "
-                             << "1 LimbEdge, 2 CrossSection, 3 SymmetricPair, 4 Surface).");
+      vtkErrorMacro("Curve " << id << ": unknown Label " << row[1] << " (" << entry.second
+                             << "; 0 Unlabelled, 1 LimbEdge, 2 CrossSection, 3 SymmetricPair, "
+                             << "4 Surface).");
       return 0;
     }
     if (row[2] < 0)
     {
-      vtkErrorMacro("Curve " << id << ": negative PartId " << row[2] << ".");
+      vtkErrorMacro(
+        "Curve " << id << ": negative PartId " << row[2] << " (" << entry.second << ").");
       return 0;
     }
     rows[id] = row;
   }
-  for (const auto& entry : rows)
+  // every curve's partner, clicked or drawn: partners name each other (§4.2)
+  std::map<int, int> partners;
+  for (const auto& entry : clicks)
   {
-    const int partner = entry.second[3];
+    const auto row = rows.find(entry.first);
+    partners[entry.first] = row != rows.end() ? row->second[3] : -1;
+  }
+  for (const auto& entry : drawn)
+  {
+    const auto row = rows.find(entry.first);
+    partners[entry.first] = row != rows.end() ? row->second[3] : entry.second->Partner.value_or(-1);
+  }
+  for (const auto& entry : partners)
+  {
+    const int partner = entry.second;
     if (partner < 0)
     {
       continue;
     }
-    const auto other = rows.find(partner);
-    if (!clicks.count(partner) || other == rows.end() || other->second[3] != entry.first)
+    const auto other = partners.find(partner);
+    if (other == partners.end() || other->second != entry.first)
     {
       vtkErrorMacro("Curve " << entry.first << " has partner " << partner
                              << ", which does not name it back: symmetric partners (§4.2) "
@@ -212,7 +381,7 @@ int vtkMonocleSceneClicks::RequestData(
   vtkIntArray* curveIds = array(monocle::CurveIdArrayName);
   vtkIntArray* labels = array(monocle::LabelArrayName);
   vtkIntArray* parts = array(monocle::PartIdArrayName);
-  vtkIntArray* partners = array(monocle::PartnerArrayName);
+  vtkIntArray* partnerIds = array(monocle::PartnerArrayName);
   for (vtkIdType i = 0; i < n; ++i)
   {
     const auto& x = this->Points[static_cast<size_t>(i)];
@@ -223,7 +392,7 @@ int vtkMonocleSceneClicks::RequestData(
     curveIds->SetValue(i, id);
     labels->SetValue(i, row != rows.end() ? row->second[1] : monocle::Unlabelled);
     parts->SetValue(i, row != rows.end() ? row->second[2] : 0);
-    partners->SetValue(i, row != rows.end() ? row->second[3] : -1);
+    partnerIds->SetValue(i, row != rows.end() ? row->second[3] : -1);
   }
   output->SetPoints(points);
   output->SetVerts(verts);
@@ -239,40 +408,43 @@ int vtkMonocleSceneClicks::RequestData(
     }
     output->GetFieldData()->AddArray(attachments);
   }
-  if (vtkAbstractArray* scene =
-        base ? base->GetFieldData()->GetAbstractArray("SceneJSON") : nullptr)
+  if (!sceneArray)
   {
-    // the base scene's drawn curves are not clicks: a scene saved from this output alone
-    // leaves them out, which the user should hear of before saving
-    auto* text = vtkStringArray::SafeDownCast(scene);
-    std::string drawn;
-    try
-    {
-      const monocle::Scene parsed =
-        monocle::ParseScene(text && text->GetNumberOfValues() > 0 ? text->GetValue(0) : "");
-      for (const auto& c : parsed.Curves)
-      {
-        if (!c.Seed && !clicks.count(c.Id))
-        {
-          drawn += (drawn.empty() ? "" : ", ") + std::to_string(c.Id);
-        }
-      }
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("The base scene (field data 'SceneJSON') is not a scene: " << e.what());
-      output->Initialize();
-      return 0;
-    }
-    if (!drawn.empty())
-    {
-      vtkWarningMacro("The base scene's drawn curves "
-        << drawn
-        << " are not clicks: a scene saved from these clicks leaves them out (the scene "
-           "writer's input 1 keeps them).");
-    }
-    output->GetFieldData()->AddArray(scene);
+    return 1;
   }
+  if (!replaced.empty())
+  {
+    vtkWarningMacro("Clicks have the CurveId of the base scene's drawn curves "
+      << replaced << ": the saved scene has the clicked curves instead of those drawn ones.");
+  }
+  // the drawn curves relabelled here: the base scene with their new labels
+  bool relabelled = false;
+  for (auto& entry : drawn)
+  {
+    const auto row = rows.find(entry.first);
+    if (row == rows.end())
+    {
+      continue;
+    }
+    monocle::SceneCurve& c = *entry.second;
+    c.Label = static_cast<monocle::CurveLabel>(row->second[1]);
+    c.Part = row->second[2];
+    c.Partner.reset();
+    if (row->second[3] >= 0)
+    {
+      c.Partner = row->second[3];
+    }
+    relabelled = true;
+  }
+  if (!relabelled)
+  {
+    output->GetFieldData()->AddArray(sceneArray);
+    return 1;
+  }
+  vtkNew<vtkStringArray> edited;
+  edited->SetName("SceneJSON");
+  edited->InsertNextValue(monocle::WriteScene(scene));
+  output->GetFieldData()->AddArray(edited);
   return 1;
 }
 
@@ -283,5 +455,6 @@ void vtkMonocleSceneClicks::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfPoints: " << this->Points.size() << "\n";
   os << indent << "ClickCurveIds: " << this->ClickCurveIds.size() << "\n";
   os << indent << "Curves: " << this->Curves.size() << "\n";
+  os << indent << "CurveLabels: " << this->CurveLabels.size() << "\n";
   os << indent << "Attachments: " << this->Attachments.size() << "\n";
 }

@@ -19,21 +19,28 @@
  * - Curves (AddCurve / RemoveAllCurves): (CurveId, Label, PartId, Partner) per curve, the
  *   labelling contract of Labels.h (Label a CurveLabel, PartId ≥ 0, Partner a CurveId or −1;
  *   partners name each other). A curve not listed is Unlabelled, in part 0, without partner.
+ * - CurveLabels (AddCurveLabel / RemoveAllCurveLabels): the same rows with the Label by name,
+ *   four strings (CurveId, Label, PartId, Partner) — what ParaView's panel offers, so that a user
+ *   types "LimbEdge", not 1. A Label is a name of Labels.h's CurveLabel (`Unlabelled`,
+ *   `LimbEdge`, `CrossSection`, `SymmetricPair`, `Surface`) or the scene file's name of it
+ *   (`unlabelled`, `limb`, `cross-section`, `symmetric`, `surface`); an unknown name, or a
+ *   CurveId, PartId or Partner that is not an integer, is an error naming the row. A curve may
+ *   be labelled in Curves or in CurveLabels, not in both.
  * - Attachments (AddAttachment / RemoveAllAttachments): (child PartId, parent PartId) pairs,
  *   written as the field array `Attachments` (§4.1: a handle attached to its body).
  *
  * Output (vtkPolyData): one vertex per click, point data `CurveId`, `Label`, `PartId`, `Partner`
  * (int), field data `Attachments` when given, and the field data `SceneJSON` of the optional
  * input ("BaseScene", e.g. the Seeds output of vtkMonocleSceneReader), so that
- * vtkMonocleSceneWriter keeps that scene's photo, parameters, parts and surfaces. The base
- * scene's drawn curves (polylines, not clicks) are not in the output: a warning names them (a
- * scene saved from the clicks alone leaves them out; the writer's input 1,
- * SetDrawnCurvesConnection, keeps them — not offered by ParaView's Save Data), and a `SceneJSON`
- * that is not a scene is an error.
+ * vtkMonocleSceneWriter keeps that scene's photo, parameters, parts, surfaces and drawn curves
+ * (polylines, not clicks). A Curves or CurveLabels row may name a drawn curve of the base scene:
+ * it relabels that curve (the output's `SceneJSON` is then the base scene with the new labels);
+ * a drawn curve not named keeps its own labels. Clicks with a drawn curve's CurveId replace that
+ * drawn curve (a warning names it). A `SceneJSON` that is not a scene is an error.
  *
  * Errors (vtkErrorMacro, failed request, empty output): a click with a negative CurveId, a
- * Curves row with an unknown Label, a negative PartId or a CurveId listed twice or without any
- * click, a partner that has no click or does not name the curve back.
+ * row with an unknown Label, a negative PartId or a CurveId labelled twice or that is neither a
+ * click's nor a drawn curve's, a partner that does not exist or does not name the curve back.
  */
 #ifndef vtkMonocleSceneClicks_h
 #define vtkMonocleSceneClicks_h
@@ -42,6 +49,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <array>  // for the curve rows
+#include <string> // for the named rows
 #include <vector> // for the lists
 
 class MONOCLEFILTERS_EXPORT vtkMonocleSceneClicks : public vtkPolyDataAlgorithm
@@ -72,6 +80,15 @@ public:
   ///@}
 
   ///@{
+  /// The labels of a curve by name (ParaView's "CurveLabels"): CurveId, Label (a CurveLabel
+  /// name, e.g. "LimbEdge", or the scene file's, e.g. "limb"), PartId, Partner (a CurveId, −1
+  /// for none), as text; checked when the output is made.
+  void AddCurveLabel(
+    const char* curveId, const char* label, const char* partId, const char* partner);
+  void RemoveAllCurveLabels();
+  ///@}
+
+  ///@{
   /// A part attached to its parent part (ParaView's "Attachments").
   void AddAttachment(int childPartId, int parentPartId);
   void RemoveAllAttachments();
@@ -90,6 +107,7 @@ protected:
   std::vector<std::array<double, 3>> Points;
   std::vector<int> ClickCurveIds;
   std::vector<std::array<int, 4>> Curves;
+  std::vector<std::array<std::string, 4>> CurveLabels;
   std::vector<std::array<int, 2>> Attachments;
 
 private:

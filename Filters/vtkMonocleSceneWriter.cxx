@@ -238,6 +238,17 @@ void vtkMonocleSceneWriter::WriteData()
     }
     curves[c.Id] = c;
   }
+  if (!drawn)
+  {
+    // no drawn curves given: the base scene's stay, unless clicks took their CurveId
+    for (const auto& c : scene.Curves)
+    {
+      if (!c.Seed && !curves.count(c.Id))
+      {
+        curves[c.Id] = c;
+      }
+    }
+  }
   scene.Curves.clear();
   std::set<int> usedParts;
   for (const auto& entry : curves)

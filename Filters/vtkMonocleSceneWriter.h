@@ -9,7 +9,9 @@
  * widget collects). Seeds sharing a CurveId are one curve's clicks in point order (written as
  * `seeds`; a lone seed as `seed`, unless the base scene wrote that curve as `seeds`); they must
  * agree on Label, PartId and Partner (an error otherwise). Input 1 (optional): drawn curves, one
- * polyline per curve with the same arrays as cell data and `Closed` (output 2 of the reader).
+ * polyline per curve with the same arrays as cell data and `Closed` (output 2 of the reader);
+ * without input 1 the base scene's drawn curves are kept (those whose CurveId no seed has), as
+ * ParaView's Save Data of vtkMonocleSceneClicks needs.
  * Points are in the photo's image frame (origin 0, spacing 1, y up, as the reader gives them).
  *
  * Everything else — the photo, the parameters, the parts, the surfaces — comes from the base scene:

@@ -111,7 +111,10 @@
         PixelIndex; cell arrays SeedId, Closed, MeanSaliency, StartJunction, EndJunction;
         field arrays SeedEdgeIds, RefusedSeedIds, RefusedSeedReasons); output 1 has the
         junctions where edges stop (NumberOfEdges, EdgeIds, JunctionSaliency), shared by the
-        edges that end there. Seeds far from any edge are refused with a reason.
+        edges that end there. Seeds far from any edge are refused with a reason. Seeds come
+        from the Seeds input, the Seed Points list (x y pairs) and the Seed Clicks, which the
+        render view's poly-line widget places and drags on the photo (Seed Click Curve Ids
+        groups them into curves); a seed's id is its index in that order.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -143,6 +146,20 @@
                             number_of_elements="0" default_values="none">
         <Documentation>Clicks as x y pairs in the image's world coordinates.</Documentation>
       </DoubleVectorProperty>
+      <!-- the handles of ParaView's poly-line widget (three components per point); empty to
+           start with, so that pipelines without clicks trace what they did -->
+      <DoubleVectorProperty name="SeedClicks" label="Seed Clicks" command="SetSeedClick"
+                            set_number_command="SetNumberOfSeedClicks" repeat_command="1"
+                            use_index="1" number_of_elements_per_command="3"
+                            number_of_elements="0" default_values="none">
+        <Documentation>Clicks placed and dragged on the photo in the render view: x y z in the image's world coordinates (z is ignored), traced after the Seeds input and the Seed Points. Press + under the table to put down the first click, tick Show Spline, drag a handle onto an edge, Alt+Click to add a click beyond the selected end click, Ctrl+Click to insert one, Shift+Click to remove one, P to put the selected click under the cursor; Apply traces them.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SeedClickCurveIds" label="Seed Click Curve Ids"
+                         command="SetSeedClickCurveId" set_number_command="SetNumberOfSeedClickCurveIds"
+                         repeat_command="1" use_index="1" number_of_elements_per_command="1"
+                         number_of_elements="0" default_values="none">
+        <Documentation>The CurveId of each seed click, in click order: clicks sharing a CurveId (0 or more) are one curve (see Ends At Clicks); a click beyond the list, or with −1, is a curve of its own.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SearchRadius" command="SetSearchRadius" number_of_elements="1" default_values="8.0">
         <DoubleRangeDomain name="range" min="0.5" max="100.0"/>
         <Documentation>Largest distance in pixels between a click and its edge; farther clicks are refused.</Documentation>
@@ -193,6 +210,12 @@
         <Property name="Seeds"/>
         <Property name="SeedPoints"/>
         <Property name="SearchRadius"/>
+      </PropertyGroup>
+      <PropertyGroup label="Seed Clicks" panel_widget="InteractivePolyLine">
+        <Property name="SeedClicks" function="HandlePositions"/>
+      </PropertyGroup>
+      <PropertyGroup label="Seed click curves">
+        <Property name="SeedClickCurveIds"/>
       </PropertyGroup>
       <PropertyGroup label="Edges and junctions">
         <Property name="MinimumSaliency"/>
@@ -519,15 +542,17 @@
         the line, Shift+Click to remove one, P to put the selected click on the photo under the
         cursor; or type them into the table; Apply traces them. The line between the
         handles only shows their order. Click Curve Ids: the curve (CurveId) of each click, in
-        click order; a click beyond the list is a curve of its own, CurveId = its index. Curves:
-        per curve its CurveId, Label (0 Unlabelled, 1 LimbEdge, 2 CrossSection, 3 SymmetricPair,
-        4 Surface), PartId and Partner (the CurveId of its symmetric partner, −1 for none;
-        partners name each other). Attachments: (child PartId, parent PartId). The output (one
+        click order; a click beyond the list is a curve of its own, CurveId = its index. Curve
+        Labels: per curve its CurveId, Label by name (Unlabelled, LimbEdge, CrossSection,
+        SymmetricPair, Surface; or limb, cross-section, symmetric, surface as in the scene file),
+        PartId and Partner (the CurveId of its symmetric partner, −1 for none; partners name each
+        other); Curves (advanced) takes the same rows with the Label as a number.
+        Attachments: (child PartId, parent PartId). The output (one
         vertex per click, point arrays CurveId, Label, PartId, Partner) goes to the Edge
         Tracer's Seeds input (clicks sharing a CurveId are one curve) and is saved as a scene
         file with File › Save Data (Monocle scene, .monocle.json). Base Scene (optional): the
-        Seeds output of a Monocle Scene Reader, whose photo, parameters and parts the saved scene
-        keeps.
+        Seeds output of a Monocle Scene Reader, whose photo, parameters, parts, surfaces and
+        drawn curves the saved scene keeps (clicks with a drawn curve's CurveId replace it).
       </Documentation>
       <InputProperty name="BaseScene" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -540,7 +565,7 @@
         <Hints>
           <Optional/>
         </Hints>
-        <Documentation>Optional: data with the field array SceneJSON (the Seeds output of Monocle Scene Reader); the saved scene keeps its photo, parameters, parts and surfaces.</Documentation>
+        <Documentation>Optional: data with the field array SceneJSON (the Seeds output of Monocle Scene Reader); the saved scene keeps its photo, parameters, parts, surfaces and drawn curves.</Documentation>
       </InputProperty>
       <!-- one click to start with: ParaView's poly-line widget needs a handle, and with none it
            keeps two hidden ones of its own that Apply would add as clicks -->
@@ -557,9 +582,15 @@
       </IntVectorProperty>
       <IntVectorProperty name="Curves" command="AddCurve" clean_command="RemoveAllCurves"
                          repeat_command="1" number_of_elements_per_command="4"
-                         number_of_elements="0" default_values="none">
-        <Documentation>Per curve: CurveId, Label (0 Unlabelled, 1 LimbEdge, 2 CrossSection, 3 SymmetricPair, 4 Surface), PartId, Partner (CurveId or −1).</Documentation>
+                         number_of_elements="0" default_values="none" panel_visibility="advanced">
+        <Documentation>Per curve: CurveId, Label as a number (0 Unlabelled, 1 LimbEdge, 2 CrossSection, 3 SymmetricPair, 4 Surface), PartId, Partner (CurveId or −1); Curve Labels takes the Label by name. A curve is labelled in one of the two.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="CurveLabels" label="Curve Labels" command="AddCurveLabel"
+                            clean_command="RemoveAllCurveLabels" repeat_command="1"
+                            number_of_elements_per_command="4" number_of_elements="0"
+                            default_values="none">
+        <Documentation>Per curve: CurveId, Label by name (Unlabelled, LimbEdge, CrossSection, SymmetricPair, Surface, or the scene file's unlabelled, limb, cross-section, symmetric, surface), PartId, Partner (CurveId or −1). A row may name a drawn curve of the Base Scene to relabel it. An unknown name is an error that names it.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="Attachments" command="AddAttachment" clean_command="RemoveAllAttachments"
                          repeat_command="1" number_of_elements_per_command="2"
                          number_of_elements="0" default_values="none">
@@ -570,6 +601,7 @@
       </PropertyGroup>
       <PropertyGroup label="Curves and labels">
         <Property name="ClickCurveIds"/>
+        <Property name="CurveLabels"/>
         <Property name="Curves"/>
         <Property name="Attachments"/>
       </PropertyGroup>

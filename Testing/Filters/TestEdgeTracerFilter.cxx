@@ -27,6 +27,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -246,6 +247,86 @@ TEST(vtkMonocleEdgeTracer, SeedsWithCurveIdFormOneCurve)
   tracer->Update();
   EXPECT_TRUE(errors->GetError());
   EXPECT_NE(errors->GetErrorMessage().find("CurveId"), std::string::npos);
+}
+
+// The seed clicks (x y z: what ParaView's poly-line widget sets) come after the point set and the
+// list; clicks sharing a CurveId are one curve, a click beyond the CurveId list is a curve of its
+// own; their z is ignored; the API keeps placed clicks when the count grows (ParaView sets the
+// count, then each click).
+TEST(vtkMonocleEdgeTracer, SeedClicksWithCurveIds)
+{
+  auto image = Rectangle();
+  vtkNew<vtkMonocleSaliency> saliency;
+  monocle::testing::UsePaperSettings(saliency); // corners stop the sides
+  saliency->SetInputData(image);
+  vtkNew<vtkMonocleEdgeTracer> tracer;
+  monocle::testing::UsePaperSettings(tracer);
+  tracer->SetInputConnection(saliency->GetOutputPort());
+  tracer->AddSeedPoint(162, 70); // the list: seed 0, the right side
+  tracer->SetNumberOfSeedClicks(2);
+  tracer->SetSeedClick(0, 100, 27, 5.0);  // bottom side (j = 29.5), z ignored
+  tracer->SetSeedClick(1, 37, 70, 0.0);   // left side (i = 39.5), joined round the corner
+  tracer->SetSeedClick(2, 100, 122, 0.0); // beyond the count: extends it; top side
+  ASSERT_EQ(tracer->GetNumberOfSeedClicks(), 3);
+  tracer->SetNumberOfSeedClickCurveIds(2);
+  tracer->SetSeedClickCurveId(0, 4);
+  tracer->SetSeedClickCurveId(1, 4); // the third click has no CurveId: a curve of its own
+  tracer->Update();
+  EXPECT_EQ(tracer->GetNumberOfRefusedSeeds(), 0);
+  vtkPolyData* edges = tracer->GetOutput();
+  ASSERT_EQ(edges->GetNumberOfCells(), 3);
+  auto* seedEdges = vtkIdTypeArray::SafeDownCast(edges->GetFieldData()->GetArray("SeedEdgeIds"));
+  ASSERT_TRUE(seedEdges);
+  ASSERT_EQ(seedEdges->GetNumberOfTuples(), 4); // the list's seed, then the three clicks
+  EXPECT_EQ(seedEdges->GetValue(1), seedEdges->GetValue(2)); // one curve of two clicks
+  EXPECT_NE(seedEdges->GetValue(0), seedEdges->GetValue(1));
+  EXPECT_NE(seedEdges->GetValue(3), seedEdges->GetValue(1));
+  auto* curve = vtkIntArray::SafeDownCast(edges->GetCellData()->GetArray("CurveId"));
+  ASSERT_TRUE(curve);
+  EXPECT_EQ(curve->GetValue(seedEdges->GetValue(0)), -1);
+  EXPECT_EQ(curve->GetValue(seedEdges->GetValue(1)), 4);
+  EXPECT_EQ(curve->GetValue(seedEdges->GetValue(3)), -1);
+  // each click's edge passes within a pixel of the side it was put near
+  const double sides[4][2] = { { 159.5, -1 }, { -1, 29.5 }, { 39.5, -1 }, { -1, 119.5 } };
+  for (int s = 0; s < 4; ++s)
+  {
+    vtkNew<vtkIdList> cell;
+    edges->GetCellPoints(seedEdges->GetValue(s), cell);
+    double nearest = 1e9;
+    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+    {
+      double p[3];
+      edges->GetPoint(cell->GetId(k), p);
+      nearest = std::min(
+        nearest, sides[s][0] >= 0 ? std::fabs(p[0] - sides[s][0]) : std::fabs(p[1] - sides[s][1]));
+      EXPECT_EQ(p[2], 0.0); // the click's z is not the edge's
+    }
+    EXPECT_LT(nearest, 1.0) << "seed " << s;
+  }
+  double xyz[3];
+  tracer->GetSeedClick(0, xyz);
+  EXPECT_EQ(xyz[0], 100);
+  EXPECT_EQ(xyz[2], 5.0);
+  EXPECT_EQ(tracer->GetSeedClickCurveId(1), 4);
+  EXPECT_EQ(tracer->GetSeedClickCurveId(2), -1);
+  // ParaView sets the count, then every click: the clicks already placed stay
+  tracer->SetNumberOfSeedClicks(4);
+  tracer->GetSeedClick(2, xyz);
+  EXPECT_EQ(xyz[1], 122);
+  tracer->GetSeedClick(3, xyz);
+  EXPECT_EQ(xyz[0], 0.0);
+  vtkNew<vtkTest::ErrorObserver> errors;
+  tracer->AddObserver(vtkCommand::ErrorEvent, errors);
+  tracer->GetSeedClick(9, xyz);
+  EXPECT_TRUE(errors->GetError());
+  errors->Clear();
+  tracer->SetSeedClick(-1, 0, 0, 0);
+  EXPECT_NE(errors->GetErrorMessage().find("negative index"), std::string::npos);
+  EXPECT_EQ(tracer->GetNumberOfSeedClicks(), 4);
+  tracer->SetNumberOfSeedClicks(0);
+  tracer->SetNumberOfSeedClickCurveIds(0);
+  EXPECT_EQ(tracer->GetNumberOfSeedClicks(), 0);
+  EXPECT_EQ(tracer->GetNumberOfSeedClickCurveIds(), 0);
 }
 
 // Cell-data saliency (as for ParaView's GDAL photos) gives the same edges, at the cell centres.

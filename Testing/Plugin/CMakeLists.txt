@@ -83,6 +83,17 @@ add_test(NAME Plugin.ClicksGui.paraview.sh
           "${PROJECT_SOURCE_DIR}/Utilities/pvpython.sh")
 set_tests_properties(Plugin.ClicksGui.paraview.sh PROPERTIES LABELS "plugin" TIMEOUT 300
   ENVIRONMENT "${monocle_launcher_env};MONOCLE_GUI_PLUGIN=$<TARGET_FILE:Monocle>;MONOCLE_GUI_OUT=${monocle_clicks_out};MONOCLE_GUI_PHOTO=${MONOCLE_DATA_DIR}/coffee.png")
+# the Edge Tracer's own Seed Clicks: recorded events put a click down with the table's +, drag
+# it and Alt+Click another with ParaView's poly-line widget, give them CurveIds and Apply; the
+# setup script traces them and checks each gives an edge through it
+set(monocle_seedclicks_out "${CMAKE_CURRENT_BINARY_DIR}/Output/gui-seed-clicks.txt")
+add_test(NAME Plugin.SeedClicksGui.paraview.sh
+  COMMAND sh -c "rm -f \"$3\" && bash \"$0\" --dr --script=\"$1\" --test-script=\"$2\" --exit && cat \"$3\" && grep -q \"SEED CLICKS GUI OK\" \"$3\""
+          "${PROJECT_SOURCE_DIR}/Utilities/paraview.sh"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSeedClicksGui.py"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginSeedClicksGui.xml" "${monocle_seedclicks_out}")
+set_tests_properties(Plugin.SeedClicksGui.paraview.sh PROPERTIES LABELS "plugin" TIMEOUT 300
+  ENVIRONMENT "${monocle_launcher_env};MONOCLE_GUI_PLUGIN=$<TARGET_FILE:Monocle>;MONOCLE_GUI_OUT=${monocle_seedclicks_out};MONOCLE_GUI_PHOTO=${MONOCLE_DATA_DIR}/coffee.png")
 # 1, 2 and 4 MPI ranks (mpirun from openmpi-bin, Utilities/setup-debian.sh), through the launcher
 find_program(MONOCLE_MPIEXEC NAMES mpirun mpiexec)
 if (NOT MONOCLE_MPIEXEC)
