@@ -2,7 +2,8 @@
 seeds placed and moved on the photo by mouse events in a render view, through ParaView's own
 poly-line widget exactly as the GUI sets it up for "Monocle Clicks" (panel_widget
 "InteractivePolyLine"), trace edges through the clicks; the clicks grouped, labelled and paired
-are saved as a scene file, which reloads with the same curves and labels.
+are saved as a scene file, which reloads with the same curves and labels; labelled by name on
+a base scene, the saved scene keeps the base scene's drawn curves.
 
 usage: pvpython --force-offscreen-rendering TestPluginClicks.py PLUGIN.so PHOTO.png OUTDIR
 """
@@ -11,7 +12,8 @@ import os
 import sys
 
 from paraview import servermanager as sm
-from paraview.simple import CreateRenderView, LoadPlugin, Render, ResetCamera, SaveData, Show
+from paraview.simple import (CreateRenderView, LoadPlugin, OutputPort, Render, ResetCamera,
+                             SaveData, Show)
 
 plugin, photo, outdir = sys.argv[1], sys.argv[2], sys.argv[3]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -184,4 +186,39 @@ for i, k in enumerate(order):
 attachments = seeds.GetFieldData().GetArray("Attachments")
 assert attachments is not None and attachments.GetNumberOfTuples() == 1
 assert tuple(int(v) for v in attachments.GetTuple(0)) == (0, 1)
+
+# labels by name in the panel's Curve Labels, on a base scene with drawn curves (coffee: curves
+# 0 and 1 limbs, 2 a closed cross-section, all drawn): the saved scene keeps the drawn curves,
+# relabelled where a row names them
+base_file = os.path.join(os.path.dirname(photo), "coffee.monocle.json")
+base = MonocleSceneReader(FileName=base_file)  # noqa: F821
+edited = MonocleClicks(BaseScene=OutputPort(base, 1), Points=[300.0, 16.0, 0.0],  # noqa: F821
+                       ClickCurveIds=[5])
+edited.CurveLabels = ["5", "CrossSection", "1", "-1", "0", "symmetric", "0", "1",
+                      "1", "SymmetricPair", "0", "0"]
+kept = os.path.join(outdir, "clicks-drawn.monocle.json")
+if os.path.exists(kept):
+    os.remove(kept)
+SaveData(kept, edited, PhotoFileName=photo)
+assert os.path.exists(kept), "no scene file written from the base scene"
+again = MonocleSceneReader(FileName=kept)  # noqa: F821
+again.UpdatePipeline()
+drawn = sm.Fetch(again, idx=2)
+original = sm.Fetch(base, idx=2)
+cells = {name: [int(drawn.GetCellData().GetArray(name).GetValue(i))
+                for i in range(drawn.GetNumberOfCells())]
+         for name in ("CurveId", "Label", "Partner")}
+print("drawn curves kept", cells)
+assert cells == {"CurveId": [0, 1, 2], "Label": [3, 3, 2], "Partner": [1, 0, -1]}, cells
+assert drawn.GetNumberOfPoints() == original.GetNumberOfPoints() > 0
+for i in range(drawn.GetNumberOfPoints()):
+    a, b = drawn.GetPoint(i), original.GetPoint(i)
+    assert math.hypot(a[0] - b[0], a[1] - b[1]) < 1e-9, (i, a, b)
+seeds = sm.Fetch(again, idx=1)
+assert seeds.GetNumberOfPoints() == 1
+assert int(seeds.GetPointData().GetArray("Label").GetValue(0)) == 2  # CrossSection
+# an unknown label name is refused with an error naming it: no output
+edited.CurveLabels = ["5", "Crosssection", "1", "-1"]
+edited.UpdatePipeline()
+assert sm.Fetch(edited).GetNumberOfPoints() == 0, "an unknown label name was accepted"
 print("PLUGIN CLICKS OK")

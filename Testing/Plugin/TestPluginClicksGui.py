@@ -2,8 +2,8 @@
 TestPluginClicksGui.xml: this script (paraview --script) builds photo → Saliency → Edge Tracer
 with a "Monocle Clicks" source as its Seeds and frames the photo; the recorded events then show
 the clicks' poly-line widget (the panel's "Show Spline"), drag the one click from (300, 116)
-onto the saucer's rim, Alt+Click a second click on the cup's rim, group and label the clicks in
-the panel's tables, press Apply and save the scene with File > Save Data, as a user does. When
+onto the saucer's rim, Alt+Click a second click on the cup's rim, group the clicks and label
+them by name in the panel's tables, press Apply and save the scene with File > Save Data, as a user does. When
 Apply sets the clicks' Points, this script traces them and writes what it found to OUT; the test
 command checks it, then TestPluginClicksGuiScene.py reloads the saved scene.
 The event coordinates are relative to the view (0..1, y down): the camera set here puts the

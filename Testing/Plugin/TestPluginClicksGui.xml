@@ -3,8 +3,9 @@
      centre, (0.5, 0.5), is the photo point (300, 116) and 1.0 of view height is 300 px):
      show the clicks' widget, drag the click from the centre to (300, 16) — the saucer's rim —,
      Alt+Click (modifier 134217728, Qt::AltModifier) at (300, 205) — the cup's rim —; in the
-     panel give the two clicks the CurveIds 4 and 7 and label the curves as a symmetric pair
-     (rows CurveId, Label 3, PartId 0, Partner), Apply; then File > Save Data as
+     panel give the two clicks the CurveIds 4 and 7 and label the curves as a symmetric pair by
+     name in Curve Labels (rows CurveId, Label — SymmetricPair, Labels.h's name, and symmetric,
+     the scene file's —, PartId 0, Partner), Apply; then File > Save Data as
      $PARAVIEW_TEST_ROOT/gui-clicks.monocle.json (paraview's test-directory) with the photo
      $PARAVIEW_DATA_ROOT/coffee.png (its data-directory) in the writer's dialog.
      mouse arguments: (x, y, button, buttons, modifiers), x and y relative to the view;
@@ -26,16 +27,16 @@
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/ClickCurveIds/ScalarValueList/Add" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/ClickCurveIds/ScalarValueList/Table" command="editAccepted" arguments="0.0,4" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/ClickCurveIds/ScalarValueList/Table" command="editAccepted" arguments="1.0,7" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Curves/ScalarValueList/Add" command="activate" arguments="" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Curves/ScalarValueList/Add" command="activate" arguments="" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Curves/ScalarValueList/Table" command="editAccepted" arguments="0.0,4" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Curves/ScalarValueList/Table" command="editAccepted" arguments="0.1,3" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Curves/ScalarValueList/Table" command="editAccepted" arguments="0.2,0" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Curves/ScalarValueList/Table" command="editAccepted" arguments="0.3,7" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Curves/ScalarValueList/Table" command="editAccepted" arguments="1.0,7" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Curves/ScalarValueList/Table" command="editAccepted" arguments="1.1,3" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Curves/ScalarValueList/Table" command="editAccepted" arguments="1.2,0" />
-  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/Curves/ScalarValueList/Table" command="editAccepted" arguments="1.3,4" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/CurveLabels/ScalarValueList/Add" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/CurveLabels/ScalarValueList/Add" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/CurveLabels/ScalarValueList/Table" command="editAccepted" arguments="0.0,4" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/CurveLabels/ScalarValueList/Table" command="editAccepted" arguments="0.1,SymmetricPair" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/CurveLabels/ScalarValueList/Table" command="editAccepted" arguments="0.2,0" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/CurveLabels/ScalarValueList/Table" command="editAccepted" arguments="0.3,7" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/CurveLabels/ScalarValueList/Table" command="editAccepted" arguments="1.0,7" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/CurveLabels/ScalarValueList/Table" command="editAccepted" arguments="1.1,symmetric" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/CurveLabels/ScalarValueList/Table" command="editAccepted" arguments="1.2,0" />
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/ProxyPanel/CurveLabels/ScalarValueList/Table" command="editAccepted" arguments="1.3,4" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" property="enabled" arguments="true" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
   <!-- the scene file -->

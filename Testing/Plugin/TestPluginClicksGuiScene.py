@@ -19,7 +19,8 @@ assert seeds.GetNumberOfPoints() == 2, seeds.GetNumberOfPoints()
 arrays = {name: [int(seeds.GetPointData().GetArray(name).GetValue(i)) for i in range(2)]
           for name in ("CurveId", "Label", "PartId", "Partner")}
 print("reloaded", arrays)
-# typed into the panel: CurveIds 4 and 7, both SymmetricPair (3) of part 0, partners
+# typed into the panel: CurveIds 4 and 7, both SymmetricPair (3: "SymmetricPair" and "symmetric" in
+# Curve Labels) of part 0, partners
 assert arrays == {"CurveId": [4, 7], "Label": [3, 3], "PartId": [0, 0], "Partner": [7, 4]}, arrays
 # the Alt+Click on the cup's rim (first in the widget's order) and the click dragged onto the
 # saucer's rim, in the photo's frame (y up), to the events' rounding

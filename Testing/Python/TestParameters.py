@@ -29,9 +29,12 @@ failures = []
 NOT_IN_TABLE = {
     ("vtkMonocleSaliency", "MaximumNumberOfPixels"): "a resource cap (vtkIdType), not a model parameter",
     ("vtkMonocleEdgeTracer", "SeedPoints"): "the clicks: data, not a parameter",
+    ("vtkMonocleEdgeTracer", "SeedClicks"): "the clicks of the widget: data, not a parameter",
+    ("vtkMonocleEdgeTracer", "SeedClickCurveIds"): "the clicks' grouping: data, not a parameter",
     ("vtkMonocleSceneClicks", "Points"): "the clicks: data, not a parameter",
     ("vtkMonocleSceneClicks", "ClickCurveIds"): "the clicks' grouping: data, not a parameter",
     ("vtkMonocleSceneClicks", "Curves"): "the curves' labels: data, not a parameter",
+    ("vtkMonocleSceneClicks", "CurveLabels"): "the curves' labels by name: data, not a parameter",
     ("vtkMonocleSceneClicks", "Attachments"): "the parts' relations: data, not a parameter",
     ("vtkMonocleSymmetricSurfaces", "EstimateSymmetryDirection"): "the scene's symmetry.direction is present or not",
     ("vtkMonocleSymmetricSurfaces", "SymmetryDirection"): "a 2-vector: the scene's symmetry.direction",
