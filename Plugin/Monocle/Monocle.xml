@@ -705,8 +705,8 @@
       <Documentation short_help="Save clicks with their curves and labels as a Monocle scene file (.monocle.json).">
         Writes the output of Monocle Clicks (or the Seeds output of the Monocle Scene Reader):
         one curve per CurveId with its Label, PartId and Partner (docs/scene-format.md). The
-        photo, parameters and parts come from the base scene (field array SceneJSON) or else
-        from Photo File Name.
+        photo, parameters, parts and drawn curves come from the base scene (field array
+        SceneJSON; clicks with a drawn curve's CurveId replace it) or else from Photo File Name.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <DataTypeDomain name="input_type">
