@@ -59,7 +59,7 @@ endforeach ()
 # scene file and docs/PARAMETERS.md against the table.
 add_test(NAME Python.ParametersAgree
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestParameters.py"
-          "${PROJECT_SOURCE_DIR}/Plugin/Monocle/Monocle.xml" "${PROJECT_SOURCE_DIR}/docs/PARAMETERS.md"
+          "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/docs/PARAMETERS.md"
           "${PROJECT_SOURCE_DIR}/docs/FILTERS.md" "${MONOCLE_DATA_DIR}/coffee.png" "${CMAKE_CURRENT_BINARY_DIR}/parameters")
 set_tests_properties(Python.ParametersAgree PROPERTIES
   LABELS "python" TIMEOUT 120 ENVIRONMENT "PYTHONPATH=${MONOCLE_PYTHONPATH}")

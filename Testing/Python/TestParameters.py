@@ -1,7 +1,9 @@
 """Each parameter written once: the table (Filters/Core/Parameters.h, exposed as
 vtkMonocleParameters) against the VTK filters, the plug-in XML, the scene file and the document.
 
-usage: TestParameters.py MONOCLE.xml PARAMETERS.md FILTERS.md PHOTO.png SCRATCH_DIR [--write]
+usage: TestParameters.py XML PARAMETERS.md FILTERS.md PHOTO.png SCRATCH_DIR [--write]
+
+XML: the Filters folder (every Filters/<Section>/Monocle<Section>.xml) or one plug-in XML file.
 
 Fails when any of them differs from the table:
 - a VTK filter's default (Get<Property>() of a new filter) or its clamp (Set beyond the range);
@@ -12,6 +14,7 @@ Fails when any of them differs from the table:
 - docs/PARAMETERS.md: not the text this script generates from the table (--write rewrites it);
 - docs/FILTERS.md: a property table's default (the column after the property) not the table's.
 """
+import glob
 import json
 import os
 import sys
@@ -97,9 +100,15 @@ for s in specs:
             fail("%s: VTK clamps below at %r, the table's minimum is %r" % (where, get(), s["minimum"]))
 
 # 2. the plug-in XML
-root = ET.parse(xml_path).getroot()
+# the sections' XML files (Filters/<Section>/Monocle<Section>.xml), or one file
+if os.path.isdir(xml_path):
+    xml_files = sorted(glob.glob(os.path.join(xml_path, "*", "Monocle*.xml")))
+else:
+    xml_files = [xml_path]
+if not xml_files:
+    fail("no plug-in XML under %s" % xml_path)
 xml_props = {}
-for proxy in root.iter():
+for proxy in (e for f in xml_files for e in ET.parse(f).getroot().iter()):
     cls = proxy.get("class", "")
     if not cls.startswith("vtkMonocle"):
         continue
