@@ -45,6 +45,10 @@ enum CurveLabel : int
   Surface = 4,       ///< a boundary of a surface patch (§4.2)
 };
 constexpr int CurveLabelCount = 5;
+/// The CurveLabel values by their C++ names (the names ParaView's Clicks panel takes, beside the
+/// scene file's own: SceneLabelName in Scene.h).
+inline constexpr const char* CurveLabelNames[CurveLabelCount] = { "Unlabelled", "LimbEdge",
+  "CrossSection", "SymmetricPair", "Surface" };
 
 constexpr const char* LabelArrayName = "Label";
 constexpr const char* PartIdArrayName = "PartId";

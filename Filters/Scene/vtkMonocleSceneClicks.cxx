@@ -29,9 +29,7 @@ vtkStandardNewMacro(vtkMonocleSceneClicks);
 
 namespace
 {
-// Labels.h's CurveLabel values by their C++ names, the names the panel shows
-const char* const CurveLabelNames[monocle::CurveLabelCount] = { "Unlabelled", "LimbEdge",
-  "CrossSection", "SymmetricPair", "Surface" };
+using monocle::CurveLabelNames;
 
 std::string Trimmed(const std::string& text)
 {
