@@ -190,6 +190,7 @@ struct Reconstruction
   void MatchMirrorCorners();
   void IndexCorners();
   void PlaceCorners();
+  void RefineCorners();
   // §4.2.3 (SymmetricSurfaceFit.cxx)
   void FitSurfaces();
   void DepthsOnSurfaces();
