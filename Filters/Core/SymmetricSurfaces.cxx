@@ -95,12 +95,7 @@ SymmetricReconstruction ReconstructSymmetricSurfaces(const std::vector<Symmetric
   r.FitSurfaces();
   r.DepthsOnSurfaces();
   r.PlaceCorners();
-  // the edges keep §4.2.3's depths (the perspective warp's fixed point is read from them); the
-  // model's vertices are then refined jointly, and the unpaired kept samples put on the refined
-  // planes
   r.BuildEdges();
-  r.RefineCorners();
-  r.DepthsOnSurfaces();
   r.MeshSurfaces();
   if (parameters.Closed)
   {

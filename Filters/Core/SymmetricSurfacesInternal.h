@@ -190,7 +190,6 @@ struct Reconstruction
   void MatchMirrorCorners();
   void IndexCorners();
   void PlaceCorners();
-  void RefineCorners();
   // §4.2.3 (SymmetricSurfaceFit.cxx)
   void FitSurfaces();
   void DepthsOnSurfaces();
