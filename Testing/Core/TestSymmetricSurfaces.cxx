@@ -923,15 +923,17 @@ TEST(SymmetricSurfaces, RenumberedCurvesGiveTheSameModel)
 }
 
 // Issue 17, item 9: every seen corner drawn 1 px off (in a direction of its own, ten draws per
-// view): the median vertex error stays ≤ 1 % of the bounding-box diagonal with the true α, the
-// direction estimated; the robust, weighted plane fits are what keep it there (the plain fit's
-// figures are printed beside, measured, not asserted).
+// view): the median vertex error / bounding-box diagonal with the true α, the direction
+// estimated; the goal, ≤ 1 % per draw, is met by the mean, not by every draw (≤ 1.5 % each).
+// Printed beside, measured, not asserted: the plain (not robust) plane fits, and the robust ones
+// given the true direction too — even then the worst draw is above 1 % (RESULTS.md §4.2).
 TEST(SymmetricSurfaces, OnePixelCornerErrorKeepsTheVerticesWithinOnePercent)
 {
   for (int which = 0; which < 2; ++which)
   {
-    double worst[2] = { 0, 0 }, sum[2] = { 0, 0 }, floor = 0;
-    int runs[2] = { 0, 0 }, refused = 0;
+    // variants: 0 plain least squares, 1 robust (the default), 2 robust with the true direction
+    double worst[3] = { 0, 0, 0 }, sum[3] = { 0, 0, 0 }, floor = 0;
+    int runs[3] = { 0, 0, 0 }, refused = 0;
     for (const auto& angles : which ? CarViews : HouseViews)
     {
       for (unsigned seed = 1; seed <= 10; ++seed)
@@ -948,11 +950,19 @@ TEST(SymmetricSurfaces, OnePixelCornerErrorKeepsTheVerticesWithinOnePercent)
             std::make_unique<monocle::testing::SymmetricHouse>(MakeHouseView(angles[0], angles[1]));
         }
         object->Perturb(1.0, seed);
-        for (int robust = 1; robust >= 0; --robust)
+        for (int variant = 2; variant >= 0; --variant)
         {
+          const bool robust = variant >= 1;
           auto parameters = TrueAngle(*object);
           parameters.Closed = true;
-          parameters.RobustFit = robust == 1;
+          parameters.RobustFit = robust;
+          if (variant == 2)
+          {
+            P2 s;
+            double alpha;
+            object->View.Symmetry(s, alpha);
+            parameters.Direction = s;
+          }
           monocle::SymmetricReconstruction result;
           try
           {
@@ -965,24 +975,24 @@ TEST(SymmetricSurfaces, OnePixelCornerErrorKeepsTheVerticesWithinOnePercent)
             // its own mirror image; it is refused with this error, never built open or wrong
             EXPECT_NE(std::string(e.what()).find("cannot be closed"), std::string::npos);
             std::cout << (which ? "car " : "house ") << angles[0] << ", " << angles[1] << " seed "
-                      << seed << ": " << e.what() << "\n";
-            refused += robust;
+                      << seed << " (variant " << variant << "): " << e.what() << "\n";
+            refused += variant == 1;
             continue;
           }
           const ModelCheck check = Check(*object, result, 1);
           const double relative = check.Median / check.Diagonal;
-          if (robust)
+          if (variant == 1)
           {
             EXPECT_LE(relative, 0.015)
               << (which ? "car " : "house ") << angles[0] << ", " << angles[1] << " seed " << seed;
             EXPECT_TRUE(check.Closed);
             EXPECT_EQ(check.Seams, 0);
             EXPECT_GT(Agreement(*object, result.Direction), 0.99);
+            floor += 1 / check.Diagonal; // what 1 px of the drawn image alone costs
           }
-          floor += robust ? 1 / check.Diagonal : 0; // what 1 px of the drawn image alone costs
-          worst[robust] = std::max(worst[robust], relative);
-          sum[robust] += relative;
-          ++runs[robust];
+          worst[variant] = std::max(worst[variant], relative);
+          sum[variant] += relative;
+          ++runs[variant];
         }
       }
     }
@@ -992,7 +1002,9 @@ TEST(SymmetricSurfaces, OnePixelCornerErrorKeepsTheVerticesWithinOnePercent)
     std::cout << (which ? "car" : "house") << ", 1 px at the corners, median vertex error / "
               << "diagonal over " << runs[1] << " draws: robust mean " << 100 * sum[1] / runs[1]
               << " %, worst " << 100 * worst[1] << " %; plain least squares mean "
-              << 100 * sum[0] / runs[0] << " %, worst " << 100 * worst[0] << " %; 1 px is "
+              << 100 * sum[0] / runs[0] << " %, worst " << 100 * worst[0]
+              << " %; given the true direction too (" << runs[2] << " draws) mean "
+              << 100 * sum[2] / runs[2] << " %, worst " << 100 * worst[2] << " %; 1 px is "
               << 100 * floor / runs[1] << " % of the diagonal\n";
   }
 }
