@@ -90,22 +90,33 @@ void Reconstruction::MatchMirrorCorners()
     {
       continue;
     }
+    // the two ends of a curve are the mirrors of the partner's two different ends: the
+    // assignment (ends in order, or crossed) whose offsets across s sum the least. Each end
+    // choosing the nearest alone let the free end of a partly hidden partner (the car's far
+    // sill, running into the occlusion) take a corner whose mirror is the partner's other end
+    // when the estimated s is a degree off: a hole's rim then was not its own mirror image.
     int best[2] = { -1, -1 };
     double offset[2] = { 1e300, 1e300 };
-    for (int e = 0; e < 2; ++e)
+    if (j != i)
     {
-      const int c = cornerOf[std::size_t(i)][std::size_t(e)];
-      for (int f = 0; j != i && f < 2; ++f)
+      double off[2][2];
+      for (int e = 0; e < 2; ++e)
       {
-        const int d = cornerOf[std::size_t(j)][std::size_t(f)];
-        const P2 v = Sub(cornerImage[std::size_t(d)], cornerImage[std::size_t(c)]);
-        // d == c: the pair meets there, on the plane (a gable's apex)
-        const double off = d == c ? 0.0 : std::fabs(v[0] * s[1] - v[1] * s[0]);
-        if (off < offset[e])
+        const int c = cornerOf[std::size_t(i)][std::size_t(e)];
+        for (int f = 0; f < 2; ++f)
         {
-          offset[e] = off;
-          best[e] = d;
+          const int d = cornerOf[std::size_t(j)][std::size_t(f)];
+          const P2 v = Sub(cornerImage[std::size_t(d)], cornerImage[std::size_t(c)]);
+          // d == c: the pair meets there, on the plane (a gable's apex)
+          off[e][f] = d == c ? 0.0 : std::fabs(v[0] * s[1] - v[1] * s[0]);
         }
+      }
+      const int crossed = off[0][1] + off[1][0] < off[0][0] + off[1][1] ? 1 : 0;
+      for (int e = 0; e < 2; ++e)
+      {
+        const int f = e ^ crossed;
+        best[e] = cornerOf[std::size_t(j)][std::size_t(f)];
+        offset[e] = off[e][f];
       }
     }
     for (int e = 0; e < 2; ++e)

@@ -127,8 +127,9 @@ struct SymmetricParameters
   double ParallelTolerance = 5.0; ///< degrees
   /// pixels, in [0, 100]: curve ends closer than this are one corner of the model (one vertex
   /// of every surface it bounds); an end of a pair's curve is the mirror image of its partner's
-  /// end within twice this of the line along s through it, or two corners that
-  /// are mirror images in 3-D within three times this
+  /// end within twice this of the line along s through it (the two ends of a curve the mirrors
+  /// of the partner's two different ends: the assignment whose offsets across s sum the least),
+  /// or two corners that are mirror images in 3-D within three times this
   double CornerTolerance = 1.5;
   /// beyond the paper: Tukey's biweight in the surface fits (off: plain weighted least squares)
   bool RobustFit = true;

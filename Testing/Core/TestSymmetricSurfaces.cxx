@@ -933,7 +933,7 @@ TEST(SymmetricSurfaces, OnePixelCornerErrorKeepsTheVerticesWithinOnePercent)
   {
     // variants: 0 plain least squares, 1 robust (the default), 2 robust with the true direction
     double worst[3] = { 0, 0, 0 }, sum[3] = { 0, 0, 0 }, floor = 0;
-    int runs[3] = { 0, 0, 0 }, refused = 0;
+    int runs[3] = { 0, 0, 0 };
     for (const auto& angles : which ? CarViews : HouseViews)
     {
       for (unsigned seed = 1; seed <= 10; ++seed)
@@ -971,12 +971,10 @@ TEST(SymmetricSurfaces, OnePixelCornerErrorKeepsTheVerticesWithinOnePercent)
           }
           catch (const monocle::SymmetryError& e)
           {
-            // known, not solved (issue 17): one car draw of sixty keeps a hole whose rim is not
-            // its own mirror image; it is refused with this error, never built open or wrong
-            EXPECT_NE(std::string(e.what()).find("cannot be closed"), std::string::npos);
-            std::cout << (which ? "car " : "house ") << angles[0] << ", " << angles[1] << " seed "
-                      << seed << " (variant " << variant << "): " << e.what() << "\n";
-            refused += variant == 1;
+            // every draw is built (one car draw in sixty was refused, "cannot be closed", until
+            // a pair's corners were matched end to end: MatchMirrorCorners)
+            ADD_FAILURE() << (which ? "car " : "house ") << angles[0] << ", " << angles[1]
+                          << " seed " << seed << " (variant " << variant << "): " << e.what();
             continue;
           }
           const ModelCheck check = Check(*object, result, 1);
@@ -998,7 +996,7 @@ TEST(SymmetricSurfaces, OnePixelCornerErrorKeepsTheVerticesWithinOnePercent)
     }
     // the goal: ≤ 1 % — met by the mean over the draws, not by every draw (≤ 1.5 % each)
     EXPECT_LE(sum[1] / runs[1], 0.01) << (which ? "car" : "house");
-    EXPECT_LE(refused, which ? 1 : 0);
+    EXPECT_EQ(runs[1], 30);
     std::cout << (which ? "car" : "house") << ", 1 px at the corners, median vertex error / "
               << "diagonal over " << runs[1] << " draws: robust mean " << 100 * sum[1] / runs[1]
               << " %, worst " << 100 * worst[1] << " %; plain least squares mean "
