@@ -113,7 +113,8 @@ set_tests_properties(Benchmarks.Hover.Smoke PROPERTIES LABELS "benchmark;renderi
 # The issue's whole-edge protocol on the BSDS500 photos of the shared data (skipped without them):
 # clicks per human edge, traced points on human boundaries, reproducibility, beside
 # IntelligentScissorsMB. The Goals test asserts the issue's goals (floors passed from here).
-add_executable(MonocleBenchmarkWholeEdges BenchmarkWholeEdges.cxx)
+add_executable(MonocleBenchmarkWholeEdges BenchmarkWholeEdges.cxx BenchmarkWholeEdgesData.cxx
+  BenchmarkWholeEdgesPerson.cxx)
 target_link_libraries(MonocleBenchmarkWholeEdges PRIVATE Monocle::Core opencv_core opencv_imgproc
   opencv_imgcodecs benchmark::benchmark)
 target_compile_definitions(MonocleBenchmarkWholeEdges PRIVATE
