@@ -61,13 +61,25 @@
  * A chain that comes back next to its first pixel is closed. With BridgeLength = 0, edge finding
  * never snaps to a junction pixel and Trace refuses to start on one.
  *
- * Reproducibility: after growing, the chain is traced again from its canonical end — the end
- * pixel that is smallest in (y, x), towards its sixth pixel — until that is a fixed point; a
- * closed chain starts at its smallest pixel and runs towards the smaller of that pixel's two
- * chain neighbours. A re-trace shorter than the chain it started from (crossings are judged on
- * the course so far, which differs by direction) leaves the chain as it was. Same field + same
- * click → bit-identical chains; clicks on one crest mostly give the same chain (on BSDS500's human
- * edges 20 clicks within 5 px rarely all agree: MonocleBenchmarkWholeEdges reports it).
+ * Reproducibility: after growing, the chain is put in a canonical form. With BridgeLength = 0
+ * (the paper's stops) it is traced again from its canonical end — the end pixel that is smallest
+ * in (y, x), towards its sixth pixel — until that is a fixed point; a closed chain starts at its
+ * smallest pixel and runs towards the smaller of that pixel's two chain neighbours. A re-trace
+ * shorter than the chain it started from leaves the chain as it was. With crossings
+ * (BridgeLength > 0) an open chain is grown again from each end towards the other while that
+ * lengthens it, and joined to the growth from just beyond an end that comes back onto it: the
+ * crest pixels within 3 px ahead of the end (within 60° of its course), grown towards the end for
+ * at most 24 steps — the first whose growth enters the chain within three pixels of its end and
+ * runs on along it is joined, and grown on away from the chain (crossings and bends are judged on
+ * the course so far, so growth can pass from B onto A where growth from A stops before B: a
+ * connection accepted one way is accepted both ways). Then the chain is traced again from its
+ * most salient crest pixel (the smallest in (y, x) on ties) until that is where it was grown from
+ * (at most 3 rounds); a re-trace that no longer passes within a pixel of the click's crest pixel is
+ * not taken. Same field + same click → bit-identical chains; with the defaults, the crest pixels of
+ * a traced edge mostly trace it again bit for bit (79 % of them on the bundled photos, 36 % without
+ * the canonical start and the joins: Core.EdgeTracer.CrestPixelsOfAnEdgeTraceThatEdge), but 20
+ * clicks within 5 px of a BSDS500 human edge all agree for only 8 % of the edges (the clicks snap
+ * to other crests, or the edge is cut at its corners: MonocleBenchmarkWholeEdges, RESULTS.md).
  *
  * Points: each chain point keeps its pixel, a sub-pixel position (vertex of the parabola through
  * CS at p − n, p, p + n, clamped to half a pixel along n) and a unit tangent oriented along the

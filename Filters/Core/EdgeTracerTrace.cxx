@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <unordered_map>
 
 namespace monocle
 {
@@ -15,6 +17,9 @@ using namespace tracing;
 
 namespace
 {
+// Rounds of the canonical start (Trace's step 3).
+constexpr int CanonicalRounds = 3;
+
 // The Orientation map's tangent at a pixel.
 void TangentAt(const SaliencyView& view, int px, int py, double* tx, double* ty)
 {
@@ -38,12 +43,114 @@ void Inwards(
   }
 }
 
-// The canonical form with crossings (BridgeLength > 0) of an open chain: made maximal by growing
-// it again from each end in turn, towards the other, while that lengthens it (a crossing is
-// judged on the course so far, so growth from an end can reach past where the growth that found
-// the end stopped); then it runs from its smallest end, and what stops each end is found.
-void MakeMaximal(const EdgeTracer& tracer, const SaliencyView& view, const EdgeTracerParameters& p,
-  std::vector<Pixel>& chain, bool& closed, Stop& startStop, Stop& endStop)
+// Growth from just beyond the chain's back end that comes back onto it: a connection that growth
+// accepts in one direction is accepted in both. Crossings and bends are judged on the course so
+// far, so growth can pass from B onto A where growth from A stops before B (measured on BSDS500:
+// the trace from an edge's most salient pixel often stopped at a bend that the trace from the
+// click had passed the other way). The crest pixels ahead of the end (ExtensionRadius pixels at
+// most, within 60° of the chain's course; nearest first) are grown towards the end for at most
+// ExtensionSteps steps; the first whose growth enters the chain within three pixels of its end
+// and runs on along it for two more pixels joins it: the chain is cut where it entered, and goes
+// on with that growth's pixels reversed and the growth from the candidate away from the chain.
+// False when none comes back. (Candidates up to BridgeLength away were tried: more edges in two
+// clicks, fewer traced points on a boundary; RESULTS.md.)
+constexpr double ExtensionRadius = 3.0;
+constexpr int ExtensionSteps = 24;
+constexpr int ExtensionRounds = 3; // joins per end, and rounds of regrowth and joins
+bool ExtendBack(const EdgeTracer& tracer, const SaliencyView& view, const EdgeTracerParameters& p,
+  std::vector<Pixel>& chain)
+{
+  if (chain.size() < 4 || p.BridgeLength <= 0)
+  {
+    return false;
+  }
+  const Pixel end = chain.back();
+  double dx, dy;
+  Inwards(chain, view, false, &dx, &dy);
+  const double length = std::hypot(dx, dy);
+  if (!(length > 0))
+  {
+    return false;
+  }
+  dx = -dx / length; // outwards
+  dy = -dy / length;
+  std::unordered_map<std::int64_t, std::size_t> index;
+  for (std::size_t k = 0; k < chain.size(); ++k)
+  {
+    index.emplace(Key(chain[k].first, chain[k].second), k);
+  }
+  struct Candidate
+  {
+    double R;
+    int X, Y;
+  };
+  std::vector<Candidate> candidates;
+  const int reach = int(std::ceil(ExtensionRadius));
+  const double cosine = std::cos(60.0 * M_PI / 180.0);
+  for (int oy = -reach; oy <= reach; ++oy)
+  {
+    for (int ox = -reach; ox <= reach; ++ox)
+    {
+      const double r = std::hypot(double(ox), double(oy));
+      const int x = end.first + ox, y = end.second + oy;
+      if (r < 1.5 || r > ExtensionRadius || (ox * dx + oy * dy) / r < cosine ||
+        index.count(Key(x, y)) || !tracer.IsCrest(x, y))
+      {
+        continue;
+      }
+      candidates.push_back({ r, x, y });
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+    [](const Candidate& a, const Candidate& b) { return a.R < b.R; });
+  const std::size_t already = std::size_t(std::max(1, p.MaximumLength - ExtensionSteps));
+  for (const Candidate& c : candidates)
+  {
+    std::unordered_set<std::int64_t> seen{ Key(c.X, c.Y) };
+    const Growth back = GrowChain(
+      tracer, view, p, c.X, c.Y, end.first - c.X, end.second - c.Y, seen, -1, -1, already);
+    std::size_t k = 0;
+    while (k < back.Pixels.size() && !index.count(Key(back.Pixels[k].first, back.Pixels[k].second)))
+    {
+      ++k;
+    }
+    if (k + 2 >= back.Pixels.size())
+    {
+      continue;
+    }
+    const std::size_t hit = index[Key(back.Pixels[k].first, back.Pixels[k].second)];
+    const auto at = [&](std::size_t i)
+    {
+      const auto f = index.find(Key(back.Pixels[i].first, back.Pixels[i].second));
+      return f == index.end() ? std::size_t(-1) : f->second;
+    };
+    if (hit + 3 < chain.size() || at(k + 1) + 1 != hit || at(k + 2) + 2 != hit)
+    {
+      continue; // not onto the end, or not along the chain
+    }
+    chain.resize(hit + 1);
+    for (std::size_t i = k; i-- > 0;)
+    {
+      chain.push_back(back.Pixels[i]);
+    }
+    chain.emplace_back(c.X, c.Y);
+    std::unordered_set<std::int64_t> visited;
+    for (const Pixel& q : chain)
+    {
+      visited.insert(Key(q.first, q.second));
+    }
+    const Pixel& before = chain[chain.size() - std::min<std::size_t>(chain.size(), 7)];
+    const Growth on = GrowChain(tracer, view, p, c.X, c.Y, c.X - before.first, c.Y - before.second,
+      visited, -1, -1, chain.size());
+    chain.insert(chain.end(), on.Pixels.begin(), on.Pixels.end());
+    return true;
+  }
+  return false;
+}
+
+// Growth again from each end in turn, towards the other, while that lengthens the chain.
+void Regrow(const EdgeTracer& tracer, const SaliencyView& view, const EdgeTracerParameters& p,
+  std::vector<Pixel>& chain, bool& closed)
 {
   bool fromFront = !Smaller(chain.back(), chain.front());
   for (int iteration = 0, quiet = 0; iteration < 8 && quiet < 2; ++iteration)
@@ -70,6 +177,33 @@ void MakeMaximal(const EdgeTracer& tracer, const SaliencyView& view, const EdgeT
     {
       ++quiet;
       fromFront = !fromFront;
+    }
+  }
+}
+
+// The canonical form with crossings (BridgeLength > 0) of an open chain: made maximal by growing
+// it again from each end in turn, towards the other, while that lengthens it (a crossing is
+// judged on the course so far, so growth from an end can reach past where the growth that found
+// the end stopped), and by the joins of growth from just beyond its ends (ExtendBack), in turn;
+// then it runs from its smallest end, and what stops each end is found.
+void MakeMaximal(const EdgeTracer& tracer, const SaliencyView& view, const EdgeTracerParameters& p,
+  std::vector<Pixel>& chain, bool& closed, Stop& startStop, Stop& endStop)
+{
+  for (int round = 0; round < ExtensionRounds && !closed; ++round)
+  {
+    Regrow(tracer, view, p, chain, closed);
+    bool extended = false;
+    for (int end = 0; end < 2 && !closed; ++end)
+    {
+      for (int k = 0; k < ExtensionRounds && ExtendBack(tracer, view, p, chain); ++k)
+      {
+        extended = true;
+      }
+      std::reverse(chain.begin(), chain.end());
+    }
+    if (!extended)
+    {
+      break;
     }
   }
   if (!closed)
@@ -162,6 +296,66 @@ void Retrace(const EdgeTracer& tracer, const SaliencyView& view, const EdgeTrace
     }
   }
 }
+
+// The chain grown from crest pixel (x, y) in its canonical form for that start (steps 1 and 2
+// of Trace).
+void GrowFrom(const EdgeTracer& tracer, const SaliencyView& view, const EdgeTracerParameters& p,
+  int x, int y, std::vector<Pixel>& chain, bool& closed, Stop& startStop, Stop& endStop)
+{
+  // 1. Grow both ways from the seed.
+  std::unordered_set<std::int64_t> visited{ Key(x, y) };
+  double tx, ty;
+  TangentAt(view, x, y, &tx, &ty);
+  Growth forward = GrowChain(tracer, view, p, x, y, tx, ty, visited, x, y, 1);
+  chain.clear();
+  closed = forward.Closed;
+  if (closed)
+  {
+    chain.emplace_back(x, y);
+    chain.insert(chain.end(), forward.Pixels.begin(), forward.Pixels.end());
+  }
+  else
+  {
+    Growth backward =
+      GrowChain(tracer, view, p, x, y, -tx, -ty, visited, x, y, 1 + forward.Pixels.size());
+    chain.assign(backward.Pixels.rbegin(), backward.Pixels.rend());
+    chain.emplace_back(x, y);
+    chain.insert(chain.end(), forward.Pixels.begin(), forward.Pixels.end());
+    closed = backward.Closed;
+  }
+
+  // 2. Canonical form for this start: made maximal (crossings) or re-traced from its end.
+  startStop = endStop = Stop();
+  if (p.BridgeLength > 0 && !closed)
+  {
+    MakeMaximal(tracer, view, p, chain, closed, startStop, endStop);
+  }
+  else
+  {
+    Retrace(tracer, view, p, chain, closed, startStop, endStop);
+  }
+}
+
+// The canonical pixel of a chain: its most salient crest pixel a trace may start from (not at a
+// junction without crossings), the smallest in (y, x) on ties; false when it has none.
+bool CanonicalPixel(const EdgeTracer& tracer, const SaliencyView& view,
+  const EdgeTracerParameters& p, const std::vector<Pixel>& chain, Pixel* canonical)
+{
+  float best = -1.f;
+  for (const Pixel& q : chain)
+  {
+    const float cs = view.CurveSaliency[std::size_t(q.second) * view.Width + q.first];
+    if (cs < best || (cs == best && !Smaller(q, *canonical)) ||
+      !tracer.IsCrest(q.first, q.second) ||
+      (p.BridgeLength <= 0 && tracer.IsBlocked(q.first, q.second)))
+    {
+      continue;
+    }
+    best = cs;
+    *canonical = q;
+  }
+  return best >= 0.f;
+}
 } // namespace
 
 TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
@@ -178,37 +372,40 @@ TracedEdge EdgeTracer::Trace(int x, int y, int stops[4]) const
     throw EdgeTracerError("(" + std::to_string(x) + ", " + std::to_string(y) +
       ") is at a junction: an edge starts from one of its own pixels");
   }
-  // 1. Grow both ways from the seed.
-  std::unordered_set<std::int64_t> visited{ Key(x, y) };
-  double tx, ty;
-  TangentAt(this->View, x, y, &tx, &ty);
-  Growth forward = GrowChain(*this, this->View, p, x, y, tx, ty, visited, x, y, 1);
   std::vector<Pixel> chain;
-  bool closed = forward.Closed;
-  if (closed)
-  {
-    chain.emplace_back(x, y);
-    chain.insert(chain.end(), forward.Pixels.begin(), forward.Pixels.end());
-  }
-  else
-  {
-    Growth backward =
-      GrowChain(*this, this->View, p, x, y, -tx, -ty, visited, x, y, 1 + forward.Pixels.size());
-    chain.assign(backward.Pixels.rbegin(), backward.Pixels.rend());
-    chain.emplace_back(x, y);
-    chain.insert(chain.end(), forward.Pixels.begin(), forward.Pixels.end());
-    closed = backward.Closed;
-  }
-
-  // 2. Canonical form: every crest pixel of the edge traces the same chain.
+  bool closed = false;
   Stop startStop, endStop;
-  if (p.BridgeLength > 0 && !closed)
+  GrowFrom(*this, this->View, p, x, y, chain, closed, startStop, endStop);
+  // 3. Canonical start (with crossings): the chain grown again from its most salient crest pixel
+  // while that is not where it was grown from (at most CanonicalRounds times), so that clicks
+  // whose crest pixels lie on one chain give one chain, bit for bit, and not one that depends on
+  // where on the edge they landed (growth judges crossings on the course so far). A re-trace that
+  // no longer passes within a pixel of the click's crest pixel (it went another way at a crossing)
+  // is not taken: the click's edge is the one through the click.
+  Pixel start(x, y);
+  for (int round = 0; p.BridgeLength > 0 && round < CanonicalRounds; ++round)
   {
-    MakeMaximal(*this, this->View, p, chain, closed, startStop, endStop);
-  }
-  else
-  {
-    Retrace(*this, this->View, p, chain, closed, startStop, endStop);
+    Pixel canonical = start;
+    if (!CanonicalPixel(*this, this->View, p, chain, &canonical) || canonical == start)
+    {
+      break;
+    }
+    std::vector<Pixel> again;
+    bool closedAgain = false;
+    Stop startAgain, endAgain;
+    GrowFrom(*this, this->View, p, canonical.first, canonical.second, again, closedAgain,
+      startAgain, endAgain);
+    if (std::none_of(again.begin(), again.end(),
+          [&](const Pixel& q)
+          { return std::abs(q.first - x) <= 1 && std::abs(q.second - y) <= 1; }))
+    {
+      break;
+    }
+    start = canonical;
+    chain.swap(again);
+    closed = closedAgain;
+    startStop = startAgain;
+    endStop = endAgain;
   }
   TracedEdge edge = this->FromChain(chain, closed);
   if (stops)

@@ -59,7 +59,8 @@
 // Run:   build/bin/MonocleBenchmarkWholeEdges            (Google Benchmark; the table at the end)
 // Check: build/bin/MonocleBenchmarkWholeEdges --check --max-median-clicks=1.5 --min-within-two=0.8
 //          --min-on-boundary=0.95 --min-reproducible=0.9
-//        runs the protocol once, prints the table, and exits 1 naming every goal missed.
+//        runs the protocol once, prints the table, and exits 1 naming every goal missed
+//        (--no-scissors: without IntelligentScissors, whose paths are most of the time).
 // Other options: --paper (the paper's §2.1–2.3 settings: PaperSaliencyParameters() and
 //   PaperEdgeTracerParameters(), before the options that follow it; default the library's, the
 //   photo settings); --max-photos=N (the first N photos, in name order); --bridge-length=L and
@@ -251,7 +252,7 @@ bool Option(const std::string& arg, const std::string& name, std::string* value)
 
 int main(int argc, char** argv)
 {
-  bool check = false;
+  bool check = false, scissors = true;
   std::string photos, annotations, value;
   int maxPhotos = 0;
   std::map<std::string, double> goals;
@@ -261,6 +262,8 @@ int main(int argc, char** argv)
     const std::string arg = argv[i];
     if (arg == "--check")
       check = true;
+    else if (arg == "--no-scissors")
+      scissors = false;
     else if (arg == "--paper")
     {
       const monocle::SaliencyParameters s = monocle::PaperSaliencyParameters();
@@ -319,7 +322,8 @@ int main(int argc, char** argv)
   if (check)
   {
     Run(RunPerson);
-    Run(RunScissors);
+    if (scissors)
+      Run(RunScissors);
     Run(RunReproducibility);
     PrintTable();
     const Figures all = Overall();

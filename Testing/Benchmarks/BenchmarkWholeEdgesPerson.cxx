@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 
 namespace wholeedges
@@ -358,6 +359,34 @@ Figures RunReproducibility(std::size_t index)
       for (std::size_t b = 0; b < results.size(); ++b)
         if (a != b && results[a] != results[b] && !results[a].empty() && !results[b].empty())
           (pixels[a].count(crests[b]) ? f.DifferOnChain : f.DifferOffChain) += 1;
+    if (PerEdge)
+    {
+      // the distinct results: how many clicks gave each, its points, the share of the human edge
+      // it covers and the share of its points near the human edge (within the tolerance)
+      cv::Mat mask(ph.H, ph.W, CV_8U), near(ph.H, ph.W, CV_8U);
+      std::vector<cv::Point2d> human(e.Pixels.begin(), e.Pixels.end());
+      Stamp(near, human, Tolerance);
+      std::map<std::vector<std::pair<double, double>>, int> groups;
+      for (const auto& r : results)
+        ++groups[r];
+      std::printf("%s edge %zu (%zu px): %zu distinct results:", ph.Name.c_str(), i,
+        e.Pixels.size(), groups.size());
+      for (const auto& [set, count] : groups)
+      {
+        std::vector<cv::Point2d> points;
+        std::size_t onEdge = 0;
+        for (const auto& q : set)
+        {
+          points.emplace_back(q.first, q.second);
+          onEdge += near.at<unsigned char>(std::clamp(int(std::lround(q.second)), 0, ph.H - 1),
+                      std::clamp(int(std::lround(q.first)), 0, ph.W - 1)) != 0;
+        }
+        Stamp(mask, points, Tolerance);
+        std::printf(" [%d x %zu points, covers %.0f %%, %.0f %% on it]", count, set.size(),
+          100 * Covered(e, mask), set.empty() ? 0.0 : 100.0 * onEdge / set.size());
+      }
+      std::printf("\n");
+    }
     std::sort(results.begin(), results.end());
     const std::size_t distinct = std::unique(results.begin(), results.end()) - results.begin();
     f.Distinct.push_back(double(distinct));

@@ -134,14 +134,17 @@ add_test(NAME Benchmarks.WholeEdges.Floors
   COMMAND MonocleBenchmarkWholeEdges --check --paper --max-median-clicks=5 --min-within-two=0.094
     --min-on-boundary=0.875)
 # The defaults, the photo settings: Gaussian-derivative tokens (DerivativeScale 2, thresholds
-# 0.15/0.4), the tokens' tangents (TokenTangentWeight 100), the tracer's crossing (BridgeLength 8).
+# 0.15/0.4), the tokens' tangents (TokenTangentWeight 100), the tracer's crossing (BridgeLength 8)
+# with its canonical start and joins from beyond an end: 3.0 clicks, 49.4 % = 42 of 85 edges
+# within two, 83.7 % on a boundary, 8.2 % = 7 edges reproducible.
 add_test(NAME Benchmarks.WholeEdges.PhotoFloors
   COMMAND MonocleBenchmarkWholeEdges --check
-    --max-median-clicks=3 --min-within-two=0.411 --min-on-boundary=0.835)
-# ... and round corners (FollowCorners: a region's whole outline between its real junctions)
+    --max-median-clicks=3 --min-within-two=0.494 --min-on-boundary=0.837 --min-reproducible=0.082)
+# ... and round corners (FollowCorners: a region's whole outline between its real junctions):
+# 2.0 clicks, 56.5 % = 48 edges, 82.6 %, 14.1 % = 12 edges.
 add_test(NAME Benchmarks.WholeEdges.OutlineFloors
   COMMAND MonocleBenchmarkWholeEdges --check --follow-corners
-    --max-median-clicks=2 --min-within-two=0.541 --min-on-boundary=0.825)
+    --max-median-clicks=2 --min-within-two=0.564 --min-on-boundary=0.826 --min-reproducible=0.141)
 set_tests_properties(Benchmarks.WholeEdges.Floors Benchmarks.WholeEdges.PhotoFloors
   Benchmarks.WholeEdges.OutlineFloors PROPERTIES
   LABELS "benchmark" TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -760,6 +760,57 @@ TEST(EdgeTracer, CoarseClicksAreReproducibleOnPhotos)
   EXPECT_GE(total, photos.size() >= 9 ? 20 : 17) << photos.size() << " photos";
 }
 
+// With the defaults (crossings): the crest pixels of a traced edge trace that edge again, bit for
+// bit — the canonical start and the joins from beyond an end (EdgeTracer.h, "Reproducibility").
+// On the bundled photos, every fourth crest pixel of the long edges found from a grid of clicks.
+TEST(EdgeTracer, CrestPixelsOfAnEdgeTraceThatEdge)
+{
+  std::vector<std::string> photos = { std::string(MONOCLE_DATA_DIR) + "/coffee.png" };
+  for (const char* name : { "opencv_building.jpg", "opencv_box.png", "opencv_home.jpg" })
+  {
+    const std::string path = monocle::testing::OpenPhoto(name); // bundled or shared
+    if (!path.empty())
+      photos.push_back(path);
+  }
+  std::size_t same = 0, tried = 0, edges = 0;
+  for (const std::string& path : photos)
+  {
+    const cv::Mat photo = Photo(path);
+    ASSERT_FALSE(photo.empty()) << path;
+    const Field f = Saliency(photo, SaliencyParameters());
+    const EdgeTracer tracer(f.View());
+    std::set<std::pair<int, int>> seen;
+    for (int y = 10; y < f.H - 10; y += 20)
+    {
+      for (int x = 10; x < f.W - 10; x += 20)
+      {
+        int cx, cy;
+        if (!tracer.FindEdge(x, y, &cx, &cy))
+          continue;
+        const TracedEdge edge = tracer.Trace(cx, cy);
+        if (edge.Points.size() < 30 || !seen.insert({ edge.Points[0].X, edge.Points[0].Y }).second)
+          continue;
+        ++edges;
+        for (std::size_t i = 0; i < edge.Points.size(); i += 4)
+        {
+          const EdgePoint& q = edge.Points[i];
+          if (!tracer.IsCrest(q.X, q.Y))
+            continue;
+          ++tried;
+          same += SameChain(edge, tracer.Trace(q.X, q.Y));
+        }
+      }
+    }
+  }
+  const double share = tried ? double(same) / tried : 0;
+  std::cout << edges << " edges, " << tried << " crest pixels: " << 100 * share
+            << " % trace the same edge\n";
+  EXPECT_GE(edges, 100u);
+  // measured 2026-12-17 (with the shared photos: 403–433 edges): 36.1 % before the canonical start
+  // and the joins from beyond an end, 79.1 % after
+  EXPECT_GE(share, 0.75);
+}
+
 // Accuracy against human boundaries (BSDS500, research use: read from ../shared/data, skipped
 // when absent): clicks on pixels where at least half the annotators drew a boundary; the
 // fraction of traced points within 2 px of a human boundary pixel, per image.
