@@ -33,6 +33,8 @@ set(monocle_core_sources
   ../Nurbs/Core/NurbsSolve.cxx
   ../Nurbs/Core/NurbsTwoSided.cxx
   ../Cylinders/Core/GeneralizedCylinder.cxx
+  ../Cylinders/Core/GeneralizedCylinderAttach.cxx
+  ../Cylinders/Core/GeneralizedCylinderSweep.cxx
   ../Cylinders/Core/SmoothLocalSymmetry.cxx
   ../Symmetry/Core/PerspectiveSymmetry.cxx
   ../Symmetry/Core/SymmetricClosing.cxx

@@ -2,6 +2,7 @@
 // §4.1.2 — generalized-cylinder inference. The contract is in GeneralizedCylinder.h.
 #include "GeneralizedCylinder.h"
 
+#include "GeneralizedCylinderInternal.h"
 #include "SmoothLocalSymmetry.h"
 
 #include <opencv2/imgproc.hpp>
@@ -165,22 +166,31 @@ SymmetryAxis LimbSymmetryAxis(const NurbsCurve& limb1, const NurbsCurve& limb2,
   return symmetry;
 }
 
-GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
-  const NurbsCurve& limb2, const std::vector<NurbsCurve>& crossSections,
-  const GeneralizedCylinderParameters& parameters)
+namespace
 {
-  GeneralizedCylinderPart part;
-  // 1. the projected axis and the sweep function from the limbs' symmetry lines (§4.1.1)
-  const SymmetryAxis symmetry = LimbSymmetryAxis(limb1, limb2, crossSections.size(), parameters);
-  // 2. the cross-sections' ellipses, each at the axis end nearest its centre
-  std::vector<FittedSection> sections;
+/// The cross-sections placed on the axis (step 2): the projected axis' unit chord, first end to
+/// last, and each section's ellipse with the axis end it lies at, its image direction there and
+/// cot γ.
+struct PlacedSections
+{
+  std::vector<FittedSection> Sections;
+  double Chord[2] = { 0, 0 }; ///< d: the axis chord's unit image direction
+};
+
+PlacedSections PlaceSections(const SymmetryAxis& symmetry,
+  const std::vector<NurbsCurve>& crossSections, const GeneralizedCylinderParameters& parameters)
+{
+  PlacedSections placed;
+  std::vector<FittedSection>& sections = placed.Sections;
   for (const NurbsCurve& c : crossSections)
   {
     sections.push_back(FitSection(c, parameters.Samples));
   }
   const SymmetryLine& first = symmetry.Lines.front();
   const SymmetryLine& last = symmetry.Lines.back();
-  double d[2] = { last.Centre[0] - first.Centre[0], last.Centre[1] - first.Centre[1] };
+  double* d = placed.Chord;
+  d[0] = last.Centre[0] - first.Centre[0];
+  d[1] = last.Centre[1] - first.Centre[1];
   const double chord = std::hypot(d[0], d[1]);
   if (!(chord >= 0.5))
   {
@@ -230,116 +240,202 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
       (sections[0].End ? "last" : "first") +
       " end of the axis: draw one at each end (a rim and a base), or only one");
   }
-  // 3. the planar axis: z = DepthOffset + g·(c − c₀) for a plane of image gradient g, each
-  //    section's equation g·m = σ cot γ (m its end's direction, σ = +1 when the axis runs
-  //    towards the viewer there)
-  double gradient[2] = { 0, 0 };
-  const auto chordSlope = [&](double weightedSlope, double weightedProjection)
+  return placed;
+}
+
+/// Whether a section's cap faces the viewer for the axis plane of image gradient g: the axis
+/// runs out of the part towards the viewer there.
+bool Faces(const double gradient[2], const FittedSection& f)
+{
+  const double slope = gradient[0] * f.Direction[0] + gradient[1] * f.Direction[1];
+  return f.End == 1 ? slope > 0 : slope < 0;
+}
+
+/// The axis plane's steepest slope assumed along the chord: g = λ d.
+void ChordSlope(
+  double weightedSlope, double weightedProjection, const double d[2], double gradient[2])
+{
+  gradient[0] = weightedSlope / weightedProjection * d[0];
+  gradient[1] = weightedSlope / weightedProjection * d[1];
+}
+
+/// Step 3 with one cross-section: its end faces the viewer (the nearer end, a cup's rim seen
+/// from above), the plane's slope assumed along the chord.
+void OneSectionAxisPlane(
+  const PlacedSections& placed, GeneralizedCylinderPart& part, double gradient[2])
+{
+  const FittedSection& f = placed.Sections[0];
+  const double* d = placed.Chord;
+  const double along = f.Direction[0] * d[0] + f.Direction[1] * d[1];
+  if (along < 0.5)
   {
-    // the axis plane's steepest slope assumed along the chord: g = λ d
-    gradient[0] = weightedSlope / weightedProjection * d[0];
-    gradient[1] = weightedSlope / weightedProjection * d[1];
-  };
-  const auto facing = [&](const FittedSection& f)
+    throw GeneralizedCylinderError("the axis at the cross-section's end turns " +
+      std::to_string(int(std::lround(std::acos(std::clamp(along, -1.0, 1.0)) * 180 / M_PI))) +
+      "° away from the axis chord: one cross-section cannot fix the plane of so bent an axis "
+      "(draw the other end's cross-section too)");
+  }
+  ChordSlope((f.End == 1 ? 1.0 : -1.0) * f.Cotangent, along, d, gradient);
+  part.Depth = GeneralizedCylinderDepth::OneSection;
+  part.AxisPlaneAssumed = true;
+}
+
+/// Step 3 with two cross-sections: both equations (or, for ends parallel in the image, the
+/// slope along the chord), then the sign from what was traced.
+void TwoSectionAxisPlane(
+  const PlacedSections& placed, GeneralizedCylinderPart& part, double gradient[2])
+{
+  const std::vector<FittedSection>& sections = placed.Sections;
+  const double* d = placed.Chord;
+  const FittedSection &f0 = sections[0], &f1 = sections[1];
+  const double coverageGap = f0.Coverage - f1.Coverage;
+  const bool bothInPart = std::fabs(coverageGap) < 0.25 && f0.Coverage < 0.75 && f1.Coverage < 0.75;
+  bool turnsBack = false;
+  const double cross = f0.Direction[0] * f1.Direction[1] - f0.Direction[1] * f1.Direction[0];
+  if (std::fabs(cross) < std::sin(10 * M_PI / 180))
   {
-    // the section's cap faces the viewer when the axis runs out of the part towards the viewer
-    const double slope = gradient[0] * f.Direction[0] + gradient[1] * f.Direction[1];
-    return f.End == 1 ? slope > 0 : slope < 0;
-  };
-  if (sections.size() == 1)
-  {
-    const FittedSection& f = sections[0];
-    const double along = f.Direction[0] * d[0] + f.Direction[1] * d[1];
-    if (along < 0.5)
+    // the ends' directions (nearly) parallel in the image: both sections measure the slope
+    // along them, nothing across; the steepest slope is assumed along the chord, both
+    // estimates averaged, weighted by the ellipses' sizes (a larger one is measured better).
+    // The signs: a straight axis runs towards the viewer at both ends or away at both.
+    double slope = 0, projection = 0;
+    for (const FittedSection& f : sections)
     {
-      throw GeneralizedCylinderError("the axis at the cross-section's end turns " +
-        std::to_string(int(std::lround(std::acos(std::clamp(along, -1.0, 1.0)) * 180 / M_PI))) +
-        "° away from the axis chord: one cross-section cannot fix the plane of so bent an axis "
-        "(draw the other end's cross-section too)");
+      const double along = f.Direction[0] * d[0] + f.Direction[1] * d[1];
+      if (std::fabs(along) < 0.5)
+      {
+        throw GeneralizedCylinderError(
+          "the axis at a cross-section's end turns more than 60° from the axis chord and the "
+          "two ends run parallel in the image (a C-shaped part seen flat): the axis plane's "
+          "slope along the chord is in neither ellipse");
+      }
+      slope += f.Major * f.Cotangent * std::fabs(along);
+      projection += f.Major * along * along;
     }
-    // its end faces the viewer (the nearer end, a cup's rim seen from above)
-    chordSlope((f.End == 1 ? 1.0 : -1.0) * f.Cotangent, along);
-    part.Depth = GeneralizedCylinderDepth::OneSection;
+    ChordSlope(slope, projection, d, gradient);
     part.AxisPlaneAssumed = true;
   }
   else
   {
-    const FittedSection &f0 = sections[0], &f1 = sections[1];
-    const double coverageGap = f0.Coverage - f1.Coverage;
-    const bool bothInPart =
-      std::fabs(coverageGap) < 0.25 && f0.Coverage < 0.75 && f1.Coverage < 0.75;
-    bool turnsBack = false;
-    const double cross = f0.Direction[0] * f1.Direction[1] - f0.Direction[1] * f1.Direction[0];
-    if (std::fabs(cross) < std::sin(10 * M_PI / 180))
-    {
-      // the ends' directions (nearly) parallel in the image: both sections measure the slope
-      // along them, nothing across; the steepest slope is assumed along the chord, both
-      // estimates averaged, weighted by the ellipses' sizes (a larger one is measured better).
-      // The signs: a straight axis runs towards the viewer at both ends or away at both.
-      double slope = 0, projection = 0;
-      for (const FittedSection& f : sections)
-      {
-        const double along = f.Direction[0] * d[0] + f.Direction[1] * d[1];
-        if (std::fabs(along) < 0.5)
-        {
-          throw GeneralizedCylinderError(
-            "the axis at a cross-section's end turns more than 60° from the axis chord and the "
-            "two ends run parallel in the image (a C-shaped part seen flat): the axis plane's "
-            "slope along the chord is in neither ellipse");
-        }
-        slope += f.Major * f.Cotangent * std::fabs(along);
-        projection += f.Major * along * along;
-      }
-      chordSlope(slope, projection);
-      part.AxisPlaneAssumed = true;
-    }
-    else
-    {
-      // both equations, exactly: g·m₀ = cot γ₀, g·m₁ = ρ cot γ₁. ρ = +1: the axis runs towards
-      // the viewer at both ends or away at both (its depth monotonic between them: one cap
-      // faces the viewer, the other away, as on any straight part). ρ = −1 fits the two
-      // ellipses as exactly: an axis turning back in depth, both caps facing the viewer or both
-      // away. The ellipses cannot tell them apart; what was traced can when both sections are
-      // seen in part (both caps face away: a whole cap would have been traced whole); two
-      // whole ones are read as monotonic, as a straight part's (traced whole, one is hidden).
-      // (The flatter of the two planes was the wrong one for 82 of 200 random oblique arches
-      // and S-bends, measured.)
-      turnsBack = bothInPart;
-      const double b0 = f0.Cotangent, b1 = (turnsBack ? -1.0 : 1.0) * f1.Cotangent;
-      gradient[0] = (b0 * f1.Direction[1] - b1 * f0.Direction[1]) / cross;
-      gradient[1] = (f0.Direction[0] * b1 - f1.Direction[0] * b0) / cross;
-    }
-    // the sign (which way the axis runs in depth): the cross-section seen more completely
-    // faces the viewer (a cup's whole rim, its base's visible half); when both are whole, or
-    // both halves, that ties, and the one higher in the image faces the viewer (a part standing
-    // on a table seen from above); for ends level in the image, the one on the right
-    const FittedSection* front = nullptr;
-    if (std::fabs(coverageGap) >= 0.25)
-    {
-      front = coverageGap > 0 ? &f0 : &f1;
-      part.Depth = GeneralizedCylinderDepth::Coverage;
-    }
-    else if (turnsBack)
-    {
-      front = nullptr; // both caps face away
-      if (facing(f0))
-      {
-        gradient[0] = -gradient[0];
-        gradient[1] = -gradient[1];
-      }
-      part.Depth = GeneralizedCylinderDepth::BothSeenInPart;
-    }
-    else
-    {
-      const double dx = f1.Centre[0] - f0.Centre[0], dy = f1.Centre[1] - f0.Centre[1];
-      front = (std::fabs(dy) >= 0.25 * std::fabs(dx) ? dy > 0 : dx > 0) ? &f1 : &f0;
-      part.Depth = GeneralizedCylinderDepth::UpperSectionFaces;
-    }
-    if (front && !facing(*front))
+    // both equations, exactly: g·m₀ = cot γ₀, g·m₁ = ρ cot γ₁. ρ = +1: the axis runs towards
+    // the viewer at both ends or away at both (its depth monotonic between them: one cap
+    // faces the viewer, the other away, as on any straight part). ρ = −1 fits the two
+    // ellipses as exactly: an axis turning back in depth, both caps facing the viewer or both
+    // away. The ellipses cannot tell them apart; what was traced can when both sections are
+    // seen in part (both caps face away: a whole cap would have been traced whole); two
+    // whole ones are read as monotonic, as a straight part's (traced whole, one is hidden).
+    // (The flatter of the two planes was the wrong one for 82 of 200 random oblique arches
+    // and S-bends, measured.)
+    turnsBack = bothInPart;
+    const double b0 = f0.Cotangent, b1 = (turnsBack ? -1.0 : 1.0) * f1.Cotangent;
+    gradient[0] = (b0 * f1.Direction[1] - b1 * f0.Direction[1]) / cross;
+    gradient[1] = (f0.Direction[0] * b1 - f1.Direction[0] * b0) / cross;
+  }
+  // the sign (which way the axis runs in depth): the cross-section seen more completely
+  // faces the viewer (a cup's whole rim, its base's visible half); when both are whole, or
+  // both halves, that ties, and the one higher in the image faces the viewer (a part standing
+  // on a table seen from above); for ends level in the image, the one on the right
+  const FittedSection* front = nullptr;
+  if (std::fabs(coverageGap) >= 0.25)
+  {
+    front = coverageGap > 0 ? &f0 : &f1;
+    part.Depth = GeneralizedCylinderDepth::Coverage;
+  }
+  else if (turnsBack)
+  {
+    front = nullptr; // both caps face away
+    if (Faces(gradient, f0))
     {
       gradient[0] = -gradient[0];
       gradient[1] = -gradient[1];
     }
+    part.Depth = GeneralizedCylinderDepth::BothSeenInPart;
+  }
+  else
+  {
+    const double dx = f1.Centre[0] - f0.Centre[0], dy = f1.Centre[1] - f0.Centre[1];
+    front = (std::fabs(dy) >= 0.25 * std::fabs(dx) ? dy > 0 : dx > 0) ? &f1 : &f0;
+    part.Depth = GeneralizedCylinderDepth::UpperSectionFaces;
+  }
+  if (front && !Faces(gradient, *front))
+  {
+    gradient[0] = -gradient[0];
+    gradient[1] = -gradient[1];
+  }
+}
+
+/// The main section (shape, reported ellipse): the one facing the viewer, seen whole.
+const FittedSection& MainSection(
+  const std::vector<FittedSection>& sections, const double gradient[2])
+{
+  std::size_t main = 0;
+  if (sections.size() == 2)
+  {
+    main = Faces(gradient, sections[1]) && !Faces(gradient, sections[0]) ? 1 : 0;
+    if (Faces(gradient, sections[0]) == Faces(gradient, sections[1]))
+    {
+      main = sections[1].Coverage > sections[0].Coverage ? 1 : 0;
+    }
+  }
+  return sections[main];
+}
+
+/// The 3-D axis on its plane, the sweep's radii from the symmetry lines' lengths, the chord's
+/// tilt, and the axis' 3-D direction at each end (from the ends' image directions and the
+/// plane: a section's own direction where there is one).
+void PlanarAxis(const SymmetryAxis& symmetry, const PlacedSections& placed,
+  const double gradient[2], double depthOffset, GeneralizedCylinderPart& part)
+{
+  const SymmetryLine& first = symmetry.Lines.front();
+  for (const SymmetryLine& l : symmetry.Lines)
+  {
+    const double dz =
+      gradient[0] * (l.Centre[0] - first.Centre[0]) + gradient[1] * (l.Centre[1] - first.Centre[1]);
+    part.Axis.push_back({ l.Centre[0], l.Centre[1], depthOffset + dz });
+    part.Radii.push_back(0.5 * l.Length);
+  }
+  const double* d = placed.Chord;
+  const double slope = gradient[0] * d[0] + gradient[1] * d[1];
+  part.Tilt = std::atan2(1.0, std::fabs(slope));
+  for (int end = 0; end < 2; ++end)
+  {
+    double m[2];
+    EndDirection(symmetry.Lines, end, m);
+    for (const FittedSection& f : placed.Sections)
+    {
+      if (f.End == end)
+      {
+        m[0] = f.Direction[0];
+        m[1] = f.Direction[1];
+      }
+    }
+    const double z = gradient[0] * m[0] + gradient[1] * m[1];
+    const double n = std::sqrt(1 + z * z);
+    part.EndTangents[end] = { m[0] / n, m[1] / n, z / n };
+  }
+}
+
+} // namespace
+
+GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
+  const NurbsCurve& limb2, const std::vector<NurbsCurve>& crossSections,
+  const GeneralizedCylinderParameters& parameters)
+{
+  GeneralizedCylinderPart part;
+  // 1. the projected axis and the sweep function from the limbs' symmetry lines (§4.1.1)
+  const SymmetryAxis symmetry = LimbSymmetryAxis(limb1, limb2, crossSections.size(), parameters);
+  // 2. the cross-sections' ellipses, each at the axis end nearest its centre
+  const PlacedSections placed = PlaceSections(symmetry, crossSections, parameters);
+  // 3. the planar axis: z = DepthOffset + g·(c − c₀) for a plane of image gradient g, each
+  //    section's equation g·m = σ cot γ (m its end's direction, σ = +1 when the axis runs
+  //    towards the viewer there)
+  double gradient[2] = { 0, 0 };
+  if (placed.Sections.size() == 1)
+  {
+    OneSectionAxisPlane(placed, part, gradient);
+  }
+  else
+  {
+    TwoSectionAxisPlane(placed, part, gradient);
   }
   if (parameters.FlipDepth)
   {
@@ -349,289 +445,18 @@ GeneralizedCylinderPart ReconstructGeneralizedCylinder(const NurbsCurve& limb1,
   part.DepthFlipped = parameters.FlipDepth;
   part.AxisPlaneGradient[0] = gradient[0];
   part.AxisPlaneGradient[1] = gradient[1];
-  // the main section (shape, reported ellipse): the one facing the viewer, seen whole
-  std::size_t main = 0;
-  if (sections.size() == 2)
-  {
-    main = facing(sections[1]) && !facing(sections[0]) ? 1 : 0;
-    if (facing(sections[0]) == facing(sections[1]))
-    {
-      main = sections[1].Coverage > sections[0].Coverage ? 1 : 0;
-    }
-  }
-  const FittedSection& section = sections[main];
-  const std::vector<cv::Point2f>& samples = section.Samples;
+  const FittedSection& section = MainSection(placed.Sections, gradient);
   part.EllipseMajor = section.Major;
   part.EllipseMinor = section.Minor;
   part.EllipseAngle = section.Angle;
   part.EllipseCentre[0] = section.Centre[0];
   part.EllipseCentre[1] = section.Centre[1];
-  const double ratio = section.Ratio;
-  for (const SymmetryLine& l : symmetry.Lines)
-  {
-    const double dz =
-      gradient[0] * (l.Centre[0] - first.Centre[0]) + gradient[1] * (l.Centre[1] - first.Centre[1]);
-    part.Axis.push_back({ l.Centre[0], l.Centre[1], parameters.DepthOffset + dz });
-    part.Radii.push_back(0.5 * l.Length);
-  }
-  {
-    // the tilt of the chord, and the axis' 3-D direction at each end (from the ends' image
-    // directions and the plane: a section's own direction where there is one)
-    const double slope = gradient[0] * d[0] + gradient[1] * d[1];
-    part.Tilt = std::atan2(1.0, std::fabs(slope));
-    for (int end = 0; end < 2; ++end)
-    {
-      double m[2];
-      EndDirection(symmetry.Lines, end, m);
-      for (const FittedSection& f : sections)
-      {
-        if (f.End == end)
-        {
-          m[0] = f.Direction[0];
-          m[1] = f.Direction[1];
-        }
-      }
-      const double z = gradient[0] * m[0] + gradient[1] * m[1];
-      const double n = std::sqrt(1 + z * z);
-      part.EndTangents[end] = { m[0] / n, m[1] / n, z / n };
-    }
-  }
-  // 4. the cross-section's shape, un-foreshortened, as a radius per angle (unit half-width)
-  const double ux = std::cos(part.EllipseAngle), uy = std::sin(part.EllipseAngle);
+  PlanarAxis(symmetry, placed, gradient, parameters.DepthOffset, part);
+  // 4. the cross-section's shape swept along the axis, scaled by the radii
   const int R = parameters.RingResolution;
-  std::vector<double> shape(R, 0.0), weight(R, 0.0);
-  // the limbs touch the cross-section where it is widest across the axis, so the shape is
-  // scaled to unit half-width along the major direction (for an ellipse, its major half-axis;
-  // a square-ish section is wider than its fitted ellipse's major half-axis suggests at the sides)
-  double halfWidth = 0;
-  for (const cv::Point2f& q : samples)
-  {
-    const double qx = q.x - part.EllipseCentre[0], qy = q.y - part.EllipseCentre[1];
-    halfWidth = std::max(halfWidth, std::fabs(qx * ux + qy * uy) / part.EllipseMajor);
-  }
-  if (!(halfWidth > 0))
-  {
-    halfWidth = 1;
-  }
-  for (const cv::Point2f& q : samples)
-  {
-    const double qx = q.x - part.EllipseCentre[0], qy = q.y - part.EllipseCentre[1];
-    const double x = (qx * ux + qy * uy) / (part.EllipseMajor * halfWidth);
-    const double y = (-qx * uy + qy * ux) / (part.EllipseMajor * ratio * halfWidth);
-    double phi = std::atan2(y, x);
-    if (phi < 0)
-    {
-      phi += 2 * M_PI;
-    }
-    const int bin = std::min(R - 1, int(phi / (2 * M_PI) * R));
-    shape[bin] += std::hypot(x, y);
-    weight[bin] += 1;
-  }
-  for (int j = 0; j < R; ++j)
-  {
-    // unseen directions: the ellipse
-    shape[j] = weight[j] > 0 ? shape[j] / weight[j] : 1.0 / halfWidth;
-  }
-  // the sweep: rings orthogonal to the 3-D axis, the shape's major direction across the axis
-  const int n = int(part.Axis.size());
-  double axisDirection[3] = { part.Axis.back()[0] - part.Axis.front()[0],
-    part.Axis.back()[1] - part.Axis.front()[1], part.Axis.back()[2] - part.Axis.front()[2] };
-  {
-    const double norm = std::sqrt(axisDirection[0] * axisDirection[0] +
-      axisDirection[1] * axisDirection[1] + axisDirection[2] * axisDirection[2]);
-    for (double& c : axisDirection)
-    {
-      c /= norm; // the chord is at least half a pixel (checked above)
-    }
-  }
-  // the ring's profile at unit radius, once (issue 17: a sine and cosine per vertex were a
-  // fourteenth of the part's time)
-  std::vector<double> ringX(R), ringY(R);
-  for (int j = 0; j < R; ++j)
-  {
-    const double phi = 2 * M_PI * (j + 0.5) / R;
-    ringX[j] = shape[j] * std::cos(phi);
-    ringY[j] = shape[j] * std::sin(phi);
-  }
-  part.Vertices.reserve(size_t(n) * R);
-  part.ImagePositions.reserve(size_t(n) * R);
-  for (int i = 0; i < n; ++i)
-  {
-    const auto& p = part.Axis[i];
-    const auto& before = part.Axis[std::max(0, i - 1)];
-    const auto& after = part.Axis[std::min(n - 1, i + 1)];
-    double t[3] = { after[0] - before[0], after[1] - before[1], after[2] - before[2] };
-    double tn = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-    if (!(tn > 1e-9))
-    {
-      // neighbours at one point (symmetry lines sharing a centre): the axis's own direction
-      t[0] = axisDirection[0];
-      t[1] = axisDirection[1];
-      t[2] = axisDirection[2];
-      tn = 1;
-    }
-    for (double& c : t)
-    {
-      c /= tn;
-    }
-    // e1 = t × z (in the image plane, across the axis), towards the ellipse's major direction
-    double e1[3] = { t[1], -t[0], 0.0 };
-    double e1n = std::hypot(e1[0], e1[1]);
-    if (!(e1n > 1e-9))
-    {
-      e1[0] = axisDirection[1]; // t along the view: across the projected chord instead
-      e1[1] = -axisDirection[0];
-      e1n = std::hypot(e1[0], e1[1]);
-    }
-    e1[0] /= e1n;
-    e1[1] /= e1n;
-    if (e1[0] * ux + e1[1] * uy < 0)
-    {
-      e1[0] = -e1[0];
-      e1[1] = -e1[1];
-    }
-    const double e2[3] = { t[1] * e1[2] - t[2] * e1[1], t[2] * e1[0] - t[0] * e1[2],
-      t[0] * e1[1] - t[1] * e1[0] };
-    for (int j = 0; j < R; ++j)
-    {
-      const double x = ringX[j] * part.Radii[i];
-      const double y = ringY[j] * part.Radii[i];
-      const std::array<double, 3> v = { p[0] + x * e1[0] + y * e2[0], p[1] + x * e1[1] + y * e2[1],
-        p[2] + x * e1[2] + y * e2[2] };
-      part.Vertices.push_back(v);
-      part.ImagePositions.push_back({ v[0], v[1] });
-    }
-  }
-  part.Rings = n;
-  // outward normals: the cross product of the mesh's two directions by central differences,
-  // oriented away from the ring's axis point (robust where the radius varies or the shape is
-  // not convex)
-  part.Normals.resize(part.Vertices.size());
-  const auto at = [&](int i, int j) -> const std::array<double, 3>&
-  { return part.Vertices[size_t(std::clamp(i, 0, n - 1)) * R + size_t((j + R) % R)]; };
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < R; ++j)
-    {
-      const auto &a0 = at(i, j - 1), &a1 = at(i, j + 1), &b0 = at(i - 1, j), &b1 = at(i + 1, j);
-      const double u[3] = { a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2] };
-      const double w[3] = { b1[0] - b0[0], b1[1] - b0[1], b1[2] - b0[2] };
-      double c[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-        u[0] * w[1] - u[1] * w[0] };
-      const auto& v = at(i, j);
-      const double out[3] = { v[0] - part.Axis[i][0], v[1] - part.Axis[i][1],
-        v[2] - part.Axis[i][2] };
-      double cn = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-      if (!(cn > 0)) // a zero radius: the direction from the axis, else the view direction
-      {
-        std::copy(out, out + 3, c);
-        cn = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-        if (!(cn > 0))
-        {
-          c[0] = c[1] = 0;
-          c[2] = cn = 1;
-        }
-      }
-      const double sign = (c[0] * out[0] + c[1] * out[1] + c[2] * out[2]) < 0 ? -1.0 : 1.0;
-      part.Normals[size_t(i) * R + j] = { sign * c[0] / cn, sign * c[1] / cn, sign * c[2] / cn };
-    }
-  }
+  detail::SweepRings(detail::SectionShape(section.Samples, section.Ratio, R, part), R, part);
+  detail::OutwardNormals(R, part);
   return part;
-}
-
-namespace
-{
-// The depth of `axis` at the point of its image polyline nearest to (x, y); *distance gets the
-// image distance.
-double AxisDepthNear(
-  const std::vector<std::array<double, 3>>& axis, double x, double y, double* distance)
-{
-  double best = std::numeric_limits<double>::infinity(), depth = axis.front()[2];
-  for (size_t i = 0; i < axis.size(); ++i)
-  {
-    const auto& a = axis[i];
-    const auto& b = axis[std::min(i + 1, axis.size() - 1)];
-    const double dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
-    const double t = l2 > 0 ? std::clamp(((x - a[0]) * dx + (y - a[1]) * dy) / l2, 0.0, 1.0) : 0;
-    const double d = std::hypot(a[0] + t * dx - x, a[1] + t * dy - y);
-    if (d < best)
-    {
-      best = d;
-      depth = a[2] + t * (b[2] - a[2]);
-    }
-  }
-  *distance = best;
-  return depth;
-}
-} // namespace
-
-void AttachParts(
-  std::vector<GeneralizedCylinderPart>& parts, const std::vector<PartAttachment>& attachments)
-{
-  const int n = int(parts.size());
-  std::vector<int> parent(n, -1);
-  for (const PartAttachment& a : attachments)
-  {
-    if (a.Child < 0 || a.Child >= n || a.Parent < 0 || a.Parent >= n)
-    {
-      throw GeneralizedCylinderError("An attachment names part " +
-        std::to_string(a.Child < 0 || a.Child >= n ? a.Child : a.Parent) + " of " +
-        std::to_string(n) + " parts.");
-    }
-    if (a.Child == a.Parent)
-    {
-      throw GeneralizedCylinderError("Part " + std::to_string(a.Child) + " is attached to itself.");
-    }
-    if (parent[a.Child] >= 0 && parent[a.Child] != a.Parent)
-    {
-      throw GeneralizedCylinderError("Part " + std::to_string(a.Child) +
-        " is attached to two parents (" + std::to_string(parent[a.Child]) + " and " +
-        std::to_string(a.Parent) + ").");
-    }
-    parent[a.Child] = a.Parent;
-  }
-  // parents before children: the depth of each part below a root, found by walking up
-  std::vector<int> depth(n, -1);
-  for (int p = 0; p < n; ++p)
-  {
-    int steps = 0;
-    for (int q = p; parent[q] >= 0; q = parent[q])
-    {
-      if (++steps > n)
-      {
-        throw GeneralizedCylinderError(
-          "The attachments of part " + std::to_string(p) + " form a cycle.");
-      }
-    }
-    depth[p] = steps;
-  }
-  std::vector<int> order(n);
-  for (int p = 0; p < n; ++p)
-  {
-    order[p] = p;
-  }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[a] < depth[b]; });
-  for (const int child : order)
-  {
-    if (parent[child] < 0 || parts[child].Axis.empty() || parts[parent[child]].Axis.empty())
-    {
-      continue;
-    }
-    const auto& axis = parts[parent[child]].Axis;
-    double firstDistance, lastDistance;
-    const auto& c = parts[child].Axis;
-    const double first = AxisDepthNear(axis, c.front()[0], c.front()[1], &firstDistance);
-    const double last = AxisDepthNear(axis, c.back()[0], c.back()[1], &lastDistance);
-    const double shift = firstDistance <= lastDistance ? first - c.front()[2] : last - c.back()[2];
-    for (auto& a : parts[child].Axis)
-    {
-      a[2] += shift;
-    }
-    for (auto& v : parts[child].Vertices)
-    {
-      v[2] += shift;
-    }
-  }
 }
 
 } // namespace monocle
