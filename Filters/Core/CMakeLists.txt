@@ -45,6 +45,7 @@ set(monocle_core_sources
   ../Symmetry/Core/SymmetricSurfaces.cxx
   ../Camera/Core/Camera.cxx
   ../Camera/Core/Perspective.cxx
+  ../Camera/Core/PerspectiveCylinder.cxx
   ../Scene/Core/Scene.cxx
   ../Scene/Core/SceneEditor.cxx
   ../Export/Core/Gltf.cxx)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Perspective.h"
 
-#include "SmoothLocalSymmetry.h"
+#include "PerspectiveInternal.h"
 
 #include <Eigen/Dense>
 
@@ -12,126 +12,8 @@
 
 namespace monocle
 {
-namespace
+namespace detail
 {
-using Vector3 = Eigen::Vector3d;
-using Matrix3 = Eigen::Matrix3d;
-
-Vector3 ToEigen(const std::array<double, 3>& v)
-{
-  return { v[0], v[1], v[2] };
-}
-std::array<double, 3> FromEigen(const Vector3& v)
-{
-  return { v[0], v[1], v[2] };
-}
-
-Vector3 Homogeneous(const std::array<double, 2>& p)
-{
-  return { p[0], p[1], 1.0 };
-}
-
-/// m ∝ K d: image (homogeneous) of the ray direction d (Camera.h's frame)
-Matrix3 ImageOfRays(double f, const std::array<double, 2>& p)
-{
-  Matrix3 k;
-  k << f, 0, -p[0], 0, f, -p[1], 0, 0, -1;
-  return k;
-}
-
-/// the ray direction d = K⁻¹ m through image point m (z = −1)
-Vector3 RayOf(const std::array<double, 2>& m, double f, const std::array<double, 2>& p)
-{
-  return { (m[0] - p[0]) / f, (m[1] - p[1]) / f, -1.0 };
-}
-
-Vector3 LineThrough(const ImageLine& l)
-{
-  const double scale = std::max({ 1.0, std::fabs(l.A[0]), std::fabs(l.A[1]) });
-  if (std::hypot(l.B[0] - l.A[0], l.B[1] - l.A[1]) <= 1e-12 * scale)
-  {
-    throw PerspectiveError("a line's two points coincide: it has no direction");
-  }
-  return Homogeneous(l.A).cross(Homogeneous(l.B));
-}
-
-/// contract 1's focal length from two vanishing points and the principal point
-double FocalFromVanishing(
-  const std::array<double, 2>& v1, const std::array<double, 2>& v2, const std::array<double, 2>& p)
-{
-  const double f2 = -((v1[0] - p[0]) * (v2[0] - p[0]) + (v1[1] - p[1]) * (v2[1] - p[1]));
-  if (!(f2 > 0))
-  {
-    throw PerspectiveError("the two vanishing points give f² = " + std::to_string(f2) +
-      " ≤ 0: the directions cannot be orthogonal with this principal point (lines paired "
-      "wrongly, or the photo cropped off-centre)");
-  }
-  return std::sqrt(f2);
-}
-
-std::array<double, 2> Orthocentre(
-  const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c)
-{
-  // the altitudes from a and b: (h − a)·(c − b) = 0, (h − b)·(c − a) = 0
-  Eigen::Matrix2d m;
-  m << c[0] - b[0], c[1] - b[1], c[0] - a[0], c[1] - a[1];
-  const Eigen::Vector2d r(
-    a[0] * (c[0] - b[0]) + a[1] * (c[1] - b[1]), b[0] * (c[0] - a[0]) + b[1] * (c[1] - a[1]));
-  const double scale = m.norm() * m.norm();
-  if (!(std::fabs(m.determinant()) > 1e-12 * scale))
-  {
-    throw PerspectiveError("the three vanishing points are collinear: no principal point");
-  }
-  const Eigen::Vector2d h = m.partialPivLu().solve(r);
-  return { h[0], h[1] };
-}
-
-/// the 16 or 24 endpoint coordinates of the pairs, in order
-std::vector<double*> Coordinates(std::vector<ImageLinePair>& pairs)
-{
-  std::vector<double*> out;
-  for (ImageLinePair& pair : pairs)
-  {
-    for (ImageLine* l : { &pair.First, &pair.Second })
-    {
-      for (std::array<double, 2>* q : { &l->A, &l->B })
-      {
-        out.push_back(&(*q)[0]);
-        out.push_back(&(*q)[1]);
-      }
-    }
-  }
-  return out;
-}
-
-/// contract 1's uncertainty: σ·|∇f| by central differences over every endpoint coordinate
-double Propagate(std::vector<ImageLinePair> pairs, double sigma,
-  const std::function<double(const std::vector<ImageLinePair>&)>& focal)
-{
-  const double h = 1e-3;
-  double sum = 0;
-  for (double* x : Coordinates(pairs))
-  {
-    const double x0 = *x;
-    *x = x0 + h;
-    const double up = focal(pairs);
-    *x = x0 - h;
-    const double down = focal(pairs);
-    *x = x0;
-    const double g = (up - down) / (2 * h);
-    sum += g * g;
-  }
-  return sigma * std::sqrt(sum);
-}
-
-void CheckSigma(double sigma)
-{
-  if (!(std::isfinite(sigma) && sigma >= 0))
-  {
-    throw PerspectiveError("the endpoints' pixel error must be finite and ≥ 0");
-  }
-}
-
 Matrix3 ConicOf(const ImageEllipse& e)
 {
   if (!(e.Major > 0 && e.Minor > 0) || !std::isfinite(e.Major) || !std::isfinite(e.Minor))
@@ -224,30 +106,104 @@ void CommonPerpendicular(
   const double t = (e - b * d) / denominator;
   distance = (x + s * a - t * u).norm();
 }
+} // namespace detail
 
-std::vector<std::array<double, 2>> Samples(const NurbsCurve& curve, int count)
+using namespace detail;
+
+namespace
 {
-  if (curve.GetDimension() != 2)
+Vector3 Homogeneous(const std::array<double, 2>& p)
+{
+  return { p[0], p[1], 1.0 };
+}
+
+Vector3 LineThrough(const ImageLine& l)
+{
+  const double scale = std::max({ 1.0, std::fabs(l.A[0]), std::fabs(l.A[1]) });
+  if (std::hypot(l.B[0] - l.A[0], l.B[1] - l.A[1]) <= 1e-12 * scale)
   {
-    throw GeneralizedCylinderError("the cross-section must be a 2-D curve");
+    throw PerspectiveError("a line's two points coincide: it has no direction");
   }
-  std::vector<std::array<double, 2>> out;
-  const double a = curve.GetFirstParameter(), b = curve.GetLastParameter();
-  for (int k = 0; k < count; ++k)
+  return Homogeneous(l.A).cross(Homogeneous(l.B));
+}
+
+/// contract 1's focal length from two vanishing points and the principal point
+double FocalFromVanishing(
+  const std::array<double, 2>& v1, const std::array<double, 2>& v2, const std::array<double, 2>& p)
+{
+  const double f2 = -((v1[0] - p[0]) * (v2[0] - p[0]) + (v1[1] - p[1]) * (v2[1] - p[1]));
+  if (!(f2 > 0))
   {
-    const auto q = curve.Point(a + (b - a) * k / (count - 1));
-    out.push_back({ q[0], q[1] });
+    throw PerspectiveError("the two vanishing points give f² = " + std::to_string(f2) +
+      " ≤ 0: the directions cannot be orthogonal with this principal point (lines paired "
+      "wrongly, or the photo cropped off-centre)");
+  }
+  return std::sqrt(f2);
+}
+
+std::array<double, 2> Orthocentre(
+  const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c)
+{
+  // the altitudes from a and b: (h − a)·(c − b) = 0, (h − b)·(c − a) = 0
+  Eigen::Matrix2d m;
+  m << c[0] - b[0], c[1] - b[1], c[0] - a[0], c[1] - a[1];
+  const Eigen::Vector2d r(
+    a[0] * (c[0] - b[0]) + a[1] * (c[1] - b[1]), b[0] * (c[0] - a[0]) + b[1] * (c[1] - a[1]));
+  const double scale = m.norm() * m.norm();
+  if (!(std::fabs(m.determinant()) > 1e-12 * scale))
+  {
+    throw PerspectiveError("the three vanishing points are collinear: no principal point");
+  }
+  const Eigen::Vector2d h = m.partialPivLu().solve(r);
+  return { h[0], h[1] };
+}
+
+/// the 16 or 24 endpoint coordinates of the pairs, in order
+std::vector<double*> Coordinates(std::vector<ImageLinePair>& pairs)
+{
+  std::vector<double*> out;
+  for (ImageLinePair& pair : pairs)
+  {
+    for (ImageLine* l : { &pair.First, &pair.Second })
+    {
+      for (std::array<double, 2>* q : { &l->A, &l->B })
+      {
+        out.push_back(&(*q)[0]);
+        out.push_back(&(*q)[1]);
+      }
+    }
   }
   return out;
 }
 
-double Coverage(const NurbsCurve& curve, const ImageEllipse& e)
+/// contract 1's uncertainty: σ·|∇f| by central differences over every endpoint coordinate
+double Propagate(std::vector<ImageLinePair> pairs, double sigma,
+  const std::function<double(const std::vector<ImageLinePair>&)>& focal)
 {
-  const double h =
-    (e.Major - e.Minor) * (e.Major - e.Minor) / ((e.Major + e.Minor) * (e.Major + e.Minor));
-  return curve.ArcLength() /
-    (M_PI * (e.Major + e.Minor) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h))));
+  const double h = 1e-3;
+  double sum = 0;
+  for (double* x : Coordinates(pairs))
+  {
+    const double x0 = *x;
+    *x = x0 + h;
+    const double up = focal(pairs);
+    *x = x0 - h;
+    const double down = focal(pairs);
+    *x = x0;
+    const double g = (up - down) / (2 * h);
+    sum += g * g;
+  }
+  return sigma * std::sqrt(sum);
 }
+
+void CheckSigma(double sigma)
+{
+  if (!(std::isfinite(sigma) && sigma >= 0))
+  {
+    throw PerspectiveError("the endpoints' pixel error must be finite and ≥ 0");
+  }
+}
+
 } // namespace
 
 std::array<double, 2> VanishingPoint(const ImageLinePair& pair)
@@ -405,183 +361,6 @@ std::array<CirclePose, 2> CirclePosesFromEllipse(
     p.Radius = radius;
   }
   return poses;
-}
-
-PerspectiveGeneralizedCylinder ReconstructPerspectiveGeneralizedCylinder(const NurbsCurve& limb1,
-  const NurbsCurve& limb2, const std::vector<NurbsCurve>& crossSections, const Camera& camera,
-  const GeneralizedCylinderParameters& parameters)
-{
-  if (!camera.IsPerspective())
-  {
-    throw PerspectiveError("the perspective reconstruction needs a perspective camera");
-  }
-  const double f = camera.FocalLength;
-  const std::array<double, 2> p = camera.PrincipalPoint;
-  // §4.1.1's symmetry of the limbs, as under orthography (the image curves are the same)
-  const SymmetryAxis symmetry = LimbSymmetryAxis(limb1, limb2, crossSections.size(), parameters);
-  std::vector<ImageEllipse> ellipses;
-  std::vector<double> coverages;
-  for (const NurbsCurve& c : crossSections)
-  {
-    ellipses.push_back(FitImageEllipse(Samples(c, parameters.Samples)));
-    coverages.push_back(Coverage(c, ellipses.back()));
-    if (coverages.back() < 0.15)
-    {
-      throw GeneralizedCylinderError("a cross-section covers under 15 % of its fitted ellipse: "
-                                     "trace at least its visible half");
-    }
-  }
-  const int facing = ellipses.size() == 2 && coverages[1] > coverages[0] ? 1 : 0;
-
-  // Which of the two poses (contract 3). Both project the axis to the same image line, and the
-  // plane through it and the camera centre mirrors one limb's rays onto the other's for either
-  // axis, so the limbs' symmetry cannot choose. A second, coaxial section does (its ellipse has
-  // the true normal among its two); with one section, the sweep nearer constant (the wrong
-  // axis of a cylinder reads as a cone).
-  const Matrix3 k = ImageOfRays(f, p);
-  const std::array<CirclePose, 2> poses = Poses(ellipses[facing], f, p);
-  double misfit[2];
-  for (int i = 0; i < 2; ++i)
-  {
-    const Vector3 n = ToEigen(poses[i].Normal);
-    if (ellipses.size() == 2)
-    {
-      double best = M_PI;
-      for (const CirclePose& other : Poses(ellipses[1 - facing], f, p))
-      {
-        best = std::min(best, std::acos(std::min(1.0, std::fabs(n.dot(ToEigen(other.Normal))))));
-      }
-      misfit[i] = best;
-      continue;
-    }
-    // the relative taper: |dR/ds| over the stations' range, by the mean radius
-    const Vector3 c = ToEigen(poses[i].Centre);
-    double sw = 0, ss = 0, sr = 0, sss = 0, ssr = 0, lo = INFINITY, hi = -INFINITY;
-    for (const SymmetryLine& l : symmetry.Lines)
-    {
-      for (const double* q : { l.P1, l.P2 })
-      {
-        double st, radius;
-        CommonPerpendicular(c, -n, RayOf({ q[0], q[1] }, f, p).normalized(), st, radius);
-        sw += 1;
-        ss += st;
-        sr += radius;
-        sss += st * st;
-        ssr += st * radius;
-        lo = std::min(lo, st);
-        hi = std::max(hi, st);
-      }
-    }
-    const double variance = sss / sw - (ss / sw) * (ss / sw);
-    const double slope = variance > 0 ? (ssr / sw - (ss / sw) * (sr / sw)) / variance : 0;
-    misfit[i] = std::fabs(slope) * (hi - lo) / (sr / sw);
-  }
-  const int kept = misfit[1] < misfit[0] ? 1 : 0;
-  const double rms[2] = { misfit[0], misfit[1] };
-  PerspectiveGeneralizedCylinder out;
-  out.PoseAmbiguity = rms[kept] > 0 ? std::min(1e9, rms[1 - kept] / rms[kept]) : 1e9;
-  // scale: the facing section's centre at distance f (one model unit a pixel there)
-  const double scale = f / ToEigen(poses[kept].Centre).norm();
-  const Vector3 start = scale * ToEigen(poses[kept].Centre);
-  const Vector3 normal = ToEigen(poses[kept].Normal);
-  const Vector3 a = -normal; // the body lies behind the facing cap
-  out.Section = poses[kept];
-  out.Section.Centre = FromEigen(start);
-  out.Section.Radius = scale;
-
-  const auto station = [&](const std::array<double, 2>& image, double& s, double& radius)
-  { CommonPerpendicular(start, a, RayOf(image, f, p).normalized(), s, radius); };
-  double end = 0;
-  if (ellipses.size() == 2)
-  {
-    // the coaxial far section: its centre's ray meets the axis
-    const Matrix3 q = k.transpose() * ConicOf(ellipses[1 - facing]) * k;
-    Vector3 ray = q.inverse() * normal;
-    if (ray[2] > 0)
-    {
-      ray = -ray;
-    }
-    double distance;
-    CommonPerpendicular(start, a, ray.normalized(), end, distance);
-    out.FarEndFromSection = true;
-  }
-  else
-  {
-    // the limbs' far ends lie on the far end's rim (the contour's ends)
-    const auto farEnd = [&](const NurbsCurve& limb)
-    {
-      const auto u = limb.Point(limb.GetFirstParameter()), v = limb.Point(limb.GetLastParameter());
-      const auto c = ellipses[facing].Centre;
-      const bool first =
-        std::hypot(u[0] - c[0], u[1] - c[1]) > std::hypot(v[0] - c[0], v[1] - c[1]);
-      return first ? std::array<double, 2>{ u[0], u[1] } : std::array<double, 2>{ v[0], v[1] };
-    };
-    double s1, s2, r;
-    station(farEnd(limb1), s1, r);
-    station(farEnd(limb2), s2, r);
-    end = 0.5 * (s1 + s2);
-  }
-  if (!(end > 0))
-  {
-    throw PerspectiveError("the limbs lie in front of the facing cross-section: the axis cannot "
-                           "run away from the camera's side");
-  }
-  out.AxisStart = FromEigen(start);
-  out.AxisEnd = FromEigen(start + end * a);
-  out.Direction = FromEigen(a);
-
-  GeneralizedCylinderPart& part = out.Part;
-  part.Depth = ellipses.size() == 2 ? GeneralizedCylinderDepth::Coverage
-                                    : GeneralizedCylinderDepth::OneSection;
-  part.EllipseCentre[0] = ellipses[facing].Centre[0];
-  part.EllipseCentre[1] = ellipses[facing].Centre[1];
-  part.EllipseMajor = ellipses[facing].Major;
-  part.EllipseMinor = ellipses[facing].Minor;
-  part.EllipseAngle = ellipses[facing].Angle;
-  part.Tilt = std::acos(std::min(1.0, std::fabs(a[2])));
-  part.EndTangents = { FromEigen(a), FromEigen(a) };
-  // rings: each symmetry line's station and radius (the mean of its two limb points')
-  std::vector<std::pair<double, double>> rings;
-  for (const SymmetryLine& l : symmetry.Lines)
-  {
-    double s1, r1, s2, r2;
-    station({ l.P1[0], l.P1[1] }, s1, r1);
-    station({ l.P2[0], l.P2[1] }, s2, r2);
-    rings.emplace_back(std::clamp(0.5 * (s1 + s2), 0.0, end), 0.5 * (r1 + r2));
-  }
-  std::sort(rings.begin(), rings.end());
-  Vector3 u = a.cross(Vector3(0, 0, 1));
-  if (u.norm() < 1e-9)
-  {
-    u = a.cross(Vector3(1, 0, 0));
-  }
-  u.normalize();
-  const Vector3 v = a.cross(u);
-  const int resolution = parameters.RingResolution;
-  for (const auto& [s, radius] : rings)
-  {
-    const Vector3 centre = start + s * a;
-    part.Axis.push_back(FromEigen(centre));
-    part.Radii.push_back(radius);
-    for (int j = 0; j < resolution; ++j)
-    {
-      const double phi = 2 * M_PI * j / resolution;
-      const Vector3 radial = std::cos(phi) * u + std::sin(phi) * v;
-      const Vector3 x = centre + radius * radial;
-      part.Vertices.push_back(FromEigen(x));
-      part.Normals.push_back(FromEigen(radial));
-      try
-      {
-        part.ImagePositions.push_back(camera.Project(FromEigen(x)));
-      }
-      catch (const CameraError&)
-      {
-        throw PerspectiveError("the reconstructed part reaches behind the camera");
-      }
-    }
-  }
-  part.Rings = int(rings.size());
-  return out;
 }
 
 CoaxialCalibration FocalLengthFromCoaxialCircles(const ImageEllipse& first,
