@@ -47,6 +47,8 @@ set(monocle_core_sources
   ../Camera/Core/Perspective.cxx
   ../Camera/Core/PerspectiveCylinder.cxx
   ../Scene/Core/Scene.cxx
+  ../Scene/Core/SceneRelations.cxx
+  ../Scene/Core/SceneWriter.cxx
   ../Scene/Core/SceneEditor.cxx
   ../Export/Core/Gltf.cxx)
 set(monocle_core_headers

@@ -1,159 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "Scene.h"
+// Reading the scene file (docs/scene-format.md): every value checked where it is read, the error
+// naming its JSON path; the cross-references are checked in SceneRelations.cxx, the canonical
+// text written in SceneWriter.cxx.
+#include "SceneInternal.h"
 
 #include "Parameters.h"
 
 #include "FileIO.h"
 
-#include <nlohmann/json.hpp>
-
 #include <climits>
 #include <cmath>
-#include <map>
-#include <set>
 
 namespace monocle
 {
+using namespace detail;
+
 namespace
 {
-using json = nlohmann::json;
-using ordered = nlohmann::ordered_json;
-
 const char* const LabelNames[CurveLabelCount] = { "unlabelled", "limb", "cross-section",
   "symmetric", "surface" };
-
-[[noreturn]] void Fail(const std::string& path, const std::string& what)
-{
-  throw SceneError(path + ": " + what);
-}
-
-std::string TypeName(const json& j)
-{
-  return j.type_name();
-}
-
-/// One JSON object being read: refuses keys it was not asked for, names the path in errors.
-class ObjectReader
-{
-public:
-  ObjectReader(const json& object, std::string path)
-    : Object(object)
-    , Path(std::move(path))
-  {
-    if (!this->Object.is_object())
-    {
-      Fail(this->Path, "expected an object, found " + TypeName(this->Object));
-    }
-  }
-
-  std::string Child(const std::string& key) const
-  {
-    return this->Path.empty() ? key : this->Path + "." + key;
-  }
-
-  const json* Find(const std::string& key)
-  {
-    this->Known.insert(key);
-    auto it = this->Object.find(key);
-    return it == this->Object.end() ? nullptr : &*it;
-  }
-
-  const json& Require(const std::string& key)
-  {
-    const json* j = this->Find(key);
-    if (!j)
-    {
-      Fail(this->Child(key), "missing");
-    }
-    return *j;
-  }
-
-  void Number(const std::string& key, std::optional<double>& value, double lo, double hi)
-  {
-    if (const json* j = this->Find(key))
-    {
-      value = ReadNumber(*j, this->Child(key), lo, hi);
-    }
-  }
-
-  void Integer(const std::string& key, std::optional<int>& value, int lo, int hi)
-  {
-    if (const json* j = this->Find(key))
-    {
-      value = ReadInteger(*j, this->Child(key), lo, hi);
-    }
-  }
-
-  void Boolean(const std::string& key, std::optional<bool>& value)
-  {
-    if (const json* j = this->Find(key))
-    {
-      if (!j->is_boolean())
-      {
-        Fail(this->Child(key), "expected true or false, found " + TypeName(*j));
-      }
-      value = j->get<bool>();
-    }
-  }
-
-  /// every key of the object must have been asked for
-  void Finish() const
-  {
-    for (auto it = this->Object.begin(); it != this->Object.end(); ++it)
-    {
-      if (!this->Known.count(it.key()))
-      {
-        Fail(this->Child(it.key()), "unknown key");
-      }
-    }
-  }
-
-  static double ReadNumber(const json& j, const std::string& path, double lo, double hi)
-  {
-    if (!j.is_number())
-    {
-      Fail(path, "expected a number, found " + TypeName(j));
-    }
-    const double v = j.get<double>();
-    if (!std::isfinite(v) || v < lo || v > hi)
-    {
-      Fail(path, "must be a number in [" + Format(lo) + ", " + Format(hi) + "], not " + j.dump());
-    }
-    return v;
-  }
-
-  static int ReadInteger(const json& j, const std::string& path, int lo, int hi)
-  {
-    if (!j.is_number_integer())
-    {
-      Fail(path, "expected an integer, found " + (j.is_number() ? j.dump() : TypeName(j)));
-    }
-    const auto v = j.get<long long>();
-    if (v < lo || v > hi)
-    {
-      Fail(path,
-        "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not " +
-          j.dump());
-    }
-    return static_cast<int>(v);
-  }
-
-  static std::array<double, 2> ReadPoint(const json& j, const std::string& path)
-  {
-    if (!j.is_array() || j.size() != 2)
-    {
-      Fail(path, "expected [x, y], found " + (j.is_array() ? j.dump() : TypeName(j)));
-    }
-    return { ReadNumber(j[0], path + "[0]", -1e9, 1e9), ReadNumber(j[1], path + "[1]", -1e9, 1e9) };
-  }
-
-  static std::string Format(double v) { return json(v).dump(); }
-
-private:
-  const json& Object;
-  std::string Path;
-  std::set<std::string> Known;
-};
 
 void CheckInside(const std::array<double, 2>& p, const ScenePhoto& photo, const std::string& path)
 {
@@ -292,191 +157,9 @@ SceneCurve ReadCurve(const json& j, const std::string& path, const ScenePhoto& p
   return curve;
 }
 
-void CheckRelations(const Scene& scene)
+/// "format" and "version": this reader's, exactly
+void ReadFormat(ObjectReader& r)
 {
-  std::map<int, std::size_t> curveIndex;
-  for (std::size_t i = 0; i < scene.Curves.size(); ++i)
-  {
-    if (!curveIndex.emplace(scene.Curves[i].Id, i).second)
-    {
-      Fail("curves[" + std::to_string(i) + "].id",
-        "curve " + std::to_string(scene.Curves[i].Id) + " is defined twice");
-    }
-  }
-  std::map<int, std::size_t> partIndex;
-  if (scene.Parts)
-  {
-    for (std::size_t i = 0; i < scene.Parts->size(); ++i)
-    {
-      if (!partIndex.emplace((*scene.Parts)[i].Id, i).second)
-      {
-        Fail("parts[" + std::to_string(i) + "].id",
-          "part " + std::to_string((*scene.Parts)[i].Id) + " is defined twice");
-      }
-    }
-  }
-  for (std::size_t i = 0; i < scene.Curves.size(); ++i)
-  {
-    const SceneCurve& c = scene.Curves[i];
-    const std::string path = "curves[" + std::to_string(i) + "]";
-    if (scene.Parts && !partIndex.count(c.Part))
-    {
-      Fail(path + ".part", "part " + std::to_string(c.Part) + " is not in \"parts\"");
-    }
-    if (c.Partner)
-    {
-      const std::string p = path + ".partner";
-      if (c.Label != SymmetricPair)
-      {
-        Fail(p, "only a curve labelled \"symmetric\" has a partner");
-      }
-      auto it = curveIndex.find(*c.Partner);
-      if (it == curveIndex.end())
-      {
-        Fail(p, "curve " + std::to_string(*c.Partner) + " does not exist");
-      }
-      // its own partner: a curve on the symmetry plane (§4.2, SymmetricSurfaces.h)
-      const SceneCurve& other = scene.Curves[it->second];
-      if (other.Label != SymmetricPair || other.Partner != c.Id)
-      {
-        Fail(p,
-          "curve " + std::to_string(other.Id) + " does not name curve " + std::to_string(c.Id) +
-            " as its partner");
-      }
-    }
-  }
-  if (scene.Surfaces)
-  {
-    std::set<int> surfaceIds;
-    for (std::size_t i = 0; i < scene.Surfaces->size(); ++i)
-    {
-      const SceneSurface& f = (*scene.Surfaces)[i];
-      const std::string path = "surfaces[" + std::to_string(i) + "]";
-      if (!surfaceIds.insert(f.Id).second)
-      {
-        Fail(path + ".id", "surface " + std::to_string(f.Id) + " is defined twice");
-      }
-      std::set<int> seen;
-      for (std::size_t k = 0; k < f.Curves.size(); ++k)
-      {
-        const std::string p = path + ".curves[" + std::to_string(k) + "]";
-        if (!curveIndex.count(f.Curves[k]))
-        {
-          Fail(p, "curve " + std::to_string(f.Curves[k]) + " does not exist");
-        }
-        if (!seen.insert(f.Curves[k]).second)
-        {
-          Fail(p, "curve " + std::to_string(f.Curves[k]) + " is listed twice");
-        }
-      }
-    }
-  }
-  if (!scene.Parts)
-  {
-    return;
-  }
-  const auto& parts = *scene.Parts;
-  for (std::size_t i = 0; i < parts.size(); ++i)
-  {
-    if (!parts[i].Parent)
-    {
-      continue;
-    }
-    const std::string p = "parts[" + std::to_string(i) + "].parent";
-    if (*parts[i].Parent == parts[i].Id)
-    {
-      Fail(p, "a part cannot be attached to itself");
-    }
-    if (!partIndex.count(*parts[i].Parent))
-    {
-      Fail(p, "part " + std::to_string(*parts[i].Parent) + " does not exist");
-    }
-    // follow the parents: a chain longer than the number of parts is a cycle
-    int id = parts[i].Id;
-    for (std::size_t steps = 0; steps <= parts.size(); ++steps)
-    {
-      const auto& parent = parts[partIndex[id]].Parent;
-      if (!parent)
-      {
-        break;
-      }
-      id = *parent;
-      if (id == parts[i].Id)
-      {
-        Fail(p, "the part graph has a cycle through part " + std::to_string(parts[i].Id));
-      }
-    }
-  }
-}
-
-template <typename T>
-void Put(ordered& o, const char* key, const std::optional<T>& value)
-{
-  if (value)
-  {
-    o[key] = *value;
-  }
-}
-
-ordered Point(const std::array<double, 2>& p)
-{
-  return ordered::array({ p[0], p[1] });
-}
-
-void PutGroup(ordered& root, const char* key, const ordered& group)
-{
-  if (!group.empty())
-  {
-    root[key] = group;
-  }
-}
-} // namespace
-
-bool operator==(const Scene& a, const Scene& b)
-{
-  // the canonical text holds every field, so equal texts are equal scenes
-  return WriteScene(a) == WriteScene(b);
-}
-
-const char* SceneLabelName(CurveLabel label)
-{
-  const int i = static_cast<int>(label);
-  return i >= 0 && i < CurveLabelCount ? LabelNames[i] : "invalid";
-}
-
-CurveLabel SceneLabelFromName(const std::string& name)
-{
-  for (int i = 0; i < CurveLabelCount; ++i)
-  {
-    if (name == LabelNames[i])
-    {
-      return static_cast<CurveLabel>(i);
-    }
-  }
-  std::string known;
-  for (const char* n : LabelNames)
-  {
-    known += std::string(known.empty() ? "" : ", ") + "\"" + n + "\"";
-  }
-  throw SceneError("unknown label \"" + name + "\" (known: " + known + ")");
-}
-
-Scene ParseScene(const std::string& text)
-{
-  json root;
-  try
-  {
-    root = json::parse(text);
-  }
-  catch (const json::exception& e)
-  {
-    // "[json.exception.parse_error.101] parse error at line 3, column 5: …", or an out_of_range
-    // for a number too large for a double (found by FuzzScene)
-    const std::string what = e.what();
-    const auto at = what.find("] ");
-    Fail("(file)", "not JSON: " + (at == std::string::npos ? what : what.substr(at + 2)));
-  }
-  ObjectReader r(root, "");
   const json& format = r.Require("format");
   if (format != "monocle-scene")
   {
@@ -489,9 +172,11 @@ Scene ParseScene(const std::string& text)
       "this Monocle reads scene version " + std::to_string(SceneFormatVersion) + ", not " +
         version.dump());
   }
-  Scene scene;
-  scene.Photo = ReadPhoto(r.Require("photo"));
-  // Every group's parameters, their keys and ranges from the one table (Parameters.h).
+}
+
+/// Every group's parameters, their keys and ranges from the one table (Parameters.h).
+void ReadParameterGroups(ObjectReader& r, Scene& scene)
+{
   for (const std::string& group : ParameterGroups())
   {
     const json* j = r.Find(group);
@@ -533,40 +218,46 @@ Scene ParseScene(const std::string& text)
     }
     g.Finish();
   }
-  if (const json* j = r.Find("camera"))
+}
+
+/// the camera (beyond the paper, Camera.h): orthographic, or perspective with exactly one focal
+/// length
+void ReadCamera(const json& j, SceneCamera& camera)
+{
+  ObjectReader g(j, "camera");
+  const json& model = g.Require("model");
+  if (model != "orthographic" && model != "perspective")
   {
-    ObjectReader g(*j, "camera");
-    const json& model = g.Require("model");
-    if (model != "orthographic" && model != "perspective")
+    Fail("camera.model", "expected \"orthographic\" or \"perspective\", found " + model.dump());
+  }
+  camera.Perspective = model == "perspective";
+  g.Number("focalLength", camera.FocalLength, 1e-3, 1e9);
+  g.Number("focalLength35mm", camera.FocalLength35mm, 1e-3, 1e6);
+  if (const json* p = g.Find("principalPoint"))
+  {
+    camera.PrincipalPoint = ObjectReader::ReadPoint(*p, "camera.principalPoint");
+  }
+  g.Finish();
+  if (!*camera.Perspective)
+  {
+    for (const char* key : { "focalLength", "focalLength35mm", "principalPoint" })
     {
-      Fail("camera.model", "expected \"orthographic\" or \"perspective\", found " + model.dump());
-    }
-    scene.Camera.Perspective = model == "perspective";
-    g.Number("focalLength", scene.Camera.FocalLength, 1e-3, 1e9);
-    g.Number("focalLength35mm", scene.Camera.FocalLength35mm, 1e-3, 1e6);
-    if (const json* p = g.Find("principalPoint"))
-    {
-      scene.Camera.PrincipalPoint = ObjectReader::ReadPoint(*p, "camera.principalPoint");
-    }
-    g.Finish();
-    if (!*scene.Camera.Perspective)
-    {
-      for (const char* key : { "focalLength", "focalLength35mm", "principalPoint" })
+      if (j.contains(key))
       {
-        if (j->contains(key))
-        {
-          Fail(std::string("camera.") + key, "only with \"model\": \"perspective\"");
-        }
+        Fail(std::string("camera.") + key, "only with \"model\": \"perspective\"");
       }
     }
-    else if (scene.Camera.FocalLength.has_value() == scene.Camera.FocalLength35mm.has_value())
-    {
-      Fail("camera",
-        "a perspective camera needs exactly one of focalLength (pixels) and "
-        "focalLength35mm (mm)");
-    }
   }
-  const json& curves = r.Require("curves");
+  else if (camera.FocalLength.has_value() == camera.FocalLength35mm.has_value())
+  {
+    Fail("camera",
+      "a perspective camera needs exactly one of focalLength (pixels) and "
+      "focalLength35mm (mm)");
+  }
+}
+
+void ReadCurves(const json& curves, Scene& scene)
+{
   if (!curves.is_array())
   {
     Fail("curves", "expected an array of curves, found " + TypeName(curves));
@@ -581,200 +272,141 @@ Scene ParseScene(const std::string& text)
   {
     scene.Curves.push_back(ReadCurve(curves[i], "curves[" + std::to_string(i) + "]", scene.Photo));
   }
+}
+
+/// §4.1's parts: their ids, parents and per-part depth choices
+void ReadParts(const json& parts, Scene& scene)
+{
+  if (!parts.is_array())
+  {
+    Fail("parts", "expected an array of parts, found " + TypeName(parts));
+  }
+  scene.Parts.emplace();
+  for (std::size_t i = 0; i < parts.size(); ++i)
+  {
+    ObjectReader p(parts[i], "parts[" + std::to_string(i) + "]");
+    ScenePart part;
+    part.Id = ObjectReader::ReadInteger(p.Require("id"), p.Child("id"), 0, INT_MAX);
+    p.Integer("parent", part.Parent, 0, INT_MAX);
+    p.Boolean("flipDepth", part.FlipDepth);
+    p.Number("depthOffset", part.DepthOffset, -1e9, 1e9);
+    p.Finish();
+    scene.Parts->push_back(part);
+  }
+}
+
+/// §4.2.3's surfaces: their curves, whether they are mirrored, and their model
+SceneSurface ReadSurface(const json& j, const std::string& path)
+{
+  ObjectReader p(j, path);
+  SceneSurface surface;
+  surface.Id = ObjectReader::ReadInteger(p.Require("id"), p.Child("id"), 0, INT_MAX);
+  const json& ids = p.Require("curves");
+  if (!ids.is_array() || ids.empty())
+  {
+    Fail(p.Child("curves"), "expected a non-empty array of curve ids, found " + ids.dump());
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k)
+  {
+    surface.Curves.push_back(ObjectReader::ReadInteger(
+      ids[k], p.Child("curves") + "[" + std::to_string(k) + "]", 0, INT_MAX));
+  }
+  p.Boolean("mirror", surface.Mirror);
+  if (const json* model = p.Find("model"))
+  {
+    if (*model == "parallel")
+    {
+      surface.Parallel = true;
+    }
+    else if (*model == "planar" || *model == "quadric")
+    {
+      surface.Quadric = *model == "quadric";
+    }
+    else
+    {
+      Fail(p.Child("model"),
+        "expected \"planar\", \"quadric\" or \"parallel\", found " + model->dump());
+    }
+  }
+  p.Finish();
+  return surface;
+}
+
+void ReadSurfaces(const json& surfaces, Scene& scene)
+{
+  if (!surfaces.is_array())
+  {
+    Fail("surfaces", "expected an array of surfaces, found " + TypeName(surfaces));
+  }
+  scene.Surfaces.emplace();
+  for (std::size_t i = 0; i < surfaces.size(); ++i)
+  {
+    scene.Surfaces->push_back(ReadSurface(surfaces[i], "surfaces[" + std::to_string(i) + "]"));
+  }
+}
+} // namespace
+
+const char* SceneLabelName(CurveLabel label)
+{
+  const int i = static_cast<int>(label);
+  return i >= 0 && i < CurveLabelCount ? LabelNames[i] : "invalid";
+}
+
+CurveLabel SceneLabelFromName(const std::string& name)
+{
+  for (int i = 0; i < CurveLabelCount; ++i)
+  {
+    if (name == LabelNames[i])
+    {
+      return static_cast<CurveLabel>(i);
+    }
+  }
+  std::string known;
+  for (const char* n : LabelNames)
+  {
+    known += std::string(known.empty() ? "" : ", ") + "\"" + n + "\"";
+  }
+  throw SceneError("unknown label \"" + name + "\" (known: " + known + ")");
+}
+
+Scene ParseScene(const std::string& text)
+{
+  json root;
+  try
+  {
+    root = json::parse(text);
+  }
+  catch (const json::exception& e)
+  {
+    // "[json.exception.parse_error.101] parse error at line 3, column 5: …", or an out_of_range
+    // for a number too large for a double (found by FuzzScene)
+    const std::string what = e.what();
+    const auto at = what.find("] ");
+    Fail("(file)", "not JSON: " + (at == std::string::npos ? what : what.substr(at + 2)));
+  }
+  // the keys in the order the file format lists them (docs/scene-format.md); the first fault
+  // met is the one reported
+  ObjectReader r(root, "");
+  ReadFormat(r);
+  Scene scene;
+  scene.Photo = ReadPhoto(r.Require("photo"));
+  ReadParameterGroups(r, scene);
+  if (const json* j = r.Find("camera"))
+  {
+    ReadCamera(*j, scene.Camera);
+  }
+  ReadCurves(r.Require("curves"), scene);
   if (const json* parts = r.Find("parts"))
   {
-    if (!parts->is_array())
-    {
-      Fail("parts", "expected an array of parts, found " + TypeName(*parts));
-    }
-    scene.Parts.emplace();
-    for (std::size_t i = 0; i < parts->size(); ++i)
-    {
-      ObjectReader p((*parts)[i], "parts[" + std::to_string(i) + "]");
-      ScenePart part;
-      part.Id = ObjectReader::ReadInteger(p.Require("id"), p.Child("id"), 0, INT_MAX);
-      p.Integer("parent", part.Parent, 0, INT_MAX);
-      p.Boolean("flipDepth", part.FlipDepth);
-      p.Number("depthOffset", part.DepthOffset, -1e9, 1e9);
-      p.Finish();
-      scene.Parts->push_back(part);
-    }
+    ReadParts(*parts, scene);
   }
   if (const json* surfaces = r.Find("surfaces"))
   {
-    if (!surfaces->is_array())
-    {
-      Fail("surfaces", "expected an array of surfaces, found " + TypeName(*surfaces));
-    }
-    scene.Surfaces.emplace();
-    for (std::size_t i = 0; i < surfaces->size(); ++i)
-    {
-      ObjectReader p((*surfaces)[i], "surfaces[" + std::to_string(i) + "]");
-      SceneSurface surface;
-      surface.Id = ObjectReader::ReadInteger(p.Require("id"), p.Child("id"), 0, INT_MAX);
-      const json& ids = p.Require("curves");
-      if (!ids.is_array() || ids.empty())
-      {
-        Fail(p.Child("curves"), "expected a non-empty array of curve ids, found " + ids.dump());
-      }
-      for (std::size_t k = 0; k < ids.size(); ++k)
-      {
-        surface.Curves.push_back(ObjectReader::ReadInteger(
-          ids[k], p.Child("curves") + "[" + std::to_string(k) + "]", 0, INT_MAX));
-      }
-      p.Boolean("mirror", surface.Mirror);
-      if (const json* model = p.Find("model"))
-      {
-        if (*model == "parallel")
-        {
-          surface.Parallel = true;
-        }
-        else if (*model == "planar" || *model == "quadric")
-        {
-          surface.Quadric = *model == "quadric";
-        }
-        else
-        {
-          Fail(p.Child("model"),
-            "expected \"planar\", \"quadric\" or \"parallel\", found " + model->dump());
-        }
-      }
-      p.Finish();
-      scene.Surfaces->push_back(surface);
-    }
+    ReadSurfaces(*surfaces, scene);
   }
   r.Finish();
   CheckRelations(scene);
   return scene;
-}
-
-std::string WriteScene(const Scene& scene)
-{
-  ordered root;
-  root["format"] = "monocle-scene";
-  root["version"] = SceneFormatVersion;
-  ordered photo;
-  photo["path"] = scene.Photo.Path;
-  Put(photo, "width", scene.Photo.Width);
-  Put(photo, "height", scene.Photo.Height);
-  Put(photo, "sha256", scene.Photo.Sha256);
-  root["photo"] = photo;
-
-  // The parameter groups in the table's order (Parameters.h); the table's accessors take a
-  // mutable scene, and only read here.
-  Scene& fields = const_cast<Scene&>(scene);
-  for (const std::string& group : ParameterGroups())
-  {
-    ordered g = ordered::object();
-    if (group == "symmetry" && scene.Symmetry.Direction)
-    {
-      g["direction"] = Point(*scene.Symmetry.Direction);
-    }
-    for (const ParameterSpec& p : ParameterTable())
-    {
-      if (group != p.Group || !*p.Key)
-      {
-        continue;
-      }
-      if (p.RealField)
-      {
-        Put(g, p.Key, *p.RealField(fields));
-      }
-      else if (p.IntegerField)
-      {
-        Put(g, p.Key, *p.IntegerField(fields));
-      }
-      else
-      {
-        Put(g, p.Key, *p.BooleanField(fields));
-      }
-    }
-    PutGroup(root, group.c_str(), g);
-  }
-  if (scene.Camera.Perspective)
-  {
-    ordered g = ordered::object();
-    g["model"] = *scene.Camera.Perspective ? "perspective" : "orthographic";
-    Put(g, "focalLength", scene.Camera.FocalLength);
-    Put(g, "focalLength35mm", scene.Camera.FocalLength35mm);
-    if (scene.Camera.PrincipalPoint)
-    {
-      g["principalPoint"] = Point(*scene.Camera.PrincipalPoint);
-    }
-    root["camera"] = g;
-  }
-
-  ordered curves = ordered::array();
-  for (const SceneCurve& c : scene.Curves)
-  {
-    ordered o;
-    o["id"] = c.Id;
-    o["label"] = SceneLabelName(c.Label);
-    o["part"] = c.Part;
-    if ((c.SeedList && c.Seed) || !c.MoreSeeds.empty())
-    {
-      // further clicks without a first are not a curve: a null that ParseScene refuses
-      ordered seeds = ordered::array({ c.Seed ? Point(*c.Seed) : ordered() });
-      for (const auto& p : c.MoreSeeds)
-      {
-        seeds.push_back(Point(p));
-      }
-      o["seeds"] = seeds;
-    }
-    else if (c.Seed)
-    {
-      o["seed"] = Point(*c.Seed);
-    }
-    if (!c.Points.empty())
-    {
-      ordered points = ordered::array();
-      for (const auto& p : c.Points)
-      {
-        points.push_back(Point(p));
-      }
-      o["points"] = points;
-    }
-    Put(o, "closed", c.Closed);
-    Put(o, "partner", c.Partner);
-    curves.push_back(o);
-  }
-  root["curves"] = curves;
-  if (scene.Parts)
-  {
-    ordered parts = ordered::array();
-    for (const ScenePart& p : *scene.Parts)
-    {
-      ordered o;
-      o["id"] = p.Id;
-      Put(o, "parent", p.Parent);
-      Put(o, "flipDepth", p.FlipDepth);
-      Put(o, "depthOffset", p.DepthOffset);
-      parts.push_back(o);
-    }
-    root["parts"] = parts;
-  }
-  if (scene.Surfaces)
-  {
-    ordered surfaces = ordered::array();
-    for (const SceneSurface& f : *scene.Surfaces)
-    {
-      ordered o;
-      o["id"] = f.Id;
-      o["curves"] = f.Curves;
-      Put(o, "mirror", f.Mirror);
-      if (f.Parallel.value_or(false))
-      {
-        o["model"] = "parallel";
-      }
-      else if (f.Quadric)
-      {
-        o["model"] = *f.Quadric ? "quadric" : "planar";
-      }
-      surfaces.push_back(o);
-    }
-    root["surfaces"] = surfaces;
-  }
-  return root.dump(2) + "\n";
 }
 
 std::string ResolveScenePhotoPath(const Scene& scene, const std::string& sceneFileName)
@@ -821,8 +453,4 @@ Scene ReadSceneFile(const std::string& fileName)
   }
 }
 
-void WriteSceneFile(const Scene& scene, const std::string& fileName)
-{
-  WriteFileAtomically(fileName, WriteScene(scene));
-}
 } // namespace monocle
