@@ -3,6 +3,7 @@
 set(s "${MONOCLE_SECTIONS_DIR}")
 add_executable(MonocleCoreTests
   ${s}/Saliency/Testing/TestSaliency.cxx
+  ${s}/Saliency/Testing/TestSaliencyImplementation.cxx
   ${s}/Tracing/Testing/TestEdgeTracer.cxx
   ${s}/Nurbs/Testing/TestNurbsCurve.cxx
   ${s}/Cylinders/Testing/TestSmoothLocalSymmetry.cxx
