@@ -150,69 +150,54 @@ vtkSmartPointer<vtkIntArray> NamedIntArray(const char* name, int components = 1)
   a->SetNumberOfComponents(components);
   return a;
 }
-} // namespace
 
-//------------------------------------------------------------------------------
-int vtkMonocleSymmetricSurfaces::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+// the ids read from several field-data arrays and the filter's own list, as one set
+std::set<int> SurfaceIdSet(vtkPolyData* input, const char* arrayName, const std::vector<int>& own)
 {
-  // serial: all the curves (and the whole photo) on piece 0, nothing on the others
-  monocle_vtk::RequestEverythingOnPieceZero(
-    inputVector, this->GetNumberOfInputPorts(), outputVector);
-  return 1;
+  std::set<int> set(own.begin(), own.end());
+  if (vtkDataArray* field = input->GetFieldData()->GetArray(arrayName))
+  {
+    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
+    {
+      set.insert(int(field->GetComponent(t, 0)));
+    }
+  }
+  return set;
 }
 
-//------------------------------------------------------------------------------
-int vtkMonocleSymmetricSurfaces::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+// §4.2's input in Core's terms, gathered from the labelled curves (Labels.h): which cells take
+// part, their partners, the surfaces they make up, and the way back from Core's curve indices to
+// the CurveIds the user gave (for the error messages and the edges' CurveId)
+struct SymmetryInput
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkImageData* photo = vtkImageData::GetData(inputVector[1], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* edgesOut = vtkPolyData::GetData(outputVector, 1);
-  output->Initialize();
-  edgesOut->Initialize();
-  if (monocle_vtk::RequestedPiece(outputVector) > 0)
-  {
-    return 1; // serial: the surfaces are built on piece 0 (MonocleSerialPieces.h)
-  }
-  if (!input)
-  {
-    vtkErrorMacro("No input curves.");
-    return 0;
-  }
-  vtkDataArray* labels = input->GetCellData()->GetArray(monocle::LabelArrayName);
-  if (!labels)
-  {
-    vtkErrorMacro("The curves have no cell data '"
-      << monocle::LabelArrayName << "': label the symmetric pairs (" << monocle::SymmetricPair
-      << ").");
-    return 0;
-  }
-  std::vector<monocle::NurbsCurve> nurbs;
-  try
-  {
-    nurbs = monocle::PolyDataToNurbs(input);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< "Input 0 is not NURBS curves: " << e.what());
-    return 0;
-  }
-  vtkDataArray* ids = input->GetCellData()->GetArray(monocle::CurveIdArrayName);
-  vtkDataArray* partners = input->GetCellData()->GetArray(monocle::PartnerArrayName);
-  const vtkIdType cells = vtkIdType(nurbs.size());
-  std::map<int, vtkIdType> cellOfId;
-  for (vtkIdType c = 0; c < cells; ++c)
-  {
-    cellOfId[ids ? int(ids->GetComponent(c, 0)) : int(c)] = c;
-  }
-  const auto idOf = [&](vtkIdType c) { return ids ? int(ids->GetComponent(c, 0)) : int(c); };
+  vtkDataArray* Ids = nullptr; // CurveId per cell; the cell index without it
+  std::map<int, vtkIdType> CellOfId;
+  std::set<vtkIdType> Used; // the cells taking part, in cell order
+  std::map<int, monocle::SymmetrySurface> Surfaces;
+  std::map<vtkIdType, int> PartnerOf; // cell → its partner's CurveId
 
-  // the surfaces (field data) and the curves taking part
-  std::map<int, monocle::SymmetrySurface> surfaces;
-  std::set<vtkIdType> used;
-  std::vector<std::array<int, 2>> memberships = this->SurfaceCurves;
+  std::vector<monocle::SymmetricCurve> Curves; // Core's curves: the used cells, in cell order
+  std::vector<vtkIdType> CellOf;               // Core's curve index → cell
+  std::vector<monocle::SymmetrySurface> Groups;
+
+  int IdOf(vtkIdType c) const { return this->Ids ? int(this->Ids->GetComponent(c, 0)) : int(c); }
+
+  void IndexCells(vtkPolyData* input, vtkIdType cells)
+  {
+    this->Ids = input->GetCellData()->GetArray(monocle::CurveIdArrayName);
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      this->CellOfId[this->IdOf(c)] = c;
+    }
+  }
+};
+
+// §4.2.3 the surfaces (field data and AddSurfaceCurve) and the curves taking part in them, with
+// each surface's kind: quadric, parallel to the symmetry plane, mirrored or not
+bool GatherSurfaces(vtkObject* self, vtkPolyData* input,
+  std::vector<std::array<int, 2>> memberships, const std::vector<int>& quadricSurfaces,
+  const std::vector<int>& parallelSurfaces, SymmetryInput& state)
+{
   vtkDataArray* surfaceField = input->GetFieldData()->GetArray(monocle::SurfacesArrayName);
   if (surfaceField && surfaceField->GetNumberOfComponents() == 2)
   {
@@ -224,42 +209,32 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   }
   if (memberships.empty())
   {
-    vtkErrorMacro("No surfaces: field data '"
-      << monocle::SurfacesArrayName
-      << "' ((SurfaceId, CurveId) tuples) or AddSurfaceCurve must group the curves into "
-         "surfaces (§4.2.3).");
-    return 0;
+    vtkErrorWithObjectMacro(self,
+      "No surfaces: field data '"
+        << monocle::SurfacesArrayName
+        << "' ((SurfaceId, CurveId) tuples) or AddSurfaceCurve must group the curves into "
+           "surfaces (§4.2.3).");
+    return false;
   }
   for (const auto& membership : memberships)
   {
     const int surface = membership[0];
     const int curve = membership[1];
-    if (!cellOfId.count(curve))
+    if (!state.CellOfId.count(curve))
     {
-      vtkErrorMacro("Surface " << surface << " names curve " << curve << ", which does not exist.");
-      return 0;
+      vtkErrorWithObjectMacro(
+        self, "Surface " << surface << " names curve " << curve << ", which does not exist.");
+      return false;
     }
-    surfaces[surface].Id = surface;
-    surfaces[surface].Curves.push_back(int(cellOfId[curve]));
-    used.insert(cellOfId[curve]);
+    state.Surfaces[surface].Id = surface;
+    state.Surfaces[surface].Curves.push_back(int(state.CellOfId[curve]));
+    state.Used.insert(state.CellOfId[curve]);
   }
-  std::set<int> quadrics(this->QuadricSurfaces.begin(), this->QuadricSurfaces.end());
-  if (vtkDataArray* field = input->GetFieldData()->GetArray(monocle::QuadricSurfaceIdsArrayName))
-  {
-    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
-    {
-      quadrics.insert(int(field->GetComponent(t, 0)));
-    }
-  }
-  std::set<int> parallels(this->ParallelSurfaces.begin(), this->ParallelSurfaces.end());
-  if (vtkDataArray* field = input->GetFieldData()->GetArray(monocle::ParallelSurfaceIdsArrayName))
-  {
-    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
-    {
-      parallels.insert(int(field->GetComponent(t, 0)));
-    }
-  }
-  for (auto& entry : surfaces)
+  const std::set<int> quadrics =
+    SurfaceIdSet(input, monocle::QuadricSurfaceIdsArrayName, quadricSurfaces);
+  const std::set<int> parallels =
+    SurfaceIdSet(input, monocle::ParallelSurfaceIdsArrayName, parallelSurfaces);
+  for (auto& entry : state.Surfaces)
   {
     entry.second.Quadric = quadrics.count(entry.first) > 0;
     entry.second.Parallel = parallels.count(entry.first) > 0;
@@ -269,149 +244,94 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   {
     for (vtkIdType t = 0; t < unmirrored->GetNumberOfTuples(); ++t)
     {
-      auto it = surfaces.find(int(unmirrored->GetComponent(t, 0)));
-      if (it != surfaces.end())
+      auto it = state.Surfaces.find(int(unmirrored->GetComponent(t, 0)));
+      if (it != state.Surfaces.end())
       {
         it->second.Mirror = false;
       }
     }
   }
-  // partners: cell data, then the filter's pairs (which label their curves symmetric)
-  std::map<vtkIdType, int> partnerOf;
+  return true;
+}
+
+// §4.2.2 the symmetric pairs: partners from the cell data, then the filter's pairs (which label
+// their curves symmetric)
+bool GatherPartners(vtkObject* self, vtkPolyData* input, vtkDataArray* labels, vtkIdType cells,
+  const std::vector<std::array<int, 2>>& symmetricPairs, SymmetryInput& state)
+{
+  vtkDataArray* partners = input->GetCellData()->GetArray(monocle::PartnerArrayName);
   for (vtkIdType c = 0; c < cells; ++c)
   {
     if (int(labels->GetComponent(c, 0)) == monocle::SymmetricPair)
     {
-      used.insert(c);
+      state.Used.insert(c);
       const int partner = partners ? int(partners->GetComponent(c, 0)) : -1;
       if (partner >= 0)
       {
-        partnerOf[c] = partner;
+        state.PartnerOf[c] = partner;
       }
     }
   }
-  for (const auto& pair : this->SymmetricPairs)
+  for (const auto& pair : symmetricPairs)
   {
     for (int k = 0; k < 2; ++k)
     {
-      auto it = cellOfId.find(pair[std::size_t(k)]);
-      if (it == cellOfId.end())
+      auto it = state.CellOfId.find(pair[std::size_t(k)]);
+      if (it == state.CellOfId.end())
       {
-        vtkErrorMacro("The symmetric pair (" << pair[0] << ", " << pair[1] << ") names curve "
-                                             << pair[std::size_t(k)] << ", which does not exist.");
-        return 0;
+        vtkErrorWithObjectMacro(self,
+          "The symmetric pair (" << pair[0] << ", " << pair[1] << ") names curve "
+                                 << pair[std::size_t(k)] << ", which does not exist.");
+        return false;
       }
-      used.insert(it->second);
-      partnerOf[it->second] = pair[std::size_t(1 - k)];
+      state.Used.insert(it->second);
+      state.PartnerOf[it->second] = pair[std::size_t(1 - k)];
     }
   }
-  // Core's curves: the used cells, in cell order
-  std::vector<monocle::SymmetricCurve> curves;
+  return true;
+}
+
+// Core's curves (the used cells, in cell order), their partners as Core's indices, and the
+// surfaces' curves renumbered the same way
+bool BuildCoreCurves(
+  vtkObject* self, const std::vector<monocle::NurbsCurve>& nurbs, SymmetryInput& state)
+{
   std::map<vtkIdType, int> index;
-  std::vector<vtkIdType> cellOf;
-  for (vtkIdType c : used)
+  for (vtkIdType c : state.Used)
   {
-    index[c] = int(curves.size());
-    cellOf.push_back(c);
-    curves.push_back({ nurbs[std::size_t(c)], -1 });
+    index[c] = int(state.Curves.size());
+    state.CellOf.push_back(c);
+    state.Curves.push_back({ nurbs[std::size_t(c)], -1 });
   }
-  for (const auto& entry : partnerOf)
+  for (const auto& entry : state.PartnerOf)
   {
-    auto it = cellOfId.find(entry.second);
-    if (it == cellOfId.end() || !used.count(it->second))
+    auto it = state.CellOfId.find(entry.second);
+    if (it == state.CellOfId.end() || !state.Used.count(it->second))
     {
-      vtkErrorMacro("Curve " << idOf(entry.first) << " names partner " << entry.second
-                             << ", which does not exist or is not labelled symmetric ("
-                             << monocle::SymmetricPair << ").");
-      return 0;
+      vtkErrorWithObjectMacro(self,
+        "Curve " << state.IdOf(entry.first) << " names partner " << entry.second
+                 << ", which does not exist or is not labelled symmetric ("
+                 << monocle::SymmetricPair << ").");
+      return false;
     }
-    curves[std::size_t(index[entry.first])].Partner = index[it->second];
+    state.Curves[std::size_t(index[entry.first])].Partner = index[it->second];
   }
-  std::vector<monocle::SymmetrySurface> groups;
-  for (auto& entry : surfaces)
+  for (auto& entry : state.Surfaces)
   {
     for (int& c : entry.second.Curves)
     {
       c = index[c];
     }
-    groups.push_back(entry.second);
+    state.Groups.push_back(entry.second);
   }
+  return true;
+}
 
-  monocle::SymmetricParameters parameters;
-  if (!this->EstimateSymmetryDirection)
-  {
-    parameters.Direction =
-      std::array<double, 2>{ this->SymmetryDirection[0], this->SymmetryDirection[1] };
-  }
-  parameters.PlaneAngle = this->PlaneAngle;
-  parameters.DepthOffset = this->DepthOffset;
-  parameters.FlipDepth = this->FlipDepth;
-  parameters.Closed = this->Closed;
-  parameters.Samples = this->Samples;
-  // the camera (issue 18), in the photo's world frame: pixels scaled by the spacing
-  monocle::Camera camera;
-  monocle::PerspectiveSymmetricParameters perspective;
-  perspective.Symmetry = parameters;
-  if (this->Camera == PERSPECTIVE)
-  {
-    if (this->FlipDepth || this->DepthOffset != 0 || !this->EstimateSymmetryDirection)
-    {
-      vtkErrorMacro("FlipDepth, DepthOffset and a given SymmetryDirection are orthographic "
-                    "freedoms: under a perspective camera the vanishing point of the symmetry "
-                    "lines fixes the plane (leave them off, 0 and estimated; give VanishingPoint "
-                    "instead).");
-      return 0;
-    }
-    double spacing[3], origin[3];
-    const std::string error = monocle::PerspectiveCameraInWorld(
-      photo, this->FocalLength, this->PrincipalPoint, &camera, spacing, origin);
-    if (!error.empty())
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    if (!std::isnan(this->VanishingPoint[0]) && !std::isnan(this->VanishingPoint[1]))
-    {
-      perspective.VanishingPoint =
-        std::array<double, 2>{ origin[0] + this->VanishingPoint[0] * spacing[0],
-          origin[1] + this->VanishingPoint[1] * spacing[1] };
-    }
-  }
-  monocle::SymmetricReconstruction result;
-  monocle::PerspectiveSymmetricReconstruction seen;
-  try
-  {
-    if (camera.IsPerspective())
-    {
-      seen = monocle::ReconstructPerspectiveSymmetricSurfaces(curves, groups, camera, perspective);
-      result = std::move(seen.Model);
-    }
-    else
-    {
-      result = monocle::ReconstructSymmetricSurfaces(curves, groups, parameters);
-    }
-  }
-  catch (const std::exception& e)
-  {
-    // Core speaks of curve indices: name the CurveIds
-    std::string message = e.what();
-    std::ostringstream names;
-    for (std::size_t i = 0; i < cellOf.size(); ++i)
-    {
-      names << (i ? ", " : "") << i << " = CurveId " << idOf(cellOf[i]);
-    }
-    vtkErrorMacro(<< message << " (curves " << names.str() << ")");
-    return 0;
-  }
-
-  double textureOrigin[2] = { 0, 0 }, textureSize[2] = { 1, 1 };
-  if (photo && !monocle::PhotoTextureFrame(photo, textureOrigin, textureSize))
-  {
-    vtkErrorMacro("The photo (input 1) is empty.");
-    return 0;
-  }
-
-  // output 0: the surfaces
+// output 0: the surfaces' triangles, with Normals, TextureCoordinates into the photo and, per
+// triangle, its SurfaceId, whether it is a mirror image, a quadric fit or a closing face
+void WriteSurfaces(vtkPolyData* output, const monocle::SymmetricReconstruction& result,
+  vtkImageData* photo, const double textureOrigin[2], const double textureSize[2], bool closed)
+{
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> triangles;
@@ -462,13 +382,20 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   output->GetCellData()->AddArray(mirrored);
   output->GetCellData()->AddArray(quadric);
   output->GetPointData()->AddArray(modelVertex);
-  if (this->Closed)
+  if (closed)
   {
     output->GetCellData()->AddArray(closing);
-    auto closed = NamedIntArray("Closed");
-    closed->InsertNextValue(result.Closed ? 1 : 0);
-    output->GetFieldData()->AddArray(closed);
+    auto closedArray = NamedIntArray("Closed");
+    closedArray->InsertNextValue(result.Closed ? 1 : 0);
+    output->GetFieldData()->AddArray(closedArray);
   }
+}
+
+// output 0's field data: the symmetry found (§4.2's direction, the plane's angle, under
+// perspective its vanishing point and normal) and how many correspondences it rests on
+void WriteSymmetryFields(vtkPolyData* output, const monocle::SymmetricReconstruction& result,
+  const monocle::PerspectiveSymmetricReconstruction& seen, double planeAngle)
+{
   vtkNew<vtkDoubleArray> direction;
   direction->SetName("SymmetryDirection");
   direction->SetNumberOfComponents(2);
@@ -480,7 +407,7 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   estimated->InsertNextValue(result.DirectionEstimated ? 1 : 0);
   vtkNew<vtkDoubleArray> angle;
   angle->SetName("PlaneAngle");
-  angle->InsertNextValue(seen.Perspective ? seen.PlaneAngle : this->PlaneAngle);
+  angle->InsertNextValue(seen.Perspective ? seen.PlaneAngle : planeAngle);
   if (seen.Perspective)
   {
     vtkNew<vtkDoubleArray> vanishing;
@@ -501,12 +428,12 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   {
     output->GetFieldData()->AddArray(a);
   }
-  if (auto photoCamera = monocle::PhotoCameraArray(photo, camera))
-  {
-    output->GetFieldData()->AddArray(photoCamera); // for the writers (vtkMonocleGLTFWriter)
-  }
+}
 
-  // output 1: the 3-D edges, visible and occluded parts as separate polylines
+// output 1: the 3-D edges, visible and occluded parts as separate polylines
+void WriteEdges(
+  vtkPolyData* edgesOut, const monocle::SymmetricReconstruction& result, const SymmetryInput& state)
+{
   vtkNew<vtkPoints> edgePoints;
   edgePoints->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
@@ -529,7 +456,7 @@ int vtkMonocleSymmetricSurfaces::RequestData(
       if (line.size() >= 2)
       {
         lines->InsertNextCell(vtkIdType(line.size()), line.data());
-        curveIds->InsertNextValue(idOf(cellOf[std::size_t(edge.Curve)]));
+        curveIds->InsertNextValue(state.IdOf(state.CellOf[std::size_t(edge.Curve)]));
         occluded->InsertNextValue(hidden ? 1 : 0);
       }
       else if (line.size() == 1)
@@ -545,6 +472,149 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   edgesOut->GetCellData()->AddArray(curveIds);
   edgesOut->GetCellData()->AddArray(occluded);
   edgesOut->GetPointData()->AddArray(sources);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int vtkMonocleSymmetricSurfaces::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // serial: all the curves (and the whole photo) on piece 0, nothing on the others
+  monocle_vtk::RequestEverythingOnPieceZero(
+    inputVector, this->GetNumberOfInputPorts(), outputVector);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMonocleSymmetricSurfaces::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkImageData* photo = vtkImageData::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* edgesOut = vtkPolyData::GetData(outputVector, 1);
+  output->Initialize();
+  edgesOut->Initialize();
+  if (monocle_vtk::RequestedPiece(outputVector) > 0)
+  {
+    return 1; // serial: the surfaces are built on piece 0 (MonocleSerialPieces.h)
+  }
+  if (!input)
+  {
+    vtkErrorMacro("No input curves.");
+    return 0;
+  }
+  vtkDataArray* labels = input->GetCellData()->GetArray(monocle::LabelArrayName);
+  if (!labels)
+  {
+    vtkErrorMacro("The curves have no cell data '"
+      << monocle::LabelArrayName << "': label the symmetric pairs (" << monocle::SymmetricPair
+      << ").");
+    return 0;
+  }
+  std::vector<monocle::NurbsCurve> nurbs;
+  try
+  {
+    nurbs = monocle::PolyDataToNurbs(input);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< "Input 0 is not NURBS curves: " << e.what());
+    return 0;
+  }
+  const vtkIdType cells = vtkIdType(nurbs.size());
+  SymmetryInput state;
+  state.IndexCells(input, cells);
+  if (!GatherSurfaces(
+        this, input, this->SurfaceCurves, this->QuadricSurfaces, this->ParallelSurfaces, state) ||
+    !GatherPartners(this, input, labels, cells, this->SymmetricPairs, state) ||
+    !BuildCoreCurves(this, nurbs, state))
+  {
+    return 0;
+  }
+
+  monocle::SymmetricParameters parameters;
+  if (!this->EstimateSymmetryDirection)
+  {
+    parameters.Direction =
+      std::array<double, 2>{ this->SymmetryDirection[0], this->SymmetryDirection[1] };
+  }
+  parameters.PlaneAngle = this->PlaneAngle;
+  parameters.DepthOffset = this->DepthOffset;
+  parameters.FlipDepth = this->FlipDepth;
+  parameters.Closed = this->Closed;
+  parameters.Samples = this->Samples;
+  // the camera (issue 18), in the photo's world frame: pixels scaled by the spacing
+  monocle::Camera camera;
+  monocle::PerspectiveSymmetricParameters perspective;
+  perspective.Symmetry = parameters;
+  if (this->Camera == PERSPECTIVE)
+  {
+    if (this->FlipDepth || this->DepthOffset != 0 || !this->EstimateSymmetryDirection)
+    {
+      vtkErrorMacro("FlipDepth, DepthOffset and a given SymmetryDirection are orthographic "
+                    "freedoms: under a perspective camera the vanishing point of the symmetry "
+                    "lines fixes the plane (leave them off, 0 and estimated; give VanishingPoint "
+                    "instead).");
+      return 0;
+    }
+    double spacing[3], origin[3];
+    const std::string error = monocle::PerspectiveCameraInWorld(
+      photo, this->FocalLength, this->PrincipalPoint, &camera, spacing, origin);
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    if (!std::isnan(this->VanishingPoint[0]) && !std::isnan(this->VanishingPoint[1]))
+    {
+      perspective.VanishingPoint =
+        std::array<double, 2>{ origin[0] + this->VanishingPoint[0] * spacing[0],
+          origin[1] + this->VanishingPoint[1] * spacing[1] };
+    }
+  }
+  monocle::SymmetricReconstruction result;
+  monocle::PerspectiveSymmetricReconstruction seen;
+  try
+  {
+    if (camera.IsPerspective())
+    {
+      seen = monocle::ReconstructPerspectiveSymmetricSurfaces(
+        state.Curves, state.Groups, camera, perspective);
+      result = std::move(seen.Model);
+    }
+    else
+    {
+      result = monocle::ReconstructSymmetricSurfaces(state.Curves, state.Groups, parameters);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    // Core speaks of curve indices: name the CurveIds
+    std::string message = e.what();
+    std::ostringstream names;
+    for (std::size_t i = 0; i < state.CellOf.size(); ++i)
+    {
+      names << (i ? ", " : "") << i << " = CurveId " << state.IdOf(state.CellOf[i]);
+    }
+    vtkErrorMacro(<< message << " (curves " << names.str() << ")");
+    return 0;
+  }
+
+  double textureOrigin[2] = { 0, 0 }, textureSize[2] = { 1, 1 };
+  if (photo && !monocle::PhotoTextureFrame(photo, textureOrigin, textureSize))
+  {
+    vtkErrorMacro("The photo (input 1) is empty.");
+    return 0;
+  }
+
+  WriteSurfaces(output, result, photo, textureOrigin, textureSize, this->Closed);
+  WriteSymmetryFields(output, result, seen, this->PlaneAngle);
+  if (auto photoCamera = monocle::PhotoCameraArray(photo, camera))
+  {
+    output->GetFieldData()->AddArray(photoCamera); // for the writers (vtkMonocleGLTFWriter)
+  }
+  WriteEdges(edgesOut, result, state);
   return 1;
 }
 
