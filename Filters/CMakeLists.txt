@@ -26,7 +26,9 @@ set(classes
 vtk_module_add_module(Monocle::Filters
   CLASSES ${classes}
   SOURCES Camera/MonocleFilterCamera.cxx MonocleFilterParameters.cxx MonocleNurbsPolyData.cxx
+    Scene/vtkMonocleSceneReconstructionPartial.cxx
   PRIVATE_HEADERS Camera/MonocleFilterCamera.h MonocleFilterParameters.h MonocleNurbsPolyData.h
+    Scene/vtkMonocleSceneReconstructionInternals.h
     MonocleSerialPieces.h)
 # the sections' headers, found by their names alone as in one flat folder (installed flat)
 foreach (section IN LISTS monocle_filter_sections)
