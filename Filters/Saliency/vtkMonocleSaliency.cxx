@@ -88,6 +88,269 @@ void PieceExtent(vtkInformation* outInfo, int ext[6])
   vtkNew<vtkExtentTranslator> translator;
   translator->PieceToExtentThreadSafe(piece, pieces, ghost, all, ext, splitMode, 0);
 }
+
+// a photo is one XY image: a non-empty extent, one slice
+bool IsOneImage(vtkObject* self, const int inExt[6])
+{
+  if (inExt[0] > inExt[1] || inExt[2] > inExt[3] || inExt[4] > inExt[5])
+  {
+    vtkErrorWithObjectMacro(self, "The input image is empty.");
+    return false;
+  }
+  if (inExt[5] != inExt[4])
+  {
+    vtkErrorWithObjectMacro(self,
+      "The input is a 3-D volume (" << (inExt[5] - inExt[4] + 1)
+                                    << " slices): the saliency of a photo needs "
+                                       "a single XY image.");
+    return false;
+  }
+  return true;
+}
+
+// The array whose saliency is computed: the one selected (PhotoArray), or with none named (e.g.
+// a ParaView script that did not set PhotoArray) the active point, else cell, scalars.
+// `association` says which; null when there is none (reported).
+vtkDataArray* PhotoScalars(vtkObject* self, vtkImageData* input, vtkDataArray* scalars,
+  vtkInformation* selection, int& association)
+{
+  const char* name =
+    selection->Has(vtkDataObject::FIELD_NAME()) ? selection->Get(vtkDataObject::FIELD_NAME()) : "";
+  if (!scalars && (!name || !*name))
+  {
+    scalars = input->GetPointData()->GetScalars();
+    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    if (!scalars)
+    {
+      scalars = input->GetCellData()->GetScalars();
+      association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+    }
+  }
+  if (!scalars)
+  {
+    if (name && *name)
+    {
+      vtkErrorWithObjectMacro(self, "The input image has no array named '" << name << "'.");
+    }
+    else
+    {
+      vtkErrorWithObjectMacro(
+        self, "The input image has no point or cell scalars to compute the saliency of.");
+    }
+  }
+  return scalars;
+}
+
+// The photo's pixel grid: the points' or the cells' grid of the input (a photo is usually point
+// data, VTK's readers; ParaView's GDAL reader gives one cell per pixel), and the piece of it to
+// produce.
+struct PhotoGrid
+{
+  bool Cells = false; // one pixel per cell
+  int Shrink = 0;     // 1 for cells: one pixel fewer than points along each axis
+  int Width = 0, Height = 0;
+  vtkIdType Pixels = 0;
+  int OutExt[6] = { 0, 0, 0, 0, 0, 0 }; // the piece to produce, clipped to what the input has
+};
+
+enum class GridCheck
+{
+  Ok,
+  EmptyPiece, // more pieces than pixels to split: this piece is empty, as it should be
+  Failed      // reported on `self`
+};
+
+GridCheck SizeTheGrid(vtkObject* self, const int inExt[6], vtkDataArray* scalars,
+  vtkIdType maximumPixels, vtkInformation* outInfo, PhotoGrid& grid)
+{
+  grid.Shrink = grid.Cells ? 1 : 0;
+  grid.Width = inExt[1] - inExt[0] + 1 - grid.Shrink;
+  grid.Height = inExt[3] - inExt[2] + 1 - grid.Shrink;
+  if (grid.Width <= 0 || grid.Height <= 0)
+  {
+    vtkErrorWithObjectMacro(self, "The input image is empty.");
+    return GridCheck::Failed;
+  }
+  grid.Pixels = vtkIdType(grid.Width) * grid.Height;
+  if (grid.Pixels > maximumPixels)
+  {
+    vtkErrorWithObjectMacro(self,
+      "The image has " << grid.Pixels << " pixels, more than MaximumNumberOfPixels ("
+                       << maximumPixels << ").");
+    return GridCheck::Failed;
+  }
+  if (scalars->GetNumberOfTuples() != grid.Pixels)
+  {
+    vtkErrorWithObjectMacro(self,
+      "The array " << (scalars->GetName() ? scalars->GetName() : "(unnamed)") << " has "
+                   << scalars->GetNumberOfTuples() << " values for " << grid.Pixels << " pixels.");
+    return GridCheck::Failed;
+  }
+  int* outExt = grid.OutExt;
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    outExt[2 * axis] = std::max(outExt[2 * axis], inExt[2 * axis]);
+    outExt[2 * axis + 1] = std::min(outExt[2 * axis + 1], inExt[2 * axis + 1]);
+  }
+  outExt[4] = outExt[5] = inExt[4];
+  if (outExt[1] - outExt[0] + 1 - grid.Shrink <= 0 || outExt[3] - outExt[2] + 1 - grid.Shrink <= 0)
+  {
+    if (outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+    {
+      return GridCheck::EmptyPiece;
+    }
+    vtkErrorWithObjectMacro(self, "The requested extent has no pixel of the input image.");
+    return GridCheck::Failed;
+  }
+  return GridCheck::Ok;
+}
+
+// ParaView's GDAL raster reader: the photo's top row first (y down; see the header). Its rows
+// can be flipped into the image frame only when it is whole (false, reported, otherwise).
+bool IsWholeIfYDown(vtkObject* self, vtkImageData* input, vtkInformationVector** inputVector,
+  const int inExt[6], const PhotoGrid& grid, bool& yDown)
+{
+  yDown = grid.Cells && input->GetFieldData() &&
+    input->GetFieldData()->GetAbstractArray("MAP_PROJECTION") != nullptr;
+  if (yDown)
+  {
+    int whole[6];
+    inputVector[0]->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    if (inExt[2] != whole[2] || inExt[3] != whole[3])
+    {
+      vtkErrorWithObjectMacro(self,
+        "The input is a y-down raster (ParaView's GDAL reader) and not whole: its rows "
+        "cannot be flipped into the image frame.");
+      return false;
+    }
+  }
+  return true;
+}
+
+// §2.1's input: the photo as grey floats (Saliency.h's ConvertToGrey), whatever its scalar type
+bool GreyOf(vtkObject* self, vtkDataArray* scalars, std::vector<float>& grey)
+{
+  const int components = scalars->GetNumberOfComponents();
+  try
+  {
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(
+        monocle::ConvertToGrey(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), components,
+          grey.size(), grey.data()));
+      default:
+        vtkErrorWithObjectMacro(
+          self, "Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
+        return false;
+    }
+  }
+  catch (const monocle::SaliencyError& e)
+  {
+    vtkErrorWithObjectMacro(self, << e.what());
+    return false;
+  }
+  return true;
+}
+
+// a y-down raster's rows turned into the image frame (y up)
+void FlipRows(std::vector<float>& grey, int width, int height)
+{
+  for (int row = 0; row < height / 2; ++row)
+  {
+    std::swap_ranges(grey.begin() + std::ptrdiff_t(row) * width,
+      grey.begin() + std::ptrdiff_t(row + 1) * width,
+      grey.begin() + std::ptrdiff_t(height - 1 - row) * width);
+  }
+}
+
+// The five output maps (Saliency.h's SaliencyMaps), in the order of the previous execution's
+// arrays that may be reused.
+const char* const MapNames[5] = { "Lambda1", "Lambda2", "Orientation", "CurveSaliency",
+  "JunctionSaliency" };
+
+// The executive has emptied the output (PrepareForNewData): a previous array still held by
+// someone else (a shallow copy downstream, a Python variable) is left to them. False when out of
+// memory (reported), `previous` then unchanged.
+bool NewMaps(vtkObject* self, vtkIdType count, vtkSmartPointer<vtkFloatArray> (&previous)[5],
+  monocle::SaliencyMaps& maps)
+{
+  vtkSmartPointer<vtkFloatArray> arrays[5];
+  for (int m = 0; m < 5; ++m)
+  {
+    arrays[m] = NewMap(MapNames[m], count, previous[m]);
+  }
+  if (!arrays[0] || !arrays[1] || !arrays[2] || !arrays[3] || !arrays[4])
+  {
+    vtkErrorWithObjectMacro(self, "Out of memory for the output of " << count << " pixels.");
+    return false;
+  }
+  for (int m = 0; m < 5; ++m)
+  {
+    previous[m] = arrays[m];
+  }
+  maps.Lambda1 = arrays[0]->GetPointer(0);
+  maps.Lambda2 = arrays[1]->GetPointer(0);
+  maps.Orientation = arrays[2]->GetPointer(0);
+  maps.CurveSaliency = arrays[3]->GetPointer(0);
+  maps.JunctionSaliency = arrays[4]->GetPointer(0);
+  return true;
+}
+
+// §2.1: ComputeSaliency in two steps, so that the grey copy is freed before voting, the stage
+// that needs the most memory; the progress is the voting's, and an abort leaves `finished` false.
+// False on error (reported).
+bool ComputeMaps(vtkMonocleSaliency* self, std::vector<float>& grey, const PhotoGrid& grid,
+  const monocle::PixelRegion& region, const monocle::SaliencyMaps& maps,
+  monocle::SaliencyWorkspace* workspace, monocle::SaliencyStatistics& stats, bool& finished)
+{
+  try
+  {
+    const monocle::SaliencyParameters parameters = Parameters(self);
+    monocle::ValidateParameters(parameters);
+    stats.NonFinitePixels = monocle::ReplaceNonFinite(grey.data(), grey.size());
+    const auto tokens = monocle::ExtractTokens(
+      grey.data(), grid.Width, grid.Height, parameters, &stats.ThresholdScale);
+    std::vector<float>().swap(grey);
+    self->UpdateProgress(0.05);
+    if (!self->GetAbortExecute())
+    {
+      finished = monocle::VoteTokens(
+        tokens, region, parameters, maps, &stats,
+        [self](double fraction)
+        {
+          self->UpdateProgress(0.05 + 0.95 * fraction);
+          return !self->GetAbortExecute();
+        },
+        workspace);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(self, "Saliency failed: " << e.what());
+    return false;
+  }
+  return true;
+}
+
+// the output: the piece's grid in the input's frame, the maps as point (or cell) data with
+// CurveSaliency the active scalars
+void WriteMaps(vtkImageData* output, vtkImageData* input, const PhotoGrid& grid,
+  const vtkSmartPointer<vtkFloatArray> (&arrays)[5])
+{
+  int extent[6];
+  std::copy(grid.OutExt, grid.OutExt + 6, extent);
+  output->SetExtent(extent);
+  output->SetOrigin(input->GetOrigin());
+  output->SetSpacing(input->GetSpacing());
+  vtkDataSetAttributes* pd =
+    grid.Cells ? static_cast<vtkDataSetAttributes*>(output->GetCellData()) : output->GetPointData();
+  pd->AddArray(arrays[0]); // Lambda1, in NewMaps' order
+  pd->AddArray(arrays[1]);
+  pd->AddArray(arrays[2]);
+  pd->AddArray(arrays[4]);
+  pd->SetScalars(arrays[3]); // CurveSaliency
+}
 } // namespace
 
 struct vtkMonocleSaliency::OutputArrays
@@ -207,197 +470,67 @@ int vtkMonocleSaliency::RequestData(
     vtkErrorMacro("No input image.");
     return 0;
   }
-  int inExt[6], outExt[6];
+  PhotoGrid grid;
+  int inExt[6];
   input->GetExtent(inExt);
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExt);
-  if (inExt[0] > inExt[1] || inExt[2] > inExt[3] || inExt[4] > inExt[5])
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), grid.OutExt);
+  if (!IsOneImage(this, inExt))
   {
-    vtkErrorMacro("The input image is empty.");
-    return 0;
-  }
-  if (inExt[5] != inExt[4])
-  {
-    vtkErrorMacro("The input is a 3-D volume (" << (inExt[5] - inExt[4] + 1)
-                                                << " slices): the saliency of a photo needs "
-                                                   "a single XY image.");
     return 0;
   }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
   vtkInformation* selection = this->GetInputArrayInformation(0);
-  const char* name =
-    selection->Has(vtkDataObject::FIELD_NAME()) ? selection->Get(vtkDataObject::FIELD_NAME()) : "";
-  if (!scalars && (!name || !*name))
-  {
-    // No array named (e.g. a ParaView script that did not set PhotoArray): the active scalars.
-    scalars = input->GetPointData()->GetScalars();
-    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-    if (!scalars)
-    {
-      scalars = input->GetCellData()->GetScalars();
-      association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
-    }
-  }
+  vtkDataArray* scalars = PhotoScalars(this, input, selected, selection, association);
   if (!scalars)
   {
-    if (name && *name)
-    {
-      vtkErrorMacro("The input image has no array named '" << name << "'.");
-    }
-    else
-    {
-      vtkErrorMacro("The input image has no point or cell scalars to compute the saliency of.");
-    }
     return 0;
   }
-  // A photo is usually point data (VTK's readers); ParaView's GDAL reader gives one cell per
-  // pixel. The pixel grid is the points' or the cells' grid accordingly.
-  const bool cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
-  const int shrink = cells ? 1 : 0;
-  const int width = inExt[1] - inExt[0] + 1 - shrink;
-  const int height = inExt[3] - inExt[2] + 1 - shrink;
-  if (width <= 0 || height <= 0)
+  grid.Cells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  switch (SizeTheGrid(this, inExt, scalars, this->MaximumNumberOfPixels, outInfo, grid))
   {
-    vtkErrorMacro("The input image is empty.");
-    return 0;
-  }
-  const vtkIdType pixels = vtkIdType(width) * height;
-  if (pixels > this->MaximumNumberOfPixels)
-  {
-    vtkErrorMacro("The image has " << pixels << " pixels, more than MaximumNumberOfPixels ("
-                                   << this->MaximumNumberOfPixels << ").");
-    return 0;
-  }
-  if (scalars->GetNumberOfTuples() != pixels)
-  {
-    vtkErrorMacro("The array " << (scalars->GetName() ? scalars->GetName() : "(unnamed)") << " has "
-                               << scalars->GetNumberOfTuples() << " values for " << pixels
-                               << " pixels.");
-    return 0;
-  }
-  // The piece to produce, clipped to what the input has.
-  for (int axis = 0; axis < 2; ++axis)
-  {
-    outExt[2 * axis] = std::max(outExt[2 * axis], inExt[2 * axis]);
-    outExt[2 * axis + 1] = std::min(outExt[2 * axis + 1], inExt[2 * axis + 1]);
-  }
-  outExt[4] = outExt[5] = inExt[4];
-  if (outExt[1] - outExt[0] + 1 - shrink <= 0 || outExt[3] - outExt[2] + 1 - shrink <= 0)
-  {
-    if (outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
-    {
-      return 1; // more pieces than pixels to split: this piece is empty, as it should be
-    }
-    vtkErrorMacro("The requested extent has no pixel of the input image.");
-    return 0;
-  }
-
-  // ParaView's GDAL raster reader: the photo's top row first (y down; see the header).
-  const bool yDown = cells && input->GetFieldData() &&
-    input->GetFieldData()->GetAbstractArray("MAP_PROJECTION") != nullptr;
-  if (yDown)
-  {
-    int whole[6];
-    inputVector[0]->GetInformationObject(0)->Get(
-      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    if (inExt[2] != whole[2] || inExt[3] != whole[3])
-    {
-      vtkErrorMacro("The input is a y-down raster (ParaView's GDAL reader) and not whole: its rows "
-                    "cannot be flipped into the image frame.");
+    case GridCheck::Ok:
+      break;
+    case GridCheck::EmptyPiece:
+      return 1;
+    case GridCheck::Failed:
       return 0;
-    }
   }
 
-  std::vector<float> grey(static_cast<std::size_t>(pixels));
-  monocle::AdviseHugePages(grey.data(), grey.size() * sizeof(float));
-  const int components = scalars->GetNumberOfComponents();
-  try
+  bool yDown = false;
+  if (!IsWholeIfYDown(this, input, inputVector, inExt, grid, yDown))
   {
-    switch (scalars->GetDataType())
-    {
-      vtkTemplateMacro(
-        monocle::ConvertToGrey(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), components,
-          grey.size(), grey.data()));
-      default:
-        vtkErrorMacro("Unsupported scalar type " << scalars->GetDataTypeAsString() << ".");
-        return 0;
-    }
+    return 0;
   }
-  catch (const monocle::SaliencyError& e)
+
+  std::vector<float> grey(static_cast<std::size_t>(grid.Pixels));
+  monocle::AdviseHugePages(grey.data(), grey.size() * sizeof(float));
+  if (!GreyOf(this, scalars, grey))
   {
-    vtkErrorMacro(<< e.what());
     return 0;
   }
   if (yDown)
   {
-    for (int row = 0; row < height / 2; ++row)
-    {
-      std::swap_ranges(grey.begin() + std::ptrdiff_t(row) * width,
-        grey.begin() + std::ptrdiff_t(row + 1) * width,
-        grey.begin() + std::ptrdiff_t(height - 1 - row) * width);
-    }
+    FlipRows(grey, grid.Width, grid.Height);
     this->FlippedRows = 1;
   }
 
+  const int* outExt = grid.OutExt;
   monocle::PixelRegion region;
   region.X0 = outExt[0] - inExt[0];
   region.Y0 = outExt[2] - inExt[2];
-  region.Width = outExt[1] - outExt[0] + 1 - shrink;
-  region.Height = outExt[3] - outExt[2] + 1 - shrink;
-  const vtkIdType count = vtkIdType(region.Width) * region.Height;
-  // The executive has emptied the output (PrepareForNewData): a previous array still held by
-  // someone else (a shallow copy downstream, a Python variable) is left to them.
-  auto& previous = this->Previous->Maps;
-  auto lambda1 = NewMap("Lambda1", count, previous[0]);
-  auto lambda2 = NewMap("Lambda2", count, previous[1]);
-  auto orientation = NewMap("Orientation", count, previous[2]);
-  auto curve = NewMap("CurveSaliency", count, previous[3]);
-  auto junction = NewMap("JunctionSaliency", count, previous[4]);
-  if (!lambda1 || !lambda2 || !orientation || !curve || !junction)
+  region.Width = outExt[1] - outExt[0] + 1 - grid.Shrink;
+  region.Height = outExt[3] - outExt[2] + 1 - grid.Shrink;
+  monocle::SaliencyMaps maps;
+  if (!NewMaps(this, vtkIdType(region.Width) * region.Height, this->Previous->Maps, maps))
   {
-    vtkErrorMacro("Out of memory for the output of " << count << " pixels.");
     return 0;
   }
-  previous[0] = lambda1;
-  previous[1] = lambda2;
-  previous[2] = orientation;
-  previous[3] = curve;
-  previous[4] = junction;
-  monocle::SaliencyMaps maps;
-  maps.Lambda1 = lambda1->GetPointer(0);
-  maps.Lambda2 = lambda2->GetPointer(0);
-  maps.Orientation = orientation->GetPointer(0);
-  maps.CurveSaliency = curve->GetPointer(0);
-  maps.JunctionSaliency = junction->GetPointer(0);
 
   monocle::SaliencyStatistics stats;
   bool finished = false;
-  try
+  if (!ComputeMaps(this, grey, grid, region, maps, this->Workspace, stats, finished))
   {
-    // ComputeSaliency in two steps, so that the grey copy is freed before voting, the stage
-    // that needs the most memory.
-    const monocle::SaliencyParameters parameters = Parameters(this);
-    monocle::ValidateParameters(parameters);
-    stats.NonFinitePixels = monocle::ReplaceNonFinite(grey.data(), grey.size());
-    const auto tokens =
-      monocle::ExtractTokens(grey.data(), width, height, parameters, &stats.ThresholdScale);
-    std::vector<float>().swap(grey);
-    this->UpdateProgress(0.05);
-    if (!this->GetAbortExecute())
-    {
-      finished = monocle::VoteTokens(
-        tokens, region, parameters, maps, &stats,
-        [this](double fraction)
-        {
-          this->UpdateProgress(0.05 + 0.95 * fraction);
-          return !this->GetAbortExecute();
-        },
-        this->Workspace);
-    }
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Saliency failed: " << e.what());
     return 0;
   }
   this->NumberOfNonFinitePixels = static_cast<vtkIdType>(stats.NonFinitePixels);
@@ -413,16 +546,7 @@ int vtkMonocleSaliency::RequestData(
   this->ThresholdScale = stats.ThresholdScale;
   this->VotingMethodUsed = static_cast<int>(stats.MethodUsed);
 
-  output->SetExtent(outExt);
-  output->SetOrigin(input->GetOrigin());
-  output->SetSpacing(input->GetSpacing());
-  vtkDataSetAttributes* pd =
-    cells ? static_cast<vtkDataSetAttributes*>(output->GetCellData()) : output->GetPointData();
-  pd->AddArray(lambda1);
-  pd->AddArray(lambda2);
-  pd->AddArray(orientation);
-  pd->AddArray(junction);
-  pd->SetScalars(curve);
+  WriteMaps(output, input, grid, this->Previous->Maps);
   return 1;
 }
 
