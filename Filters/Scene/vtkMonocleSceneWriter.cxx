@@ -66,22 +66,63 @@ std::string SceneText(vtkPolyData* data)
     : nullptr;
   return text && text->GetNumberOfValues() > 0 ? text->GetValue(0) : std::string();
 }
-} // namespace
 
-//------------------------------------------------------------------------------
-void vtkMonocleSceneWriter::WriteData()
+// the labels a curve carries (Labels.h): CurveId, Label, PartId, Partner; false when they are
+// not valid
+bool ReadCurveLabels(vtkDataSetAttributes* data, vtkIdType t, monocle::SceneCurve& c)
 {
-  vtkPolyData* seeds = vtkPolyData::SafeDownCast(this->GetInput(0));
-  vtkPolyData* drawn = vtkPolyData::SafeDownCast(this->GetInput(1));
-  if (!this->FileName || !*this->FileName)
+  c.Id = Value(data, monocle::CurveIdArrayName, t, -1);
+  const int label = Value(data, monocle::LabelArrayName, t, 0);
+  c.Label = static_cast<monocle::CurveLabel>(label);
+  c.Part = Value(data, monocle::PartIdArrayName, t, 0);
+  const int partner = Value(data, monocle::PartnerArrayName, t, -1);
+  if (partner >= 0)
   {
-    vtkErrorMacro("No FileName.");
-    this->SetErrorCode(vtkErrorCode::UserError);
-    return;
+    c.Partner = partner;
   }
-  this->SetErrorCode(vtkErrorCode::NoError);
-  const std::string fileName = this->FileName;
-  monocle::Scene scene;
+  return c.Id >= 0 && label >= 0 && label < monocle::CurveLabelCount && c.Part >= 0;
+}
+
+// The photo the scene is made on: its path relative to the scene's folder when the photo is
+// inside it (both names made absolute first: a photo named relative to the working directory
+// would otherwise be written as if relative to the scene's folder), its hash and its size.
+// Throws on a file it cannot read; false (reported) when VTK cannot read the image.
+bool SetScenePhoto(
+  vtkObject* self, const char* photoFileName, const std::string& fileName, monocle::Scene& scene)
+{
+  std::string photo = vtksys::SystemTools::CollapseFullPath(photoFileName);
+  const std::string scenePath = vtksys::SystemTools::CollapseFullPath(fileName);
+  const auto slash = scenePath.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "" : scenePath.substr(0, slash + 1);
+  if (!folder.empty() && photo.rfind(folder, 0) == 0)
+  {
+    photo = photo.substr(folder.size());
+  }
+  scene.Photo.Path = photo;
+  scene.Photo.Sha256 = monocle::Sha256Hex(monocle::ReadFile(photoFileName));
+  vtkNew<vtkImageReader2Factory> factory;
+  vtkSmartPointer<vtkImageReader2> reader;
+  reader.TakeReference(factory->CreateImageReader2(photoFileName));
+  if (!reader)
+  {
+    vtkErrorWithObjectMacro(self, "VTK cannot read the photo '" << photoFileName << "'.");
+    return false;
+  }
+  reader->SetFileName(photoFileName);
+  reader->UpdateInformation();
+  int extent[6];
+  reader->GetDataExtent(extent);
+  scene.Photo.Width = extent[1] - extent[0] + 1;
+  scene.Photo.Height = extent[3] - extent[2] + 1;
+  return true;
+}
+
+// The scene the inputs were read from (field data 'SceneJSON', kept by vtkMonocleSceneReader),
+// which keeps its parameters and parts; with PhotoFileName, that photo. False (reported) when
+// there is neither, or either cannot be read.
+bool BaseScene(vtkObject* self, vtkPolyData* seeds, vtkPolyData* drawn, const char* photoFileName,
+  const std::string& fileName, monocle::Scene& scene)
+{
   try
   {
     std::string base = SceneText(seeds);
@@ -93,60 +134,32 @@ void vtkMonocleSceneWriter::WriteData()
     {
       scene = monocle::ParseScene(base);
     }
-    else if (!this->PhotoFileName || !*this->PhotoFileName)
+    else if (!photoFileName || !*photoFileName)
     {
-      vtkErrorMacro("No base scene (field data 'SceneJSON') and no PhotoFileName: the scene "
-                    "needs its photo.");
-      this->SetErrorCode(vtkErrorCode::UserError);
-      return;
+      vtkErrorWithObjectMacro(self,
+        "No base scene (field data 'SceneJSON') and no PhotoFileName: the scene "
+        "needs its photo.");
+      return false;
     }
-    if (this->PhotoFileName && *this->PhotoFileName)
+    if (photoFileName && *photoFileName && !SetScenePhoto(self, photoFileName, fileName, scene))
     {
-      // relative to the scene's folder when the photo is inside it; both names made absolute
-      // first (a photo named relative to the working directory would otherwise be written as
-      // if relative to the scene's folder)
-      std::string photo = vtksys::SystemTools::CollapseFullPath(this->PhotoFileName);
-      const std::string scenePath = vtksys::SystemTools::CollapseFullPath(fileName);
-      const auto slash = scenePath.find_last_of('/');
-      const std::string folder = slash == std::string::npos ? "" : scenePath.substr(0, slash + 1);
-      if (!folder.empty() && photo.rfind(folder, 0) == 0)
-      {
-        photo = photo.substr(folder.size());
-      }
-      scene.Photo.Path = photo;
-      scene.Photo.Sha256 = monocle::Sha256Hex(monocle::ReadFile(this->PhotoFileName));
-      vtkNew<vtkImageReader2Factory> factory;
-      vtkSmartPointer<vtkImageReader2> reader;
-      reader.TakeReference(factory->CreateImageReader2(this->PhotoFileName));
-      if (!reader)
-      {
-        vtkErrorMacro("VTK cannot read the photo '" << this->PhotoFileName << "'.");
-        this->SetErrorCode(vtkErrorCode::UserError);
-        return;
-      }
-      reader->SetFileName(this->PhotoFileName);
-      reader->UpdateInformation();
-      int extent[6];
-      reader->GetDataExtent(extent);
-      scene.Photo.Width = extent[1] - extent[0] + 1;
-      scene.Photo.Height = extent[3] - extent[2] + 1;
+      return false;
     }
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    this->SetErrorCode(vtkErrorCode::UserError);
-    return;
+    vtkErrorWithObjectMacro(self, << e.what());
+    return false;
   }
-  if (!scene.Photo.Height)
-  {
-    vtkErrorMacro("The base scene does not give the photo's height, which the y flip needs.");
-    this->SetErrorCode(vtkErrorCode::UserError);
-    return;
-  }
-  const int height = *scene.Photo.Height;
+  return true;
+}
 
-  // how the base scene wrote its curves: a curve of one click given as "seeds" stays so
+// The traced curves: one per CurveId, its clicks in order (scene frame: y down), a curve of one
+// click given as "seeds" in the base scene staying so. False (reported) on a click without valid
+// labels or whose labels differ from its curve's first click.
+bool CurvesFromClicks(vtkObject* self, vtkPolyData* seeds, int height, const monocle::Scene& scene,
+  std::map<int, monocle::SceneCurve>& curves)
+{
   std::set<int> seedLists;
   for (const auto& c : scene.Curves)
   {
@@ -155,30 +168,16 @@ void vtkMonocleSceneWriter::WriteData()
       seedLists.insert(c.Id);
     }
   }
-  std::map<int, monocle::SceneCurve> curves; // by CurveId
-  const auto common = [&](vtkDataSetAttributes* data, vtkIdType t, monocle::SceneCurve& c)
-  {
-    c.Id = Value(data, monocle::CurveIdArrayName, t, -1);
-    const int label = Value(data, monocle::LabelArrayName, t, 0);
-    c.Label = static_cast<monocle::CurveLabel>(label);
-    c.Part = Value(data, monocle::PartIdArrayName, t, 0);
-    const int partner = Value(data, monocle::PartnerArrayName, t, -1);
-    if (partner >= 0)
-    {
-      c.Partner = partner;
-    }
-    return c.Id >= 0 && label >= 0 && label < monocle::CurveLabelCount && c.Part >= 0;
-  };
   for (vtkIdType s = 0; seeds && s < seeds->GetNumberOfPoints(); ++s)
   {
     monocle::SceneCurve c;
-    if (!common(seeds->GetPointData(), s, c))
+    if (!ReadCurveLabels(seeds->GetPointData(), s, c))
     {
-      vtkErrorMacro("Seed " << s
-                            << ": needs a non-negative CurveId, a known Label and a "
-                               "non-negative PartId.");
-      this->SetErrorCode(vtkErrorCode::UserError);
-      return;
+      vtkErrorWithObjectMacro(self,
+        "Seed " << s
+                << ": needs a non-negative CurveId, a known Label and a "
+                   "non-negative PartId.");
+      return false;
     }
     double x[3];
     seeds->GetPoint(s, x);
@@ -195,28 +194,35 @@ void vtkMonocleSceneWriter::WriteData()
     monocle::SceneCurve& first = known->second;
     if (first.Label != c.Label || first.Part != c.Part || first.Partner != c.Partner)
     {
-      vtkErrorMacro("Seed " << s << ": a further click of curve " << c.Id << " with Label "
-                            << int(c.Label) << ", PartId " << c.Part << ", Partner "
-                            << c.Partner.value_or(-1) << ", but its first click has Label "
-                            << int(first.Label) << ", PartId " << first.Part << ", Partner "
-                            << first.Partner.value_or(-1)
-                            << ": the clicks of one curve share its labels.");
-      this->SetErrorCode(vtkErrorCode::UserError);
-      return;
+      vtkErrorWithObjectMacro(self,
+        "Seed " << s << ": a further click of curve " << c.Id << " with Label " << int(c.Label)
+                << ", PartId " << c.Part << ", Partner " << c.Partner.value_or(-1)
+                << ", but its first click has Label " << int(first.Label) << ", PartId "
+                << first.Part << ", Partner " << first.Partner.value_or(-1)
+                << ": the clicks of one curve share its labels.");
+      return false;
     }
     first.MoreSeeds.push_back(click);
   }
+  return true;
+}
+
+// The drawn curves: their points (scene frame), closed ones without the repeated first point.
+// False (reported) on a curve without valid labels or whose CurveId is taken.
+bool CurvesFromDrawn(
+  vtkObject* self, vtkPolyData* drawn, int height, std::map<int, monocle::SceneCurve>& curves)
+{
   vtkNew<vtkIdList> ids;
   for (vtkIdType d = 0; drawn && d < drawn->GetNumberOfCells(); ++d)
   {
     monocle::SceneCurve c;
-    if (!common(drawn->GetCellData(), d, c) || curves.count(c.Id))
+    if (!ReadCurveLabels(drawn->GetCellData(), d, c) || curves.count(c.Id))
     {
-      vtkErrorMacro("Drawn curve " << d
-                                   << ": needs a new, non-negative CurveId, a known Label "
-                                      "and a non-negative PartId.");
-      this->SetErrorCode(vtkErrorCode::UserError);
-      return;
+      vtkErrorWithObjectMacro(self,
+        "Drawn curve " << d
+                       << ": needs a new, non-negative CurveId, a known Label "
+                          "and a non-negative PartId.");
+      return false;
     }
     drawn->GetCellPoints(d, ids);
     vtkIdType n = ids->GetNumberOfIds();
@@ -238,6 +244,86 @@ void vtkMonocleSceneWriter::WriteData()
     }
     curves[c.Id] = c;
   }
+  return true;
+}
+
+// §4.1's parts: the base scene's, the ones the curves use, parents from the Attachments
+void UpdateParts(vtkPolyData* seeds, const std::set<int>& usedParts, monocle::Scene& scene)
+{
+  vtkDataArray* attachments =
+    seeds ? seeds->GetFieldData()->GetArray(monocle::AttachmentsArrayName) : nullptr;
+  if (!scene.Parts && !(attachments && attachments->GetNumberOfTuples() > 0))
+  {
+    return;
+  }
+  if (!scene.Parts)
+  {
+    scene.Parts.emplace();
+  }
+  std::set<int> known;
+  for (const auto& p : *scene.Parts)
+  {
+    known.insert(p.Id);
+  }
+  for (int id : usedParts)
+  {
+    if (!known.count(id))
+    {
+      monocle::ScenePart part;
+      part.Id = id;
+      scene.Parts->push_back(part);
+    }
+  }
+  if (attachments && attachments->GetNumberOfComponents() == 2)
+  {
+    for (auto& p : *scene.Parts)
+    {
+      p.Parent.reset();
+      for (vtkIdType t = 0; t < attachments->GetNumberOfTuples(); ++t)
+      {
+        if (int(attachments->GetComponent(t, 0)) == p.Id)
+        {
+          p.Parent = int(attachments->GetComponent(t, 1));
+        }
+      }
+    }
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkMonocleSceneWriter::WriteData()
+{
+  vtkPolyData* seeds = vtkPolyData::SafeDownCast(this->GetInput(0));
+  vtkPolyData* drawn = vtkPolyData::SafeDownCast(this->GetInput(1));
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName.");
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return;
+  }
+  this->SetErrorCode(vtkErrorCode::NoError);
+  const std::string fileName = this->FileName;
+  monocle::Scene scene;
+  if (!BaseScene(this, seeds, drawn, this->PhotoFileName, fileName, scene))
+  {
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return;
+  }
+  if (!scene.Photo.Height)
+  {
+    vtkErrorMacro("The base scene does not give the photo's height, which the y flip needs.");
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return;
+  }
+  const int height = *scene.Photo.Height;
+  std::map<int, monocle::SceneCurve> curves; // by CurveId
+  if (!CurvesFromClicks(this, seeds, height, scene, curves) ||
+    !CurvesFromDrawn(this, drawn, height, curves))
+  {
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return;
+  }
   scene.Curves.clear();
   std::set<int> usedParts;
   for (const auto& entry : curves)
@@ -245,44 +331,7 @@ void vtkMonocleSceneWriter::WriteData()
     scene.Curves.push_back(entry.second);
     usedParts.insert(entry.second.Part);
   }
-  // the parts: the base scene's, the ones the curves use, parents from Attachments
-  vtkDataArray* attachments =
-    seeds ? seeds->GetFieldData()->GetArray(monocle::AttachmentsArrayName) : nullptr;
-  if (scene.Parts || (attachments && attachments->GetNumberOfTuples() > 0))
-  {
-    if (!scene.Parts)
-    {
-      scene.Parts.emplace();
-    }
-    std::set<int> known;
-    for (const auto& p : *scene.Parts)
-    {
-      known.insert(p.Id);
-    }
-    for (int id : usedParts)
-    {
-      if (!known.count(id))
-      {
-        monocle::ScenePart part;
-        part.Id = id;
-        scene.Parts->push_back(part);
-      }
-    }
-    if (attachments && attachments->GetNumberOfComponents() == 2)
-    {
-      for (auto& p : *scene.Parts)
-      {
-        p.Parent.reset();
-        for (vtkIdType t = 0; t < attachments->GetNumberOfTuples(); ++t)
-        {
-          if (int(attachments->GetComponent(t, 0)) == p.Id)
-          {
-            p.Parent = int(attachments->GetComponent(t, 1));
-          }
-        }
-      }
-    }
-  }
+  UpdateParts(seeds, usedParts, scene);
   try
   {
     const std::string text = monocle::WriteScene(scene);
