@@ -21,6 +21,7 @@
 #include "vtkStringArray.h"
 
 #include <map>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkMonocleSceneCurves);
@@ -56,6 +57,192 @@ bool ReadValues(vtkDataSetAttributes* data, vtkIdType t, int values[ArrayCount])
     values[k] = static_cast<int>(a->GetComponent(t, 0));
   }
   return true;
+}
+
+// The traced curves (§2.2–2.3): each seed's edge (field data SeedEdgeIds of the tracer's output),
+// one curve per CurveId. A curve of several clicks whose other clicks traced survives a refused
+// one (a warning names it); a curve none of whose clicks traced is an error.
+struct ClickedCurves
+{
+  vtkPolyData* Edges;
+  vtkPolyData* Seeds;
+  vtkDataArray* SeedEdges;
+  vtkDataArray* RefusedIds;
+  vtkStringArray* RefusedReasons;
+  std::map<vtkIdType, int> CurveOfEdge;
+  // which clicks of each curve traced, how many it has, and the index of the next
+  std::map<int, int> TracedClicks, ClickCount, ClickIndex;
+
+  ClickedCurves(vtkPolyData* edges, vtkPolyData* seeds, vtkDataArray* seedEdges)
+    : Edges(edges)
+    , Seeds(seeds)
+    , SeedEdges(seedEdges)
+    , RefusedIds(
+        vtkDataArray::SafeDownCast(edges->GetFieldData()->GetAbstractArray("RefusedSeedIds")))
+    , RefusedReasons(
+        vtkStringArray::SafeDownCast(edges->GetFieldData()->GetAbstractArray("RefusedSeedReasons")))
+  {
+  }
+
+  bool Traced(vtkIdType edge) const { return edge >= 0 && edge < this->Edges->GetNumberOfCells(); }
+
+  void CountClicks()
+  {
+    for (vtkIdType s = 0; s < this->Seeds->GetNumberOfPoints(); ++s)
+    {
+      Curve c;
+      if (ReadValues(this->Seeds->GetPointData(), s, c.Values))
+      {
+        const vtkIdType edge = static_cast<vtkIdType>(this->SeedEdges->GetComponent(s, 0));
+        this->TracedClicks[c.Values[0]] += this->Traced(edge) ? 1 : 0;
+        ++this->ClickCount[c.Values[0]];
+      }
+    }
+  }
+
+  // why the tracer refused seed s (its RefusedSeedReasons), or that nothing was traced
+  std::string RefusalReason(vtkIdType s) const
+  {
+    std::string reason = "no edge was traced";
+    for (vtkIdType r = 0;
+         this->RefusedIds && this->RefusedReasons && r < this->RefusedIds->GetNumberOfTuples(); ++r)
+    {
+      if (vtkIdType(this->RefusedIds->GetComponent(r, 0)) == s)
+      {
+        reason = this->RefusedReasons->GetValue(r);
+      }
+    }
+    return reason;
+  }
+
+  // seed s's contribution to `curves`; false (reported on `self`) on an error
+  bool AddClick(vtkObject* self, vtkIdType s, std::map<int, Curve>& curves)
+  {
+    Curve c;
+    if (!ReadValues(this->Seeds->GetPointData(), s, c.Values))
+    {
+      vtkErrorWithObjectMacro(self, "The seeds (input 1) need point data 'CurveId' and 'Label'.");
+      return false;
+    }
+    const int click = this->ClickIndex[c.Values[0]]++;
+    const vtkIdType edge = static_cast<vtkIdType>(this->SeedEdges->GetComponent(s, 0));
+    double x[3];
+    this->Seeds->GetPoint(s, x);
+    if (!this->Traced(edge) && this->TracedClicks[c.Values[0]] > 0)
+    {
+      vtkWarningWithObjectMacro(self,
+        "Curve " << c.Values[0] << ": its click " << click + 1 << " at (" << x[0] << ", " << x[1]
+                 << ") is left out: " << this->RefusalReason(s));
+      return true;
+    }
+    if (!this->Traced(edge))
+    {
+      const std::string reason = this->RefusalReason(s);
+      if (this->ClickCount[c.Values[0]] > 1)
+      {
+        vtkErrorWithObjectMacro(self,
+          "Curve " << c.Values[0] << ": none of its clicks traced an edge; click " << click + 1
+                   << " at (" << x[0] << ", " << x[1] << "): " << reason);
+      }
+      else
+      {
+        vtkErrorWithObjectMacro(self,
+          "Curve " << c.Values[0] << ": its click at (" << x[0] << ", " << x[1]
+                   << ") traced no edge: " << reason);
+      }
+      return false;
+    }
+    // One curve of several clicks: its later clicks give its edge again.
+    const auto shared = this->CurveOfEdge.find(edge);
+    if (shared != this->CurveOfEdge.end() && shared->second == c.Values[0])
+    {
+      return true;
+    }
+    if (shared != this->CurveOfEdge.end())
+    {
+      vtkErrorWithObjectMacro(self,
+        "Curves " << shared->second << " and " << c.Values[0] << " were clicked on the same edge "
+                  << "(the click at (" << x[0] << ", " << x[1] << ") traced edge " << edge
+                  << " again): remove one, or move it onto the edge meant.");
+      return false;
+    }
+    this->CurveOfEdge[edge] = c.Values[0];
+    c.Source = this->Edges;
+    c.Cell = edge;
+    if (vtkDataArray* closed = this->Edges->GetCellData()->GetArray("Closed"))
+    {
+      c.Closed = closed->GetComponent(edge, 0) != 0;
+    }
+    curves[c.Values[0]] = c;
+    return true;
+  }
+};
+
+// the drawn curves (input 2), each its own CurveId; false (reported) on an error
+bool AddDrawnCurves(vtkObject* self, vtkPolyData* drawn, std::map<int, Curve>& curves)
+{
+  for (vtkIdType d = 0; drawn && d < drawn->GetNumberOfCells(); ++d)
+  {
+    Curve c;
+    if (!ReadValues(drawn->GetCellData(), d, c.Values))
+    {
+      vtkErrorWithObjectMacro(
+        self, "The drawn curves (input 2) need cell data 'CurveId' and 'Label'.");
+      return false;
+    }
+    if (curves.count(c.Values[0]))
+    {
+      vtkErrorWithObjectMacro(self, "Curve id " << c.Values[0] << " is both traced and drawn.");
+      return false;
+    }
+    c.Source = drawn;
+    c.Cell = d;
+    if (vtkDataArray* closed = drawn->GetCellData()->GetArray("Closed"))
+    {
+      c.Closed = closed->GetComponent(d, 0) != 0;
+    }
+    curves[c.Values[0]] = c;
+  }
+  return true;
+}
+
+// the output: one polyline per curve in CurveId order, with its labels and Closed
+void WriteCurves(vtkPolyData* output, const std::map<int, Curve>& curves)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkSmartPointer<vtkIntArray> arrays[ArrayCount];
+  for (int k = 0; k < ArrayCount; ++k)
+  {
+    arrays[k] = vtkSmartPointer<vtkIntArray>::New();
+    arrays[k]->SetName(ArrayNames[k]);
+  }
+  vtkNew<vtkIntArray> closed;
+  closed->SetName("Closed");
+  vtkNew<vtkIdList> ids;
+  for (const auto& entry : curves)
+  {
+    const Curve& c = entry.second;
+    c.Source->GetCellPoints(c.Cell, ids);
+    lines->InsertNextCell(ids->GetNumberOfIds());
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      lines->InsertCellPoint(points->InsertNextPoint(c.Source->GetPoint(ids->GetId(i))));
+    }
+    for (int k = 0; k < ArrayCount; ++k)
+    {
+      arrays[k]->InsertNextValue(c.Values[k]);
+    }
+    closed->InsertNextValue(c.Closed ? 1 : 0);
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  for (auto& a : arrays)
+  {
+    output->GetCellData()->AddArray(a);
+  }
+  output->GetCellData()->AddArray(closed);
 }
 } // namespace
 
@@ -103,154 +290,20 @@ int vtkMonocleSceneCurves::RequestData(
          "output for those seeds?");
     return 0;
   }
-  auto* refusedIds =
-    vtkDataArray::SafeDownCast(edges->GetFieldData()->GetAbstractArray("RefusedSeedIds"));
-  auto* refusedReasons =
-    vtkStringArray::SafeDownCast(edges->GetFieldData()->GetAbstractArray("RefusedSeedReasons"));
-  std::map<vtkIdType, int> curveOfEdge;
-  // A curve of several clicks whose other clicks traced survives a refused one (a warning names
-  // it); a curve none of whose clicks traced is an error. Which clicks of each curve traced:
-  std::map<int, int> tracedClicks, clickCount, clickIndex;
+  ClickedCurves clicked(edges, seeds, seedEdges);
+  clicked.CountClicks();
   for (vtkIdType s = 0; s < seedCount; ++s)
   {
-    Curve c;
-    if (ReadValues(seeds->GetPointData(), s, c.Values))
+    if (!clicked.AddClick(this, s, curves))
     {
-      const vtkIdType edge = static_cast<vtkIdType>(seedEdges->GetComponent(s, 0));
-      tracedClicks[c.Values[0]] += edge >= 0 && edge < edges->GetNumberOfCells() ? 1 : 0;
-      ++clickCount[c.Values[0]];
-    }
-  }
-  for (vtkIdType s = 0; s < seedCount; ++s)
-  {
-    Curve c;
-    if (!ReadValues(seeds->GetPointData(), s, c.Values))
-    {
-      vtkErrorMacro("The seeds (input 1) need point data 'CurveId' and 'Label'.");
       return 0;
     }
-    const int click = clickIndex[c.Values[0]]++;
-    const vtkIdType edge = static_cast<vtkIdType>(seedEdges->GetComponent(s, 0));
-    double x[3];
-    seeds->GetPoint(s, x);
-    if ((edge < 0 || edge >= edges->GetNumberOfCells()) && tracedClicks[c.Values[0]] > 0)
-    {
-      std::string reason = "no edge was traced";
-      for (vtkIdType r = 0; refusedIds && refusedReasons && r < refusedIds->GetNumberOfTuples();
-           ++r)
-      {
-        if (vtkIdType(refusedIds->GetComponent(r, 0)) == s)
-        {
-          reason = refusedReasons->GetValue(r);
-        }
-      }
-      vtkWarningMacro("Curve " << c.Values[0] << ": its click " << click + 1 << " at (" << x[0]
-                               << ", " << x[1] << ") is left out: " << reason);
-      continue;
-    }
-    if (edge < 0 || edge >= edges->GetNumberOfCells())
-    {
-      std::string reason = "no edge was traced";
-      for (vtkIdType r = 0; refusedIds && refusedReasons && r < refusedIds->GetNumberOfTuples();
-           ++r)
-      {
-        if (vtkIdType(refusedIds->GetComponent(r, 0)) == s)
-        {
-          reason = refusedReasons->GetValue(r);
-        }
-      }
-      if (clickCount[c.Values[0]] > 1)
-      {
-        vtkErrorMacro("Curve " << c.Values[0] << ": none of its clicks traced an edge; click "
-                               << click + 1 << " at (" << x[0] << ", " << x[1] << "): " << reason);
-      }
-      else
-      {
-        vtkErrorMacro("Curve " << c.Values[0] << ": its click at (" << x[0] << ", " << x[1]
-                               << ") traced no edge: " << reason);
-      }
-      return 0;
-    }
-    // One curve of several clicks: its later clicks give its edge again.
-    const auto own = curveOfEdge.find(edge);
-    if (own != curveOfEdge.end() && own->second == c.Values[0])
-    {
-      continue;
-    }
-    const auto shared = curveOfEdge.find(edge);
-    if (shared != curveOfEdge.end())
-    {
-      vtkErrorMacro("Curves " << shared->second << " and " << c.Values[0]
-                              << " were clicked on the same edge (the click at (" << x[0] << ", "
-                              << x[1] << ") traced edge " << edge
-                              << " again): remove one, or move it onto the edge meant.");
-      return 0;
-    }
-    curveOfEdge[edge] = c.Values[0];
-    c.Source = edges;
-    c.Cell = edge;
-    if (vtkDataArray* closed = edges->GetCellData()->GetArray("Closed"))
-    {
-      c.Closed = closed->GetComponent(edge, 0) != 0;
-    }
-    curves[c.Values[0]] = c;
   }
-  for (vtkIdType d = 0; drawn && d < drawn->GetNumberOfCells(); ++d)
+  if (!AddDrawnCurves(this, drawn, curves))
   {
-    Curve c;
-    if (!ReadValues(drawn->GetCellData(), d, c.Values))
-    {
-      vtkErrorMacro("The drawn curves (input 2) need cell data 'CurveId' and 'Label'.");
-      return 0;
-    }
-    if (curves.count(c.Values[0]))
-    {
-      vtkErrorMacro("Curve id " << c.Values[0] << " is both traced and drawn.");
-      return 0;
-    }
-    c.Source = drawn;
-    c.Cell = d;
-    if (vtkDataArray* closed = drawn->GetCellData()->GetArray("Closed"))
-    {
-      c.Closed = closed->GetComponent(d, 0) != 0;
-    }
-    curves[c.Values[0]] = c;
+    return 0;
   }
-
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lines;
-  vtkSmartPointer<vtkIntArray> arrays[ArrayCount];
-  for (int k = 0; k < ArrayCount; ++k)
-  {
-    arrays[k] = vtkSmartPointer<vtkIntArray>::New();
-    arrays[k]->SetName(ArrayNames[k]);
-  }
-  vtkNew<vtkIntArray> closed;
-  closed->SetName("Closed");
-  vtkNew<vtkIdList> ids;
-  for (const auto& entry : curves)
-  {
-    const Curve& c = entry.second;
-    c.Source->GetCellPoints(c.Cell, ids);
-    lines->InsertNextCell(ids->GetNumberOfIds());
-    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
-    {
-      lines->InsertCellPoint(points->InsertNextPoint(c.Source->GetPoint(ids->GetId(i))));
-    }
-    for (int k = 0; k < ArrayCount; ++k)
-    {
-      arrays[k]->InsertNextValue(c.Values[k]);
-    }
-    closed->InsertNextValue(c.Closed ? 1 : 0);
-  }
-  output->SetPoints(points);
-  output->SetLines(lines);
-  for (auto& a : arrays)
-  {
-    output->GetCellData()->AddArray(a);
-  }
-  output->GetCellData()->AddArray(closed);
+  WriteCurves(output, curves);
   // the scene's relations: from the seeds, or from the drawn curves when there are no seeds
   vtkFieldData* relations = (seeds->GetFieldData()->GetNumberOfArrays() || !drawn)
     ? seeds->GetFieldData()
