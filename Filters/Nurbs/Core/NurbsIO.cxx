@@ -7,6 +7,9 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace monocle
 {
@@ -68,156 +71,217 @@ std::string WriteNurbsOBJ(const std::vector<NurbsCurve>& curves)
   return os.str();
 }
 
-std::vector<NurbsCurve> ReadNurbsOBJ(const std::string& text)
+namespace
 {
-  std::vector<std::vector<double>> vertices; // x y z w
-  std::vector<NurbsCurve> curves;
-  std::istringstream in(text);
-  std::string line;
-  int number = 0;
-  int degree = -1, dimension = 3;
-  bool rational = false, closed = false, inCurve = false;
-  std::vector<int> indices;
-  std::vector<double> knots;
-  const auto fail = [&](const std::string& why)
-  { throw NurbsError("OBJ line " + std::to_string(number) + ": " + why); };
-  while (std::getline(in, line))
+/// Reading OBJ's free-form curves one line at a time: the vertices so far, and the curve being
+/// read between its cstype and its end (with Monocle's comments for its dimension and closure).
+class ObjCurveReader
+{
+public:
+  std::vector<NurbsCurve> Curves;
+
+  /// one line (numbered from 1); NurbsError naming the line on a fault
+  void Line(const std::string& line, int number)
   {
-    ++number;
+    this->Number = number;
     std::istringstream words(line);
     std::string key;
     if (!(words >> key))
     {
-      continue;
+      return;
     }
     if (key == "#")
     {
-      std::string tag, what;
-      if (words >> tag >> what && tag == "monocle")
-      {
-        if (what == "dimension")
-        {
-          int d = 0;
-          words >> d;
-          dimension = d;
-        }
-        else if (what == "closed")
-        {
-          closed = true;
-        }
-      }
-      continue;
+      this->Comment(words);
     }
-    if (key == "v")
+    else if (key == "v")
     {
-      std::vector<double> v;
-      double x;
-      while (words >> x)
-      {
-        v.push_back(x);
-      }
-      if (v.size() < 3 || v.size() > 4)
-      {
-        fail("a vertex needs x y z and an optional weight");
-      }
-      if (v.size() == 3)
-      {
-        v.push_back(1.0);
-      }
-      vertices.push_back(v);
+      this->Vertex(words);
     }
     else if (key == "cstype")
     {
-      std::string a, b;
-      words >> a;
-      rational = a == "rat";
-      if (rational)
-      {
-        words >> b;
-        a = b;
-      }
-      if (a != "bspline")
-      {
-        fail("only B-spline curves (cstype [rat] bspline) are read, not '" + a + "'");
-      }
-      inCurve = true;
+      this->CurveType(words);
     }
     else if (key == "deg")
     {
-      if (!(words >> degree) || degree < 1)
+      if (!(words >> this->Degree) || this->Degree < 1)
       {
-        fail("deg needs a positive degree");
+        this->Fail("deg needs a positive degree");
       }
     }
     else if (key == "curv")
     {
-      double u0, u1;
-      if (!(words >> u0 >> u1))
-      {
-        fail("curv needs its parameter range");
-      }
-      int i;
-      while (words >> i)
-      {
-        const int index = i > 0 ? i - 1 : int(vertices.size()) + i;
-        if (index < 0 || index >= int(vertices.size()))
-        {
-          fail("vertex " + std::to_string(i) + " does not exist");
-        }
-        indices.push_back(index);
-      }
+      this->Curv(words);
     }
     else if (key == "parm")
     {
-      std::string u;
-      words >> u;
-      if (u != "u")
-      {
-        fail("a curve's parm must be 'u'");
-      }
-      double k;
-      while (words >> k)
-      {
-        knots.push_back(k);
-      }
+      this->Parm(words);
     }
     else if (key == "end")
     {
-      if (!inCurve || degree < 1 || indices.empty())
-      {
-        fail("'end' without a complete curve (cstype, deg, curv, parm)");
-      }
-      if (dimension != 2 && dimension != 3)
-      {
-        fail("dimension must be 2 or 3");
-      }
-      std::vector<double> control, weights;
-      for (int index : indices)
-      {
-        const std::vector<double>& v = vertices[index];
-        control.insert(control.end(), v.begin(), v.begin() + dimension);
-        weights.push_back(rational ? v[3] : 1.0);
-      }
-      try
-      {
-        curves.emplace_back(degree + 1, dimension, knots, control, weights, closed);
-      }
-      catch (const NurbsError& e)
-      {
-        fail(e.what());
-      }
-      degree = -1;
-      dimension = 3;
-      rational = closed = inCurve = false;
-      indices.clear();
-      knots.clear();
+      this->End();
     }
   }
-  if (inCurve)
+
+  void Finish() const
   {
-    throw NurbsError("OBJ: the last curve has no 'end'");
+    if (this->InCurve)
+    {
+      throw NurbsError("OBJ: the last curve has no 'end'");
+    }
   }
-  return curves;
+
+private:
+  std::vector<std::vector<double>> Vertices; // x y z w
+  int Number = 0;
+  int Degree = -1, Dimension = 3;
+  bool Rational = false, Closed = false, InCurve = false;
+  std::vector<int> Indices;
+  std::vector<double> Knots;
+
+  [[noreturn]] void Fail(const std::string& why) const
+  {
+    throw NurbsError("OBJ line " + std::to_string(this->Number) + ": " + why);
+  }
+
+  /// "# monocle dimension 2", "# monocle closed": what OBJ cannot say
+  void Comment(std::istringstream& words)
+  {
+    std::string tag, what;
+    if (words >> tag >> what && tag == "monocle")
+    {
+      if (what == "dimension")
+      {
+        int d = 0;
+        words >> d;
+        this->Dimension = d;
+      }
+      else if (what == "closed")
+      {
+        this->Closed = true;
+      }
+    }
+  }
+
+  void Vertex(std::istringstream& words)
+  {
+    std::vector<double> v;
+    double x;
+    while (words >> x)
+    {
+      v.push_back(x);
+    }
+    if (v.size() < 3 || v.size() > 4)
+    {
+      this->Fail("a vertex needs x y z and an optional weight");
+    }
+    if (v.size() == 3)
+    {
+      v.push_back(1.0);
+    }
+    this->Vertices.push_back(v);
+  }
+
+  void CurveType(std::istringstream& words)
+  {
+    std::string a, b;
+    words >> a;
+    this->Rational = a == "rat";
+    if (this->Rational)
+    {
+      words >> b;
+      a = b;
+    }
+    if (a != "bspline")
+    {
+      this->Fail("only B-spline curves (cstype [rat] bspline) are read, not '" + a + "'");
+    }
+    this->InCurve = true;
+  }
+
+  /// the parameter range and the control points (1-based, or negative: from the last vertex)
+  void Curv(std::istringstream& words)
+  {
+    double u0, u1;
+    if (!(words >> u0 >> u1))
+    {
+      this->Fail("curv needs its parameter range");
+    }
+    int i;
+    while (words >> i)
+    {
+      const int index = i > 0 ? i - 1 : int(this->Vertices.size()) + i;
+      if (index < 0 || index >= int(this->Vertices.size()))
+      {
+        this->Fail("vertex " + std::to_string(i) + " does not exist");
+      }
+      this->Indices.push_back(index);
+    }
+  }
+
+  void Parm(std::istringstream& words)
+  {
+    std::string u;
+    words >> u;
+    if (u != "u")
+    {
+      this->Fail("a curve's parm must be 'u'");
+    }
+    double k;
+    while (words >> k)
+    {
+      this->Knots.push_back(k);
+    }
+  }
+
+  /// the curve complete: built (NurbsCurve checks its knots and weights), the state reset
+  void End()
+  {
+    if (!this->InCurve || this->Degree < 1 || this->Indices.empty())
+    {
+      this->Fail("'end' without a complete curve (cstype, deg, curv, parm)");
+    }
+    if (this->Dimension != 2 && this->Dimension != 3)
+    {
+      this->Fail("dimension must be 2 or 3");
+    }
+    std::vector<double> control, weights;
+    for (int index : this->Indices)
+    {
+      const std::vector<double>& v = this->Vertices[index];
+      control.insert(control.end(), v.begin(), v.begin() + this->Dimension);
+      weights.push_back(this->Rational ? v[3] : 1.0);
+    }
+    try
+    {
+      this->Curves.emplace_back(
+        this->Degree + 1, this->Dimension, this->Knots, control, weights, this->Closed);
+    }
+    catch (const NurbsError& e)
+    {
+      this->Fail(e.what());
+    }
+    this->Degree = -1;
+    this->Dimension = 3;
+    this->Rational = this->Closed = this->InCurve = false;
+    this->Indices.clear();
+    this->Knots.clear();
+  }
+};
+} // namespace
+
+std::vector<NurbsCurve> ReadNurbsOBJ(const std::string& text)
+{
+  ObjCurveReader reader;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line))
+  {
+    reader.Line(line, ++number);
+  }
+  reader.Finish();
+  return std::move(reader.Curves);
 }
 
 std::string WriteNurbsJSON(const std::vector<NurbsCurve>& curves)
