@@ -42,37 +42,12 @@ int vtkMonocleGLTFWriter::FillInputPortInformation(int port, vtkInformation* inf
   return monocle::FillPolyDataAndOptionalImagePorts(port, info);
 }
 
-//------------------------------------------------------------------------------
-void vtkMonocleGLTFWriter::WriteData()
+namespace
 {
-  this->SetErrorCode(vtkErrorCode::NoError);
-  vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInput(0));
-  if (!this->FileName || !*this->FileName)
-  {
-    vtkErrorMacro("No FileName.");
-    this->SetErrorCode(vtkErrorCode::UserError);
-    return;
-  }
-  if (!input || input->GetNumberOfPolys() == 0)
-  {
-    vtkErrorMacro("The model has no polygons to write to '" << this->FileName << "'.");
-    this->SetErrorCode(vtkErrorCode::UserError);
-    return;
-  }
-  // the photo's camera (Gltf.h), from the §4 filters' PhotoCamera field array
-  monocle::GltfCamera camera;
-  vtkDataArray* photoCamera =
-    this->WriteCamera ? input->GetFieldData()->GetArray(monocle::PhotoCameraArrayName) : nullptr;
-  if (photoCamera)
-  {
-    const std::string error = monocle::PhotoCameraFromArray(photoCamera, &camera);
-    if (!error.empty())
-    {
-      vtkErrorMacro(<< error);
-      this->SetErrorCode(vtkErrorCode::UserError);
-      return;
-    }
-  }
+/// The model as glTF wants it (Gltf.h's TexturedMesh): triangles (vtkTriangleFilter splits the
+/// quads and drops verts and lines), float positions, Normals and TextureCoordinates when given.
+monocle::TexturedMesh TrianglesOf(vtkPolyData* input)
+{
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(input);
   triangles->PassVertsOff();
@@ -117,6 +92,67 @@ void vtkMonocleGLTFWriter::WriteData()
       }
     }
   }
+  return out;
+}
+
+/// The texture image encoded as PNG (fast: a photo compresses little more at level 9, five times
+/// slower); false (reported) when it has no 8-bit point scalars or cannot be encoded.
+bool EncodePNG(vtkObject* self, vtkImageData* texture, std::string& png)
+{
+  vtkDataArray* scalars = texture->GetPointData()->GetScalars();
+  if (!scalars || scalars->GetDataType() != VTK_UNSIGNED_CHAR)
+  {
+    vtkErrorWithObjectMacro(self, "The texture (input 1) needs 8-bit point scalars.");
+    return false;
+  }
+  vtkNew<vtkPNGWriter> encoder;
+  encoder->SetInputData(texture);
+  encoder->SetCompressionLevel(1); // a photo compresses little more at 9, five times slower
+  encoder->WriteToMemoryOn();
+  encoder->Write();
+  vtkUnsignedCharArray* bytes = encoder->GetResult();
+  if (!bytes || bytes->GetNumberOfValues() == 0)
+  {
+    vtkErrorWithObjectMacro(self, "Cannot encode the texture as PNG.");
+    return false;
+  }
+  png.assign(reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
+  return true;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkMonocleGLTFWriter::WriteData()
+{
+  this->SetErrorCode(vtkErrorCode::NoError);
+  vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInput(0));
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName.");
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return;
+  }
+  if (!input || input->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro("The model has no polygons to write to '" << this->FileName << "'.");
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return;
+  }
+  // the photo's camera (Gltf.h), from the §4 filters' PhotoCamera field array
+  monocle::GltfCamera camera;
+  vtkDataArray* photoCamera =
+    this->WriteCamera ? input->GetFieldData()->GetArray(monocle::PhotoCameraArrayName) : nullptr;
+  if (photoCamera)
+  {
+    const std::string error = monocle::PhotoCameraFromArray(photoCamera, &camera);
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return;
+    }
+  }
+  const monocle::TexturedMesh out = TrianglesOf(input);
 
   std::string png;
   if (this->TextureFileName && *this->TextureFileName)
@@ -134,26 +170,11 @@ void vtkMonocleGLTFWriter::WriteData()
   }
   else if (vtkImageData* texture = vtkImageData::SafeDownCast(this->GetInput(1)))
   {
-    vtkDataArray* scalars = texture->GetPointData()->GetScalars();
-    if (!scalars || scalars->GetDataType() != VTK_UNSIGNED_CHAR)
+    if (!EncodePNG(this, texture, png))
     {
-      vtkErrorMacro("The texture (input 1) needs 8-bit point scalars.");
       this->SetErrorCode(vtkErrorCode::UserError);
       return;
     }
-    vtkNew<vtkPNGWriter> encoder;
-    encoder->SetInputData(texture);
-    encoder->SetCompressionLevel(1); // a photo compresses little more at 9, five times slower
-    encoder->WriteToMemoryOn();
-    encoder->Write();
-    vtkUnsignedCharArray* bytes = encoder->GetResult();
-    if (!bytes || bytes->GetNumberOfValues() == 0)
-    {
-      vtkErrorMacro("Cannot encode the texture as PNG.");
-      this->SetErrorCode(vtkErrorCode::UserError);
-      return;
-    }
-    png.assign(reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
   }
   try
   {

@@ -72,6 +72,47 @@ bool vtkMonocleModelWriter::CanWriteFile(const char* fileName)
   return e == "gltf" || e == "obj" || e == "ply" || e == "vtp";
 }
 
+namespace
+{
+/// The writer of the format `ext` ("gltf", "obj", "ply" or "vtp"), set up to write `path` with
+/// its texture `texture` (glTF embeds the photo instead). A vtkAlgorithm: vtkXMLWriter is no
+/// vtkWriter, so every one is run as an algorithm.
+vtkSmartPointer<vtkAlgorithm> FormatWriter(const std::string& ext, const std::string& path,
+  const std::string& texture, vtkImageData* photo, const char* textureFileName, const char* comment)
+{
+  if (ext == "gltf")
+  {
+    vtkNew<vtkMonocleGLTFWriter> gltf;
+    gltf->SetTextureData(photo);
+    gltf->SetTextureFileName(textureFileName);
+    gltf->SetFileName(path.c_str());
+    return gltf.Get();
+  }
+  if (ext == "obj")
+  {
+    vtkNew<vtkOBJWriter> obj;
+    obj->SetTextureFileName(BaseName(texture).c_str());
+    obj->SetFileName(path.c_str());
+    return obj.Get();
+  }
+  if (ext == "ply")
+  {
+    vtkNew<vtkPLYWriter> ply;
+    ply->SetFileTypeToBinary();
+    ply->AddComment("TextureFile " + BaseName(texture));
+    if (comment && *comment)
+    {
+      ply->AddComment(comment);
+    }
+    ply->SetFileName(path.c_str());
+    return ply.Get();
+  }
+  vtkNew<vtkXMLPolyDataWriter> vtp;
+  vtp->SetFileName(path.c_str());
+  return vtp.Get();
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 void vtkMonocleModelWriter::WriteData()
 {
@@ -112,16 +153,7 @@ void vtkMonocleModelWriter::WriteData()
   const std::string ext = GetFileFormat(path);
   const std::string dot = path.substr(0, path.find_last_of('.'));
   const std::string texture = dot + "-texture.png"; // never the photo itself
-  vtkSmartPointer<vtkAlgorithm> writer; // vtkXMLWriter is no vtkWriter: run it as an algorithm
-  if (ext == "gltf")
-  {
-    vtkNew<vtkMonocleGLTFWriter> gltf;
-    gltf->SetTextureData(photo);
-    gltf->SetTextureFileName(this->TextureFileName);
-    gltf->SetFileName(path.c_str());
-    writer = gltf;
-  }
-  else
+  if (ext != "gltf")
   {
     vtkNew<vtkPNGWriter> png;
     png->SetFileName(texture.c_str());
@@ -132,32 +164,9 @@ void vtkMonocleModelWriter::WriteData()
       fail("cannot write the texture '" + texture + "'");
       return;
     }
-    if (ext == "obj")
-    {
-      vtkNew<vtkOBJWriter> obj;
-      obj->SetTextureFileName(BaseName(texture).c_str());
-      obj->SetFileName(path.c_str());
-      writer = obj;
-    }
-    else if (ext == "ply")
-    {
-      vtkNew<vtkPLYWriter> ply;
-      ply->SetFileTypeToBinary();
-      ply->AddComment("TextureFile " + BaseName(texture));
-      if (this->Comment && *this->Comment)
-      {
-        ply->AddComment(this->Comment);
-      }
-      ply->SetFileName(path.c_str());
-      writer = ply;
-    }
-    else
-    {
-      vtkNew<vtkXMLPolyDataWriter> vtp;
-      vtp->SetFileName(path.c_str());
-      writer = vtp;
-    }
   }
+  vtkSmartPointer<vtkAlgorithm> writer =
+    FormatWriter(ext, path, texture, photo, this->TextureFileName, this->Comment);
   vtkNew<vtkPolyData> named; // .vtp names its texture; the others ignore field data
   named->ShallowCopy(model);
   if (ext == "vtp")
