@@ -28,6 +28,52 @@
 namespace monocle
 {
 
+namespace
+{
+/// The curve sampled for display: samplesPerSpan points per knot span (the last one too for an
+/// open curve), each with its Parameter and unit Tangent; 2-D curves at `height`. Returns the
+/// points' ids.
+std::vector<vtkIdType> SampleCurve(const NurbsCurve& curve, double height, int samplesPerSpan,
+  vtkPoints* points, vtkDoubleArray* parameter, vtkDoubleArray* tangent)
+{
+  const int dim = curve.GetDimension();
+  // distinct knot values of the domain: the spans
+  std::vector<double> breaks;
+  for (double k : curve.GetKnots())
+  {
+    if (k >= curve.GetFirstParameter() && k <= curve.GetLastParameter() &&
+      (breaks.empty() || k > breaks.back()))
+    {
+      breaks.push_back(k);
+    }
+  }
+  std::vector<vtkIdType> ids;
+  double d[9];
+  for (std::size_t b = 0; b + 1 < breaks.size(); ++b)
+  {
+    const bool last = b + 2 == breaks.size();
+    for (int k = 0; k < samplesPerSpan + (last && !curve.IsClosed() ? 1 : 0); ++k)
+    {
+      const double u = breaks[b] + (breaks[b + 1] - breaks[b]) * k / samplesPerSpan;
+      curve.Evaluate(u, 1, d);
+      ids.push_back(points->InsertNextPoint(d[0], d[1], dim == 3 ? d[2] : height));
+      parameter->InsertNextValue(u);
+      double t[3] = { d[dim], d[dim + 1], dim == 3 ? d[dim + 2] : 0.0 };
+      const double norm = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+      if (norm > 0)
+      {
+        tangent->InsertNextTuple3(t[0] / norm, t[1] / norm, t[2] / norm);
+      }
+      else
+      {
+        tangent->InsertNextTuple3(1, 0, 0);
+      }
+    }
+  }
+  return ids;
+}
+} // namespace
+
 void NurbsToPolyData(const std::vector<NurbsCurve>& curves, const std::vector<double>& z,
   int samplesPerSpan, vtkPolyData* out, vtkPolyData* polygons)
 {
@@ -63,39 +109,8 @@ void NurbsToPolyData(const std::vector<NurbsCurve>& curves, const std::vector<do
     const NurbsCurve& curve = curves[c];
     const int dim = curve.GetDimension();
     const double height = c < z.size() ? z[c] : 0.0;
-    // distinct knot values of the domain: the spans
-    std::vector<double> breaks;
-    for (double k : curve.GetKnots())
-    {
-      if (k >= curve.GetFirstParameter() && k <= curve.GetLastParameter() &&
-        (breaks.empty() || k > breaks.back()))
-      {
-        breaks.push_back(k);
-      }
-    }
-    std::vector<vtkIdType> ids;
-    double d[9];
-    for (std::size_t b = 0; b + 1 < breaks.size(); ++b)
-    {
-      const bool last = b + 2 == breaks.size();
-      for (int k = 0; k < samplesPerSpan + (last && !curve.IsClosed() ? 1 : 0); ++k)
-      {
-        const double u = breaks[b] + (breaks[b + 1] - breaks[b]) * k / samplesPerSpan;
-        curve.Evaluate(u, 1, d);
-        ids.push_back(points->InsertNextPoint(d[0], d[1], dim == 3 ? d[2] : height));
-        parameter->InsertNextValue(u);
-        double t[3] = { d[dim], d[dim + 1], dim == 3 ? d[dim + 2] : 0.0 };
-        const double norm = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-        if (norm > 0)
-        {
-          tangent->InsertNextTuple3(t[0] / norm, t[1] / norm, t[2] / norm);
-        }
-        else
-        {
-          tangent->InsertNextTuple3(1, 0, 0);
-        }
-      }
-    }
+    std::vector<vtkIdType> ids =
+      SampleCurve(curve, height, samplesPerSpan, points, parameter, tangent);
     if (curve.IsClosed() && !ids.empty())
     {
       ids.push_back(ids.front());
