@@ -28,7 +28,7 @@ vtk_module_add_module(Monocle::Filters
   SOURCES Camera/MonocleFilterCamera.cxx MonocleFilterParameters.cxx MonocleNurbsPolyData.cxx
     Scene/vtkMonocleSceneReconstructionPartial.cxx
   PRIVATE_HEADERS Camera/MonocleFilterCamera.h MonocleFilterParameters.h MonocleNurbsPolyData.h
-    Scene/vtkMonocleSceneReconstructionInternals.h
+    Cylinders/MonocleCylinderMesh.h Scene/vtkMonocleSceneReconstructionInternals.h
     MonocleSerialPieces.h)
 # the sections' headers, found by their names alone as in one flat folder (installed flat)
 foreach (section IN LISTS monocle_filter_sections)
