@@ -29,6 +29,7 @@ vtk_module_add_module(Monocle::Filters
     Scene/vtkMonocleSceneReconstructionPartial.cxx
   PRIVATE_HEADERS Camera/MonocleFilterCamera.h MonocleFilterParameters.h MonocleNurbsPolyData.h
     Cylinders/MonocleCylinderMesh.h Scene/vtkMonocleSceneReconstructionInternals.h
+    Symmetry/MonocleSymmetricOutputs.h
     MonocleSerialPieces.h)
 # the sections' headers, found by their names alone as in one flat folder (installed flat)
 foreach (section IN LISTS monocle_filter_sections)

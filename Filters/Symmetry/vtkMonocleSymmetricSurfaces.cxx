@@ -2,6 +2,7 @@
 #include "vtkMonocleSymmetricSurfaces.h"
 
 #include "MonocleFilterCamera.h"
+#include "MonocleSymmetricOutputs.h"
 
 #include "MonocleSerialPieces.h"
 
@@ -143,13 +144,6 @@ int vtkMonocleSymmetricSurfaces::FillInputPortInformation(int port, vtkInformati
 
 namespace
 {
-vtkSmartPointer<vtkIntArray> NamedIntArray(const char* name, int components = 1)
-{
-  auto a = vtkSmartPointer<vtkIntArray>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  return a;
-}
 
 // the ids read from several field-data arrays and the filter's own list, as one set
 std::set<int> SurfaceIdSet(vtkPolyData* input, const char* arrayName, const std::vector<int>& own)
@@ -181,6 +175,17 @@ struct SymmetryInput
   std::vector<monocle::SymmetrySurface> Groups;
 
   int IdOf(vtkIdType c) const { return this->Ids ? int(this->Ids->GetComponent(c, 0)) : int(c); }
+
+  /// the CurveId of each of Core's curves
+  std::vector<int> CurveIds() const
+  {
+    std::vector<int> ids;
+    for (const vtkIdType cell : this->CellOf)
+    {
+      ids.push_back(this->IdOf(cell));
+    }
+    return ids;
+  }
 
   void IndexCells(vtkPolyData* input, vtkIdType cells)
   {
@@ -327,151 +332,52 @@ bool BuildCoreCurves(
   return true;
 }
 
-// output 0: the surfaces' triangles, with Normals, TextureCoordinates into the photo and, per
-// triangle, its SurfaceId, whether it is a mirror image, a quadric fit or a closing face
-void WriteSurfaces(vtkPolyData* output, const monocle::SymmetricReconstruction& result,
-  vtkImageData* photo, const double textureOrigin[2], const double textureSize[2], bool closed)
+// §4.2's parameters from the filter's, and the camera (issue 18) in the photo's world frame
+// (pixels scaled by the spacing): under perspective the vanishing point of the symmetry lines
+// fixes the plane, so the orthographic freedoms must be off. False (reported) otherwise.
+bool SymmetrySetup(vtkMonocleSymmetricSurfaces* self, vtkImageData* photo,
+  monocle::SymmetricParameters& parameters, monocle::Camera& camera,
+  monocle::PerspectiveSymmetricParameters& perspective)
 {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> triangles;
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  vtkNew<vtkFloatArray> tcoords;
-  tcoords->SetName("TextureCoordinates");
-  tcoords->SetNumberOfComponents(2);
-  auto surfaceIds = NamedIntArray("SurfaceId");
-  auto mirrored = NamedIntArray("Mirrored");
-  auto quadric = NamedIntArray("Quadric");
-  auto closing = NamedIntArray("Closing");
-  auto modelVertex = NamedIntArray("ModelVertexId");
-  for (const auto& mesh : result.Surfaces)
+  if (!self->GetEstimateSymmetryDirection())
   {
-    const vtkIdType first = points->GetNumberOfPoints();
-    for (std::size_t i = 0; i < mesh.Vertices.size(); ++i)
-    {
-      const auto& v = mesh.Vertices[i];
-      points->InsertNextPoint(v.Position.data());
-      modelVertex->InsertNextValue(mesh.ModelVertices[i]);
-      normals->InsertNextTuple(mesh.Normals[i].data());
-      if (photo)
-      {
-        tcoords->InsertNextTuple2((v.Image[0] - textureOrigin[0]) / textureSize[0],
-          (v.Image[1] - textureOrigin[1]) / textureSize[1]);
-      }
-    }
-    for (const auto& t : mesh.Triangles)
-    {
-      const vtkIdType tri[3] = { first + t[0], first + t[1], first + t[2] };
-      triangles->InsertNextCell(3, tri);
-      surfaceIds->InsertNextValue(mesh.Id);
-      mirrored->InsertNextValue(mesh.Mirrored ? 1 : 0);
-      quadric->InsertNextValue(mesh.Quadric ? 1 : 0);
-      closing->InsertNextValue(mesh.Closing ? 1 : 0);
-    }
+    const double* direction = self->GetSymmetryDirection();
+    parameters.Direction = std::array<double, 2>{ direction[0], direction[1] };
   }
-  output->SetPoints(points);
-  output->SetPolys(triangles);
-  output->GetPointData()->SetNormals(normals);
-  if (photo)
+  parameters.PlaneAngle = self->GetPlaneAngle();
+  parameters.DepthOffset = self->GetDepthOffset();
+  parameters.FlipDepth = self->GetFlipDepth();
+  parameters.Closed = self->GetClosed();
+  parameters.Samples = self->GetSamples();
+  perspective.Symmetry = parameters;
+  if (self->GetCamera() != vtkMonocleSymmetricSurfaces::PERSPECTIVE)
   {
-    output->GetPointData()->SetTCoords(tcoords);
+    return true;
   }
-  output->GetCellData()->AddArray(surfaceIds);
-  output->GetCellData()->AddArray(mirrored);
-  output->GetCellData()->AddArray(quadric);
-  output->GetPointData()->AddArray(modelVertex);
-  if (closed)
+  if (self->GetFlipDepth() || self->GetDepthOffset() != 0 || !self->GetEstimateSymmetryDirection())
   {
-    output->GetCellData()->AddArray(closing);
-    auto closedArray = NamedIntArray("Closed");
-    closedArray->InsertNextValue(result.Closed ? 1 : 0);
-    output->GetFieldData()->AddArray(closedArray);
+    vtkErrorWithObjectMacro(self,
+      "FlipDepth, DepthOffset and a given SymmetryDirection are orthographic "
+      "freedoms: under a perspective camera the vanishing point of the symmetry "
+      "lines fixes the plane (leave them off, 0 and estimated; give VanishingPoint "
+      "instead).");
+    return false;
   }
-}
-
-// output 0's field data: the symmetry found (§4.2's direction, the plane's angle, under
-// perspective its vanishing point and normal) and how many correspondences it rests on
-void WriteSymmetryFields(vtkPolyData* output, const monocle::SymmetricReconstruction& result,
-  const monocle::PerspectiveSymmetricReconstruction& seen, double planeAngle)
-{
-  vtkNew<vtkDoubleArray> direction;
-  direction->SetName("SymmetryDirection");
-  direction->SetNumberOfComponents(2);
-  direction->InsertNextTuple2(result.Direction[0], result.Direction[1]);
-  vtkNew<vtkDoubleArray> residual;
-  residual->SetName("DirectionResidual");
-  residual->InsertNextValue(result.DirectionResidual);
-  auto estimated = NamedIntArray("DirectionEstimated");
-  estimated->InsertNextValue(result.DirectionEstimated ? 1 : 0);
-  vtkNew<vtkDoubleArray> angle;
-  angle->SetName("PlaneAngle");
-  angle->InsertNextValue(seen.Perspective ? seen.PlaneAngle : planeAngle);
-  if (seen.Perspective)
+  double spacing[3], origin[3];
+  const std::string error = monocle::PerspectiveCameraInWorld(
+    photo, self->GetFocalLength(), self->GetPrincipalPoint(), &camera, spacing, origin);
+  if (!error.empty())
   {
-    vtkNew<vtkDoubleArray> vanishing;
-    vanishing->SetName("VanishingPoint");
-    vanishing->SetNumberOfComponents(2);
-    vanishing->InsertNextTuple2(seen.VanishingPoint[0], seen.VanishingPoint[1]);
-    vtkNew<vtkDoubleArray> normal;
-    normal->SetName("SymmetryPlaneNormal");
-    normal->SetNumberOfComponents(3);
-    normal->InsertNextTuple3(seen.Normal[0], seen.Normal[1], seen.Normal[2]);
-    output->GetFieldData()->AddArray(vanishing);
-    output->GetFieldData()->AddArray(normal);
+    vtkErrorWithObjectMacro(self, << error);
+    return false;
   }
-  auto correspondences = NamedIntArray("Correspondences");
-  correspondences->InsertNextValue(result.Correspondences);
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{
-         direction, residual, estimated, angle, correspondences })
+  const double* vanishing = self->GetVanishingPoint();
+  if (!std::isnan(vanishing[0]) && !std::isnan(vanishing[1]))
   {
-    output->GetFieldData()->AddArray(a);
+    perspective.VanishingPoint = std::array<double, 2>{ origin[0] + vanishing[0] * spacing[0],
+      origin[1] + vanishing[1] * spacing[1] };
   }
-}
-
-// output 1: the 3-D edges, visible and occluded parts as separate polylines
-void WriteEdges(
-  vtkPolyData* edgesOut, const monocle::SymmetricReconstruction& result, const SymmetryInput& state)
-{
-  vtkNew<vtkPoints> edgePoints;
-  edgePoints->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lines;
-  auto curveIds = NamedIntArray(monocle::CurveIdArrayName);
-  auto occluded = NamedIntArray("Occluded");
-  auto sources = NamedIntArray("Source");
-  for (const auto& edge : result.Edges)
-  {
-    for (const bool hidden : { false, true })
-    {
-      std::vector<vtkIdType> line;
-      for (const auto& p : edge.Points)
-      {
-        if ((p.Source == monocle::SymmetricPoint::Occluded) == hidden)
-        {
-          line.push_back(edgePoints->InsertNextPoint(p.Position.data()));
-          sources->InsertNextValue(p.Source);
-        }
-      }
-      if (line.size() >= 2)
-      {
-        lines->InsertNextCell(vtkIdType(line.size()), line.data());
-        curveIds->InsertNextValue(state.IdOf(state.CellOf[std::size_t(edge.Curve)]));
-        occluded->InsertNextValue(hidden ? 1 : 0);
-      }
-      else if (line.size() == 1)
-      {
-        // a lone point makes no polyline: drop it and its Source
-        edgePoints->GetData()->SetNumberOfTuples(edgePoints->GetNumberOfPoints() - 1);
-        sources->SetNumberOfTuples(sources->GetNumberOfTuples() - 1);
-      }
-    }
-  }
-  edgesOut->SetPoints(edgePoints);
-  edgesOut->SetLines(lines);
-  edgesOut->GetCellData()->AddArray(curveIds);
-  edgesOut->GetCellData()->AddArray(occluded);
-  edgesOut->GetPointData()->AddArray(sources);
+  return true;
 }
 } // namespace
 
@@ -534,44 +440,11 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   }
 
   monocle::SymmetricParameters parameters;
-  if (!this->EstimateSymmetryDirection)
-  {
-    parameters.Direction =
-      std::array<double, 2>{ this->SymmetryDirection[0], this->SymmetryDirection[1] };
-  }
-  parameters.PlaneAngle = this->PlaneAngle;
-  parameters.DepthOffset = this->DepthOffset;
-  parameters.FlipDepth = this->FlipDepth;
-  parameters.Closed = this->Closed;
-  parameters.Samples = this->Samples;
-  // the camera (issue 18), in the photo's world frame: pixels scaled by the spacing
   monocle::Camera camera;
   monocle::PerspectiveSymmetricParameters perspective;
-  perspective.Symmetry = parameters;
-  if (this->Camera == PERSPECTIVE)
+  if (!SymmetrySetup(this, photo, parameters, camera, perspective))
   {
-    if (this->FlipDepth || this->DepthOffset != 0 || !this->EstimateSymmetryDirection)
-    {
-      vtkErrorMacro("FlipDepth, DepthOffset and a given SymmetryDirection are orthographic "
-                    "freedoms: under a perspective camera the vanishing point of the symmetry "
-                    "lines fixes the plane (leave them off, 0 and estimated; give VanishingPoint "
-                    "instead).");
-      return 0;
-    }
-    double spacing[3], origin[3];
-    const std::string error = monocle::PerspectiveCameraInWorld(
-      photo, this->FocalLength, this->PrincipalPoint, &camera, spacing, origin);
-    if (!error.empty())
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    if (!std::isnan(this->VanishingPoint[0]) && !std::isnan(this->VanishingPoint[1]))
-    {
-      perspective.VanishingPoint =
-        std::array<double, 2>{ origin[0] + this->VanishingPoint[0] * spacing[0],
-          origin[1] + this->VanishingPoint[1] * spacing[1] };
-    }
+    return 0;
   }
   monocle::SymmetricReconstruction result;
   monocle::PerspectiveSymmetricReconstruction seen;
@@ -608,13 +481,13 @@ int vtkMonocleSymmetricSurfaces::RequestData(
     return 0;
   }
 
-  WriteSurfaces(output, result, photo, textureOrigin, textureSize, this->Closed);
-  WriteSymmetryFields(output, result, seen, this->PlaneAngle);
+  monocle_vtk::WriteSurfaces(output, result, photo, textureOrigin, textureSize, this->Closed);
+  monocle_vtk::WriteSymmetryFields(output, result, seen, this->PlaneAngle);
   if (auto photoCamera = monocle::PhotoCameraArray(photo, camera))
   {
     output->GetFieldData()->AddArray(photoCamera); // for the writers (vtkMonocleGLTFWriter)
   }
-  WriteEdges(edgesOut, result, state);
+  monocle_vtk::WriteEdges(edgesOut, result, state.CurveIds());
   return 1;
 }
 
