@@ -184,22 +184,8 @@ int vtkMonocleSceneReconstruction::RequestData(
   {
     return 0;
   }
-  if (this->KeepPartialModel && append->GetNumberOfInputConnections(0) == 0 &&
-    !impl.Omissions.empty())
+  if (!impl.SomethingToAppend(append))
   {
-    std::string all;
-    for (const auto& o : impl.Omissions)
-    {
-      all += (all.empty() ? "" : "; ") + o.Message;
-    }
-    vtkErrorMacro(<< "nothing could be built: " << all);
-    return 0;
-  }
-  if (append->GetNumberOfInputConnections(0) == 0)
-  {
-    vtkErrorMacro(<< this->FileName
-                  << ": nothing to reconstruct: no curve is labelled limb or cross-section "
-                     "(§4.1) and the scene has no surfaces (§4.2)");
     return 0;
   }
   if (!impl.Run("model", append, 0.0))

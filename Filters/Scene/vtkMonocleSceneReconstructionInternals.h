@@ -227,6 +227,32 @@ struct vtkMonocleSceneReconstruction::Internals
     return true;
   }
 
+  /// Whether §4's reconstructions gave anything to append; else the error says why: every group
+  /// omitted (KeepPartialModel), or nothing labelled for §4.1 or §4.2.
+  bool SomethingToAppend(vtkAppendPolyData* append) const
+  {
+    if (this->Self->KeepPartialModel && append->GetNumberOfInputConnections(0) == 0 &&
+      !this->Omissions.empty())
+    {
+      std::string all;
+      for (const auto& o : this->Omissions)
+      {
+        all += (all.empty() ? "" : "; ") + o.Message;
+      }
+      vtkErrorWithObjectMacro(this->Self, << "nothing could be built: " << all);
+      return false;
+    }
+    if (append->GetNumberOfInputConnections(0) == 0)
+    {
+      vtkErrorWithObjectMacro(
+        this->Self, << this->Self->FileName
+                    << ": nothing to reconstruct: no curve is labelled limb or cross-section "
+                       "(§4.1) and the scene has no surfaces (§4.2)");
+      return false;
+    }
+    return true;
+  }
+
   /// vtkAppendPolyData drops field data: keep each reconstruction's (Axis, Radii, Tilt, …;
   /// SymmetryDirection, PlaneAngle, …; their names do not clash), and name the curves of the
   /// groups KeepPartialModel omitted (OmittedCurveIds).
