@@ -33,6 +33,8 @@ set(monocle_core_sources
   ../Nurbs/Core/NurbsSolve.cxx
   ../Nurbs/Core/NurbsTwoSided.cxx
   ../Cylinders/Core/GeneralizedCylinder.cxx
+  ../Cylinders/Core/GeneralizedCylinderAttach.cxx
+  ../Cylinders/Core/GeneralizedCylinderSweep.cxx
   ../Cylinders/Core/SmoothLocalSymmetry.cxx
   ../Symmetry/Core/PerspectiveSymmetry.cxx
   ../Symmetry/Core/SymmetricClosing.cxx
@@ -43,7 +45,10 @@ set(monocle_core_sources
   ../Symmetry/Core/SymmetricSurfaces.cxx
   ../Camera/Core/Camera.cxx
   ../Camera/Core/Perspective.cxx
+  ../Camera/Core/PerspectiveCylinder.cxx
   ../Scene/Core/Scene.cxx
+  ../Scene/Core/SceneRelations.cxx
+  ../Scene/Core/SceneWriter.cxx
   ../Scene/Core/SceneEditor.cxx
   ../Export/Core/Gltf.cxx)
 set(monocle_core_headers

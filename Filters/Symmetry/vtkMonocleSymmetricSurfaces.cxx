@@ -2,6 +2,7 @@
 #include "vtkMonocleSymmetricSurfaces.h"
 
 #include "MonocleFilterCamera.h"
+#include "MonocleSymmetricOutputs.h"
 
 #include "MonocleSerialPieces.h"
 
@@ -143,12 +144,240 @@ int vtkMonocleSymmetricSurfaces::FillInputPortInformation(int port, vtkInformati
 
 namespace
 {
-vtkSmartPointer<vtkIntArray> NamedIntArray(const char* name, int components = 1)
+
+// the ids read from several field-data arrays and the filter's own list, as one set
+std::set<int> SurfaceIdSet(vtkPolyData* input, const char* arrayName, const std::vector<int>& own)
 {
-  auto a = vtkSmartPointer<vtkIntArray>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  return a;
+  std::set<int> set(own.begin(), own.end());
+  if (vtkDataArray* field = input->GetFieldData()->GetArray(arrayName))
+  {
+    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
+    {
+      set.insert(int(field->GetComponent(t, 0)));
+    }
+  }
+  return set;
+}
+
+// §4.2's input in Core's terms, gathered from the labelled curves (Labels.h): which cells take
+// part, their partners, the surfaces they make up, and the way back from Core's curve indices to
+// the CurveIds the user gave (for the error messages and the edges' CurveId)
+struct SymmetryInput
+{
+  vtkDataArray* Ids = nullptr; // CurveId per cell; the cell index without it
+  std::map<int, vtkIdType> CellOfId;
+  std::set<vtkIdType> Used; // the cells taking part, in cell order
+  std::map<int, monocle::SymmetrySurface> Surfaces;
+  std::map<vtkIdType, int> PartnerOf; // cell → its partner's CurveId
+
+  std::vector<monocle::SymmetricCurve> Curves; // Core's curves: the used cells, in cell order
+  std::vector<vtkIdType> CellOf;               // Core's curve index → cell
+  std::vector<monocle::SymmetrySurface> Groups;
+
+  int IdOf(vtkIdType c) const { return this->Ids ? int(this->Ids->GetComponent(c, 0)) : int(c); }
+
+  /// the CurveId of each of Core's curves
+  std::vector<int> CurveIds() const
+  {
+    std::vector<int> ids;
+    for (const vtkIdType cell : this->CellOf)
+    {
+      ids.push_back(this->IdOf(cell));
+    }
+    return ids;
+  }
+
+  void IndexCells(vtkPolyData* input, vtkIdType cells)
+  {
+    this->Ids = input->GetCellData()->GetArray(monocle::CurveIdArrayName);
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      this->CellOfId[this->IdOf(c)] = c;
+    }
+  }
+};
+
+// §4.2.3 the surfaces (field data and AddSurfaceCurve) and the curves taking part in them, with
+// each surface's kind: quadric, parallel to the symmetry plane, mirrored or not
+bool GatherSurfaces(vtkObject* self, vtkPolyData* input,
+  std::vector<std::array<int, 2>> memberships, const std::vector<int>& quadricSurfaces,
+  const std::vector<int>& parallelSurfaces, SymmetryInput& state)
+{
+  vtkDataArray* surfaceField = input->GetFieldData()->GetArray(monocle::SurfacesArrayName);
+  if (surfaceField && surfaceField->GetNumberOfComponents() == 2)
+  {
+    for (vtkIdType t = 0; t < surfaceField->GetNumberOfTuples(); ++t)
+    {
+      memberships.push_back(
+        { int(surfaceField->GetComponent(t, 0)), int(surfaceField->GetComponent(t, 1)) });
+    }
+  }
+  if (memberships.empty())
+  {
+    vtkErrorWithObjectMacro(self,
+      "No surfaces: field data '"
+        << monocle::SurfacesArrayName
+        << "' ((SurfaceId, CurveId) tuples) or AddSurfaceCurve must group the curves into "
+           "surfaces (§4.2.3).");
+    return false;
+  }
+  for (const auto& membership : memberships)
+  {
+    const int surface = membership[0];
+    const int curve = membership[1];
+    if (!state.CellOfId.count(curve))
+    {
+      vtkErrorWithObjectMacro(
+        self, "Surface " << surface << " names curve " << curve << ", which does not exist.");
+      return false;
+    }
+    state.Surfaces[surface].Id = surface;
+    state.Surfaces[surface].Curves.push_back(int(state.CellOfId[curve]));
+    state.Used.insert(state.CellOfId[curve]);
+  }
+  const std::set<int> quadrics =
+    SurfaceIdSet(input, monocle::QuadricSurfaceIdsArrayName, quadricSurfaces);
+  const std::set<int> parallels =
+    SurfaceIdSet(input, monocle::ParallelSurfaceIdsArrayName, parallelSurfaces);
+  for (auto& entry : state.Surfaces)
+  {
+    entry.second.Quadric = quadrics.count(entry.first) > 0;
+    entry.second.Parallel = parallels.count(entry.first) > 0;
+  }
+  if (vtkDataArray* unmirrored =
+        input->GetFieldData()->GetArray(monocle::UnmirroredSurfaceIdsArrayName))
+  {
+    for (vtkIdType t = 0; t < unmirrored->GetNumberOfTuples(); ++t)
+    {
+      auto it = state.Surfaces.find(int(unmirrored->GetComponent(t, 0)));
+      if (it != state.Surfaces.end())
+      {
+        it->second.Mirror = false;
+      }
+    }
+  }
+  return true;
+}
+
+// §4.2.2 the symmetric pairs: partners from the cell data, then the filter's pairs (which label
+// their curves symmetric)
+bool GatherPartners(vtkObject* self, vtkPolyData* input, vtkDataArray* labels, vtkIdType cells,
+  const std::vector<std::array<int, 2>>& symmetricPairs, SymmetryInput& state)
+{
+  vtkDataArray* partners = input->GetCellData()->GetArray(monocle::PartnerArrayName);
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    if (int(labels->GetComponent(c, 0)) == monocle::SymmetricPair)
+    {
+      state.Used.insert(c);
+      const int partner = partners ? int(partners->GetComponent(c, 0)) : -1;
+      if (partner >= 0)
+      {
+        state.PartnerOf[c] = partner;
+      }
+    }
+  }
+  for (const auto& pair : symmetricPairs)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      auto it = state.CellOfId.find(pair[std::size_t(k)]);
+      if (it == state.CellOfId.end())
+      {
+        vtkErrorWithObjectMacro(self,
+          "The symmetric pair (" << pair[0] << ", " << pair[1] << ") names curve "
+                                 << pair[std::size_t(k)] << ", which does not exist.");
+        return false;
+      }
+      state.Used.insert(it->second);
+      state.PartnerOf[it->second] = pair[std::size_t(1 - k)];
+    }
+  }
+  return true;
+}
+
+// Core's curves (the used cells, in cell order), their partners as Core's indices, and the
+// surfaces' curves renumbered the same way
+bool BuildCoreCurves(
+  vtkObject* self, const std::vector<monocle::NurbsCurve>& nurbs, SymmetryInput& state)
+{
+  std::map<vtkIdType, int> index;
+  for (vtkIdType c : state.Used)
+  {
+    index[c] = int(state.Curves.size());
+    state.CellOf.push_back(c);
+    state.Curves.push_back({ nurbs[std::size_t(c)], -1 });
+  }
+  for (const auto& entry : state.PartnerOf)
+  {
+    auto it = state.CellOfId.find(entry.second);
+    if (it == state.CellOfId.end() || !state.Used.count(it->second))
+    {
+      vtkErrorWithObjectMacro(self,
+        "Curve " << state.IdOf(entry.first) << " names partner " << entry.second
+                 << ", which does not exist or is not labelled symmetric ("
+                 << monocle::SymmetricPair << ").");
+      return false;
+    }
+    state.Curves[std::size_t(index[entry.first])].Partner = index[it->second];
+  }
+  for (auto& entry : state.Surfaces)
+  {
+    for (int& c : entry.second.Curves)
+    {
+      c = index[c];
+    }
+    state.Groups.push_back(entry.second);
+  }
+  return true;
+}
+
+// §4.2's parameters from the filter's, and the camera (issue 18) in the photo's world frame
+// (pixels scaled by the spacing): under perspective the vanishing point of the symmetry lines
+// fixes the plane, so the orthographic freedoms must be off. False (reported) otherwise.
+bool SymmetrySetup(vtkMonocleSymmetricSurfaces* self, vtkImageData* photo,
+  monocle::SymmetricParameters& parameters, monocle::Camera& camera,
+  monocle::PerspectiveSymmetricParameters& perspective)
+{
+  if (!self->GetEstimateSymmetryDirection())
+  {
+    const double* direction = self->GetSymmetryDirection();
+    parameters.Direction = std::array<double, 2>{ direction[0], direction[1] };
+  }
+  parameters.PlaneAngle = self->GetPlaneAngle();
+  parameters.DepthOffset = self->GetDepthOffset();
+  parameters.FlipDepth = self->GetFlipDepth();
+  parameters.Closed = self->GetClosed();
+  parameters.Samples = self->GetSamples();
+  perspective.Symmetry = parameters;
+  if (self->GetCamera() != vtkMonocleSymmetricSurfaces::PERSPECTIVE)
+  {
+    return true;
+  }
+  if (self->GetFlipDepth() || self->GetDepthOffset() != 0 || !self->GetEstimateSymmetryDirection())
+  {
+    vtkErrorWithObjectMacro(self,
+      "FlipDepth, DepthOffset and a given SymmetryDirection are orthographic "
+      "freedoms: under a perspective camera the vanishing point of the symmetry "
+      "lines fixes the plane (leave them off, 0 and estimated; give VanishingPoint "
+      "instead).");
+    return false;
+  }
+  double spacing[3], origin[3];
+  const std::string error = monocle::PerspectiveCameraInWorld(
+    photo, self->GetFocalLength(), self->GetPrincipalPoint(), &camera, spacing, origin);
+  if (!error.empty())
+  {
+    vtkErrorWithObjectMacro(self, << error);
+    return false;
+  }
+  const double* vanishing = self->GetVanishingPoint();
+  if (!std::isnan(vanishing[0]) && !std::isnan(vanishing[1]))
+  {
+    perspective.VanishingPoint = std::array<double, 2>{ origin[0] + vanishing[0] * spacing[0],
+      origin[1] + vanishing[1] * spacing[1] };
+  }
+  return true;
 }
 } // namespace
 
@@ -199,183 +428,23 @@ int vtkMonocleSymmetricSurfaces::RequestData(
     vtkErrorMacro(<< "Input 0 is not NURBS curves: " << e.what());
     return 0;
   }
-  vtkDataArray* ids = input->GetCellData()->GetArray(monocle::CurveIdArrayName);
-  vtkDataArray* partners = input->GetCellData()->GetArray(monocle::PartnerArrayName);
   const vtkIdType cells = vtkIdType(nurbs.size());
-  std::map<int, vtkIdType> cellOfId;
-  for (vtkIdType c = 0; c < cells; ++c)
+  SymmetryInput state;
+  state.IndexCells(input, cells);
+  if (!GatherSurfaces(
+        this, input, this->SurfaceCurves, this->QuadricSurfaces, this->ParallelSurfaces, state) ||
+    !GatherPartners(this, input, labels, cells, this->SymmetricPairs, state) ||
+    !BuildCoreCurves(this, nurbs, state))
   {
-    cellOfId[ids ? int(ids->GetComponent(c, 0)) : int(c)] = c;
-  }
-  const auto idOf = [&](vtkIdType c) { return ids ? int(ids->GetComponent(c, 0)) : int(c); };
-
-  // the surfaces (field data) and the curves taking part
-  std::map<int, monocle::SymmetrySurface> surfaces;
-  std::set<vtkIdType> used;
-  std::vector<std::array<int, 2>> memberships = this->SurfaceCurves;
-  vtkDataArray* surfaceField = input->GetFieldData()->GetArray(monocle::SurfacesArrayName);
-  if (surfaceField && surfaceField->GetNumberOfComponents() == 2)
-  {
-    for (vtkIdType t = 0; t < surfaceField->GetNumberOfTuples(); ++t)
-    {
-      memberships.push_back(
-        { int(surfaceField->GetComponent(t, 0)), int(surfaceField->GetComponent(t, 1)) });
-    }
-  }
-  if (memberships.empty())
-  {
-    vtkErrorMacro("No surfaces: field data '"
-      << monocle::SurfacesArrayName
-      << "' ((SurfaceId, CurveId) tuples) or AddSurfaceCurve must group the curves into "
-         "surfaces (§4.2.3).");
     return 0;
-  }
-  for (const auto& membership : memberships)
-  {
-    const int surface = membership[0];
-    const int curve = membership[1];
-    if (!cellOfId.count(curve))
-    {
-      vtkErrorMacro("Surface " << surface << " names curve " << curve << ", which does not exist.");
-      return 0;
-    }
-    surfaces[surface].Id = surface;
-    surfaces[surface].Curves.push_back(int(cellOfId[curve]));
-    used.insert(cellOfId[curve]);
-  }
-  std::set<int> quadrics(this->QuadricSurfaces.begin(), this->QuadricSurfaces.end());
-  if (vtkDataArray* field = input->GetFieldData()->GetArray(monocle::QuadricSurfaceIdsArrayName))
-  {
-    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
-    {
-      quadrics.insert(int(field->GetComponent(t, 0)));
-    }
-  }
-  std::set<int> parallels(this->ParallelSurfaces.begin(), this->ParallelSurfaces.end());
-  if (vtkDataArray* field = input->GetFieldData()->GetArray(monocle::ParallelSurfaceIdsArrayName))
-  {
-    for (vtkIdType t = 0; t < field->GetNumberOfTuples(); ++t)
-    {
-      parallels.insert(int(field->GetComponent(t, 0)));
-    }
-  }
-  for (auto& entry : surfaces)
-  {
-    entry.second.Quadric = quadrics.count(entry.first) > 0;
-    entry.second.Parallel = parallels.count(entry.first) > 0;
-  }
-  if (vtkDataArray* unmirrored =
-        input->GetFieldData()->GetArray(monocle::UnmirroredSurfaceIdsArrayName))
-  {
-    for (vtkIdType t = 0; t < unmirrored->GetNumberOfTuples(); ++t)
-    {
-      auto it = surfaces.find(int(unmirrored->GetComponent(t, 0)));
-      if (it != surfaces.end())
-      {
-        it->second.Mirror = false;
-      }
-    }
-  }
-  // partners: cell data, then the filter's pairs (which label their curves symmetric)
-  std::map<vtkIdType, int> partnerOf;
-  for (vtkIdType c = 0; c < cells; ++c)
-  {
-    if (int(labels->GetComponent(c, 0)) == monocle::SymmetricPair)
-    {
-      used.insert(c);
-      const int partner = partners ? int(partners->GetComponent(c, 0)) : -1;
-      if (partner >= 0)
-      {
-        partnerOf[c] = partner;
-      }
-    }
-  }
-  for (const auto& pair : this->SymmetricPairs)
-  {
-    for (int k = 0; k < 2; ++k)
-    {
-      auto it = cellOfId.find(pair[std::size_t(k)]);
-      if (it == cellOfId.end())
-      {
-        vtkErrorMacro("The symmetric pair (" << pair[0] << ", " << pair[1] << ") names curve "
-                                             << pair[std::size_t(k)] << ", which does not exist.");
-        return 0;
-      }
-      used.insert(it->second);
-      partnerOf[it->second] = pair[std::size_t(1 - k)];
-    }
-  }
-  // Core's curves: the used cells, in cell order
-  std::vector<monocle::SymmetricCurve> curves;
-  std::map<vtkIdType, int> index;
-  std::vector<vtkIdType> cellOf;
-  for (vtkIdType c : used)
-  {
-    index[c] = int(curves.size());
-    cellOf.push_back(c);
-    curves.push_back({ nurbs[std::size_t(c)], -1 });
-  }
-  for (const auto& entry : partnerOf)
-  {
-    auto it = cellOfId.find(entry.second);
-    if (it == cellOfId.end() || !used.count(it->second))
-    {
-      vtkErrorMacro("Curve " << idOf(entry.first) << " names partner " << entry.second
-                             << ", which does not exist or is not labelled symmetric ("
-                             << monocle::SymmetricPair << ").");
-      return 0;
-    }
-    curves[std::size_t(index[entry.first])].Partner = index[it->second];
-  }
-  std::vector<monocle::SymmetrySurface> groups;
-  for (auto& entry : surfaces)
-  {
-    for (int& c : entry.second.Curves)
-    {
-      c = index[c];
-    }
-    groups.push_back(entry.second);
   }
 
   monocle::SymmetricParameters parameters;
-  if (!this->EstimateSymmetryDirection)
-  {
-    parameters.Direction =
-      std::array<double, 2>{ this->SymmetryDirection[0], this->SymmetryDirection[1] };
-  }
-  parameters.PlaneAngle = this->PlaneAngle;
-  parameters.DepthOffset = this->DepthOffset;
-  parameters.FlipDepth = this->FlipDepth;
-  parameters.Closed = this->Closed;
-  parameters.Samples = this->Samples;
-  // the camera (issue 18), in the photo's world frame: pixels scaled by the spacing
   monocle::Camera camera;
   monocle::PerspectiveSymmetricParameters perspective;
-  perspective.Symmetry = parameters;
-  if (this->Camera == PERSPECTIVE)
+  if (!SymmetrySetup(this, photo, parameters, camera, perspective))
   {
-    if (this->FlipDepth || this->DepthOffset != 0 || !this->EstimateSymmetryDirection)
-    {
-      vtkErrorMacro("FlipDepth, DepthOffset and a given SymmetryDirection are orthographic "
-                    "freedoms: under a perspective camera the vanishing point of the symmetry "
-                    "lines fixes the plane (leave them off, 0 and estimated; give VanishingPoint "
-                    "instead).");
-      return 0;
-    }
-    double spacing[3], origin[3];
-    const std::string error = monocle::PerspectiveCameraInWorld(
-      photo, this->FocalLength, this->PrincipalPoint, &camera, spacing, origin);
-    if (!error.empty())
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    if (!std::isnan(this->VanishingPoint[0]) && !std::isnan(this->VanishingPoint[1]))
-    {
-      perspective.VanishingPoint =
-        std::array<double, 2>{ origin[0] + this->VanishingPoint[0] * spacing[0],
-          origin[1] + this->VanishingPoint[1] * spacing[1] };
-    }
+    return 0;
   }
   monocle::SymmetricReconstruction result;
   monocle::PerspectiveSymmetricReconstruction seen;
@@ -383,12 +452,13 @@ int vtkMonocleSymmetricSurfaces::RequestData(
   {
     if (camera.IsPerspective())
     {
-      seen = monocle::ReconstructPerspectiveSymmetricSurfaces(curves, groups, camera, perspective);
+      seen = monocle::ReconstructPerspectiveSymmetricSurfaces(
+        state.Curves, state.Groups, camera, perspective);
       result = std::move(seen.Model);
     }
     else
     {
-      result = monocle::ReconstructSymmetricSurfaces(curves, groups, parameters);
+      result = monocle::ReconstructSymmetricSurfaces(state.Curves, state.Groups, parameters);
     }
   }
   catch (const std::exception& e)
@@ -396,9 +466,9 @@ int vtkMonocleSymmetricSurfaces::RequestData(
     // Core speaks of curve indices: name the CurveIds
     std::string message = e.what();
     std::ostringstream names;
-    for (std::size_t i = 0; i < cellOf.size(); ++i)
+    for (std::size_t i = 0; i < state.CellOf.size(); ++i)
     {
-      names << (i ? ", " : "") << i << " = CurveId " << idOf(cellOf[i]);
+      names << (i ? ", " : "") << i << " = CurveId " << state.IdOf(state.CellOf[i]);
     }
     vtkErrorMacro(<< message << " (curves " << names.str() << ")");
     return 0;
@@ -411,140 +481,13 @@ int vtkMonocleSymmetricSurfaces::RequestData(
     return 0;
   }
 
-  // output 0: the surfaces
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> triangles;
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  vtkNew<vtkFloatArray> tcoords;
-  tcoords->SetName("TextureCoordinates");
-  tcoords->SetNumberOfComponents(2);
-  auto surfaceIds = NamedIntArray("SurfaceId");
-  auto mirrored = NamedIntArray("Mirrored");
-  auto quadric = NamedIntArray("Quadric");
-  auto closing = NamedIntArray("Closing");
-  auto modelVertex = NamedIntArray("ModelVertexId");
-  for (const auto& mesh : result.Surfaces)
-  {
-    const vtkIdType first = points->GetNumberOfPoints();
-    for (std::size_t i = 0; i < mesh.Vertices.size(); ++i)
-    {
-      const auto& v = mesh.Vertices[i];
-      points->InsertNextPoint(v.Position.data());
-      modelVertex->InsertNextValue(mesh.ModelVertices[i]);
-      normals->InsertNextTuple(mesh.Normals[i].data());
-      if (photo)
-      {
-        tcoords->InsertNextTuple2((v.Image[0] - textureOrigin[0]) / textureSize[0],
-          (v.Image[1] - textureOrigin[1]) / textureSize[1]);
-      }
-    }
-    for (const auto& t : mesh.Triangles)
-    {
-      const vtkIdType tri[3] = { first + t[0], first + t[1], first + t[2] };
-      triangles->InsertNextCell(3, tri);
-      surfaceIds->InsertNextValue(mesh.Id);
-      mirrored->InsertNextValue(mesh.Mirrored ? 1 : 0);
-      quadric->InsertNextValue(mesh.Quadric ? 1 : 0);
-      closing->InsertNextValue(mesh.Closing ? 1 : 0);
-    }
-  }
-  output->SetPoints(points);
-  output->SetPolys(triangles);
-  output->GetPointData()->SetNormals(normals);
-  if (photo)
-  {
-    output->GetPointData()->SetTCoords(tcoords);
-  }
-  output->GetCellData()->AddArray(surfaceIds);
-  output->GetCellData()->AddArray(mirrored);
-  output->GetCellData()->AddArray(quadric);
-  output->GetPointData()->AddArray(modelVertex);
-  if (this->Closed)
-  {
-    output->GetCellData()->AddArray(closing);
-    auto closed = NamedIntArray("Closed");
-    closed->InsertNextValue(result.Closed ? 1 : 0);
-    output->GetFieldData()->AddArray(closed);
-  }
-  vtkNew<vtkDoubleArray> direction;
-  direction->SetName("SymmetryDirection");
-  direction->SetNumberOfComponents(2);
-  direction->InsertNextTuple2(result.Direction[0], result.Direction[1]);
-  vtkNew<vtkDoubleArray> residual;
-  residual->SetName("DirectionResidual");
-  residual->InsertNextValue(result.DirectionResidual);
-  auto estimated = NamedIntArray("DirectionEstimated");
-  estimated->InsertNextValue(result.DirectionEstimated ? 1 : 0);
-  vtkNew<vtkDoubleArray> angle;
-  angle->SetName("PlaneAngle");
-  angle->InsertNextValue(seen.Perspective ? seen.PlaneAngle : this->PlaneAngle);
-  if (seen.Perspective)
-  {
-    vtkNew<vtkDoubleArray> vanishing;
-    vanishing->SetName("VanishingPoint");
-    vanishing->SetNumberOfComponents(2);
-    vanishing->InsertNextTuple2(seen.VanishingPoint[0], seen.VanishingPoint[1]);
-    vtkNew<vtkDoubleArray> normal;
-    normal->SetName("SymmetryPlaneNormal");
-    normal->SetNumberOfComponents(3);
-    normal->InsertNextTuple3(seen.Normal[0], seen.Normal[1], seen.Normal[2]);
-    output->GetFieldData()->AddArray(vanishing);
-    output->GetFieldData()->AddArray(normal);
-  }
-  auto correspondences = NamedIntArray("Correspondences");
-  correspondences->InsertNextValue(result.Correspondences);
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{
-         direction, residual, estimated, angle, correspondences })
-  {
-    output->GetFieldData()->AddArray(a);
-  }
+  monocle_vtk::WriteSurfaces(output, result, photo, textureOrigin, textureSize, this->Closed);
+  monocle_vtk::WriteSymmetryFields(output, result, seen, this->PlaneAngle);
   if (auto photoCamera = monocle::PhotoCameraArray(photo, camera))
   {
     output->GetFieldData()->AddArray(photoCamera); // for the writers (vtkMonocleGLTFWriter)
   }
-
-  // output 1: the 3-D edges, visible and occluded parts as separate polylines
-  vtkNew<vtkPoints> edgePoints;
-  edgePoints->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lines;
-  auto curveIds = NamedIntArray(monocle::CurveIdArrayName);
-  auto occluded = NamedIntArray("Occluded");
-  auto sources = NamedIntArray("Source");
-  for (const auto& edge : result.Edges)
-  {
-    for (const bool hidden : { false, true })
-    {
-      std::vector<vtkIdType> line;
-      for (const auto& p : edge.Points)
-      {
-        if ((p.Source == monocle::SymmetricPoint::Occluded) == hidden)
-        {
-          line.push_back(edgePoints->InsertNextPoint(p.Position.data()));
-          sources->InsertNextValue(p.Source);
-        }
-      }
-      if (line.size() >= 2)
-      {
-        lines->InsertNextCell(vtkIdType(line.size()), line.data());
-        curveIds->InsertNextValue(idOf(cellOf[std::size_t(edge.Curve)]));
-        occluded->InsertNextValue(hidden ? 1 : 0);
-      }
-      else if (line.size() == 1)
-      {
-        // a lone point makes no polyline: drop it and its Source
-        edgePoints->GetData()->SetNumberOfTuples(edgePoints->GetNumberOfPoints() - 1);
-        sources->SetNumberOfTuples(sources->GetNumberOfTuples() - 1);
-      }
-    }
-  }
-  edgesOut->SetPoints(edgePoints);
-  edgesOut->SetLines(lines);
-  edgesOut->GetCellData()->AddArray(curveIds);
-  edgesOut->GetCellData()->AddArray(occluded);
-  edgesOut->GetPointData()->AddArray(sources);
+  monocle_vtk::WriteEdges(edgesOut, result, state.CurveIds());
   return 1;
 }
 
