@@ -37,6 +37,7 @@ set(monocle_core_sources
   ../Cylinders/Core/GeneralizedCylinderSweep.cxx
   ../Cylinders/Core/SmoothLocalSymmetry.cxx
   ../Symmetry/Core/PerspectiveSymmetry.cxx
+  ../Symmetry/Core/PerspectiveVanishingPoint.cxx
   ../Symmetry/Core/SymmetricClosing.cxx
   ../Symmetry/Core/SymmetricCorners.cxx
   ../Symmetry/Core/SymmetricMeshing.cxx
