@@ -290,6 +290,11 @@ private:
   template <typename Snap, typename TooShort, typename AddEdge>
   int TraceCurve(const std::vector<std::size_t>& members, const std::vector<double>& xy,
     TraceResult& result, Snap& snap, TooShort& tooShort, AddEdge& addEdge) const;
+  template <typename Snap, typename TooShort, typename AddEdge>
+  int TraceLiveWire(const std::vector<std::size_t>& members, const std::vector<double>& xy,
+    TraceResult& result, Snap& snap, TooShort& tooShort, AddEdge& addEdge) const;
+  void JoinClickToChain(
+    std::vector<std::pair<int, int>>& chain, int stops[4], int cx, int cy) const;
   TracedEdge TraceClick(double x, double y, int* crestX, int* crestY, int stops[4]) const;
   std::vector<std::pair<int, int>> MinimalPathAvoiding(
     int x0, int y0, int x1, int y1, const std::unordered_set<std::int64_t>* avoided) const;

@@ -258,7 +258,150 @@ void FinishCurve(std::vector<Pixel>& chain, std::size_t maximumLength, bool& clo
     std::fill(stops, stops + 4, -1);
   }
 }
+// Adds an edge with its end stops (junction pixels or −1) to the result, each stop's junction
+// naming it; returns its index.
+int AddEdge(const SaliencyView& view, const EdgeTracerParameters& p, TraceResult& result,
+  TracedEdge edge, const int stops[4])
+{
+  const int id = int(result.Edges.size());
+  if (stops[0] >= 0)
+  {
+    edge.StartJunction = JunctionAt(view, p, result, stops[0], stops[1]);
+    result.Junctions[edge.StartJunction].Edges.push_back(id);
+  }
+  if (stops[2] >= 0)
+  {
+    edge.EndJunction = JunctionAt(view, p, result, stops[2], stops[3]);
+    result.Junctions[edge.EndJunction].Edges.push_back(id);
+  }
+  result.Edges.push_back(std::move(edge));
+  return id;
+}
+
+// A seed whose crest (cx, cy) is a single pixel between junctions.
+void MarkTooShort(SeedResult& seed, int cx, int cy)
+{
+  seed.Status = SeedStatus::TooShort;
+  seed.Reason = "the crest at (" + std::to_string(cx) + ", " + std::to_string(cy) +
+    ") is a single pixel between junctions: no edge to trace there";
+}
+
+// The seeds of a curve traced as one edge (−1: none): each snapped seed names it, or is too short
+// when there is none.
+void SetCurveEdge(TraceResult& result, const std::vector<std::size_t>& members, int edge)
+{
+  for (std::size_t m : members)
+  {
+    SeedResult& seed = result.Seeds[m];
+    if (seed.Status == SeedStatus::Traced && edge < 0)
+    {
+      MarkTooShort(seed, seed.CrestX, seed.CrestY);
+    }
+    else if (seed.Status == SeedStatus::Traced)
+    {
+      seed.Edge = edge;
+    }
+  }
+}
 } // namespace
+
+// The live wire: the curve runs from its first click to its last along the minimal paths
+// between consecutive clicks, nothing grown past them; it is closed when the last click
+// snaps within two pixels of the first.
+template <typename Snap, typename TooShort, typename AddEdge>
+int EdgeTracer::TraceLiveWire(const std::vector<std::size_t>& members,
+  const std::vector<double>& xy, TraceResult& result, Snap& snap, TooShort& tooShort,
+  AddEdge& addEdge) const
+{
+  const int stops[4] = { -1, -1, -1, -1 };
+  std::vector<Pixel> clicks;
+  // refused clicks (and why), waypoints once one click of the curve has snapped
+  std::vector<std::pair<std::size_t, std::string>> waypoints;
+  std::size_t s = members[0]; // the first seed that snapped
+  bool snapped = false;
+  for (std::size_t m : members)
+  {
+    int cx, cy;
+    if (snap(m, &cx, &cy))
+    {
+      s = snapped ? s : m;
+      snapped = true;
+      clicks.emplace_back(cx, cy);
+    }
+    else
+    {
+      std::string why = result.Seeds[m].Reason;
+      if (AsWaypoint(result.Seeds[m], xy[2 * m], xy[2 * m + 1], this->View.Width, this->View.Height,
+            &cx, &cy))
+      {
+        waypoints.emplace_back(m, std::move(why));
+        clicks.emplace_back(cx, cy);
+      }
+    }
+  }
+  if (!snapped)
+  {
+    for (auto& [m, why] : waypoints) // no crest near any click: the curve is refused
+    {
+      result.Seeds[m].Status = SeedStatus::NoEdgeNearby;
+      result.Seeds[m].Reason = std::move(why);
+      result.Seeds[m].CrestX = result.Seeds[m].CrestY = -1;
+    }
+    return -1;
+  }
+  if (clicks.size() == 1)
+  {
+    int first[4];
+    int cx = clicks[0].first, cy = clicks[0].second;
+    const TracedEdge edge = this->TraceClick(xy[2 * s], xy[2 * s + 1], &cx, &cy, first);
+    if (edge.Points.size() < 2)
+    {
+      tooShort(s, cx, cy);
+      return -1;
+    }
+    return addEdge(edge, first);
+  }
+  bool loop = false;
+  const std::vector<Pixel> chain =
+    JoinClicks(*this, clicks, std::size_t(this->Parameters.MaximumLength), &loop);
+  if (chain.size() < 2)
+  {
+    return -1;
+  }
+  const bool round = loop && chain.size() >= MinimumLoop &&
+    std::abs(chain.back().first - chain.front().first) <= 1 &&
+    std::abs(chain.back().second - chain.front().second) <= 1;
+  return addEdge(this->FromChain(chain, round), stops);
+}
+
+// Joined to the nearer end by the minimal path, then grown on past the click (the chain keeps
+// its direction and its stops).
+void EdgeTracer::JoinClickToChain(std::vector<Pixel>& chain, int stops[4], int cx, int cy) const
+{
+  const bool atBack =
+    std::hypot(double(chain.back().first - cx), double(chain.back().second - cy)) <=
+    std::hypot(double(chain.front().first - cx), double(chain.front().second - cy));
+  if (!atBack)
+  {
+    Reverse(chain, stops);
+  }
+  // the path may not run over the chain (it would double back over it)
+  std::unordered_set<std::int64_t> avoided;
+  for (std::size_t k = 0; k + 1 < chain.size(); ++k)
+  {
+    avoided.insert(Key(chain[k].first, chain[k].second));
+  }
+  const std::vector<Pixel> path =
+    this->MinimalPathAvoiding(chain.back().first, chain.back().second, cx, cy, &avoided);
+  if (path.size() >= 2)
+  {
+    GrowPastClick(*this, this->View, this->Parameters, path, cx, cy, chain, stops);
+  }
+  if (!atBack)
+  {
+    Reverse(chain, stops);
+  }
+}
 
 template <typename Snap, typename TooShort, typename AddEdge>
 int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::vector<double>& xy,
@@ -269,66 +412,7 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
   int stops[4] = { -1, -1, -1, -1 };
   if (this->Parameters.EndsAtClicks)
   {
-    // The live wire: the curve runs from its first click to its last along the minimal paths
-    // between consecutive clicks, nothing grown past them; it is closed when the last click
-    // snaps within two pixels of the first.
-    std::vector<Pixel> clicks;
-    // refused clicks (and why), waypoints once one click of the curve has snapped
-    std::vector<std::pair<std::size_t, std::string>> waypoints;
-    std::size_t s = members[0]; // the first seed that snapped
-    bool snapped = false;
-    for (std::size_t m : members)
-    {
-      int cx, cy;
-      if (snap(m, &cx, &cy))
-      {
-        s = snapped ? s : m;
-        snapped = true;
-        clicks.emplace_back(cx, cy);
-      }
-      else
-      {
-        std::string why = result.Seeds[m].Reason;
-        if (AsWaypoint(result.Seeds[m], xy[2 * m], xy[2 * m + 1], this->View.Width,
-              this->View.Height, &cx, &cy))
-        {
-          waypoints.emplace_back(m, std::move(why));
-          clicks.emplace_back(cx, cy);
-        }
-      }
-    }
-    if (!snapped)
-    {
-      for (auto& [m, why] : waypoints) // no crest near any click: the curve is refused
-      {
-        result.Seeds[m].Status = SeedStatus::NoEdgeNearby;
-        result.Seeds[m].Reason = std::move(why);
-        result.Seeds[m].CrestX = result.Seeds[m].CrestY = -1;
-      }
-      return -1;
-    }
-    if (clicks.size() == 1)
-    {
-      int first[4];
-      int cx = clicks[0].first, cy = clicks[0].second;
-      const TracedEdge edge = this->TraceClick(xy[2 * s], xy[2 * s + 1], &cx, &cy, first);
-      if (edge.Points.size() < 2)
-      {
-        tooShort(s, cx, cy);
-        return -1;
-      }
-      return addEdge(edge, first);
-    }
-    bool loop = false;
-    chain = JoinClicks(*this, clicks, std::size_t(this->Parameters.MaximumLength), &loop);
-    if (chain.size() < 2)
-    {
-      return -1;
-    }
-    const bool round = loop && chain.size() >= MinimumLoop &&
-      std::abs(chain.back().first - chain.front().first) <= 1 &&
-      std::abs(chain.back().second - chain.front().second) <= 1;
-    return addEdge(this->FromChain(chain, round), stops);
+    return this->TraceLiveWire(members, xy, result, snap, tooShort, addEdge);
   }
   for (std::size_t s : members)
   {
@@ -371,30 +455,7 @@ int EdgeTracer::TraceCurve(const std::vector<std::size_t>& members, const std::v
       result.Seeds[s].CrestX = cx;
       result.Seeds[s].CrestY = cy;
     }
-    // Joined to the nearer end by the minimal path, then grown on past the click.
-    const bool atBack =
-      std::hypot(double(chain.back().first - cx), double(chain.back().second - cy)) <=
-      std::hypot(double(chain.front().first - cx), double(chain.front().second - cy));
-    if (!atBack)
-    {
-      Reverse(chain, stops);
-    }
-    // the path may not run over the chain (it would double back over it)
-    std::unordered_set<std::int64_t> avoided;
-    for (std::size_t k = 0; k + 1 < chain.size(); ++k)
-    {
-      avoided.insert(Key(chain[k].first, chain[k].second));
-    }
-    const std::vector<Pixel> path =
-      this->MinimalPathAvoiding(chain.back().first, chain.back().second, cx, cy, &avoided);
-    if (path.size() >= 2)
-    {
-      GrowPastClick(*this, this->View, this->Parameters, path, cx, cy, chain, stops);
-    }
-    if (!atBack)
-    {
-      Reverse(chain, stops);
-    }
+    this->JoinClickToChain(chain, stops, cx, cy);
     closed = false;
   }
   if (chain.size() < 2)
@@ -417,25 +478,8 @@ TraceResult EdgeTracer::TraceSeeds(
   TraceResult result;
   result.Seeds.resize(xy.size() / 2);
   std::unordered_map<std::int64_t, int> owner; // crest pixel -> one-click edge
-  const auto junctionAt = [&](int sx, int sy)
-  { return JunctionAt(this->View, this->Parameters, result, sx, sy); };
-  // Adds an edge with its end stops (junction pixels or −1); returns its index.
   const auto addEdge = [&](TracedEdge edge, const int stops[4])
-  {
-    const int id = int(result.Edges.size());
-    if (stops[0] >= 0)
-    {
-      edge.StartJunction = junctionAt(stops[0], stops[1]);
-      result.Junctions[edge.StartJunction].Edges.push_back(id);
-    }
-    if (stops[2] >= 0)
-    {
-      edge.EndJunction = junctionAt(stops[2], stops[3]);
-      result.Junctions[edge.EndJunction].Edges.push_back(id);
-    }
-    result.Edges.push_back(std::move(edge));
-    return id;
-  };
+  { return AddEdge(this->View, this->Parameters, result, std::move(edge), stops); };
   // Snaps seed s; false (and the seed refused) when the click is refused.
   const auto snap = [&](std::size_t s, int* cx, int* cy)
   {
@@ -454,12 +498,7 @@ TraceResult EdgeTracer::TraceSeeds(
     return true;
   };
   const auto tooShort = [&](std::size_t s, int cx, int cy)
-  {
-    SeedResult& seed = result.Seeds[s];
-    seed.Status = SeedStatus::TooShort;
-    seed.Reason = "the crest at (" + std::to_string(cx) + ", " + std::to_string(cy) +
-      ") is a single pixel between junctions: no edge to trace there";
-  };
+  { MarkTooShort(result.Seeds[s], cx, cy); };
 
   // The seeds of each curve id, in order (a curve is traced at its first seed, below).
   std::map<int, std::vector<std::size_t>> curves = CurveSeeds(curveIds);
@@ -482,18 +521,7 @@ TraceResult EdgeTracer::TraceSeeds(
         done[m] = true;
       }
       const int edge = this->TraceCurve(members, xy, result, snap, tooShort, addEdge);
-      for (std::size_t m : members)
-      {
-        SeedResult& seed = result.Seeds[m];
-        if (seed.Status == SeedStatus::Traced && edge < 0)
-        {
-          tooShort(m, seed.CrestX, seed.CrestY);
-        }
-        else if (seed.Status == SeedStatus::Traced)
-        {
-          seed.Edge = edge;
-        }
-      }
+      SetCurveEdge(result, members, edge);
       continue;
     }
     done[s] = true;
