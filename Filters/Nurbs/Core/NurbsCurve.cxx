@@ -198,49 +198,80 @@ double NurbsCurve::ArcLength(double u0, double u1) const
   return length;
 }
 
+namespace
+{
+// |C(u) − P|², the quantity ClosestParameter minimises.
+double SquaredDistance(const NurbsCurve& curve, const double* point, double u)
+{
+  double d[9];
+  curve.Evaluate(u, 0, d);
+  double d2 = 0;
+  for (int c = 0; c < curve.GetDimension(); ++c)
+  {
+    d2 += (d[c] - point[c]) * (d[c] - point[c]);
+  }
+  return d2;
+}
+
+// Newton on f(u) = C'(u)·(C(u) − P) inside [lo, hi], from its middle, until a step is below
+// tolerance (12 steps at most); returns the squared distance reached at *u.
+double NewtonOnSpan(
+  const NurbsCurve& curve, const double* point, double lo, double hi, double tolerance, double* u)
+{
+  const int dim = curve.GetDimension();
+  double d[9];
+  *u = 0.5 * (lo + hi);
+  for (int iteration = 0; iteration < 12; ++iteration)
+  {
+    curve.Evaluate(*u, 2, d);
+    double f = 0, df = 0;
+    for (int c = 0; c < dim; ++c)
+    {
+      const double r = d[c] - point[c];
+      f += d[dim + c] * r;
+      df += d[2 * dim + c] * r + d[dim + c] * d[dim + c];
+    }
+    if (!(std::fabs(df) > 1e-300))
+    {
+      break;
+    }
+    const double next = std::min(std::max(*u - f / df, lo), hi); // stay in this bracket
+    const bool converged = std::fabs(next - *u) < tolerance;
+    *u = next;
+    if (converged)
+    {
+      break;
+    }
+  }
+  return SquaredDistance(curve, point, *u);
+}
+
+// The length of the control polygon from control point first to control point last.
+double PolygonLength(const std::vector<double>& controlPoints, int dim, int first, int last)
+{
+  double polygon = 0;
+  for (int j = first; j < last; ++j)
+  {
+    double e2 = 0;
+    for (int c = 0; c < dim; ++c)
+    {
+      const double diff =
+        controlPoints[std::size_t(dim * (j + 1) + c)] - controlPoints[std::size_t(dim * j + c)];
+      e2 += diff * diff;
+    }
+    polygon += std::sqrt(e2);
+  }
+  return polygon;
+}
+} // namespace
+
 double NurbsCurve::ClosestParameter(const double* point, double* distance) const
 {
   const double a = this->GetFirstParameter(), b = this->GetLastParameter();
   const int dim = this->Dimension;
-  double d[9];
-  const auto squared = [&](double u)
-  {
-    this->Evaluate(u, 0, d);
-    double d2 = 0;
-    for (int c = 0; c < dim; ++c)
-    {
-      d2 += (d[c] - point[c]) * (d[c] - point[c]);
-    }
-    return d2;
-  };
-  // Newton on f(u) = C'(u)·(C(u) − P) inside [lo, hi]; returns the squared distance reached.
+  const auto squared = [&](double u) { return SquaredDistance(*this, point, u); };
   const auto newton = [&](double lo, double hi, double* u)
-  {
-    *u = 0.5 * (lo + hi);
-    for (int iteration = 0; iteration < 12; ++iteration)
-    {
-      this->Evaluate(*u, 2, d);
-      double f = 0, df = 0;
-      for (int c = 0; c < dim; ++c)
-      {
-        const double r = d[c] - point[c];
-        f += d[dim + c] * r;
-        df += d[2 * dim + c] * r + d[dim + c] * d[dim + c];
-      }
-      if (!(std::fabs(df) > 1e-300))
-      {
-        break;
-      }
-      const double next = std::min(std::max(*u - f / df, lo), hi); // stay in this bracket
-      const bool converged = std::fabs(next - *u) < 1e-14 * (b - a);
-      *u = next;
-      if (converged)
-      {
-        break;
-      }
-    }
-    return squared(*u);
-  };
+  { return NewtonOnSpan(*this, point, lo, hi, 1e-14 * (b - a), u); };
   // Span by span: the distance is smooth inside a knot span but may have a corner at a knot (an
   // order-2 curve's vertex), where its minimum can lie between the last sample of one span and
   // the knot, with the samples still falling across the knot (FuzzNurbsFit found that case, as
@@ -260,18 +291,7 @@ double NurbsCurve::ClosestParameter(const double* point, double* distance) const
     {
       continue;
     }
-    double polygon = 0;
-    for (int j = s; j < s + this->Order - 1; ++j)
-    {
-      double e2 = 0;
-      for (int c = 0; c < dim; ++c)
-      {
-        const double diff = this->ControlPoints[std::size_t(dim * (j + 1) + c)] -
-          this->ControlPoints[std::size_t(dim * j + c)];
-        e2 += diff * diff;
-      }
-      polygon += std::sqrt(e2);
-    }
+    const double polygon = PolygonLength(this->ControlPoints, dim, s, s + this->Order - 1);
     const int k = int(std::min(4096.0, 16.0 + std::ceil(polygon)));
     grid.resize(std::size_t(k) + 1);
     distances.resize(grid.size());
