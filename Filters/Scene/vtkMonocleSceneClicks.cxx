@@ -89,6 +89,283 @@ std::string KnownLabelNames()
   }
   return known;
 }
+/// The base scene (input 0's field data 'SceneJSON'), when there is one, and its drawn curves
+/// (polylines, not clicks) that stay in the saved scene unless clicks take their CurveId.
+struct BaseScene
+{
+  vtkAbstractArray* SceneArray = nullptr;
+  monocle::Scene Scene;
+  std::map<int, monocle::SceneCurve*> Drawn; // kept drawn curves by CurveId, into Scene
+  std::string Replaced;                      // the CurveIds of drawn curves clicks took
+};
+
+using LabelRow = std::array<int, 4>;               // CurveId, Label, PartId, Partner
+using GivenRow = std::pair<LabelRow, std::string>; // a row, where it was given
+
+/// The curve each click belongs to (one curve per click unless grouped by ClickCurveIds) and
+/// the number of clicks of each CurveId.
+bool CurvesOfClicks(vtkObject* self, const std::vector<int>& clickCurveIds, vtkIdType n,
+  std::vector<int>& curveOf, std::map<int, int>& clicks)
+{
+  curveOf.assign(static_cast<size_t>(n), 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const size_t k = static_cast<size_t>(i);
+    const int id = k < clickCurveIds.size() ? clickCurveIds[k] : static_cast<int>(i);
+    if (id < 0)
+    {
+      vtkErrorWithObjectMacro(self,
+        "Click " << i << " has the negative CurveId " << id
+                 << ": a CurveId names a curve of the scene (≥ 0).");
+      return false;
+    }
+    curveOf[k] = id;
+    ++clicks[id];
+  }
+
+  return true;
+}
+
+bool ReadBaseScene(
+  vtkObject* self, vtkDataObject* base, const std::map<int, int>& clicks, BaseScene& b)
+{
+  // the base scene: its drawn curves (polylines, not clicks) stay in the saved scene unless
+  // clicks take their CurveId
+  b.SceneArray = base ? base->GetFieldData()->GetAbstractArray("SceneJSON") : nullptr;
+  if (b.SceneArray)
+  {
+    auto* text = vtkStringArray::SafeDownCast(b.SceneArray);
+    try
+    {
+      b.Scene = monocle::ParseScene(text && text->GetNumberOfValues() > 0 ? text->GetValue(0) : "");
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorWithObjectMacro(
+        self, "The base scene (field data 'SceneJSON') is not a scene: " << e.what());
+      return false;
+    }
+    for (auto& c : b.Scene.Curves)
+    {
+      if (c.Seed)
+      {
+        continue; // a curve of clicks: the clicks here are the scene's clicks now
+      }
+      if (clicks.count(c.Id))
+      {
+        b.Replaced += (b.Replaced.empty() ? "" : ", ") + std::to_string(c.Id);
+      }
+      else
+      {
+        b.Drawn[c.Id] = &c;
+      }
+    }
+  }
+
+  return true;
+}
+
+/// The labels of each curve (Labels.h): the numeric rows, then the named ones.
+bool GivenRows(vtkObject* self, const std::vector<LabelRow>& curves,
+  const std::vector<std::array<std::string, 4>>& curveLabels, std::vector<GivenRow>& given)
+{
+  for (size_t r = 0; r < curves.size(); ++r)
+  {
+    given.emplace_back(curves[r], "Curves row " + std::to_string(r));
+  }
+  for (size_t r = 0; r < curveLabels.size(); ++r)
+  {
+    const auto& text = curveLabels[r];
+    const std::string where = "Curve Labels row " + std::to_string(r);
+    std::array<int, 4> row{};
+    const char* what[4] = { "CurveId", "Label", "PartId", "Partner" };
+    for (int k : { 0, 2, 3 })
+    {
+      if (!ParseInteger(text[k], row[k]))
+      {
+        vtkErrorWithObjectMacro(
+          self, << where << ": the " << what[k] << " '" << text[k] << "' is not an integer.");
+        return false;
+      }
+    }
+    if (!LabelFromName(text[1], row[1]))
+    {
+      vtkErrorWithObjectMacro(self, << where << ": unknown Label '" << text[1]
+                                    << "' (the names of Labels.h: " << KnownLabelNames() << ").");
+      return false;
+    }
+    given.emplace_back(row, where);
+  }
+  return true;
+}
+
+/// The label rows by CurveId, each checked: of a curve clicked or drawn, given once, a known
+/// Label and a PartId ≥ 0.
+bool LabelRows(vtkObject* self, const std::vector<GivenRow>& given,
+  const std::map<int, int>& clicks, const BaseScene& b, std::map<int, LabelRow>& rows)
+{
+  for (const auto& entry : given)
+  {
+    const auto& row = entry.first;
+    const int id = row[0];
+    if (!clicks.count(id) && !b.Drawn.count(id))
+    {
+      vtkErrorWithObjectMacro(self,
+        "Curve " << id << " is labelled (" << entry.second << ") but no click has that CurveId"
+                 << (b.SceneArray ? " and the base scene has no drawn curve of it." : "."));
+      return false;
+    }
+    if (rows.count(id))
+    {
+      vtkErrorWithObjectMacro(
+        self, "Curve " << id << " is labelled twice (again in " << entry.second << ").");
+      return false;
+    }
+    if (row[1] < 0 || row[1] >= monocle::CurveLabelCount)
+    {
+      vtkErrorWithObjectMacro(self,
+        "Curve " << id << ": unknown Label " << row[1] << " (" << entry.second
+                 << "; 0 Unlabelled, 1 LimbEdge, 2 CrossSection, 3 SymmetricPair, "
+                 << "4 Surface).");
+      return false;
+    }
+    if (row[2] < 0)
+    {
+      vtkErrorWithObjectMacro(
+        self, "Curve " << id << ": negative PartId " << row[2] << " (" << entry.second << ").");
+      return false;
+    }
+    rows[id] = row;
+  }
+  return true;
+}
+
+/// Every curve's partner, clicked or drawn: partners name each other (§4.2).
+bool PartnersNameEachOther(vtkObject* self, const std::map<int, int>& clicks, const BaseScene& b,
+  const std::map<int, LabelRow>& rows)
+{
+  std::map<int, int> partners;
+  for (const auto& entry : clicks)
+  {
+    const auto row = rows.find(entry.first);
+    partners[entry.first] = row != rows.end() ? row->second[3] : -1;
+  }
+  for (const auto& entry : b.Drawn)
+  {
+    const auto row = rows.find(entry.first);
+    partners[entry.first] = row != rows.end() ? row->second[3] : entry.second->Partner.value_or(-1);
+  }
+  for (const auto& entry : partners)
+  {
+    const int partner = entry.second;
+    if (partner < 0)
+    {
+      continue;
+    }
+    const auto other = partners.find(partner);
+    if (other == partners.end() || other->second != entry.first)
+    {
+      vtkErrorWithObjectMacro(self,
+        "Curve " << entry.first << " has partner " << partner
+                 << ", which does not name it back: symmetric partners (§4.2) "
+                    "name each other.");
+      return false;
+    }
+  }
+
+  return true;
+}
+
+/// The output: one vertex per click in the photo's plane with its curve's CurveId, Label,
+/// PartId and Partner, and the Attachments as field data.
+void WriteClicks(vtkPolyData* output, const std::vector<std::array<double, 3>>& clickPoints,
+  const std::vector<int>& curveOf, const std::map<int, LabelRow>& rows,
+  const std::vector<std::array<int, 2>>& attachmentPairs)
+{
+  const vtkIdType n = static_cast<vtkIdType>(curveOf.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkCellArray> verts;
+  const auto array = [&](const char* name)
+  {
+    vtkNew<vtkIntArray> a;
+    a->SetName(name);
+    a->SetNumberOfTuples(n);
+    output->GetPointData()->AddArray(a);
+    return a.GetPointer();
+  };
+  vtkIntArray* curveIds = array(monocle::CurveIdArrayName);
+  vtkIntArray* labels = array(monocle::LabelArrayName);
+  vtkIntArray* parts = array(monocle::PartIdArrayName);
+  vtkIntArray* partnerIds = array(monocle::PartnerArrayName);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const auto& x = clickPoints[static_cast<size_t>(i)];
+    points->SetPoint(i, x[0], x[1], 0.0); // the photo's plane
+    verts->InsertNextCell(1, &i);
+    const int id = curveOf[static_cast<size_t>(i)];
+    const auto row = rows.find(id);
+    curveIds->SetValue(i, id);
+    labels->SetValue(i, row != rows.end() ? row->second[1] : monocle::Unlabelled);
+    parts->SetValue(i, row != rows.end() ? row->second[2] : 0);
+    partnerIds->SetValue(i, row != rows.end() ? row->second[3] : -1);
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  if (!attachmentPairs.empty())
+  {
+    vtkNew<vtkIntArray> attachments;
+    attachments->SetName(monocle::AttachmentsArrayName);
+    attachments->SetNumberOfComponents(2);
+    for (const auto& a : attachmentPairs)
+    {
+      const int pair[2] = { a[0], a[1] };
+      attachments->InsertNextTypedTuple(pair);
+    }
+    output->GetFieldData()->AddArray(attachments);
+  }
+}
+
+/// The base scene passed on: with the drawn curves relabelled here, an edited copy.
+void PassBaseScene(
+  vtkObject* self, BaseScene& b, const std::map<int, LabelRow>& rows, vtkPolyData* output)
+{
+  if (!b.Replaced.empty())
+  {
+    vtkWarningWithObjectMacro(self,
+      "Clicks have the CurveId of the base scene's drawn curves "
+        << b.Replaced << ": the saved scene has the clicked curves instead of those drawn ones.");
+  }
+  // the drawn curves relabelled here: the base scene with their new labels
+  bool relabelled = false;
+  for (auto& entry : b.Drawn)
+  {
+    const auto row = rows.find(entry.first);
+    if (row == rows.end())
+    {
+      continue;
+    }
+    monocle::SceneCurve& c = *entry.second;
+    c.Label = static_cast<monocle::CurveLabel>(row->second[1]);
+    c.Part = row->second[2];
+    c.Partner.reset();
+    if (row->second[3] >= 0)
+    {
+      c.Partner = row->second[3];
+    }
+    relabelled = true;
+  }
+  if (!relabelled)
+  {
+    output->GetFieldData()->AddArray(b.SceneArray);
+    return;
+  }
+  vtkNew<vtkStringArray> edited;
+  edited->SetName("SceneJSON");
+  edited->InsertNextValue(monocle::WriteScene(b.Scene));
+  output->GetFieldData()->AddArray(edited);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -220,229 +497,30 @@ int vtkMonocleSceneClicks::RequestData(
     ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;
   const vtkIdType n = this->GetNumberOfPoints();
-
-  // the curves each click belongs to (one curve per click unless grouped)
-  std::vector<int> curveOf(static_cast<size_t>(n));
+  std::vector<int> curveOf;
   std::map<int, int> clicks; // CurveId -> number of clicks
-  for (vtkIdType i = 0; i < n; ++i)
+  if (!CurvesOfClicks(this, this->ClickCurveIds, n, curveOf, clicks))
   {
-    const size_t k = static_cast<size_t>(i);
-    const int id = k < this->ClickCurveIds.size() ? this->ClickCurveIds[k] : static_cast<int>(i);
-    if (id < 0)
-    {
-      vtkErrorMacro("Click " << i << " has the negative CurveId " << id
-                             << ": a CurveId names a curve of the scene (≥ 0).");
-      return 0;
-    }
-    curveOf[k] = id;
-    ++clicks[id];
+    return 0;
   }
-
-  // the base scene: its drawn curves (polylines, not clicks) stay in the saved scene unless
-  // clicks take their CurveId
-  vtkAbstractArray* sceneArray =
-    base ? base->GetFieldData()->GetAbstractArray("SceneJSON") : nullptr;
-  monocle::Scene scene;
-  std::map<int, monocle::SceneCurve*> drawn; // kept drawn curves by CurveId
-  std::string replaced;
-  if (sceneArray)
+  BaseScene b;
+  if (!ReadBaseScene(this, base, clicks, b))
   {
-    auto* text = vtkStringArray::SafeDownCast(sceneArray);
-    try
-    {
-      scene = monocle::ParseScene(text && text->GetNumberOfValues() > 0 ? text->GetValue(0) : "");
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("The base scene (field data 'SceneJSON') is not a scene: " << e.what());
-      output->Initialize();
-      return 0;
-    }
-    for (auto& c : scene.Curves)
-    {
-      if (c.Seed)
-      {
-        continue; // a curve of clicks: the clicks here are the scene's clicks now
-      }
-      if (clicks.count(c.Id))
-      {
-        replaced += (replaced.empty() ? "" : ", ") + std::to_string(c.Id);
-      }
-      else
-      {
-        drawn[c.Id] = &c;
-      }
-    }
+    output->Initialize();
+    return 0;
   }
-
-  // the labels of each curve (Labels.h): the numeric rows, then the named ones
-  std::vector<std::pair<std::array<int, 4>, std::string>> given; // row, where it was given
-  for (size_t r = 0; r < this->Curves.size(); ++r)
+  std::vector<GivenRow> given;
+  std::map<int, LabelRow> rows;
+  if (!GivenRows(this, this->Curves, this->CurveLabels, given) ||
+    !LabelRows(this, given, clicks, b, rows) || !PartnersNameEachOther(this, clicks, b, rows))
   {
-    given.emplace_back(this->Curves[r], "Curves row " + std::to_string(r));
+    return 0;
   }
-  for (size_t r = 0; r < this->CurveLabels.size(); ++r)
+  WriteClicks(output, this->Points, curveOf, rows, this->Attachments);
+  if (b.SceneArray)
   {
-    const auto& text = this->CurveLabels[r];
-    const std::string where = "Curve Labels row " + std::to_string(r);
-    std::array<int, 4> row{};
-    const char* what[4] = { "CurveId", "Label", "PartId", "Partner" };
-    for (int k : { 0, 2, 3 })
-    {
-      if (!ParseInteger(text[k], row[k]))
-      {
-        vtkErrorMacro(<< where << ": the " << what[k] << " '" << text[k] << "' is not an integer.");
-        return 0;
-      }
-    }
-    if (!LabelFromName(text[1], row[1]))
-    {
-      vtkErrorMacro(<< where << ": unknown Label '" << text[1]
-                    << "' (the names of Labels.h: " << KnownLabelNames() << ").");
-      return 0;
-    }
-    given.emplace_back(row, where);
+    PassBaseScene(this, b, rows, output);
   }
-  std::map<int, std::array<int, 4>> rows;
-  for (const auto& entry : given)
-  {
-    const auto& row = entry.first;
-    const int id = row[0];
-    if (!clicks.count(id) && !drawn.count(id))
-    {
-      vtkErrorMacro(
-        "Curve " << id << " is labelled (" << entry.second << ") but no click has that CurveId"
-                 << (sceneArray ? " and the base scene has no drawn curve of it." : "."));
-      return 0;
-    }
-    if (rows.count(id))
-    {
-      vtkErrorMacro("Curve " << id << " is labelled twice (again in " << entry.second << ").");
-      return 0;
-    }
-    if (row[1] < 0 || row[1] >= monocle::CurveLabelCount)
-    {
-      vtkErrorMacro("Curve " << id << ": unknown Label " << row[1] << " (" << entry.second
-                             << "; 0 Unlabelled, 1 LimbEdge, 2 CrossSection, 3 SymmetricPair, "
-                             << "4 Surface).");
-      return 0;
-    }
-    if (row[2] < 0)
-    {
-      vtkErrorMacro(
-        "Curve " << id << ": negative PartId " << row[2] << " (" << entry.second << ").");
-      return 0;
-    }
-    rows[id] = row;
-  }
-  // every curve's partner, clicked or drawn: partners name each other (§4.2)
-  std::map<int, int> partners;
-  for (const auto& entry : clicks)
-  {
-    const auto row = rows.find(entry.first);
-    partners[entry.first] = row != rows.end() ? row->second[3] : -1;
-  }
-  for (const auto& entry : drawn)
-  {
-    const auto row = rows.find(entry.first);
-    partners[entry.first] = row != rows.end() ? row->second[3] : entry.second->Partner.value_or(-1);
-  }
-  for (const auto& entry : partners)
-  {
-    const int partner = entry.second;
-    if (partner < 0)
-    {
-      continue;
-    }
-    const auto other = partners.find(partner);
-    if (other == partners.end() || other->second != entry.first)
-    {
-      vtkErrorMacro("Curve " << entry.first << " has partner " << partner
-                             << ", which does not name it back: symmetric partners (§4.2) "
-                                "name each other.");
-      return 0;
-    }
-  }
-
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  vtkNew<vtkCellArray> verts;
-  const auto array = [&](const char* name)
-  {
-    vtkNew<vtkIntArray> a;
-    a->SetName(name);
-    a->SetNumberOfTuples(n);
-    output->GetPointData()->AddArray(a);
-    return a.GetPointer();
-  };
-  vtkIntArray* curveIds = array(monocle::CurveIdArrayName);
-  vtkIntArray* labels = array(monocle::LabelArrayName);
-  vtkIntArray* parts = array(monocle::PartIdArrayName);
-  vtkIntArray* partnerIds = array(monocle::PartnerArrayName);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const auto& x = this->Points[static_cast<size_t>(i)];
-    points->SetPoint(i, x[0], x[1], 0.0); // the photo's plane
-    verts->InsertNextCell(1, &i);
-    const int id = curveOf[static_cast<size_t>(i)];
-    const auto row = rows.find(id);
-    curveIds->SetValue(i, id);
-    labels->SetValue(i, row != rows.end() ? row->second[1] : monocle::Unlabelled);
-    parts->SetValue(i, row != rows.end() ? row->second[2] : 0);
-    partnerIds->SetValue(i, row != rows.end() ? row->second[3] : -1);
-  }
-  output->SetPoints(points);
-  output->SetVerts(verts);
-  if (!this->Attachments.empty())
-  {
-    vtkNew<vtkIntArray> attachments;
-    attachments->SetName(monocle::AttachmentsArrayName);
-    attachments->SetNumberOfComponents(2);
-    for (const auto& a : this->Attachments)
-    {
-      const int pair[2] = { a[0], a[1] };
-      attachments->InsertNextTypedTuple(pair);
-    }
-    output->GetFieldData()->AddArray(attachments);
-  }
-  if (!sceneArray)
-  {
-    return 1;
-  }
-  if (!replaced.empty())
-  {
-    vtkWarningMacro("Clicks have the CurveId of the base scene's drawn curves "
-      << replaced << ": the saved scene has the clicked curves instead of those drawn ones.");
-  }
-  // the drawn curves relabelled here: the base scene with their new labels
-  bool relabelled = false;
-  for (auto& entry : drawn)
-  {
-    const auto row = rows.find(entry.first);
-    if (row == rows.end())
-    {
-      continue;
-    }
-    monocle::SceneCurve& c = *entry.second;
-    c.Label = static_cast<monocle::CurveLabel>(row->second[1]);
-    c.Part = row->second[2];
-    c.Partner.reset();
-    if (row->second[3] >= 0)
-    {
-      c.Partner = row->second[3];
-    }
-    relabelled = true;
-  }
-  if (!relabelled)
-  {
-    output->GetFieldData()->AddArray(sceneArray);
-    return 1;
-  }
-  vtkNew<vtkStringArray> edited;
-  edited->SetName("SceneJSON");
-  edited->InsertNextValue(monocle::WriteScene(scene));
-  output->GetFieldData()->AddArray(edited);
   return 1;
 }
 
