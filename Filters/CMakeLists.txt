@@ -26,9 +26,10 @@ set(classes
 vtk_module_add_module(Monocle::Filters
   CLASSES ${classes}
   SOURCES Camera/MonocleFilterCamera.cxx MonocleFilterParameters.cxx MonocleNurbsPolyData.cxx
-    Scene/vtkMonocleSceneReconstructionPartial.cxx
+    Scene/vtkMonocleSceneReaderConfigure.cxx Scene/vtkMonocleSceneReconstructionPartial.cxx
   PRIVATE_HEADERS Camera/MonocleFilterCamera.h MonocleFilterParameters.h MonocleNurbsPolyData.h
-    Cylinders/MonocleCylinderMesh.h Scene/vtkMonocleSceneReconstructionInternals.h
+    Cylinders/MonocleCylinderMesh.h Scene/vtkMonocleSceneReaderInternals.h
+    Scene/vtkMonocleSceneReconstructionInternals.h
     Symmetry/MonocleSymmetricOutputs.h
     MonocleSerialPieces.h)
 # the sections' headers, found by their names alone as in one flat folder (installed flat)
