@@ -25,21 +25,13 @@ using K = ParameterKind;
   nullptr, nullptr, [](Scene& s) { return &s.group.member; }
 #define MONOCLE_NO_FIELD nullptr, nullptr, nullptr
 
-std::vector<ParameterSpec> MakeTable()
+// §2.1 tensor voting: the rows of one group; the defaults are the Core struct's (the single place
+// they are written).
+std::vector<ParameterSpec> SaliencyRows()
 {
-  // The defaults are the Core structs' (the single place they are written).
   const SaliencyParameters sal;
-  const EdgeTracerParameters tr;
-  const NurbsFitParameters fit;
-  const GeneralizedCylinderParameters gc;
-  const SymmetricParameters sym;
   const char* const S = "vtkMonocleSaliency";
-  const char* const T = "vtkMonocleEdgeTracer";
-  const char* const F = "vtkMonocleNurbsFit";
-  const char* const G = "vtkMonocleGeneralizedCylinder";
-  const char* const Y = "vtkMonocleSymmetricSurfaces";
   return {
-    // §2.1 tensor voting
     { "saliency", "scale", S, "Scale", K::Real, sal.Scale, 0.5, 200, "px", "σ of the voting field",
       MONOCLE_REAL_FIELD(Saliency, Scale) },
     { "saliency", "lowThreshold", S, "LowThreshold", K::Real, sal.LowThreshold, 0, 1e6, "Sobel L2",
@@ -66,8 +58,16 @@ std::vector<ParameterSpec> MakeTable()
       "0 automatic (the faster), 1 direct, 2 Fourier; the field is the same", MONOCLE_NO_FIELD },
     { "saliency", "", S, "NumberOfThreads", K::Integer, double(sal.NumberOfThreads), 0, 1024, "",
       "threads of the voting; 0: all cores; the field does not depend on it", MONOCLE_NO_FIELD },
+  };
+}
 
-    // §2.2–2.3 following the edge from a click
+// §2.2–2.3 following the edge from a click: the rows of one group; the defaults are the Core
+// struct's (the single place they are written).
+std::vector<ParameterSpec> TracingRows()
+{
+  const EdgeTracerParameters tr;
+  const char* const T = "vtkMonocleEdgeTracer";
+  return {
     { "tracing", "searchRadius", T, "SearchRadius", K::Real, tr.SearchRadius, 0.5, 1000, "px",
       "distance from a click to its edge, at most; farther clicks are refused",
       MONOCLE_REAL_FIELD(Tracing, SearchRadius) },
@@ -101,8 +101,16 @@ std::vector<ParameterSpec> MakeTable()
     { "tracing", "endsAtClicks", T, "EndsAtClicks", K::Boolean, double(tr.EndsAtClicks), 0, 1, "",
       "a curve of several clicks is the live wire between its first and last clicks",
       MONOCLE_BOOLEAN_FIELD(Tracing, EndsAtClicks) },
+  };
+}
 
-    // §3 NURBS curves
+// §3 NURBS curves: the rows of one group; the defaults are the Core struct's (the single place they
+// are written).
+std::vector<ParameterSpec> FittingRows()
+{
+  const NurbsFitParameters fit;
+  const char* const F = "vtkMonocleNurbsFit";
+  return {
     { "fitting", "order", F, "Order", K::Integer, double(fit.Order), 2, 10, "",
       "NURBS order d (the paper: 3)", MONOCLE_INTEGER_FIELD(Fitting, Order) },
     { "fitting", "tolerance", F, "Tolerance", K::Real, fit.Tolerance, 1e-6, 1e6, "px",
@@ -116,8 +124,16 @@ std::vector<ParameterSpec> MakeTable()
       MONOCLE_INTEGER_FIELD(Fitting, Parameterization) },
     { "fitting", "", F, "SamplesPerSpan", K::Integer, 10, 1, 1000, "",
       "polyline samples per knot span of the output curve", MONOCLE_NO_FIELD },
+  };
+}
 
-    // §4.1 generalized cylinders
+// §4.1 generalized cylinders: the rows of one group; the defaults are the Core struct's (the single
+// place they are written).
+std::vector<ParameterSpec> CylinderRows()
+{
+  const GeneralizedCylinderParameters gc;
+  const char* const G = "vtkMonocleGeneralizedCylinder";
+  return {
     { "cylinders", "ringResolution", G, "RingResolution", K::Integer, double(gc.RingResolution), 3,
       4096, "", "vertices per cross-section ring",
       MONOCLE_INTEGER_FIELD(Cylinders, RingResolution) },
@@ -133,8 +149,16 @@ std::vector<ParameterSpec> MakeTable()
     { "cylinders", "mirrorBackTexture", G, "MirrorBackTexture", K::Boolean, 0, 0, 1, "",
       "texture the hidden half with the visible half's mirror image",
       MONOCLE_BOOLEAN_FIELD(Cylinders, MirrorBackTexture) },
+  };
+}
 
-    // §4.2 bilaterally symmetric surfaces
+// §4.2 bilaterally symmetric surfaces: the rows of one group; the defaults are the Core struct's
+// (the single place they are written).
+std::vector<ParameterSpec> SymmetryRows()
+{
+  const SymmetricParameters sym;
+  const char* const Y = "vtkMonocleSymmetricSurfaces";
+  return {
     { "symmetry", "planeAngle", Y, "PlaneAngle", K::Real, sym.PlaneAngle, 1, 89, "degrees",
       "α: the symmetry plane's angle to the image plane",
       MONOCLE_REAL_FIELD(Symmetry, PlaneAngle) },
@@ -149,6 +173,17 @@ std::vector<ParameterSpec> MakeTable()
     { "symmetry", "", Y, "Samples", K::Integer, double(sym.Samples), 8, 100000, "",
       "samples per curve", MONOCLE_NO_FIELD },
   };
+}
+
+std::vector<ParameterSpec> MakeTable()
+{
+  std::vector<ParameterSpec> table;
+  for (auto rows : { SaliencyRows, TracingRows, FittingRows, CylinderRows, SymmetryRows })
+  {
+    const auto group = rows();
+    table.insert(table.end(), group.begin(), group.end());
+  }
+  return table;
 }
 #undef MONOCLE_REAL_FIELD
 #undef MONOCLE_INTEGER_FIELD
