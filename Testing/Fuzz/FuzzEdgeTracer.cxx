@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target: §2.2–2.3 (Filters/Tracing/Core/EdgeTracer.h) on random saliency fields and clicks —
-// maps of 1–48 × 1–48 pixels from the input bytes (with zeros, plateaus, NaN and ±∞ among the
-// values), parameters in and out of range, clicks inside and outside the image. The tracer
+// libFuzzer target: §2.2–2.3 (Filters/Tracing/Core/EdgeTracer.h) on random saliency fields and
+// clicks — maps of 1–48 × 1–48 pixels from the input bytes (with zeros, plateaus, NaN and ±∞ among
+// the values), parameters in and out of range, clicks inside and outside the image. The tracer
 // throws EdgeTracerError for bad parameters; otherwise every seed has a status, every traced
 // edge is a chain of distinct 8-connected pixels inside the image within MaximumLength, and
 // every edge and junction index is valid — also with crossings, corners, candidate crests and
@@ -35,18 +35,21 @@ float Value(std::uint8_t b)
       return float(b) / 100.0f; // 0 … 2.5: below and above the thresholds
   }
 }
-} // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+/// The input bytes, read one at a time (0 past the end: an older, shorter input keeps its meaning).
+struct Bytes
 {
-  std::size_t at = 0;
-  const auto next = [&]() -> std::uint8_t { return at < size ? data[at++] : 0; };
-  monocle::SaliencyView view;
+  const std::uint8_t* Data;
+  std::size_t Size, At = 0;
+  std::uint8_t operator()() { return this->At < this->Size ? this->Data[this->At++] : 0; }
+};
+
+/// The field: smooth blobs from a few bytes (crests are likely) or raw bytes per pixel.
+void MakeField(Bytes& next, monocle::SaliencyView& view, std::vector<float> (&maps)[4])
+{
   view.Width = 1 + next() % 48;
   view.Height = 1 + next() % 48;
   const std::size_t n = std::size_t(view.Width) * std::size_t(view.Height);
-  // the field: smooth blobs from a few bytes (crests are likely) or raw bytes per pixel
-  std::vector<float> maps[4];
   const bool raw = next() & 1;
   for (auto& m : maps)
   {
@@ -86,10 +89,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
   }
-  view.CurveSaliency = maps[0].data();
-  view.Lambda1 = maps[1].data();
-  view.Orientation = maps[2].data();
-  view.JunctionSaliency = maps[3].data();
+}
+
+/// The parameters (in and out of range) and the clicks (inside and outside the image).
+monocle::EdgeTracerParameters MakeParameters(
+  Bytes& next, std::vector<double>& clicks, std::vector<int>& curveIds, int& count)
+{
   monocle::EdgeTracerParameters p;
   p.SearchRadius = 0.25 + next() % 20;
   p.MinimumSaliency = (next() % 100) / 100.0;
@@ -98,8 +103,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   p.MaximumTurn = 10 + next() % 90;
   p.JunctionRadius = 0.25 + next() % 8;
   p.MaximumLength = 2 + next() % 3000;
-  std::vector<double> clicks;
-  const int count = 1 + next() % 6;
+  count = 1 + next() % 6;
   for (int c = 0; c < count; ++c)
   {
     clicks.push_back(double(int(next()) - 40) / 2.0 + 0.25 * (next() % 4));
@@ -113,7 +117,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   p.FollowCorners = mode & 2;
   p.EndsAtClicks = mode & 4;
   p.MinimumEdgeLength = (mode & 8) ? 2 + next() % 40 : 2;
-  std::vector<int> curveIds;
   if (mode & 16)
   {
     for (int c = 0; c < count; ++c)
@@ -121,16 +124,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       curveIds.push_back(int(next() % 4) - 1); // −1 (alone), 0, 1, 2
     }
   }
-  monocle::TraceResult r;
-  try
-  {
-    const monocle::EdgeTracer tracer(view, p);
-    r = tracer.TraceSeeds(clicks, curveIds);
-  }
-  catch (const monocle::EdgeTracerError&)
-  {
-    return 0;
-  }
+  return p;
+}
+
+/// Every seed has a status, every edge is a chain of distinct 8-connected pixels inside the image
+/// within MaximumLength, every edge and junction index is valid; else abort.
+void CheckResult(const monocle::TraceResult& r, const monocle::SaliencyView& view,
+  const monocle::EdgeTracerParameters& p, int count)
+{
   if (r.Seeds.size() != std::size_t(count))
   {
     std::abort();
@@ -176,5 +177,33 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
   }
+}
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  Bytes next{ data, size };
+  monocle::SaliencyView view;
+  std::vector<float> maps[4];
+  MakeField(next, view, maps);
+  view.CurveSaliency = maps[0].data();
+  view.Lambda1 = maps[1].data();
+  view.Orientation = maps[2].data();
+  view.JunctionSaliency = maps[3].data();
+  std::vector<double> clicks;
+  std::vector<int> curveIds;
+  int count = 0;
+  const monocle::EdgeTracerParameters p = MakeParameters(next, clicks, curveIds, count);
+  monocle::TraceResult r;
+  try
+  {
+    const monocle::EdgeTracer tracer(view, p);
+    r = tracer.TraceSeeds(clicks, curveIds);
+  }
+  catch (const monocle::EdgeTracerError&)
+  {
+    return 0;
+  }
+  CheckResult(r, view, p, count);
   return 0;
 }

@@ -94,7 +94,7 @@ bool ExtendBack(const EdgeTracer& tracer, const SaliencyView& view, const EdgeTr
       const double r = std::hypot(double(ox), double(oy));
       const int x = end.first + ox, y = end.second + oy;
       if (r < 1.5 || r > ExtensionRadius || (ox * dx + oy * dy) / r < cosine ||
-        index.count(Key(x, y)) || !tracer.IsCrest(x, y))
+        !tracer.IsCrest(x, y) || index.count(Key(x, y)))
       {
         continue;
       }
@@ -127,6 +127,10 @@ bool ExtendBack(const EdgeTracer& tracer, const SaliencyView& view, const EdgeTr
     if (hit + 3 < chain.size() || at(k + 1) + 1 != hit || at(k + 2) + 2 != hit)
     {
       continue; // not onto the end, or not along the chain
+    }
+    if (hit + k + 2 > std::size_t(p.MaximumLength))
+    {
+      continue; // the joined chain would be longer than MaximumLength (found by fuzzing)
     }
     chain.resize(hit + 1);
     for (std::size_t i = k; i-- > 0;)
