@@ -5,6 +5,7 @@ add_executable(MonocleCoreTests
   ${s}/Saliency/Testing/TestSaliency.cxx
   ${s}/Saliency/Testing/TestSaliencyImplementation.cxx
   ${s}/Tracing/Testing/TestEdgeTracer.cxx
+  ${s}/Tracing/Testing/TestEdgeTracerPhotos.cxx
   ${s}/Nurbs/Testing/TestNurbsCurve.cxx
   ${s}/Cylinders/Testing/TestSmoothLocalSymmetry.cxx
   ${s}/Cylinders/Testing/TestGeneralizedCylinder.cxx
