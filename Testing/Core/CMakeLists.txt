@@ -7,6 +7,7 @@ add_executable(MonocleCoreTests
   ${s}/Tracing/Testing/TestEdgeTracer.cxx
   ${s}/Tracing/Testing/TestEdgeTracerPhotos.cxx
   ${s}/Nurbs/Testing/TestNurbsCurve.cxx
+  ${s}/Nurbs/Testing/TestNurbsCurveRobustness.cxx
   ${s}/Cylinders/Testing/TestSmoothLocalSymmetry.cxx
   ${s}/Cylinders/Testing/TestGeneralizedCylinder.cxx
   ${s}/Symmetry/Testing/TestSymmetricSurfaces.cxx
