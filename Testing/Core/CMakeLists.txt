@@ -10,6 +10,8 @@ add_executable(MonocleCoreTests
   ${s}/Nurbs/Testing/TestNurbsCurveRobustness.cxx
   ${s}/Cylinders/Testing/TestSmoothLocalSymmetry.cxx
   ${s}/Cylinders/Testing/TestGeneralizedCylinder.cxx
+  ${s}/Cylinders/Testing/TestGeneralizedCylinderPhotos.cxx
+  ${s}/Cylinders/Testing/TestGeneralizedCylinderOblique.cxx
   ${s}/Symmetry/Testing/TestSymmetricSurfaces.cxx
   ${s}/Symmetry/Testing/TestPerspectiveSymmetry.cxx
   ${s}/Camera/Testing/TestCamera.cxx
