@@ -13,6 +13,7 @@ add_executable(MonocleCoreTests
   ${s}/Cylinders/Testing/TestGeneralizedCylinderPhotos.cxx
   ${s}/Cylinders/Testing/TestGeneralizedCylinderOblique.cxx
   ${s}/Symmetry/Testing/TestSymmetricSurfaces.cxx
+  ${s}/Symmetry/Testing/TestSymmetricSurfacesClosed.cxx
   ${s}/Symmetry/Testing/TestPerspectiveSymmetry.cxx
   ${s}/Camera/Testing/TestCamera.cxx
   ${s}/Camera/Testing/TestPerspective.cxx
