@@ -18,6 +18,7 @@ add_executable(MonocleCoreTests
   ${s}/Camera/Testing/TestCamera.cxx
   ${s}/Camera/Testing/TestPerspective.cxx
   ${s}/Scene/Testing/TestScene.cxx
+  ${s}/Scene/Testing/TestSceneMalformed.cxx
   ${s}/Scene/Testing/TestSceneEditor.cxx
   ${s}/Export/Testing/TestGltf.cxx)
 target_link_libraries(MonocleCoreTests PRIVATE Monocle::Core GTest::gtest_main)
