@@ -9,6 +9,7 @@ add_executable(MonocleFilterTests
   ${s}/Symmetry/Testing/TestSymmetricSurfacesFilter.cxx
   ${s}/Camera/Testing/TestPerspectiveFilter.cxx
   ${s}/Scene/Testing/TestSceneFilters.cxx
+  ${s}/Scene/Testing/TestSceneReconstructionFilter.cxx
   ${s}/Scene/Testing/TestSceneClicksFilter.cxx
   TestBadInputMatrix.cxx TestPieceRequests.cxx)
 target_link_libraries(MonocleFilterTests PRIVATE
