@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The scene file (Filters/Scene/Core/Scene.h) and its file I/O (FileIO.h): round trips, the
-// malformed scene matrix (each case asserts the field its message names), the photo check, and a
-// writer killed mid-save that must leave the previous scene intact.
+// The scene file (Filters/Scene/Core/Scene.h) and its file I/O (FileIO.h): known hashes, round
+// trips, clicks of a curve, defaults. Bad input (the malformed scene matrix, the photo check, a
+// writer killed mid-save, the parameter table) is in TestSceneMalformed.cxx.
 #include "FileIO.h"
 #include "Parameters.h"
 #include "Scene.h"

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// GoogleTest of §2.2–2.3 (Filters/Tracing/Core/EdgeTracer.h) on synthetic images and real photos.
+// GoogleTest of §2.2–2.3 (Filters/Tracing/Core/EdgeTracer.h) on synthetic images (real photos:
+// TestEdgeTracerPhotos.cxx).
 #include "EdgeTracer.h"
 #include "Saliency.h"
 #include "SharedData.h"
