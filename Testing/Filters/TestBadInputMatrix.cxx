@@ -219,18 +219,12 @@ vtkSmartPointer<vtkPolyData> Polyline(const std::vector<std::array<double, 2>>& 
   data->SetLines(lines);
   return data;
 }
-} // namespace
 
-TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
+// The matrix's rows on photo files and the saliency filter (the good photo's bytes `png`, a
+// click on the disc's rim `clickOnDisc`)
+std::vector<Case> PhotoCases(const std::string& png, const std::string& clickOnDisc)
 {
-  const std::string folder = Folder();
-  WritePNG(Image(200, 160, 1, VTK_UNSIGNED_CHAR), folder + "/photo.png");
-  const std::string good =
-    Write(folder, "good.monocle.json", SceneText("photo.png", CylinderCurves()));
-  const std::string png = monocle::ReadFile(folder + "/photo.png");
-  const std::string clickOnDisc = R"({"id": 0, "seed": [100, 32]})"; // on the disc's rim
-
-  std::vector<Case> cases = {
+  return {
     // ---------------------------------------------------------------- photo files
     { "photo: empty file (0 bytes)", "photo.path",
       [&](const std::string& f, const std::string& g)
@@ -312,6 +306,13 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
         s->SetInputData(image);
         return Filter(s);
       } },
+  };
+}
+
+// The matrix's rows on clicks, curves and the labels of §4.1 and §4.2
+std::vector<Case> CurveAndLabelCases()
+{
+  return {
     // ---------------------------------------------------------------- clicks
     { "click: outside the photo", "curves[0].seed", SceneCase(R"({"id": 0, "seed": [500, 20]})") },
     { "click: far from any edge", "no salient edge within",
@@ -387,6 +388,13 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
     { "symmetry: partner not labelled symmetric", "partner",
       SceneCase(R"({"id": 0, "label": "symmetric", "partner": 1, "points": [[20, 20], [20, 60]]},
         {"id": 1, "label": "limb", "points": [[120, 20], [120, 60]]})") },
+  };
+}
+
+// The matrix's rows on scene files
+std::vector<Case> SceneFileCases()
+{
+  return {
     // ---------------------------------------------------------------- scene files
     { "scene: not JSON", "not JSON", FileCase("{ this is not json") },
     { "scene: truncated", "not JSON",
@@ -431,58 +439,64 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
     { "scene: nothing to reconstruct (no labels)", "nothing to reconstruct",
       SceneCase(R"({"id": 0, "points": [[60, 40], [60, 140]]})") },
   };
+}
 
+// One row of the Markdown table: the case, its outcome and its first error (the temporary
+// `folder` left out)
+std::string TableRow(int number, const Case& c, const Outcome& o, const std::string& folder)
+{
   std::ostringstream table;
-  table << "| # | case | outcome and message |\n|---|---|---|\n";
-  int number = 0;
-  for (const Case& c : cases)
+  std::string first = o.Errors;
+  for (std::size_t at; (at = first.find('\n')) != std::string::npos;)
   {
-    SCOPED_TRACE(c.Name);
-    const Outcome o = c.Run(folder, good);
-    std::string first = o.Errors;
-    for (std::size_t at; (at = first.find('\n')) != std::string::npos;)
-    {
-      first.replace(at, 1, " ");
-    }
-    // the temporary folder is not part of the message's meaning
-    for (std::size_t at; (at = first.find(folder)) != std::string::npos;)
-    {
-      first.replace(at, folder.size(), "…");
-    }
-    std::string warning = o.Warnings.substr(0, o.Warnings.find('\n'));
-    if (o.Warnings.find('\n') != std::string::npos)
-    {
-      warning += " " + o.Warnings.substr(o.Warnings.find('\n') + 1);
-    }
-    table << "| " << ++number << " | " << c.Name << " | "
-          << (o.Ok ? (warning.empty() ? "accepted" : "accepted, warning: `" + warning + "`")
-                   : "error: `" + first + "`")
-          << " |\n";
-    const std::string expected = c.Expected;
-    if (expected.empty())
-    {
-      // a case the pipeline accepts (documented as such): it must then give a result
-      EXPECT_TRUE(o.Ok) << o.Errors;
-      EXPECT_GT(o.ModelPoints, 0);
-      continue;
-    }
-    if (expected.rfind("warning:", 0) == 0)
-    {
-      EXPECT_TRUE(o.Ok) << o.Errors;
-      EXPECT_NE(o.Warnings.find(expected.substr(8)), std::string::npos)
-        << "expected the warning '" << expected.substr(8) << "' in: " << o.Warnings;
-      continue;
-    }
-    EXPECT_FALSE(o.Ok) << "accepted: " << c.Name;
-    EXPECT_NE(o.Errors.find(c.Expected), std::string::npos)
-      << "expected '" << c.Expected << "' in: " << o.Errors;
-    EXPECT_EQ(o.ModelPoints, 0) << "a model left in the output";
-    EXPECT_EQ(o.PhotoPoints, 0) << "a photo left in the output";
+    first.replace(at, 1, " ");
   }
-  EXPECT_GE(number, 30);
-  std::cout << table.str();
-  std::ofstream(MONOCLE_TEST_OUTPUT_DIR "/bad-input-matrix.md") << table.str();
+  // the temporary folder is not part of the message's meaning
+  for (std::size_t at; (at = first.find(folder)) != std::string::npos;)
+  {
+    first.replace(at, folder.size(), "…");
+  }
+  std::string warning = o.Warnings.substr(0, o.Warnings.find('\n'));
+  if (o.Warnings.find('\n') != std::string::npos)
+  {
+    warning += " " + o.Warnings.substr(o.Warnings.find('\n') + 1);
+  }
+  table << "| " << number << " | " << c.Name << " | "
+        << (o.Ok ? (warning.empty() ? "accepted" : "accepted, warning: `" + warning + "`")
+                 : "error: `" + first + "`")
+        << " |\n";
+  return table.str();
+}
 
+// The case's outcome against what it expects: accepted with a result, accepted with the warning,
+// or refused with the error and empty outputs
+void CheckOutcome(const Case& c, const Outcome& o)
+{
+  const std::string expected = c.Expected;
+  if (expected.empty())
+  {
+    // a case the pipeline accepts (documented as such): it must then give a result
+    EXPECT_TRUE(o.Ok) << o.Errors;
+    EXPECT_GT(o.ModelPoints, 0);
+    return;
+  }
+  if (expected.rfind("warning:", 0) == 0)
+  {
+    EXPECT_TRUE(o.Ok) << o.Errors;
+    EXPECT_NE(o.Warnings.find(expected.substr(8)), std::string::npos)
+      << "expected the warning '" << expected.substr(8) << "' in: " << o.Warnings;
+    return;
+  }
+  EXPECT_FALSE(o.Ok) << "accepted: " << c.Name;
+  EXPECT_NE(o.Errors.find(c.Expected), std::string::npos)
+    << "expected '" << c.Expected << "' in: " << o.Errors;
+  EXPECT_EQ(o.ModelPoints, 0) << "a model left in the output";
+  EXPECT_EQ(o.PhotoPoints, 0) << "a photo left in the output";
+}
+
+// docs/RELIABILITY.md's table against the `measured` one
+void CheckDocumentedTable(const std::string& measured)
+{
   // docs/RELIABILITY.md's table is this one, case by case and message by message: so each
   // case's whole message is asserted, and the document cannot drift from the code.
   // MONOCLE_WRITE_DOCS=1 in the environment rewrites the document's table (review the diff).
@@ -500,12 +514,12 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
   const std::string documented = text.substr(begin, end - begin);
   if (const char* w = std::getenv("MONOCLE_WRITE_DOCS"); w && std::string(w) == "1")
   {
-    text.replace(begin, end - begin, table.str());
+    text.replace(begin, end - begin, measured);
     std::ofstream(doc) << text;
     std::cout << "wrote the table into " << doc << "\n";
     return;
   }
-  std::istringstream want(documented), got(table.str());
+  std::istringstream want(documented), got(measured);
   for (int row = 1;; ++row)
   {
     std::string a, b;
@@ -518,4 +532,36 @@ TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
     EXPECT_EQ(b, a) << doc << ", line " << row
                     << " of its table (MONOCLE_WRITE_DOCS=1 rewrites it)";
   }
+}
+} // namespace
+
+TEST(BadInputMatrix, EveryCaseFailsClearlyWithEmptyOutputs)
+{
+  const std::string folder = Folder();
+  WritePNG(Image(200, 160, 1, VTK_UNSIGNED_CHAR), folder + "/photo.png");
+  const std::string good =
+    Write(folder, "good.monocle.json", SceneText("photo.png", CylinderCurves()));
+  const std::string png = monocle::ReadFile(folder + "/photo.png");
+  const std::string clickOnDisc = R"({"id": 0, "seed": [100, 32]})"; // on the disc's rim
+
+  std::vector<Case> cases = PhotoCases(png, clickOnDisc);
+  const std::vector<Case> curves = CurveAndLabelCases(), files = SceneFileCases();
+  cases.insert(cases.end(), curves.begin(), curves.end());
+  cases.insert(cases.end(), files.begin(), files.end());
+
+  std::ostringstream table;
+  table << "| # | case | outcome and message |\n|---|---|---|\n";
+  int number = 0;
+  for (const Case& c : cases)
+  {
+    SCOPED_TRACE(c.Name);
+    const Outcome o = c.Run(folder, good);
+    table << TableRow(++number, c, o, folder);
+    CheckOutcome(c, o);
+  }
+  EXPECT_GE(number, 30);
+  std::cout << table.str();
+  std::ofstream(MONOCLE_TEST_OUTPUT_DIR "/bad-input-matrix.md") << table.str();
+
+  CheckDocumentedTable(table.str());
 }
