@@ -41,26 +41,12 @@
 using monocle::testing::Point2;
 using monocle::testing::Point3;
 
-int main(int, char*[])
+namespace
 {
-  const double S = 3;             // scale
-  const Point2 shift{ 100, 260 }; // keeps the house inside the 640 × 560 window
-  const auto view = monocle::testing::MakeHouseView(-35, 40);
-  const double profile[5][2] = { { 0, 0 }, { 40, 0 }, { 60, 40 }, { 40, 80 }, { 0, 80 } };
-  const auto camera = [&](double X, double Y, double Z)
-  {
-    Point3 c = view.Camera(S * X, S * Y, S * Z); // shifted by (150, 100), then by `shift`
-    c[0] += shift[0];
-    c[1] += shift[1];
-    return c;
-  };
-  std::vector<Point3> right, left;
-  for (const auto& p : profile)
-  {
-    right.push_back(camera(30, p[0], p[1]));
-    left.push_back(camera(-30, p[0], p[1]));
-  }
-
+// The house rendered in a 640 × 560 window (written to MONOCLE_KEEP_RENDERING when set)
+vtkSmartPointer<vtkImageData> RenderHouse(
+  const std::vector<Point3>& right, const std::vector<Point3>& left)
+{
   // the faces, flat shaded in distinct greys: the gables and the five quads around the profile
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
@@ -97,24 +83,22 @@ int main(int, char*[])
     png->SetInputData(image);
     png->Write();
   }
+  return image;
+}
 
-  // the visible edges from this view: the right gable's five; the left gable's roof edges and
-  // back wall edge (silhouettes); the transverse edges at the eaves, the ridge and the back foot
-  struct Edge
-  {
-    Point3 A, B;
-    int Partner;
-  };
-  const std::vector<Edge> edges = {
-    { right[0], right[1], -1 }, { right[1], right[2], 5 }, { right[2], right[3], 6 },
-    { right[3], right[4], 7 }, { right[4], right[0], -1 },                     // 0–4
-    { left[1], left[2], 1 }, { left[2], left[3], 2 }, { left[3], left[4], 3 }, // 5–7
-    { right[1], left[1], -1 }, { right[2], left[2], -1 }, { right[3], left[3], -1 },
-    { right[4], left[4], -1 }, // 8–11
-  };
-  const std::vector<monocle::SymmetrySurface> surfaces = { { 0, { 0, 1, 2, 3, 4 }, true },
-    { 1, { 1, 9, 5, 8 }, true }, { 2, { 2, 10, 6, 9 }, true }, { 3, { 3, 11, 7, 10 }, true } };
+// a visible edge from its corner A to B, and the index of its symmetric partner (-1: none)
+struct Edge
+{
+  Point3 A, B;
+  int Partner;
+};
 
+// The rendering's saliency (§2.1), an edge traced from a coarse click 2 px off each edge
+// (§2.2–2.3), trimmed to the straight piece clicked and fitted (§3); false when a click traced
+// no edge
+bool TraceCurves(
+  vtkImageData* image, const std::vector<Edge>& edges, std::vector<monocle::SymmetricCurve>& curves)
+{
   vtkNew<vtkMonocleSaliency> saliency;
   saliency->SetInputData(image);
   saliency->SetScale(2);
@@ -131,14 +115,13 @@ int main(int, char*[])
   tracer->Update();
   vtkPolyData* traced = tracer->GetOutput();
   vtkDataArray* seedEdges = traced->GetFieldData()->GetArray("SeedEdgeIds");
-  std::vector<monocle::SymmetricCurve> curves;
   for (std::size_t k = 0; k < edges.size(); ++k)
   {
     const vtkIdType cell = seedEdges ? vtkIdType(seedEdges->GetComponent(vtkIdType(k), 0)) : -1;
     if (cell < 0)
     {
       std::cerr << "click " << k << " traced no edge\n";
-      return EXIT_FAILURE;
+      return false;
     }
     // trimmed to the straight piece clicked (MonocleEndToEnd.h)
     vtkCell* c = traced->GetCell(cell);
@@ -168,6 +151,103 @@ int main(int, char*[])
     fit.Tolerance = 0.5;
     curves.push_back(
       { monocle::FitNurbs(xy.data(), int(xy.size() / 2), false, fit).Curve, edges[k].Partner });
+  }
+  return true;
+}
+
+// The gable's corners (visible) and its mirror's (hidden) against the truth with the free depth
+// offset removed: their RMS and worst distances and the diagonal of the true corners
+void CornerError(const monocle::SymmetricSurfaceMesh& gable,
+  const monocle::SymmetricSurfaceMesh& hidden, const std::vector<Point3>& right,
+  const std::vector<Point3>& left, double& rms, double& worst, double& diagonal)
+{
+  std::vector<Point3> got, truth;
+  for (int k = 0; k < 5; ++k)
+  {
+    const Point3& t = right[std::size_t(k)];
+    std::size_t best = 0;
+    double bestDistance = 1e9;
+    for (std::size_t v = 0; v < gable.Vertices.size(); ++v)
+    {
+      const double d =
+        std::hypot(gable.Vertices[v].Image[0] - t[0], gable.Vertices[v].Image[1] - t[1]);
+      if (d < bestDistance)
+      {
+        bestDistance = d;
+        best = v;
+      }
+    }
+    got.push_back(gable.Vertices[best].Position);
+    truth.push_back(t);
+    got.push_back(hidden.Vertices[best].Position);
+    truth.push_back(left[std::size_t(k)]);
+  }
+  double dz = 0;
+  for (std::size_t i = 0; i < got.size(); ++i)
+  {
+    dz += (truth[i][2] - got[i][2]) / double(got.size());
+  }
+  double sum = 0;
+  worst = 0;
+  double lo[3] = { 1e9, 1e9, 1e9 }, hi[3] = { -1e9, -1e9, -1e9 };
+  for (std::size_t i = 0; i < got.size(); ++i)
+  {
+    got[i][2] += dz;
+    double d2 = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      d2 += (got[i][std::size_t(c)] - truth[i][std::size_t(c)]) *
+        (got[i][std::size_t(c)] - truth[i][std::size_t(c)]);
+      lo[c] = std::min(lo[c], truth[i][std::size_t(c)]);
+      hi[c] = std::max(hi[c], truth[i][std::size_t(c)]);
+    }
+    sum += d2;
+    worst = std::max(worst, std::sqrt(d2));
+  }
+  diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  rms = std::sqrt(sum / double(got.size()));
+}
+} // namespace
+
+int main(int, char*[])
+{
+  const double S = 3;             // scale
+  const Point2 shift{ 100, 260 }; // keeps the house inside the 640 × 560 window
+  const auto view = monocle::testing::MakeHouseView(-35, 40);
+  const double profile[5][2] = { { 0, 0 }, { 40, 0 }, { 60, 40 }, { 40, 80 }, { 0, 80 } };
+  const auto camera = [&](double X, double Y, double Z)
+  {
+    Point3 c = view.Camera(S * X, S * Y, S * Z); // shifted by (150, 100), then by `shift`
+    c[0] += shift[0];
+    c[1] += shift[1];
+    return c;
+  };
+  std::vector<Point3> right, left;
+  for (const auto& p : profile)
+  {
+    right.push_back(camera(30, p[0], p[1]));
+    left.push_back(camera(-30, p[0], p[1]));
+  }
+
+  vtkSmartPointer<vtkImageData> image = RenderHouse(right, left);
+
+  // the visible edges from this view: the right gable's five; the left gable's roof edges and
+  // back wall edge (silhouettes); the transverse edges at the eaves, the ridge and the back foot
+  const std::vector<Edge> edges = {
+    { right[0], right[1], -1 }, { right[1], right[2], 5 }, { right[2], right[3], 6 },
+    { right[3], right[4], 7 }, { right[4], right[0], -1 },                     // 0–4
+    { left[1], left[2], 1 }, { left[2], left[3], 2 }, { left[3], left[4], 3 }, // 5–7
+    { right[1], left[1], -1 }, { right[2], left[2], -1 }, { right[3], left[3], -1 },
+    { right[4], left[4], -1 }, // 8–11
+  };
+  const std::vector<monocle::SymmetrySurface> surfaces = { { 0, { 0, 1, 2, 3, 4 }, true },
+    { 1, { 1, 9, 5, 8 }, true }, { 2, { 2, 10, 6, 9 }, true }, { 3, { 3, 11, 7, 10 }, true } };
+
+  std::vector<monocle::SymmetricCurve> curves;
+  if (!TraceCurves(image, edges, curves))
+  {
+    return EXIT_FAILURE;
   }
 
   // α from the traced corners: the width (60 S) of the ridge over the eaves' depth (80 S)
@@ -214,50 +294,8 @@ int main(int, char*[])
   // the gable's corners (visible) and its mirror's (hidden) against the truth, up to a z shift
   const auto& gable = result.Surfaces[0];
   const auto& hidden = result.Surfaces[1];
-  std::vector<Point3> got, truth;
-  for (int k = 0; k < 5; ++k)
-  {
-    const Point3& t = right[std::size_t(k)];
-    std::size_t best = 0;
-    double bestDistance = 1e9;
-    for (std::size_t v = 0; v < gable.Vertices.size(); ++v)
-    {
-      const double d =
-        std::hypot(gable.Vertices[v].Image[0] - t[0], gable.Vertices[v].Image[1] - t[1]);
-      if (d < bestDistance)
-      {
-        bestDistance = d;
-        best = v;
-      }
-    }
-    got.push_back(gable.Vertices[best].Position);
-    truth.push_back(t);
-    got.push_back(hidden.Vertices[best].Position);
-    truth.push_back(left[std::size_t(k)]);
-  }
-  double dz = 0;
-  for (std::size_t i = 0; i < got.size(); ++i)
-  {
-    dz += (truth[i][2] - got[i][2]) / double(got.size());
-  }
-  double sum = 0, worst = 0, lo[3] = { 1e9, 1e9, 1e9 }, hi[3] = { -1e9, -1e9, -1e9 };
-  for (std::size_t i = 0; i < got.size(); ++i)
-  {
-    got[i][2] += dz;
-    double d2 = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      d2 += (got[i][std::size_t(c)] - truth[i][std::size_t(c)]) *
-        (got[i][std::size_t(c)] - truth[i][std::size_t(c)]);
-      lo[c] = std::min(lo[c], truth[i][std::size_t(c)]);
-      hi[c] = std::max(hi[c], truth[i][std::size_t(c)]);
-    }
-    sum += d2;
-    worst = std::max(worst, std::sqrt(d2));
-  }
-  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-    (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  const double rms = std::sqrt(sum / double(got.size()));
+  double rms, worst, diagonal;
+  CornerError(gable, hidden, right, left, rms, worst, diagonal);
   std::cout << "§4.2 end to end from the rendered image: alpha " << parameters.PlaneAngle
             << " degrees (true " << trueAlpha << "), direction residual "
             << result.DirectionResidual << " degrees, corner RMS " << rms
