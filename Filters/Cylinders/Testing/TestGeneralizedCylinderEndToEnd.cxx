@@ -91,11 +91,11 @@ monocle::NurbsCurve Fit(const std::vector<cv::Point2f>& chain, bool closed)
   fit.Tolerance = 0.5;
   return monocle::FitNurbs(xy.data(), int(chain.size()), closed, fit).Curve;
 }
-} // namespace
 
-int main(int argc, char* argv[])
+// The cylinder rendered in a 480 × 400 window: flat-shaded (its side grey, its far cap white) or,
+// soft, with point colours of low contrast
+vtkSmartPointer<vtkImageData> RenderCylinder(bool soft)
 {
-  const bool soft = argc > 1 && std::string(argv[1]) == "soft";
   // the cylinder's side (grey) and its far cap (white); soft: point colours, low contrast
   const auto grey = [](double g)
   {
@@ -166,6 +166,77 @@ int main(int argc, char* argv[])
   const int W = 480, H = 400;
   vtkSmartPointer<vtkImageData> image =
     monocle::testing::RenderFlat(cylinder, W, H, soft ? 0.5 : 0.05);
+  return image;
+}
+
+// soft: whether the rendering is a low-contrast photo (the token counts printed)
+bool IsLowContrast(vtkImageData* image, vtkMonocleSaliency* saliency)
+{
+  // the case is only a low-contrast one if the absolute thresholds would have found nothing
+  vtkNew<vtkMonocleSaliency> absolute;
+  absolute->SetInputData(image);
+  absolute->SetScale(2);
+  monocle::testing::UsePaperSettings(absolute);
+  absolute->SetContrastReference(0);
+  absolute->Update();
+  std::cout << "soft shading: " << absolute->GetNumberOfTokens()
+            << " tokens at the absolute thresholds, " << saliency->GetNumberOfTokens()
+            << " with the thresholds scaled by " << saliency->GetThresholdScale() << "\n";
+  if (absolute->GetNumberOfTokens() != 0 || !(saliency->GetThresholdScale() < 1))
+  {
+    std::cerr << "the soft-shaded rendering is not a low-contrast photo\n";
+    return false;
+  }
+  return true;
+}
+
+// the rim, from the traced outline round the far end beyond the limbs' far ends
+std::vector<cv::Point2f> RimBeyondLimbs(const std::vector<cv::Point2f>& outline,
+  const std::vector<cv::Point2f>& limb1, const std::vector<cv::Point2f>& limb2)
+{
+  const float farEnd =
+    std::min(std::max(limb1.front().x, limb1.back().x), std::max(limb2.front().x, limb2.back().x));
+  std::vector<cv::Point2f> rim;
+  std::size_t start = 0;
+  while (start < outline.size() && outline[start].x >= farEnd)
+  {
+    ++start; // begin outside the arc, so that it comes out in one piece
+  }
+  for (std::size_t i = 0; i < outline.size(); ++i)
+  {
+    const auto& q = outline[(start + i) % outline.size()];
+    if (q.x >= farEnd)
+    {
+      rim.push_back(q);
+    }
+  }
+  return rim;
+}
+
+// the RMS distance of the part's axis to the true one, its depth up to an offset
+double AxisRms(const monocle::GeneralizedCylinderPart& part)
+{
+  double shift = 0;
+  std::vector<std::array<double, 2>> residual; // y, z errors
+  for (const auto& a : part.Axis)
+  {
+    const double t = (a[0] - X0) / (L * std::cos(E));
+    residual.push_back({ a[1] - Y0, a[2] - t * L * std::sin(E) });
+    shift += residual.back()[1] / double(part.Axis.size());
+  }
+  double sum = 0;
+  for (auto& r : residual)
+  {
+    sum += r[0] * r[0] + (r[1] - shift) * (r[1] - shift);
+  }
+  return std::sqrt(sum / double(residual.size()));
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const bool soft = argc > 1 && std::string(argv[1]) == "soft";
+  vtkSmartPointer<vtkImageData> image = RenderCylinder(soft);
 
   // clicks, 2 px off: the limbs' middles, the rim's top and bottom (far end)
   const double xEnd = X0 + L * std::cos(E);
@@ -190,23 +261,9 @@ int main(int argc, char* argv[])
     tracer->AddSeedPoint(c.x, c.y);
   }
   tracer->Update();
-  if (soft)
+  if (soft && !IsLowContrast(image, saliency))
   {
-    // the case is only a low-contrast one if the absolute thresholds would have found nothing
-    vtkNew<vtkMonocleSaliency> absolute;
-    absolute->SetInputData(image);
-    absolute->SetScale(2);
-    monocle::testing::UsePaperSettings(absolute);
-    absolute->SetContrastReference(0);
-    absolute->Update();
-    std::cout << "soft shading: " << absolute->GetNumberOfTokens()
-              << " tokens at the absolute thresholds, " << saliency->GetNumberOfTokens()
-              << " with the thresholds scaled by " << saliency->GetThresholdScale() << "\n";
-    if (absolute->GetNumberOfTokens() != 0 || !(saliency->GetThresholdScale() < 1))
-    {
-      std::cerr << "the soft-shaded rendering is not a low-contrast photo\n";
-      return EXIT_FAILURE;
-    }
+    return EXIT_FAILURE;
   }
   vtkPolyData* traced = tracer->GetOutput();
   vtkDataArray* seedEdges = traced->GetFieldData()->GetArray("SeedEdgeIds");
@@ -242,23 +299,7 @@ int main(int argc, char* argv[])
   // the rim: the tracer follows the outline round the far end (the limbs meet the rim's back
   // half tangentially: no corner, no junction), so the rim is what the outline holds beyond the
   // limbs' far ends — the back half of the ellipse, which fitEllipseDirect completes
-  const float farEnd =
-    std::min(std::max(limb1.front().x, limb1.back().x), std::max(limb2.front().x, limb2.back().x));
-  std::vector<cv::Point2f> rim;
-  const auto& outline = chains[2];
-  std::size_t start = 0;
-  while (start < outline.size() && outline[start].x >= farEnd)
-  {
-    ++start; // begin outside the arc, so that it comes out in one piece
-  }
-  for (std::size_t i = 0; i < outline.size(); ++i)
-  {
-    const auto& q = outline[(start + i) % outline.size()];
-    if (q.x >= farEnd)
-    {
-      rim.push_back(q);
-    }
-  }
+  const std::vector<cv::Point2f> rim = RimBeyondLimbs(chains[2], limb1, limb2);
   monocle::GeneralizedCylinderPart part;
   try
   {
@@ -275,20 +316,7 @@ int main(int argc, char* argv[])
   std::nth_element(radii.begin(), radii.begin() + long(radii.size() / 2), radii.end());
   const double radius = radii[radii.size() / 2];
   // the axis against the truth (x0 + t L cos e, y0, t L sin e), depth up to an offset
-  double shift = 0;
-  std::vector<std::array<double, 2>> residual; // y, z errors
-  for (const auto& a : part.Axis)
-  {
-    const double t = (a[0] - X0) / (L * std::cos(E));
-    residual.push_back({ a[1] - Y0, a[2] - t * L * std::sin(E) });
-    shift += residual.back()[1] / double(part.Axis.size());
-  }
-  double sum = 0;
-  for (auto& r : residual)
-  {
-    sum += r[0] * r[0] + (r[1] - shift) * (r[1] - shift);
-  }
-  const double axisRms = std::sqrt(sum / double(residual.size()));
+  const double axisRms = AxisRms(part);
   std::cout << "§4.1 end to end from the rendered image: tilt " << tilt << " degrees (true 60), "
             << "radius " << radius << " (true " << R << ", " << 100 * std::fabs(radius - R) / R
             << " %), axis RMS " << axisRms << " px = " << 100 * axisRms / L << " % of its length, "
