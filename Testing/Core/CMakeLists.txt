@@ -5,14 +5,20 @@ add_executable(MonocleCoreTests
   ${s}/Saliency/Testing/TestSaliency.cxx
   ${s}/Saliency/Testing/TestSaliencyImplementation.cxx
   ${s}/Tracing/Testing/TestEdgeTracer.cxx
+  ${s}/Tracing/Testing/TestEdgeTracerPhotos.cxx
   ${s}/Nurbs/Testing/TestNurbsCurve.cxx
+  ${s}/Nurbs/Testing/TestNurbsCurveRobustness.cxx
   ${s}/Cylinders/Testing/TestSmoothLocalSymmetry.cxx
   ${s}/Cylinders/Testing/TestGeneralizedCylinder.cxx
+  ${s}/Cylinders/Testing/TestGeneralizedCylinderPhotos.cxx
+  ${s}/Cylinders/Testing/TestGeneralizedCylinderOblique.cxx
   ${s}/Symmetry/Testing/TestSymmetricSurfaces.cxx
+  ${s}/Symmetry/Testing/TestSymmetricSurfacesClosed.cxx
   ${s}/Symmetry/Testing/TestPerspectiveSymmetry.cxx
   ${s}/Camera/Testing/TestCamera.cxx
   ${s}/Camera/Testing/TestPerspective.cxx
   ${s}/Scene/Testing/TestScene.cxx
+  ${s}/Scene/Testing/TestSceneMalformed.cxx
   ${s}/Scene/Testing/TestSceneEditor.cxx
   ${s}/Export/Testing/TestGltf.cxx)
 target_link_libraries(MonocleCoreTests PRIVATE Monocle::Core GTest::gtest_main)
