@@ -214,6 +214,108 @@ void CheckSceneRebuildsWidgetCurves(vtkMonocleTraceRepresentation* rep, const st
 }
 } // namespace
 
+// The session the log holds, performed once by hand (--record): the cup's sides and rim clicked,
+// the sides labelled limbs, the rim a cross-section, an undo, a redo and the help.
+void RecordClicks(vtkRenderWindowInteractor* iren, vtkRenderer* renderer,
+  vtkMonocleTraceRepresentation* rep, int height)
+{
+  int X, Y;
+  // the cup's left side, its right side, its rim (photo pixels, y down)
+  const double clicks[3][2] = { { 183, 150 }, { 400, 150 }, { 291, 14 } };
+  for (const auto& c : clicks)
+  {
+    Display(renderer, c[0], c[1], height, &X, &Y);
+    Click(iren, X, Y);
+  }
+  double x, y;
+  OnCurve(rep, 0, &x, &y);
+  Click(iren, int(std::lround(x)), int(std::lround(y)));
+  OnCurve(rep, 1, &x, &y);
+  Click(iren, int(std::lround(x)), int(std::lround(y)), true);
+  Key(iren, 'l', "l");
+  OnCurve(rep, 2, &x, &y);
+  Click(iren, int(std::lround(x)), int(std::lround(y)));
+  Key(iren, 'c', "c");
+  Key(iren, 'z', "z");
+  Key(iren, 25, "y", true); // Ctrl+Y
+  Key(iren, 'h', "h");
+}
+
+// What the replayed session made: three labelled curves of whole edges, seven edits, a scene that
+// saves, reloads and rebuilds them; a far click refused; a drawn curve added and undone.
+void CheckSession(vtkMonocleTraceRepresentation* rep, vtkMonocleTraceWidget* widget,
+  vtkRenderWindowInteractor* iren, vtkImageData* saliency, const std::string& scene)
+{
+  // three clicks, three curves; labels as keyed after the undo and redo
+  CHECK(rep->GetNumberOfCurves() == 3);
+  vtkNew<vtkPolyData> curves;
+  rep->GetCurves(curves);
+  CHECK(curves->GetNumberOfCells() == 3);
+  vtkDataArray* labels = curves->GetCellData()->GetArray("Label");
+  vtkDataArray* ids = curves->GetCellData()->GetArray("CurveId");
+  vtkDataArray* parts = curves->GetCellData()->GetArray("PartId");
+  CHECK(labels && ids && parts && curves->GetCellData()->GetArray("Partner"));
+  if (labels && ids && parts)
+  {
+    const int expected[3] = { 1, 1, 2 }; // limb, limb, cross-section
+    for (int k = 0; k < 3; ++k)
+    {
+      CHECK(int(labels->GetComponent(k, 0)) == expected[k]);
+      CHECK(int(ids->GetComponent(k, 0)) == k);
+      CHECK(int(parts->GetComponent(k, 0)) == 0);
+    }
+  }
+  for (vtkIdType k = 0; k < curves->GetNumberOfCells(); ++k)
+  {
+    CHECK(curves->GetCell(k)->GetNumberOfPoints() >= 20); // whole traced edges, not fragments
+  }
+  CHECK(curves->GetFieldData()->GetAbstractArray("SceneJSON") != nullptr);
+  // 3 adds + 2 labels + undo + redo; every move, click and key changed something
+  std::cout << "edits " << Edits << ", changes " << Changes << "\n";
+  CHECK(Edits == 7);
+  CHECK(Changes >= 14);
+  CHECK(rep->GetHelpVisibility() == 1);
+  CHECK(rep->CanUndo() == 1 && rep->CanRedo() == 0);
+  // the scene saves, and reloads into a new representation as the same curves
+  CHECK(rep->SaveScene(scene.c_str()) == 1);
+  vtkNew<vtkMonocleTraceRepresentation> reloaded;
+  reloaded->SetSaliency(saliency);
+  CHECK(reloaded->LoadScene(scene.c_str()) == 1);
+  CHECK(reloaded->GetSceneJSON() == rep->GetSceneJSON());
+  vtkNew<vtkPolyData> again;
+  reloaded->GetCurves(again);
+  CHECK(again->GetNumberOfPoints() == curves->GetNumberOfPoints());
+  // a click far from any edge adds nothing and says why
+  rep->Preview(5, 395);
+  CHECK(rep->AcceptPreview() == 0);
+  CHECK(std::string(rep->GetStatusText()).find("No edge") != std::string::npos);
+  CHECK(rep->GetNumberOfCurves() == 3);
+  // drawing a curve through the widget: w, three clicks, Return; then undone
+  CHECK(widget->ProcessKey("w") == 1 && rep->GetDrawing() == 1);
+  for (const auto& p : { std::array<int, 2>{ 40, 40 }, { 80, 60 }, { 120, 45 } })
+  {
+    Click(iren, p[0], p[1]);
+  }
+  CHECK(rep->GetNumberOfDrawnPoints() == 3);
+  CHECK(widget->ProcessKey("Return") == 1 && rep->GetDrawing() == 0);
+  CHECK(rep->GetNumberOfCurves() == 4);
+  CHECK(widget->ProcessKey("z") == 1 && rep->GetNumberOfCurves() == 3);
+  CheckSceneRebuildsWidgetCurves(rep, scene);
+}
+
+// The paper's settings recorded in the widget's scene, so that it rebuilds what the widget showed.
+void RecordPaperSettings(
+  vtkMonocleTraceRepresentation* rep, const monocle::SaliencyParameters& paper)
+{
+  monocle::Scene settings = monocle::ParseScene(rep->GetSceneJSON());
+  settings.Saliency.LowThreshold = paper.LowThreshold;
+  settings.Saliency.HighThreshold = paper.HighThreshold;
+  settings.Saliency.DerivativeScale = paper.DerivativeScale;
+  settings.Saliency.TokenTangentWeight = paper.TokenTangentWeight;
+  settings.Tracing.BridgeLength = monocle::PaperEdgeTracerParameters().BridgeLength;
+  CHECK(rep->SetSceneJSON(monocle::WriteScene(settings)) == 1);
+}
+
 int main(int argc, char* argv[])
 {
   const bool record = argc > 2 && std::strcmp(argv[1], "--record") == 0;
@@ -256,15 +358,7 @@ int main(int argc, char* argv[])
   rep->SetSaliency(saliency->GetOutput());
   const std::string scene = std::string(TEMPORARY_DIR) + "/TraceWidget.monocle.json";
   CHECK(rep->NewScene(MONOCLE_DATA_DIR "/coffee.png", scene.c_str()) == 1);
-  {
-    monocle::Scene settings = monocle::ParseScene(rep->GetSceneJSON());
-    settings.Saliency.LowThreshold = paper.LowThreshold;
-    settings.Saliency.HighThreshold = paper.HighThreshold;
-    settings.Saliency.DerivativeScale = paper.DerivativeScale;
-    settings.Saliency.TokenTangentWeight = paper.TokenTangentWeight;
-    settings.Tracing.BridgeLength = monocle::PaperEdgeTracerParameters().BridgeLength;
-    CHECK(rep->SetSceneJSON(monocle::WriteScene(settings)) == 1);
-  }
+  RecordPaperSettings(rep, paper);
   vtkNew<vtkMonocleTraceWidget> widget;
   widget->SetInteractor(iren);
   widget->SetDefaultRenderer(renderer);
@@ -283,26 +377,7 @@ int main(int argc, char* argv[])
   {
     recorder->On();
     recorder->Record();
-    int X, Y;
-    // the cup's left side, its right side, its rim (photo pixels, y down)
-    const double clicks[3][2] = { { 183, 150 }, { 400, 150 }, { 291, 14 } };
-    for (const auto& c : clicks)
-    {
-      Display(renderer, c[0], c[1], height, &X, &Y);
-      Click(iren, X, Y);
-    }
-    double x, y;
-    OnCurve(rep, 0, &x, &y);
-    Click(iren, int(std::lround(x)), int(std::lround(y)));
-    OnCurve(rep, 1, &x, &y);
-    Click(iren, int(std::lround(x)), int(std::lround(y)), true);
-    Key(iren, 'l', "l");
-    OnCurve(rep, 2, &x, &y);
-    Click(iren, int(std::lround(x)), int(std::lround(y)));
-    Key(iren, 'c', "c");
-    Key(iren, 'z', "z");
-    Key(iren, 25, "y", true); // Ctrl+Y
-    Key(iren, 'h', "h");
+    RecordClicks(iren, renderer, rep, height);
     recorder->Stop();
     recorder->Off();
     std::cout << "recorded " << log << "\n";
@@ -323,61 +398,7 @@ int main(int argc, char* argv[])
     rep->SetStatusText("3 curves: limb, limb, cross-section");
     return Failures ? 1 : monocle::testing::CompareWithBaseline(window, argc - 1, argv + 1);
   }
-  // three clicks, three curves; labels as keyed after the undo and redo
-  CHECK(rep->GetNumberOfCurves() == 3);
-  vtkNew<vtkPolyData> curves;
-  rep->GetCurves(curves);
-  CHECK(curves->GetNumberOfCells() == 3);
-  vtkDataArray* labels = curves->GetCellData()->GetArray("Label");
-  vtkDataArray* ids = curves->GetCellData()->GetArray("CurveId");
-  vtkDataArray* parts = curves->GetCellData()->GetArray("PartId");
-  CHECK(labels && ids && parts && curves->GetCellData()->GetArray("Partner"));
-  if (labels && ids && parts)
-  {
-    const int expected[3] = { 1, 1, 2 }; // limb, limb, cross-section
-    for (int k = 0; k < 3; ++k)
-    {
-      CHECK(int(labels->GetComponent(k, 0)) == expected[k]);
-      CHECK(int(ids->GetComponent(k, 0)) == k);
-      CHECK(int(parts->GetComponent(k, 0)) == 0);
-    }
-  }
-  for (vtkIdType k = 0; k < curves->GetNumberOfCells(); ++k)
-  {
-    CHECK(curves->GetCell(k)->GetNumberOfPoints() >= 20); // whole traced edges, not fragments
-  }
-  CHECK(curves->GetFieldData()->GetAbstractArray("SceneJSON") != nullptr);
-  // 3 adds + 2 labels + undo + redo; every move, click and key changed something
-  std::cout << "edits " << Edits << ", changes " << Changes << "\n";
-  CHECK(Edits == 7);
-  CHECK(Changes >= 14);
-  CHECK(rep->GetHelpVisibility() == 1);
-  CHECK(rep->CanUndo() == 1 && rep->CanRedo() == 0);
-  // the scene saves, and reloads into a new representation as the same curves
-  CHECK(rep->SaveScene(scene.c_str()) == 1);
-  vtkNew<vtkMonocleTraceRepresentation> reloaded;
-  reloaded->SetSaliency(saliency->GetOutput());
-  CHECK(reloaded->LoadScene(scene.c_str()) == 1);
-  CHECK(reloaded->GetSceneJSON() == rep->GetSceneJSON());
-  vtkNew<vtkPolyData> again;
-  reloaded->GetCurves(again);
-  CHECK(again->GetNumberOfPoints() == curves->GetNumberOfPoints());
-  // a click far from any edge adds nothing and says why
-  rep->Preview(5, 395);
-  CHECK(rep->AcceptPreview() == 0);
-  CHECK(std::string(rep->GetStatusText()).find("No edge") != std::string::npos);
-  CHECK(rep->GetNumberOfCurves() == 3);
-  // drawing a curve through the widget: w, three clicks, Return; then undone
-  CHECK(widget->ProcessKey("w") == 1 && rep->GetDrawing() == 1);
-  for (const auto& p : { std::array<int, 2>{ 40, 40 }, { 80, 60 }, { 120, 45 } })
-  {
-    Click(iren, p[0], p[1]);
-  }
-  CHECK(rep->GetNumberOfDrawnPoints() == 3);
-  CHECK(widget->ProcessKey("Return") == 1 && rep->GetDrawing() == 0);
-  CHECK(rep->GetNumberOfCurves() == 4);
-  CHECK(widget->ProcessKey("z") == 1 && rep->GetNumberOfCurves() == 3);
-  CheckSceneRebuildsWidgetCurves(rep, scene);
+  CheckSession(rep, widget, iren, saliency->GetOutput(), scene);
   rep->SelectCurve(2);
   rep->ClearPreview();
   rep->SetStatusText("3 curves: limb, limb, cross-section");
