@@ -26,6 +26,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkTexture.h"
 
 #include <algorithm>
@@ -49,14 +50,9 @@ vtkSmartPointer<vtkActor> LinesActor(vtkPolyData* lines, double r, double g, dou
 }
 } // namespace
 
-int main(int argc, char* argv[])
+// The labelled curves, in the photo's frame (VTK's: y up): the cup's two limbs, its rim.
+vtkSmartPointer<vtkPolyData> LabelledCurves()
 {
-  const bool change = monocle::testing::HasFlag(argc, argv, "--change");
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(MONOCLE_DATA_DIR "/coffee.png");
-  reader->Update();
-
-  // the labelled curves, in the photo's frame (VTK's: y up)
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkIntArray> label;
@@ -80,10 +76,78 @@ int main(int argc, char* argv[])
       points->InsertNextPoint(291.5 + 115.5 * std::cos(phi), 295 + 90 * std::sin(phi), 0));
   }
   label->InsertNextValue(2);
-  vtkNew<vtkPolyData> curves;
+  auto curves = vtkSmartPointer<vtkPolyData>::New();
   curves->SetPoints(points);
   curves->SetLines(lines);
   curves->GetCellData()->AddArray(label);
+
+  return curves;
+}
+
+// Eight rings of the part as closed polylines, projected onto the photo (z dropped).
+vtkSmartPointer<vtkPolyData> ProjectedRings(vtkPolyData* part)
+{
+  const int R = 48;
+  const vtkIdType rings = part->GetFieldData()->GetArray("Axis")->GetNumberOfTuples();
+  vtkNew<vtkCellArray> sectionLines;
+  for (vtkIdType i = 0; i < rings; i += std::max<vtkIdType>(1, rings / 7))
+  {
+    sectionLines->InsertNextCell(R + 1);
+    for (int j = 0; j <= R; ++j)
+    {
+      sectionLines->InsertCellPoint(i * R + j % R);
+    }
+  }
+  auto flat = vtkSmartPointer<vtkPolyData>::New(); // the rings projected: drop z
+  {
+    vtkNew<vtkPoints> projected;
+    for (vtkIdType p = 0; p < part->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      part->GetPoint(p, x);
+      projected->InsertNextPoint(x[0], x[1], 0);
+    }
+    flat->SetPoints(projected);
+    flat->SetLines(sectionLines);
+  }
+
+  return flat;
+}
+
+// The right view: the textured part above a second copy of the photo.
+vtkSmartPointer<vtkRenderer> TexturedPartView(vtkPNGReader* reader, vtkPolyData* part)
+{
+  vtkNew<vtkTexture> texture;
+  texture->SetInputConnection(reader->GetOutputPort());
+  texture->InterpolateOn();
+  vtkNew<vtkPolyDataMapper> partMapper;
+  partMapper->SetInputData(part);
+  partMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> partActor;
+  partActor->SetMapper(partMapper);
+  partActor->SetTexture(texture);
+  double bounds[6];
+  part->GetBounds(bounds);
+  partActor->SetPosition(0, 0, 40 - bounds[4]); // floating 40 px above the photo
+  vtkNew<vtkImageActor> photo2;
+  photo2->GetMapper()->SetInputConnection(reader->GetOutputPort());
+  auto right = vtkSmartPointer<vtkRenderer>::New();
+  right->SetViewport(0.5, 0, 1, 1);
+  right->AddViewProp(photo2);
+  right->AddActor(partActor);
+  right->SetBackground(0.15, 0.15, 0.2);
+
+  return right;
+}
+
+int main(int argc, char* argv[])
+{
+  const bool change = monocle::testing::HasFlag(argc, argv, "--change");
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(MONOCLE_DATA_DIR "/coffee.png");
+  reader->Update();
+
+  const vtkSmartPointer<vtkPolyData> curves = LabelledCurves();
 
   vtkNew<vtkMonocleNurbsFit> fit;
   fit->SetInputData(curves);
@@ -110,30 +174,7 @@ int main(int argc, char* argv[])
     return EXIT_FAILURE;
   }
 
-  // eight rings as closed polylines over the photo
-  const int R = 48;
-  const vtkIdType rings = part->GetFieldData()->GetArray("Axis")->GetNumberOfTuples();
-  vtkNew<vtkCellArray> sectionLines;
-  for (vtkIdType i = 0; i < rings; i += std::max<vtkIdType>(1, rings / 7))
-  {
-    sectionLines->InsertNextCell(R + 1);
-    for (int j = 0; j <= R; ++j)
-    {
-      sectionLines->InsertCellPoint(i * R + j % R);
-    }
-  }
-  vtkNew<vtkPolyData> flat; // the rings projected: drop z
-  {
-    vtkNew<vtkPoints> projected;
-    for (vtkIdType p = 0; p < part->GetNumberOfPoints(); ++p)
-    {
-      double x[3];
-      part->GetPoint(p, x);
-      projected->InsertNextPoint(x[0], x[1], 0);
-    }
-    flat->SetPoints(projected);
-    flat->SetLines(sectionLines);
-  }
+  const vtkSmartPointer<vtkPolyData> flat = ProjectedRings(part);
 
   vtkNew<vtkImageActor> photo;
   photo->GetMapper()->SetInputConnection(reader->GetOutputPort());
@@ -145,26 +186,7 @@ int main(int argc, char* argv[])
   left->AddActor(LinesActor(curves, 1, 0.2, 0.2, 2));
   left->AddActor(LinesActor(flat, 0.2, 1, 1, 3));
 
-  // right: the textured part above a second copy of the photo
-  vtkNew<vtkTexture> texture;
-  texture->SetInputConnection(reader->GetOutputPort());
-  texture->InterpolateOn();
-  vtkNew<vtkPolyDataMapper> partMapper;
-  partMapper->SetInputData(part);
-  partMapper->ScalarVisibilityOff();
-  vtkNew<vtkActor> partActor;
-  partActor->SetMapper(partMapper);
-  partActor->SetTexture(texture);
-  double bounds[6];
-  part->GetBounds(bounds);
-  partActor->SetPosition(0, 0, 40 - bounds[4]); // floating 40 px above the photo
-  vtkNew<vtkImageActor> photo2;
-  photo2->GetMapper()->SetInputConnection(reader->GetOutputPort());
-  vtkNew<vtkRenderer> right;
-  right->SetViewport(0.5, 0, 1, 1);
-  right->AddViewProp(photo2);
-  right->AddActor(partActor);
-  right->SetBackground(0.15, 0.15, 0.2);
+  const vtkSmartPointer<vtkRenderer> right = TexturedPartView(reader, part);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
