@@ -250,13 +250,29 @@ bool Option(const std::string& arg, const std::string& name, std::string* value)
 }
 } // namespace
 
-int main(int argc, char** argv)
+// The command line: the protocol's settings into the globals above, the goals of --check, the
+// rest left for Google Benchmark.
+struct Options
 {
-  bool check = false, scissors = true;
-  std::string photos, annotations, value;
-  int maxPhotos = 0;
-  std::map<std::string, double> goals;
-  std::vector<char*> rest{ argv[0] };
+  bool Check = false, Scissors = true;
+  std::string Photos, Annotations;
+  int MaxPhotos = 0;
+  std::map<std::string, double> Goals;
+  std::vector<char*> Rest;
+};
+
+Options ReadOptions(int argc, char** argv)
+{
+  Options o;
+  bool& check = o.Check;
+  bool& scissors = o.Scissors;
+  std::string& photos = o.Photos;
+  std::string& annotations = o.Annotations;
+  int& maxPhotos = o.MaxPhotos;
+  std::map<std::string, double>& goals = o.Goals;
+  std::vector<char*>& rest = o.Rest;
+  std::string value;
+  rest.push_back(argv[0]);
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -317,39 +333,50 @@ int main(int argc, char** argv)
     else
       rest.push_back(argv[i]);
   }
-  if (!Load(photos, annotations, maxPhotos))
-    return 77;
-  if (check)
+  return o;
+}
+
+// --check: the protocol once, the table, and each goal given checked (exit 1 naming the missed).
+int CheckGoals(bool scissors, const std::map<std::string, double>& goals)
+{
+  Run(RunPerson);
+  if (scissors)
+    Run(RunScissors);
+  Run(RunReproducibility);
+  PrintTable();
+  const Figures all = Overall();
+  std::vector<std::string> missed;
+  const auto goal = [&](const char* name, double measured, bool atMost)
   {
-    Run(RunPerson);
-    if (scissors)
-      Run(RunScissors);
-    Run(RunReproducibility);
-    PrintTable();
-    const Figures all = Overall();
-    std::vector<std::string> missed;
-    const auto goal = [&](const char* name, double measured, bool atMost)
-    {
-      const auto g = goals.find(name);
-      if (g == goals.end() || (atMost ? measured <= g->second : measured >= g->second))
-        return;
-      std::ostringstream s;
-      s << name << "=" << g->second << " missed: measured " << measured;
-      missed.push_back(s.str());
-    };
-    goal("--max-median-clicks", all.MedianClicks(), true);
-    goal("--min-within-two", all.WithinTwo(), false);
-    goal("--min-on-boundary", all.OnBoundaryShare(), false);
-    goal("--min-reproducible", all.ReproducibleShare(), false);
-    for (const std::string& m : missed)
-      std::cerr << "goal " << m << "\n";
-    if (all.Edges == 0)
-    {
-      std::cerr << "no human edge in the photos\n";
-      return 1;
-    }
-    return missed.empty() ? 0 : 1;
+    const auto g = goals.find(name);
+    if (g == goals.end() || (atMost ? measured <= g->second : measured >= g->second))
+      return;
+    std::ostringstream s;
+    s << name << "=" << g->second << " missed: measured " << measured;
+    missed.push_back(s.str());
+  };
+  goal("--max-median-clicks", all.MedianClicks(), true);
+  goal("--min-within-two", all.WithinTwo(), false);
+  goal("--min-on-boundary", all.OnBoundaryShare(), false);
+  goal("--min-reproducible", all.ReproducibleShare(), false);
+  for (const std::string& m : missed)
+    std::cerr << "goal " << m << "\n";
+  if (all.Edges == 0)
+  {
+    std::cerr << "no human edge in the photos\n";
+    return 1;
   }
+  return missed.empty() ? 0 : 1;
+}
+
+int main(int argc, char** argv)
+{
+  Options options = ReadOptions(argc, argv);
+  std::vector<char*>& rest = options.Rest;
+  if (!Load(options.Photos, options.Annotations, options.MaxPhotos))
+    return 77;
+  if (options.Check)
+    return CheckGoals(options.Scissors, options.Goals);
   benchmark::RegisterBenchmark("BM_WholeEdges", BM_WholeEdges)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
