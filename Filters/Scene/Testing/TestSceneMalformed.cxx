@@ -24,16 +24,23 @@
 #include <unistd.h>
 #include <utility>
 
-TEST(Scene, MalformedScenesNameTheirField)
+namespace
 {
-  struct Case
-  {
-    const char* Name;
-    std::string Text;
-    const char* Expected; // a substring of the message
-  };
-  const std::string curve = R"({"id": 0, "label": "limb", "seed": [10, 20]})";
-  const std::vector<Case> cases = {
+// One malformed scene: what it is, its text, a substring of the message it must give.
+struct MalformedCase
+{
+  const char* Name;
+  std::string Text;
+  const char* Expected;
+};
+
+// The minimal scene's one curve (Minimal), as CurveCases and RelationCases edit it.
+const std::string curve = R"({"id": 0, "label": "limb", "seed": [10, 20]})";
+
+// The file, its format and its photo.
+std::vector<MalformedCase> FileCases()
+{
+  return {
     { "not JSON", "{\"format\": ", "(file): not JSON" },
     { "empty file", "", "(file): not JSON" },
     { "truncated", std::string(Minimal).substr(0, 80), "(file): not JSON" },
@@ -57,6 +64,13 @@ TEST(Scene, MalformedScenesNameTheirField)
     { "unknown label", Edited(R"("label": "limb")", R"("label": "handle")"),
       "curves[0].label: unknown label \"handle\"" },
     { "label of wrong type", Edited(R"("label": "limb")", R"("label": 1)"), "curves[0].label:" },
+  };
+}
+
+// The curves: ids, seeds, clicks and drawn points.
+std::vector<MalformedCase> CurveCases()
+{
+  return {
     { "missing curves",
       Edited(R"(,
   "curves": [{"id": 0, "label": "limb", "seed": [10, 20]}])",
@@ -103,6 +117,13 @@ TEST(Scene, MalformedScenesNameTheirField)
     { "closed curve of clicks",
       Edited(R"("seed": [10, 20])", R"("seeds": [[10, 20], [30, 20]], "closed": true)"),
       "curves[0].closed: only a drawn curve" },
+  };
+}
+
+// Partners, parts, parameters, surfaces.
+std::vector<MalformedCase> RelationCases()
+{
+  return {
     { "partner that does not exist",
       Edited(R"("label": "limb")", R"("label": "symmetric", "partner": 9)"),
       "curves[0].partner: curve 9 does not exist" },
@@ -124,6 +145,13 @@ TEST(Scene, MalformedScenesNameTheirField)
       "parts[0].parent: part 5 does not exist" },
     { "duplicate part", Edited(R"(}]})", R"(}], "parts": [{"id": 0}, {"id": 0}]})"),
       "parts[1].id: part 0 is defined twice" },
+  };
+}
+
+// The parameter groups and the surfaces.
+std::vector<MalformedCase> ParameterCases()
+{
+  return {
     { "scale out of range", Edited(R"("curves")", R"("saliency": {"scale": 0}, "curves")"),
       "saliency.scale: must be a number in [0.5, 200.0]" },
     { "threshold not a number",
@@ -159,8 +187,19 @@ TEST(Scene, MalformedScenesNameTheirField)
     { "plane angle of 90°", Edited(R"("curves")", R"("symmetry": {"planeAngle": 90}, "curves")"),
       "symmetry.planeAngle: must be a number in [1.0, 89.0]" },
   };
+}
+
+} // namespace
+
+TEST(Scene, MalformedScenesNameTheirField)
+{
+  std::vector<MalformedCase> cases;
+  for (const auto& group : { FileCases(), CurveCases(), RelationCases(), ParameterCases() })
+  {
+    cases.insert(cases.end(), group.begin(), group.end());
+  }
   EXPECT_GE(cases.size(), 58u); // docs/RELIABILITY.md counts 58
-  for (const Case& c : cases)
+  for (const MalformedCase& c : cases)
   {
     const std::string message = SceneErrorOf(c.Text);
     EXPECT_NE(message.find(c.Expected), std::string::npos)
