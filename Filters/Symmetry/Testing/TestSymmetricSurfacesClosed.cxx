@@ -53,6 +53,53 @@ struct ModelCheck
   bool Mapped = true;  ///< every model vertex is a true corner
 };
 
+// The true object's bounding-box diagonal.
+double TrueDiagonal(const monocle::testing::SymmetricObject& object)
+{
+  double lo[3] = { 1e9, 1e9, 1e9 }, hi[3] = { -1e9, -1e9, -1e9 };
+  for (std::size_t c = 0; c < object.Corners.size(); ++c)
+  {
+    const P3 t = object.True(int(c));
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], t[std::size_t(k)]);
+      hi[k] = std::max(hi[k], t[std::size_t(k)]);
+    }
+  }
+  return Distance({ lo[0], lo[1], lo[2] }, { hi[0], hi[1], hi[2] });
+}
+
+// Closed and consistently oriented, and the volume (see Check).
+void CheckClosedAndVolume(const monocle::SymmetricReconstruction& result, ModelCheck& check)
+{
+  // closed and consistently oriented: every directed edge once and its reverse once; the
+  // volume (divergence theorem) is positive when the triangles face outwards
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& mesh : result.Surfaces)
+  {
+    for (const auto& t : mesh.Triangles)
+    {
+      const P3& a = result.ModelPoints[std::size_t(mesh.ModelVertices[std::size_t(t[0])])];
+      const P3& b = result.ModelPoints[std::size_t(mesh.ModelVertices[std::size_t(t[1])])];
+      const P3& c = result.ModelPoints[std::size_t(mesh.ModelVertices[std::size_t(t[2])])];
+      check.Volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                        a[2] * (b[0] * c[1] - b[1] * c[0])) /
+        6;
+      for (int e = 0; e < 3; ++e)
+      {
+        ++directed[{ mesh.ModelVertices[std::size_t(t[std::size_t(e)])],
+          mesh.ModelVertices[std::size_t(t[std::size_t((e + 1) % 3)])] }];
+      }
+    }
+  }
+  check.Closed = !directed.empty();
+  for (const auto& e : directed)
+  {
+    check.Closed =
+      check.Closed && e.second == 1 && directed.count({ e.first.second, e.first.first });
+  }
+}
+
 // The reconstructed model against the truth: every model vertex is matched to the true corner it
 // shows (a visible vertex by its image, a mirrored one as the mirror of the corner it mirrors),
 // the free depth offset removed; errors in units of the pixel frame.
@@ -136,43 +183,8 @@ ModelCheck Check(const monocle::testing::SymmetricObject& object,
       : 0.5 * (errors[errors.size() / 2 - 1] + errors[errors.size() / 2]);
     check.Max = errors.back();
   }
-  double lo[3] = { 1e9, 1e9, 1e9 }, hi[3] = { -1e9, -1e9, -1e9 };
-  for (std::size_t c = 0; c < object.Corners.size(); ++c)
-  {
-    const P3 t = object.True(int(c));
-    for (int k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], t[std::size_t(k)]);
-      hi[k] = std::max(hi[k], t[std::size_t(k)]);
-    }
-  }
-  check.Diagonal = Distance({ lo[0], lo[1], lo[2] }, { hi[0], hi[1], hi[2] });
-  // closed and consistently oriented: every directed edge once and its reverse once; the
-  // volume (divergence theorem) is positive when the triangles face outwards
-  std::map<std::pair<int, int>, int> directed;
-  for (const auto& mesh : result.Surfaces)
-  {
-    for (const auto& t : mesh.Triangles)
-    {
-      const P3& a = result.ModelPoints[std::size_t(mesh.ModelVertices[std::size_t(t[0])])];
-      const P3& b = result.ModelPoints[std::size_t(mesh.ModelVertices[std::size_t(t[1])])];
-      const P3& c = result.ModelPoints[std::size_t(mesh.ModelVertices[std::size_t(t[2])])];
-      check.Volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                        a[2] * (b[0] * c[1] - b[1] * c[0])) /
-        6;
-      for (int e = 0; e < 3; ++e)
-      {
-        ++directed[{ mesh.ModelVertices[std::size_t(t[std::size_t(e)])],
-          mesh.ModelVertices[std::size_t(t[std::size_t((e + 1) % 3)])] }];
-      }
-    }
-  }
-  check.Closed = !directed.empty();
-  for (const auto& e : directed)
-  {
-    check.Closed =
-      check.Closed && e.second == 1 && directed.count({ e.first.second, e.first.first });
-  }
+  check.Diagonal = TrueDiagonal(object);
+  CheckClosedAndVolume(result, check);
   return check;
 }
 
