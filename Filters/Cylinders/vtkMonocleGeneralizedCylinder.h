@@ -32,10 +32,10 @@
  * the input's field data `Attachments`: (child, parent) PartIds) shifts every attached part in
  * depth so that its joint lies on its parent (monocle::AttachParts), all parts in one frame. The
  * input's field data `FlipDepthPartIds` and `PartDepthOffsets` (Labels.h) override FlipDepth and
- * DepthOffset per part. The numeric contract is in Filters/Cylinders/Core/GeneralizedCylinder.h. Errors
- * (vtkErrorMacro, failed request, empty output): a part without two limbs and one cross-section, an
- * unknown label, limbs without symmetry lines, a degenerate or nearly circular cross-section, an
- * attachment naming a missing part, a part with two parents, a cyclic part graph.
+ * DepthOffset per part. The numeric contract is in Filters/Cylinders/Core/GeneralizedCylinder.h.
+ * Errors (vtkErrorMacro, failed request, empty output): a part without two limbs and one
+ * cross-section, an unknown label, limbs without symmetry lines, a degenerate or nearly circular
+ * cross-section, an attachment naming a missing part, a part with two parents, a cyclic part graph.
  *
  * Camera (issue 18, Filters/Camera/Core/Camera.h): orthographic by default (all of the above). With
  * SetCameraToPerspective, a FocalLength in pixels and a PrincipalPoint in the photo's pixel

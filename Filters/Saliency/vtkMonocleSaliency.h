@@ -186,8 +186,8 @@ public:
 
   /**
    * "AVX2" or "baseline": the instruction set the FOURIER method's tile work runs with on this
-   * processor (monocle::FourierInstructionSet in Filters/Saliency/Core/Saliency.h). Both give the same
-   * field bit for bit; the environment variable MONOCLE_SALIENCY_BASELINE=1 forces "baseline".
+   * processor (monocle::FourierInstructionSet in Filters/Saliency/Core/Saliency.h). Both give the
+   * same field bit for bit; the environment variable MONOCLE_SALIENCY_BASELINE=1 forces "baseline".
    */
   static const char* GetFourierInstructionSet();
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMonocleSceneReader
- * @brief   reads a Monocle scene file (Filters/Scene/Core/Scene.h, docs/scene-format.md): the photo and
- *          the person's labelled clicks and drawn curves, ready for the pipeline.
+ * @brief   reads a Monocle scene file (Filters/Scene/Core/Scene.h, docs/scene-format.md): the photo
+ * and the person's labelled clicks and drawn curves, ready for the pipeline.
  *
  * Outputs:
  * 0 ("Photo", vtkImageData): the photo, read by VTK's image readers (PNG, JPEG, TIFF, …), point

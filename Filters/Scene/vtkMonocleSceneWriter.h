@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMonocleSceneWriter
- * @brief   saves labelled clicks and drawn curves as a Monocle scene file (Filters/Scene/Core/Scene.h,
- *          docs/scene-format.md) — the inverse of vtkMonocleSceneReader.
+ * @brief   saves labelled clicks and drawn curves as a Monocle scene file
+ * (Filters/Scene/Core/Scene.h, docs/scene-format.md) — the inverse of vtkMonocleSceneReader.
  *
  * Input 0: the seeds, one point per click with point data `CurveId`, `Label` and
  * optionally `PartId`, `Partner` (output 1 of vtkMonocleSceneReader, or what a

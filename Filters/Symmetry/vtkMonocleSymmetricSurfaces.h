@@ -97,13 +97,13 @@ public:
   ///@}
 
   ///@{
-  /// α from a metric (Filters/Symmetry/Core/SymmetricSurfaces.h has the formulas): from the camera's tilt
-  /// over level ground — the symmetry plane vertical (a car, a house), `polarAngle` the viewing
-  /// direction's angle to the vertical in degrees (0 straight down, 90 level), (sx, sy) the image
-  /// symmetry direction (SymmetryDirection, or the output's field data `SymmetryDirection`) — or
-  /// from one known ratio of lengths: the image positions of two mirror points (`across0`,
-  /// `across1`), of two points on the symmetry plane (`inPlane0`, `inPlane1`), and their known
-  /// 3-D length ratio across / in-plane. Both return −1 with a warning when no α in
+  /// α from a metric (Filters/Symmetry/Core/SymmetricSurfaces.h has the formulas): from the
+  /// camera's tilt over level ground — the symmetry plane vertical (a car, a house), `polarAngle`
+  /// the viewing direction's angle to the vertical in degrees (0 straight down, 90 level), (sx, sy)
+  /// the image symmetry direction (SymmetryDirection, or the output's field data
+  /// `SymmetryDirection`) — or from one known ratio of lengths: the image positions of two mirror
+  /// points (`across0`, `across1`), of two points on the symmetry plane (`inPlane0`, `inPlane1`),
+  /// and their known 3-D length ratio across / in-plane. Both return −1 with a warning when no α in
   /// [0.5°, 89.5°] fits (an accidental view, an unreachable ratio).
   static double PlaneAngleFromCameraPolarAngle(double sx, double sy, double polarAngle);
   static double PlaneAngleFromLengthRatio(const double s[2], const double across0[2],

@@ -26,19 +26,17 @@
  *
  * Output 0 (vtkPolyData, "Edges"): one polyline cell per distinct traced edge (seeds on the same
  * crest share one; a closed edge repeats its first point at the end), points at the sub-pixel
- * crest positions in world coordinates, canonically ordered (see Filters/Tracing/Core/EdgeTracer.h).
- *   point data  `Tangent` (unit, 3 components, along the chain), `Saliency` (CurveSaliency),
- *               `PixelIndex` (2 ints: the integer pixel chain i, j)
- *   cell data   `SeedId` (the first seed giving the edge), `CurveId` (its seeds' CurveId, −1 for
- *               one-click curves), `Closed` (0/1), `MeanSaliency`,
- *               `StartJunction`, `EndJunction` (ids of output 1's junctions, −1 for a free end)
- *   field data  `SeedEdgeIds` (per seed: its edge's cell id, or −1 if refused),
- *               `RefusedSeedIds` and `RefusedSeedReasons` (why each refused seed was refused)
- * Output 1 (vtkPolyData, "Junctions"): one vertex per junction where traced edges stop, at the
- * local maximum of JunctionSaliency; point data `NumberOfEdges`, `EdgeIds` (the edges ending
- * there, as many components as the busiest junction needs, padded with −1) and
- * `JunctionSaliency`. Edges that stop at the same junction share it, so the two outputs form a
- * graph.
+ * crest positions in world coordinates, canonically ordered (see
+ * Filters/Tracing/Core/EdgeTracer.h). point data  `Tangent` (unit, 3 components, along the chain),
+ * `Saliency` (CurveSaliency), `PixelIndex` (2 ints: the integer pixel chain i, j) cell data
+ * `SeedId` (the first seed giving the edge), `CurveId` (its seeds' CurveId, −1 for one-click
+ * curves), `Closed` (0/1), `MeanSaliency`, `StartJunction`, `EndJunction` (ids of output 1's
+ * junctions, −1 for a free end) field data  `SeedEdgeIds` (per seed: its edge's cell id, or −1 if
+ * refused), `RefusedSeedIds` and `RefusedSeedReasons` (why each refused seed was refused) Output 1
+ * (vtkPolyData, "Junctions"): one vertex per junction where traced edges stop, at the local maximum
+ * of JunctionSaliency; point data `NumberOfEdges`, `EdgeIds` (the edges ending there, as many
+ * components as the busiest junction needs, padded with −1) and `JunctionSaliency`. Edges that stop
+ * at the same junction share it, so the two outputs form a graph.
  *
  * Refused seeds (outside the image, no salient edge within SearchRadius) are reported in field
  * data and with one warning; they never stop the others. Errors (vtkErrorMacro, empty outputs):

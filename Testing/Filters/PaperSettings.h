@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The paper's §2.1–2.3 settings on the VTK filters, for the synthetic cases written for them:
 // Sobel tokens at thresholds 0.25/0.6, the voted tangents, every junction and corner stopping a
-// curve. The library's defaults are the photo settings (Filters/Saliency/Core/Saliency.h "Tokens" and
-// "Tangents", Filters/Tracing/Core/EdgeTracer.h), tested on photos and by Benchmarks.WholeEdges.
+// curve. The library's defaults are the photo settings (Filters/Saliency/Core/Saliency.h "Tokens"
+// and "Tangents", Filters/Tracing/Core/EdgeTracer.h), tested on photos and by
+// Benchmarks.WholeEdges.
 #ifndef monocle_testing_PaperSettings_h
 #define monocle_testing_PaperSettings_h
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target: §3's fit (Filters/Nurbs/Core/NurbsCurve.h) on random chains — coordinates, order,
-// tolerance, mode and closure from the input bytes. The fit succeeds within its tolerance (checked
-// at the chain's points by closest-point distance) or throws NurbsError; nothing else.
+// libFuzzer target: §3's fit (Filters/Nurbs/Core/NurbsCurve.h) on random chains — coordinates,
+// order, tolerance, mode and closure from the input bytes. The fit succeeds within its tolerance
+// (checked at the chain's points by closest-point distance) or throws NurbsError; nothing else.
 #include "NurbsCurve.h"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target: the scene-file parser (Filters/Scene/Core/Scene.h). Any input either parses — and
-// then writes and re-parses to the same scene — or is refused with a SceneError; nothing else
+// libFuzzer target: the scene-file parser (Filters/Scene/Core/Scene.h). Any input either parses —
+// and then writes and re-parses to the same scene — or is refused with a SceneError; nothing else
 // (no crash, no other exception, no hang).
 #include "Scene.h"
 

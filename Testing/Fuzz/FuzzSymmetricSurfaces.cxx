@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target: §4.2's reconstruction (Filters/Symmetry/Core/SymmetricSurfaces.h) on random labelled
-// curves — straight or bent segments, random partners, surfaces, direction and angle from the
-// input bytes. It returns a finite model or throws SymmetryError; nothing else.
+// libFuzzer target: §4.2's reconstruction (Filters/Symmetry/Core/SymmetricSurfaces.h) on random
+// labelled curves — straight or bent segments, random partners, surfaces, direction and angle from
+// the input bytes. It returns a finite model or throws SymmetryError; nothing else.
 #include "SymmetricSurfaces.h"
 
 #include <cmath>

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The perspective truth harness of issue 18, shared by the Core and filter tests: a surface of
 // revolution (a tilted cylinder, a cup with rim and base) projected exactly through a pinhole
-// camera of a 35 mm-equivalent focal length (Filters/Camera/Core/Camera.h's frame), 640 × 480 photo.
+// camera of a 35 mm-equivalent focal length (Filters/Camera/Core/Camera.h's frame), 640 × 480
+// photo.
 #ifndef monocle_PerspectiveTruth_h
 #define monocle_PerspectiveTruth_h
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The camera (Filters/Camera/Core/Camera.h, issue 18): projection and back-projection in the one frame,
-// the 35 mm equivalence, EXIF's FocalLengthIn35mmFilm from hand-built JPEG bytes, and the scene
-// file's `camera` key (round trip, defaults, refusals).
+// The camera (Filters/Camera/Core/Camera.h, issue 18): projection and back-projection in the one
+// frame, the 35 mm equivalence, EXIF's FocalLengthIn35mmFilm from hand-built JPEG bytes, and the
+// scene file's `camera` key (round trip, defaults, refusals).
 #include "Camera.h"
 #include "Scene.h"
 #include "SceneErrors.h"

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkMonocleGeneralizedCylinder under a perspective camera (issue 18): the cup of the perspective
-// truth harness (Filters/Camera/Testing/PerspectiveTruth.h) through vtkMonocleNurbsFit and the filter with
-// Camera = perspective comes back with the true tilt, texture coordinates projected through the
-// camera; the orthographic default is unchanged; bad camera settings fail clearly; the glTF
-// export carries the photo's camera.
+// truth harness (Filters/Camera/Testing/PerspectiveTruth.h) through vtkMonocleNurbsFit and the
+// filter with Camera = perspective comes back with the true tilt, texture coordinates projected
+// through the camera; the orthographic default is unchanged; bad camera settings fail clearly; the
+// glTF export carries the photo's camera.
 #include "vtkMonocleGeneralizedCylinder.h"
 
 #include "FailedUpdate.h"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The widget's edits on a scene (Filters/Scene/Core/SceneEditor.h): every edit keeps the scene valid,
-// a refused edit changes nothing, undo/redo restore scenes exactly, and relations (pairs,
+// The widget's edits on a scene (Filters/Scene/Core/SceneEditor.h): every edit keeps the scene
+// valid, a refused edit changes nothing, undo/redo restore scenes exactly, and relations (pairs,
 // surfaces, parts) stay consistent when curves are relabelled or deleted.
 #include "SceneEditor.h"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// §4.2 under a perspective camera (Filters/Symmetry/Core/PerspectiveSymmetry.h, issue 18): the house and
-// the car of SymmetricTruth.h projected through cameras of 35 mm-equivalent 24, 35, 50 and 85 mm;
-// the vertices against the truth (≤ 1 % of the bounding-box diagonal), the orthographic
+// §4.2 under a perspective camera (Filters/Symmetry/Core/PerspectiveSymmetry.h, issue 18): the
+// house and the car of SymmetricTruth.h projected through cameras of 35 mm-equivalent 24, 35, 50
+// and 85 mm; the vertices against the truth (≤ 1 % of the bounding-box diagonal), the orthographic
 // reconstruction of the same images beside it (printed).
 #include "Camera.h"
 #include "NurbsCurve.h"
