@@ -34,9 +34,12 @@ constexpr std::size_t MinimumLoop = 8;
 
 using Pixel = std::pair<int, int>;
 
+// A pixel's key in the tracer's sets and maps: y in the high 32 bits, x in the low ones. Shifted
+// as unsigned, so that a pixel off the photo (a negative row, e.g. a neighbour being looked at)
+// has a defined key too; for every pixel the bits are those of y · 2^32 + x as before.
 inline std::int64_t Key(int x, int y)
 {
-  return (std::int64_t(y) << 32) | std::uint32_t(x);
+  return std::int64_t((std::uint64_t(std::uint32_t(y)) << 32) | std::uint32_t(x));
 }
 
 inline bool Smaller(const Pixel& a, const Pixel& b) // (y, x) order
